@@ -25,7 +25,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["Stability", "stability", "penetration", "revolved_volume"]
+__all__ = ["Stability", "lowest_mode", "stability", "penetration", "revolved_volume"]
 
 
 @dataclass(frozen=True)
@@ -107,6 +107,45 @@ def stability(K, *, scale: float | None = None) -> Stability:
     if negative < 0:  # no inertia from the pivots: the eigenvalue decides
         negative = int(np.count_nonzero(values < 0))
     return Stability(stable=bool(negative == 0 and low > 0), negative=negative, min_eigenvalue=low)
+
+
+def lowest_mode(K) -> tuple[float, np.ndarray]:
+    """The lowest eigenvalue of a sparse symmetric tangent and its unit eigenvector (shift-invert).
+
+    Parameters
+    ----------
+    K : scipy sparse matrix
+        (n, n) tangent on the free DOFs. [N/mm]
+
+    Returns
+    -------
+    value : float
+        [N/mm]
+    vector : numpy.ndarray
+        (n,) unit eigenvector.
+
+    Examples
+    --------
+    >>> import scipy.sparse as sp
+    >>> value, vector = lowest_mode(sp.diags([2.0, -0.5, 3.0, 4.0, 5.0]))
+    >>> value, [round(abs(v), 12) for v in vector]
+    (-0.5, [0.0, 1.0, 0.0, 0.0, 0.0])
+    """
+    import scipy.sparse as sp
+    from scipy.sparse.linalg import eigsh
+
+    K = sp.csr_matrix(K, dtype=float)
+    K = 0.5 * (K + K.T)
+    scale = float(np.abs(K.diagonal()).mean()) or 1.0
+    n = K.shape[0]
+    if n <= 3:
+        values, vectors = np.linalg.eigh(K.toarray())
+    else:
+        # the eigenvalue algebraically lowest: a shift below the spectrum's lower end would need
+        # its bound; the few nearest a small negative shift hold it for a tangent near stability
+        values, vectors = eigsh(K, k=min(4, n - 2), sigma=-1e-6 * scale, which="LM", tol=1e-8)
+    i = int(np.argmin(values))
+    return float(values[i]), vectors[:, i] / np.linalg.norm(vectors[:, i])
 
 
 def revolved_volume(loop: np.ndarray) -> float:

@@ -36,9 +36,17 @@ def _paper_fig5(pressure: float, extension: np.ndarray) -> np.ndarray:
     from ..io.paper import paper_experiments
 
     data = paper_experiments()["fig5"].data
-    quoted = dict(zip(data["extension"], data["force"]))
+    ys, forces = data["extension"].to_numpy(dtype=float), data["force"].to_numpy(dtype=float)
     on_paper = np.isclose(pressure, data["pressure"].iloc[0])
-    return np.array([quoted.get(float(v), np.nan) if on_paper else np.nan for v in extension])
+    out = np.full(np.shape(extension), np.nan)
+    if on_paper:
+        # the paper's extensions are read off to 0.01 mm: a grid from the identified stroke
+        # (40.001 mm) lands within that of them
+        for k, v in enumerate(np.asarray(extension, dtype=float)):
+            near = np.flatnonzero(np.abs(ys - v) <= 0.01)
+            if near.size:
+                out[k] = forces[near[0]]
+    return out
 
 
 def _flags(curve: FemCurve, y: np.ndarray) -> dict:
@@ -101,6 +109,27 @@ class FemComparison:
                 "trusted": s["trusted"] & e["trusted"],
             }
         )
+
+    def rmse(self) -> dict:
+        """RMS differences from the paper's forces (§3.1), on the extensions where the FE is trusted.
+
+        The FE is not fitted to these forces (its section is identified from Fig. 4 at most):
+        this is its blind prediction, beside the analytical model's on the same points.
+
+        Returns
+        -------
+        dict
+            ``{"points": n, "fe [N]": ..., "analytical [N]": ...}``; NaN where no point is common.
+        """
+        frame = self.to_frame()
+        ok = frame["trusted"].to_numpy() & frame["paper_force [N]"].notna().to_numpy()
+        paper = frame["paper_force [N]"].to_numpy()[ok]
+
+        def rms(column):
+            d = frame[column].to_numpy()[ok] - paper
+            return float(np.sqrt(np.mean(d**2))) if d.size else float("nan")
+
+        return {"points": int(ok.sum()), "fe [N]": rms("fe_force [N]"), "analytical [N]": rms("analytical_force [N]")}
 
     def plot(self, ax=None):
         """Two panels: forces (FE, Eq. 14, paper) and pressure areas. Returns the two axes.

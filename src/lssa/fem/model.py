@@ -39,6 +39,7 @@ from ..errors import InputError
 from ..materials import TPU85A, as_material
 from ..units import convert
 from .checks import penetration, revolved_volume, stability
+from .contact import PenaltyContact, material_on_right
 from .section import MeshedSection, SectionSettings, build_section, section_settings
 from .ties import NO_TIES, TieSettings, TieSprings, tie_pairs, tie_settings
 
@@ -47,8 +48,17 @@ __all__ = ["CASES", "FemCurve", "SleeveModel", "default_extension", "solve_case"
 CASES = ("stiffness", "blocked", "extension")
 
 
-#: Penetration depths below this are round-off, not a crossing. [mm]
+#: Penetration depths below this are round-off, not a crossing (a model without contact). [mm]
 PENETRATION_TOLERANCE = 1e-6
+
+#: With contact, the penalty's overlap is part of the model: depths up to this fraction of the
+#: wall thickness are contact, not a crossing (measured on the paper design: at most 0.5 % to
+#: 187.5 kPa with the default penalty). [-]
+CONTACT_OVERLAP = 0.02
+
+#: Pull of the pseudo-time relaxation past a snap (:meth:`SleeveModel._relaxed`): above the
+#: magnitude of the negative eigenvalues the sleeve's tangents show (0.03-0.04 N/mm). [N/mm]
+RELAXATION_STIFFNESS = 0.1
 
 
 @dataclass(frozen=True)
@@ -77,7 +87,8 @@ class FemCurve:
     negative_eigenvalues : numpy.ndarray
         Negative eigenvalues of the tangent (its inertia). [-]
     penetration : numpy.ndarray
-        Deepest boundary node inside a cell not its own (0: no self-penetration). [mm]
+        Deepest boundary node inside a cell not its own (0: no self-penetration; with contact,
+        the penalty's overlap where surfaces touch). [mm]
     chamber_volume : numpy.ndarray
         Volume enclosed by the deformed chamber surface. [mm³]
     integration_points : int
@@ -121,7 +132,14 @@ class FemCurve:
     @property
     def trusted(self) -> np.ndarray:
         """Points that are a result: stable and not self-penetrating. [bool]"""
-        return self.stable & (self.penetration <= PENETRATION_TOLERANCE)
+        return self.stable & (self.penetration <= self.penetration_tolerance)
+
+    @property
+    def penetration_tolerance(self) -> float:
+        """The deepest penetration that is not a crossing: the contact penalty's allowed overlap
+        (:data:`CONTACT_OVERLAP` of the wall thickness) with contact, round-off without. [mm]"""
+        s = self.section.settings
+        return CONTACT_OVERLAP * s.wall_thickness if s.contact_penalty > 0 else PENETRATION_TOLERANCE
 
     @property
     def newton_iterations(self) -> int:
@@ -259,6 +277,15 @@ class SleeveModel:
             rest = np.linalg.norm(section.points[pairs[:, 1]] - section.points[pairs[:, 0]], axis=1)
             self.tie_springs = TieSprings(self.field, pairs, ties.ring_stiffness(rest, self.mu0))
             self.items.append(self.tie_springs)
+        self.contact = None
+        if section.settings.contact_penalty > 0:
+            t = section.settings.wall_thickness
+            loops = [material_on_right(section.surface, section.cells), material_on_right(section.chamber, section.cells)]
+            # each surface against itself: a fold's legs, or the two walls across the chamber
+            self.contact = PenaltyContact(
+                self.field, loops, [(0, 0), (1, 1)], penalty=section.settings.contact_penalty * self.mu0 / t, depth=0.45 * t
+            )
+            self.items.append(self.contact)
         self.boundaries = {
             "base": fem.Boundary(self.displacement, mask=base),
             "cap_radial": fem.Boundary(self.displacement, mask=cap, skip=(1, 0)),
@@ -333,9 +360,15 @@ class SleeveModel:
             p, y = state.values[model.pressure], state.values[model.boundaries["move"]]
             K = Monitor.tangent.tocsr()[Monitor.free][:, Monitor.free]
             check = stability(K)
+            force = model.cap_force(context.substep.fun)
+            if not check.stable:  # a bifurcation the symmetric start cannot leave: try its stable branch
+                switched = model._switch_branch(K, Monitor.free, check, tol)
+                if switched is not None:
+                    check, force, spent = switched
+                    Monitor.iterations += spent
             points.append(
                 (
-                    float(y), float(p), model.cap_force(context.substep.fun), Monitor.iterations, model.unstable_points(),
+                    float(y), float(p), force, Monitor.iterations, model.unstable_points(),
                     check.stable, check.min_eigenvalue, check.negative, model.penetration(), model.chamber_volume(),
                 )
             )
@@ -362,18 +395,133 @@ class SleeveModel:
                 warnings.filterwarnings("ignore", message="Matrix is exactly singular")
                 job.evaluate(verbose=0, tol=tol)
         except (fem.NewtonConvergenceError, ArithmeticError, np.linalg.LinAlgError) as exc:
-            k = min(len(points), len(targets) - 1)
-            p, y = targets[k]
-            message = (
-                f"step {k + 1} of {len(targets)}, to y = {y:.4g} mm at P = {convert(p, 'pressure', 'kPa'):.4g} kPa, did not converge after "
-                f"{max_cutbacks} cut-backs ({type(exc).__name__}, {Monitor.iterations} Newton iterations spent on it); "
-                "the curve ends at the last converged point"
+            failed = exc
+        else:
+            return points, True, "converged"
+        # a snap (a fold closing, a limit point): relax to the next equilibrium at each remaining target
+        k = min(len(points), len(targets) - 1)
+        spent_on_failure = Monitor.iterations
+        u, checkpoint, _, _ = self._converged
+        self.displacement.values[:] = u
+        self.solid.restore(checkpoint)
+        for j in range(k, len(targets)):
+            p, y = targets[j]
+            self.pressure.update(p)
+            self.boundaries["move"].value = y
+            try:
+                fun, check, spent = self._relaxed(RELAXATION_STIFFNESS, tol)
+            except (fem.NewtonConvergenceError, ArithmeticError, np.linalg.LinAlgError, ValueError) as exc:
+                u, checkpoint, _, _ = self._converged  # the curve's shape is its last converged point
+                self.displacement.values[:] = u
+                self.solid.restore(checkpoint)
+                message = (
+                    f"step {j + 1} of {len(targets)}, to y = {y:.4g} mm at P = {convert(p, 'pressure', 'kPa'):.4g} kPa, did not converge "
+                    f"after {max_cutbacks} cut-backs ({type(failed).__name__}, {spent_on_failure} Newton iterations) nor by relaxation "
+                    f"({type(exc).__name__}); the curve ends at the last converged point"
+                )
+                if progress is not None:
+                    progress(len(targets) - len(points))
+                return points, False, message
+            points.append(
+                (
+                    float(y), float(p), self.cap_force(fun), spent_on_failure + spent, self.unstable_points(),
+                    check.stable, check.min_eigenvalue, check.negative, self.penetration(), self.chamber_volume(),
+                )
             )
+            spent_on_failure = 0
+            self._converged = (self.displacement.values.copy(), self.solid.checkpoint(), float(p), float(y))
             if progress is not None:
-                progress(len(targets) - len(points))
-            return points, False, message
-        return points, True, "converged"
+                progress(1)
+        return points, True, f"converged (from step {k + 1} on by relaxation: the path snaps there)"
 
+
+    def _relaxed(self, c: float, tol: float, push=None):
+        """Relax the current state at the current load in pseudo-time, then solve it plainly.
+
+        Solves with a :class:`~lssa.fem.path.Relaxation` pull of stiffness `c` [N/mm] (its
+        reference updated after each solve) until the state moves less than a thousandth of the
+        wall thickness, then without the pull: the result is an equilibrium of the model itself.
+        `push` (a displacement vector on the free DOFs) is added first. Returns ``(residual,
+        stability, iterations)``; raises felupe's NewtonConvergenceError if a solve fails.
+        """
+        import felupe as fem
+
+        from .path import Relaxation
+
+        dof0, dof1 = fem.dof.partition(self.field, self.boundaries)
+        ext0 = fem.dof.apply(self.field, self.boundaries, dof0)
+        t = self.section.settings.wall_thickness
+        pull = Relaxation(self.field, c)
+        tangent, spent = {}, 0
+
+        class Capture(fem.Plugin):
+            def after_iteration(self, context, state):
+                tangent["K"] = state.jac
+
+        def solve(items):
+            nonlocal spent
+            try:
+                res = fem.newtonraphson(items=items, x0=self.field, dof1=dof1, dof0=dof0, ext0=ext0, tol=tol, maxiter=16, verbose=0, plugins=[Capture()])
+            except fem.NewtonConvergenceError:
+                spent += 16
+                raise
+            spent += res.iterations
+            self.field.link(res.x)
+            return res
+
+        with warnings.catch_warnings(), np.errstate(all="ignore"):
+            warnings.simplefilter("ignore")
+            if push is not None:
+                self.displacement.values.reshape(-1)[dof1] += push
+            stiffer = 0
+            for _ in range(60):
+                pull.previous = self.displacement.values.copy()
+                saved = self.solid.checkpoint()
+                try:
+                    solve(self.items + [pull])
+                except fem.NewtonConvergenceError:  # too far for one pull: pull harder (at most 4 x 4 times)
+                    stiffer += 1
+                    if stiffer > 4:
+                        raise
+                    self.displacement.values[:] = pull.previous
+                    self.solid.restore(saved)
+                    pull.c *= 4.0
+                    continue
+                if np.abs(self.displacement.values - pull.previous).max() < 1e-3 * t:
+                    break
+            res = solve(self.items)
+        return res.fun, stability(tangent["K"].tocsr()[dof1][:, dof1]), spent
+
+    def _switch_branch(self, K, free, check, tol):
+        """From an unstable converged point, descend to a stable one at the same load.
+
+        At a bifurcation the mirror-symmetric section stays on the symmetric branch, which turns
+        unstable (Newton's method converges to saddles as readily as to minima). The state is
+        pushed along the eigenvector of the lowest eigenvalue (a fifth of the wall thickness,
+        both ways) and relaxed (:meth:`_relaxed`, c twice the negative eigenvalue's magnitude).
+        Returns ``(check, force, iterations)`` of the stable point found, or None (the state is
+        then the unstable point again).
+        """
+        import felupe as fem
+
+        from .checks import lowest_mode
+
+        value, mode = lowest_mode(K)
+        u0 = self.displacement.values.copy()
+        saved = self.solid.checkpoint()
+        push = 0.2 * self.section.settings.wall_thickness / max(float(np.abs(mode).max()), 1e-300) * mode
+        spent = 0
+        for sign in (1.0, -1.0):
+            try:
+                fun, found, n = self._relaxed(2.0 * abs(value), tol, push=sign * push)
+                spent += n
+                if found.stable:
+                    return found, self.cap_force(fun), spent
+            except (fem.NewtonConvergenceError, ArithmeticError, np.linalg.LinAlgError, ValueError):
+                spent += 16
+            self.displacement.values[:] = u0
+            self.solid.restore(saved)
+        return None
 
     def follow(
         self,

@@ -31,7 +31,7 @@ import numpy as np
 
 from ..units import convert
 
-__all__ = ["PathPoint", "follow_volume"]
+__all__ = ["PathPoint", "Relaxation", "follow_volume"]
 
 
 @dataclass(frozen=True)
@@ -51,6 +51,46 @@ class PathPoint:
     volume: float
     pressure: float
     iterations: int
+
+
+class Relaxation:
+    """A felupe item: a viscous pull ``c (u - u_prev)`` towards the last state (pseudo-time).
+
+    Added to a static problem it makes each solve the minimization of the energy plus
+    ``½ c |u - u_prev|²``: with c above the magnitude of the lowest negative eigenvalue the
+    tangent is positive definite, and repeated solves (``u_prev`` updated after each) descend
+    from an unstable equilibrium to a stable one nearby, where the pull vanishes. Points are
+    recorded only after a solve without it (:meth:`SleeveModel._switch_branch`).
+
+    Parameters
+    ----------
+    field : felupe.FieldContainer
+    c : float
+        Stiffness of the pull per degree of freedom. [N/mm]
+    """
+
+    def __init__(self, field, c: float):
+        from felupe.mechanics._helpers import Assemble, Results
+
+        self.field = field
+        self.c = float(c)
+        self.previous = field[0].values.copy()
+        self.assemble = Assemble(vector=self._vector, matrix=self._matrix)
+        self.results = Results()
+
+    def _vector(self, field=None, parallel=False, **kwargs):
+        from scipy.sparse import csr_matrix
+
+        if field is not None:
+            self.field = field
+        return csr_matrix((self.c * (self.field[0].values - self.previous)).reshape(-1, 1))
+
+    def _matrix(self, field=None, parallel=False, **kwargs):
+        from scipy.sparse import identity
+
+        if field is not None:
+            self.field = field
+        return (self.c * identity(self.field[0].values.size, format="csr"))
 
 
 def _assemble(items, field, shape):

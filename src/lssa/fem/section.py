@@ -92,6 +92,10 @@ class SectionSettings:
     bulk_ratio : float
         Bulk modulus over the initial shear modulus μ0 of the nearly-incompressible
         formulation; at least 1000. [-]
+    contact_penalty : float
+        Frictionless self-contact of the section's surfaces (:mod:`lssa.fem.contact`): the
+        penalty stiffness in units of μ0 / t, ε = ``contact_penalty`` μ0 / t; 0 turns contact
+        off. [-]
     """
 
     wall_thickness: float = 0.5
@@ -104,14 +108,15 @@ class SectionSettings:
     element_size: float = 0.5
     bulk_ratio: float = 5000.0
     element_order: int = 1
+    contact_penalty: float = 30.0
 
     def __post_init__(self) -> None:
         for f in fields(self):
             value = getattr(self, f.name)
             if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
                 raise InputError(f"{f.name} = {value!r}: must be a number")
-            if not math.isfinite(value) or value <= 0:
-                raise InputError(f"{f.name} = {value!r}: must be positive and finite")
+            if not math.isfinite(value) or value < 0 or (value == 0 and f.name != "contact_penalty"):
+                raise InputError(f"{f.name} = {value!r}: must be positive and finite" + (" (0: no contact)" if f.name == "contact_penalty" else ""))
         if self.element_order not in (1, 2):
             raise InputError(f"element_order = {self.element_order!r}: must be 1 or 2")
         object.__setattr__(self, "element_order", int(self.element_order))
@@ -140,7 +145,7 @@ def section_settings(table: Mapping[str, Any] | None = None, *, where: str = "[f
     ----------
     table : mapping, optional
         Lengths as strings with units (``wall_thickness = "0.5 mm"``), ``elements_through_wall``
-        a whole number, ``bulk_ratio`` a number.
+        a whole number, ``bulk_ratio`` and ``contact_penalty`` numbers.
     where : str
         Where the table came from, for error messages.
 
@@ -151,7 +156,7 @@ def section_settings(table: Mapping[str, Any] | None = None, *, where: str = "[f
     >>> section_settings({"wall": "1 mm"})
     Traceback (most recent call last):
     ...
-    lssa.errors.InputError: [fem]: unknown key 'wall' (expected one of base_thickness, bulk_ratio, cap_thickness, collar_height, element_order, element_size, elements_through_wall, fold_fillet, junction_fillet, wall_thickness)
+    lssa.errors.InputError: [fem]: unknown key 'wall' (expected one of base_thickness, bulk_ratio, cap_thickness, collar_height, contact_penalty, element_order, element_size, elements_through_wall, fold_fillet, junction_fillet, wall_thickness)
     """
     table = dict(table or {})
     allowed = {f.name for f in fields(SectionSettings)}
@@ -165,7 +170,7 @@ def section_settings(table: Mapping[str, Any] | None = None, *, where: str = "[f
             if isinstance(raw, bool) or not isinstance(raw, int) or raw < 1:
                 raise InputError(f"{key} = {raw!r}: must be a whole number >= 1", where=where)
             values[key] = raw
-        else:  # bulk_ratio
+        else:  # bulk_ratio, contact_penalty
             if isinstance(raw, bool) or not isinstance(raw, (int, float)):
                 raise InputError(f"{key} = {raw!r}: must be a number", where=where)
             values[key] = float(raw)

@@ -225,6 +225,11 @@ def finish(ctx: Context) -> None:
         pending.close()
 
 
+def _overlap(curve) -> float:
+    """The penetration depth that is contact, not a crossing (the penalty's overlap), of a curve. [mm]"""
+    return float(getattr(curve, "penetration_tolerance", 1e-9))
+
+
 def _flags(curve) -> "np.ndarray":
     """Per point: True where the point is a result (stable, no penetration, Drucker-stable)."""
     frame = curve.to_frame()
@@ -233,7 +238,7 @@ def _flags(curve) -> "np.ndarray":
         ok &= frame["stable"].astype(bool).to_numpy()
     for column in frame.columns:
         if column.startswith("penetration"):
-            ok &= ~(frame[column].to_numpy(dtype=float) > 1e-9)
+            ok &= ~(frame[column].to_numpy(dtype=float) > _overlap(curve))
     if "unstable_points [-]" in frame:
         ok &= frame["unstable_points [-]"].to_numpy() == 0
     return ok
@@ -275,6 +280,7 @@ def fem_section(ctx: Context) -> Section | None:
     import pandas as pd
 
     from ..fem.comparison import FemComparison
+    from ..fem.model import CONTACT_OVERLAP
     from ..fem.section import section_settings
     from .figures import key_legend
     from .style import PALETTE, mark_off_scale, new_figure, robust_limits, style
@@ -317,6 +323,11 @@ def fem_section(ctx: Context) -> Section | None:
         f"{comparison.extension.dofs} degrees of freedom.",
         "Loads: the base's outer face clamped; the cap's outer face held radially and moved axially; the pressure acts on "
         "the chamber faces and follows them as they deform.",
+        (f"Contact: the section's surfaces touch without friction where folds close (a penalty of "
+         f"{number(settings.contact_penalty)} μ0/t; overlaps up to {number(100 * CONTACT_OVERLAP)} % of the wall are contact, deeper "
+         "ones are flagged). Where a fold snaps shut the pressure ramp is relaxed to the next stable equilibrium, and an "
+         "unstable point is left along its falling mode for a stable one at the same load." if settings.contact_penalty > 0 else
+         "Contact: off (contact_penalty = 0): surfaces that meet pass through each other, and such points are flagged."),
         f"Cases: stiffness (extension at 0 kPa), blocked (0 → {kpa} kPa at $y$ = 0) and extension (at {kpa} kPa, "
         f"$y$ = {', '.join(number(v) for v in extension)} mm); {kpa} kPa is {origin}.",
     ], "What the FE model assumes:", "assumption"))
@@ -352,7 +363,7 @@ def fem_section(ctx: Context) -> Section | None:
             if "stable" in columns:
                 what.append(f"{int((~columns['stable']).sum())} unstable (negative tangent eigenvalue)")
             if "penetration [mm]" in columns:
-                what.append(f"{int((columns['penetration [mm]'] > 1e-9).sum())} with the chamber passing through itself")
+                what.append(f"{int((columns['penetration [mm]'] > _overlap(curve)).sum())} with the section passing through itself")
             if "Drucker-unstable points [-]" in columns:
                 what.append(f"{int((columns['Drucker-unstable points [-]'] > 0).sum())} with material points outside the "
                             "Drucker-stable range")
@@ -422,6 +433,13 @@ def fem_section(ctx: Context) -> Section | None:
                         f"the unflagged extensions, most at {number(y[ok][j])} mm ({number(f_fe[ok][j])} N against "
                         f"{number(f_an[ok][j])} N).")
         record["force difference RMS [N]"] = float(np.sqrt(np.mean(diff**2)))
+        if ctx.paper:  # the FE's section is identified from Fig. 4 at most: Fig. 5 is a blind prediction
+            rms = comparison.rmse()
+            if rms["points"]:
+                findings.append(f"Blind prediction of Fig. 5 (§3.1, {kpa} kPa; the FE is not fitted to it): FE "
+                                f"{number(rms['fe [N]'])} N RMS, Eq. 14 {number(rms['analytical [N]'])} N RMS, on the "
+                                f"{rms['points']} extensions where the paper quotes a force and the FE point is unflagged.")
+                record["fig5 rmse [N]"] = {"fe": rms["fe [N]"], "analytical": rms["analytical [N]"], "points": rms["points"]}
     elif y.size:
         findings.append("No extension point of the FE is unflagged: the FE force curve is shown but not compared.")
     section.add(Bullets(findings, "Where the FE agrees with the analytical model, and where not:"))

@@ -1,0 +1,147 @@
+"""Penalty contact (lssa.fem.contact) against problems with known answers."""
+
+import math
+
+import numpy as np
+import pytest
+
+fem = pytest.importorskip("felupe")
+
+from lssa.fem.contact import PenaltyContact, material_on_right, signed_distance, tributary_area  # noqa: E402
+
+
+def _loop(mesh_points, cells):
+    """The boundary loop of a structured rectangle mesh, in order (its outer edges chained)."""
+    edges = np.stack([cells, np.roll(cells, -1, axis=1)], axis=-1).reshape(-1, 2)
+    key = np.sort(edges, axis=1)
+    _, inv, count = np.unique(key, axis=0, return_inverse=True, return_counts=True)
+    outer = edges[count[inv.ravel()] == 1]
+    nxt = dict(zip(outer[:, 0].tolist(), outer[:, 1].tolist()))
+    loop = [int(outer[0, 0])]
+    while nxt[loop[-1]] != loop[0]:
+        loop.append(nxt[loop[-1]])
+    return np.array(loop)
+
+
+def _stack(gap, mu=1.0, penalty=2000.0, n=(5, 5)):
+    """Two annular blocks r 1..2 mm, each 1 mm tall, the upper one `gap` above the lower."""
+    lower = fem.Rectangle(a=(0.0, 1.0), b=(1.0, 2.0), n=n)
+    upper = fem.Rectangle(a=(1.0 + gap, 1.0), b=(2.0 + gap, 2.0), n=n)
+    mesh = fem.MeshContainer([lower, upper], merge=False).stack()
+    u = fem.FieldAxisymmetric(fem.RegionQuad(mesh), dim=2)
+    field = fem.FieldContainer([u])
+    solid = fem.SolidBodyNearlyIncompressible(fem.NeoHooke(mu=mu), field, bulk=5000 * mu)
+    k = lower.npoints
+    loops = [material_on_right(_loop(mesh.points, mesh.cells[: lower.ncells]), mesh.cells),
+             material_on_right(_loop(mesh.points, mesh.cells[lower.ncells :]), mesh.cells)]
+    contact = PenaltyContact(field, loops, [(0, 1)], penalty=penalty * mu, depth=0.4)
+    z = mesh.points[:, 0]
+    bottom = np.zeros(mesh.npoints, bool)
+    bottom[:k] = np.isclose(z[:k], 0.0)
+    top = np.zeros(mesh.npoints, bool)
+    top[k:] = np.isclose(z[k:], 2.0 + gap)
+    boundaries = {
+        "bottom": fem.Boundary(u, mask=bottom, skip=(0, 1)),  # z held, r free: frictionless
+        "top": fem.Boundary(u, mask=top, skip=(0, 1)),
+    }
+    return field, solid, contact, boundaries, k
+
+
+def test_signed_distance_and_projection_by_hand():
+    # segment (0,0)→(2,0): its +90° normal is (0, 1); x = (0.5, -0.3) lies 0.3 below, a quarter along
+    g, xi = signed_distance(np.array([[0.5, -0.3]]), np.array([[0.0, 0.0]]), np.array([[2.0, 0.0]]))
+    assert g[0] == pytest.approx(-0.3, abs=1e-15) and xi[0] == pytest.approx(0.25, abs=1e-15)
+    # a tilted segment (1,1)→(1,3) (normal (-1, 0)): x = (0.2, 2.5) is 0.8 on the normal's side
+    g, xi = signed_distance(np.array([[0.2, 2.5]]), np.array([[1.0, 1.0]]), np.array([[1.0, 3.0]]))
+    assert g[0] == pytest.approx(0.8, abs=1e-15) and xi[0] == pytest.approx(0.75, abs=1e-15)
+
+
+def test_tributary_areas_sum_to_the_surface_of_revolution():
+    # the boundary of the rectangle z 0..1, r 1..2 revolved: two annuli π(2² - 1²) each and two
+    # cylinders 2π·1·1 and 2π·2·1; total 6π + 6π = 12π mm²
+    pts = np.array([[0.0, 1.0], [0.5, 1.0], [1.0, 1.0], [1.0, 2.0], [0.0, 2.0]])
+    assert tributary_area(pts, np.arange(5)).sum() == pytest.approx(12 * math.pi, rel=1e-12)
+    # a node at r = 1 in the middle of a 1 mm segment of the inner cylinder: 2π·1·(1/2) from its two halves
+    w = tributary_area(pts, np.arange(5))
+    assert w[1] == pytest.approx(2 * math.pi * 1.0 * 0.5, rel=1e-12)
+
+
+def test_material_on_right_reverses_a_loop_that_runs_with_its_cells():
+    cells = np.array([[0, 1, 2, 3]])  # counter-clockwise: material left of 0→1
+    assert list(material_on_right(np.array([0, 1, 2, 3]), cells)) == [3, 2, 1, 0]
+    assert list(material_on_right(np.array([0, 3, 2, 1]), cells)) == [0, 3, 2, 1]
+
+
+def _solve(field, items, boundaries, d):
+    boundaries["top"].value = -d
+    dof0, dof1 = fem.dof.partition(field, boundaries)
+    ext0 = fem.dof.apply(field, boundaries, dof0)
+    res = fem.newtonraphson(items=items, x0=field, dof1=dof1, dof0=dof0, ext0=ext0, tol=1e-8, verbose=0)
+    return res
+
+
+@pytest.mark.parametrize("d", [0.15, 0.30])
+def test_two_blocks_in_frictionless_contact_are_in_homogeneous_uniaxial_compression(d):
+    # Two annular neo-Hookean blocks (μ = 1 MPa, r 1..2 mm, 1 mm tall each), the upper one
+    # 0.05 mm above the lower; both end faces slide freely in r. Pushing the top down by d
+    # closes the gap and compresses the stack homogeneously: the contact transmits a uniform
+    # pressure, and each block is in uniaxial compression at λ = (2.05 - d)/2 (the overlap of
+    # the penalty, p/(2ε) ≈ 1e-4 mm, shifts λ by 5e-5). Incompressible neo-Hookean: nominal
+    # stress μ(λ - λ⁻²) on the reference area A0 = π(2² - 1²) = 3π mm², so
+    # F = 3π μ (λ⁻² - λ) (compressive). At d = 0.15: λ = 0.95, F = 3π(1.108033 - 0.95) =
+    # 1.48945 N; d = 0.30: λ = 0.875, F = 3π(1.306122 - 0.875) = 4.06327 N. Tolerance 0.2 %:
+    # the penalty's overlap (0.01 %) and the bulk modulus K = 5000 μ (0.01 %) are below it, a
+    # wrong contact area or a missing 2π r weight is far above it.
+    field, solid, contact, boundaries, _ = _stack(0.05)
+    items = [solid, contact]
+    for step in np.linspace(0.0, d, 7)[1:]:
+        _solve(field, items, boundaries, step)
+    lam = (2.05 - d) / 2
+    expected = 3 * math.pi * 1.0 * (lam**-2 - lam)
+    r = solid.assemble.vector(field=field).toarray().ravel()
+    reaction = -float(r[boundaries["top"].dof].sum())  # axial dofs only (skip=(0, 1)): the force holding the top down
+    assert reaction == pytest.approx(expected, rel=2e-3)
+    # the pressure is uniform over the interface: every one of its 2 x 5 nodes is in contact, each
+    # side taking half of the nominal pressure F/A0 as ε |g| (ε = 2000 MPa/mm)
+    node, *_, g, _, _ = contact.active()
+    assert len(node) == 10
+    assert 2 * 2000.0 * np.max(-g) == pytest.approx(expected / (3 * math.pi), rel=0.02)
+    assert 2 * 2000.0 * np.min(-g) == pytest.approx(expected / (3 * math.pi), rel=0.02)
+
+
+def test_an_open_gap_carries_nothing():
+    # 0.05 mm gap, top moved 0.03 mm: the upper block only translates, no force, no contact
+    field, solid, contact, boundaries, _ = _stack(0.05)
+    _solve(field, [solid, contact], boundaries, 0.03)
+    r = solid.assemble.vector(field=field).toarray().ravel()
+    assert abs(float(r[boundaries["top"].dof].sum())) < 1e-9
+    assert len(contact.active()[0]) == 0
+
+
+def test_the_paper_sleeve_reaches_125_kpa_blocked_with_its_folds_in_contact():
+    # Without contact the shipped section's blocked ramp crossed itself from 112.5 kPa (0.24 mm
+    # deep) and stopped short of 125 kPa. With contact the folds that close touch: the ramp
+    # reaches 125 kPa, every point is stable and the deepest overlap is the penalty's, a small
+    # fraction of the wall (the penetration tolerance is 2 % of it), but not zero: the folds
+    # do touch there.
+    from lssa import load_actuator
+    from lssa.fem import solve_case
+
+    curve = solve_case(load_actuator("paper"), "blocked", pressure=0.125, pressure_steps=10, max_cutbacks=4)
+    assert curve.complete, curve.message
+    assert curve.pressure[-1] == pytest.approx(0.125)
+    assert curve.trusted.all()
+    t = curve.section.settings.wall_thickness
+    assert curve.penetration_tolerance == pytest.approx(0.02 * t)
+    assert 0 < curve.penetration[-1] < 0.01 * t
+    assert np.all(np.diff(curve.force) > 0)  # the blocked force rises with the pressure
+
+
+def test_contact_off_keeps_round_off_as_the_penetration_tolerance():
+    from lssa import load_actuator
+    from lssa.fem import SectionSettings, solve_case
+
+    curve = solve_case(load_actuator("paper"), "stiffness", extension=[5.0], settings=SectionSettings(contact_penalty=0))
+    assert curve.penetration_tolerance == 1e-6
+    with pytest.raises(Exception, match="contact_penalty = -1"):
+        SectionSettings(contact_penalty=-1)
