@@ -128,7 +128,7 @@ def lowest_mode(K) -> tuple[float, np.ndarray]:
     --------
     >>> import scipy.sparse as sp
     >>> value, vector = lowest_mode(sp.diags([2.0, -0.5, 3.0, 4.0, 5.0]))
-    >>> value, [round(abs(v), 12) for v in vector]
+    >>> round(value, 12), [round(abs(float(v)), 12) for v in vector]
     (-0.5, [0.0, 1.0, 0.0, 0.0, 0.0])
     """
     import scipy.sparse as sp

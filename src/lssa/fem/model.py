@@ -377,35 +377,31 @@ class SleeveModel:
             if progress is not None:
                 progress(1)
 
-        steps = [
-            fem.Step(
-                items=self.items,
-                ramp={self.pressure: np.asarray(p, float), self.boundaries["move"]: np.asarray(y, float)},
-                boundaries=self.boundaries,
-            )
-            for p, y in ramps
-        ]
         targets = [(float(pp), float(yy)) for p, y in ramps for pp, yy in zip(p, y)]
-        job = fem.Job(steps, plugins=[fem.CutbackPlugin(max_cutbacks=max_cutbacks), Monitor(), record])
-        try:
-            # A trial increment that overshoots (J <= 0, a singular tangent) warns before the
-            # cut-back retries it; the outcome is reported through `complete` and `message`.
-            with warnings.catch_warnings(), np.errstate(invalid="ignore", divide="ignore", over="ignore"):
-                warnings.simplefilter("ignore", RuntimeWarning)
-                warnings.filterwarnings("ignore", message="Matrix is exactly singular")
-                job.evaluate(verbose=0, tol=tol)
-        except (fem.NewtonConvergenceError, ArithmeticError, np.linalg.LinAlgError) as exc:
-            failed = exc
-        else:
-            return points, True, "converged"
-        # a snap (a fold closing, a limit point): relax to the next equilibrium at each remaining target
-        k = min(len(points), len(targets) - 1)
-        spent_on_failure = Monitor.iterations
-        u, checkpoint, _, _ = self._converged
-        self.displacement.values[:] = u
-        self.solid.restore(checkpoint)
-        for j in range(k, len(targets)):
-            p, y = targets[j]
+        first, snapped = 0, []
+        while first < len(targets):
+            p, y = np.array(targets[first:]).T
+            step = fem.Step(items=self.items, ramp={self.pressure: p, self.boundaries["move"]: y}, boundaries=self.boundaries)
+            job = fem.Job([step], plugins=[fem.CutbackPlugin(max_cutbacks=max_cutbacks), Monitor(), record])
+            try:
+                # A trial increment that overshoots (J <= 0, a singular tangent) warns before the
+                # cut-back retries it; the outcome is reported through `complete` and `message`.
+                with warnings.catch_warnings(), np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+                    warnings.simplefilter("ignore", RuntimeWarning)
+                    warnings.filterwarnings("ignore", message="Matrix is exactly singular")
+                    job.evaluate(verbose=0, tol=tol)
+                break
+            except (fem.NewtonConvergenceError, ArithmeticError, np.linalg.LinAlgError) as exc:
+                failed = exc
+            # a snap (a fold closing, a limit point): relax to the next equilibrium at this
+            # target, then on under pressure control
+            k = len(points)
+            spent_on_failure = Monitor.iterations
+            Monitor.iterations = 0
+            u, checkpoint, _, _ = self._converged
+            self.displacement.values[:] = u
+            self.solid.restore(checkpoint)
+            p, y = targets[k]
             self.pressure.update(p)
             self.boundaries["move"].value = y
             try:
@@ -415,7 +411,7 @@ class SleeveModel:
                 self.displacement.values[:] = u
                 self.solid.restore(checkpoint)
                 message = (
-                    f"step {j + 1} of {len(targets)}, to y = {y:.4g} mm at P = {convert(p, 'pressure', 'kPa'):.4g} kPa, did not converge "
+                    f"step {k + 1} of {len(targets)}, to y = {y:.4g} mm at P = {convert(p, 'pressure', 'kPa'):.4g} kPa, did not converge "
                     f"after {max_cutbacks} cut-backs ({type(failed).__name__}, {spent_on_failure} Newton iterations) nor by relaxation "
                     f"({type(exc).__name__}); the curve ends at the last converged point"
                 )
@@ -428,12 +424,14 @@ class SleeveModel:
                     check.stable, check.min_eigenvalue, check.negative, self.penetration(), self.chamber_volume(),
                 )
             )
-            spent_on_failure = 0
+            snapped.append(k + 1)
             self._converged = (self.displacement.values.copy(), self.solid.checkpoint(), float(p), float(y))
             if progress is not None:
                 progress(1)
-        return points, True, f"converged (from step {k + 1} on by relaxation: the path snaps there)"
-
+            first = k + 1
+        if snapped:
+            return points, True, f"converged (step{'s' if len(snapped) > 1 else ''} {', '.join(map(str, snapped))} by relaxation: the path snaps there)"
+        return points, True, "converged"
 
     def _relaxed(self, c: float, tol: float, push=None):
         """Relax the current state at the current load in pseudo-time, then solve it plainly.
