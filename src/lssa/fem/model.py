@@ -472,11 +472,11 @@ class SleeveModel:
             if push is not None:
                 self.displacement.values.reshape(-1)[dof1] += push
             stiffer = 0
-            for _ in range(60):
+            for _ in range(120):
                 pull.previous = self.displacement.values.copy()
                 saved = self.solid.checkpoint()
                 try:
-                    solve(self.items + [pull])
+                    res = solve(self.items + [pull])
                 except fem.NewtonConvergenceError:  # too far for one pull: pull harder (at most 4 x 4 times)
                     stiffer += 1
                     if stiffer > 4:
@@ -487,6 +487,8 @@ class SleeveModel:
                     continue
                 if np.abs(self.displacement.values - pull.previous).max() < 1e-3 * t:
                     break
+                if res.iterations <= 4:  # an easy pull: let the next one move further
+                    pull.c = max(pull.c / 2.0, 1e-3 * c)
             res = solve(self.items)
         return res.fun, stability(tangent["K"].tocsr()[dof1][:, dof1]), spent
 
