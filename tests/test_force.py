@@ -292,3 +292,112 @@ def test_inputs_of_any_real_type_are_read_as_float_arrays(simple):
     force = net_force(0.1, [Fraction(20)], simple, PAPER_EQ10)
     assert force.dtype == float and float(force[0]) == pytest.approx(expected, rel=1e-12)
     assert float(result.force[0]) == pytest.approx(expected, rel=1e-12)
+
+
+# --- large grids, computed by net_force in blocks of rows (issue 13: the blocks' bounds, the
+# rows of each input that vary along the first axis, the shape of the result) ---
+
+
+def _force_by_hand(p, y, r1o, r1i, r2i, r3i, s, theta0, n):
+    """Eqs 6-8, 10, 14 typed again, elementwise with numpy (independent of lssa's code paths):
+    sin θ = sin θ0 + y / (n S), A = π (R1o² - R1i²) + 2π S cos θ (R2i - R3i), NaN outside [0, stroke]."""
+    sin = np.sin(theta0) + y / (n * s)
+    with np.errstate(invalid="ignore"):
+        cos = np.where((y >= 0) & (sin <= 1.0), np.sqrt(np.clip(1.0 - sin**2, 0.0, None)), np.nan)
+    area = math.pi * (r1o**2 - r1i**2) + 2 * math.pi * s * cos * (r2i - r3i)
+    fk = 4.1481e-4 * y**3 + 1.2865e-2 * y**2 + 2.0789 * y - 0.2246
+    return p * area - fk
+
+
+def _designs(k, seed=1):
+    rng = np.random.default_rng(seed)
+    r1o, r2i = rng.uniform(22, 28, k), rng.uniform(24, 28, k)
+    return dict(r1o=r1o, r1i=r1o - rng.uniform(2, 6, k), r2i=r2i, r3i=r2i - rng.uniform(3, 7, k),
+                s=rng.uniform(6, 10, k), theta0=rng.uniform(0, 0.3, k), n=rng.integers(4, 7, k))
+
+
+@pytest.mark.parametrize("extension_per_design", [False, True])
+def test_large_grid_of_designs_by_hand(extension_per_design):
+    # 3000 designs x 50 extensions = 150 000 points > 2**16: three blocks of 1310 rows, the last
+    # one short (3000 = 2·1310 + 380). Every point against the hand formula above (rtol 1e-12:
+    # only rounding separates the two; NaN beyond each design's stroke in both).
+    k = 3000
+    d = _designs(k)
+    g = lssa.SleeveGeometry(*(d[name][:, None] for name in ("r1o", "r1i", "r2i", "r3i", "s", "theta0", "n")))
+    rng = np.random.default_rng(2)
+    y = rng.uniform(-1, 45, (k, 50)) if extension_per_design else np.linspace(0, 45, 50)  # 1-D: broadcast
+    p = rng.uniform(0, 0.2, (k, 1))
+    expected = _force_by_hand(p, y, *(d[name][:, None] for name in ("r1o", "r1i", "r2i", "r3i", "s", "theta0", "n")))
+    f = net_force(p, y, g, PAPER_EQ10)
+    assert f.shape == (k, 50) and f.dtype == float
+    assert np.isnan(expected).any() and np.isfinite(expected).any()
+    np.testing.assert_allclose(f, expected, rtol=1e-12, atol=1e-9, equal_nan=True)
+
+
+@pytest.mark.parametrize(
+    "p_shape, g_shape, y_size",
+    [
+        # each input supplies an axis the other two do not have; the grid is above 2**16 points
+        # whichever two of them alone would give (which is what decides the blocks)
+        ((3, 1, 1), (2, 1), 40000),  # pressure adds the first axis: (3, 2, 40000)
+        ((2, 1, 1), (40000, 1), 3),  # extension adds the last axis: (2, 40000, 3)
+        ((2, 1), (3, 1, 1), 40000),  # the designs add the first axis: (3, 2, 40000)
+    ],
+)
+def test_large_grid_shape_from_every_input_by_hand(p_shape, g_shape, y_size):
+    k = math.prod(g_shape)
+    d = {name: v.reshape(g_shape) for name, v in _designs(k, seed=3).items()}
+    g = lssa.SleeveGeometry(*(d[name] for name in ("r1o", "r1i", "r2i", "r3i", "s", "theta0", "n")))
+    p = np.linspace(0.05, 0.2, math.prod(p_shape)).reshape(p_shape)
+    y = np.linspace(0.0, 15.0, y_size)  # inside every stroke: n S (1 - sin θ0) >= 4 · 6 · (1 - sin 0.3) = 16.9 mm
+    expected = _force_by_hand(p, y, *(d[name] for name in ("r1o", "r1i", "r2i", "r3i", "s", "theta0", "n")))
+    f = net_force(p, y, g, PAPER_EQ10)
+    assert f.shape == np.broadcast_shapes(p_shape, g_shape, (y_size,)) == expected.shape
+    np.testing.assert_allclose(f, expected, rtol=1e-12, atol=1e-9)
+
+
+def test_large_grid_of_two_rows_and_a_long_vector_by_hand(simple):
+    # Two pressures x 40 000 extensions (80 000 > 2**16 points: one row per block) and one long
+    # vector of 70 000 extensions (blocks of 2**16 along its only axis), on the simple sleeve:
+    # Fy = P π (225 + 80 cos θ) - FK(y) with sin θ = y / 40.
+    y = np.linspace(0.0, 40.0, 40000)
+    p = np.array([[0.1], [0.2]])
+    cos = np.sqrt(np.clip(1 - (y / 40) ** 2, 0, None))
+    fk = 4.1481e-4 * y**3 + 1.2865e-2 * y**2 + 2.0789 * y - 0.2246
+    np.testing.assert_allclose(net_force(p, y, simple, PAPER_EQ10), p * math.pi * (225 + 80 * cos) - fk, rtol=1e-12, atol=1e-9)
+    y = np.linspace(0.0, 40.0, 70000)
+    cos = np.sqrt(np.clip(1 - (y / 40) ** 2, 0, None))
+    fk = 4.1481e-4 * y**3 + 1.2865e-2 * y**2 + 2.0789 * y - 0.2246
+    f = net_force(0.125, y, simple, PAPER_EQ10)
+    assert f.shape == (70000,)
+    np.testing.assert_allclose(f, 0.125 * math.pi * (225 + 80 * cos) - fk, rtol=1e-12, atol=1e-9)
+
+
+def test_an_empty_grid_gives_an_empty_result(simple):
+    # No extension asked for: a (2, 0) grid, no error.
+    assert net_force(np.array([[0.1], [0.2]]), np.array([]), simple, PAPER_EQ10).shape == (2, 0)
+    assert net_force(np.array([]), 10.0, simple, PAPER_EQ10).shape == (0,)
+
+
+def test_net_force_reads_a_pressure_of_any_real_type_as_float(simple):
+    from fractions import Fraction
+
+    # Fy(0.1 MPa, 20 mm) = 0.1 (225 + 40√3) π - 49.81788 N (test_net_force_eq14_hand_computed)
+    force = net_force([Fraction(1, 10)], 20.0, simple, PAPER_EQ10)
+    assert force.dtype == float
+    assert float(force[0]) == pytest.approx(0.1 * (225 + 40 * math.sqrt(3)) * math.pi - 49.81788, rel=1e-12)
+
+
+def test_frame_of_designs_has_their_fields_with_units(simple):
+    # Two designs (S = 7 and 8 mm, θ0 = 0 and 10°) at two extensions: 4 rows, the fields
+    # repeated along the extensions, θ0 in degrees, n without a unit.
+    g = lssa.SleeveGeometry(25.0, 20.0, 25.0, 20.0, np.array([[7.0], [8.0]]), np.radians([[0.0], [10.0]]), 5)
+    frame = lssa.force_response(0.1, [0.0, 5.0], g, PAPER_EQ10).to_frame()
+    assert list(frame.columns[9:]) == ["cap_outer_radius [mm]", "cap_inner_radius [mm]", "outer_wall_radius [mm]",
+                                       "inner_wall_radius [mm]", "fold_length [mm]", "fold_angle [deg]", "fold_walls [-]"]
+    assert frame["fold_length [mm]"].tolist() == [7.0, 7.0, 8.0, 8.0]
+    assert frame["fold_angle [deg]"].tolist() == pytest.approx([0.0, 0.0, 10.0, 10.0], abs=1e-12)
+    assert frame["fold_walls [-]"].tolist() == [5] * 4
+    assert frame["cap_outer_radius [mm]"].tolist() == [25.0] * 4 and frame["inner_wall_radius [mm]"].tolist() == [20.0] * 4
+    # y = 0, S = 7, θ0 = 0: A = 225 π + 2π · 7 · 5 = 295 π
+    assert frame["pressure_area [mm^2]"][0] == pytest.approx(295 * math.pi, rel=1e-12)
