@@ -167,6 +167,11 @@ SMOOTH = [
     (lambda x: np.tanh(10 * (x - 0.2)), (-1.0, 1.0)),
     (lambda x: x**2 - 2.0, (0.0, 10.0)),
     (lambda x: x**5 - x - 1.0, (0.0, 2.0)),
+    # polynomials plus a sine on which the interpolation is rejected now and then, and which
+    # takes the same steps as scipy's all the same (found among random ones of this kind)
+    (lambda x: np.polyval([-4.18, 3.55, 3.61], x) + 2.26 * np.sin(x), (-2.64, 0.17)),
+    (lambda x: np.polyval([-3.63, 0.56], x) + 0.44 * np.sin(x), (-4.34, 2.85)),
+    (lambda x: np.polyval([1.94, -0.12, 4.47, 2.92], x) + 0.68 * np.sin(x), (-2.12, 4.7)),
 ]
 
 
@@ -204,3 +209,32 @@ def test_no_warning_from_degenerate_brackets_or_flat_steps():
         r = find_root(lambda x: x - 0.3, (np.array([1.0, 0.0]), np.array([1.0, 1.0])), tolerances={"xatol": 0.0, "xrtol": 0.0})
         assert r.status.tolist() == [SIGN_ERROR, CONVERGED]
         assert int(find_root(np.sign, (-4.0, 5.0)).status) == CONVERGED
+
+
+def test_a_bracket_exactly_twice_the_tolerance_is_not_yet_converged():
+    # The test is tl = xtol / width > 1/2, strictly: with xatol = 2^-20 (xrtol 0) the step function
+    # of above halves (1, 2) to 2^-19 after 19 steps, tl = 1/2 exactly, not done; done after 20.
+    r = find_root(lambda x: np.where(x > 1.7, 1.0, -1.0), (1.0, 2.0), tolerances={"xatol": 2.0**-20, "xrtol": 0.0})
+    assert int(r.nit) == 20 and float(r.bracket[1] - r.bracket[0]) == 2.0**-20
+
+
+@settings(max_examples=150, deadline=None)
+@given(coefficients=st.lists(st.floats(-5, 5), min_size=2, max_size=5), s=st.floats(-3, 3),
+       a=st.floats(-5, 0), width=st.floats(0.1, 10))
+def test_no_evaluation_within_the_tolerance_of_an_earlier_one(coefficients, s, a, width):
+    # Chandrupatla's step is clipped to [tl, 1 - tl] of the bracket, so a new point is never closer
+    # than xtol (= xatol with xrtol = 0) to either end, and every earlier point lies at an end
+    # or outside the bracket: no two evaluations closer than xatol (less rounding, 1e-9).
+    b = a + width
+    points = []
+
+    def f(x):
+        points.extend(np.atleast_1d(x).tolist())
+        return np.polyval(coefficients, x) + s * np.sin(x)
+
+    xatol = 1e-3 * width
+    r = find_root(f, (a, b), tolerances={"xatol": xatol, "xrtol": 0.0})
+    p = np.array(points)
+    for i in range(2, p.size):
+        assert np.abs(p[i] - p[:i]).min() >= xatol * (1 - 1e-9)
+    assert p.size == int(r.nfev)
