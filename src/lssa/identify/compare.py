@@ -182,7 +182,7 @@ class Comparison:
         ax.plot(x, self.measured, "o", mec="k", label=self.experiment.label or "measured")
         ax.plot(x, self.predicted, "s", mfc="none", label=f"{self.model} (RMSE {self.rmse:.1f} N)")
         ax.vlines(x, self.measured, self.predicted, color="0.5", lw=0.8)
-        ax.set_xlabel(name.replace(" [", " ["))
+        ax.set_xlabel(name)
         ax.set_ylabel("force [N]")
         ax.legend(fontsize=8)
         return ax
