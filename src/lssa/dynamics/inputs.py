@@ -30,6 +30,10 @@ __all__ = ["Command", "Step", "Ramp", "Sine", "Chirp", "PWM", "Table", "parse_co
 class Command:
     """Base class: ``command(t)`` gives u(t) [-]; :meth:`breakpoints` the jumps and kinks [s]."""
 
+    #: True where u holds its value from one breakpoint to the next (a step, a PWM, a table):
+    #: the simulation then opens the valve once per segment instead of at every evaluation.
+    piecewise_constant = False
+
     def __call__(self, t: ArrayLike) -> np.ndarray:  # pragma: no cover - abstract
         raise NotImplementedError
 
@@ -45,6 +49,8 @@ class Command:
 @dataclass(frozen=True)
 class Step(Command):
     """u = `initial` before `time` [s], `level` from then on."""
+
+    piecewise_constant = True
 
     time: float = 0.0
     level: float = 1.0
@@ -145,6 +151,8 @@ class PWM(Command):
     """On/off at `frequency` [Hz] with `duty` (0-1) from `start` [s]: u = `level` for the first
     duty·period of each period, 0 otherwise."""
 
+    piecewise_constant = True
+
     frequency: float
     duty: float = 0.5
     start: float = 0.0
@@ -200,6 +208,7 @@ class Table(Command):
         u at each time. [-]
     """
 
+    piecewise_constant = True
     time: tuple = field(default=())
     command: tuple = field(default=())
 

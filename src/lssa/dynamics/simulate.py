@@ -6,10 +6,11 @@ taken from the supply and sent to the exhaust (leak included) [t], and the work 
 pressure on the walls ``W = ∫ (p - p_atm) dV`` [N·mm]. The chamber follows
 :mod:`lssa.dynamics.chamber`, the cap :mod:`lssa.dynamics.mechanics`.
 
-Integration: :func:`scipy.integrate.solve_ivp` with a stiff-capable method (LSODA by default: near
-equilibrium the laminar valve branch makes the pressure's time constant tens of microseconds while
-the cap moves over tens of milliseconds), restarted at each jump of the command (its
-breakpoints) and at each event: the cap reaching an end stop (it stops there, inelastically, and
+Integration: a solver of :func:`scipy.integrate.solve_ivp` with a stiff-capable method (LSODA by
+default: near equilibrium the laminar valve branch makes the pressure's time constant tens of
+microseconds while the cap moves over tens of milliseconds), stepped by solve_ivp's own loop
+(:func:`_integrate`: the same steps, events located alike, less overhead per step), restarted at
+each jump of the command (its breakpoints) and at each event: the cap reaching an end stop (it stops there, inelastically, and
 is held until the net force turns), and the cap touching or leaving a load cell. A failure of
 the integrator ends the run with ``success = False`` and a message saying at what time and why;
 what was computed up to then is kept, and is never presented as a finished run.
@@ -44,6 +45,8 @@ __all__ = ["System", "SimulationResult", "StepMetrics", "simulate", "step_metric
 STOP_DEPTH = 0.01
 #: cp of air in the unit system [mm²/(s²·K)] (γ R / (γ - 1))
 HEAT_CAPACITY = HEAT_RATIO * GAS_CONSTANT / (HEAT_RATIO - 1.0)
+#: The solvers of :func:`scipy.integrate.solve_ivp` that `simulate` steps (by their names there)
+_METHODS = ("LSODA", "BDF", "Radau", "RK45", "RK23", "DOP853")
 
 
 @dataclass(frozen=True)
@@ -326,6 +329,15 @@ class _Model:
         self.at_lower = self.at_upper = self.contact = False
         self.t_end = math.inf
         self.t_start = 0.0
+        self.held = None  # the valve's openings while the command holds still (see segment)
+
+    def segment(self, start: float, end: float) -> None:
+        """Integrate the command segment [`start`, `end`] next: a command that holds its value
+        between breakpoints (:attr:`Command.piecewise_constant`) opens the valve once for it."""
+        self.t_start, self.t_end = start, end
+        self.held = None
+        if getattr(self.command, "piecewise_constant", False) and math.isfinite(end):
+            self.held = openings(self.kind, self.command.value(0.5 * (start + end)))
 
     def u(self, t: float) -> float:
         if t >= self.t_end:  # at a segment's end, keep the segment's command (the jump is the next one's)
@@ -334,7 +346,7 @@ class _Model:
 
     def flows(self, t, p, temp):
         """(supply flow, inflow at T_s, outflow at T, exhaust+leak out) [t/s], signed for the chamber."""
-        so, eo = openings(self.kind, self.u(t))
+        so, eo = self.held if self.held is not None else openings(self.kind, self.u(t))
         ts = self.ts
         q_s = 0.0
         if so > 0.0:
@@ -494,8 +506,9 @@ def simulate(
         (held at a stop if the net force pushes into it).
     method : str
         A stiff-capable method of :func:`scipy.integrate.solve_ivp`: ``"LSODA"`` (default; it
-        switches between Adams and BDF as the stiffness changes), ``"BDF"`` or ``"Radau"``;
-        these restart at every contact event. Or ``"odeint"``: the same ODE with
+        switches between Adams and BDF as the stiffness changes), ``"BDF"`` or ``"Radau"``
+        (the explicit ``"RK45"``, ``"RK23"``, ``"DOP853"`` also run, slowly: the pressure is
+        stiff); these restart at every contact event. Or ``"odeint"``: the same ODE with
         :func:`scipy.integrate.odeint` (LSODA looping in Fortran), restarted only at the command's
         breakpoints, contacts read off the output; 2-4 times faster for PWM runs.
     rtol, atol : float
@@ -510,8 +523,6 @@ def simulate(
     SimulationResult
         ``success`` False, with the time and the integrator's reason, if the run did not finish.
     """
-    from scipy.integrate import solve_ivp
-
     if not (isinstance(duration, (int, float)) and math.isfinite(duration) and duration > 0):
         raise InputError(f"duration {duration!r} s: must be positive")
     if not output_rate > 0:
@@ -537,13 +548,18 @@ def simulate(
     breaks = sorted({0.0, *[b for b in command.breakpoints(0.0, duration) if b > 0.0], duration})
     if method == "odeint":
         return _simulate_odeint(model, x, grid, breaks, rtol, tol, duration, progress)
+    import scipy.integrate
+
+    if method not in _METHODS:
+        raise InputError(f"method {method!r}: one of {', '.join(_METHODS)} or 'odeint'")
+    solver_class = getattr(scipy.integrate, method)
     success, message = True, "done"
     k = 0  # next output index
     t = 0.0
     if progress is not None:
         progress(0.0)
     for seg_end in breaks[1:]:
-        model.t_start, model.t_end = t, seg_end
+        model.segment(t, seg_end)
         guard = 0
         while t < seg_end - 1e-12:
             guard += 1
@@ -552,31 +568,24 @@ def simulate(
                 break
             kw = {"jac_sparsity": sparsity} if method in ("BDF", "Radau") else {}
             try:
-                sol = solve_ivp(
-                    model.rhs, (t, seg_end), x, method=method, dense_output=True, events=model.events(),
-                    rtol=rtol, atol=tol, max_step=max_step, **kw,
-                )
+                sol = _integrate(model, solver_class, t, seg_end, x, grid, k, rtol=rtol, atol=tol, max_step=max_step, **kw)
             except (ValueError, ZeroDivisionError, OverflowError, FloatingPointError) as exc:
                 # the integrator raised inside this chunk: say where it was, and what
                 success, message = False, f"stopped after t = {t:.6g} s (start of the last chunk): {exc}"
                 break
-            t_reached = float(sol.t[-1])
-            j = int(np.searchsorted(grid, t_reached, side="right"))
-            if j > k and sol.sol is not None:
-                t_eval = grid[k:j]
+            if sol.outputs:
+                t_eval = grid[k:sol.next_output]
                 times.append(t_eval)
-                states.append(np.atleast_2d(sol.sol(t_eval)).reshape(n_states, -1))
+                states.append(np.concatenate(sol.outputs, axis=1))
                 modes.append(np.full(t_eval.size, model.flags()))
-                k = j
+                k = sol.next_output
             if sol.status == -1:
-                success, message = False, f"the integrator stopped at t = {t_reached:.6g} s: {sol.message}"
+                success, message = False, f"the integrator stopped at t = {sol.t:.6g} s: {sol.message}"
                 break
-            x = sol.y[:, -1].copy()
+            x = sol.y
+            t = sol.t
             if sol.status == 1:  # an event
-                hit = next(i for i, te in enumerate(sol.t_events) if te.size)
-                t = float(sol.t_events[hit][0])
-                x = sol.y_events[hit][0].copy()
-                events.append((t, _transition(model, hit, t, x)))
+                events.append((t, _transition(model, sol.event, t, x)))
             else:
                 t = seg_end
             if not np.all(np.isfinite(x)) or x[0] <= 0 or x[1] <= 0:
@@ -592,6 +601,76 @@ def simulate(
     return _result(model, t_out, X, M, success, message, events)
 
 
+@dataclass
+class _Chunk:
+    """What :func:`_integrate` hands back: where it stopped, why, and the output samples it passed."""
+
+    t: float
+    y: np.ndarray
+    status: int  # 0: reached the end, 1: a contact event, -1: the integrator failed
+    message: str
+    event: int | None
+    outputs: list
+    next_output: int
+
+
+def _integrate(model: _Model, solver_class, t0: float, t_bound: float, x0, grid, k: int, **options) -> _Chunk:
+    """Integrate from `t0` until `t_bound` or the first contact event, stepping `solver_class`.
+
+    The loop :func:`scipy.integrate.solve_ivp` runs with terminal events and dense output, with
+    the same solver, the same event location (Brent's method on the step's interpolant, to 4
+    machine epsilons) and the same steps, less its per-step overhead: the events are the
+    extension's distance to the stops and the load cell, compared as floats; the interpolant is
+    built only for a step that holds an output time or an event, and evaluated only at the
+    output times `grid[k:]` it covers.
+    """
+    from scipy.optimize import brentq
+
+    eps4 = 4 * np.finfo(float).eps
+    levels = [model.lower, model.upper]
+    directions = [1 if model.at_lower else -1, -1 if model.at_upper else 1]
+    if model.cell is not None:
+        levels.append(model.cell.position)
+        directions.append(-1 if model.contact else 1)
+    solver = solver_class(model.rhs, t0, x0, t_bound, **options)
+    y = float(x0[2])
+    g = [y - level for level in levels]
+    outputs: list = []
+    n_grid = len(grid)
+    while True:
+        message = solver.step()
+        if solver.status == "failed":
+            return _Chunk(solver.t, solver.y.copy(), -1, message or "failed", None, outputs, k)
+        t_old, t_new = solver.t_old, solver.t
+        y = float(solver.y[2])
+        g_new = [y - level for level in levels]
+        dense = None
+        event, t_event = None, math.inf
+        for i, (a, b, d) in enumerate(zip(g, g_new, directions)):
+            if (d > 0 and a <= 0 <= b) or (d < 0 and a >= 0 >= b):
+                if dense is None:
+                    dense = solver.dense_output()
+                level = levels[i]
+                root = brentq(lambda s: float(dense(s)[2]) - level, t_old, t_new, xtol=eps4, rtol=eps4)
+                if root < t_event:
+                    event, t_event = i, root
+        if event is not None:
+            t_new = t_event
+        j = k
+        while j < n_grid and grid[j] <= t_new:
+            j += 1
+        if j > k:
+            if dense is None:
+                dense = solver.dense_output()
+            outputs.append(np.reshape(dense(grid[k:j]), (len(x0), -1)))
+            k = j
+        if event is not None:
+            return _Chunk(t_event, np.asarray(dense(t_event), dtype=float).copy(), 1, "", event, outputs, k)
+        if solver.status == "finished":
+            return _Chunk(solver.t, solver.y.copy(), 0, "", None, outputs, k)
+        g = g_new
+
+
 def _simulate_odeint(model: _Model, x, grid, breaks, rtol, tol, duration, progress) -> SimulationResult:
     """The same ODE with scipy's odeint (LSODA looping in Fortran): no event restarts, the stop
     and load-cell contacts being continuous in the state; much less overhead per step."""
@@ -603,7 +682,7 @@ def _simulate_odeint(model: _Model, x, grid, breaks, rtol, tol, duration, progre
     success, message = True, "done"
     k = 0
     for a, b in zip(breaks[:-1], breaks[1:]):
-        model.t_start, model.t_end = a, b
+        model.segment(a, b)
         j = int(np.searchsorted(grid, b, side="right"))
         inner = grid[k:j]
         ts = np.unique(np.r_[a, inner[inner > a], b])
@@ -672,7 +751,7 @@ def _result(model: _Model, t, X, modes, success, message, events) -> SimulationR
     p_abs = X[0]
     pressure = p_abs - model.pa
     command = np.asarray(model.command(t), dtype=float) if n else np.zeros(0)
-    model.t_end = math.inf
+    model.segment(0.0, math.inf)
     contact = np.zeros(n)
     yc = np.clip(y, model.lower, model.upper)
     fm = system.force_model
