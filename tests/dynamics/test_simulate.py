@@ -9,7 +9,7 @@ import pytest
 
 import lssa
 from lssa.dynamics import (
-    PWM, ForceTable, Mechanics, Pneumatics, Ramp, SleeveForce, Step, System, Table, Valve, parse_command, pneumatic_summary,
+    PWM, Command, ForceTable, Mechanics, Pneumatics, Ramp, SleeveForce, Step, System, Table, Valve, parse_command, pneumatic_summary,
     simulate, step_metrics,
 )
 from lssa.errors import InputError
@@ -164,3 +164,71 @@ def test_odeint_failure_says_when_and_why(paper):
     system = System(Broken(paper.geometry, tuple(paper.stiffness.coefficients)), Pneumatics(0.125, VALVE), Mechanics(1e-3))
     run = simulate(system, Step(0.01), 0.5, initial_extension=0.5, method="odeint")
     assert not run.success and "not finite at t = 0.02" in run.message
+
+
+def test_stepping_loop_is_solve_ivps(paper):
+    # simulate steps scipy's LSODA in its own loop (issue 12). The reference here is solve_ivp
+    # itself driving the same right-hand side with the same terminal events and tolerances,
+    # restarted at the same breakpoints and contacts: same event times (Brent to 4 eps on the
+    # same interpolants, so to 1e-9 s), same samples to well inside rtol = 1e-5 of ~40 mm.
+    from scipy.integrate import solve_ivp
+
+    from lssa.dynamics.simulate import _initial_state, _Model, _transition
+
+    system, command, duration = paper_system(paper), PWM(5.0, 0.5), 0.6
+    run = simulate(system, command, duration)
+    model = _Model(system, command)
+    x = _initial_state(model, 0.0, None)
+    scale = np.r_[1e-3, x[1], 1e-2, 1e-1, x[1], x[1], 1e-2]
+    grid = np.arange(int(duration * 1000) + 1) / 1000
+    breaks = sorted({0.0, *command.breakpoints(0.0, duration), duration})
+    t, events, samples = 0.0, [], []
+    for end in breaks[1:]:
+        model.segment(t, end)
+        while t < end - 1e-12:
+            sol = solve_ivp(model.rhs, (t, end), x, method="LSODA", dense_output=True, events=model.events(),
+                            rtol=1e-5, atol=1e-5 * scale)
+            inside = grid[(grid >= t) & (grid <= sol.t[-1])]
+            samples.append(np.c_[inside, sol.sol(inside)[2]])
+            if sol.status == 1:
+                hit = next(i for i, te in enumerate(sol.t_events) if te.size)
+                t, x = float(sol.t_events[hit][0]), sol.y_events[hit][0].copy()
+                events.append((t, _transition(model, hit, t, x)))
+            else:
+                t, x = end, sol.y[:, -1].copy()
+    assert [what for _, what in run.events] == [what for _, what in events] and len(events) >= 4
+    np.testing.assert_allclose([t for t, _ in run.events], [t for t, _ in events], atol=1e-9)
+    reference = {round(float(s), 9): y for s, y in np.concatenate(samples)}
+    expected = np.array([reference[round(float(s), 9)] for s in run.time])
+    assert np.max(np.abs(run.extension - expected)) < 1e-6
+
+
+def test_valve_held_open_per_segment_is_the_same_run(paper):
+    # A PWM seen through a command that does not declare itself piecewise constant: the valve is
+    # then opened at every evaluation of u(t); the run is the same to the integrator's tolerance.
+    class Opaque(Command):
+        def __init__(self, inner):
+            self.inner = inner
+
+        def __call__(self, t):
+            return self.inner(t)
+
+        def value(self, t):
+            return self.inner.value(t)
+
+        def breakpoints(self, start, stop):
+            return self.inner.breakpoints(start, stop)
+
+    assert PWM.piecewise_constant and Step.piecewise_constant and Table.piecewise_constant
+    assert not Ramp.piecewise_constant and not Opaque.piecewise_constant
+    system = paper_system(paper)
+    a = simulate(system, PWM(5.0, 0.5), 0.6)
+    b = simulate(system, Opaque(PWM(5.0, 0.5)), 0.6)
+    assert [what for _, what in a.events] == [what for _, what in b.events]
+    assert np.max(np.abs(a.extension - b.extension)) < 1e-3  # rtol 1e-5 of ~40 mm, through stop contacts
+    assert b.air_used == pytest.approx(a.air_used, rel=1e-5)
+
+
+def test_unknown_method_is_refused_with_the_choices(paper):
+    with pytest.raises(InputError, match="'Euler'.*LSODA.*odeint"):
+        simulate(paper_system(paper), Step(0.01), 0.1, method="Euler")

@@ -386,7 +386,7 @@ class _Model:
         return self.force(p - self.pa, min(max(y, self.lower), self.upper)) - self.damping * v - self.load(t, y) - self.contact_force(y) + self.stop_force(y, v)
 
     def rhs(self, t, x):
-        p, mair, y, v = x[0], x[1], x[2], x[3]
+        p, mair, y, v = x[:4].tolist()  # Python floats: their arithmetic is faster than numpy scalars
         yc = self.lower if y < self.lower else self.upper if y > self.upper else y  # the geometry ends at the stops
         if self.fused is not None:
             vol, dvdy, area, fk = self.fused(yc)
