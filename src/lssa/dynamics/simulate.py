@@ -386,7 +386,9 @@ class _Model:
         return self.force(p - self.pa, min(max(y, self.lower), self.upper)) - self.damping * v - self.load(t, y) - self.contact_force(y) + self.stop_force(y, v)
 
     def rhs(self, t, x):
-        p, mair, y, v = x[:4].tolist()  # Python floats: their arithmetic is faster than numpy scalars
+        # as Python floats, whose arithmetic is faster than numpy scalars' (x is an array from the
+        # integrators, a sequence from linearize)
+        p, mair, y, v = x[:4].tolist() if type(x) is np.ndarray else map(float, x[:4])
         yc = self.lower if y < self.lower else self.upper if y > self.upper else y  # the geometry ends at the stops
         if self.fused is not None:
             vol, dvdy, area, fk = self.fused(yc)
