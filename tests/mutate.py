@@ -99,13 +99,14 @@ def _results(work: Path) -> dict[str, int | None]:
     return codes
 
 
-def _mark_killed(work: Path, killed: set[str]) -> None:
+def _mark(work: Path, names: set[str], code: int) -> None:
+    """Record exit `code` for the mutants `names` in mutmut's result files."""
     for meta in (work / "mutants").rglob("*.py.meta"):
         data = json.loads(meta.read_text("utf-8"))
-        hit = killed & data["exit_code_by_key"].keys()
+        hit = names & data["exit_code_by_key"].keys()
         if hit:
             for key in hit:
-                data["exit_code_by_key"][key] = 1
+                data["exit_code_by_key"][key] = code
             meta.write_text(json.dumps(data, indent=4), "utf-8")
 
 
@@ -130,7 +131,7 @@ def _fresh_recheck(work: Path, spec: dict, base: dict, survivors: list[str]) -> 
 
 
 def _import_time(survivors: list[str], spec: dict) -> list[str]:
-    """The survivors in functions that run at import (the module's ``fresh_process`` patterns)."""
+    """The mutants in functions that run at import (the module's ``fresh_process`` patterns)."""
     import fnmatch
 
     patterns = spec["fresh_process"]
@@ -142,6 +143,7 @@ def run_module(name: str, spec: dict, base: dict, max_children: int, survivors_o
     work = WORK / name
     start = time.monotonic()
     killed_fresh: set[str] = set()
+    survived_fresh: set[str] = set()
     if not summary_only:
         previous = _results(work) if survivors_only and work.exists() else {}
         rerun = sorted(k for k, v in previous.items() if v in SURVIVED)
@@ -153,18 +155,21 @@ def run_module(name: str, spec: dict, base: dict, max_children: int, survivors_o
             command += rerun
         if not survivors_only or rerun:
             subprocess.run(command, cwd=work, check=False)
-        codes = _results(work)
-        survivors = sorted(k for k, v in codes.items() if v in SURVIVED)
+    if spec.get("fresh_process") and (not summary_only or recheck):
         # only where the module runs code at import (fresh_process = true): a fresh interpreter per
-        # survivor costs the whole test file again
-        if survivors and spec.get("fresh_process"):
-            killed_fresh = _fresh_recheck(work, spec, base, _import_time(survivors, spec))
-    elif recheck and spec.get("fresh_process"):
+        # mutant costs the whole test file again. Survivors in import-time code are rechecked, and
+        # so are the import-time mutants mutmut found "not reached": its forked workers never run
+        # that code, so it cannot tell which tests do; in a fresh process every test does.
         codes = _results(work)
-        survivors = sorted(k for k, v in codes.items() if v in SURVIVED)
-        killed_fresh = _fresh_recheck(work, spec, base, _import_time(survivors, spec))
+        survivors = _import_time(sorted(k for k, v in codes.items() if v in SURVIVED), spec)
+        unreached = _import_time(sorted(k for k, v in codes.items() if v in NO_TESTS), spec)
+        if survivors or unreached:
+            killed_fresh = _fresh_recheck(work, spec, base, survivors + unreached)
+            survived_fresh = set(unreached) - killed_fresh
     if killed_fresh:
-        _mark_killed(work, killed_fresh)
+        _mark(work, killed_fresh, 1)
+    if survived_fresh:
+        _mark(work, survived_fresh, 0)  # run by the tests after all, and not caught: a survivor
     codes = _results(work)
     elapsed = time.monotonic() - start
     equivalent = _equivalent()

@@ -662,9 +662,10 @@ class Ogden(HyperelasticModel):
 
     def start(self, lam, stress):
         """Starting points: exponents spread over [-8, 8] (seeded, reproducible), moduli by linear
-        least squares on the relative residuals."""
+        least squares on the relative residuals. The first start's exponents are 2, -2, 5, 1, 8,
+        -4, 3, -6, 6, as many as there are terms."""
         rng = np.random.default_rng(20240601 + self.n)
-        grid = [np.array([2.0, -2.0, 5.0, 1.0, 8.0, -4.0][: self.n])]
+        grid = [np.array([2.0, -2.0, 5.0, 1.0, 8.0, -4.0, 3.0, -6.0, 6.0][: self.n])]
         grid += [np.sort(rng.uniform(-8.0, 8.0, self.n))[::-1] for _ in range(self.nstarts - 1)]
         starts = []
         w = 1.0 / np.maximum(np.abs(stress), 1e-3 * np.abs(stress).max())
