@@ -6,8 +6,9 @@ Prints its figures and the ratio against a baseline measured in the same run:
    (the paper's actuator, 125 kPa, C = 1.5 dm³/(s·bar), b = 0.3, 1 kg, 0.05 N·s/mm), against the
    same ODE with a hand-fused right-hand side (one function, constants as locals, solve_ivp's
    LSODA with the same tolerances, command breakpoints and stop events). Target: <= 0.5 s wall.
-   Both lssa methods: ``"LSODA"`` (solve_ivp, restarts at every contact event, the default) and
-   ``"odeint"`` (the same ODE, restarted only at command breakpoints).
+   Both lssa methods: ``"LSODA"`` (solve_ivp's LSODA stepped in lssa's own loop, restarts at every
+   contact event, the default) and ``"odeint"`` (the same ODE, restarted only at command
+   breakpoints).
 2. ``fit_hysteresis`` (Bouc-Wen) on 100 cycles of 200 samples (1 % noise), against the same
    least-squares fit with the model evaluated sample by sample in a Python loop (the
    straightforward implementation). Target: <= 1 s. Also the Prandtl-Ishlinskii and Prony fits.
@@ -150,7 +151,8 @@ def bw_loop(x, k, h, beta, gamma, offset):
 
 
 def main() -> None:
-    print(f"(OPENBLAS_NUM_THREADS = {os.environ['OPENBLAS_NUM_THREADS']})")
+    print(f"(OPENBLAS_NUM_THREADS = {os.environ['OPENBLAS_NUM_THREADS']}; load average "
+          f"{' '.join(f'{x:.2f}' for x in os.getloadavg())} over 1, 5, 15 min: timings need a quiet machine)")
     paper = lssa.load_actuator("paper")
     supply, C, b, mass, damping, dead = 0.125, 1.5e7, 0.3, 1e-3, 0.05, 2000.0
     system = System.from_actuator(paper, Pneumatics(supply, Valve(C, b), dead_volume=dead), Mechanics(mass, damping))

@@ -367,3 +367,48 @@ def test_ogden_degenerate_terms():
     assert o2.degenerate_terms([0.5, 2.0, math.nan, -2.0]) == [
         "term 2 has negligible mu*alpha (nan * -2); its exponent is not determined by the data"]
     assert get_model("gent").degenerate_terms([0.3, 10.0]) == []
+
+
+def test_neo_hookean_start_at_small_strains_and_zero_stress():
+    # small strains (Σ f² = 0.012, under 1): still the least-squares mu = Σ f s / Σ f², here of
+    # exact neo-Hookean data, mu = 0.7 MPa; stresses all 0 give mu = 0, no modulus: start at 1 MPa
+    lam = np.array([1.01, 1.02, 1.03])
+    f = lam - lam**-2
+    assert np.sum(f * f) < 0.02
+    assert get_model("arruda_boyce").start(_uniaxial(lam), 0.7 * f)[0][0] == pytest.approx(0.7, rel=1e-12)
+    assert get_model("gent").start(_uniaxial(lam), np.zeros(3))[0][0] == 1.0
+
+
+def test_exponents_pushed_away_from_zero():
+    # a start's exponents under 0.3 in magnitude become ±0.3 with their own sign, 0 becomes +0.3
+    from lssa.materials.models import _away_from_zero
+
+    out = _away_from_zero(np.array([0.1, -0.1, 0.0, -0.0, 2.0, -0.3, 0.29999, -8.0]), 0.3)
+    assert out.tolist() == [0.3, -0.3, 0.3, 0.3, 2.0, -0.3, 0.3, -8.0]
+
+
+def test_ogden_canonical_order_is_stable_for_many_ties():
+    # 30 terms, exponents 2 and 1 alternating, moduli 1..30: the moduli of equal exponents keep
+    # their order (2: moduli 1, 3, ..., 29, then 1: moduli 2, 4, ..., 30)
+    from lssa.materials import Ogden
+
+    p = np.empty(60)
+    p[0::2], p[1::2] = np.arange(1.0, 31.0), np.tile([2.0, 1.0], 15)
+    q = Ogden(30).canonical(p)
+    assert q[0::2].tolist() == list(range(1, 31, 2)) + list(range(2, 31, 2))
+    assert q[1::2].tolist() == [2.0] * 15 + [1.0] * 15
+
+
+def test_ogden_degenerate_terms_weigh_modulus_times_exponent():
+    # the share of a term is |mu alpha| (mu alpha / 2 sums to the initial shear modulus):
+    # mu = 1e-6, alpha = 0.5 is 5e-7 against 0.5 * 4 = 2: degenerate (|mu / alpha| would be 2e-6
+    # against 0.125, not); mu = 1e-3, alpha = 2 against mu = 1000, alpha = 2 is 1e-6 of the total:
+    # degenerate (a threshold 1e-6 / total would not be); all moduli 0: every term; exact input
+    # (Fractions) reads as floats
+    o2 = get_model("ogden_2")
+    message = "term 2 has negligible mu*alpha ({}); its exponent is not determined by the data"
+    assert o2.degenerate_terms([0.5, 4.0, 1e-6, 0.5]) == [message.format("1e-06 * 0.5")]
+    assert o2.degenerate_terms([1000.0, 2.0, 1e-3, 2.0]) == [message.format("0.001 * 2")]
+    assert o2.degenerate_terms([0.0, 2.0, 0.0, -2.0]) == [
+        "term 1 has negligible mu*alpha (0 * 2); its exponent is not determined by the data", message.format("0 * -2")]
+    assert o2.degenerate_terms([Fraction(1, 2), 2, Fraction(1, 10**9), -2]) == [message.format("1e-09 * -2")]

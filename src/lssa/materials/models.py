@@ -582,6 +582,12 @@ def ogden_convert(parameters: dict, *, source: str = "ogden", target: str = "aba
     return out
 
 
+def _away_from_zero(alpha, least: float):
+    """Exponents `alpha` [-] of magnitude under `least` raised to `least`, each keeping its sign
+    (0 becomes +`least`): an Ogden term of exponent 0 does nothing."""
+    return np.where(np.abs(alpha) < least, np.copysign(least, alpha + 1e-300), alpha)
+
+
 class Ogden(HyperelasticModel):
     r"""Ogden model of N terms [3]_, in Ogden's (and ANSYS's) convention by default.
 
@@ -670,7 +676,7 @@ class Ogden(HyperelasticModel):
         starts = []
         w = 1.0 / np.maximum(np.abs(stress), 1e-3 * np.abs(stress).max())
         for alpha in grid:
-            alpha = np.where(np.abs(alpha) < 0.3, np.copysign(0.3, alpha + 1e-300), alpha)
+            alpha = _away_from_zero(alpha, 0.3)
             p = np.ones(2 * self.n)
             p[1::2] = alpha
             A = self._jacobian_lam(lam, p)[:, 0::2]
@@ -682,14 +688,15 @@ class Ogden(HyperelasticModel):
     nstarts = 12
 
     def degenerate_terms(self, p) -> list[str]:
-        """Terms whose share |m_p alpha_p| of the initial shear modulus is below 1e-6 of the total:
-        they do nothing at small strain, and unless alpha_p is large they do nothing at all."""
+        """Terms whose share |m_p alpha_p| of the initial shear modulus is at most 1e-6 of the total
+        (every term, where all moduli are 0): they do nothing at small strain, and unless alpha_p
+        is large they do nothing at all."""
         _, alpha, m = self._split(np.asarray(p, dtype=float))
         share = np.abs(m * alpha)
         total = share.sum()
         out = []
         for k in range(self.n):
-            if not np.isfinite(share[k]) or share[k] < 1e-6 * total:
+            if not np.isfinite(share[k]) or share[k] <= 1e-6 * total:
                 out.append(f"term {k + 1} has negligible mu*alpha ({m[k]:.3g} * {alpha[k]:.4g}); "
                            f"its exponent is not determined by the data")
         return out
