@@ -629,49 +629,46 @@ def _integrate(model: _Model, solver_class, t0: float, t_bound: float, x0, grid,
     from scipy.optimize import brentq
 
     eps4 = 4 * np.finfo(float).eps
-    levels = [model.lower, model.upper]
-    directions = [1 if model.at_lower else -1, -1 if model.at_upper else 1]
+    # (which, level, direction): the stops and the load cell, each watched in the direction that
+    # switches its contact
+    watched = [(0, model.lower, 1 if model.at_lower else -1), (1, model.upper, -1 if model.at_upper else 1)]
     if model.cell is not None:
-        levels.append(model.cell.position)
-        directions.append(-1 if model.contact else 1)
+        watched.append((2, model.cell.position, -1 if model.contact else 1))
     solver = solver_class(model.rhs, t0, x0, t_bound, **options)
-    y = float(x0[2])
-    g = [y - level for level in levels]
+    y_old = float(x0[2])
     outputs: list = []
     n_grid = len(grid)
+    next_output = float(grid[k]) if k < n_grid else math.inf
     while True:
         message = solver.step()
         if solver.status == "failed":
             return _Chunk(solver.t, solver.y.copy(), -1, message or "failed", None, outputs, k)
-        t_old, t_new = solver.t_old, solver.t
-        y = float(solver.y[2])
-        g_new = [y - level for level in levels]
+        t_new = solver.t
+        y_new = float(solver.y[2])
         dense = None
         event, t_event = None, math.inf
-        for i, (a, b, d) in enumerate(zip(g, g_new, directions)):
-            if (d > 0 and a <= 0 <= b) or (d < 0 and a >= 0 >= b):
+        for which, level, direction in watched:
+            a, b = y_old - level, y_new - level
+            if (direction > 0 and a <= 0 <= b) or (direction < 0 and a >= 0 >= b):
                 if dense is None:
                     dense = solver.dense_output()
-                level = levels[i]
-                root = brentq(lambda s: float(dense(s)[2]) - level, t_old, t_new, xtol=eps4, rtol=eps4)
+                root = brentq(lambda s: float(dense(s)[2]) - level, solver.t_old, t_new, xtol=eps4, rtol=eps4)
                 if root < t_event:
-                    event, t_event = i, root
+                    event, t_event = which, root
         if event is not None:
             t_new = t_event
-        j = k
-        while j < n_grid and grid[j] <= t_new:
-            j += 1
-        if j > k:
+        if t_new >= next_output:
+            j = int(np.searchsorted(grid, t_new, side="right"))
             if dense is None:
                 dense = solver.dense_output()
             outputs.append(np.reshape(dense(grid[k:j]), (len(x0), -1)))
             k = j
+            next_output = float(grid[k]) if k < n_grid else math.inf
         if event is not None:
             return _Chunk(t_event, np.asarray(dense(t_event), dtype=float).copy(), 1, "", event, outputs, k)
         if solver.status == "finished":
             return _Chunk(solver.t, solver.y.copy(), 0, "", None, outputs, k)
-        g = g_new
-
+        y_old = y_new
 
 def _simulate_odeint(model: _Model, x, grid, breaks, rtol, tol, duration, progress) -> SimulationResult:
     """The same ODE with scipy's odeint (LSODA looping in Fortran): no event restarts, the stop
