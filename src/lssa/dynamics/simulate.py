@@ -512,7 +512,7 @@ def simulate(
         (the explicit ``"RK45"``, ``"RK23"``, ``"DOP853"`` also run, slowly: the pressure is
         stiff); these restart at every contact event. Or ``"odeint"``: the same ODE with
         :func:`scipy.integrate.odeint` (LSODA looping in Fortran), restarted only at the command's
-        breakpoints, contacts read off the output; 2-4 times faster for PWM runs.
+        breakpoints, contacts read off the output; about twice as fast for PWM runs.
     rtol, atol : float
         Tolerances; `atol` is scaled per state (pressure, air mass, extension ...).
     max_step : float
