@@ -13,9 +13,11 @@ For each module it builds a scratch copy in ``.mutmut/<module>/`` (``src/``, ``t
 tests), runs ``mutmut run`` there, then (for a module with ``fresh_process``, the patterns of its
 functions that run at import) reruns each such survivor in a fresh Python process: mutmut
 forks its workers from a process that has already imported the package, so a mutant in code that
-runs at import time (``MODELS = _build()``) is never exercised there and would survive falsely.
-A survivor that the fresh process kills is recorded as killed in mutmut's own result files, so
-``mutmut results`` / ``mutmut show`` in ``.mutmut/<module>/`` agree with the table printed here.
+runs at import time (``MODELS = _build()``) is never exercised there and would survive falsely
+(or, where mutmut saw no test call it, count as "not reached": such mutants are rerun too).
+A mutant that the fresh process kills is recorded as killed in mutmut's own result files (a
+"not reached" one that it does not kill, as survived), so ``mutmut results`` / ``mutmut show``
+in ``.mutmut/<module>/`` agree with the table printed here.
 
 The table (mutants, killed, survived, not reached by the module's tests, score
 killed/(killed+survived)) is printed and written to ``.mutmut/summary.md``. Mutants listed as
