@@ -52,8 +52,8 @@ CASES = ("stiffness", "blocked", "extension")
 PENETRATION_TOLERANCE = 1e-6
 
 #: With contact, the penalty's overlap is part of the model: depths up to this fraction of the
-#: wall thickness are contact, not a crossing (measured on the paper design: at most 0.5 % to
-#: 187.5 kPa with the default penalty). [-]
+#: wall thickness are contact, not a crossing (measured on the paper design: at most 0.3 % to
+#: 175 kPa with the default penalty). [-]
 CONTACT_OVERLAP = 0.02
 
 #: Pull of the pseudo-time relaxation past a snap (:meth:`SleeveModel._relaxed`): above the
