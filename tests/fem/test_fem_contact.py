@@ -145,3 +145,109 @@ def test_contact_off_keeps_round_off_as_the_penetration_tolerance():
     assert curve.penetration_tolerance == 1e-6
     with pytest.raises(Exception, match="contact_penalty = -1"):
         SectionSettings(contact_penalty=-1)
+
+
+def _two_squares(shift=(0.0, 0.0)):
+    """Square A (z 0..1, r 1..2) and square B (z 1..2, r 1..2) shifted by `shift`, one quad each."""
+    pts = np.array([[0, 1], [1, 1], [1, 2], [0, 2], [1, 1], [2, 1], [2, 2], [1, 2]], dtype=float)
+    pts[4:] += shift
+    cells = np.array([[0, 1, 2, 3], [4, 5, 6, 7]])
+    mesh = fem.Mesh(pts, cells, "quad")
+    field = fem.FieldContainer([fem.Field(fem.RegionQuad(mesh), dim=2)])
+    loops = [material_on_right(np.array([0, 1, 2, 3]), cells), material_on_right(np.array([4, 5, 6, 7]), cells)]
+    return field, loops
+
+
+def test_a_face_pushed_into_another_is_found_with_its_gaps_projections_normals_and_areas():
+    # B's bottom face (nodes 4 at r = 1 and 7 at r = 2, on z = 1) moved 0.1 into A (z 0..1):
+    # both passes find contact, B's nodes inside A and A's top-face nodes 1 and 2 inside B, each
+    # with g = -0.1 and the other face's normal (A's +z, B's -z). Areas: the half of a node's
+    # segment that faces the other body, 2π (ℓ/2)(3 r_i + r_j)/4 with ℓ = 1: 1.25 π mm² at
+    # r = 1 and 1.75 π mm² at r = 2 (the side faces, perpendicular, do not count).
+    field, loops = _two_squares()
+    contact = PenaltyContact(field, loops, [(0, 1)], penalty=100.0, depth=0.4)
+    field[0].values[[4, 7]] = [-0.1, 0.0]
+    node, a, b, xi, g, n, w = contact.active()
+    assert sorted(node.tolist()) == [1, 2, 4, 7]
+    assert np.allclose(g, -0.1, atol=1e-12)
+    r = field[0].region.mesh.points[node, 1]
+    assert np.allclose(w, np.where(r == 1.0, 1.25, 1.75) * math.pi, rtol=1e-12)
+    assert np.allclose(n[:, 1], 0.0, atol=1e-12)
+    assert np.allclose(n[:, 0], np.where(node >= 4, 1.0, -1.0))  # B's nodes see A's +z, A's see B's -z
+    # each node's force ε w g n, and the same back on the face it projects onto (ξ = 0 or 1 here:
+    # straight on its partner node): node 7 feels its own and node 2's, 2 ε (1.75 π)(0.1) along -z
+    f = contact.assemble.vector().toarray().ravel()
+    assert f[2 * 7] == pytest.approx(-2 * 100.0 * 1.75 * math.pi * 0.1, rel=1e-12)
+    assert f[2 * 4] == pytest.approx(-2 * 100.0 * 1.25 * math.pi * 0.1, rel=1e-12)
+    assert f[0::2].sum() == pytest.approx(0.0, abs=1e-10) and f[1::2].sum() == pytest.approx(0.0, abs=1e-10)
+    assert contact.pressure() == pytest.approx(100.0 * 0.1)
+    assert contact.overlap_allowed == pytest.approx(0.01)
+
+
+def test_the_tangent_is_the_jacobian_of_the_contact_force_but_for_the_turning_normal():
+    # The tangent keeps ε w ∇g ∇gᵀ and leaves out the terms from the master normal turning,
+    # of size ε w |g| / ℓ (ℓ the segment length): a central difference of the force must match
+    # it within that (and the full ε w of a node's own normal dof is then within 1 % of it).
+    field, loops = _two_squares()
+    eps = 50.0
+    contact = PenaltyContact(field, loops, [(0, 1)], penalty=eps, depth=0.4)
+    field[0].values[[4, 7]] = [-0.1, 0.0]
+    K = contact.assemble.matrix().toarray()
+    flat = field[0].values.reshape(-1)
+    h = 1e-7
+    neglected = eps * 1.75 * math.pi * 0.1 / 1.0
+    for j in (2, 4, 8, 14):  # z of nodes 1, 2, 4, 7
+        flat[j] += h
+        fp = contact.assemble.vector().toarray().ravel()
+        flat[j] -= 2 * h
+        fm = contact.assemble.vector().toarray().ravel()
+        flat[j] += h
+        fd = (fp - fm) / (2 * h)
+        assert np.abs(fd - K[:, j]).max() <= 1.001 * neglected  # the neglected term, found as large as estimated
+        assert fd[j] == pytest.approx(K[j, j], rel=0.01)
+    assert np.allclose(K, K.T)
+
+
+@pytest.mark.parametrize(
+    "move, found",
+    [
+        ([-0.1, 0.0], True),    # 0.1 inside: contact
+        ([-0.5, 0.0], False),   # 0.5 inside: deeper than depth = 0.4, nearer the far face
+        ([0.05, 0.0], False),   # 0.05 outside: a gap
+        ([-0.1, 0.015], True),  # 1.5 % of the segment past its end (r = 2): still its rim
+        ([-0.1, 0.05], False),  # 5 % past it: off the face
+    ],
+)
+def test_which_overlaps_are_contact(move, found):
+    field, loops = _two_squares()
+    contact = PenaltyContact(field, loops, [(0, 1)], penalty=100.0, depth=0.4)
+    field[0].values[7] = move
+    assert (7 in set(contact.active()[0].tolist())) is found
+
+
+def test_a_loop_touching_itself():
+    # A "C" of five squares in (z, r): a back r 1..2 at z 0..1, 1..1.2, 1.2..2.2, and two arms
+    # r 2..3 at z 0..1 and z 1.2..2.2, 0.2 mm apart. One boundary loop goes round all of it. At
+    # rest nothing is in contact (no node touches the two segments it belongs to, and the arms'
+    # faces are 0.2 mm apart). The upper arm's outer corner (z = 1.2, r = 3) pushed 0.3 mm down
+    # lies 0.1 mm inside the lower arm, over its top face z = 1: found, g = -0.1, normal +z.
+    levels = [0.0, 1.0, 1.2, 2.2]
+
+    def p(iz, ir):
+        return iz * 3 + ir
+
+    pts = np.array([[z, 1.0 + ir] for z in levels for ir in range(3)], dtype=float)
+    squares = [(0, 0), (1, 0), (2, 0), (0, 1), (2, 1)]
+    cells = np.array([[p(iz, ir), p(iz + 1, ir), p(iz + 1, ir + 1), p(iz, ir + 1)] for iz, ir in squares])
+    mesh = fem.Mesh(pts, cells, "quad")
+    field = fem.FieldContainer([fem.Field(fem.RegionQuad(mesh), dim=2)])
+    loop = material_on_right(_loop(pts, cells), cells)
+    assert len(loop) == 12
+    contact = PenaltyContact(field, [loop], [(0, 0)], penalty=100.0, depth=0.4)
+    assert len(contact.active()[0]) == 0
+    field[0].values[p(2, 2)] = [-0.3, 0.0]
+    node, a, b, xi, g, n, w = contact.active()
+    k = list(node).index(p(2, 2))
+    assert g[k] == pytest.approx(-0.1, abs=1e-12)
+    assert n[k].tolist() == pytest.approx([1.0, 0.0])
+    assert {int(a[k]), int(b[k])} == {p(1, 1), p(1, 2)}
