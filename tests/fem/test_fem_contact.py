@@ -222,7 +222,10 @@ def test_which_overlaps_are_contact(move, found):
     field, loops = _two_squares()
     contact = PenaltyContact(field, loops, [(0, 1)], penalty=100.0, depth=0.4)
     field[0].values[7] = move
-    assert (7 in set(contact.active()[0].tolist())) is found
+    node, a, b, xi, g, n, w = contact.active()
+    assert (7 in set(node.tolist())) is found
+    if found:  # on the rim: its projection is clipped onto the segment's end
+        assert xi[list(node).index(7)] in (0.0, 1.0)
 
 
 def test_a_loop_touching_itself():
@@ -247,7 +250,45 @@ def test_a_loop_touching_itself():
     assert len(contact.active()[0]) == 0
     field[0].values[p(2, 2)] = [-0.3, 0.0]
     node, a, b, xi, g, n, w = contact.active()
+    assert len(node) == len(set(node.tolist()))  # one loop against itself: searched once
     k = list(node).index(p(2, 2))
     assert g[k] == pytest.approx(-0.1, abs=1e-12)
     assert n[k].tolist() == pytest.approx([1.0, 0.0])
     assert {int(a[k]), int(b[k])} == {p(1, 1), p(1, 2)}
+
+
+def test_no_pairs_no_contact_and_a_diverged_state_is_left_to_the_solver():
+    field, loops = _two_squares()
+    field[0].values[[4, 7]] = [-0.1, 0.0]
+    none = PenaltyContact(field, loops, [], penalty=100.0, depth=0.4)
+    assert all(len(v) == 0 for v in none.active())
+    assert none.assemble.vector(field=field).nnz == 0 and none.assemble.matrix(field=field).nnz == 0
+    contact = PenaltyContact(field, loops, [(0, 1)], penalty=100.0, depth=0.4)
+    field[0].values[5] = [1e9, 0.0]  # a trial increment that blew up: no contact forces from it
+    node, a, b, xi, g, n, w = contact.active()
+    assert node.shape == a.shape == b.shape == xi.shape == g.shape == w.shape == (0,) and n.shape == (0, 2)
+    assert node.dtype.kind == a.dtype.kind == b.dtype.kind == "i"
+    assert contact.pressure() == 0.0
+
+
+def test_long_segments_are_searched_over_their_whole_length():
+    # A's top face is one 4 mm segment (r 1..5): B's node over its middle, 0.1 inside, must be
+    # found although it is 2 mm from the segment's ends (the search radius is half the segment
+    # plus the depth, about the segment's midpoint)
+    pts = np.array([[0, 1], [1, 1], [1, 5], [0, 5], [1, 2.5], [2, 2.5], [2, 3.5], [1, 3.5]], dtype=float)
+    cells = np.array([[0, 1, 2, 3], [4, 5, 6, 7]])
+    mesh = fem.Mesh(pts, cells, "quad")
+    field = fem.FieldContainer([fem.Field(fem.RegionQuad(mesh), dim=2)])
+    loops = [material_on_right(np.array([0, 1, 2, 3]), cells), material_on_right(np.array([4, 5, 6, 7]), cells)]
+    contact = PenaltyContact(field, loops, [(0, 1)], penalty=100.0, depth=0.4)
+    field[0].values[[4, 7]] = [-0.1, 0.0]
+    node, a, b, xi, g, n, w = contact.active()
+    assert {4, 7} <= set(node.tolist())
+    k = list(node).index(4)
+    # node 4 at r = 2.5 over A's face from r = 5 to r = 1 (or back): ξ = 0.625 or 0.375
+    assert min(xi[k], 1 - xi[k]) == pytest.approx(0.375, abs=1e-12)
+    # the assembled force and tangent read the field they are given
+    f = contact.assemble.vector(field=field).toarray().ravel()
+    K = contact.assemble.matrix(field=field).toarray()
+    assert f[2 * 4] == pytest.approx(100.0 * w[k] * g[k] * n[k, 0], rel=1e-12)
+    assert K[2 * 4, 2 * 4] == pytest.approx(100.0 * w[k], rel=1e-12)

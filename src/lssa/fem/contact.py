@@ -78,6 +78,11 @@ def signed_distance(x: np.ndarray, a: np.ndarray, b: np.ndarray) -> tuple[np.nda
     return np.sum(d * _normals(a, b), axis=1), np.sum(d * t, axis=1) / length**2
 
 
+def _nothing():
+    """No contact: empty node, segment-end, ξ, g, normal and area arrays."""
+    return (np.zeros(0, int),) * 3 + (np.zeros(0),) * 2 + (np.zeros((0, 2)), np.zeros(0))
+
+
 def _normals(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Unit normals of segments a → b, turned +90°."""
     t = b - a
@@ -166,12 +171,11 @@ class PenaltyContact:
         found = []
         scale = np.ptp(self.field[0].region.mesh.points, axis=0).max()
         if not np.all(np.abs(x) < 1e6 * scale):  # a diverged trial increment: its residual fails anyway
-            return (np.zeros(0, int),) * 3 + (np.zeros(0),) * 2 + (np.zeros((0, 2)), np.zeros(0))
+            return _nothing()
         for k, m in self.pairs:
             for slave, master in ((k, m), (m, k)) if k != m else ((k, k),):
                 found.append(self._search(x, slave, master))
-        node, a, b, xi, g, n, w = (np.concatenate(parts) for parts in zip(*found)) if found else ([],) * 7
-        return node, a, b, xi, g, n, w
+        return tuple(np.concatenate(parts) for parts in zip(*found)) if found else _nothing()
 
     def _search(self, x, slave: int, master: int):
         from scipy.spatial import cKDTree
