@@ -70,6 +70,20 @@ def test_material_on_right_reverses_a_loop_that_runs_with_its_cells():
     cells = np.array([[0, 1, 2, 3]])  # counter-clockwise: material left of 0→1
     assert list(material_on_right(np.array([0, 1, 2, 3]), cells)) == [3, 2, 1, 0]
     assert list(material_on_right(np.array([0, 3, 2, 1]), cells)) == [0, 3, 2, 1]
+    # two cells side by side (0 1 4 3 and 1 2 5 4): a loop starting on the first cell's last edge
+    # 3→0 (its corners d → a) runs with the cell, so it is reversed
+    cells = np.array([[0, 1, 4, 3], [1, 2, 5, 4]])
+    assert list(material_on_right(np.array([3, 0, 1, 2, 5, 4]), cells)) == [4, 5, 2, 1, 0, 3]
+
+
+def test_metre_sized_blocks_are_not_taken_for_a_diverged_state():
+    # the guard against a blown-up trial state is relative to the mesh's size: blocks of 1000 mm
+    # in contact are found like blocks of 1 mm
+    field, loops = _two_squares()
+    field[0].region.mesh.points *= 1000.0
+    contact = PenaltyContact(field, loops, [(0, 1)], penalty=1.0, depth=400.0)
+    field[0].values[[4, 7]] = [-100.0, 0.0]
+    assert sorted(contact.active()[0].tolist()) == [1, 2, 4, 7]
 
 
 def _solve(field, items, boundaries, d):
@@ -218,14 +232,15 @@ def test_the_tangent_is_the_jacobian_of_the_contact_force_but_for_the_turning_no
         ([-0.1, 0.05], False),  # 5 % past it: off the face
     ],
 )
-def test_which_overlaps_are_contact(move, found):
+@pytest.mark.parametrize("corner, outwards", [(7, 1.0), (4, -1.0)])  # B's corners at r = 2 and r = 1
+def test_which_overlaps_are_contact(move, found, corner, outwards):
     field, loops = _two_squares()
     contact = PenaltyContact(field, loops, [(0, 1)], penalty=100.0, depth=0.4)
-    field[0].values[7] = move
+    field[0].values[corner] = [move[0], outwards * move[1]]
     node, a, b, xi, g, n, w = contact.active()
-    assert (7 in set(node.tolist())) is found
-    if found:  # on the rim: its projection is clipped onto the segment's end
-        assert xi[list(node).index(7)] in (0.0, 1.0)
+    assert (corner in set(node.tolist())) is found
+    if found:  # on the rim: its projection is clipped onto the segment's end (either end)
+        assert xi[list(node).index(corner)] in (0.0, 1.0)
 
 
 def test_a_loop_touching_itself():
@@ -275,7 +290,7 @@ def test_long_segments_are_searched_over_their_whole_length():
     # A's top face is one 4 mm segment (r 1..5): B's node over its middle, 0.1 inside, must be
     # found although it is 2 mm from the segment's ends (the search radius is half the segment
     # plus the depth, about the segment's midpoint)
-    pts = np.array([[0, 1], [1, 1], [1, 5], [0, 5], [1, 2.5], [2, 2.5], [2, 3.5], [1, 3.5]], dtype=float)
+    pts = np.array([[0, 1], [1, 1], [1, 5], [0, 5], [1, 1.5], [2, 1.5], [2, 2.5], [1, 2.5]], dtype=float)
     cells = np.array([[0, 1, 2, 3], [4, 5, 6, 7]])
     mesh = fem.Mesh(pts, cells, "quad")
     field = fem.FieldContainer([fem.Field(fem.RegionQuad(mesh), dim=2)])
@@ -285,8 +300,9 @@ def test_long_segments_are_searched_over_their_whole_length():
     node, a, b, xi, g, n, w = contact.active()
     assert {4, 7} <= set(node.tolist())
     k = list(node).index(4)
-    # node 4 at r = 2.5 over A's face from r = 5 to r = 1 (or back): ξ = 0.625 or 0.375
-    assert min(xi[k], 1 - xi[k]) == pytest.approx(0.375, abs=1e-12)
+    # node 4 at r = 1.5, 1.5 mm from the face's midpoint, over A's face from r = 5 to r = 1 (or
+    # back): ξ = 0.875 or 0.125
+    assert min(xi[k], 1 - xi[k]) == pytest.approx(0.125, abs=1e-12)
     # the assembled force and tangent read the field they are given
     f = contact.assemble.vector(field=field).toarray().ravel()
     K = contact.assemble.matrix(field=field).toarray()
