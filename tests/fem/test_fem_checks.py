@@ -36,6 +36,96 @@ def test_stability_of_a_matrix_with_known_spectrum():
     assert three.negative == 3 and three.min_eigenvalue == pytest.approx(exact - 0.002, rel=1e-6)
 
 
+def test_stability_of_small_and_singular_tangents():
+    # 3 x 3 and smaller: a dense eigen solve; eigenvalues of diag(2, 1, 3) are its entries
+    s = stability(sp.diags([2.0, 1.0, 3.0]))
+    assert (s.stable, s.negative, s.min_eigenvalue) == (True, 0, 1.0)
+    s = stability(sp.diags([2.0, -1.0, 3.0]))
+    assert (s.stable, s.negative, s.min_eigenvalue) == (False, 1, -1.0)
+    # a singular tangent (a zero eigenvalue: a mechanism, or exactly a critical point) is not
+    # stable, although nothing is negative: the factorization fails, the eigenvalue decides
+    s = stability(sp.diags([0.0, 1.0, 2.0, 3.0, 4.0]))
+    assert not s.stable and s.negative == 0 and abs(s.min_eigenvalue) < 1e-12
+
+
+def test_stability_when_the_eigen_solver_fails(monkeypatch):
+    # shift-invert that does not converge hands back what it found (ArpackNoConvergence's
+    # eigenvalues), and a singular shift what it can (nothing: 0, so not stable)
+    import scipy.sparse.linalg as spla
+
+    K = sp.diags([2.0, 1.0, 3.0, 4.0, 5.0])
+
+    def no_convergence(*args, **kwargs):
+        raise spla.ArpackNoConvergence("no convergence", np.array([0.7]), None)
+
+    monkeypatch.setattr(spla, "eigsh", no_convergence)
+    s = stability(K)
+    assert (s.stable, s.negative, s.min_eigenvalue) == (True, 0, 0.7)
+
+    def singular(*args, **kwargs):
+        raise RuntimeError("Factor is exactly singular")
+
+    monkeypatch.setattr(spla, "eigsh", singular)
+    s = stability(K)
+    assert (s.stable, s.negative, s.min_eigenvalue) == (False, 0, 0.0)
+
+
+def test_lowest_mode_of_known_matrices():
+    # diag(2, -0.5, 3, 4, 5): the lowest eigenvalue -0.5 with the second unit vector; a 2 x 2
+    # [[2, 1], [1, 2]] (dense path): eigenvalues 1 and 3, the lowest with (1, -1)/√2
+    from lssa.fem.checks import lowest_mode
+
+    value, vector = lowest_mode(sp.diags([2.0, -0.5, 3.0, 4.0, 5.0]))
+    assert value == pytest.approx(-0.5, abs=1e-12)
+    assert np.abs(vector) == pytest.approx([0, 1, 0, 0, 0], abs=1e-9)
+    value, vector = lowest_mode(sp.csr_matrix([[2.0, 1.0], [1.0, 2.0]]))
+    assert value == pytest.approx(1.0, abs=1e-12)
+    assert np.abs(vector) == pytest.approx([2**-0.5, 2**-0.5], abs=1e-12) and vector[0] * vector[1] < 0
+    # the chain of springs above, shifted by 1e-4: lowest 6.14e-5 - 1e-4, a smooth mode of one sign
+    n = 200
+    main = np.full(n, 2.0)
+    main[-1] = 1.0
+    K = sp.diags([main, -np.ones(n - 1), -np.ones(n - 1)], [0, -1, 1], format="csr") - 1e-4 * sp.identity(n)
+    value, vector = lowest_mode(K)
+    assert value == pytest.approx(2 - 2 * math.cos(math.pi / (2 * n + 1)) - 1e-4, rel=1e-6)
+    assert np.linalg.norm(vector) == pytest.approx(1.0) and (np.all(vector > 0) or np.all(vector < 0))
+
+
+def test_penetration_depth_and_count_of_tilted_and_nested_meshes():
+    # A 3 x 3 block of unit quads (z 0..3, r 0..3) and a second body, one quad z 1.5..2.5,
+    # r -1..0.6, straddling the block's face r = 0; all turned by 30° about the origin (so that
+    # no test can lean on axis-aligned edges). Depths are measured in the block's own frame.
+    c, s_ = math.cos(math.pi / 6), math.sin(math.pi / 6)
+    turn = np.array([[c, -s_], [s_, c]])
+    grid = np.array([[z, r] for r in range(4) for z in range(4)], float)  # id = 4 r + z
+    cells = [[4 * r + z, 4 * r + z + 1, 4 * (r + 1) + z + 1, 4 * (r + 1) + z] for r in range(3) for z in range(3)]
+    quad = np.array([[1.5, 0.6], [1.5, -1.0], [2.5, -1.0], [2.5, 0.6]])  # straddles the face r = 0
+    pts = np.vstack([grid, quad]) @ turn.T
+    cells = np.array(cells + [[16, 17, 18, 19]])
+    outer = np.array([0, 1, 2, 3, 7, 11, 15, 14, 13, 12, 8, 4])
+    loops = [outer, np.array([16, 17, 18, 19])]
+    depth, count = penetration(pts, cells, loops)
+    # inside the block: the quad's corners 16 (1.5, 0.6) and 19 (2.5, 0.6), both 0.6 from r = 0;
+    # inside the quad: the block's boundary node 2 (2, 0), 0.6 from the quad's face r = 0.6
+    assert depth == pytest.approx(0.6, abs=1e-12)
+    assert count == 3
+    # the quad moved deep inside the block, all four corners in the middle cell (z, r 1..2),
+    # which has no boundary edge: the depth is then to the nearest of that cell's own edges,
+    # largest for the corner (1.5, 1.5) at 0.5 from all four
+    quad2 = np.array([[1.2, 1.5], [1.2, 1.2], [1.5, 1.2], [1.5, 1.5]]) @ turn.T
+    pts2 = np.vstack([grid @ turn.T, quad2])
+    depth, count = penetration(pts2, cells, loops)
+    assert depth == pytest.approx(0.5, abs=1e-12) and count == 4
+    # a corner just past the block's corner (3, 3) along the diagonal, inside a cell of the
+    # second body that reaches over it:
+    quad3 = np.array([[2.8, 2.8], [3.1, 2.8], [3.1, 3.1], [2.8, 3.1]]) @ turn.T
+    pts3 = np.vstack([grid @ turn.T, quad3])
+    depth, count = penetration(pts3, cells, loops)
+    # inside the quad: the block's corner node 15 (3, 3): nearest quad edges z = 3.1 and r = 3.1,
+    # 0.1 away; inside the block: the quad's corner (2.8, 2.8), 0.2 from the faces z = 3, r = 3
+    assert depth == pytest.approx(0.2, abs=1e-12) and count == 2
+
+
 def test_revolved_volume_of_a_rectangle_and_a_triangle():
     # rectangle z 0..2, r 1..3: π (3² - 1²) 2 = 16 π; triangle (0,0),(1,0),(0,1) revolved about
     # r = 0 is a cone of radius 1, height 1: π/3. Either orientation.
