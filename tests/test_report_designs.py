@@ -95,6 +95,9 @@ def test_the_fe_section_says_which_material_and_where_it_came_from(written):
     assert inputs["collar_height"]["origin"] == "lssa default (assumption)"
 
 
+# on the short design only: the code path is the same, and the wide one's FE (150 kPa, its folds
+# in contact) takes a minute to solve afresh
+@pytest.mark.parametrize("written", ["short"], indirect=True)
 def test_the_fe_cache_is_used_on_a_second_run_and_no_cache_solves_afresh(written):
     name, folder, files, out, output, args, cache = written
     assert list(cache.rglob("*.pickle"))
