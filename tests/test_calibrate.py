@@ -396,7 +396,39 @@ def test_warnings_are_exact_and_on_the_result():
     assert len(text) == 1 and text[0].startswith("not identifiable: the data do not change when moving ")
     assert text[0].endswith("*fold_length (relative units); fix one of them")
     assert fit.warnings == tuple(text)
-    assert caught[0].filename == __file__  # the warning points at the caller of calibrate
+    # the warning points at the caller of calibrate: this file, or under mutation testing
+    # mutmut's trampoline, which then calls calibrate's body
+    location, caller = _caller_of_calibrate(lambda: calibrate(PAPER, rest, ["cap_outer_radius", "fold_length"]))
+    assert location == caller
+    assert caught[0].filename == __file__ or caught[0].filename.endswith("trampoline.py")
+
+
+def _caller_of_calibrate(call):
+    """(the warning's location, the location of the frame that called calibrate's body).
+
+    What stacklevel=2 means, found independently: a profile hook records the frame above the
+    code object that runs calibrate's body (named calibrate, or x_calibrate__mutmut_* when
+    mutmut's trampoline stands between the test and the body; then the caller is the
+    trampoline, not this file).
+    """
+    import sys
+
+    callers = []
+
+    def hook(frame, event, arg):
+        if event == "call" and (frame.f_code.co_name == "calibrate" or frame.f_code.co_name.startswith("x_calibrate__mutmut")):
+            if frame.f_code.co_filename.endswith("calibrate.py"):
+                callers.append((frame.f_back.f_code.co_filename, frame.f_back.f_lineno))
+
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", CalibrationWarning)
+        sys.setprofile(hook)
+        try:
+            call()
+        finally:
+            sys.setprofile(None)
+    assert callers and caught
+    return (caught[0].filename, caught[0].lineno), callers[-1]
 
 
 def test_a_correlated_pair_after_the_first_parameter_is_flagged():
