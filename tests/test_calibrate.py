@@ -774,3 +774,46 @@ def test_area_diagnostic_error_names_the_file():
     with pytest.raises(InputError) as info:
         area_diagnostic(data, PAPER)
     assert str(info.value) == "s.csv: the area diagnostic needs a prescribed-extension test, not static_load"
+
+
+# -- what the solver is given: the units of the optimisation, its settings ---------------------------
+
+def _line_data():
+    y = np.linspace(0, 40, 9)
+    data = Experiment("stiffness", pd.DataFrame({"extension": y, "force": 2.5 * y + 1.0 + np.tile([0.1, -0.1], 5)[:9]}))
+    return data, PAPER.replace(stiffness=type(PAPER.stiffness)((0.0, 0.0, 2.0, 0.0)))  # k1 = 2, k0 = 0 to start
+
+
+def test_parameters_are_optimised_in_units_of_their_start_values():
+    # The module's notes: each parameter is optimised in units of its starting value (here k1 = 2
+    # N/mm); one that starts at 0 in units of the width of its bounds where that is finite (k0 in
+    # [-4, 4]: 8 N), else of 1. So the optimizer's own x is value / unit, and it starts at 1 (or 0).
+    data, start = _line_data()
+    for bounds, unit in [(None, [2.0, 1.0]), ({"k0": (-4.0, 4.0)}, [2.0, 8.0])]:
+        fit = calibrate(start, data, ["k1", "k0"], bounds=bounds)
+        np.testing.assert_allclose(fit.result.x * unit, [fit.values["k1"], fit.values["k0"]], rtol=1e-12)
+    # the fold angle starts at 25° = 0.436332 rad (below 1: the unit is the start, not 1, nor the
+    # 89° width of its default bounds)
+    data = synthetic(PAPER.replace(fold_angle=np.radians(26.0)), noise=0.0)[0]
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", CalibrationWarning)
+        fit = calibrate(PAPER, data, ["fold_angle"])
+    assert fit.values["fold_angle"] == pytest.approx(np.radians(26.0), rel=1e-9)  # noise-free: the truth
+    assert fit.result.x[0] == pytest.approx(26.0 / 25.0, rel=1e-9)
+
+
+def test_the_first_step_is_one_unit_of_the_scaled_parameter():
+    # k0 starts at 0 with no finite bound: its unit is 1 N and the solver's x_scale is 1, so scipy's
+    # trust region starts with radius 1 (trf: Delta = ||x0 / x_scale||, and 1 where that is 0).
+    # The data are FK = 2 y + 3 exactly, so the Gauss-Newton step is +3 N; the first step (two
+    # evaluations: the start and one trial) stops on the trust region's edge, k0 = 1 N (a 1-D step
+    # lands on the edge exactly), and the next one, in a region that then grows, reaches 3 N.
+    y = np.linspace(0, 40, 9)
+    data = Experiment("stiffness", pd.DataFrame({"extension": y, "force": 2.0 * y + 3.0}))
+    start = PAPER.replace(stiffness=type(PAPER.stiffness)((0.0, 0.0, 2.0, 0.0)))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", CalibrationWarning)
+        one = calibrate(start, data, ["k0"], max_nfev=2)
+    assert one.values["k0"] == pytest.approx(1.0, abs=1e-9) and one.status == 0 and one.result.nfev == 2
+    fit = calibrate(start, data, ["k0"])
+    assert fit.values["k0"] == pytest.approx(3.0, abs=1e-9) and fit.converged
