@@ -13,7 +13,8 @@ trust-region reflective). The names that can be freed (:func:`parameter_names`):
   test among the data is therefore modelled with the unscaled FK);
 - ``contact_extension`` [mm]: the static-load test's y_c (:mod:`lssa.model.static_load`).
 
-The parameters are optimised in units of their starting values, so that a cubic coefficient of
+The parameters are optimised in units of their starting values (one that starts at 0 in units of
+the width of its bounds, or of 1 where they are infinite), so that a cubic coefficient of
 4e-4 N/mm³ and a radius of 25 mm have steps of the same size; the Jacobian is analytic (the
 derivatives of Eqs 6-8 and 14 with the fold kinematics, :func:`_jacobian`). Standard errors come from the Jacobian at the optimum,
 ``cov = s² (JᵀJ)⁻¹`` with ``s²`` the residual variance on ``N - p`` degrees of freedom, and the
