@@ -817,6 +817,10 @@ def test_the_first_step_is_one_unit_of_the_scaled_parameter():
     assert one.values["k0"] == pytest.approx(1.0, abs=1e-9) and one.status == 0 and one.result.nfev == 2
     fit = calibrate(start, data, ["k0"])
     assert fit.values["k0"] == pytest.approx(3.0, abs=1e-9) and fit.converged
+    # the model is linear in k0, so that second (Gauss-Newton) step is exact; at the optimum the
+    # gradient is zero to rounding, and the gradient tolerance is what stops the solver there:
+    # status 1, after 3 evaluations (the start and two steps)
+    assert fit.status == 1 and fit.result.nfev == 3 and fit.message == "`gtol` termination condition is satisfied."
 
 
 def test_a_noise_free_fit_from_far_away_reaches_the_truth():
