@@ -105,3 +105,14 @@ def test_cli_refuses_an_unidentifiable_design_file_unless_accepted(tmp_path):
     accepted = CliRunner().invoke(cli, args + ["--accept-unconverged"])
     assert accepted.exit_code == 0, accepted.output
     assert tomllib.loads(out.read_text())["metadata"]["calibration_status"] == "NOT IDENTIFIABLE"
+
+
+def test_the_not_converged_warning_reads_exactly():
+    # max_nfev=1: least_squares evaluates the start only and stops (status 0) with its message
+    data = prescribed(PAPER.replace(fold_length=8.5, inner_wall_radius=19.0))
+    with pytest.warns(CalibrationWarning) as caught:
+        fit = calibrate(PAPER, data, ["fold_length", "inner_wall_radius"], max_nfev=1)
+    assert fit.result.nfev == 1 and fit.values == {"fold_length": PAPER.geometry.fold_length, "inner_wall_radius": PAPER.geometry.inner_wall_radius}
+    assert str(caught[0].message) == ("NOT CONVERGED after 1 evaluations: The maximum number of function evaluations is "
+                                      "exceeded.; the values are the last point reached, not a result")
+    assert fit.message == "The maximum number of function evaluations is exceeded."
