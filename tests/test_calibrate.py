@@ -835,3 +835,25 @@ def test_a_noise_free_fit_from_far_away_reaches_the_truth():
     assert fit.converged and fit.rmse == pytest.approx(0.0, abs=1e-9)
     assert fit.values["fold_length"] == pytest.approx(8.6, abs=1e-9)
     assert fit.values["cap_outer_radius"] == pytest.approx(25.0, abs=1e-9)
+
+
+def test_units_of_higher_coefficients_and_sources_without_a_name():
+    # FK = 0.01 y² + 2.5 y + 1 exactly (no source named): k2, k1, k0 recovered (a linear
+    # problem), in N/mm^2, N/mm, N; the calibrated polynomial says where it started from
+    y = np.linspace(0, 40, 9)
+    data = Experiment("stiffness", pd.DataFrame({"extension": y, "force": 0.01 * y**2 + 2.5 * y + 1.0}))
+    start = PAPER.replace(stiffness=type(PAPER.stiffness)((0.0, 0.0, 2.0, 0.5)))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", CalibrationWarning)
+        fit = calibrate(start, data, ["k2", "k1", "k0"])
+    assert fit.to_frame()["unit"].tolist() == ["N/mm^2", "N/mm", "N"]
+    np.testing.assert_allclose([fit.values[n] for n in ("k2", "k1", "k0")], [0.01, 2.5, 1.0], rtol=1e-9)
+    assert fit.actuator.stiffness.source == "calibrated, starting from the design"
+    cubic = calibrate(start, data, ["k3", "k0"]).to_frame()
+    assert cubic["unit"].tolist() == ["N/mm^3", "N"]
+    # a stiffness scale on a polynomial without a source: "s x (FK)". A prescribed-extension test
+    # at P = 0 measures P A - s FK = -s FK; these forces are -0.5 FK (FK = 2 y + 0.5): s = 0.5
+    data = Experiment("prescribed_extension", pd.DataFrame({"extension": y, "pressure": 0.0, "force": -0.5 * (2.0 * y + 0.5)}))
+    scaled = calibrate(start, data, ["stiffness_scale"])
+    assert scaled.values["stiffness_scale"] == pytest.approx(0.5, rel=1e-12)
+    assert scaled.actuator.stiffness.source == "0.5 x (FK) (calibrated)"
