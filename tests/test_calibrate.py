@@ -395,6 +395,11 @@ def test_warnings_are_exact_and_on_the_result():
     # the two columns are proportional (both ∝ P): one singular value is zero
     assert len(text) == 1 and text[0].startswith("not identifiable: the data do not change when moving ")
     assert text[0].endswith("*fold_length (relative units); fix one of them")
+    # by hand: in units of the start values the columns are P 2π R1o · R1o and
+    # P 2π (R2i - R3i) cos θ0 · S, in the ratio 25.35² : 5.35 cos 25° 4.33 = 1 : 0.0327, so the
+    # null direction is (0.0327, -0.9995) up to its sign: R1o's part is below 0.1 and left out
+    moving = "not identifiable: the data do not change when moving {}*fold_length (relative units); fix one of them"
+    assert text[0] in (moving.format("1"), moving.format("-1"))
     assert fit.warnings == tuple(text)
     # the warning points at the caller of calibrate: this file, or under mutation testing
     # mutmut's trampoline, which then calls calibrate's body
