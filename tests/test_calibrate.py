@@ -862,3 +862,26 @@ def test_units_of_higher_coefficients_and_sources_without_a_name():
     scaled = calibrate(start, data, ["stiffness_scale"])
     assert scaled.values["stiffness_scale"] == pytest.approx(0.5, rel=1e-12)
     assert scaled.actuator.stiffness.source == "0.5 x (FK) (calibrated)"
+
+
+@pytest.mark.parametrize("name, truth, bounds", [
+    ("k1", 2.5, (1.0, 2.5 * (1 + 5e-6))),    # 5e-6 relative below the upper bound (start 2)
+    ("k1", 2.5, (2.5 * (1 - 5e-6), 10.0)),   # ... above the lower bound (start 2.5025: 2 is outside)
+    ("k0", 5e-8, (0.0, 10.0)),               # 5e-8 N above a lower bound at 0
+    ("k0", -5e-8, (-10.0, 0.0)),             # 5e-8 N below an upper bound at 0
+])
+def test_a_value_just_inside_its_bound_is_not_on_it(name, truth, bounds):
+    # "on its bound" means within 1e-6 relative (1e-9 absolute) of it in the optimised units
+    # (k1: units of its start, 2 N/mm; k0, starting at 0: the width of its bounds, 10 N).
+    # Noise-free data FK = k1 y + k0 put the optimum 5e-6 relative (k1) or 5e-10 units (k0) inside
+    # the bound: not on it, so no warning (numpy's default isclose, 1e-5 and 1e-8, would say it is).
+    y = np.linspace(0, 40, 9)
+    k1, k0 = (truth, 0.0) if name == "k1" else (2.0, truth)
+    data = Experiment("stiffness", pd.DataFrame({"extension": y, "force": k1 * y + k0}))
+    first = 2.0 if bounds[0] <= 2.0 <= bounds[1] else 2.5 * (1 + 1e-3)
+    start = PAPER.replace(stiffness=type(PAPER.stiffness)((0.0, 0.0, first if name == "k1" else 2.0, 0.0)))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", CalibrationWarning)
+        fit = calibrate(start, data, [name], bounds={name: bounds})
+    assert fit.values[name] == pytest.approx(truth, rel=1e-7, abs=1e-12)
+    assert fit.warnings == ()
