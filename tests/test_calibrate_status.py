@@ -116,3 +116,29 @@ def test_the_not_converged_warning_reads_exactly():
     assert str(caught[0].message) == ("NOT CONVERGED after 1 evaluations: The maximum number of function evaluations is "
                                       "exceeded.; the values are the last point reached, not a result")
     assert fit.message == "The maximum number of function evaluations is exceeded."
+
+
+def test_rejected_trial_steps_are_counted_in_a_warning(monkeypatch):
+    # fold_angle free: the stroke n S (1 - sin θ0) must hold the 30 mm measured, which needs
+    # sin θ0 <= 1 - 30 / (16 · 4.33) (θ0 <= 34.5°), an edge the default bounds (0, 89°) do not
+    # know. The truth, 34°, lies next to it; the steps that cross it are rejected and counted,
+    # here independently, by the InputErrors the prediction raises.
+    import lssa.identify.compare as compare_module
+
+    refused = []
+    original = compare_module.predict
+
+    def counting(*args, **kwargs):
+        try:
+            return original(*args, **kwargs)
+        except InputError:
+            refused.append(1)
+            raise
+
+    monkeypatch.setattr(compare_module, "predict", counting)
+    with pytest.warns(CalibrationWarning) as caught:
+        fit = calibrate(PAPER, prescribed(PAPER.replace(fold_angle=np.radians(34.0))), ["fold_angle"])
+    assert refused and fit.converged and fit.values["fold_angle"] == pytest.approx(np.radians(34.0), rel=1e-9)
+    assert [str(w.message) for w in caught] == [
+        f"{len(refused)} trial step(s) reached designs the geometry does not allow and were rejected; "
+        "the optimum may lie on that edge (check the geometry's order of radii and the stroke)"]
