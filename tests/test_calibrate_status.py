@@ -142,3 +142,25 @@ def test_rejected_trial_steps_are_counted_in_a_warning(monkeypatch):
     assert [str(w.message) for w in caught] == [
         f"{len(refused)} trial step(s) reached designs the geometry does not allow and were rejected; "
         "the optimum may lie on that edge (check the geometry's order of radii and the stroke)"]
+
+
+def test_a_fit_neither_converged_nor_identifiable_says_both():
+    # the rank-1 data of above, stopped after the start (max_nfev=1)
+    data = Experiment("prescribed_extension", pd.DataFrame({"extension": [0.0, 0.0], "pressure": [0.1, 0.1],
+                                                            "force": [90.0, 90.2]}))
+    fit = quiet(PAPER, data, ["cap_outer_radius", "outer_wall_radius"], max_nfev=1)
+    assert not fit.converged and not fit.identifiable
+    assert fit.message == "The maximum number of function evaluations is exceeded.; not identifiable from these data"
+    with pytest.raises(InputError) as info:
+        fit.design_toml()
+    assert str(info.value) == (
+        "calibrate: the calibration did not converge (The maximum number of function evaluations is exceeded.; not "
+        "identifiable from these data) and is not identifiable from these data; no design file written "
+        "(accept_unconverged=True, or --accept-unconverged, writes it marked as such)")
+    text = fit.design_toml(accept_unconverged=True)
+    metadata = tomllib.loads(text)["metadata"]
+    assert metadata["calibration_status"] == "NOT CONVERGED and NOT IDENTIFIABLE"
+    assert metadata["calibration"].startswith("lssa calibrate: free cap_outer_radius, outer_wall_radius; RMSE ")
+    assert metadata["calibration"].endswith("; NOT CONVERGED and NOT IDENTIFIABLE: " + fit.message)
+    # beside each identified value: the verdict before its usual comment
+    assert text.count("# NOT CONVERGED and NOT IDENTIFIABLE: calibrated, ± n/a (1 s.e.), RMSE ") == 2
