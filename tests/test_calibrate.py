@@ -885,3 +885,39 @@ def test_a_value_just_inside_its_bound_is_not_on_it(name, truth, bounds):
         fit = calibrate(start, data, [name], bounds={name: bounds})
     assert fit.values[name] == pytest.approx(truth, rel=1e-7, abs=1e-12)
     assert fit.warnings == ()
+
+
+def test_standard_errors_with_a_given_contact_extension_follow_from_a_finite_difference_jacobian():
+    # cov = s² (JᵀJ)⁻¹ (the module's notes), with J here by central differences of the public
+    # prediction (relative step 1e-6: J to ~1e-8, the standard errors to 1e-5) at the optimum, and
+    # y_c = 4 mm as given (not free): the static-load rows are taken at y_c = 4 mm. At the optimum
+    # the gradient Jᵀr of the cost is zero (to 1e-6 of |J||r|, the difference's accuracy).
+    from lssa.identify.compare import predict
+    from lssa.model.stiffness import StiffnessPolynomial
+
+    rng = np.random.default_rng(3)
+    tests = list(_truth_and_data(rng, noise=0.2))
+    start = PAPER.replace(cap_outer_radius=25.2)
+    free = ["fold_length", "stiffness_scale"]
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", CalibrationWarning)
+        fit = calibrate(start, tests, free, contact_extension=4.0)
+    measured = np.concatenate([e.data["force"].to_numpy() for e in tests])
+
+    def residual(s_fold, scale):
+        a = start.replace(fold_length=s_fold, stiffness=StiffnessPolynomial(tuple(scale * c for c in PAPER.stiffness.coefficients)))
+        return np.concatenate([predict(e, a, contact_extension=4.0) for e in tests]) - measured
+
+    x = np.array([fit.values[n] for n in free])
+    r = residual(*x)
+    columns = []
+    for j in range(2):
+        h = np.zeros(2)
+        h[j] = 1e-6 * x[j]
+        columns.append((residual(*(x + h)) - residual(*(x - h))) / (2 * h[j]))
+    J = np.column_stack(columns)
+    assert np.abs(J.T @ r).max() < 1e-6 * np.linalg.norm(J, axis=0).max() * np.linalg.norm(r)
+    s2 = r @ r / (r.size - 2)
+    se = np.sqrt(np.diag(s2 * np.linalg.inv(J.T @ J)))
+    np.testing.assert_allclose([fit.standard_errors[n] for n in free], se, rtol=1e-5)
+    assert fit.rmse == pytest.approx(np.sqrt(np.mean(r**2)), rel=1e-9) and fit.dof == r.size - 2
