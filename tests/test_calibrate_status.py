@@ -164,3 +164,13 @@ def test_a_fit_neither_converged_nor_identifiable_says_both():
     assert metadata["calibration"].endswith("; NOT CONVERGED and NOT IDENTIFIABLE: " + fit.message)
     # beside each identified value: the verdict before its usual comment
     assert text.count("# NOT CONVERGED and NOT IDENTIFIABLE: calibrated, ± n/a (1 s.e.), RMSE ") == 2
+
+
+def test_a_start_on_a_bound_is_inside_them():
+    # the bounds are closed: S = 4.33 mm starting on the upper bound given, or on the lower one
+    data = prescribed(PAPER.replace(fold_length=4.0))
+    s = PAPER.geometry.fold_length
+    fit = quiet(PAPER, data, ["fold_length"], bounds={"fold_length": (3.5, s)})
+    assert fit.initial_values == {"fold_length": s} and fit.values["fold_length"] == pytest.approx(4.0, rel=1e-9)
+    fit = quiet(PAPER, data, ["fold_length"], bounds={"fold_length": (s, 6.0)})
+    assert fit.values["fold_length"] == pytest.approx(s, rel=1e-9)  # held on its bound, the truth is below
