@@ -921,3 +921,17 @@ def test_standard_errors_with_a_given_contact_extension_follow_from_a_finite_dif
     se = np.sqrt(np.diag(s2 * np.linalg.inv(J.T @ J)))
     np.testing.assert_allclose([fit.standard_errors[n] for n in free], se, rtol=1e-5)
     assert fit.rmse == pytest.approx(np.sqrt(np.mean(r**2)), rel=1e-9) and fit.dof == r.size - 2
+
+
+def test_fold_length_bound_from_a_small_reach_and_without_extension_data():
+    # measured up to 0.5 mm only: S >= 0.5 / (16 (1 - sin 25°)) = 0.5 / 9.238107 = 0.0541236 mm
+    data = Experiment("prescribed_extension", pd.DataFrame({"extension": [0.0, 0.5], "pressure": [0.1, 0.2], "force": [89.0, 179.0]}))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", CalibrationWarning)
+        fit = calibrate(PAPER, data, ["fold_length"])
+        assert fit.lower["fold_length"] == pytest.approx(0.5 / (16 * (1 - np.sin(np.radians(25)))) * (1 + 1e-9), rel=1e-12)
+        assert fit.lower["fold_length"] == pytest.approx(0.0541236, abs=1e-7)
+        # a static-load test has no extension column: only positivity
+        static = synthetic(PAPER, noise=0.5)[1]
+        fit = calibrate(PAPER, static, ["fold_length"])
+    assert fit.lower["fold_length"] == 1e-6 and fit.upper["fold_length"] == pytest.approx(4 * 4.33, rel=1e-12)
