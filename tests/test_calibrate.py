@@ -521,6 +521,19 @@ def test_the_before_bars_use_the_initial_contact_extension():
     before = [bar.get_height() for bar in ax.containers[0]]
     np.testing.assert_allclose(before, compare(static, PAPER, contact_extension=3.0).residuals, rtol=1e-12)
     plt.close(ax.figure)
+    # y_c given, not free: the design before calibration is compared at that y_c too (it was
+    # compared at 0 mm, while the bars after used the y_c given)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", CalibrationWarning)
+        fit = calibrate(PAPER, [static], ["stiffness_scale"], contact_extension=4.0)
+    ax = fit.plot()
+    before, after = ([bar.get_height() for bar in c] for c in ax.containers)
+    np.testing.assert_allclose(before, compare(static, PAPER, contact_extension=4.0).residuals, rtol=1e-12)
+    assert not np.allclose(before, compare(static, PAPER, contact_extension=0.0).residuals)
+    np.testing.assert_allclose(after, fit.comparisons()[0].residuals, rtol=1e-12)
+    assert fit.comparisons()[0].model == "calibrated"
+    assert [bar.get_width() for bar in ax.containers[1]] == pytest.approx([0.4] * len(after))
+    plt.close(ax.figure)
 
 
 # -- the area diagnostic, by hand ------------------------------------------------------------------
@@ -935,3 +948,17 @@ def test_fold_length_bound_from_a_small_reach_and_without_extension_data():
         static = synthetic(PAPER, noise=0.5)[1]
         fit = calibrate(PAPER, static, ["fold_length"])
     assert fit.lower["fold_length"] == 1e-6 and fit.upper["fold_length"] == pytest.approx(4 * 4.33, rel=1e-12)
+
+
+def test_fewer_points_than_parameters_name_the_direction_the_data_do_not_see():
+    # one point at rest for R1o and S: in units of the start values its row of the Jacobian is
+    # P 2π (R1o², (R2i - R3i) cos θ0 S) ∝ (1, 0.0327) (test_warnings_are_exact_and_on_the_result),
+    # so the direction that does not change it is (0.0327, -0.9995): S, not R1o (the row itself).
+    # Before the fix the message named the row's own direction, 1*cap_outer_radius.
+    data = Experiment("prescribed_extension", pd.DataFrame({"extension": [0.0], "pressure": [0.1], "force": [89.0]}))
+    with pytest.warns(CalibrationWarning) as caught:
+        fit = calibrate(PAPER, data, ["cap_outer_radius", "fold_length"])
+    moving = "not identifiable: the data do not change when moving {}*fold_length (relative units); fix one of them"
+    assert [str(w.message) for w in caught][0] == "1 data points for 2 free parameters: no degrees of freedom left, no standard errors"
+    assert [str(w.message) for w in caught][1] in (moving.format("1"), moving.format("-1"))
+    assert fit.identifiable is False and fit.dof == -1

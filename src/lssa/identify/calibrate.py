@@ -276,8 +276,8 @@ class Calibration:
             import matplotlib.pyplot as plt
 
             _, ax = plt.subplots(figsize=(6, 4))
-        before = np.concatenate([compare(e, self.initial, contact_extension=self.initial_values.get("contact_extension", 0.0)).residuals
-                                 for e in self.experiments])
+        y_c = self.initial_values.get("contact_extension", self.contact_extension)  # the start, or as given
+        before = np.concatenate([compare(e, self.initial, contact_extension=y_c).residuals for e in self.experiments])
         after = np.concatenate([c.residuals for c in self.comparisons()])
         index = np.arange(before.size)
         ax.bar(index - 0.2, before, 0.4, label="initial design")
@@ -570,7 +570,8 @@ def calibrate(
                         "the optimum may lie on that edge (check the geometry's order of radii and the stroke)")
 
     jac = np.asarray(result.jac) * 1.0
-    _, singular, vt = np.linalg.svd(jac, full_matrices=False)
+    # full_matrices: with fewer points than parameters, vt's last row must still span the null space
+    _, singular, vt = np.linalg.svd(jac, full_matrices=True)
     cov_u = np.full((p, p), np.nan)
     identifiable = dof > 0
     if dof <= 0:
