@@ -962,3 +962,81 @@ def test_fewer_points_than_parameters_name_the_direction_the_data_do_not_see():
     assert [str(w.message) for w in caught][0] == "1 data points for 2 free parameters: no degrees of freedom left, no standard errors"
     assert [str(w.message) for w in caught][1] in (moving.format("1"), moving.format("-1"))
     assert fit.identifiable is False and fit.dof == -1
+
+
+def test_a_free_contact_extension_is_the_one_reported_and_compared():
+    # y_c free: the result's contact_extension is the identified value, the comparisons use it
+    # (their pooled RMS is the fit's), and its standard error follows s² (JᵀJ)⁻¹ with J by central
+    # differences of the public prediction (relative step 1e-6; no static point within 1e-5 N of
+    # the cell's onset, where the prediction jumps)
+    from lssa.identify.compare import predict
+    from lssa.model.stiffness import StiffnessPolynomial
+
+    rng = np.random.default_rng(8)
+    tests = list(_truth_and_data(rng, noise=0.3))
+    start = PAPER.replace(cap_outer_radius=25.2)
+    free = ["fold_length", "stiffness_scale", "contact_extension"]
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", CalibrationWarning)
+        fit = calibrate(start, tests, free, initial={"contact_extension": 3.0})
+    assert fit.contact_extension == fit.values["contact_extension"] and fit.contact_extension != 3.0
+    pooled = np.concatenate([c.residuals for c in fit.comparisons()])
+    assert np.sqrt(np.mean(pooled**2)) == pytest.approx(fit.rmse, rel=1e-12)
+    measured = np.concatenate([e.data["force"].to_numpy() for e in tests])
+
+    def residual(x):
+        a = start.replace(fold_length=x[0], stiffness=StiffnessPolynomial(tuple(x[1] * c for c in PAPER.stiffness.coefficients)))
+        return np.concatenate([predict(e, a, contact_extension=x[2]) for e in tests]) - measured
+
+    x = np.array([fit.values[n] for n in free])
+    r = residual(x)
+    J = np.column_stack([(residual(x + h) - residual(x - h)) / (2 * h.sum()) for h in np.diag(1e-6 * x)])
+    se = np.sqrt(np.diag(r @ r / (r.size - 3) * np.linalg.inv(J.T @ J)))
+    np.testing.assert_allclose([fit.standard_errors[n] for n in free], se, rtol=1e-5)
+
+
+def test_data_matched_by_the_start_leave_it_alone():
+    # FK = 2 y exactly, the start's: the residual is zero, so is the gradient, and the solver stops
+    # at the start (status 1): the polynomial keeps its source, the start value of the scale is 1,
+    # nothing warns (not even numpy: the correlation of zero standard errors is 0/0, NaN), and a
+    # value of exactly 0 ± 0 is not "a standard error above the value"
+    y = np.linspace(0, 40, 9)
+    data = Experiment("stiffness", pd.DataFrame({"extension": y, "force": 2.0 * y}))
+    start = PAPER.replace(stiffness=type(PAPER.stiffness)((0.0, 0.0, 2.0, 0.0), source="a line"))
+    pressure = Experiment("prescribed_extension", pd.DataFrame({"extension": y, "pressure": 0.0, "force": -2.0 * y}))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        fit = calibrate(start, data, ["k1", "k0"])
+        scaled = calibrate(start, pressure, ["stiffness_scale"])
+    assert fit.values == {"k1": 2.0, "k0": 0.0} and fit.status == 1 and fit.warnings == ()
+    assert fit.actuator.stiffness.source == "a line" and scaled.actuator.stiffness.source == "a line"
+    assert scaled.initial_values == {"stiffness_scale": 1.0} and scaled.values == {"stiffness_scale": 1.0}
+    assert fit.standard_errors == {"k1": 0.0, "k0": 0.0} and np.isnan(fit.correlation).all()
+
+
+def test_degrees_of_freedom_and_closed_form_standard_errors():
+    # one point, one parameter: no degrees of freedom, not identifiable
+    one = Experiment("stiffness", pd.DataFrame({"extension": [10.0], "force": [23.0]}))
+    start = PAPER.replace(stiffness=type(PAPER.stiffness)((0.0, 0.0, 2.0, 0.0)))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", CalibrationWarning)
+        fit = calibrate(start, one, ["k0"])
+    assert fit.dof == 0 and fit.identifiable is False and np.isnan(fit.standard_errors["k0"])
+    # two points (1 dof): k0 = mean(F - 2y) = 3.1, s² = Σr² / 1 = 2 · 0.1² , se = s / √2 = 0.1
+    two = Experiment("stiffness", pd.DataFrame({"extension": [10.0, 20.0], "force": [23.0, 43.2]}))
+    fit = calibrate(start, two, ["k0"])
+    assert fit.dof == 1 and fit.identifiable
+    assert fit.values["k0"] == pytest.approx(3.1, rel=1e-12) and fit.standard_errors["k0"] == pytest.approx(0.1, rel=1e-9)
+    # a straight line through a prescribed-extension test at P = 0 (force = -FK), the stiffness
+    # scale not free: se(k1) = s / √Sxx, se(k0) = s √(1/n + ȳ²/Sxx) (least squares by hand)
+    y = np.linspace(0, 40, 9)
+    noise = np.array([0.3, -0.2, 0.1, 0.0, -0.4, 0.2, 0.1, -0.3, 0.2])
+    force = -(2.5 * y + 1.0) + noise
+    data = Experiment("prescribed_extension", pd.DataFrame({"extension": y, "pressure": 0.0, "force": force}))
+    fit = calibrate(start, data, ["k1", "k0"])
+    slope, intercept = np.polyfit(y, -force, 1)
+    s = np.sqrt(np.sum((-force - slope * y - intercept) ** 2) / 7)
+    sxx = np.sum((y - y.mean()) ** 2)
+    assert fit.values["k1"] == pytest.approx(slope, rel=1e-9) and fit.values["k0"] == pytest.approx(intercept, rel=1e-9)
+    assert fit.standard_errors["k1"] == pytest.approx(s / np.sqrt(sxx), rel=1e-9)
+    assert fit.standard_errors["k0"] == pytest.approx(s * np.sqrt(1 / 9 + y.mean() ** 2 / sxx), rel=1e-9)
