@@ -1040,3 +1040,65 @@ def test_degrees_of_freedom_and_closed_form_standard_errors():
     assert fit.values["k1"] == pytest.approx(slope, rel=1e-9) and fit.values["k0"] == pytest.approx(intercept, rel=1e-9)
     assert fit.standard_errors["k1"] == pytest.approx(s / np.sqrt(sxx), rel=1e-9)
     assert fit.standard_errors["k0"] == pytest.approx(s * np.sqrt(1 / 9 + y.mean() ** 2 / sxx), rel=1e-9)
+
+
+def test_the_unidentified_direction_among_three_and_with_two_parts():
+    # rest data and three parameters: s (column -FK(0) = 0.2246 N on every row) is seen, R1o and S
+    # trade off as in test_warnings_are_exact_and_on_the_result: the null direction is
+    # (0, 0.0327, -0.9995) up to its sign, the last of the three right singular vectors
+    rest = Experiment("prescribed_extension", pd.DataFrame({"extension": 0.0, "pressure": [0.05, 0.1, 0.15, 0.2],
+                                                            "force": [45.0, 89.0, 135.0, 179.0]}))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", CalibrationWarning)
+        fit = calibrate(PAPER, rest, ["stiffness_scale", "cap_outer_radius", "fold_length"])
+    moving = "not identifiable: the data do not change when moving {} (relative units); fix one of them"
+    assert [w for w in fit.warnings if w.startswith("not identifiable")] in ([moving.format("1*fold_length")], [moving.format("-1*fold_length")])
+    # R2i and R3i enter only as R2i - R3i: in units of their starts (25.35, 20 mm) the columns are
+    # 25.35 c and -20 c, so the data do not change along (20, 25.35) / 32.29 = (0.62, 0.79),
+    # written largest part first
+    data = synthetic(PAPER.replace(outer_wall_radius=25.0), noise=0.0)[0]
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", CalibrationWarning)
+        fit = calibrate(PAPER, data, ["outer_wall_radius", "inner_wall_radius"])
+    assert fit.identifiable is False
+    assert [w for w in fit.warnings if w.startswith("not identifiable")] in (
+        [moving.format("0.79*inner_wall_radius + 0.62*outer_wall_radius")], [moving.format("-0.79*inner_wall_radius + -0.62*outer_wall_radius")])
+
+
+def test_a_parameter_the_data_do_not_depend_on_is_not_identifiable():
+    # y_c free with no static-load test: its column is zero, and so is the one singular value
+    data = synthetic(PAPER, noise=0.5)[0]
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", CalibrationWarning)
+        fit = calibrate(PAPER, data, ["contact_extension"])
+    assert fit.identifiable is False and np.isnan(fit.standard_errors["contact_extension"])
+    assert fit.warnings[0] in ("not identifiable: the data do not change when moving 1*contact_extension (relative units); fix one of them",
+                               "not identifiable: the data do not change when moving -1*contact_extension (relative units); fix one of them")
+
+
+def test_nearly_proportional_columns_are_not_identifiable():
+    # a line through three extensions 1e-6 mm apart: in units of the starts (k1: 2 N/mm, k0: the
+    # 1 N of unbounded) the columns are 2 y and 1; their smallest singular value over the largest
+    # (of the hand-built matrix) is ~1e-9, under the 1e-8 limit, although the largest is ~35
+    y = 10.0 + np.array([0.0, 1e-6, 2e-6])
+    by_hand = np.linalg.svd(np.column_stack([2 * y, np.ones(3)]), compute_uv=False)
+    assert by_hand[-1] / by_hand[0] < 1e-8 and by_hand[0] > 30
+    data = Experiment("stiffness", pd.DataFrame({"extension": y, "force": 2.5 * y + 1.0 + np.array([0.1, -0.1, 0.1])}))
+    start = PAPER.replace(stiffness=type(PAPER.stiffness)((0.0, 0.0, 2.0, 0.0)))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", CalibrationWarning)
+        fit = calibrate(start, data, ["k1", "k0"])
+    assert fit.identifiable is False
+
+
+def test_within_one_standard_error_of_the_upper_bound_and_bounds_of_names_not_free():
+    data = synthetic(PAPER.replace(fold_length=8.6), noise=3.0)[0]
+    free = calibrate(PAPER, data, ["fold_length"])
+    se, value = free.standard_errors["fold_length"], free.values["fold_length"]
+    with pytest.warns(CalibrationWarning) as caught:
+        calibrate(PAPER, data, ["fold_length"], bounds={"fold_length": (value - 10 * se, value + 0.5 * se)}, initial={"fold_length": value})
+    assert [str(w.message) for w in caught] == [
+        f"fold_length = {value:.4g} mm is within one standard error ({se:.3g}) of its bound: the symmetric interval is not meaningful there"]
+    with pytest.raises(InputError) as info:
+        calibrate(PAPER, data, ["fold_length", "stiffness_scale"], bounds={"k1": (0.0, 1.0)})
+    assert str(info.value) == "bounds given for 'k1', which is not free (free: fold_length, stiffness_scale)"
