@@ -305,7 +305,7 @@ def test_default_bounds_keep_the_geometry_valid():
     assert fit.lower["fold_length"] == pytest.approx(30 / (16 * (1 - np.sin(np.radians(25)))) * (1 + 1e-9), rel=1e-12)
     assert fit.lower["fold_length"] == pytest.approx(3.247418, abs=1e-6)
     assert fit.upper["fold_length"] == pytest.approx(4 * 4.33, rel=1e-12)
-    assert fit.lower["inner_wall_radius"] == 0.0 or fit.lower["inner_wall_radius"] == pytest.approx(1e-6)
+    assert fit.lower["inner_wall_radius"] == 1e-6  # positive; only R1i may be 0 (a solid cap)
     assert fit.upper["inner_wall_radius"] == pytest.approx(25.35 * (1 - 1e-6), rel=1e-12)
     assert (fit.lower["stiffness_scale"], fit.upper["stiffness_scale"]) == (0.0, float("inf"))
     assert fit.lower["contact_extension"] == 0.0 and fit.upper["contact_extension"] == pytest.approx(PAPER.geometry.stroke)
@@ -317,6 +317,12 @@ def test_default_bounds_keep_the_geometry_valid():
     assert both.lower["fold_length"] == 1e-6  # with the angle free, the stroke is not fixed by S alone
     assert both.lower["cap_inner_radius"] == 0.0 and both.upper["cap_inner_radius"] == pytest.approx(25.35 * (1 - 1e-6))
     assert both.lower["outer_wall_radius"] == pytest.approx(20.0 * (1 + 1e-6))
+    # R1o with R1i free too: no partner to stay above, only positivity
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", CalibrationWarning)
+        pair = calibrate(PAPER, data, ["cap_outer_radius", "cap_inner_radius"])
+    assert pair.lower == {"cap_outer_radius": 1e-6, "cap_inner_radius": 0.0}
+    assert pair.upper == {"cap_outer_radius": pytest.approx(4 * 25.35), "cap_inner_radius": pytest.approx(4 * 20.0)}
 
 
 def test_contact_extension_given_not_free():

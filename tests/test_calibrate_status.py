@@ -174,3 +174,15 @@ def test_a_start_on_a_bound_is_inside_them():
     assert fit.initial_values == {"fold_length": s} and fit.values["fold_length"] == pytest.approx(4.0, rel=1e-9)
     fit = quiet(PAPER, data, ["fold_length"], bounds={"fold_length": (s, 6.0)})
     assert fit.values["fold_length"] == pytest.approx(s, rel=1e-9)  # held on its bound, the truth is below
+
+
+def test_an_unconverged_stiffness_and_contact_fit_marks_the_stiffness_comment_only():
+    # k1 and y_c free, stopped after the start: the stiffness coefficients' comment carries the
+    # verdict; y_c has no comment of its own and adds none to the stiffness
+    static = Experiment("static_load", pd.DataFrame({"pressure": [0.08, 0.12, 0.16, 0.2], "load": 9.8, "force": [1.0, 5.0, 9.0, 14.0]}))
+    fit = quiet(PAPER, [prescribed(PAPER), static], ["k1", "contact_extension"], max_nfev=1)
+    text = fit.design_toml(accept_unconverged=True)
+    se = fit.standard_errors["k1"]
+    comment = [line for line in text.splitlines() if "calibrated:" in line]
+    assert len(comment) == 1 and comment[0].endswith(f"# NOT CONVERGED: calibrated: k1 ± {se:.3g} N/mm;")
+    assert sum("# NOT CONVERGED" in line for line in text.splitlines()) == 1
