@@ -157,7 +157,16 @@ def test_analytic_jacobian_matches_finite_differences():
         return np.concatenate([predict(e, _for_test(changed, paper, v, e.kind), contact_extension=y_c) for e in tests])
 
     changed, y_c = _apply(paper, values)
+    # and a static point where the cell reads only 0.5 N (between 0 and 1 N: it reads, so its row
+    # is not zero), its pressure found by bisection on the public static-load force
+    lo, hi = 0.042, 0.1
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (lo, mid) if static_load_force(mid, 34.3, changed, contact_extension=y_c) > 0.5 else (mid, hi)
+    assert 0.0 < static_load_force(hi, 34.3, changed, contact_extension=y_c) < 0.51
+    tests.append(Experiment("static_load", pd.DataFrame({"pressure": [hi], "load": [34.3], "force": 0.0})))
     analytic = _jacobian(changed, paper, names, values, tests, y_c)
+    assert np.abs(analytic[-1]).max() > 1.0  # that row is not zero
     for j, name in enumerate(names):
         h = 1e-6 * max(abs(values[name]), 1e-3)
         numeric = (model(values | {name: values[name] + h}) - model(values | {name: values[name] - h})) / (2 * h)

@@ -118,7 +118,8 @@ def test_the_not_converged_warning_reads_exactly():
     assert fit.message == "The maximum number of function evaluations is exceeded."
 
 
-def test_rejected_trial_steps_are_counted_in_a_warning(monkeypatch):
+@pytest.mark.parametrize("degrees", [34.0, 34.45])  # next to the edge (34.5°): one rejected step, or two
+def test_rejected_trial_steps_are_counted_in_a_warning(monkeypatch, degrees):
     # fold_angle free: the stroke n S (1 - sin θ0) must hold the 30 mm measured, which needs
     # sin θ0 <= 1 - 30 / (16 · 4.33) (θ0 <= 34.5°), an edge the default bounds (0, 89°) do not
     # know. The truth, 34°, lies next to it; the steps that cross it are rejected and counted,
@@ -137,8 +138,8 @@ def test_rejected_trial_steps_are_counted_in_a_warning(monkeypatch):
 
     monkeypatch.setattr(compare_module, "predict", counting)
     with pytest.warns(CalibrationWarning) as caught:
-        fit = calibrate(PAPER, prescribed(PAPER.replace(fold_angle=np.radians(34.0))), ["fold_angle"])
-    assert refused and fit.converged and fit.values["fold_angle"] == pytest.approx(np.radians(34.0), rel=1e-9)
+        fit = calibrate(PAPER, prescribed(PAPER.replace(fold_angle=np.radians(degrees))), ["fold_angle"])
+    assert refused and fit.converged and fit.values["fold_angle"] == pytest.approx(np.radians(degrees), rel=1e-9)
     assert [str(w.message) for w in caught] == [
         f"{len(refused)} trial step(s) reached designs the geometry does not allow and were rejected; "
         "the optimum may lie on that edge (check the geometry's order of radii and the stroke)"]
