@@ -1117,3 +1117,21 @@ def test_within_one_standard_error_of_the_upper_bound_and_bounds_of_names_not_fr
     with pytest.raises(InputError) as info:
         calibrate(PAPER, data, ["fold_length", "stiffness_scale"], bounds={"k1": (0.0, 1.0)})
     assert str(info.value) == "bounds given for 'k1', which is not free (free: fold_length, stiffness_scale)"
+
+
+def test_fits_from_two_starts_meet_along_a_correlated_valley():
+    # S and R1o trade off (correlation above 0.99, test_a_correlated_pair_after_the_first_parameter_is_flagged):
+    # the cost is nearly flat along the valley, so where the solver stops there is set by its cost
+    # tolerance. With ftol = 1e-12 fits from the design and from (12, 24) mm meet to 2e-8 relative
+    # (measured); a tolerance of 1e-8 leaves them ~100 times further apart (√(1e-8/1e-12), the
+    # distance along a quadratic valley for a given cost), 2e-7 lies between.
+    y, p = np.meshgrid([0.0, 5, 10, 15, 20, 25, 30], [0.05, 0.1, 0.15, 0.2])
+    force = PAPER.replace(fold_length=8.6).force(p, y).force.ravel() + np.random.default_rng(1).normal(0, 1, y.size)
+    data = Experiment("prescribed_extension", pd.DataFrame({"extension": y.ravel(), "pressure": p.ravel(), "force": force}))
+    free = ["fold_length", "cap_outer_radius"]
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", CalibrationWarning)
+        fits = [calibrate(PAPER, data, free, initial=start) for start in ({}, {"fold_length": 12.0, "cap_outer_radius": 24.0})]
+    assert all(f.converged for f in fits)
+    for name in free:
+        assert fits[0].values[name] == pytest.approx(fits[1].values[name], rel=2e-7)
