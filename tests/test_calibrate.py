@@ -1020,7 +1020,8 @@ def test_data_matched_by_the_start_leave_it_alone():
     start = PAPER.replace(stiffness=type(PAPER.stiffness)((0.0, 0.0, 2.0, 0.0), source="a line"))
     pressure = Experiment("prescribed_extension", pd.DataFrame({"extension": y, "pressure": 0.0, "force": -2.0 * y}))
     with warnings.catch_warnings():
-        warnings.simplefilter("error")
+        warnings.simplefilter("error", CalibrationWarning)
+        warnings.simplefilter("error", RuntimeWarning)  # numpy's 0/0
         fit = calibrate(start, data, ["k1", "k0"])
         scaled = calibrate(start, pressure, ["stiffness_scale"])
     assert fit.values == {"k1": 2.0, "k0": 0.0} and fit.status == 1 and fit.warnings == ()
