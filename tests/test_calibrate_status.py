@@ -187,3 +187,14 @@ def test_an_unconverged_stiffness_and_contact_fit_marks_the_stiffness_comment_on
     comment = [line for line in text.splitlines() if "calibrated:" in line]
     assert len(comment) == 1 and comment[0].endswith(f"# NOT CONVERGED: calibrated: k1 ± {se:.3g} N/mm;")
     assert sum("# NOT CONVERGED" in line for line in text.splitlines()) == 1
+    # k1 alone (data of another design, so that the start is not the optimum): its comment is
+    # marked; y_c alone: no stiffness comment appears at all
+    other = prescribed(PAPER.replace(fold_length=8.5, inner_wall_radius=19.0))
+    alone = quiet(PAPER, [other, static], ["k1"], max_nfev=1)
+    assert not alone.converged
+    marked = [line for line in alone.design_toml(accept_unconverged=True).splitlines() if "# NOT CONVERGED" in line]
+    assert len(marked) == 1 and marked[0].endswith(f"# NOT CONVERGED: calibrated: k1 ± {alone.standard_errors['k1']:.3g} N/mm;")
+    contact = quiet(PAPER, [other, static], ["contact_extension"], max_nfev=1)
+    assert not contact.converged
+    text = contact.design_toml(accept_unconverged=True)
+    assert "# NOT CONVERGED" not in text and "calibrated:" not in text
