@@ -157,7 +157,16 @@ def test_analytic_jacobian_matches_finite_differences():
         return np.concatenate([predict(e, _for_test(changed, paper, v, e.kind), contact_extension=y_c) for e in tests])
 
     changed, y_c = _apply(paper, values)
+    # and a static point where the cell reads only 0.5 N (between 0 and 1 N: it reads, so its row
+    # is not zero), its pressure found by bisection on the public static-load force
+    lo, hi = 0.042, 0.1
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (lo, mid) if static_load_force(mid, 34.3, changed, contact_extension=y_c) > 0.5 else (mid, hi)
+    assert 0.0 < static_load_force(hi, 34.3, changed, contact_extension=y_c) < 0.51
+    tests.append(Experiment("static_load", pd.DataFrame({"pressure": [hi], "load": [34.3], "force": 0.0})))
     analytic = _jacobian(changed, paper, names, values, tests, y_c)
+    assert np.abs(analytic[-1]).max() > 1.0  # that row is not zero
     for j, name in enumerate(names):
         h = 1e-6 * max(abs(values[name]), 1e-3)
         numeric = (model(values | {name: values[name] + h}) - model(values | {name: values[name] - h})) / (2 * h)
@@ -305,7 +314,7 @@ def test_default_bounds_keep_the_geometry_valid():
     assert fit.lower["fold_length"] == pytest.approx(30 / (16 * (1 - np.sin(np.radians(25)))) * (1 + 1e-9), rel=1e-12)
     assert fit.lower["fold_length"] == pytest.approx(3.247418, abs=1e-6)
     assert fit.upper["fold_length"] == pytest.approx(4 * 4.33, rel=1e-12)
-    assert fit.lower["inner_wall_radius"] == 0.0 or fit.lower["inner_wall_radius"] == pytest.approx(1e-6)
+    assert fit.lower["inner_wall_radius"] == 1e-6  # positive; only R1i may be 0 (a solid cap)
     assert fit.upper["inner_wall_radius"] == pytest.approx(25.35 * (1 - 1e-6), rel=1e-12)
     assert (fit.lower["stiffness_scale"], fit.upper["stiffness_scale"]) == (0.0, float("inf"))
     assert fit.lower["contact_extension"] == 0.0 and fit.upper["contact_extension"] == pytest.approx(PAPER.geometry.stroke)
@@ -317,6 +326,12 @@ def test_default_bounds_keep_the_geometry_valid():
     assert both.lower["fold_length"] == 1e-6  # with the angle free, the stroke is not fixed by S alone
     assert both.lower["cap_inner_radius"] == 0.0 and both.upper["cap_inner_radius"] == pytest.approx(25.35 * (1 - 1e-6))
     assert both.lower["outer_wall_radius"] == pytest.approx(20.0 * (1 + 1e-6))
+    # R1o with R1i free too: no partner to stay above, only positivity
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", CalibrationWarning)
+        pair = calibrate(PAPER, data, ["cap_outer_radius", "cap_inner_radius"])
+    assert pair.lower == {"cap_outer_radius": 1e-6, "cap_inner_radius": 0.0}
+    assert pair.upper == {"cap_outer_radius": pytest.approx(4 * 25.35), "cap_inner_radius": pytest.approx(4 * 20.0)}
 
 
 def test_contact_extension_given_not_free():
@@ -395,8 +410,45 @@ def test_warnings_are_exact_and_on_the_result():
     # the two columns are proportional (both ∝ P): one singular value is zero
     assert len(text) == 1 and text[0].startswith("not identifiable: the data do not change when moving ")
     assert text[0].endswith("*fold_length (relative units); fix one of them")
+    # by hand: in units of the start values the columns are P 2π R1o · R1o and
+    # P 2π (R2i - R3i) cos θ0 · S, in the ratio 25.35² : 5.35 cos 25° 4.33 = 1 : 0.0327, so the
+    # null direction is (0.0327, -0.9995) up to its sign: R1o's part is below 0.1 and left out
+    moving = "not identifiable: the data do not change when moving {}*fold_length (relative units); fix one of them"
+    assert text[0] in (moving.format("1"), moving.format("-1"))
     assert fit.warnings == tuple(text)
-    assert caught[0].filename == __file__  # the warning points at the caller of calibrate
+    # the warning points at the caller of calibrate: this file, or under mutation testing
+    # mutmut's trampoline, which then calls calibrate's body
+    location, caller = _caller_of_calibrate(lambda: calibrate(PAPER, rest, ["cap_outer_radius", "fold_length"]))
+    assert location == caller
+    assert caught[0].filename == __file__ or caught[0].filename.endswith("trampoline.py")
+
+
+def _caller_of_calibrate(call):
+    """(the warning's location, the location of the frame that called calibrate's body).
+
+    What stacklevel=2 means, found independently: a profile hook records the frame above the
+    code object that runs calibrate's body (named calibrate, or x_calibrate__mutmut_* when
+    mutmut's trampoline stands between the test and the body; then the caller is the
+    trampoline, not this file).
+    """
+    import sys
+
+    callers = []
+
+    def hook(frame, event, arg):
+        if event == "call" and (frame.f_code.co_name == "calibrate" or frame.f_code.co_name.startswith("x_calibrate__mutmut")):
+            if frame.f_code.co_filename.endswith("calibrate.py"):
+                callers.append((frame.f_back.f_code.co_filename, frame.f_back.f_lineno))
+
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", CalibrationWarning)
+        sys.setprofile(hook)
+        try:
+            call()
+        finally:
+            sys.setprofile(None)
+    assert callers and caught
+    return (caught[0].filename, caught[0].lineno), callers[-1]
 
 
 def test_a_correlated_pair_after_the_first_parameter_is_flagged():
@@ -483,6 +535,19 @@ def test_the_before_bars_use_the_initial_contact_extension():
     ax = fit.plot()
     before = [bar.get_height() for bar in ax.containers[0]]
     np.testing.assert_allclose(before, compare(static, PAPER, contact_extension=3.0).residuals, rtol=1e-12)
+    plt.close(ax.figure)
+    # y_c given, not free: the design before calibration is compared at that y_c too (it was
+    # compared at 0 mm, while the bars after used the y_c given)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", CalibrationWarning)
+        fit = calibrate(PAPER, [static], ["stiffness_scale"], contact_extension=4.0)
+    ax = fit.plot()
+    before, after = ([bar.get_height() for bar in c] for c in ax.containers)
+    np.testing.assert_allclose(before, compare(static, PAPER, contact_extension=4.0).residuals, rtol=1e-12)
+    assert not np.allclose(before, compare(static, PAPER, contact_extension=0.0).residuals)
+    np.testing.assert_allclose(after, fit.comparisons()[0].residuals, rtol=1e-12)
+    assert fit.comparisons()[0].model == "calibrated"
+    assert [bar.get_width() for bar in ax.containers[1]] == pytest.approx([0.4] * len(after))
     plt.close(ax.figure)
 
 
@@ -742,3 +807,332 @@ def test_area_diagnostic_error_names_the_file():
     with pytest.raises(InputError) as info:
         area_diagnostic(data, PAPER)
     assert str(info.value) == "s.csv: the area diagnostic needs a prescribed-extension test, not static_load"
+
+
+# -- what the solver is given: the units of the optimisation, its settings ---------------------------
+
+def _line_data():
+    y = np.linspace(0, 40, 9)
+    data = Experiment("stiffness", pd.DataFrame({"extension": y, "force": 2.5 * y + 1.0 + np.tile([0.1, -0.1], 5)[:9]}))
+    return data, PAPER.replace(stiffness=type(PAPER.stiffness)((0.0, 0.0, 2.0, 0.0)))  # k1 = 2, k0 = 0 to start
+
+
+def test_parameters_are_optimised_in_units_of_their_start_values():
+    # The module's notes: each parameter is optimised in units of its starting value (here k1 = 2
+    # N/mm); one that starts at 0 in units of the width of its bounds where that is finite (k0 in
+    # [-4, 4]: 8 N), else of 1. So the optimizer's own x is value / unit, and it starts at 1 (or 0).
+    data, start = _line_data()
+    for bounds, unit in [(None, [2.0, 1.0]), ({"k0": (-4.0, 4.0)}, [2.0, 8.0])]:
+        fit = calibrate(start, data, ["k1", "k0"], bounds=bounds)
+        np.testing.assert_allclose(fit.result.x * unit, [fit.values["k1"], fit.values["k0"]], rtol=1e-12)
+    # the fold angle starts at 25° = 0.436332 rad (below 1: the unit is the start, not 1, nor the
+    # 89° width of its default bounds)
+    data = synthetic(PAPER.replace(fold_angle=np.radians(26.0)), noise=0.0)[0]
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", CalibrationWarning)
+        fit = calibrate(PAPER, data, ["fold_angle"])
+    assert fit.values["fold_angle"] == pytest.approx(np.radians(26.0), rel=1e-9)  # noise-free: the truth
+    assert fit.result.x[0] == pytest.approx(26.0 / 25.0, rel=1e-9)
+
+
+def test_the_first_step_is_one_unit_of_the_scaled_parameter():
+    # k0 starts at 0 with no finite bound: its unit is 1 N and the solver's x_scale is 1, so scipy's
+    # trust region starts with radius 1 (trf: Delta = ||x0 / x_scale||, and 1 where that is 0).
+    # The data are FK = 2 y + 3 exactly, so the Gauss-Newton step is +3 N; the first step (two
+    # evaluations: the start and one trial) stops on the trust region's edge, k0 = 1 N (a 1-D step
+    # lands on the edge exactly), and the next one, in a region that then grows, reaches 3 N.
+    y = np.linspace(0, 40, 9)
+    data = Experiment("stiffness", pd.DataFrame({"extension": y, "force": 2.0 * y + 3.0}))
+    start = PAPER.replace(stiffness=type(PAPER.stiffness)((0.0, 0.0, 2.0, 0.0)))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", CalibrationWarning)
+        one = calibrate(start, data, ["k0"], max_nfev=2)
+    assert one.values["k0"] == pytest.approx(1.0, abs=1e-9) and one.status == 0 and one.result.nfev == 2
+    fit = calibrate(start, data, ["k0"])
+    assert fit.values["k0"] == pytest.approx(3.0, abs=1e-9) and fit.converged
+    # the model is linear in k0, so that second (Gauss-Newton) step is exact; at the optimum the
+    # gradient is zero to rounding, and the gradient tolerance is what stops the solver there:
+    # status 1, after 3 evaluations (the start and two steps)
+    assert fit.status == 1 and fit.result.nfev == 3 and fit.message == "`gtol` termination condition is satisfied."
+
+
+def test_a_noise_free_fit_from_far_away_reaches_the_truth():
+    # Data generated by S = 8.6 mm, R1o = 25.0 mm without noise: the optimum is the truth, with zero
+    # residual. From the shipped design (S = 4.33 mm, twice too short, R1o = 25.35 mm) the fit must
+    # reach it to 1e-9 mm: its tolerances (1e-12) stop it only at the optimum; a solver stopping on a
+    # gradient below 1 (in units of the start values) stops 6e-3 mm short.
+    truth = PAPER.replace(fold_length=8.6, cap_outer_radius=25.0)
+    data = synthetic(truth, noise=0.0)[0]
+    with pytest.warns(CalibrationWarning, match="correlated at -0.9999"):  # a long, narrow valley
+        fit = calibrate(PAPER, data, ["fold_length", "cap_outer_radius"])
+    assert fit.converged and fit.rmse == pytest.approx(0.0, abs=1e-9)
+    assert fit.values["fold_length"] == pytest.approx(8.6, abs=1e-9)
+    assert fit.values["cap_outer_radius"] == pytest.approx(25.0, abs=1e-9)
+
+
+def test_units_of_higher_coefficients_and_sources_without_a_name():
+    # FK = 0.01 y² + 2.5 y + 1 exactly (no source named): k2, k1, k0 recovered (a linear
+    # problem), in N/mm^2, N/mm, N; the calibrated polynomial says where it started from
+    y = np.linspace(0, 40, 9)
+    data = Experiment("stiffness", pd.DataFrame({"extension": y, "force": 0.01 * y**2 + 2.5 * y + 1.0}))
+    start = PAPER.replace(stiffness=type(PAPER.stiffness)((0.0, 0.0, 2.0, 0.5)))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", CalibrationWarning)
+        fit = calibrate(start, data, ["k2", "k1", "k0"])
+    assert fit.to_frame()["unit"].tolist() == ["N/mm^2", "N/mm", "N"]
+    np.testing.assert_allclose([fit.values[n] for n in ("k2", "k1", "k0")], [0.01, 2.5, 1.0], rtol=1e-9)
+    assert fit.actuator.stiffness.source == "calibrated, starting from the design"
+    cubic = calibrate(start, data, ["k3", "k0"]).to_frame()
+    assert cubic["unit"].tolist() == ["N/mm^3", "N"]
+    # a stiffness scale on a polynomial without a source: "s x (FK)". A prescribed-extension test
+    # at P = 0 measures P A - s FK = -s FK; these forces are -0.5 FK (FK = 2 y + 0.5): s = 0.5
+    data = Experiment("prescribed_extension", pd.DataFrame({"extension": y, "pressure": 0.0, "force": -0.5 * (2.0 * y + 0.5)}))
+    scaled = calibrate(start, data, ["stiffness_scale"])
+    assert scaled.values["stiffness_scale"] == pytest.approx(0.5, rel=1e-12)
+    assert scaled.actuator.stiffness.source == "0.5 x (FK) (calibrated)"
+
+
+@pytest.mark.parametrize("name, truth, bounds", [
+    ("k1", 2.5, (1.0, 2.5 * (1 + 5e-6))),    # 5e-6 relative below the upper bound (start 2)
+    ("k1", 2.5, (2.5 * (1 - 5e-6), 10.0)),   # ... above the lower bound (start 2.5025: 2 is outside)
+    ("k0", 5e-8, (0.0, 10.0)),               # 5e-8 N above a lower bound at 0
+    ("k0", -5e-8, (-10.0, 0.0)),             # 5e-8 N below an upper bound at 0
+])
+def test_a_value_just_inside_its_bound_is_not_on_it(name, truth, bounds):
+    # "on its bound" means within 1e-6 relative (1e-9 absolute) of it in the optimised units
+    # (k1: units of its start, 2 N/mm; k0, starting at 0: the width of its bounds, 10 N).
+    # Noise-free data FK = k1 y + k0 put the optimum 5e-6 relative (k1) or 5e-10 units (k0) inside
+    # the bound: not on it, so no warning (numpy's default isclose, 1e-5 and 1e-8, would say it is).
+    y = np.linspace(0, 40, 9)
+    k1, k0 = (truth, 0.0) if name == "k1" else (2.0, truth)
+    data = Experiment("stiffness", pd.DataFrame({"extension": y, "force": k1 * y + k0}))
+    first = 2.0 if bounds[0] <= 2.0 <= bounds[1] else 2.5 * (1 + 1e-3)
+    start = PAPER.replace(stiffness=type(PAPER.stiffness)((0.0, 0.0, first if name == "k1" else 2.0, 0.0)))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", CalibrationWarning)
+        fit = calibrate(start, data, [name], bounds={name: bounds})
+    assert fit.values[name] == pytest.approx(truth, rel=1e-7, abs=1e-12)
+    assert fit.warnings == ()
+
+
+def test_standard_errors_with_a_given_contact_extension_follow_from_a_finite_difference_jacobian():
+    # cov = s² (JᵀJ)⁻¹ (the module's notes), with J here by central differences of the public
+    # prediction (relative step 1e-6: J to ~1e-8, the standard errors to 1e-5) at the optimum, and
+    # y_c = 4 mm as given (not free): the static-load rows are taken at y_c = 4 mm. At the optimum
+    # the gradient Jᵀr of the cost is zero (to 1e-6 of |J||r|, the difference's accuracy).
+    from lssa.identify.compare import predict
+    from lssa.model.stiffness import StiffnessPolynomial
+
+    rng = np.random.default_rng(3)
+    tests = list(_truth_and_data(rng, noise=0.2))
+    start = PAPER.replace(cap_outer_radius=25.2)
+    free = ["fold_length", "stiffness_scale"]
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", CalibrationWarning)
+        fit = calibrate(start, tests, free, contact_extension=4.0)
+    measured = np.concatenate([e.data["force"].to_numpy() for e in tests])
+
+    def residual(s_fold, scale):
+        a = start.replace(fold_length=s_fold, stiffness=StiffnessPolynomial(tuple(scale * c for c in PAPER.stiffness.coefficients)))
+        return np.concatenate([predict(e, a, contact_extension=4.0) for e in tests]) - measured
+
+    x = np.array([fit.values[n] for n in free])
+    r = residual(*x)
+    columns = []
+    for j in range(2):
+        h = np.zeros(2)
+        h[j] = 1e-6 * x[j]
+        columns.append((residual(*(x + h)) - residual(*(x - h))) / (2 * h[j]))
+    J = np.column_stack(columns)
+    assert np.abs(J.T @ r).max() < 1e-6 * np.linalg.norm(J, axis=0).max() * np.linalg.norm(r)
+    s2 = r @ r / (r.size - 2)
+    se = np.sqrt(np.diag(s2 * np.linalg.inv(J.T @ J)))
+    np.testing.assert_allclose([fit.standard_errors[n] for n in free], se, rtol=1e-5)
+    assert fit.rmse == pytest.approx(np.sqrt(np.mean(r**2)), rel=1e-9) and fit.dof == r.size - 2
+
+
+def test_fold_length_bound_from_a_small_reach_and_without_extension_data():
+    # measured up to 0.5 mm only: S >= 0.5 / (16 (1 - sin 25°)) = 0.5 / 9.238107 = 0.0541236 mm
+    data = Experiment("prescribed_extension", pd.DataFrame({"extension": [0.0, 0.5], "pressure": [0.1, 0.2], "force": [89.0, 179.0]}))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", CalibrationWarning)
+        fit = calibrate(PAPER, data, ["fold_length"])
+        assert fit.lower["fold_length"] == pytest.approx(0.5 / (16 * (1 - np.sin(np.radians(25)))) * (1 + 1e-9), rel=1e-12)
+        assert fit.lower["fold_length"] == pytest.approx(0.0541236, abs=1e-7)
+        # a static-load test has no extension column: only positivity
+        static = synthetic(PAPER, noise=0.5)[1]
+        fit = calibrate(PAPER, static, ["fold_length"])
+    assert fit.lower["fold_length"] == 1e-6 and fit.upper["fold_length"] == pytest.approx(4 * 4.33, rel=1e-12)
+
+
+def test_fewer_points_than_parameters_name_the_direction_the_data_do_not_see():
+    # one point at rest for R1o and S: in units of the start values its row of the Jacobian is
+    # P 2π (R1o², (R2i - R3i) cos θ0 S) ∝ (1, 0.0327) (test_warnings_are_exact_and_on_the_result),
+    # so the direction that does not change it is (0.0327, -0.9995): S, not R1o (the row itself).
+    # Before the fix the message named the row's own direction, 1*cap_outer_radius.
+    data = Experiment("prescribed_extension", pd.DataFrame({"extension": [0.0], "pressure": [0.1], "force": [89.0]}))
+    with pytest.warns(CalibrationWarning) as caught:
+        fit = calibrate(PAPER, data, ["cap_outer_radius", "fold_length"])
+    moving = "not identifiable: the data do not change when moving {}*fold_length (relative units); fix one of them"
+    assert [str(w.message) for w in caught][0] == "1 data points for 2 free parameters: no degrees of freedom left, no standard errors"
+    assert [str(w.message) for w in caught][1] in (moving.format("1"), moving.format("-1"))
+    assert fit.identifiable is False and fit.dof == -1
+
+
+def test_a_free_contact_extension_is_the_one_reported_and_compared():
+    # y_c free: the result's contact_extension is the identified value, the comparisons use it
+    # (their pooled RMS is the fit's), and its standard error follows s² (JᵀJ)⁻¹ with J by central
+    # differences of the public prediction (relative step 1e-6; no static point within 1e-5 N of
+    # the cell's onset, where the prediction jumps)
+    from lssa.identify.compare import predict
+    from lssa.model.stiffness import StiffnessPolynomial
+
+    rng = np.random.default_rng(8)
+    tests = list(_truth_and_data(rng, noise=0.3))
+    start = PAPER.replace(cap_outer_radius=25.2)
+    free = ["fold_length", "stiffness_scale", "contact_extension"]
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", CalibrationWarning)
+        fit = calibrate(start, tests, free, initial={"contact_extension": 3.0})
+    assert fit.contact_extension == fit.values["contact_extension"] and fit.contact_extension != 3.0
+    pooled = np.concatenate([c.residuals for c in fit.comparisons()])
+    assert np.sqrt(np.mean(pooled**2)) == pytest.approx(fit.rmse, rel=1e-12)
+    measured = np.concatenate([e.data["force"].to_numpy() for e in tests])
+
+    def residual(x):
+        a = start.replace(fold_length=x[0], stiffness=StiffnessPolynomial(tuple(x[1] * c for c in PAPER.stiffness.coefficients)))
+        return np.concatenate([predict(e, a, contact_extension=x[2]) for e in tests]) - measured
+
+    x = np.array([fit.values[n] for n in free])
+    r = residual(x)
+    J = np.column_stack([(residual(x + h) - residual(x - h)) / (2 * h.sum()) for h in np.diag(1e-6 * x)])
+    se = np.sqrt(np.diag(r @ r / (r.size - 3) * np.linalg.inv(J.T @ J)))
+    np.testing.assert_allclose([fit.standard_errors[n] for n in free], se, rtol=1e-5)
+
+
+def test_data_matched_by_the_start_leave_it_alone():
+    # FK = 2 y exactly, the start's: the residual is zero, so is the gradient, and the solver stops
+    # at the start (status 1): the polynomial keeps its source, the start value of the scale is 1,
+    # nothing warns (not even numpy: the correlation of zero standard errors is 0/0, NaN), and a
+    # value of exactly 0 ± 0 is not "a standard error above the value"
+    y = np.linspace(0, 40, 9)
+    data = Experiment("stiffness", pd.DataFrame({"extension": y, "force": 2.0 * y}))
+    start = PAPER.replace(stiffness=type(PAPER.stiffness)((0.0, 0.0, 2.0, 0.0), source="a line"))
+    pressure = Experiment("prescribed_extension", pd.DataFrame({"extension": y, "pressure": 0.0, "force": -2.0 * y}))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", CalibrationWarning)
+        warnings.simplefilter("error", RuntimeWarning)  # numpy's 0/0
+        fit = calibrate(start, data, ["k1", "k0"])
+        scaled = calibrate(start, pressure, ["stiffness_scale"])
+    assert fit.values == {"k1": 2.0, "k0": 0.0} and fit.status == 1 and fit.warnings == ()
+    assert fit.actuator.stiffness.source == "a line" and scaled.actuator.stiffness.source == "a line"
+    assert scaled.initial_values == {"stiffness_scale": 1.0} and scaled.values == {"stiffness_scale": 1.0}
+    assert fit.standard_errors == {"k1": 0.0, "k0": 0.0} and np.isnan(fit.correlation).all()
+
+
+def test_degrees_of_freedom_and_closed_form_standard_errors():
+    # one point, one parameter: no degrees of freedom, not identifiable
+    one = Experiment("stiffness", pd.DataFrame({"extension": [10.0], "force": [23.0]}))
+    start = PAPER.replace(stiffness=type(PAPER.stiffness)((0.0, 0.0, 2.0, 0.0)))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", CalibrationWarning)
+        fit = calibrate(start, one, ["k0"])
+    assert fit.dof == 0 and fit.identifiable is False and np.isnan(fit.standard_errors["k0"])
+    # two points (1 dof): k0 = mean(F - 2y) = 3.1, s² = Σr² / 1 = 2 · 0.1² , se = s / √2 = 0.1
+    two = Experiment("stiffness", pd.DataFrame({"extension": [10.0, 20.0], "force": [23.0, 43.2]}))
+    fit = calibrate(start, two, ["k0"])
+    assert fit.dof == 1 and fit.identifiable
+    assert fit.values["k0"] == pytest.approx(3.1, rel=1e-12) and fit.standard_errors["k0"] == pytest.approx(0.1, rel=1e-9)
+    # a straight line through a prescribed-extension test at P = 0 (force = -FK), the stiffness
+    # scale not free: se(k1) = s / √Sxx, se(k0) = s √(1/n + ȳ²/Sxx) (least squares by hand)
+    y = np.linspace(0, 40, 9)
+    noise = np.array([0.3, -0.2, 0.1, 0.0, -0.4, 0.2, 0.1, -0.3, 0.2])
+    force = -(2.5 * y + 1.0) + noise
+    data = Experiment("prescribed_extension", pd.DataFrame({"extension": y, "pressure": 0.0, "force": force}))
+    fit = calibrate(start, data, ["k1", "k0"])
+    slope, intercept = np.polyfit(y, -force, 1)
+    s = np.sqrt(np.sum((-force - slope * y - intercept) ** 2) / 7)
+    sxx = np.sum((y - y.mean()) ** 2)
+    assert fit.values["k1"] == pytest.approx(slope, rel=1e-9) and fit.values["k0"] == pytest.approx(intercept, rel=1e-9)
+    assert fit.standard_errors["k1"] == pytest.approx(s / np.sqrt(sxx), rel=1e-9)
+    assert fit.standard_errors["k0"] == pytest.approx(s * np.sqrt(1 / 9 + y.mean() ** 2 / sxx), rel=1e-9)
+
+
+def test_the_unidentified_direction_among_three_and_with_two_parts():
+    # rest data and three parameters: s (column -FK(0) = 0.2246 N on every row) is seen, R1o and S
+    # trade off as in test_warnings_are_exact_and_on_the_result: the null direction is
+    # (0, 0.0327, -0.9995) up to its sign, the last of the three right singular vectors
+    rest = Experiment("prescribed_extension", pd.DataFrame({"extension": 0.0, "pressure": [0.05, 0.1, 0.15, 0.2],
+                                                            "force": [45.0, 89.0, 135.0, 179.0]}))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", CalibrationWarning)
+        fit = calibrate(PAPER, rest, ["stiffness_scale", "cap_outer_radius", "fold_length"])
+    moving = "not identifiable: the data do not change when moving {} (relative units); fix one of them"
+    assert [w for w in fit.warnings if w.startswith("not identifiable")] in ([moving.format("1*fold_length")], [moving.format("-1*fold_length")])
+    # R2i and R3i enter only as R2i - R3i: in units of their starts (25.35, 20 mm) the columns are
+    # 25.35 c and -20 c, so the data do not change along (20, 25.35) / 32.29 = (0.62, 0.79),
+    # written largest part first
+    data = synthetic(PAPER.replace(outer_wall_radius=25.0), noise=0.0)[0]
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", CalibrationWarning)
+        fit = calibrate(PAPER, data, ["outer_wall_radius", "inner_wall_radius"])
+    assert fit.identifiable is False
+    assert [w for w in fit.warnings if w.startswith("not identifiable")] in (
+        [moving.format("0.79*inner_wall_radius + 0.62*outer_wall_radius")], [moving.format("-0.79*inner_wall_radius + -0.62*outer_wall_radius")])
+
+
+def test_a_parameter_the_data_do_not_depend_on_is_not_identifiable():
+    # y_c free with no static-load test: its column is zero, and so is the one singular value
+    data = synthetic(PAPER, noise=0.5)[0]
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", CalibrationWarning)
+        fit = calibrate(PAPER, data, ["contact_extension"])
+    assert fit.identifiable is False and np.isnan(fit.standard_errors["contact_extension"])
+    assert fit.warnings[0] in ("not identifiable: the data do not change when moving 1*contact_extension (relative units); fix one of them",
+                               "not identifiable: the data do not change when moving -1*contact_extension (relative units); fix one of them")
+
+
+def test_nearly_proportional_columns_are_not_identifiable():
+    # a line through three extensions 1e-6 mm apart: in units of the starts (k1: 2 N/mm, k0: the
+    # 1 N of unbounded) the columns are 2 y and 1; their smallest singular value over the largest
+    # (of the hand-built matrix) is ~1e-9, under the 1e-8 limit, although the largest is ~35
+    y = 10.0 + np.array([0.0, 1e-6, 2e-6])
+    by_hand = np.linalg.svd(np.column_stack([2 * y, np.ones(3)]), compute_uv=False)
+    assert by_hand[-1] / by_hand[0] < 1e-8 and by_hand[0] > 30
+    data = Experiment("stiffness", pd.DataFrame({"extension": y, "force": 2.5 * y + 1.0 + np.array([0.1, -0.1, 0.1])}))
+    start = PAPER.replace(stiffness=type(PAPER.stiffness)((0.0, 0.0, 2.0, 0.0)))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", CalibrationWarning)
+        fit = calibrate(start, data, ["k1", "k0"])
+    assert fit.identifiable is False
+
+
+def test_within_one_standard_error_of_the_upper_bound_and_bounds_of_names_not_free():
+    data = synthetic(PAPER.replace(fold_length=8.6), noise=3.0)[0]
+    free = calibrate(PAPER, data, ["fold_length"])
+    se, value = free.standard_errors["fold_length"], free.values["fold_length"]
+    with pytest.warns(CalibrationWarning) as caught:
+        calibrate(PAPER, data, ["fold_length"], bounds={"fold_length": (value - 10 * se, value + 0.5 * se)}, initial={"fold_length": value})
+    assert [str(w.message) for w in caught] == [
+        f"fold_length = {value:.4g} mm is within one standard error ({se:.3g}) of its bound: the symmetric interval is not meaningful there"]
+    with pytest.raises(InputError) as info:
+        calibrate(PAPER, data, ["fold_length", "stiffness_scale"], bounds={"k1": (0.0, 1.0)})
+    assert str(info.value) == "bounds given for 'k1', which is not free (free: fold_length, stiffness_scale)"
+
+
+def test_fits_from_two_starts_meet_along_a_correlated_valley():
+    # S and R1o trade off (correlation above 0.99, test_a_correlated_pair_after_the_first_parameter_is_flagged):
+    # the cost is nearly flat along the valley, so where the solver stops there is set by its cost
+    # tolerance. With ftol = 1e-12 fits from the design and from (12, 24) mm meet to 2e-8 relative
+    # (measured); a tolerance of 1e-8 leaves them ~100 times further apart (√(1e-8/1e-12), the
+    # distance along a quadratic valley for a given cost), 2e-7 lies between.
+    y, p = np.meshgrid([0.0, 5, 10, 15, 20, 25, 30], [0.05, 0.1, 0.15, 0.2])
+    force = PAPER.replace(fold_length=8.6).force(p, y).force.ravel() + np.random.default_rng(1).normal(0, 1, y.size)
+    data = Experiment("prescribed_extension", pd.DataFrame({"extension": y.ravel(), "pressure": p.ravel(), "force": force}))
+    free = ["fold_length", "cap_outer_radius"]
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", CalibrationWarning)
+        fits = [calibrate(PAPER, data, free, initial=start) for start in ({}, {"fold_length": 12.0, "cap_outer_radius": 24.0})]
+    assert all(f.converged for f in fits)
+    for name in free:
+        assert fits[0].values[name] == pytest.approx(fits[1].values[name], rel=2e-7)

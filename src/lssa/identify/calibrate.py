@@ -13,7 +13,8 @@ trust-region reflective). The names that can be freed (:func:`parameter_names`):
   test among the data is therefore modelled with the unscaled FK);
 - ``contact_extension`` [mm]: the static-load test's y_c (:mod:`lssa.model.static_load`).
 
-The parameters are optimised in units of their starting values, so that a cubic coefficient of
+The parameters are optimised in units of their starting values (one that starts at 0 in units of
+the width of its bounds, or of 1 where they are infinite), so that a cubic coefficient of
 4e-4 N/mm³ and a radius of 25 mm have steps of the same size; the Jacobian is analytic (the
 derivatives of Eqs 6-8 and 14 with the fold kinematics, :func:`_jacobian`). Standard errors come from the Jacobian at the optimum,
 ``cov = s² (JᵀJ)⁻¹`` with ``s²`` the residual variance on ``N - p`` degrees of freedom, and the
@@ -275,8 +276,8 @@ class Calibration:
             import matplotlib.pyplot as plt
 
             _, ax = plt.subplots(figsize=(6, 4))
-        before = np.concatenate([compare(e, self.initial, contact_extension=self.initial_values.get("contact_extension", 0.0)).residuals
-                                 for e in self.experiments])
+        y_c = self.initial_values.get("contact_extension", self.contact_extension)  # the start, or as given
+        before = np.concatenate([compare(e, self.initial, contact_extension=y_c).residuals for e in self.experiments])
         after = np.concatenate([c.residuals for c in self.comparisons()])
         index = np.arange(before.size)
         ax.bar(index - 0.2, before, 0.4, label="initial design")
@@ -569,7 +570,8 @@ def calibrate(
                         "the optimum may lie on that edge (check the geometry's order of radii and the stroke)")
 
     jac = np.asarray(result.jac) * 1.0
-    _, singular, vt = np.linalg.svd(jac, full_matrices=False)
+    # full_matrices: with fewer points than parameters, vt's last row must still span the null space
+    _, singular, vt = np.linalg.svd(jac, full_matrices=True)
     cov_u = np.full((p, p), np.nan)
     identifiable = dof > 0
     if dof <= 0:
