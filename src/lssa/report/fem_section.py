@@ -326,7 +326,7 @@ def fem_section(ctx: Context) -> Section | None:
         (f"Contact: the section's surfaces touch without friction where folds close (a penalty of "
          f"{number(settings.contact_penalty)} μ0/t; overlaps up to {number(100 * CONTACT_OVERLAP)} % of the wall are contact, deeper "
          "ones are flagged). Where a fold snaps shut the pressure ramp is relaxed to the next stable equilibrium, and an "
-         "unstable point is left along its falling mode for a stable one at the same load." if settings.contact_penalty > 0 else
+         "unstable point is pushed along its falling mode to look for a stable one at the same load." if settings.contact_penalty > 0 else
          "Contact: off (contact_penalty = 0): surfaces that meet pass through each other, and such points are flagged."),
         f"Cases: stiffness (extension at 0 kPa), blocked (0 → {kpa} kPa at $y$ = 0) and extension (at {kpa} kPa, "
         f"$y$ = {', '.join(number(v) for v in extension)} mm); {kpa} kPa is {origin}.",
@@ -372,7 +372,8 @@ def fem_section(ctx: Context) -> Section | None:
     checks = ["stable" in comparison.extension.to_frame(), any(c.startswith("penetration") for c in comparison.extension.to_frame())]
     if not flags:
         flags.append("every point converged" + (" and is stable" if checks[0] else "")
-                     + (" with no self-penetration" if checks[1] else "")
+                     + ((" with no self-penetration beyond the contact's overlap" if settings.contact_penalty > 0 else " with no self-penetration")
+                        if checks[1] else "")
                      + ", with every material point inside the Drucker-stable range")
     if not checks[0]:
         flags.append("this version of lssa.fem does not check the stability of the equilibrium (the tangent's eigenvalues) "
