@@ -362,18 +362,13 @@ class SleeveModel:
             check = stability(K)
             force = model.cap_force(context.substep.fun)
             if not check.stable:  # a bifurcation the symmetric start cannot leave: try its stable branch
-                switched = model._switch_branch(K, Monitor.free, check, tol)
+                switched = model._switch_branch(K, Monitor.free, tol)
                 if switched is not None:
                     check, force, spent = switched
                     Monitor.iterations += spent
-            points.append(
-                (
-                    float(y), float(p), force, Monitor.iterations, model.unstable_points(),
-                    check.stable, check.min_eigenvalue, check.negative, model.penetration(), model.chamber_volume(),
-                )
-            )
+            points.append(model._point(y, p, force, Monitor.iterations, check))
             Monitor.iterations = 0
-            model._converged = (model.displacement.values.copy(), model.solid.checkpoint(), float(p), float(y))
+            model._keep(p, y)
             if progress is not None:
                 progress(1)
 
@@ -398,18 +393,14 @@ class SleeveModel:
             k = len(points)
             spent_on_failure = Monitor.iterations
             Monitor.iterations = 0
-            u, checkpoint, _, _ = self._converged
-            self.displacement.values[:] = u
-            self.solid.restore(checkpoint)
+            self._back()
             p, y = targets[k]
             self.pressure.update(p)
             self.boundaries["move"].value = y
             try:
                 fun, check, spent = self._relaxed(RELAXATION_STIFFNESS, tol)
             except (fem.NewtonConvergenceError, ArithmeticError, np.linalg.LinAlgError, ValueError) as exc:
-                u, checkpoint, _, _ = self._converged  # the curve's shape is its last converged point
-                self.displacement.values[:] = u
-                self.solid.restore(checkpoint)
+                self._back()  # the curve's shape is its last converged point
                 message = (
                     f"step {k + 1} of {len(targets)}, to y = {y:.4g} mm at P = {convert(p, 'pressure', 'kPa'):.4g} kPa, did not converge "
                     f"after {max_cutbacks} cut-backs ({type(failed).__name__}, {spent_on_failure} Newton iterations) nor by relaxation "
@@ -418,20 +409,34 @@ class SleeveModel:
                 if progress is not None:
                     progress(len(targets) - len(points))
                 return points, False, message
-            points.append(
-                (
-                    float(y), float(p), self.cap_force(fun), spent_on_failure + spent, self.unstable_points(),
-                    check.stable, check.min_eigenvalue, check.negative, self.penetration(), self.chamber_volume(),
-                )
-            )
+            points.append(self._point(y, p, self.cap_force(fun), spent_on_failure + spent, check))
             snapped.append(k + 1)
-            self._converged = (self.displacement.values.copy(), self.solid.checkpoint(), float(p), float(y))
+            self._keep(p, y)
             if progress is not None:
                 progress(1)
             first = k + 1
         if snapped:
             return points, True, f"converged (step{'s' if len(snapped) > 1 else ''} {', '.join(map(str, snapped))} by relaxation: the path snaps there)"
         return points, True, "converged"
+
+    def _point(self, y, p, force, iterations, check, *, volume=None) -> tuple:
+        """A recorded point: ``(extension, pressure, force, iterations, unstable, stable,
+        min_eigenvalue, negative, penetration, volume)`` of the current state."""
+        return (
+            float(y), float(p), force, iterations, self.unstable_points(), check.stable, check.min_eigenvalue,
+            check.negative, self.penetration(), self.chamber_volume() if volume is None else volume,
+        )
+
+    def _keep(self, p: float, y: float) -> None:
+        """Keep the current state as the last converged point (at pressure p, extension y)."""
+        self._converged = (self.displacement.values.copy(), self.solid.checkpoint(), float(p), float(y))
+
+    def _back(self) -> tuple[float, float]:
+        """Go back to the last converged point; returns its (pressure, extension)."""
+        u, checkpoint, p, y = self._converged
+        self.displacement.values[:] = u
+        self.solid.restore(checkpoint)
+        return p, y
 
     def _relaxed(self, c: float, tol: float, push=None):
         """Relax the current state at the current load in pseudo-time, then solve it plainly.
@@ -492,7 +497,7 @@ class SleeveModel:
             res = solve(self.items)
         return res.fun, stability(tangent["K"].tocsr()[dof1][:, dof1]), spent
 
-    def _switch_branch(self, K, free, check, tol):
+    def _switch_branch(self, K, free, tol):
         """From an unstable converged point, descend to a stable one at the same load.
 
         At a bifurcation the mirror-symmetric section stays on the symmetric branch, which turns
@@ -543,9 +548,7 @@ class SleeveModel:
 
         if getattr(self, "_converged", None) is None:
             return [], False, "nothing converged to continue from"
-        u, checkpoint, p0, y0 = self._converged
-        self.displacement.values[:] = u
-        self.solid.restore(checkpoint)
+        p0, y0 = self._back()
         self.pressure.update(p0)
         points = []
         model = self
@@ -557,12 +560,7 @@ class SleeveModel:
         def record(point, K, dof1):
             check = stability(K)
             force = model.cap_force(_residual(model))
-            points.append(
-                (
-                    y0, point.pressure, force, point.iterations, model.unstable_points(),
-                    check.stable, check.min_eigenvalue, check.negative, model.penetration(), point.volume,
-                )
-            )
+            points.append(model._point(y0, point.pressure, force, point.iterations, check, volume=point.volume))
             state["p"] = point.pressure
             if progress is not None:
                 progress(1)
