@@ -133,3 +133,59 @@ def test_felupe_nearly_incompressible_solid(axisymmetric):
     area = np.pi if axisymmetric else 1.0
     # 2e-3: the volumetric penalty (bulk / mu = 5000) lets J - 1 ~ 1e-4, the rest is exact
     assert force == pytest.approx(expected * area, rel=2e-3)
+
+
+def _axisymmetric_F(rng, n):
+    # in-plane (z, r) block and hoop stretch, no in-plane-hoop coupling: the F of an axisymmetric field
+    F = np.zeros((3, 3, 1, n))
+    F[:2, :2] = np.eye(2)[:, :, None, None] + 0.25 * rng.standard_normal((2, 2, 1, n))
+    F[2, 2] = 1.0 + 0.2 * rng.standard_normal((1, n))
+    F[:, :, 0, 0] = np.diag([1.1, 1.1, 0.9])  # equal in-plane stretches: the limit formula of θ
+    F[:, :, 0, 1] = np.eye(3)  # undeformed: all stretches equal
+    F[:, :, 0, 2] = np.array([[1.2, 0.0, 0], [0.0, 1.0, 0], [0, 0, 1.2]])  # in-plane and hoop equal
+    return F
+
+
+@pytest.mark.parametrize("name", ["mooney_rivlin_5", "ogden_3"])
+def test_felupe_axisymmetric_tangent_against_finite_differences(name):
+    # the axisymmetric fast path (closed-form 2x2 eigen-problem): its tangent is the central
+    # difference of its own stress on every entry an axisymmetric field can excite (h = 1e-6:
+    # truncation ~h² A''' ~ 1e-11, round-off ~1e-16/h ~ 1e-10 relative)
+    pytest.importorskip("felupe")
+    from lssa.materials import to_felupe
+    from lssa.materials.export import _axisymmetric
+
+    umat = to_felupe(name, CASES[name])
+    F = _axisymmetric_F(np.random.default_rng(2), 6)
+    assert _axisymmetric(F)
+    A = umat.hessian([F, None])[0]
+    h = 1e-6
+    pairs = [(0, 0), (0, 1), (1, 0), (1, 1), (2, 2)]
+    for k, L in pairs:
+        dF = np.zeros_like(F)
+        dF[k, L] = h
+        fd = (umat.gradient([F + dF, None])[0] - umat.gradient([F - dF, None])[0]) / (2 * h)
+        for i, J in pairs:
+            np.testing.assert_allclose(A[i, J, k, L], fd[i, J], rtol=1e-5, atol=1e-6 * np.abs(A).max())
+
+
+@pytest.mark.parametrize("name", ["mooney_rivlin_5", "ogden_3", "neo_hookean"])
+def test_felupe_axisymmetric_path_equals_the_general_one(name):
+    # the fast path must give the general spectral path's P and A (on the axisymmetric entries) to
+    # round-off: two derivations of one formula; 1e-10 relative is ~1e6 x machine epsilon
+    pytest.importorskip("felupe")
+    from lssa.materials import to_felupe
+
+    umat = to_felupe(name, CASES[name])
+    F = _axisymmetric_F(np.random.default_rng(3), 40)
+    general = F.copy()
+    general[0, 2] = 1e-300  # not exactly zero: the general path
+    P, A = umat.gradient([F, None])[0], umat.hessian([F, None])[0]
+    Pg, Ag = umat.gradient([general, None])[0], umat.hessian([general, None])[0]
+    np.testing.assert_allclose(P, Pg, rtol=0, atol=1e-10 * np.abs(Pg).max())
+    idx = [0, 1, 3, 4, 8]
+    a, ag = A.reshape(9, 9, -1)[np.ix_(idx, idx)], Ag.reshape(9, 9, -1)[np.ix_(idx, idx)]
+    np.testing.assert_allclose(a, ag, rtol=0, atol=1e-10 * np.abs(ag).max())
+    # the in-plane-hoop shear entries multiply zero test and trial gradients: left zero
+    rest = [i for i in range(9) if i not in idx]
+    assert not A.reshape(9, 9, -1)[np.ix_(rest, rest)].any()

@@ -197,8 +197,15 @@ def penetration(points: np.ndarray, cells: np.ndarray, loops: list[np.ndarray]) 
     q = points[cells]  # (ncells, 4, 2)
     lo, hi = q.min(axis=1), q.max(axis=1)
     tol = 1e-9 * float(np.ptp(points, axis=0).max() or 1.0)
-    near = np.all((p[:, None, :] >= lo[None] - tol) & (p[:, None, :] <= hi[None] + tol), axis=-1)  # bounding boxes
-    i, c = np.nonzero(near)
+    # candidates: the nodes within a cell's circumscribed circle (a k-d tree), then its bounding box
+    from scipy.spatial import cKDTree
+
+    centre = 0.5 * (lo + hi)
+    radius = 0.5 * np.linalg.norm(hi - lo, axis=1) + tol
+    pairs = cKDTree(centre).sparse_distance_matrix(cKDTree(p), float(radius.max()), output_type="ndarray")
+    c, i = pairs["i"].astype(int), pairs["j"].astype(int)
+    inbox = np.all((p[i] >= lo[c] - tol) & (p[i] <= hi[c] + tol), axis=-1)
+    i, c = i[inbox], c[inbox]
     if i.size:
         own = np.any(cells[c] == nodes[i, None], axis=1)
         i, c = i[~own], c[~own]

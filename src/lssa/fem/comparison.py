@@ -169,7 +169,7 @@ def compare(
     ties: TieSettings | None = None,
     progress: Callable[[int], None] | None = None,
     paper: bool = False,
-    max_cutbacks: int = 8,
+    max_cutbacks: int = 2,
 ) -> FemComparison:
     """Solve the FE stiffness case and, in one run, the blocked and extension cases; set them beside Eq. 14.
 
@@ -329,9 +329,7 @@ def report_section(
     import matplotlib.pyplot as plt
 
     out = []
-    # 4 halvings locate where a pressure ramp ends to 1/16 of its step (a limit point) at a
-    # fraction of the cost of 8
-    comparison = compare(actuator, pressure, settings=settings, ties=ties, paper=paper, max_cutbacks=4)
+    comparison = compare(actuator, pressure, settings=settings, ties=ties, paper=paper)
     fig, ax = plt.subplots(1, 2, figsize=(10, 4))
     comparison.plot(ax)
     against = "analytical vs paper" if paper else "analytical"

@@ -156,6 +156,7 @@ class PenaltyContact:
         self.assemble = Assemble(vector=self._vector, matrix=self._matrix)
         self.results = Results()
         self._ndof = field[0].values.size
+        self._last = None  # (x, contacts) of the last search
 
     @property
     def overlap_allowed(self) -> float:
@@ -168,6 +169,12 @@ class PenaltyContact:
     def active(self):
         """Active contacts now: node ids, segment ends (a, b), ξ, g, normal, area. [mm, mm²]"""
         x = self._x()
+        if self._last is not None and np.array_equal(self._last[0], x):  # the residual's state, again for the tangent
+            return self._last[1]
+        self._last = (x.copy(), self._active(x))
+        return self._last[1]
+
+    def _active(self, x):
         found = []
         scale = np.ptp(self.field[0].region.mesh.points, axis=0).max()
         if not np.all(np.abs(x) < 1e6 * scale):  # a diverged trial increment: its residual fails anyway
@@ -184,11 +191,11 @@ class PenaltyContact:
         a_id, b_id = ends, np.roll(ends, -1)
         a, b = x[a_id], x[b_id]
         half = 0.5 * np.linalg.norm(b - a, axis=1)
-        tree = cKDTree(x[nodes])
-        near = tree.query_ball_point(0.5 * (a + b), r=half + self.depth)
-        count = np.fromiter((len(c) for c in near), dtype=int, count=len(near))
-        seg = np.repeat(np.arange(len(ends)), count)
-        i = np.fromiter((j for c in near for j in c), dtype=int, count=int(count.sum()))
+        # candidate pairs: the nodes within half a segment (plus the search depth) of its midpoint
+        reach = half + self.depth
+        pairs = cKDTree(0.5 * (a + b)).sparse_distance_matrix(cKDTree(x[nodes]), float(reach.max()), output_type="ndarray")
+        pairs = pairs[pairs["v"] <= reach[pairs["i"]]]
+        seg, i = pairs["i"].astype(int), pairs["j"].astype(int)
         node = nodes[i]
         keep = (node != a_id[seg]) & (node != b_id[seg])
         i, seg, node = i[keep], seg[keep], node[keep]

@@ -14,7 +14,9 @@ The force of a curve is the net axial force the actuator exerts on the fixture a
 when it pushes (the sign of Fy in Eq. 14): at zero pressure it is ``-FK(y)``.
 
 Each target value is a felupe substep; a :class:`~felupe.CutbackPlugin` halves a failing increment
-down to ``2**-max_cutbacks`` of it. A substep that still fails ends the curve there: the result is
+down to ``2**-max_cutbacks`` of it (default 2 halvings). A substep that still fails is a snap (a fold
+closing, a limit point): the state is relaxed in pseudo-time to the next equilibrium at that target
+(:meth:`SleeveModel._relaxed`). If that fails too, the curve ends there: the result is
 ``complete = False`` with a message naming the value that failed, and holds only the converged
 points (never an extrapolated one).
 
@@ -330,7 +332,7 @@ class SleeveModel:
         self,
         ramps: Sequence[tuple[np.ndarray, np.ndarray]],
         *,
-        max_cutbacks: int = 8,
+        max_cutbacks: int = 2,
         tol: float = 1e-6,
         progress: Callable[[int], None] | None = None,
     ):
@@ -476,7 +478,7 @@ class SleeveModel:
             warnings.simplefilter("ignore")
             if push is not None:
                 self.displacement.values.reshape(-1)[dof1] += push
-            stiffer = 0
+            stiffer, plain = 0, None
             for _ in range(120):
                 pull.previous = self.displacement.values.copy()
                 saved = self.solid.checkpoint()
@@ -490,11 +492,20 @@ class SleeveModel:
                     self.solid.restore(saved)
                     pull.c *= 4.0
                     continue
-                if np.abs(self.displacement.values - pull.previous).max() < 1e-3 * t:
+                move = float(np.abs(self.displacement.values - pull.previous).max())
+                if move < 1e-3 * t:
                     break
+                if move < 2e-2 * t:  # near rest: the plain solve converges from here, or the pull goes on
+                    near, saved = self.displacement.values.copy(), self.solid.checkpoint()
+                    try:
+                        plain = solve(self.items)
+                        break
+                    except fem.NewtonConvergenceError:
+                        self.displacement.values[:] = near
+                        self.solid.restore(saved)
                 if res.iterations <= 4:  # an easy pull: let the next one move further
-                    pull.c = max(pull.c / 2.0, 1e-3 * c)
-            res = solve(self.items)
+                    pull.c = max(pull.c / 4.0, 1e-3 * c)
+            res = plain if plain is not None else solve(self.items)
         return res.fun, stability(tangent["K"].tocsr()[dof1][:, dof1]), spent
 
     def _switch_branch(self, K, free, tol):
@@ -658,7 +669,7 @@ def solve_pressure_cases(
     material=None,
     ties: TieSettings | None = None,
     pressure_steps: int = 5,
-    max_cutbacks: int = 8,
+    max_cutbacks: int = 2,
     progress: Callable[[int], None] | None = None,
 ) -> tuple[FemCurve, FemCurve]:
     """The blocked and the extension case from one run: one pressure ramp, then the extension.
@@ -709,7 +720,7 @@ def solve_case(
     material=None,
     ties: TieSettings | None = None,
     pressure_steps: int = 5,
-    max_cutbacks: int = 8,
+    max_cutbacks: int = 2,
     progress: Callable[[int], None] | None = None,
     follow: bool = False,
 ) -> FemCurve:
