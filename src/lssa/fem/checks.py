@@ -4,8 +4,9 @@
   Its inertia (the number of negative eigenvalues) comes from one sparse LDLᵀ-type factorization
   (SuperLU with diagonal pivots on a symmetric ordering: by Sylvester's law of inertia the signs
   of the pivots are those of the eigenvalues), and the eigenvalue nearest zero from a sparse
-  shift-invert Lanczos (:func:`scipy.sparse.linalg.eigsh`, ``sigma`` just below zero). No dense
-  eigen solve: a point of the sleeve costs two sparse factorizations of a few thousand unknowns.
+  shift-invert Lanczos (:func:`scipy.sparse.linalg.eigsh` at ``sigma = 0``, its inverse the solves
+  with that same factorization). No dense eigen solve: a point of the sleeve costs one sparse
+  factorization of a few thousand unknowns and its solves (about 10 ms).
 * **Penetration**: a boundary node of the deformed section that lies inside a cell it does not
   belong to has passed through the material; its depth is its distance to the nearest boundary
   edge that is not its own. The measure is the largest depth [mm], 0 when nothing crosses.
@@ -47,14 +48,23 @@ class Stability:
     min_eigenvalue: float
 
 
-def _inertia(K) -> int:
-    """Negative eigenvalues of a sparse symmetric matrix from the pivots of one factorization."""
+def _symmetric_lu(K):
+    """SuperLU of a sparse symmetric matrix with diagonal pivots on a symmetric ordering (an LDLᵀ in effect)."""
     from scipy.sparse.linalg import splu
 
-    lu = splu(K.tocsc(), permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0, options={"SymmetricMode": True})
+    return splu(K.tocsc(), permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0, options={"SymmetricMode": True})
+
+
+def _negative_pivots(lu) -> int:
+    """Negative eigenvalues from the pivots of a symmetric LU (-1 if it pivoted off the diagonal)."""
     if not np.array_equal(lu.perm_r, lu.perm_c):  # off-diagonal pivots: not an LDLᵀ, no inertia
         return -1
     return int(np.count_nonzero(lu.U.diagonal() < 0))
+
+
+def _inertia(K) -> int:
+    """Negative eigenvalues of a sparse symmetric matrix from the pivots of one factorization."""
+    return _negative_pivots(_symmetric_lu(K))
 
 
 def stability(K, *, scale: float | None = None) -> Stability:
@@ -83,7 +93,7 @@ def stability(K, *, scale: float | None = None) -> Stability:
     (False, 1, -0.5)
     """
     import scipy.sparse as sp
-    from scipy.sparse.linalg import ArpackNoConvergence, eigsh
+    from scipy.sparse.linalg import ArpackNoConvergence, LinearOperator, eigsh
 
     K = sp.csr_matrix(K, dtype=float)
     K = 0.5 * (K + K.T)
@@ -91,16 +101,21 @@ def stability(K, *, scale: float | None = None) -> Stability:
     if scale is None:
         scale = float(diag.mean()) if diag.size else 1.0
     try:
-        negative = _inertia(K)
+        lu = _symmetric_lu(K)
+        negative = _negative_pivots(lu)
     except RuntimeError:  # exactly singular
-        negative = -1
+        lu, negative = None, -1
     n = K.shape[0]
     if n <= 3:
         values = np.linalg.eigvalsh(K.toarray())
     else:
         k = min(max(negative, 0) + 1, n - 2)
         try:
-            values = eigsh(K, k=k, sigma=-1e-6 * scale, which="LM", return_eigenvectors=False, tol=1e-8)
+            if lu is not None:  # shift-invert at 0 with the factorization the inertia came from
+                inverse = LinearOperator(K.shape, matvec=lu.solve, dtype=float)
+                values = eigsh(K, k=k, sigma=0.0, OPinv=inverse, which="LM", return_eigenvectors=False, tol=1e-8)
+            else:
+                values = eigsh(K, k=k, sigma=-1e-6 * scale, which="LM", return_eigenvectors=False, tol=1e-8)
         except (ArpackNoConvergence, RuntimeError) as exc:  # a singular shift: the tangent is singular there
             values = np.array(getattr(exc, "eigenvalues", [0.0]) or [0.0])
     low = float(np.min(values))

@@ -92,9 +92,12 @@ def _solve_pending(name: str):
 
 
 def _solve(args):
+    """One job: a load case's FemCurve, or for ``"pressure"`` the (blocked, extension) pair of one ramp."""
     actuator, case, pressure, extension = args
-    from ..fem.model import solve_case
+    from ..fem.model import solve_case, solve_pressure_cases
 
+    if case == "pressure":
+        return solve_pressure_cases(actuator, pressure, extension)
     kwargs = {"pressure": pressure}
     if extension is not None:
         kwargs["extension"] = extension
@@ -181,7 +184,8 @@ def start_cases(actuator, jobs: dict[str, tuple[str, float, Any]], *, cache: str
     Parameters
     ----------
     jobs : dict
-        name -> (case, pressure [MPa], extensions [mm] or None).
+        name -> (case, pressure [MPa], extensions [mm] or None); case ``"pressure"`` solves the
+        blocked and the extension case from one pressure ramp (:func:`lssa.fem.model.solve_pressure_cases`).
     cache : path, optional
         Cache directory (None: none).
     """
@@ -198,8 +202,8 @@ def _jobs(ctx: Context):
     g = ctx.actuator.geometry
     pressure, _ = ctx.reference_pressure
     extension = np.floor(np.linspace(0.0, g.stroke, 5)[1:] * 1e6) / 1e6  # within the stroke, whatever the rounding
-    return extension, {"stiffness": ("stiffness", 0.0, extension), "extension": ("extension", pressure, extension),
-                       "blocked": ("blocked", pressure, None)}
+    # the blocked and the extension case share their pressure ramp: one job, two curves
+    return extension, {"stiffness": ("stiffness", 0.0, extension), "pressure": ("pressure", pressure, extension)}
 
 
 def prepare(ctx: Context) -> None:
@@ -306,6 +310,8 @@ def fem_section(ctx: Context) -> Section | None:
     extension, jobs = _jobs(ctx)
     pending = ctx.cache.pop("fem_pending", None) or start_cases(a, jobs, cache=ctx.fem_cache)
     curves, cached = pending.results()
+    curves["blocked"], curves["extension"] = curves.pop("pressure")
+    cached["blocked"] = cached["extension"] = cached.pop("pressure")
     comparison = FemComparison(a, pressure, curves["stiffness"], curves["extension"], ctx.paper)
     blocked = curves["blocked"]
 
