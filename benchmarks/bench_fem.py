@@ -3,12 +3,13 @@
 Run: ``PYTHONPATH=src python benchmarks/bench_fem.py [--quick]``. Prints, for each mesh: DOFs,
 Newton iterations (failed attempts included), wall time, FK at 15 mm and 40 mm (stiffness case,
 0-40 mm, zero pressure) and the blocked force at 75 kPa (below the limit point of the pressure
-ramp), each against the finest mesh; then the three cases of the default mesh with the checks of
+ramp), each against the finest mesh and against the limit extrapolated through the wall; then the three cases of the default mesh with the checks of
 every point (stable, lowest eigenvalue, penetration), the time of the stiffness case against the
 3 s target, of all three cases against 10 s, and the load of the machine (1-minute load average
 over the cores) at the start and the end, since the machine is shared.
 
-The baseline of the ratio is the stiffness case of the coarsest mesh, measured in the same run.
+The baseline of the ratio is the stiffness case of the old default mesh (Q1 0.5 mm x 2), measured in the
+same run.
 """
 
 import os
@@ -34,20 +35,25 @@ def load() -> str:
 print(f"start: {load()}")
 actuator = load_actuator("paper")
 y = np.linspace(5.0, 40.0, 8)
+# Q1/P0 and Q2/P0 (felupe's nearly-incompressible solid: constant pressure and volume ratio in
+# each cell). Through the wall both converge from below, about as 1/m² in the number m of cells
+# through it (with P0 a cell may bend with a volume change varying across it; more cells enforce
+# incompressibility more closely): the 9-node series 0.25 mm x4, 0.25 mm x5, 0.2 mm x6 follows
+# f(m) = f_inf - C/m² to 0.3 %. The reference is that series' limit, extrapolated from x5 and x6.
 meshes = [
-    ("Q1 1.0 mm x2", SectionSettings(element_size=1.0)),
-    ("Q1 0.5 mm x2 (default)", SectionSettings()),
-    ("Q1 0.35 mm x2", SectionSettings(element_size=0.35)),
+    ("Q1 0.5 mm x2 (old default)", SectionSettings(element_size=0.5, elements_through_wall=2)),
+    ("Q1 0.25 mm x3", SectionSettings(element_size=0.25, elements_through_wall=3)),
+    ("Q1 0.25 mm x4 (default)", SectionSettings()),
 ]
 if not QUICK:
     meshes += [
-        ("Q1 0.25 mm x2", SectionSettings(element_size=0.25)),
-        ("Q1 0.35 mm x3", SectionSettings(element_size=0.35, elements_through_wall=3)),
-        ("Q2 1.0 mm x2", SectionSettings(element_size=1.0, element_order=2)),
-        ("Q2 1.0 mm x3", SectionSettings(element_size=1.0, elements_through_wall=3, element_order=2)),
+        ("Q1 0.2 mm x4", SectionSettings(element_size=0.2, elements_through_wall=4)),
+        ("Q2 0.25 mm x4", SectionSettings(element_size=0.25, elements_through_wall=4, element_order=2)),
+        ("Q2 0.25 mm x5", SectionSettings(element_size=0.25, elements_through_wall=5, element_order=2)),
+        ("Q2 0.2 mm x6 (finest)", SectionSettings(element_size=0.2, elements_through_wall=6, element_order=2)),
     ]
 rows = []
-head = f"{'mesh':24} {'dofs':>6} {'newton':>7} {'time [s]':>9} {'FK(15) [N]':>11} {'FK(40) [N]':>11} {'F(75 kPa) [N]':>14}  checks"
+head = f"{'mesh':27} {'dofs':>6} {'newton':>7} {'time [s]':>9} {'FK(15) [N]':>11} {'FK(40) [N]':>11} {'F(75 kPa) [N]':>14}  checks"
 print(head)
 for name, s in meshes:
     st = solve_case(actuator, "stiffness", extension=y, settings=s)
@@ -56,14 +62,20 @@ for name, s in meshes:
     ok = bool(st.trusted.all() and bl.trusted.all())
     rows.append((name, st, bl, fk15, fk40, bl.force[-1]))
     iters = st.newton_iterations + bl.newton_iterations
-    print(f"{name:24} {st.dofs:>6} {iters:>7} {st.wall_time + bl.wall_time:>9.2f} {fk15:>11.3f} {fk40:>11.2f} {bl.force[-1]:>14.2f}  "
+    print(f"{name:27} {st.dofs:>6} {iters:>7} {st.wall_time + bl.wall_time:>9.2f} {fk15:>11.3f} {fk40:>11.2f} {bl.force[-1]:>14.2f}  "
           f"{'all stable, no penetration' if ok else 'UNTRUSTED POINTS'}; {st.message}")
-finest = rows[-1]
-print(f"\nagainst the finest mesh ({finest[0]}):")
-for name, st, bl, fk15, fk40, fb in rows:
-    d = [100 * (v / f - 1) for v, f in zip((fk15, fk40, fb), finest[3:])]
-    flag = "within 2 %" if max(map(abs, d)) <= 2 else "NOT within 2 %"
-    print(f"  {name:24} FK(15) {d[0]:+6.2f} %   FK(40) {d[1]:+6.2f} %   blocked {d[2]:+6.2f} %   {flag}")
+references = [("the finest mesh", rows[-1][3:])]
+if not QUICK:  # from f(m) = f_inf - C/m²: f_inf = f6 + (f6 - f5) 25/11 (x5 at 0.25 mm, x6 at 0.2 mm: nearly the same along the wall)
+    f5, f6 = np.array(rows[-2][3:]), np.array(rows[-1][3:])
+    limit = f6 + (f6 - f5) * 25.0 / (36.0 - 25.0)
+    print(f"\nextrapolated through the wall (Q2, m -> inf): FK(15) {limit[0]:.3f} N, FK(40) {limit[1]:.2f} N, F(75 kPa) {limit[2]:.2f} N")
+    references.insert(0, ("the extrapolated limit", tuple(limit)))
+for label, ref in references:
+    print(f"\nagainst {label}:")
+    for name, st, bl, fk15, fk40, fb in rows:
+        d = [100 * (v / f - 1) for v, f in zip((fk15, fk40, fb), ref)]
+        flag = "within 2 %" if max(map(abs, d)) <= 2 else "NOT within 2 %"
+        print(f"  {name:27} FK(15) {d[0]:+6.2f} %   FK(40) {d[1]:+6.2f} %   blocked {d[2]:+6.2f} %   {flag}")
 
 print("\nthe default mesh, all three cases at 125 kPa (blocked and extension from one pressure ramp):")
 s = SectionSettings()
@@ -79,6 +91,6 @@ for curve in (st, bl, ex):
               f"stable {str(bool(curve.stable[i])):5}  λmin = {curve.min_eigenvalue[i]:9.3g} N/mm  "
               f"penetration {curve.penetration[i]:.3g} mm  V = {curve.chamber_volume[i]:.0f} mm³  newton {curve.iterations[i]}")
 base = rows[0][1].wall_time
-print(f"\nstiffness 0-40 mm, default mesh: {t_st:.2f} s (target 3 s; {t_st / base:.2f} x the coarsest mesh's {base:.2f} s in this run)")
+print(f"\nstiffness 0-40 mm, default mesh: {t_st:.2f} s (target 3 s; {t_st / base:.2f} x the old default mesh's {base:.2f} s in this run)")
 print(f"all three cases, default mesh: {total:.2f} s (target 10 s)")
 print(f"end: {load()}")

@@ -190,7 +190,8 @@ def test_fem_without_output_prints_a_table(tmp_path):
     from lssa.data import __file__ as data
     from pathlib import Path
 
-    text = (Path(data).parent / "paper.toml").read_text(encoding="utf-8").replace('element_size = "0.5 mm"', 'element_size = "1 mm"')
+    text = (Path(data).parent / "paper.toml").read_text(encoding="utf-8").replace('element_size = "0.25 mm"', 'element_size = "1 mm"').replace(
+        "elements_through_wall = 4", "elements_through_wall = 2")
     design = tmp_path / "coarse.toml"
     design.write_text(text, encoding="utf-8")
     result = run_cli("fem", str(design), "--case", "blocked", "-p", "50kPa", cwd=tmp_path)

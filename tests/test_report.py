@@ -230,7 +230,7 @@ def test_schematic_walls_are_the_design():
 def test_a_section_the_fe_cannot_build_is_said_not_solved():
     # R3i = 22, R2i = 30 mm, S = 6 mm, θ0 = 8°, n = 8: the FE's rounded folds, which keep each wall
     # n S long, reach further than S cos θ0 = 5.94 mm, past the external wall; the centre lines come
-    # within 0.22 mm, less than the 0.505 mm wall: the walls would cross, and the FE refuses the
+    # within 0.22 mm, less than the 0.4834 mm wall: the walls would cross, and the FE refuses the
     # section before meshing (issue 8). The report still comes out, and its FE section says why.
     pytest.importorskip("felupe")
     crossing = load_actuator("paper").replace(cap_outer_radius=30.0, cap_inner_radius=22.0, outer_wall_radius=30.0,

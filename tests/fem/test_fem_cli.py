@@ -19,7 +19,9 @@ def coarse_design(tmp_path):
     from lssa.data import __file__ as data
 
     text = (Path(data).parent / "paper.toml").read_text(encoding="utf-8")
-    text = text.replace('element_size = "0.5 mm"', 'element_size = "1 mm"')
+    coarse = text.replace('element_size = "0.25 mm"', 'element_size = "1 mm"').replace("elements_through_wall = 4", "elements_through_wall = 2")
+    assert coarse.count('element_size = "1 mm"') == 1 and "elements_through_wall = 2" in coarse  # the mesh really is coarsened
+    text = coarse
     path = tmp_path / "coarse.toml"
     path.write_text(text, encoding="utf-8")
     return path
@@ -83,7 +85,7 @@ def test_bad_fem_table_names_file_and_key(tmp_path, coarse_design):
     bad.write_text(coarse_design.read_text().replace('fold_fillet = "0.4 mm"', 'fold_fillet = "0.2 mm"'))
     result = CliRunner().invoke(cli, ["fem", str(bad), "-o", str(tmp_path / "x.csv")])
     assert result.exit_code == 2 and "must exceed half the wall thickness" in result.output and "[fem]" in result.output
-    bad.write_text(coarse_design.read_text().replace('wall_thickness = "0.505 mm"', 'wall_thick = "0.505 mm"'))
+    bad.write_text(coarse_design.read_text().replace('wall_thickness = "0.4834 mm"', 'wall_thick = "0.4834 mm"'))
     result = CliRunner().invoke(cli, ["fem", str(bad), "-o", str(tmp_path / "x.csv")])
     assert result.exit_code == 2 and "unknown key 'wall_thick'" in result.output and "[fem]" in result.output
 

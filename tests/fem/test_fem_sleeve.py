@@ -132,16 +132,18 @@ def test_fem_table_parsing_errors_name_key_and_value():
 
 
 def test_shipped_paper_design_has_a_valid_fem_table():
-    # the wall thickness identified from Eq. 10 (paper.toml, issue 8): 0.505 mm, marked as such
+    # the wall thickness identified from Eq. 10 on the default mesh (paper.toml, issue 8): 0.4834 mm,
+    # marked as such (the identification itself: test_fem_identify.py)
     s = section_settings(PAPER.fem)
-    assert s.wall_thickness == pytest.approx(0.505)
+    assert s.wall_thickness == pytest.approx(0.4834)
+    assert (s.element_size, s.elements_through_wall) == (SectionSettings().element_size, SectionSettings().elements_through_wall)
     build_section(PAPER.geometry, s)
     from lssa.data import __file__ as data
     from pathlib import Path
 
     text = (Path(data).parent / "paper.toml").read_text(encoding="utf-8")
     fem_table = text.split("\n[fem]\n")[1].split("\n[ties]\n")[0]
-    assert "IDENTIFIED" in fem_table and "RMS residual 17.2 N" in fem_table
+    assert "IDENTIFIED" in fem_table and "RMS residual 18.4 N" in fem_table
 
 
 @pytest.fixture(scope="module")

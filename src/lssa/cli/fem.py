@@ -98,6 +98,7 @@ def fem(design, case, pressure, extension, follow, fmt, output, plot, overwrite)
         check_figure_path(plot, overwrite=overwrite)
     _need_felupe()
     from ..fem import solve_case
+    from ..fem.model import PRESSURE_STEPS
     from ..fem.section import build_section, section_settings
     from ..fem.ties import tie_settings
 
@@ -108,7 +109,7 @@ def fem(design, case, pressure, extension, follow, fmt, output, plot, overwrite)
     except InputError as exc:
         raise InputError(str(exc), where=f"{design}: [fem]") from None
     flush_notes()
-    steps = {"stiffness": 0, "blocked": 6, "extension": 6}[solver_case] + (0 if y is None else len(y) + 1)
+    steps = {"stiffness": 0, "blocked": PRESSURE_STEPS + 1, "extension": PRESSURE_STEPS + 1}[solver_case] + (0 if y is None else len(y) + 1)
     with click.progressbar(length=steps, label=f"FE {case} ({design})", file=sys.stderr, show_pos=True) as bar:
         curve = solve_case(actuator, solver_case, pressure=p, extension=y, settings=settings, progress=bar.update, follow=follow)
     frame = curve.to_frame()

@@ -62,6 +62,12 @@ CONTACT_OVERLAP = 0.02
 #: magnitude of the negative eigenvalues the sleeve's tangents show (0.03-0.04 N/mm). [N/mm]
 RELAXATION_STIFFNESS = 0.1
 
+#: Substeps of a pressure ramp (12.5 kPa each to 125 kPa): past 100 kPa the folds close and the
+#: path snaps; from 25 kPa steps the relaxation may land on another fold pattern or not at all
+#: (the paper design on the default mesh: 25 kPa steps stop at 100 kPa, 12.5 kPa steps reach
+#: 125 kPa). [-]
+PRESSURE_STEPS = 10
+
 
 @dataclass(frozen=True)
 class FemCurve:
@@ -668,7 +674,7 @@ def solve_pressure_cases(
     settings: SectionSettings | None = None,
     material=None,
     ties: TieSettings | None = None,
-    pressure_steps: int = 5,
+    pressure_steps: int = PRESSURE_STEPS,
     max_cutbacks: int = 2,
     progress: Callable[[int], None] | None = None,
 ) -> tuple[FemCurve, FemCurve]:
@@ -719,7 +725,7 @@ def solve_case(
     settings: SectionSettings | None = None,
     material=None,
     ties: TieSettings | None = None,
-    pressure_steps: int = 5,
+    pressure_steps: int = PRESSURE_STEPS,
     max_cutbacks: int = 2,
     progress: Callable[[int], None] | None = None,
     follow: bool = False,

@@ -104,8 +104,8 @@ class SectionSettings:
     collar_height: float = 2.0
     fold_fillet: float = 0.4
     junction_fillet: float = 0.8
-    elements_through_wall: int = 2
-    element_size: float = 0.5
+    elements_through_wall: int = 4
+    element_size: float = 0.25
     bulk_ratio: float = 5000.0
     element_order: int = 1
     contact_penalty: float = 30.0
