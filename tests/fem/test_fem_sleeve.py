@@ -226,3 +226,21 @@ def test_newton_iterations_count_the_failed_attempts():
     curve = solve_case(PAPER, "stiffness", extension=[40], settings=COARSE, max_cutbacks=6)
     assert curve.complete, curve.message
     assert curve.iterations[-1] > 16
+
+
+def test_linear_solve_turns_a_bad_system_into_a_failed_newton_attempt():
+    # a NaN tangent (inverted cells of a trial state) and a singular one end the attempt as
+    # felupe's NewtonConvergenceError (cut back or relaxed), not SuperLU's RuntimeError
+    fem = pytest.importorskip("felupe")
+    import scipy.sparse as sp
+
+    from lssa.fem.model import _linear_solve
+
+    good = sp.csr_matrix(np.array([[2.0, 1.0], [1.0, 3.0]]))
+    np.testing.assert_allclose(_linear_solve(good, np.array([3.0, 4.0])), [1.0, 1.0])  # 2+1 = 3, 1+3 = 4
+    with pytest.raises(fem.NewtonConvergenceError, match="not finite"):
+        _linear_solve(sp.csr_matrix(np.array([[np.nan, 0.0], [0.0, 1.0]])), np.ones(2))
+    with pytest.raises(fem.NewtonConvergenceError, match="not finite"):
+        _linear_solve(good, np.array([np.inf, 0.0]))
+    with pytest.raises(fem.NewtonConvergenceError, match="factorized"):
+        _linear_solve(sp.csr_matrix(np.array([[1.0, 1.0], [1.0, 1.0]])), np.ones(2))

@@ -240,6 +240,29 @@ def _quadratic(mesh, section, masks):
     return quadratic, out
 
 
+def _linear_solve(A, b):
+    """The sparse solve of a Newton iteration; a non-finite or singular system fails that attempt.
+
+    A trial state past an overshoot (inverted cells give NaN stresses) or a singular tangent ends
+    the Newton attempt as felupe's NewtonConvergenceError, which the cut-backs and the relaxation
+    handle, instead of SuperLU's RuntimeError (and its messages on the terminal).
+    """
+    import felupe as fem
+    from scipy.sparse.linalg import spsolve
+
+    if not (np.isfinite(A.data).all() and np.isfinite(b).all()):
+        raise fem.NewtonConvergenceError("the linear system is not finite (a trial state past an overshoot)")
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # "Matrix is exactly singular": the NaN solution says it
+            x = spsolve(A, b)
+    except RuntimeError as exc:  # SuperLU: "failed to factorize matrix"
+        raise fem.NewtonConvergenceError(f"the tangent could not be factorized ({exc})") from None
+    if not np.isfinite(x).all():
+        raise fem.NewtonConvergenceError("the tangent could not be factorized (singular)")
+    return x
+
+
 class SleeveModel:
     """The felupe model of a sleeve section: fields, material, pressure, ties, boundaries.
 
@@ -392,7 +415,7 @@ class SleeveModel:
                 with warnings.catch_warnings(), np.errstate(invalid="ignore", divide="ignore", over="ignore"):
                     warnings.simplefilter("ignore", RuntimeWarning)
                     warnings.filterwarnings("ignore", message="Matrix is exactly singular")
-                    job.evaluate(verbose=0, tol=tol)
+                    job.evaluate(verbose=0, tol=tol, solver=_linear_solve)
                 break
             except (fem.NewtonConvergenceError, ArithmeticError, np.linalg.LinAlgError) as exc:
                 failed = exc
@@ -472,7 +495,8 @@ class SleeveModel:
         def solve(items):
             nonlocal spent
             try:
-                res = fem.newtonraphson(items=items, x0=self.field, dof1=dof1, dof0=dof0, ext0=ext0, tol=tol, maxiter=16, verbose=0, plugins=[Capture()])
+                res = fem.newtonraphson(items=items, x0=self.field, dof1=dof1, dof0=dof0, ext0=ext0, tol=tol, maxiter=16,
+                                        verbose=0, plugins=[Capture()], solver=_linear_solve)
             except fem.NewtonConvergenceError:
                 spent += 16
                 raise
@@ -484,20 +508,22 @@ class SleeveModel:
             warnings.simplefilter("ignore")
             if push is not None:
                 self.displacement.values.reshape(-1)[dof1] += push
-            stiffer, plain = 0, None
+            stiffer, plain, least = 0, None, 1e-3 * c
             for _ in range(120):
                 pull.previous = self.displacement.values.copy()
                 saved = self.solid.checkpoint()
                 try:
                     res = solve(self.items + [pull])
-                except fem.NewtonConvergenceError:  # too far for one pull: pull harder (at most 4 x 4 times)
+                except fem.NewtonConvergenceError:  # too far for one pull: pull harder (4 x, at most 4 times in a row)
                     stiffer += 1
                     if stiffer > 4:
                         raise
                     self.displacement.values[:] = pull.previous
                     self.solid.restore(saved)
+                    least = max(least, 2.0 * pull.c)  # easing never goes back to where a pull failed
                     pull.c *= 4.0
                     continue
+                stiffer = 0
                 move = float(np.abs(self.displacement.values - pull.previous).max())
                 if move < 1e-3 * t:
                     break
@@ -510,7 +536,7 @@ class SleeveModel:
                         self.displacement.values[:] = near
                         self.solid.restore(saved)
                 if res.iterations <= 4:  # an easy pull: let the next one move further
-                    pull.c = max(pull.c / 4.0, 1e-3 * c)
+                    pull.c = max(pull.c / 4.0, least)
             res = plain if plain is not None else solve(self.items)
         return res.fun, stability(tangent["K"].tocsr()[dof1][:, dof1]), spent
 
