@@ -63,3 +63,23 @@ def test_report_section_builds_titled_figures_with_frames_and_flags():
     for title, fig, frame in section:
         assert isinstance(title, str) and isinstance(fig, Figure) and len(frame) > 0
         assert "trusted" in frame.columns
+
+
+def test_static_load_force_is_the_blocked_force_less_the_weight_where_the_ramp_is_trusted():
+    # a ramp F = 800 mm² · P (MPa -> N), trusted to 100 kPa, flagged at 125 kPa: by hand,
+    # 50 kPa, 10 N: 800 · 0.05 - 10 = 30 N; 10 kPa, 10 N: 8 - 10 < 0, the cell reads 0;
+    # 62.5 kPa between two points: 800 · 0.0625 - 0 = 50 N (linear interpolation of a line is exact);
+    # 120 kPa lies past the last trusted point (100 kPa): NaN, never extrapolated
+    from types import SimpleNamespace
+
+    from lssa.fem.comparison import static_load_force
+
+    p = np.array([0.0, 0.025, 0.05, 0.075, 0.1, 0.125])
+    ramp = SimpleNamespace(pressure=p, force=800.0 * p, trusted=np.array([True] * 5 + [False]))
+    got = static_load_force(ramp, [0.05, 0.01, 0.0625, 0.12, 0.2], [10.0, 10.0, 0.0, 0.0, 0.0])
+    np.testing.assert_allclose(got[:3], [30.0, 0.0, 50.0], rtol=1e-12)
+    assert np.isnan(got[3:]).all()
+    # an untrusted point inside the ramp ends it there: nothing past 25 kPa is interpolated
+    ramp.trusted = np.array([True, True, False, True, True, True])
+    got = static_load_force(ramp, [0.02, 0.06], 0.0)
+    assert abs(got[0] - 16.0) < 1e-12 and np.isnan(got[1])  # 800 · 0.02

@@ -22,13 +22,14 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ..units import convert
 from .model import FemCurve, solve_case, solve_pressure_cases
 from .section import SectionSettings
 from .ties import NO_TIES, TieSettings
 
-__all__ = ["FemComparison", "TieEffect", "compare", "tie_effect", "report_section"]
+__all__ = ["FemComparison", "TieEffect", "compare", "tie_effect", "report_section", "static_load_force"]
 
 
 def _paper_fig5(pressure: float, extension: np.ndarray) -> np.ndarray:
@@ -46,6 +47,40 @@ def _paper_fig5(pressure: float, extension: np.ndarray) -> np.ndarray:
             near = np.flatnonzero(np.abs(ys - v) <= 0.01)
             if near.size:
                 out[k] = forces[near[0]]
+    return out
+
+
+def static_load_force(blocked: FemCurve, pressure: ArrayLike, load: ArrayLike) -> np.ndarray:
+    """The FE's static-load test (§2.3, Fig. 6): what the load cell reads under a hung weight.
+
+    The model of :mod:`lssa.model.static_load` with the cap on the cell (contact extension 0),
+    its blocked force from the FE instead of Eq. 14: ``F_cell = max(F_blocked(P) - W, 0)``, with
+    ``F_blocked`` interpolated linearly between the FE's trusted points of the pressure ramp.
+
+    Parameters
+    ----------
+    blocked : FemCurve
+        The FE blocked case (a pressure ramp at y = 0).
+    pressure : array_like
+        [MPa]
+    load : array_like
+        W = m g of the hung mass, broadcast against `pressure`. [N]
+
+    Returns
+    -------
+    numpy.ndarray
+        [N]; NaN outside the trusted part of the ramp (never extrapolated).
+    """
+    p, w = np.broadcast_arrays(np.asarray(pressure, dtype=float), np.asarray(load, dtype=float))
+    ok = np.asarray(blocked.trusted, dtype=bool)
+    # the ramp's trusted points up to its first untrusted one: no interpolation across a flag
+    n = int(np.argmin(ok)) if not ok.all() else ok.size
+    bp, bf = np.asarray(blocked.pressure, dtype=float)[:n], np.asarray(blocked.force, dtype=float)[:n]
+    out = np.full(p.shape, np.nan)
+    if n < 2:
+        return out
+    inside = (p >= bp[0]) & (p <= bp[-1])
+    out[inside] = np.maximum(np.interp(p[inside], bp, bf) - w[inside], 0.0)
     return out
 
 

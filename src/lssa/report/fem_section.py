@@ -263,6 +263,39 @@ def _flag_columns(curve) -> "dict[str, np.ndarray]":
     return out
 
 
+def _static_load(ctx: Context, blocked):
+    """The static-load tests predicted by the FE blocked ramp (model of §2.3, cap on the cell):
+    a finding and its record, or None without such tests."""
+    import pandas as pd
+
+    from ..fem.comparison import static_load_force as fe_static
+    from ..model.static_load import static_load_force
+
+    tests = ctx.of_kind("static_load")
+    if not tests:
+        return None
+    data = pd.concat([t.data[["pressure", "load", "force"]] for t in tests], ignore_index=True)
+    p, w, measured = (data[c].to_numpy(dtype=float) for c in ("pressure", "load", "force"))
+    fe = fe_static(blocked, p, w)
+    analytical = static_load_force(p, w, ctx.actuator)
+    inside = np.isfinite(fe) & np.isfinite(measured)
+    top = number(convert(float(np.max(blocked.pressure)), "pressure", "kPa"))
+    model = "the cell reads the blocked force less the weight, max(F − W, 0)"
+    name = (f"Blind prediction of Fig. 6 (§3.2, static load; {model})" if ctx.paper
+            else f"Prediction of the static-load test{'s' if len(tests) > 1 else ''} ({model})")
+    rec = {"points": int(inside.sum()), "points beyond the FE ramp": int((~inside).sum()), "model": "max(F_blocked(P) - W, 0), cap on the cell"}
+    if not inside.any():
+        return (f"{name}: no measured point lies within the FE's pressure ramp (to {top} kPa), so none is predicted.", rec)
+    rms_fe = float(np.sqrt(np.mean((fe[inside] - measured[inside]) ** 2)))
+    rms_an = float(np.sqrt(np.mean((analytical[inside] - measured[inside]) ** 2)))
+    rec |= {"fe [N]": rms_fe, "analytical [N]": rms_an}
+    beyond = int((~inside).sum())
+    return (f"{name}: FE {number(rms_fe)} N RMS, Eq. 14 "
+            f"{number(rms_an)} N RMS, on the {int(inside.sum())} measured point{'s' if inside.sum() != 1 else ''} within the FE's "
+            f"pressure ramp (to {top} kPa)" + (f"; {beyond} at higher pressures are beyond it and not predicted." if beyond else "."),
+            rec)
+
+
 def _skipped(ctx: Context) -> Section:
     text = (f"Not run: felupe, the finite-element package, is not installed. To add this section: {HOW_TO_GET_FEM}, "
             "then run the command again.")
@@ -447,6 +480,10 @@ def fem_section(ctx: Context) -> Section | None:
                                 f"{number(rms['fe [N]'])} N RMS, Eq. 14 {number(rms['analytical [N]'])} N RMS, on the "
                                 f"{rms['points']} extensions where the paper quotes a force and the FE point is unflagged.")
                 record["fig5 rmse [N]"] = {"fe": rms["fe [N]"], "analytical": rms["analytical [N]"], "points": rms["points"]}
+    static = _static_load(ctx, blocked)
+    if static is not None:
+        findings.append(static[0])
+        record["static load"] = static[1]
     elif y.size:
         findings.append("No extension point of the FE is unflagged: the FE force curve is shown but not compared.")
     section.add(Bullets(findings, "Where the FE agrees with the analytical model, and where not:"))
