@@ -248,15 +248,18 @@ def _linear_solve(A, b):
     handle, instead of SuperLU's RuntimeError (and its messages on the terminal).
     """
     import felupe as fem
-    from scipy.sparse.linalg import spsolve
+    from scipy.sparse.linalg import splu
 
     if not (np.isfinite(A.data).all() and np.isfinite(b).all()):
         raise fem.NewtonConvergenceError("the linear system is not finite (a trial state past an overshoot)")
     try:
+        # the tangent is symmetric up to the follower pressure's round-off: a symmetric ordering with
+        # diagonal pivots preferred halves SuperLU's time against spsolve's default (COLAMD, partial pivoting)
         with warnings.catch_warnings():
-            warnings.simplefilter("ignore")  # "Matrix is exactly singular": the NaN solution says it
-            x = spsolve(A, b)
-    except RuntimeError as exc:  # SuperLU: "failed to factorize matrix"
+            warnings.simplefilter("ignore")
+            lu = splu(A.tocsc(), permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.1, options={"SymmetricMode": True})
+            x = lu.solve(np.asarray(b, dtype=float))
+    except RuntimeError as exc:  # SuperLU: "Factor is exactly singular", "failed to factorize matrix"
         raise fem.NewtonConvergenceError(f"the tangent could not be factorized ({exc})") from None
     if not np.isfinite(x).all():
         raise fem.NewtonConvergenceError("the tangent could not be factorized (singular)")
