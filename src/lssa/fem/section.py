@@ -34,7 +34,7 @@ Examples
 >>> from lssa import load_actuator
 >>> section = build_section(load_actuator("paper").geometry, SectionSettings())
 >>> section.cells.shape[1], section.settings.elements_through_wall
-(4, 2)
+(4, 4)
 >>> bool(section.points[:, 1].min() > 0)  # all of it off the axis
 True
 """
