@@ -259,3 +259,142 @@ def test_quadratic_elements_load_the_mid_edge_nodes_of_the_faces():
 
     curve = solve_case(PAPER, "stiffness", extension=[2.0], settings=s.settings)
     assert curve.complete and curve.force[-1] < 0 and curve.trusted.all()
+
+
+def _diag_with_mean(values, mean, n=40):
+    """diag(values) padded with equal entries to n so that the mean |diagonal| is `mean`."""
+    rest = (mean * n - np.sum(np.abs(values))) / (n - len(values))
+    return sp.diags(np.concatenate([values, np.full(n - len(values), rest)])).tocsr()
+
+
+def test_stability_shift_follows_the_scale():
+    # the eigen solve looks near -1e-6 scale, scale the mean |diagonal| (1e5 here: -0.1), for the
+    # negative + 1 eigenvalues nearest it. Spectrum -0.3, 0.05, 0.2, 0.25 and 36 stiff ones: one
+    # negative; the two nearest -0.1 are 0.05 (0.15 away) and -0.3 (0.2 away; 0.2 is 0.3 away),
+    # so the lowest eigenvalue is among them. Near 0 or near +0.1 they would be 0.05 and 0.2.
+    K = _diag_with_mean([-0.3, 0.05, 0.2, 0.25], 1e5)
+    s = stability(K)
+    assert (s.stable, s.negative) == (False, 1) and s.min_eigenvalue == pytest.approx(-0.3, rel=1e-9)
+    s = stability(K, scale=1e5)
+    assert s.min_eigenvalue == pytest.approx(-0.3, rel=1e-9)
+    # and lowest_mode: the four nearest -0.1 of -0.33, 0.02, 0.1, 0.15, 0.2 hold -0.33 (0.23 away,
+    # 0.2 is 0.3 away); the four nearest 0 or +0.1 leave it out
+    from lssa.fem.checks import lowest_mode
+
+    value, vector = lowest_mode(_diag_with_mean([-0.33, 0.02, 0.1, 0.15, 0.2], 1e5))
+    assert value == pytest.approx(-0.33, rel=1e-9)
+    assert np.abs(vector[:5]) == pytest.approx([1, 0, 0, 0, 0], abs=1e-9)
+
+
+def test_lowest_mode_and_stability_of_three_and_four_unknowns():
+    from lssa.fem.checks import lowest_mode
+
+    # 3 x 3 (dense): diag(5, -3, 0.1), lowest -3 (not the 0.1 nearest zero)
+    value, vector = lowest_mode(sp.diags([5.0, -3.0, 0.1]))
+    assert value == pytest.approx(-3.0, abs=1e-12) and np.abs(vector) == pytest.approx([0, 1, 0], abs=1e-12)
+    # 4 x 4 (sparse, at most n - 2 = 2 eigenvalues): diag(-0.5, 0.1, 3, 4): -0.5 and 0.1 nearest zero
+    value, vector = lowest_mode(sp.diags([-0.5, 0.1, 3.0, 4.0]))
+    assert value == pytest.approx(-0.5, rel=1e-9) and np.abs(vector) == pytest.approx([1, 0, 0, 0], abs=1e-9)
+    s = stability(sp.diags([-0.5, 0.1, 3.0, 4.0]))
+    assert (s.stable, s.negative) == (False, 1) and s.min_eigenvalue == pytest.approx(-0.5, rel=1e-9)
+    # three negative of four: the pivots count 3; the eigen solve asks at most n - 2 = 2 (ARPACK
+    # needs fewer than n), all negative here (-1, -2 nearest zero)
+    s = stability(sp.diags([-1.0, -2.0, -3.0, 4.0]))
+    assert (s.stable, s.negative) == (False, 3) and s.min_eigenvalue == pytest.approx(-2.0, rel=1e-9)
+
+
+def test_lowest_mode_eigenvector_is_unit_whatever_the_solver_returns(monkeypatch):
+    # eigsh's vectors are unit already; lowest_mode normalises what it gets (a solver handing back
+    # a vector of length 3 still gives a unit vector)
+    import scipy.sparse.linalg as spla
+    from lssa.fem.checks import lowest_mode
+
+    def scaled(K, k, **kwargs):
+        return np.array([0.4, 0.2]), np.array([[0.0, 0.0], [3.0, 0.0], [0.0, 3.0], [0.0, 0.0], [0.0, 0.0]])
+
+    monkeypatch.setattr(spla, "eigsh", scaled)
+    value, vector = lowest_mode(sp.diags([1.0, 0.2, 0.4, 3.0, 5.0]))
+    assert value == 0.2 and vector.tolist() == [0.0, 0.0, 1.0, 0.0, 0.0]
+
+
+def test_a_zero_pivot_is_never_stable():
+    # [[0, 2], [2, 0]] ⊕ diag(1, 3, 4, 5): eigenvalues -2, 2 and 1, 3, 4, 5. Its zero diagonal
+    # needs an off-diagonal pivot, so the pivots cannot count the inertia, and the eigenvalue
+    # nearest zero (1) is positive: before the fix this indefinite tangent was called stable.
+    # A zero pivot on a symmetric ordering means a singular leading minor: not positive definite.
+    from lssa.fem.checks import _inertia
+
+    K = sp.block_diag([sp.csr_matrix([[0.0, 2.0], [2.0, 0.0]]), sp.diags([1.0, 3.0, 4.0, 5.0])]).tocsr()
+    assert _inertia(K) == -1
+    s = stability(K)
+    assert not s.stable and s.min_eigenvalue == pytest.approx(1.0, rel=1e-9)
+    # [[0, 1], [1, 0]] ⊕ diag(2, 3, 4, 5): eigenvalues -1, 1, 2, ..: the nearest zero below it is
+    # -1, found and counted
+    K = sp.block_diag([sp.csr_matrix([[0.0, 1.0], [1.0, 0.0]]), sp.diags([2.0, 3.0, 4.0, 5.0])]).tocsr()
+    assert _inertia(K) == -1
+    s = stability(K)
+    assert (s.stable, s.negative) == (False, 1) and s.min_eigenvalue == pytest.approx(-1.0, rel=1e-6)
+
+
+def test_the_pivots_count_outranks_the_eigen_solver(monkeypatch):
+    # where the pivots count the inertia (0 for diag(2, 1, 3, 4, 5)), a doubtful eigenvalue does
+    # not change the count; it still makes the point not stable
+    import scipy.sparse.linalg as spla
+
+    monkeypatch.setattr(spla, "eigsh", lambda *a, **k: np.array([-0.2]))
+    s = stability(sp.diags([2.0, 1.0, 3.0, 4.0, 5.0]))
+    assert (s.stable, s.negative, s.min_eigenvalue) == (False, 0, -0.2)
+
+
+@pytest.mark.parametrize("found, expected", [(np.zeros(0), (False, 0, 0.0)), (np.array([0.9, 0.7]), (True, 0, 0.7))])
+def test_stability_when_arpack_hands_back_none_or_several(monkeypatch, found, expected):
+    # ArpackNoConvergence carries the converged eigenvalues as an array: empty when none
+    # converged (nothing found: 0, not stable) or several (the lowest of them). Before the fix,
+    # `array or [0.0]` raised ValueError for any but one.
+    import scipy.sparse.linalg as spla
+
+    def no_convergence(*args, **kwargs):
+        raise spla.ArpackNoConvergence("no convergence", found, None)
+
+    monkeypatch.setattr(spla, "eigsh", no_convergence)
+    s = stability(sp.diags([2.0, 1.0, 3.0, 4.0, 5.0]))
+    assert (s.stable, s.negative, s.min_eigenvalue) == expected
+
+
+def test_stability_of_a_two_dimensional_laplacian():
+    # the 5-point Laplacian on a 30 x 30 grid (Dirichlet): eigenvalues 4 - 2 cos(iπ/31) - 2 cos(jπ/31),
+    # the lowest (i = j = 1) 4 - 4 cos(π/31) = 0.0205, the next two equal (1, 2 and 2, 1). Shifted
+    # by 0.06 (between λ(1,2) = 0.0512 and λ(2,2) = 0.0820): three negative; the lowest found to
+    # 1e-9 relative (shift-invert with tol 1e-8 on the shifted inverse: far better on the
+    # eigenvalue itself; 1e-9 keeps clear of rounding)
+    m = 30
+    T = sp.diags([np.full(m, 2.0), -np.ones(m - 1), -np.ones(m - 1)], [0, -1, 1])
+    K = (sp.kron(sp.identity(m), T) + sp.kron(T, sp.identity(m))).tocsr()
+    low = 4 - 4 * math.cos(math.pi / (m + 1))
+    s = stability(K)
+    assert (s.stable, s.negative) == (True, 0) and s.min_eigenvalue == pytest.approx(low, rel=1e-9)
+    s = stability(K - 0.06 * sp.identity(m * m))
+    assert (s.stable, s.negative) == (False, 3) and s.min_eigenvalue == pytest.approx(low - 0.06, rel=1e-9)
+
+
+def test_penetration_of_clockwise_cells_and_the_block_faces():
+    # the 3 x 3 block of the test above, turned by 30°. (a) A quad z -0.5..0.3, r 0.5..1.5
+    # straddles the block's face z = 0: its corners (0.3, 0.5) and (0.3, 1.5) lie 0.3 inside the
+    # block's cells of the first column, whose face z = 0 is their last edge (d -> a); the block's
+    # boundary node (0, 1) lies inside the quad, 0.3 from its face z = 0.3. (b) A quad z 0.3..1.5,
+    # r 1.2..1.5: two corners in the column's cell (0.3 from z = 0), two in the middle cell, which
+    # has no boundary edge: (1.5, 1.2) is 0.2, (1.5, 1.5) 0.5 from that cell's own edges.
+    # Cells listed clockwise must give the same as counter-clockwise ones.
+    c, s_ = math.cos(math.pi / 6), math.sin(math.pi / 6)
+    turn = np.array([[c, -s_], [s_, c]])
+    grid = np.array([[z, r] for r in range(4) for z in range(4)], float)
+    cells = np.array([[4 * r + z, 4 * r + z + 1, 4 * (r + 1) + z + 1, 4 * (r + 1) + z] for r in range(3) for z in range(3)] + [[16, 17, 18, 19]])
+    outer = np.array([0, 1, 2, 3, 7, 11, 15, 14, 13, 12, 8, 4])
+    loops = [outer, np.array([16, 17, 18, 19])]
+    quad_a = np.array([[0.3, 0.5], [0.3, 1.5], [-0.5, 1.5], [-0.5, 0.5]])
+    quad_b = np.array([[0.3, 1.5], [0.3, 1.2], [1.5, 1.2], [1.5, 1.5]])
+    for quad, expected in ((quad_a, (0.3, 3)), (quad_b, (0.5, 4))):
+        pts = np.vstack([grid, quad]) @ turn.T
+        for order in (cells, cells[:, ::-1]):
+            depth, count = penetration(pts, order, loops)
+            assert depth == pytest.approx(expected[0], abs=1e-12) and count == expected[1]

@@ -35,9 +35,11 @@ class Stability:
     Attributes
     ----------
     stable : bool
-        No negative eigenvalue (and the factorization succeeded).
+        No negative eigenvalue, and the factorization met no zero pivot (a tangent that needs one,
+        singular or calling for an off-diagonal pivot, is not positive definite).
     negative : int
-        Number of negative eigenvalues (-1 if the inertia could not be counted). [-]
+        Number of negative eigenvalues; where the pivots cannot count them (a zero pivot), the
+        number among the eigenvalues found near zero. [-]
     min_eigenvalue : float
         The lowest eigenvalue found near zero. [N/mm]
     """
@@ -94,6 +96,9 @@ def stability(K, *, scale: float | None = None) -> Stability:
         negative = _inertia(K)
     except RuntimeError:  # exactly singular
         negative = -1
+    # a zero pivot on a symmetric ordering: some leading minor is singular, so K is not positive
+    # definite whatever the eigenvalues found near zero say
+    counted = negative >= 0
     n = K.shape[0]
     if n <= 3:
         values = np.linalg.eigvalsh(K.toarray())
@@ -102,11 +107,13 @@ def stability(K, *, scale: float | None = None) -> Stability:
         try:
             values = eigsh(K, k=k, sigma=-1e-6 * scale, which="LM", return_eigenvectors=False, tol=1e-8)
         except (ArpackNoConvergence, RuntimeError) as exc:  # a singular shift: the tangent is singular there
-            values = np.array(getattr(exc, "eigenvalues", [0.0]) or [0.0])
+            # what converged (an array, possibly empty), else nothing found: 0
+            found = np.ravel(np.asarray(getattr(exc, "eigenvalues", ()), dtype=float))
+            values = found if found.size else np.zeros(1)
     low = float(np.min(values))
-    if negative < 0:  # no inertia from the pivots: the eigenvalue decides
+    if not counted:  # no inertia from the pivots: the eigenvalues found decide the count
         negative = int(np.count_nonzero(values < 0))
-    return Stability(stable=bool(negative == 0 and low > 0), negative=negative, min_eigenvalue=low)
+    return Stability(stable=bool(counted and negative == 0 and low > 0), negative=negative, min_eigenvalue=low)
 
 
 def lowest_mode(K) -> tuple[float, np.ndarray]:
