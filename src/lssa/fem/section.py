@@ -450,6 +450,11 @@ def _fold_reach(g: SleeveGeometry, s: SectionSettings) -> float:
             if value > 0:
                 break
     else:
+        try:  # a collar too short for its fillets fails at any reach: say so, not the folds
+            _wall_lengths(g, s, g.fold_length * math.cos(g.fold_angle))
+        except InputError as exc:
+            if " wall segment " not in str(exc):
+                raise
         raise InputError(
             f"fold_fillet = {s.fold_fillet:.4g} mm does not fit the fold pitch S sin θ0 = "
             f"{g.fold_length * math.sin(g.fold_angle):.4g} mm: no rounded fold keeps the wall length n S = {target:.4g} mm "
@@ -528,9 +533,15 @@ def _check_layout(g: SleeveGeometry, s: SectionSettings, reach: float, xs: np.nd
     chamber_width = g.outer_wall_radius - g.inner_wall_radius
     if t >= chamber_width:
         raise InputError(f"wall_thickness = {t:.4g} mm: not less than the chamber width R2i - R3i = {chamber_width:.4g} mm")
-    # the two walls' centre lines must stay more than a wall thickness apart
-    cap_index = int(np.flatnonzero(ps == CAP)[0])
-    outer, inner = _wall_runs(xs, cap_index)
+    # the two walls' centre lines must stay more than a wall thickness apart. The loop is split at
+    # the middles of the base and of the cap (not at its first sample, which lies on the fillet
+    # between the internal collar and the base, up to junction_fillet above the base's plane):
+    # each run then holds one wall with its own collars and fillets only
+    base = np.flatnonzero(ps == BASE)
+    start = int(base[len(base) // 2])
+    cap = np.flatnonzero(ps == CAP) - start
+    loop = np.roll(xs, -start, axis=0)
+    outer, inner = _wall_runs(loop, int(cap[len(cap) // 2]))
     top = g.fold_walls * h
     band = lambda line: line[(line[:, 0] >= -s.collar_height / 2) & (line[:, 0] <= top + s.collar_height / 2)]
     a, b = band(outer), band(inner)
