@@ -398,3 +398,32 @@ def test_penetration_of_clockwise_cells_and_the_block_faces():
         for order in (cells, cells[:, ::-1]):
             depth, count = penetration(pts, order, loops)
             assert depth == pytest.approx(expected[0], abs=1e-12) and count == expected[1]
+
+
+def test_penetration_depth_is_to_the_edge_segments_not_their_lines():
+    # A strip of three sheared cells (parallelograms): bottom (0..3, 0), top (2..5, 1); the middle
+    # cell (1, 0) (2, 0) (4, 1) (3, 1) has only its bottom and top edges on the boundary. A small
+    # square (2.45..2.55) x (0.45..0.55) inside it: the bottom and top edges' lines are 0.45 from
+    # its nearest corners, but their segments end at (2, 0) and (3, 1): the corners (2.45, 0.55)
+    # and (2.55, 0.45) lie √(0.45² + 0.55²) = √0.505 from them, the deepest. Both orientations
+    # of the cells (projections past either end of an edge).
+    pts = np.array([[0, 0], [1, 0], [2, 0], [3, 0], [2, 1], [3, 1], [4, 1], [5, 1],
+                    [2.45, 0.45], [2.55, 0.45], [2.55, 0.55], [2.45, 0.55]], float)
+    strip = np.array([[0, 1, 5, 4], [1, 2, 6, 5], [2, 3, 7, 6]])
+    loops = [np.array([0, 1, 2, 3, 7, 6, 5, 4]), np.array([8, 9, 10, 11])]
+    for cells in (strip, strip[:, ::-1]):
+        depth, count = penetration(pts, np.vstack([cells, [[8, 9, 10, 11]]]), loops)
+        assert depth == pytest.approx(math.sqrt(0.505), abs=1e-12) and count == 4
+
+
+def test_penetration_of_nodes_on_interior_edges():
+    # the 3 x 3 block unturned, and a thin quad z 1..2, r 1.5..1.6 whose corners lie exactly on
+    # the block's interior edges z = 1 and z = 2: each is inside two cells, the middle one (no
+    # boundary edge: its own edge, 0 away) and a cell of the first or last column, whose face
+    # z = 0 or z = 3 lies 1 mm away. The depth is the larger: 1 mm, all four corners.
+    grid = np.array([[z, r] for r in range(4) for z in range(4)], float)
+    quad = np.array([[1.0, 1.5], [2.0, 1.5], [2.0, 1.6], [1.0, 1.6]])
+    cells = np.array([[4 * r + z, 4 * r + z + 1, 4 * (r + 1) + z + 1, 4 * (r + 1) + z] for r in range(3) for z in range(3)] + [[16, 17, 18, 19]])
+    loops = [np.array([0, 1, 2, 3, 7, 11, 15, 14, 13, 12, 8, 4]), np.array([16, 17, 18, 19])]
+    depth, count = penetration(np.vstack([grid, quad]), cells, loops)
+    assert depth == pytest.approx(1.0, abs=1e-12) and count == 4

@@ -5,6 +5,7 @@ typed from the layout of :mod:`lssa.fem.section`, fillet arcs ρ·φ and their c
 the tangent length ρ tan(φ/2) a fillet takes off each leg.
 """
 
+import itertools
 import math
 
 import numpy as np
@@ -159,6 +160,32 @@ def test_fillets_that_do_not_fit_a_segment_are_one_clear_error():
     assert len(xs) > 4
 
 
+def test_centre_line_straight_on_and_doubling_back_with_rounding():
+    # (0, 0) -> (0.1, 1) -> (0.4, 4) runs straight on, but the dot product of the two unit
+    # directions rounds to 1 + 2e-16: the turn there is 0 (no arc, nothing undefined), the samples
+    # go from the first segment's straight part to the second's
+    corners = np.array([[0.0, 0.0], [0.1, 1.0], [0.4, 4.0], [-3.0, 2.0]])
+    parts = np.array([BASE, COLLAR, CAP, INNER_WALL])
+    xs, ts, ps = sec._centre_line(corners, np.full(4, 0.1), parts, 0.5)
+    assert np.isfinite(xs).all() and np.isfinite(ts).all()
+    runs = [int(p) for i, p in enumerate(ps) if i == 0 or p != ps[i - 1]]
+    assert runs == [FILLET, BASE, COLLAR, FILLET, CAP, FILLET, INNER_WALL]
+    # a segment that doubles back (a turn of π, its dot product rounding to -1 - 2e-16) leaves no
+    # room for any fillet: tan(π/2) is 1.6e16
+    with pytest.raises(InputError, match="too short for its fillets"):
+        sec._centre_line(np.array([[0.0, 0.0], [0.1, 1.0]]), np.full(2, 0.1), np.array([CAP, BASE]), 0.5)
+
+
+def test_centre_line_a_slight_bend_gets_one_arc_piece():
+    # a turn of 0.1 rad on ρ = 1: an arc of 0.1 mm, below size 0.5 and below arc_step π/12:
+    # one piece, one sample; the other corners turn by π/2 (three) and π/2 - 0.1 (one): 4 or 3
+    # pieces by length (ceil(ρ φ / 0.5)), 6 by angle (φ / (π/12) = 6 and 5.6): 6 each
+    corners = np.array([[0.0, 0.0], [10.0, 0.0], [20.0, 10.0 * math.tan(0.1)], [20.0, 20.0], [0.0, 20.0]])
+    xs, _, ps = sec._centre_line(corners, np.ones(5), np.zeros(5, int), 0.5)
+    arcs = [len(list(g)) for k, g in itertools.groupby(ps) if k == FILLET]
+    assert arcs[1] == 1 and sorted(arcs) == [1, 6, 6, 6, 6]
+
+
 # --- lengths between planes ------------------------------------------------------------------
 
 
@@ -180,6 +207,19 @@ def test_clipped_length_of_hand_drawn_polylines():
     assert clipped_length(flat, 0.5, 2.0) == pytest.approx(0.5 + 3 + 1, rel=1e-12)
     assert clipped_length(flat, 1.0, 1.0) == pytest.approx(3.0, rel=1e-12)  # only the piece on z = 1
     assert clipped_length(flat, 3.5, 9.0) == 0.0
+    assert clipped_length(flat, 0.2, 0.5) == pytest.approx(0.3, rel=1e-12)  # inside the rise z 0..1
+
+
+def test_clipped_length_of_flat_pieces_warns_nothing():
+    # horizontal pieces divide by dz = 0 (and 0/0 where a plane passes through them): ignored,
+    # no RuntimeWarning for the user
+    import warnings
+
+    flat = np.array([[0.0, 0.0], [0.0, 2.0], [1.0, 2.0]])
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        assert clipped_length(flat, 0.0, 1.0) == pytest.approx(3.0, rel=1e-12)
+        assert clipped_length(flat, 0.5, 1.0) == pytest.approx(0.5, rel=1e-12)
 
 
 def test_wall_runs_split_at_the_cap():
@@ -241,8 +281,12 @@ def test_a_fold_fillet_that_cannot_keep_the_length_is_one_clear_error():
     # S = 1, θ0 = 25°: pitch S sin θ0 = 0.4226 mm, less than the 2ρ = 0.6 mm a fold's arc needs
     # at any reach; the message names the fillet, the pitch and n S
     g = _geometry(n=4, S=1.0)
-    with pytest.raises(InputError, match=r"^fold_fillet = 0\.3 mm does not fit the fold pitch S sin θ0 = 0\.4226 mm: no rounded fold keeps the wall length n S = 4 mm"):
+    with pytest.raises(InputError) as err:
         sec._fold_reach(g, SectionSettings(fold_fillet=0.3, wall_thickness=0.4))
+    assert str(err.value) == (
+        "fold_fillet = 0.3 mm does not fit the fold pitch S sin θ0 = 0.4226 mm: no rounded fold keeps the wall length "
+        "n S = 4 mm (a fold's arc rises 2 ρ cos θ, more than the pitch): a smaller fold_fillet or a larger fold_angle"
+    )
 
 
 # --- thickness, crossings and distances ------------------------------------------------------
@@ -275,6 +319,10 @@ def test_segments_cross_only_properly():
         [False, False, False, False, True],
     ]
     assert not sec._segments_cross(b0, b1, b0, b1).diagonal().any()
+    # T-junctions from the other side: b (2, 0)-(1, 1) ends on a's middle, and a (0, 0)-(1, 1)
+    # ends on b (0, 2)-(2, 0): touching, not crossing
+    assert sec._segments_cross(np.array([[0.0, 0.0]]), np.array([[2.0, 2.0]]), np.array([[2.0, 0.0]]), np.array([[1.0, 1.0]])).tolist() == [[False]]
+    assert sec._segments_cross(np.array([[0.0, 0.0]]), np.array([[1.0, 1.0]]), np.array([[0.0, 2.0]]), np.array([[2.0, 0.0]])).tolist() == [[False]]
 
 
 def test_point_segment_distance_by_hand():
@@ -286,6 +334,9 @@ def test_point_segment_distance_by_hand():
     d = sec._point_segment_distance(p, a, b)
     assert d[:, 0] == pytest.approx([3.0, 5.0, 5.0, 0.0], abs=1e-12)
     assert d[:, 1] == pytest.approx([math.hypot(1, 2), math.hypot(4, 3), math.hypot(6, 5), 1.0], abs=1e-12)
+    # a short segment away from the origin, (3, 1)-(3, 1.5): a point beside it, one below its end
+    d = sec._point_segment_distance(np.array([[5.0, 1.2], [3.0, -2.0]]), np.array([[3.0, 1.0]]), np.array([[3.0, 1.5]]))
+    assert d[:, 0] == pytest.approx([2.0, 3.0], abs=1e-12)
 
 
 # --- settings and their errors -----------------------------------------------------------------
@@ -326,6 +377,8 @@ def test_fem_table_reading_and_its_errors():
     assert s.wall_thickness == pytest.approx(0.6) and (s.elements_through_wall, s.element_order) == (3, 2)
     assert s.bulk_ratio == 2000.0 and s.contact_penalty == 0.0 and isinstance(s.contact_penalty, float)
     assert section_settings(None) == SectionSettings() and section_settings({}) == SectionSettings()
+    s = section_settings({"elements_through_wall": 1, "element_order": 1})  # the least whole numbers
+    assert (s.elements_through_wall, s.element_order) == (1, 1)
     for key, raw in (("elements_through_wall", True), ("elements_through_wall", 0), ("element_order", 1.0)):
         with pytest.raises(InputError) as err:
             section_settings({key: raw}, where="d.toml: [fem]")
@@ -372,11 +425,24 @@ def test_layout_errors_name_the_sizes():
     with pytest.raises(InputError) as err:
         build_section(g, SectionSettings(wall_thickness=0.9, fold_fillet=0.5, **plates))
     assert str(err.value) == "wall_thickness = 0.9 mm: not less than the chamber width R2i - R3i = 0.8 mm"
+    # equal is refused too: a 0.5 mm wall in a 0.5 mm chamber (both exact in binary)
+    g = SleeveGeometry(20.5, 20.0, 20.5, 20.0, 6.0, math.radians(60), 2)
+    with pytest.raises(InputError) as err:
+        build_section(g, SectionSettings(wall_thickness=0.5, fold_fillet=0.3, cap_thickness=0.4, base_thickness=0.4, junction_fillet=0.21))
+    assert str(err.value) == "wall_thickness = 0.5 mm: not less than the chamber width R2i - R3i = 0.5 mm"
     # an inner radius of 0.2 mm: the internal wall's surface (t/2 = 0.25 inside) passes the axis
     g = SleeveGeometry(10.0, 0.2, 10.0, 0.2, 4.33, math.radians(25), 4)
     with pytest.raises(InputError) as err:
         build_section(g, SectionSettings())
     assert str(err.value) == "the section reaches the axis (r <= 0): the walls' radii are too small for their thickness"
+
+
+def test_a_section_close_to_the_axis_is_built():
+    # R3i = 1.2 mm: the internal collar's chamber-facing surface lies t/2 = 0.25 mm inside it,
+    # at r = 0.95 mm: near the axis, but off it
+    g = SleeveGeometry(10.0, 1.2, 10.0, 1.2, 4.33, math.radians(25), 4)
+    s = build_section(g, SectionSettings())
+    assert 0 < s.points[:, 1].min() <= 0.95 + 1e-9
 
 
 def test_fold_spacing_error_names_the_legs_angle():
@@ -394,6 +460,21 @@ def test_fold_spacing_error_names_the_legs_angle():
         f"(θ' = {math.degrees(leg):.3g}°, the legs' angle between the rounded folds): the folds of a wall would overlap"
     )
     assert 2 * h * math.cos(leg) < 0.9 < 2 * h * math.cos(math.radians(70)) * 1.5
+
+
+def test_walls_too_close_name_the_clearance_and_the_nesting():
+    # the earlier paper geometry (R2i 25, R3i 20, S 8.068, θ0 10°, n 6) nests; its legs lie
+    # Δ h / √(h² + w²) apart (see below), less than a 0.6 mm wall
+    g = SleeveGeometry(24.6, 20.0, 25.0, 20.0, 8.068, math.radians(10), 6)
+    s = SectionSettings(fold_fillet=0.4, wall_thickness=0.6)
+    h = 8.068 * math.sin(math.radians(10))
+    gap = 5.0 * h / math.hypot(h, sec._fold_reach(g, s))
+    with pytest.raises(InputError) as err:
+        build_section(g, s)
+    assert str(err.value) == (
+        f"wall_thickness = 0.6 mm is not less than the {gap:.4g} mm between the two walls' centre lines (nested walls: "
+        "the internal wall's folds reach past R2i): the internal and external walls would cross"
+    )
 
 
 def test_nested_walls_clearance_is_the_legs_distance():
@@ -493,6 +574,13 @@ def test_wall_lengths_of_a_section_moved_up():
     rest = np.array(s.wall_lengths())
     assert np.array(s.wall_lengths(s.points + [1.0, 0.0])) - rest == pytest.approx([extra, extra], abs=3e-3)
     assert np.array(s.wall_lengths(s.points + [0.0, 2.0])) == pytest.approx(rest, abs=1e-9)
+    # everything up by d = 0.5, the cap's outer face by 2d: the planes now lie d below the walls'
+    # ends and d above them, and each wall counts the same extra piece at both ends (the fold
+    # fillet at the top turns by α too)
+    moved = s.points + [0.5, 0.0]
+    moved[s.cap_top, 0] += 0.5
+    extra = 0.5 - rho * math.tan(a / 2) + rho * math.asin(math.tan(a / 2))
+    assert np.array(s.wall_lengths(moved)) - rest == pytest.approx([2 * extra, 2 * extra], abs=6e-3)
     assert np.array(s.wall_lengths(s.points.copy())) == pytest.approx(rest, abs=1e-12)
 
 
@@ -509,6 +597,7 @@ def test_part_names_mesh_and_plot():
     assert (mesh.npoints, mesh.ncells, mesh.cell_type) == (len(s.points), len(s.cells), "quad")
     ax = s.plot()
     assert (ax.get_xlabel(), ax.get_ylabel()) == ("radius r [mm]", "axial position z [mm]")
+    assert ax.figure.get_size_inches().tolist() == [4.0, 6.0]  # a tall figure for a tall section
     assert ax.get_aspect() == 1.0
     (polys,) = [c for c in ax.collections if isinstance(c, PolyCollection)]
     paths = polys.get_paths()
@@ -525,3 +614,23 @@ def test_part_names_mesh_and_plot():
     assert moved.get_facecolor()[0][:3] == pytest.approx((1.0, 0.0, 0.0))
     assert moved.get_linewidth()[0] == pytest.approx(0.3)
     plt.close("all")
+
+
+@settings(max_examples=10, deadline=None)
+@given(
+    n=st.integers(2, 9),
+    S=st.floats(4.0, 9.0),
+    theta=st.floats(15.0, 40.0),
+    rho=st.floats(0.26, 0.4),
+)
+def test_any_design_keeps_each_wall_n_s_long(n, S, theta, rho):
+    # property: for any design whose fillets fit (pitch S sin θ0 >= 1 mm > 2ρ), the solved reach
+    # is the hand one of a filleted wall (n - 1 folds turning 2α, two ends turning α) and both
+    # walls are n S long between the base's and the cap's planes (tolerances as in the
+    # parametrized test above)
+    g = SleeveGeometry(40.0, 20.0, 40.0, 20.0, S, math.radians(theta), n)
+    s = SectionSettings(fold_fillet=rho)
+    w = sec._fold_reach(g, s)
+    assert w == pytest.approx(_reach_by_hand(g, rho), abs=3e-4)
+    outer, inner = sec._wall_lengths(g, s, w)
+    assert outer == pytest.approx(n * S, abs=1e-5) and inner == pytest.approx(n * S, abs=1e-5)

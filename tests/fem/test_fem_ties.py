@@ -113,7 +113,8 @@ def _section(n=4, levels_reach=2.0):
 
     Targets at level k: (k, R + w) for odd k, (k, R) for even k. Sample 4 of the external run
     sits on the internal wall's level-1 target, sample 9 of the internal run on the external
-    wall's: each wall's run must be searched alone. Chamber point ids are 100 + sample.
+    wall's: each wall's run must be searched alone. The run of the internal wall starts at the
+    first cap sample. Chamber point ids are 100 + sample.
     """
     geometry = SleeveGeometry(15.0, 10.0, 15.0, 10.0, 2.0, math.radians(30), n)
     xy = np.array([
@@ -137,6 +138,24 @@ def test_tie_pairs_of_a_hand_drawn_section():
     assert levels.tolist() == [2] and pairs.tolist() == [[108, 102]]
 
 
+def test_tie_pairs_search_the_internal_wall_from_the_first_cap_sample():
+    # the cap's first sample (5) moved onto the internal wall's level-3 target (3, 12): it is
+    # searched with the internal wall and, 0.05 away, nearer than sample 7 (0.1)
+    section = _section()
+    section.points[105] = [3.0, 12.05]
+    pairs, _ = tie_pairs(section, TieSettings(levels="outer"))
+    assert pairs.tolist() == [[110, 101], [105, 103]]
+
+
+def test_even_levels_have_no_reach_offset():
+    # level 2 (even: an inner apex) targets (2, R2i) = (2, 15) exactly: sample 2 (2, 15.2) is 0.2
+    # away; sample 4 moved to (2, 15.9) would be the nearest to any target offset outwards
+    section = _section()
+    section.points[104] = [2.0, 15.9]
+    pairs, _ = tie_pairs(section, TieSettings(levels="inner"))
+    assert pairs.tolist() == [[108, 102]]
+
+
 def test_no_tie_pairs_without_ties_or_folds():
     for ties, n in ((TieSettings(levels="none"), 4), (TieSettings(stiffness=0.0), 4), (TieSettings(), 1)):
         pairs, levels = tie_pairs(_section(n=n), ties)
@@ -147,7 +166,7 @@ def test_no_tie_pairs_without_ties_or_folds():
     assert levels.tolist() == [1] and pairs.tolist() == [[110, 101]]
     # "inner" with n = 2: no even k < 2, an empty (0, 2) table
     pairs, levels = tie_pairs(_section(n=2), TieSettings(levels="inner"))
-    assert pairs.shape == (0, 2) and levels.tolist() == []
+    assert pairs.shape == (0, 2) and pairs.dtype.kind == "i" and levels.tolist() == []
 
 
 # --- springs -----------------------------------------------------------------------------------
@@ -167,8 +186,8 @@ def test_tie_spring_forces_vector_and_matrix_by_hand():
     # Tangent of the pair: block B = k n nᵀ + k (ℓ - ℓ0)/ℓ (I - n nᵀ) = diag(4, 4/3) with n = x,
     # [[B, -B], [-B, B]] on the dofs (0, 1, 4, 5).
     field, u = _field()
-    springs = TieSprings(field, np.array([[0, 2]]), np.array([4.0]))
-    assert springs.rest.tolist() == [1.0]
+    springs = TieSprings(field, [0, 2], [4])  # one pair as a flat list, an integer stiffness
+    assert springs.pairs.tolist() == [[0, 2]] and springs.rest.tolist() == [1.0]
     u.values[2] = [0.5, 0.0]
     assert springs.forces() == pytest.approx([2.0], rel=1e-12)
     r = springs.assemble.vector(field).toarray().ravel()
