@@ -112,6 +112,21 @@ def _mark(work: Path, names: set[str], code: int) -> None:
             meta.write_text(json.dumps(data, indent=4), "utf-8")
 
 
+def _restore(work: Path, previous: dict[str, int | None], rerun: set[str]) -> None:
+    """Give the mutants a ``--survivors`` run left out their last results back.
+
+    mutmut run with mutant names rewrites its result files with no result (None) for every other
+    mutant: without this the table would count only the rerun's kills.
+    """
+    for meta in (work / "mutants").rglob("*.py.meta"):
+        data = json.loads(meta.read_text("utf-8"))
+        codes = data["exit_code_by_key"]
+        back = {k: previous[k] for k, v in codes.items() if v is None and k not in rerun and previous.get(k) is not None}
+        if back:
+            codes.update(back)
+            meta.write_text(json.dumps(data, indent=4), "utf-8")
+
+
 def _fresh_recheck(work: Path, spec: dict, base: dict, survivors: list[str]) -> set[str]:
     """Run each survivor's tests in a new interpreter with the mutant active from import on."""
     killed = set()
@@ -157,6 +172,8 @@ def run_module(name: str, spec: dict, base: dict, max_children: int, survivors_o
             command += rerun
         if not survivors_only or rerun:
             subprocess.run(command, cwd=work, check=False)
+        if survivors_only and rerun:
+            _restore(work, previous, set(rerun))
     if spec.get("fresh_process") and (not summary_only or recheck):
         # only where the module runs code at import (fresh_process = true): a fresh interpreter per
         # mutant costs the whole test file again. Survivors in import-time code are rechecked, and

@@ -161,10 +161,13 @@ def test_fillets_that_do_not_fit_a_segment_are_one_clear_error():
 
 
 def test_centre_line_straight_on_and_doubling_back_with_rounding():
-    # (0, 0) -> (0.1, 1) -> (0.4, 4) runs straight on, but the dot product of the two unit
+    # (0, 0) -> (0.1, 0.7) -> (0.4, 2.8) runs straight on, but the dot product of the two unit
     # directions rounds to 1 + 2e-16: the turn there is 0 (no arc, nothing undefined), the samples
     # go from the first segment's straight part to the second's
-    corners = np.array([[0.0, 0.0], [0.1, 1.0], [0.4, 4.0], [-3.0, 2.0]])
+    b = np.array([0.1, 0.1 * 7])
+    corners = np.array([[0.0, 0.0], b, 4 * b, [-3.0, 2.0]])
+    u = np.diff(corners[:3], axis=0) / np.linalg.norm(np.diff(corners[:3], axis=0), axis=1)[:, None]
+    assert np.sum(u[0] * u[1]) > 1.0  # the rounding this test is about
     parts = np.array([BASE, COLLAR, CAP, INNER_WALL])
     xs, ts, ps = sec._centre_line(corners, np.full(4, 0.1), parts, 0.5)
     assert np.isfinite(xs).all() and np.isfinite(ts).all()
@@ -275,6 +278,18 @@ def test_fold_reach_against_the_hand_length_of_a_filleted_wall(g, rho):
     assert outer == pytest.approx(g.fold_walls * g.fold_length, abs=1e-5)
     assert inner == pytest.approx(outer, abs=1e-9)
     assert _filleted_wall_length(w, g, rho) == pytest.approx(g.fold_walls * g.fold_length, abs=2e-3)
+
+
+def test_fold_reach_just_below_a_collar_limit():
+    # a 1.1 mm collar holds its 0.8 mm junction fillet and the fold fillet's ρ tan(α/2) (α the
+    # wall's turn from the collar) only while tan(α/2) < 0.75, α < 73.7°, w < h tan 73.7° = 6.3 mm:
+    # the reach of the paper's walls (α = 70.8° at w = 5.27 mm) lies just below it, and is found
+    # by steps small enough not to jump past the limit
+    g = PAPER.geometry
+    s = SectionSettings(collar_height=1.1)
+    assert sec._fold_reach(g, s) == pytest.approx(_reach_by_hand(g, 0.4), abs=3e-4)
+    with pytest.raises(InputError, match="the collar segment"):
+        sec._wall_lengths(g, s, 6.4)  # past the limit
 
 
 def test_a_fold_fillet_that_cannot_keep_the_length_is_one_clear_error():
@@ -390,6 +405,8 @@ def test_fem_table_reading_and_its_errors():
     with pytest.raises(InputError) as err:
         section_settings({"element_order": 3}, where="d.toml: [fem]")
     assert str(err.value) == "d.toml: [fem]: element_order = 3: must be 1 or 2"
+    with pytest.raises(InputError, match=r"^\[fem\]: unknown key 'wall'"):  # where by default
+        section_settings({"wall": "1 mm"})
     with pytest.raises(InputError) as err:
         section_settings({"wall": "1 mm"}, where="d.toml: [fem]")
     assert str(err.value).startswith("d.toml: [fem]: unknown key 'wall' (expected one of base_thickness, bulk_ratio,")
