@@ -494,16 +494,20 @@ def test_walls_too_close_name_the_clearance_and_the_nesting():
     )
 
 
-def test_nested_walls_clearance_is_the_legs_distance():
+@pytest.mark.parametrize("R2, S, theta, n, t", [(25.0, 8.0, 10.0, 6, 0.3), (24.0, 15.0, 60.0, 2, 0.5)])
+def test_nested_walls_clearance_is_the_legs_distance(R2, S, theta, n, t):
     # nested walls (R3i + w > R2i): the walls' legs are parallel, the internal wall's shifted by
-    # Δ = R2i - R3i = 5 mm along r, so they lie Δ sin θ' = Δ h / √(h² + w²) apart
-    g = SleeveGeometry(25.0, 20.0, 25.0, 20.0, 8.0, math.radians(10), 6)
-    s = build_section(g, SectionSettings(wall_thickness=0.3))
-    h = 8.0 * math.sin(math.radians(10))
-    assert s.nested and s.fold_reach > 5.0
-    # the legs' distance, sampled at element_size 0.5 along 13 mm legs: to 1e-9 (straight parts
+    # Δ = R2i - R3i along r, so they lie Δ sin θ' = Δ h / √(h² + w²) apart. The second design
+    # has two tall folds (h = 13 mm): the nearest point of the external leg to a point of the
+    # internal one lies Δ w h / L² = 1.7 mm lower, so the band in which the clearance is measured
+    # must reach up the whole stack.
+    g = SleeveGeometry(R2, 20.0, R2, 20.0, S, math.radians(theta), n)
+    s = build_section(g, SectionSettings(wall_thickness=t))
+    h = S * math.sin(math.radians(theta))
+    assert s.nested and s.fold_reach > R2 - 20.0
+    # the legs' distance, sampled at element_size 0.5 along the legs: to 1e-9 (straight parts
     # are exact, the nearest point lies on a straight leg)
-    assert s.clearance == pytest.approx(5.0 * h / math.hypot(h, s.fold_reach), rel=1e-9)
+    assert s.clearance == pytest.approx((R2 - 20.0) * h / math.hypot(h, s.fold_reach), rel=1e-9)
 
 
 def test_a_junction_fillet_past_half_the_collar_is_not_a_crossing():
