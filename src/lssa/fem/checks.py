@@ -36,9 +36,11 @@ class Stability:
     Attributes
     ----------
     stable : bool
-        No negative eigenvalue (and the factorization succeeded).
+        No negative eigenvalue, and the factorization met no zero pivot (a tangent that needs one,
+        singular or calling for an off-diagonal pivot, is not positive definite).
     negative : int
-        Number of negative eigenvalues (-1 if the inertia could not be counted). [-]
+        Number of negative eigenvalues; where the pivots cannot count them (a zero pivot), the
+        number among the eigenvalues found near zero. [-]
     min_eigenvalue : float
         The lowest eigenvalue found near zero. [N/mm]
     """
@@ -76,8 +78,9 @@ def stability(K, *, scale: float | None = None) -> Stability:
         (n, n) tangent on the free DOFs; its symmetric part is checked (a closed chamber's
         follower pressure is conservative: its stiffness is symmetric up to round-off). [N/mm]
     scale : float, optional
-        A typical diagonal entry; the shift of the eigen solve is ``-1e-6 scale`` (default: the
-        mean absolute diagonal). [N/mm]
+        A typical diagonal entry. The eigen solve looks near 0 with the factorization's solves;
+        where that fails, or finds fewer negative eigenvalues than the pivots count, it looks near
+        ``-1e-6 scale`` (default: the mean absolute diagonal). [N/mm]
 
     Returns
     -------
@@ -105,23 +108,31 @@ def stability(K, *, scale: float | None = None) -> Stability:
         negative = _negative_pivots(lu)
     except RuntimeError:  # exactly singular
         lu, negative = None, -1
+    # a zero pivot on a symmetric ordering: some leading minor is singular, so K is not positive
+    # definite whatever the eigenvalues found near zero say
+    counted = negative >= 0
     n = K.shape[0]
     if n <= 3:
         values = np.linalg.eigvalsh(K.toarray())
     else:
         k = min(max(negative, 0) + 1, n - 2)
         try:
-            if lu is not None:  # shift-invert at 0 with the factorization the inertia came from
+            values = None
+            if lu is not None:  # shift-invert at 0 with the factorization the inertia came from (fast)
                 inverse = LinearOperator(K.shape, matvec=lu.solve, dtype=float)
                 values = eigsh(K, k=k, sigma=0.0, OPinv=inverse, which="LM", return_eigenvectors=False, tol=1e-8)
-            else:
+                if np.count_nonzero(values < 0) < negative:  # a negative one lies further out: look below 0
+                    values = None
+            if values is None:
                 values = eigsh(K, k=k, sigma=-1e-6 * scale, which="LM", return_eigenvectors=False, tol=1e-8)
         except (ArpackNoConvergence, RuntimeError) as exc:  # a singular shift: the tangent is singular there
-            values = np.array(getattr(exc, "eigenvalues", [0.0]) or [0.0])
+            # what converged (an array, possibly empty), else nothing found: 0
+            found = np.ravel(np.asarray(getattr(exc, "eigenvalues", ()), dtype=float))
+            values = found if found.size else np.zeros(1)
     low = float(np.min(values))
-    if negative < 0:  # no inertia from the pivots: the eigenvalue decides
+    if not counted:  # no inertia from the pivots: the eigenvalues found decide the count
         negative = int(np.count_nonzero(values < 0))
-    return Stability(stable=bool(negative == 0 and low > 0), negative=negative, min_eigenvalue=low)
+    return Stability(stable=bool(counted and negative == 0 and low > 0), negative=negative, min_eigenvalue=low)
 
 
 def lowest_mode(K) -> tuple[float, np.ndarray]:
