@@ -384,3 +384,422 @@ def test_stability_report_of_a_given_range():
         inner = [x for x in flat if x not in (0.2, 5.0)]
         assert inner == pytest.approx(roots, rel=1e-10)
         assert (flat[0] == 0.2) == start_stable
+
+
+# fitting.py -----------------------------------------------------------------------------------
+from lssa.materials import LoadCaseData, fit, fit_models, get_model
+from lssa.materials import fitting as fitting_module
+
+# neo-Hookean: P = μ f(λ) with f = λ - λ⁻² (uniaxial), λ - λ⁻⁵ (equibiaxial), λ - λ⁻³ (planar)
+_F = {"uniaxial": lambda l: l - l**-2, "equibiaxial": lambda l: l - l**-5, "planar": lambda l: l - l**-3}
+UX = (np.array([1.0, 1.5, 2.0, 3.0]), np.array([0.0, 0.55, 0.80, 1.60]))  # made-up measurements [MPa]
+BX = (np.array([1.2, 1.6]), np.array([0.50, 1.05]))
+
+
+def _closed_form_neo_hooke(sets, relative):
+    """μ minimizing Σ w (μ f - P)² s², s = 1/|P| (zero stresses dropped) or 1, and the objective."""
+    num = den = 0.0
+    for case, lam, P, w in sets:
+        keep = P != 0 if relative else np.ones(P.size, bool)
+        f, Pk = _F[case](lam[keep]), P[keep]
+        s = 1 / np.abs(Pk) if relative else np.ones_like(Pk)
+        num += w * np.sum(f * Pk * s**2)
+        den += w * np.sum((f * s) ** 2)
+    mu = num / den
+    obj = 0.0
+    for case, lam, P, w in sets:
+        keep = P != 0 if relative else np.ones(P.size, bool)
+        s = 1 / np.abs(P[keep]) if relative else 1.0
+        obj += w * np.sum(((mu * _F[case](lam[keep]) - P[keep]) * s) ** 2)
+    return mu, obj, den
+
+
+@pytest.mark.parametrize("error", ["absolute", "relative"])
+def test_weighted_neo_hookean_fit_equals_the_closed_form(error):
+    # the weight of a load case (4, by an alias) times a data set's own weight (2.5 for the biaxial set)
+    data = [LoadCaseData("uniaxial", *UX), LoadCaseData("equibiaxial", *BX, weight=2.5)]
+    result = fit("neo_hookean", data, error=error, weights={"ux": 4})
+    mu, obj, den = _closed_form_neo_hooke([("uniaxial", *UX, 4.0), ("equibiaxial", *BX, 2.5)], error == "relative")
+    assert result.parameters == {"mu": pytest.approx(mu, rel=1e-12)}
+    assert result.objective == pytest.approx(obj, rel=1e-10)
+    assert result.error == error and result.model == "neo_hookean"
+    # RMS and R² of the absolute stress error, unweighted, per load case (the zero point included)
+    e_ux, e_bx = mu * _F["uniaxial"](UX[0]) - UX[1], mu * _F["equibiaxial"](BX[0]) - BX[1]
+    assert result.rms == {"uniaxial": pytest.approx(np.sqrt(np.mean(e_ux**2)), rel=1e-10),
+                          "equibiaxial": pytest.approx(np.sqrt(np.mean(e_bx**2)), rel=1e-10)}
+    r2 = lambda e, P: 1 - (e @ e) / np.sum((P - P.mean()) ** 2)  # noqa: E731
+    assert result.r2_by_loadcase == {"uniaxial": pytest.approx(r2(e_ux, UX[1]), rel=1e-10),
+                                     "equibiaxial": pytest.approx(r2(e_bx, BX[1]), rel=1e-10)}
+    allP = np.concatenate([UX[1], BX[1]])
+    assert result.r2 == pytest.approx(r2(np.concatenate([e_ux, e_bx]), allP), rel=1e-10)
+    # one parameter: se² = s² / Σ (f s)², s² = objective / (m - 1), m the points fitted
+    m = 6 if error == "absolute" else 5
+    assert result.standard_errors["mu"] == pytest.approx(np.sqrt(obj / (m - 1) / den), rel=1e-8)
+    np.testing.assert_allclose(result.correlation, [[1.0]], rtol=1e-12)
+    assert result.converged and result.identifiable and result.rank == 1 and result.unidentified == ""
+    assert result.message == "linear least squares, exact solution"
+    assert (result.starts, result.starts_at_best, result.nfev) == (1, 1, 1)
+    assert result.data == tuple(data) and result.strain_range is None
+
+
+def test_dict_data_and_weights_default_to_one():
+    a = fit("neo_hookean", {"uniaxial": UX, "bx": BX}, error="absolute")
+    mu, obj, _ = _closed_form_neo_hooke([("uniaxial", *UX, 1.0), ("equibiaxial", *BX, 1.0)], False)
+    assert a.parameters["mu"] == pytest.approx(mu, rel=1e-12) and a.objective == pytest.approx(obj, rel=1e-10)
+    # a weight on a load case not in the data changes nothing
+    b = fit("neo_hookean", {"uniaxial": UX, "bx": BX}, error="absolute", weights={"planar": 7.0})
+    assert b.parameters["mu"] == pytest.approx(mu, rel=1e-12)
+
+
+def test_one_point_load_case_has_no_r2():
+    # a load case with one point (or all stresses equal) has no spread: R² NaN there, finite overall
+    result = fit("neo_hookean", {"uniaxial": UX, "planar": ([1.5], [0.4])}, error="absolute")
+    assert np.isnan(result.r2_by_loadcase["planar"]) and np.isfinite(result.r2)
+    mu = result.parameters["mu"]
+    assert result.rms["planar"] == pytest.approx(abs(mu * _F["planar"](1.5) - 0.4), rel=1e-10)
+    # all stresses equal overall: R² NaN
+    flat = fit("neo_hookean", {"uniaxial": ([1.5, 1.5], [0.4, 0.4])}, error="absolute")
+    assert np.isnan(flat.r2) and np.isnan(flat.r2_by_loadcase["uniaxial"])
+    assert flat.parameters["mu"] == pytest.approx(0.4 / _F["uniaxial"](1.5), rel=1e-12)
+
+
+def test_strain_ranges_select_the_points_fitted():
+    # uniaxial strains 0, 0.5, 1, 2: the range 0.4 to 1.0 keeps λ = 1.5 and 2
+    data = [LoadCaseData("uniaxial", *UX), LoadCaseData("equibiaxial", *BX)]
+    r = fit("neo_hookean", data, error="absolute", strain_range=(0.4, 1))
+    # equibiaxial strains 0.2, 0.6: only 0.6 is inside
+    sets = [("uniaxial", UX[0][1:3], UX[1][1:3], 1.0), ("equibiaxial", BX[0][1:], BX[1][1:], 1.0)]
+    mu, obj, _ = _closed_form_neo_hooke(sets, False)
+    assert r.parameters["mu"] == pytest.approx(mu, rel=1e-12) and r.objective == pytest.approx(obj, rel=1e-10)
+    assert r.strain_range == (0.4, 1.0)
+    e = mu * _F["uniaxial"](UX[0][1:3]) - UX[1][1:3]
+    assert r.rms["uniaxial"] == pytest.approx(np.sqrt(np.mean(e**2)), rel=1e-10)
+    # per load case, by alias; a load case without an entry is fitted whole
+    r = fit("neo_hookean", data, error="absolute", strain_range={"ux": (0.4, 1.0)})
+    assert r.strain_range == {"uniaxial": (0.4, 1.0)}
+    mu, obj, _ = _closed_form_neo_hooke([sets[0], ("equibiaxial", *BX, 1.0)], False)
+    assert r.parameters["mu"] == pytest.approx(mu, rel=1e-12)
+    # a load case with no point in its range is left out of rms and R²
+    r = fit("neo_hookean", data, error="absolute", strain_range={"equibiaxial": (5.0, 6.0)})
+    assert set(r.rms) == {"uniaxial"} and set(r.r2_by_loadcase) == {"uniaxial"}
+    mu, obj, _ = _closed_form_neo_hooke([("uniaxial", *UX, 1.0)], False)
+    assert r.parameters["mu"] == pytest.approx(mu, rel=1e-12)
+    with pytest.raises(InputError) as info:
+        fit("neo_hookean", data, strain_range={"uniaxial": (1.0, 0.5)})
+    assert str(info.value) == "strain range: strain range must be low < high with low > -1, got 1:0.5"
+    with pytest.raises(InputError) as info:
+        fit("neo_hookean", data, strain_range=(0.5, 0.2))
+    assert str(info.value) == "strain range: strain range must be low < high with low > -1, got 0.5:0.2"
+
+
+def test_relative_error_drops_zero_stresses_from_the_count():
+    # 3 points, one at zero stress: relative fits see 2 (not enough for MR3's 3 constants)
+    data = {"uniaxial": ([1.0, 1.5, 2.0], [0.0, 0.5, 0.8])}
+    with pytest.raises(InputError) as info:
+        fit("mooney_rivlin_3", data)
+    assert str(info.value) == ("mooney_rivlin_3: 2 data points to fit in the data (relative error), but mooney_rivlin_3 "
+                               "has 3 parameters; give at least 3 points")
+    assert info.value.where == "mooney_rivlin_3"
+    assert fit("mooney_rivlin_3", data, error="absolute").converged
+    with pytest.raises(InputError) as info:
+        fit("mooney_rivlin_3", data, strain_range=(0, 0.6), error="absolute")
+    assert str(info.value) == ("mooney_rivlin_3: 2 data points to fit within the strain range 0 to 0.6 (--strain-range) "
+                               "(absolute error), but mooney_rivlin_3 has 3 parameters; give at least 3 points")
+    with pytest.raises(InputError) as info:
+        fit("mooney_rivlin_3", data, strain_range={"uniaxial": (0, 0.6)}, error="absolute")
+    assert "2 data points to fit within the strain ranges (absolute error)" in str(info.value)
+    # exactly as many points as parameters is enough, with no degrees of freedom left for errors
+    r = fit("mooney_rivlin_2", {"uniaxial": ([1.5, 2.0], [0.5, 0.8])})
+    assert r.rank == 2 and not r.identifiable and r.unidentified == "standard errors not finite"
+    assert all(v == np.inf for v in r.standard_errors.values()) and np.isnan(r.correlation).all()
+
+
+def test_all_zero_stress_message():
+    with pytest.raises(InputError) as info:
+        fit("neo_hookean", {"uniaxial": ([1.0, 1.0, 1.0], [0.0, 0.0, 0.0])}, error="absolute")
+    assert str(info.value) == "neo_hookean: all 3 stresses fitted are zero: the data carry no stiffness to fit"
+
+
+@pytest.mark.parametrize("weight", [0.0, -1.0, float("nan"), float("inf")])
+def test_bad_weight_message(weight):
+    with pytest.raises(InputError) as info:
+        fit("neo_hookean", {"uniaxial": UX}, weights={"ux": weight})
+    assert str(info.value) == f"weights: weight of uniaxial must be a positive number, got {weight!r}"
+
+
+def test_bad_error_kind_and_bounds_messages():
+    with pytest.raises(InputError) as info:
+        fit("neo_hookean", {"uniaxial": UX}, error="rms")
+    assert str(info.value) == "error: unknown error kind 'rms'; expected relative or absolute"
+    with pytest.raises(InputError) as info:
+        fit("mooney_rivlin_2", {"uniaxial": UX}, bounds={"mu": (0, 1)})
+    assert str(info.value) == "bounds: bound on unknown parameter 'mu'; expected one of C10, C01"
+    with pytest.raises(InputError) as info:
+        fit("mooney_rivlin_2", {"uniaxial": UX}, bounds={"C01": (1.0, 0)})
+    assert str(info.value) == "bounds: empty range for C01: 1.0 to 0"
+    with pytest.raises(InputError, match="empty range for C10: 0.5 to 0.5"):
+        fit("mooney_rivlin_2", {"uniaxial": UX}, bounds={"C10": (0.5, 0.5)})
+
+
+def test_bounded_linear_fit_by_hand():
+    # MR2 on P = 2 (λ - λ⁻²)(C10 + C01/λ) with C10 = 0.2, C01 = 0.1 exactly, C01 bounded to [0, 0.05]:
+    # the optimum has C01 = 0.05 on its bound and C10 the 1-D least squares of the rest
+    lam = np.linspace(1.1, 4.0, 12)
+    g1, g2 = 2 * (lam - lam**-2), 2 * (lam - lam**-2) / lam
+    P = 0.2 * g1 + 0.1 * g2
+    r = fit("mooney_rivlin_2", {"uniaxial": (lam, P)}, error="absolute", bounds={"C01": (0.0, 0.05)})
+    c10 = g1 @ (P - 0.05 * g2) / (g1 @ g1)
+    assert r.parameters["C01"] == pytest.approx(0.05, abs=1e-12)
+    assert r.parameters["C10"] == pytest.approx(c10, rel=1e-10)
+    assert r.converged and r.message.startswith("bounded linear least squares: ")
+    assert (r.starts, r.starts_at_best) == (1, 1) and r.nfev >= 1
+    # the same bound from below: lower wins over the model's -inf, upper over +inf
+    r = fit("mooney_rivlin_2", {"uniaxial": (lam, P)}, error="absolute", bounds={"C01": (0.15, np.inf)})
+    assert r.parameters["C01"] == pytest.approx(0.15, abs=1e-12)
+    r = fit("mooney_rivlin_2", {"uniaxial": (lam, P)}, error="absolute", bounds={"C10": (-np.inf, 0.1)})
+    assert r.parameters["C10"] == pytest.approx(0.1, abs=1e-12)
+    # a bound that holds at the optimum changes nothing
+    r = fit("mooney_rivlin_2", {"uniaxial": (lam, P)}, error="absolute", bounds={"C01": (0.0, 1.0)})
+    assert r.parameters == {"C10": pytest.approx(0.2, rel=1e-9), "C01": pytest.approx(0.1, rel=1e-9)}
+
+
+def test_planar_mooney_rivlin_message_and_minimum_norm():
+    # planar: P = 2 (λ - λ⁻³)(C10 + C01): only the sum; lstsq gives the minimum-norm split C10 = C01
+    lam = np.linspace(1.2, 3.0, 8)
+    P = 2 * (lam - lam**-3) * 0.3
+    r = fit("mooney_rivlin_2", {"planar": (lam, P)}, error="absolute")
+    assert r.message == ("linear least squares, exact solution; rank 1 < 2 parameters: not all parameters "
+                         "identifiable, minimum-norm solution")
+    assert r.parameters == {"C10": pytest.approx(0.15, rel=1e-10), "C01": pytest.approx(0.15, rel=1e-10)}
+    assert r.rank == 1 and not r.identifiable
+    assert r.unidentified == "rank 1 of 2: the data determine C10 and C01 only as C10 + 1·C01"
+
+
+def test_fit_models_names_and_options():
+    data = {"uniaxial": UX}
+    comp = fit_models("neo_hookean", data, error="absolute")
+    assert list(comp.fits) == ["neo_hookean"]
+    mu, _, _ = _closed_form_neo_hooke([("uniaxial", *UX, 1.0)], False)
+    assert comp.fits["neo_hookean"].parameters["mu"] == pytest.approx(mu, rel=1e-12)  # the option passed on
+    assert comp.fits["neo_hookean"].error == "absolute"
+    comp = fit_models([get_model("yeoh_1").name, "neo_hookean", "neo_hookean"], data)
+    assert list(comp.fits) == ["yeoh_1", "neo_hookean"]  # duplicates once, in the order given
+    from lssa.materials import MODELS
+
+    every = [k for k in MODELS if k != "yeoh"]  # "yeoh" is an alias of yeoh_3
+    big = {"uniaxial": (np.linspace(1.0, 3.0, 12), 0.3 * _F["uniaxial"](np.linspace(1.0, 3.0, 12)))}
+    comp = fit_models(["neo_hookean", "all"], big, error="absolute", starts=1)
+    assert list(comp.fits) == ["neo_hookean"] + [k for k in every if k != "neo_hookean"]
+    assert all(f.error == "absolute" for f in comp.fits.values())
+    assert all(f.starts == 1 for n, f in comp.fits.items() if not get_model(n).linear)
+
+
+def test_uncertainty_of_a_straight_line_by_hand():
+    # J = [1, x] at x = 0..3: JᵀJ = [[4, 6], [6, 14]], inverse [[0.7, -0.3], [-0.3, 0.2]];
+    # objective 2 over 4 - 2 degrees of freedom: s² = 1
+    J = np.array([[1.0, 0.0], [1.0, 1.0], [1.0, 2.0], [1.0, 3.0]])
+    se, corr, rank, null = fitting_module._uncertainty(J, 2.0, 4, 2)
+    np.testing.assert_allclose(se, [np.sqrt(0.7), np.sqrt(0.2)], rtol=1e-12)
+    np.testing.assert_allclose(corr, [[1.0, -0.3 / np.sqrt(0.14)], [-0.3 / np.sqrt(0.14), 1.0]], rtol=1e-12)
+    assert rank == 2 and null.shape == (0, 2)
+    # a column in other units (x 1e6): its standard error in those units, the correlation the same
+    se2, corr2, rank2, _ = fitting_module._uncertainty(J * [1.0, 1e6], 2.0, 4, 2)
+    np.testing.assert_allclose(se2, [np.sqrt(0.7), np.sqrt(0.2) * 1e-6], rtol=1e-10)
+    np.testing.assert_allclose(corr2, corr, rtol=1e-10) and rank2 == 2
+    # s² = objective / (m - n): m = 6 points gives s² = 0.5
+    se3, _, _, _ = fitting_module._uncertainty(J, 2.0, 6, 2)
+    np.testing.assert_allclose(se3, [np.sqrt(0.35), np.sqrt(0.1)], rtol=1e-12)
+    # no degrees of freedom left: standard errors infinite, correlation NaN, the rank still full
+    se4, corr4, rank4, null4 = fitting_module._uncertainty(J, 2.0, 2, 2)
+    assert np.all(se4 == np.inf) and np.isnan(corr4).all() and rank4 == 2 and null4.shape == (0, 2)
+
+
+def test_uncertainty_rank_and_undetermined_directions():
+    # two unit columns at an angle θ: singular values √(1 ± cos θ), their ratio about θ/2;
+    # identifiable while the ratio is above 1/IDENTIFIABLE_COND = 1e-10
+    assert fitting_module.IDENTIFIABLE_COND == 1e10
+    for theta, rank in ((2e-9, 2), (2e-11, 1)):
+        J = np.array([[1.0, np.cos(theta)], [0.0, np.sin(theta)], [0.0, 0.0]])
+        se, corr, r, null = fitting_module._uncertainty(J, 1.0, 3, 2)
+        assert r == rank
+        if rank == 1:
+            assert np.all(se == np.inf) and np.isnan(corr).all()
+            assert null.shape == (1, 2)
+            np.testing.assert_allclose(np.abs(null[0]), [np.sqrt(0.5), np.sqrt(0.5)], rtol=1e-9)
+            assert null[0, 0] * null[0, 1] < 0  # C10 - C01 undetermined: only the sum is
+        else:
+            assert np.all(np.isfinite(se)) and null.shape == (0, 2)
+    # a zero column: that parameter does nothing; the direction in parameter units
+    J = np.array([[2.0, 0.0, 1.0], [1.0, 0.0, 3.0], [0.0, 0.0, 1.0]])
+    se, corr, r, null = fitting_module._uncertainty(J, 1.0, 3, 3)
+    assert r == 2 and null.shape == (1, 3)
+    np.testing.assert_allclose(np.abs(null[0]), [0.0, 1.0, 0.0], atol=1e-12)
+    # the direction is scaled back by the column norms: J = [a, 10 a] leaves 10 p1 + p2 ... p1 - p2/10 free
+    a = np.array([1.0, 2.0, 2.0])  # norm 3
+    se, corr, r, null = fitting_module._uncertainty(np.column_stack([a, 10 * a]), 1.0, 3, 2)
+    assert r == 1
+    v = null[0] / null[0, 0]
+    np.testing.assert_allclose(v, [1.0, -0.1], rtol=1e-9)  # J v = a - a = 0
+    # a non-finite Jacobian: nothing determined
+    se, corr, r, null = fitting_module._uncertainty(np.array([[1.0, np.nan], [0.0, 1.0], [1.0, 1.0]]), 1.0, 3, 2)
+    assert np.all(se == np.inf) and np.isnan(corr).all() and r == 0 and null.shape == (0, 2)
+
+
+def test_describe_null_by_hand():
+    names = ("C10", "C01", "C11")
+    d = fitting_module._describe_null
+    assert d(names, np.zeros((0, 3))) == "standard errors not finite"
+    assert d(names, np.array([[0.0, 3.0, 0.0]])) == "C01 (no effect on the fitted stresses)"
+    # v = (1, -1): free along C10 - C01, so C10 + C01 is determined
+    assert d(names, np.array([[1.0, -1.0, 0.0]])) == "C10 and C01 only as C10 + 1·C01"
+    # v = (2, 1) -> (1, 0.5): determined w = (0.5, -1) -> C10 - 2·C01 (w·v = 0.5 - 0.5 = 0)
+    assert d(names, np.array([[2.0, 1.0, 0.0]])) == "C10 and C01 only as C10 - 2·C01"
+    # components below 1e-6 of the largest are not involved
+    assert d(names, np.array([[1.0, 5e-7, -1.0]])) == "C10 and C11 only as C10 + 1·C11"
+    assert d(names, np.array([[4.0, 8.0, 1e-5 * 8]]))[:4] == "C10,"
+    # three involved: the direction, scaled to a largest component of 1
+    assert d(names, np.array([[2.0, -1.0, 0.5]])) == (
+        "C10, C01, C11 only in combination (undetermined direction +1·C10, -0.5·C01, +0.25·C11)")
+    # a direction that is zero or not finite, then a good one: both reported, in order
+    text = d(names, np.array([[0.0, 0.0, 0.0], [np.nan, 1.0, 0.0], [0.0, 0.0, 2.0]]))
+    assert text == ("parameters of very different magnitude only in combination; "
+                    "parameters of very different magnitude only in combination; C11 (no effect on the fitted stresses)")
+
+
+def _gent_data(noise=0.0):
+    m = get_model("gent")
+    truth = {"mu": 0.34, "Jm": 90.0}
+    rng = np.random.default_rng(7)
+    out = []
+    for case, lam in (("uniaxial", np.linspace(1, 7, 20)), ("equibiaxial", np.linspace(1, 4, 12))):
+        P = m.stress(case, lam, **truth)
+        out.append(LoadCaseData(case, lam, P * (1 + noise * rng.standard_normal(lam.size))))
+    return out
+
+
+def _best_mu(data, Jm, error="relative"):
+    """Gent's stress is linear in μ: for a given Jm the best μ is a 1-D least squares (public stress)."""
+    m = get_model("gent")
+    num = den = 0.0
+    for d in data:
+        keep = d.stress != 0 if error == "relative" else np.ones(d.stress.size, bool)
+        a, P = m.stress(d.loadcase, d.stretch[keep], mu=1.0, Jm=Jm), d.stress[keep]
+        s = 1 / np.abs(P) if error == "relative" else 1.0
+        num, den = num + np.sum(a * P * s**2), den + np.sum((a * s) ** 2)
+    return num / den
+
+
+def _objective_of(name, params, data, error="relative"):
+    m = get_model(name)
+    total = 0.0
+    for d in data:
+        keep = d.stress != 0 if error == "relative" else np.ones(d.stress.size, bool)
+        r = m.stress(d.loadcase, d.stretch[keep], **params) - d.stress[keep]
+        total += float(np.sum((r / np.abs(d.stress[keep]) if error == "relative" else r) ** 2))
+    return total
+
+
+def test_start_inside_the_bounds_by_hand():
+    # one evaluation allowed: the fit returns its start, moved from the bound 1e-6 (1 + |bound|)
+    # inside, and the modulus μ best for that Jm (Gent's μ is eliminated: variable projection)
+    data = _gent_data()
+    r = fit("gent", data, x0={"mu": 0.3, "Jm": 50.0}, bounds={"Jm": (60.0, 200.0)}, max_nfev=1)
+    assert r.parameters["Jm"] == pytest.approx(60.0 + 1e-6 * 61.0, rel=1e-15)
+    assert r.parameters["mu"] == pytest.approx(_best_mu(data, 60.000061), rel=1e-10)
+    assert not r.converged and r.message.startswith("did not converge: ") and r.nfev == 1
+    r = fit("gent", data, x0={"mu": 0.3, "Jm": 70.0}, bounds={"Jm": (-200.0, 60.0)}, max_nfev=1)
+    assert r.parameters["Jm"] == pytest.approx(60.0 - 1e-6 * 61.0, rel=1e-15)
+    # from above an upper bound below the optimum (Jm = 90)
+    r = fit("gent", data, x0={"mu": 0.3, "Jm": 500.0}, bounds={"Jm": (60.0, 80.0)}, max_nfev=1)
+    assert r.parameters["Jm"] == pytest.approx(80.0 - 1e-6 * 81.0, rel=1e-15)
+    # without a limit the bounded fit reaches the bound itself, with the best μ there
+    r = fit("gent", data, x0={"mu": 0.3, "Jm": 500.0}, bounds={"Jm": (60.0, 80.0)})
+    assert r.converged and r.parameters["Jm"] == pytest.approx(80.0, rel=1e-9)
+    assert r.parameters["mu"] == pytest.approx(_best_mu(data, 80.0), rel=1e-8)
+
+
+def test_never_above_the_start_returns_the_start():
+    # a start on the upper bound Jm = 80 with its best μ: one evaluation only moves it inside the
+    # bound, where the objective is larger (the optimum is at Jm = 90): the start itself is returned
+    data = _gent_data()
+    start = {"mu": _best_mu(data, 80.0), "Jm": 500.0}
+    r = fit("gent", data, x0=start, bounds={"Jm": (60.0, 80.0)}, max_nfev=1)
+    assert r.parameters == {"mu": start["mu"], "Jm": 80.0}
+    assert not r.converged
+    inside = {"mu": _best_mu(data, 80.0 - 81e-6), "Jm": 80.0 - 81e-6}
+    above, at = _objective_of("gent", inside, data), _objective_of("gent", {"mu": start["mu"], "Jm": 80.0}, data)
+    assert above > at
+    assert r.message == f"the optimizer ended above its best start ({above:.6g} > {at:.6g}); returned the start"
+    assert r.objective == pytest.approx(at, rel=1e-10)
+
+
+def test_bounded_moduli_are_not_eliminated():
+    # a bound on Gent's μ (linear) makes the fit iterate on both parameters: the bound holds
+    data = _gent_data()
+    for bound, value in (((-np.inf, 0.2), 0.2), ((0.5, np.inf), 0.5), ((0.1, 0.3), 0.3)):
+        r = fit("gent", data, bounds={"mu": bound})
+        assert r.parameters["mu"] == pytest.approx(value, abs=1e-9), bound
+        assert r.converged and r.starts == 3
+
+
+def test_starts_and_their_count():
+    data = _gent_data()
+    # exact data: every start reaches the optimum (objective ~1e-30), and the message says so
+    r = fit("gent", data)
+    assert r.converged and r.starts == 3 and r.starts_at_best == 3
+    assert r.message.endswith("; 3 of 3 starts reached the best objective")
+    assert r.parameters == {"mu": pytest.approx(0.34, rel=1e-9), "Jm": pytest.approx(90.0, rel=1e-9)}
+    # starts=0 and 1: the first start only, no count in the message; 2: two of them
+    for n, expected in ((0, 1), (1, 1), (2, 2), (5, 3)):
+        r = fit("gent", data, starts=n)
+        assert r.starts == expected and r.converged
+        assert r.message.endswith(f"; {expected} of {expected} starts reached the best objective") == (expected > 1)
+    # a single start given: one start
+    r = fit("gent", data, x0={"mu": 1.0, "Jm": 120.0})
+    assert r.starts == 1 and r.starts_at_best == 1 and "starts reached" not in r.message
+
+
+def test_the_moduli_of_a_start_do_not_matter():
+    # the moduli are eliminated (variable projection): starts that differ only in them give the
+    # same iterations, hence bitwise the same result, for one-term models too (Gent, Arruda-Boyce, Ogden 1)
+    data = _gent_data(noise=0.02)
+    a = fit("gent", data, x0={"mu": 0.01, "Jm": 120.0})
+    b = fit("gent", data, x0={"mu": 5.0, "Jm": 120.0})
+    assert a.parameters == b.parameters and a.nfev == b.nfev
+    m = get_model("arruda_boyce")
+    ab = [LoadCaseData(d.loadcase, d.stretch, m.stress(d.loadcase, d.stretch, mu=0.3, lambda_m=4.0) * (1 + 0.01 * np.sin(7 * d.stretch)))
+          for d in data]
+    a = fit("arruda_boyce", ab, x0={"mu": 0.01, "lambda_m": 3.0})
+    b = fit("arruda_boyce", ab, x0={"mu": 2.0, "lambda_m": 3.0})
+    assert a.parameters == b.parameters and a.nfev == b.nfev
+    m = get_model("ogden_1")
+    og = [LoadCaseData(d.loadcase, d.stretch, m.stress(d.loadcase, d.stretch, mu1=0.6, alpha1=1.7) * (1 + 0.01 * np.sin(5 * d.stretch)))
+          for d in data]
+    a = fit("ogden_1", og, x0={"mu1": 0.01, "alpha1": 3.0})
+    b = fit("ogden_1", og, x0={"mu1": -2.0, "alpha1": 3.0})
+    assert a.parameters == b.parameters and a.nfev == b.nfev
+
+
+def test_no_start_with_finite_residuals():
+    # Ogden with α = 2000: λ^2000 overflows at every stretch above 1.43; the start is returned as it is
+    data = _gent_data()
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        r = fit("ogden_1", data, x0={"mu1": 1.0, "alpha1": 2000.0})
+    assert r.parameters == {"mu1": 1.0, "alpha1": 2000.0}
+    assert not r.converged and r.nfev == 0 and r.starts == 1 and r.starts_at_best == 0
+    assert r.message == "no start gave finite residuals; objective not finite"
+    assert not np.isfinite(r.objective)
+
+
+def test_bounds_within_the_models_domain():
+    # Gent is defined for Jm > max(I1 - 3) over the data: uniaxial λ = 7 gives 49 + 2/7 - 3 = 46.29;
+    # a bound below that is empty, one across it starts at the model's limit
+    data = _gent_data()
+    with pytest.raises(InputError) as info:
+        fit("gent", data, bounds={"Jm": (0, 40)})
+    assert str(info.value) == "bounds: empty range for Jm: 0 to 40"
+    r = fit("gent", data, x0={"mu": 0.3, "Jm": 10.0}, bounds={"Jm": (0.0, 200.0)}, max_nfev=1)
+    xmax = 49 + 2 / 7 - 3
+    lo = xmax * (1 + 1e-9) + 1e-12  # the model's limit, just past the data
+    assert r.parameters["Jm"] == pytest.approx(lo + 1e-6 * (1 + lo), rel=1e-14)
