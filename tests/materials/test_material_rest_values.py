@@ -803,3 +803,168 @@ def test_bounds_within_the_models_domain():
     xmax = 49 + 2 / 7 - 3
     lo = xmax * (1 + 1e-9) + 1e-12  # the model's limit, just past the data
     assert r.parameters["Jm"] == pytest.approx(lo + 1e-6 * (1 + lo), rel=1e-14)
+
+
+def test_coupon_small_specimens_and_exact_numbers():
+    # lengths and areas below 1 mm (mm²) are valid: a 0.5 mm gauge, 0.8 mm x 0.5 mm section
+    stretch, stress = lc.coupon_to_stretch_stress([0.2], [0.25], gauge_length=0.5, width=0.8, thickness=0.5)
+    assert stretch.tolist() == [1.5] and stress.tolist() == [0.5]
+    _, stress = lc.coupon_to_stretch_stress([0.2], [0.25], area=0.4)
+    assert stress.tolist() == [0.5]
+    # numbers that are not floats (Fraction) are read as floats: float arrays come back
+    from fractions import Fraction
+
+    stretch, stress = lc.coupon_to_stretch_stress([Fraction(96, 5)], [Fraction(25, 2)])
+    assert stretch.dtype == float and stress.dtype == float
+    assert stretch.tolist() == [1.5] and stress.tolist() == [pytest.approx(1.0, rel=1e-15)]  # 6 x 3.2 rounds
+    got = lc.stretch_from_strain([Fraction(1, 2), Fraction(3, 2)])
+    assert got.dtype == float and got.tolist() == [1.5, 2.5]
+
+
+def test_stable_ranges_look_only_at_the_samples_asked_for():
+    # MR2 (C10 = 0.3, C01 = -0.1) is stable in uniaxial only between about 0.54 and 1.73: with the
+    # two ends of 0.5 to 3 as the only samples (both unstable) no change of stability is seen
+    assert stab.stable_ranges("mooney_rivlin_2", MR, "uniaxial", (0.5, 3.0), num=2) == []
+    (a, b), = stab.stable_ranges("mooney_rivlin_2", MR, "uniaxial", (0.5, 3.0), num=5)
+    _, roots = _edges("uniaxial", MR, 0.5, 3.0)
+    assert (a, b) == (pytest.approx(roots[0], rel=1e-10), pytest.approx(roots[1], rel=1e-10))
+
+
+def test_unstable_sliver_relative_to_its_end():
+    # 5e-9 at a stretch of 10 is below 1e-9 x 10: rounding; 5e-9 at a stretch of 2 is above 2e-9
+    r = _report({"uniaxial": [(0.1, 10.0 - 5e-9)]}, {"uniaxial": [(0.1, 10.0)]})
+    assert r.unstable_ranges("uniaxial") == []
+    r = _report({"uniaxial": [(0.1, 2.0)]}, {"uniaxial": [(0.1, 2.0 + 5e-9)]}, rng=(0.1, 3.0))
+    assert r.unstable_ranges("uniaxial") == [(2.0, 2.0 + 5e-9)]
+
+
+def _with_starts(name, starts):
+    """The model `name` with its own starting points replaced (a model object is fitted as it is)."""
+    from lssa.materials.models import Gent, Ogden
+
+    model = Ogden(int(name[-1])) if name.startswith("ogden") else Gent()
+    model.start = lambda lam, stress: [np.array(s, dtype=float) for s in starts]
+    return model
+
+
+def test_a_start_without_finite_residuals_is_skipped_not_the_end():
+    # two starts: Ogden α = 2000 overflows (skipped), the next one fits the data exactly
+    m = get_model("ogden_1")
+    lam = np.linspace(1.0, 3.0, 9)
+    data = {"uniaxial": (lam, m.stress("uniaxial", lam, mu1=0.6, alpha1=1.7))}
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        r = fit(_with_starts("ogden_1", [[1.0, 2000.0], [0.5, 1.0]]), data)
+    assert r.converged and r.starts == 2 and r.starts_at_best == 1
+    assert r.parameters == {"mu1": pytest.approx(0.6, rel=1e-9), "alpha1": pytest.approx(1.7, rel=1e-9)}
+    assert r.message.endswith("; 1 of 2 starts reached the best objective")
+
+
+def test_the_best_start_is_the_lowest_not_the_last():
+    # the start on the bound Jm = 80 with its best μ (objective `at`) before a worse one (μ = 0.3):
+    # one evaluation each ends inside the bound, above `at`, so the first start is returned
+    data = _gent_data()
+    good = [_best_mu(data, 80.0), 500.0]
+    model = _with_starts("gent", [good, [0.3, 500.0]])
+    r = fit(model, data, bounds={"Jm": (60.0, 80.0)}, max_nfev=1)
+    assert r.parameters == {"mu": good[0], "Jm": 80.0} and not r.converged
+    assert r.message.startswith("the optimizer ended above its best start (")
+    assert r.message.endswith("; returned the start; 2 of 2 starts reached the best objective")
+    # and from below a lower bound above the optimum (Jm = 90): the start clipped up to the bound
+    start = {"mu": _best_mu(data, 100.0), "Jm": 10.0}
+    r = fit("gent", data, x0=start, bounds={"Jm": (100.0, 200.0)}, max_nfev=1)
+    assert r.parameters == {"mu": start["mu"], "Jm": 100.0}
+    assert r.message.startswith("the optimizer ended above its best start (")
+
+
+def test_one_sided_bounds_raise_no_warnings():
+    data = _gent_data()
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        r = fit("gent", data, bounds={"Jm": (60.0, np.inf)})
+        s = fit("gent", data, bounds={"Jm": (-np.inf, 200.0)})
+    for x in (r, s):
+        assert x.converged and x.parameters == {"mu": pytest.approx(0.34, rel=1e-9), "Jm": pytest.approx(90.0, rel=1e-9)}
+        assert not x.message.startswith("did not converge")
+
+
+def test_starts_at_best_and_evaluations_count_every_start():
+    # Ogden 3 on Gent's curves, 12 starts: rerun each start alone (x0) and count by hand those within
+    # 1e-6 of the best objective; the evaluations of all starts add up
+    from lssa.materials.models import _stack
+
+    data = _gent_data()
+    model = get_model("ogden_3")
+    lam = np.concatenate([_stack(lc.principal_stretches(d.loadcase, d.stretch[d.stress != 0])) for d in data], axis=1)
+    P = np.concatenate([d.stress[d.stress != 0] for d in data])
+    starts = model.start(lam, P)
+    assert len(starts) == 12
+    singles = [fit("ogden_3", data, x0=model.parameters(s)) for s in starts]
+    whole = fit("ogden_3", data)
+    best = min(s.objective for s in singles)
+    assert whole.objective == pytest.approx(best, rel=1e-9)
+    expected = sum(s.objective <= best * (1 + 1e-6) + 1e-14 for s in singles)
+    assert 1 < expected < 12  # some starts end elsewhere: the count has something to count
+    assert whole.starts_at_best == expected and whole.starts == 12
+    assert whole.message.endswith(f"; {expected} of 12 starts reached the best objective")
+    assert whole.nfev == sum(s.nfev for s in singles)
+
+
+def _ogden_problem(n, lam):
+    """Ogden (n terms) on uniaxial points, absolute residuals: the projected problem's pieces."""
+    from lssa.materials.models import _stack
+
+    m = get_model(f"ogden_{n}")
+    L = _stack(lc.principal_stretches("uniaxial", lam))
+    b = get_model("ogden_1").stress("uniaxial", lam, mu1=0.6, alpha1=1.7)
+    lin, nl = np.array(m.linear_indices), np.array([i for i in range(2 * n) if i not in m.linear_indices])
+    return m, (lambda p: m._jacobian_lam(L, p)), b, lin, nl
+
+
+def test_projected_outside_the_numerical_range():
+    # α = 2000: λ^2000 overflows above λ = 1.43; residuals 1e100 and a zero Jacobian, asked twice (cached)
+    lam = np.linspace(1.0, 3.0, 9)
+    m, jac_fn, b, lin, nl = _ogden_problem(1, lam)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        fun, jac, moduli = fitting_module._projected(jac_fn, b, lin, nl, 2, paired=True)
+        for _ in range(2):
+            np.testing.assert_array_equal(fun(np.array([2000.0])), np.full(9, 1e100))
+            np.testing.assert_array_equal(jac(np.array([2000.0])), np.zeros((9, 1)))
+            assert moduli(np.array([2000.0])) is None
+    # and back inside: exact data, the right exponent gives zero residuals and μ = 0.6
+    np.testing.assert_allclose(fun(np.array([1.7])), 0.0, atol=1e-14)
+    assert moduli(np.array([1.7])) == pytest.approx([0.6], rel=1e-12)
+
+
+def test_projected_with_a_column_of_zeros_or_two_equal_columns():
+    # Ogden's column λ^(α-1) - λ^(-α/2-1) is zero at α = 0, and two terms with the same α have
+    # equal columns: either way the fit is that of one term, μ split by minimum norm
+    lam = np.linspace(1.0, 3.0, 9)
+    b = get_model("ogden_1").stress("uniaxial", lam, mu1=0.6, alpha1=1.7)
+    m, jac_fn, b2, lin, nl = _ogden_problem(2, lam)
+    fun, jac, moduli = fitting_module._projected(jac_fn, b2, lin, nl, 4, paired=True)
+    np.testing.assert_allclose(fun(np.array([1.7, 0.0])), 0.0, atol=1e-13)
+    np.testing.assert_allclose(moduli(np.array([1.7, 0.0])), [0.6, 0.0], rtol=1e-10, atol=1e-13)
+    np.testing.assert_allclose(fun(np.array([1.7, 1.7])), 0.0, atol=1e-13)
+    np.testing.assert_allclose(moduli(np.array([1.7, 1.7])), [0.3, 0.3], rtol=1e-8)
+    # one exponent wrong (α = 1.0): the residual is the one-term projection's on the column at 1.7
+    col = lambda a: lam ** (a - 1) - lam ** (-a / 2 - 1)  # noqa: E731
+    A = np.column_stack([col(1.7), col(1.0)])
+    mu = np.linalg.lstsq(A, b, rcond=None)[0]
+    np.testing.assert_allclose(fun(np.array([1.7, 1.0])), A @ mu - b, atol=1e-13)
+
+
+def test_linear_part_of_a_model_with_more_moduli_than_exponents():
+    # P = μ1 x^a + μ2 x^(2a): columns x^a and x^(2a); their derivatives by a are ln x x^a and 2 ln x x^(2a)
+    x = np.array([1.5, 2.0, 3.0])
+
+    def jacobian(p):
+        mu1, mu2, a = p
+        return np.column_stack([x**a, x ** (2 * a), mu1 * np.log(x) * x**a + 2 * mu2 * np.log(x) * x ** (2 * a)])
+
+    A, D = fitting_module._linear_part(jacobian, np.array([0, 1]), np.array([2]), 3, np.array([0.5]))
+    np.testing.assert_allclose(A, np.column_stack([x**0.5, x]), rtol=1e-15)
+    assert D.shape == (3, 2, 1)  # (points, moduli, exponents)
+    np.testing.assert_allclose(D[:, 0, 0], np.log(x) * x**0.5, rtol=1e-15)
+    np.testing.assert_allclose(D[:, 1, 0], 2 * np.log(x) * x, rtol=1e-15)
