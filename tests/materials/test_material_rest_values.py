@@ -968,3 +968,77 @@ def test_linear_part_of_a_model_with_more_moduli_than_exponents():
     assert D.shape == (3, 2, 1)  # (points, moduli, exponents)
     np.testing.assert_allclose(D[:, 0, 0], np.log(x) * x**0.5, rtol=1e-15)
     np.testing.assert_allclose(D[:, 1, 0], 2 * np.log(x) * x, rtol=1e-15)
+
+
+def test_uncertainty_more_cases_by_hand():
+    J = np.array([[1.0, 0.0], [1.0, 1.0], [1.0, 2.0], [1.0, 3.0]])
+    # a column in tiny units (x 1e-11): unscaled, JᵀJ would look singular (cond 1e23); scaled, it is not
+    se, corr, rank, null = fitting_module._uncertainty(J * [1.0, 1e-11], 2.0, 4, 2)
+    assert rank == 2 and null.shape == (0, 2)
+    np.testing.assert_allclose(se, [np.sqrt(0.7), np.sqrt(0.2) * 1e11], rtol=1e-8)
+    # orthogonal unit columns: singular values exactly 1; se = sqrt(s²) with s² = 3 / (3 - 2)
+    se, corr, rank, null = fitting_module._uncertainty(np.array([[1.0, 0.0], [0.0, 1.0], [0.0, 0.0]]), 3.0, 3, 2)
+    assert rank == 2
+    np.testing.assert_allclose(se, [np.sqrt(3.0), np.sqrt(3.0)], rtol=1e-14)
+    np.testing.assert_allclose(corr, np.eye(2), atol=1e-15)
+    # one degree of freedom: s² = objective; J = [1, x] at x = 0, 1, 2: JᵀJ = [[3, 3], [3, 5]], inverse
+    # [[5, -3], [-3, 3]] / 6
+    se, corr, rank, null = fitting_module._uncertainty(J[:3], 1.2, 3, 2)
+    np.testing.assert_allclose(se, [np.sqrt(5 / 6 * 1.2), np.sqrt(3 / 6 * 1.2)], rtol=1e-12)
+    # every column zero: nothing determined, each parameter its own free direction
+    se, corr, rank, null = fitting_module._uncertainty(np.zeros((3, 2)), 1.0, 3, 2)
+    assert rank == 0 and null.shape == (2, 2) and np.all(se == np.inf)
+    np.testing.assert_allclose(np.abs(null), np.eye(2), atol=1e-15)
+
+
+def test_weights_below_one_and_bounds_that_hold():
+    data = [LoadCaseData("uniaxial", *UX), LoadCaseData("equibiaxial", *BX)]
+    r = fit("neo_hookean", data, error="absolute", weights={"bx": 0.5})
+    mu, obj, _ = _closed_form_neo_hooke([("uniaxial", *UX, 1.0), ("equibiaxial", *BX, 0.5)], False)
+    assert r.parameters["mu"] == pytest.approx(mu, rel=1e-12) and r.objective == pytest.approx(obj, rel=1e-10)
+    # a bound that does not bind: solved exactly with no iteration (one evaluation), on the bound:
+    # exactly the bound (BVLS fixes an active variable at its bound)
+    lam = np.linspace(1.1, 4.0, 12)
+    g1, g2 = 2 * (lam - lam**-2), 2 * (lam - lam**-2) / lam
+    P = 0.2 * g1 + 0.1 * g2
+    r = fit("mooney_rivlin_2", {"uniaxial": (lam, P)}, error="absolute", bounds={"C01": (0.0, 1.0)})
+    assert r.nfev == 1
+    r = fit("mooney_rivlin_2", {"uniaxial": (lam, P)}, error="absolute", bounds={"C01": (0.0, 0.05)})
+    assert r.parameters["C01"] == 0.05
+
+
+def test_stable_ranges_from_two_samples_and_a_zero_margin():
+    # only the two ends sampled, a change between them: bisected to the hand edge
+    _, roots = _edges("equibiaxial", MR, 0.8, 2.0)
+    (a, b), = stab.stable_ranges("mooney_rivlin_2", MR, "equibiaxial", (0.8, 2.0), num=2)
+    assert a == 0.8 and b == pytest.approx(roots[0], rel=1e-10)
+    # C10 = -C01: D22 = 4 C10 (2/λ - 2λ) and D11 = 4 C10 (λ² + 1/λ - λ⁻² - λ) make the margin negative on
+    # both sides of λ = 1 and exactly zero at 1, which is sampled (ln 0.5, 0, ln 2): stable nowhere
+    p = {"C10": 0.25, "C01": -0.25}
+    assert stab.stable_ranges("mooney_rivlin_2", p, "uniaxial", (0.5, 2.0), num=3) == []
+    assert stab.stable_ranges("mooney_rivlin_2", p, "uniaxial", (1.0, 2.0)) == []
+
+
+def test_small_stretch_edges_to_1e_10_of_the_stretch():
+    # Gent Jm = 5000 in equibiaxial compression: defined (and stable) above 2λ² + λ⁻⁴ - 3 = 5000, λ = 0.1189;
+    # the bisection stops at 1e-10 of the stretch: its midpoint within 5e-11 relative
+    from scipy.optimize import brentq
+
+    edge = brentq(lambda l: 2 * l**2 + l**-4 - 3 - 5000.0, 0.1, 0.5, xtol=1e-16, rtol=1e-15)
+    report = stab.stability_report("gent", {"mu": 1.0, "Jm": 5000.0})
+    (a, b), = report.domain["equibiaxial"]
+    (c, d), = report.ranges["equibiaxial"]
+    assert abs(a - edge) <= 5e-11 * edge and abs(c - edge) <= 5e-11 * edge
+    assert b == 10.0 and d == 10.0
+
+
+def test_stability_report_overflowing_model_without_warnings():
+    # Ogden α = 350 overflows (10^350) at large stretch: that is "outside the domain", silently
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        report = stab.stability_report("ogden_1", {"mu1": 1.0, "alpha1": 350.0})
+        gent = stab.stability_report("gent", {"mu": 0.3, "Jm": 20.0})
+    # 10^(350 (λ - 1))-like growth: λ^349 overflows (1.8e308) above λ = 7.6
+    assert report.outside_domain("uniaxial")[-1][1] == 10.0
+    assert 6.0 < report.outside_domain("uniaxial")[-1][0] < 7.7
+    assert gent.outside_domain("uniaxial")
