@@ -656,6 +656,7 @@ def test_describe_null_by_hand():
     assert d(names, np.array([[2.0, 1.0, 0.0]])) == "C10 and C01 only as C10 - 2·C01"
     # components below 1e-6 of the largest are not involved
     assert d(names, np.array([[1.0, 5e-7, -1.0]])) == "C10 and C11 only as C10 + 1·C11"
+    assert d(names, np.array([[1.0, 1e-6, -1.0]])) == "C10 and C11 only as C10 + 1·C11"  # 1e-6 itself: not
     assert d(names, np.array([[4.0, 8.0, 1e-5 * 8]]))[:4] == "C10,"
     # three involved: the direction, scaled to a largest component of 1
     assert d(names, np.array([[2.0, -1.0, 0.5]])) == (
@@ -1042,3 +1043,146 @@ def test_stability_report_overflowing_model_without_warnings():
     assert report.outside_domain("uniaxial")[-1][1] == 10.0
     assert 6.0 < report.outside_domain("uniaxial")[-1][0] < 7.7
     assert gent.outside_domain("uniaxial")
+
+
+def test_projected_where_only_the_derivatives_overflow():
+    # Ogden α = 364.5 on λ up to 7: the column 7^363.5 = 1e307 is finite, its derivative by α
+    # (times ln 7 = 1.95) is not: still outside the numerical range (1e100 residuals)
+    lam = np.linspace(1.0, 7.0, 20)
+    m, jac_fn, b, lin, nl = _ogden_problem(1, lam)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        J = jac_fn(np.array([1.0, 364.5]))
+        assert np.isfinite(J[:, 0]).all() and not np.isfinite(J[:, 1]).all()
+        fun, jac, moduli = fitting_module._projected(jac_fn, b, lin, nl, 2, paired=True)
+        np.testing.assert_array_equal(fun(np.array([364.5])), np.full(20, 1e100))
+        # a fit from there: no start, but the start's own residuals are finite (μ = 1e-300)
+        r = fit("ogden_1", {"uniaxial": (lam, b)}, x0={"mu1": 1e-300, "alpha1": 364.5})
+    assert r.message == "no start gave finite residuals" and not r.converged and np.isfinite(r.objective)
+
+
+def test_projected_moduli_cut_off_as_numpy_lstsq():
+    # two nearly equal exponents (1.7 and 1.7 (1 + 1.4e-13)) on 100 points: the smaller singular value of
+    # the unit-norm columns, 2.3e-14, lies below lstsq's cut-off eps · 100 · S[0] = 3.1e-14: numpy's own
+    # lstsq on the same scaled columns drops it too, and gives the same minimum-norm moduli
+    lam = np.linspace(1.0, 3.0, 100)
+    m, jac_fn, b, lin, nl = _ogden_problem(2, lam)
+    fun, jac, moduli = fitting_module._projected(jac_fn, b, lin, nl, 4, paired=True)
+    x = np.array([1.7, 1.7 * (1 + 1.4e-13)])
+    col = lambda a: lam ** (a - 1) - lam ** (-a / 2 - 1)  # noqa: E731
+    A = np.column_stack([col(a) for a in x])
+    c = np.linalg.norm(A, axis=0)
+    S = np.linalg.svd(A / c, compute_uv=False)
+    assert np.finfo(float).eps * 100 / S[0] < S[1] < np.finfo(float).eps * 100 * S[0]
+    expected = np.linalg.lstsq(A / c, b, rcond=None)[0] / c
+    np.testing.assert_allclose(moduli(x), expected, rtol=1e-6)
+    np.testing.assert_allclose(moduli(x), [0.3, 0.3], rtol=1e-6)
+
+
+def test_models_without_moduli_or_exponents_fit_all_parameters():
+    # a model that declares no moduli (linear_indices empty) is fitted on all its parameters at once
+    from lssa.materials.models import Gent
+    import copy
+
+    data = _gent_data()
+    gent = Gent()
+    gent.linear_indices = ()
+    r = fit(gent, data)
+    assert r.converged and r.parameters == {"mu": pytest.approx(0.34, rel=1e-8), "Jm": pytest.approx(90.0, rel=1e-8)}
+    # a model marked nonlinear whose only parameter is a modulus: least squares on it, the closed form
+    nh = copy.copy(get_model("neo_hookean"))
+    nh.linear, nh.linear_indices = False, (0,)
+    r = fit(nh, {"uniaxial": UX}, error="absolute")
+    mu, obj, _ = _closed_form_neo_hooke([("uniaxial", *UX, 1.0)], False)
+    assert r.converged and r.parameters["mu"] == pytest.approx(mu, rel=1e-9)
+
+
+def test_overflowing_start_is_skipped_silently():
+    m = get_model("ogden_1")
+    lam = np.linspace(1.0, 3.0, 9)
+    data = {"uniaxial": (lam, m.stress("uniaxial", lam, mu1=0.6, alpha1=1.7))}
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        r = fit(_with_starts("ogden_1", [[1.0, 2000.0], [0.5, 1.0]]), data)
+    assert r.converged and r.parameters["alpha1"] == pytest.approx(1.7, rel=1e-9)
+
+
+def test_bounded_modulus_fit_by_its_own_optimum():
+    # μ bounded to 0.2 (the truth is 0.34): the optimum has μ = 0.2 and Jm where the derivative of
+    # the relative objective by Jm vanishes (central differences of the public stress, brentq)
+    from scipy.optimize import brentq
+
+    data = _gent_data()
+    m = get_model("gent")
+
+    def slope(Jm, h=1e-4):
+        total = 0.0
+        for d in data:
+            k = d.stress != 0
+            lam, P = d.stretch[k], d.stress[k]
+            r = (m.stress(d.loadcase, lam, mu=0.2, Jm=Jm) - P) / P**2
+            ds = (m.stress(d.loadcase, lam, mu=0.2, Jm=Jm + h) - m.stress(d.loadcase, lam, mu=0.2, Jm=Jm - h)) / (2 * h)
+            total += r @ ds
+        return total
+
+    Jm = brentq(slope, 50.0, 80.0, xtol=1e-14, rtol=1e-15)
+    r = fit("gent", data, bounds={"mu": (-np.inf, 0.2)})
+    assert r.parameters["mu"] == pytest.approx(0.2, rel=1e-12)
+    # trf stops on ftol = 1e-10, a relative change of the objective: along this flat valley that leaves
+    # Jm to a few 1e-7 (3e-7 seen); scipy's default 1e-8 stops 2e-6 short
+    assert r.parameters["Jm"] == pytest.approx(Jm, rel=1e-6)
+    # a start already inside the bounds is kept as it is (one evaluation allowed)
+    r = fit("gent", data, x0={"mu": 0.1, "Jm": 120.0}, bounds={"mu": (0.0, 0.2)}, max_nfev=1)
+    assert r.parameters == {"mu": 0.1, "Jm": 120.0}
+
+
+def test_starts_within_a_factor_two_are_not_at_the_best():
+    # Treloar's equibiaxial data, Ogden 2: the starts end at several optima (some 18 % above the best);
+    # recount by rerunning each start alone
+    from lssa.io.tensile import read_tensile_data
+    from lssa.materials.models import _stack
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parents[2] / "src" / "lssa" / "data" / "treloar1944.csv"
+    data = [d for d in read_tensile_data(path) if d.loadcase == "equibiaxial"]
+    model = get_model("ogden_2")
+    lam = np.concatenate([_stack(lc.principal_stretches(d.loadcase, d.stretch[d.stress != 0])) for d in data], axis=1)
+    P = np.concatenate([d.stress[d.stress != 0] for d in data])
+    singles = [fit("ogden_2", data, x0=model.parameters(s)) for s in model.start(lam, P)]
+    whole = fit("ogden_2", data)
+    best = min(s.objective for s in singles)
+    expected = sum(s.objective <= best * (1 + 1e-6) + 1e-14 for s in singles)
+    near = sum(best * (1 + 1e-6) + 1e-14 < s.objective <= 2 * best for s in singles)
+    assert near >= 1  # a start that ends within a factor 2 of the best, but not at it
+    assert whole.starts_at_best == expected
+
+
+def test_rms_and_r2_skip_an_empty_load_case_first_and_r2_is_scale_free():
+    data = [LoadCaseData("equibiaxial", *BX), LoadCaseData("uniaxial", *UX)]
+    r = fit("neo_hookean", data, error="absolute", strain_range={"equibiaxial": (5.0, 6.0)})
+    assert set(r.rms) == {"uniaxial"} and set(r.r2_by_loadcase) == {"uniaxial"}
+    # R² does not depend on the unit of stress: the same data in kPa-sized numbers (x 0.01)
+    big = fit("neo_hookean", {"uniaxial": UX, "bx": BX}, error="absolute")
+    small = fit("neo_hookean", {"uniaxial": (UX[0], 0.01 * UX[1]), "bx": (BX[0], 0.01 * BX[1])}, error="absolute")
+    assert np.isfinite(small.r2) and small.r2 == pytest.approx(big.r2, rel=1e-12)
+    assert small.r2_by_loadcase == {k: pytest.approx(v, rel=1e-12) for k, v in big.r2_by_loadcase.items()}
+
+
+def test_fit_models_all_after_a_name_keeps_the_order():
+    from lssa.materials import MODELS
+
+    lam = np.linspace(1.0, 3.0, 12)
+    big = {"uniaxial": (lam, 0.3 * _F["uniaxial"](lam))}
+    comp = fit_models(["yeoh_3", "all"], big, error="absolute", starts=1)
+    assert list(comp.fits) == ["yeoh_3"] + [k for k in MODELS if k not in ("yeoh", "yeoh_3")]
+
+
+def test_drucker_stable_at_small_tangents_and_exact_numbers():
+    # neo-Hookean μ = 0.1 at rest: D = 2μ [[2, 1], [1, 2]], trace 0.8 (below 1) and positive definite
+    assert stab.drucker_stable_at("neo_hookean", {"mu": 0.1}, np.ones((1, 3))).tolist() == [True]
+    from fractions import Fraction
+
+    lam = [[Fraction(3, 2), Fraction(3, 2), Fraction(4, 9)], [Fraction(2), Fraction(1), Fraction(1, 2)]]
+    got = stab.drucker_stable_at("mooney_rivlin_2", MR, lam)
+    assert got.dtype == bool
+    np.testing.assert_array_equal(got, stab.drucker_stable_at("mooney_rivlin_2", MR, np.array(lam, dtype=float)))
