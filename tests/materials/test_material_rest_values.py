@@ -1186,3 +1186,21 @@ def test_drucker_stable_at_small_tangents_and_exact_numbers():
     got = stab.drucker_stable_at("mooney_rivlin_2", MR, lam)
     assert got.dtype == bool
     np.testing.assert_array_equal(got, stab.drucker_stable_at("mooney_rivlin_2", MR, np.array(lam, dtype=float)))
+
+
+def test_a_narrow_bound_fixes_a_parameter():
+    # bug (issue 13): a bound range narrower than 2e-6 (1 + |bound|) put every start outside the
+    # bounds; the fit said "no start gave finite residuals" and returned an exponent outside them.
+    # The start is now moved in by at most a quarter of the range, and the fit runs within it.
+    m = get_model("ogden_1")
+    lam = np.linspace(1.0, 3.0, 9)
+    data = {"uniaxial": (lam, m.stress("uniaxial", lam, mu1=0.6, alpha1=1.7))}
+    lo, hi = 1.7, 1.7 + 1e-6
+    r = fit("ogden_1", data, bounds={"alpha1": (lo, hi)})
+    assert r.converged and lo <= r.parameters["alpha1"] <= hi
+    assert r.parameters["mu1"] == pytest.approx(0.6, rel=1e-5)  # α within 1e-6 of the truth
+    # one evaluation: the start (α = 2 from above) moved in by a quarter of the range, 2.5e-7
+    r = fit("ogden_1", data, x0={"mu1": 0.5, "alpha1": 2.0}, bounds={"alpha1": (lo, hi)}, max_nfev=1)
+    assert r.parameters["alpha1"] == pytest.approx(hi - 0.25e-6, rel=1e-15)
+    r = fit("ogden_1", data, x0={"mu1": 0.5, "alpha1": 1.0}, bounds={"alpha1": (lo, hi)}, max_nfev=1)
+    assert r.parameters["alpha1"] == pytest.approx(lo + 0.25e-6, rel=1e-15)

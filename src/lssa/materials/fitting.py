@@ -263,10 +263,12 @@ def _solve_nonlinear(model, residuals, jacobian, target, starts, lower, upper, m
         if np.isfinite(c0) and c0 < best_start[0]:
             best_start = (c0, p0)
         x0 = x0[nl] if separable else x0
-        if bounded:  # strictly inside the bounds
+        if bounded:  # strictly inside the bounds: 1e-6 (1 + |bound|) in, at most a quarter of the range
             with np.errstate(invalid="ignore"):
-                x0 = np.minimum(np.maximum(x0, np.where(np.isfinite(lo), lo + 1e-6 * (1 + np.abs(lo)), x0)),
-                                np.where(np.isfinite(hi), hi - 1e-6 * (1 + np.abs(hi)), x0))
+                quarter = 0.25 * (hi - lo)  # inf where a side is open
+                x0 = np.minimum(
+                    np.maximum(x0, np.where(np.isfinite(lo), lo + np.minimum(1e-6 * (1 + np.abs(lo)), quarter), x0)),
+                    np.where(np.isfinite(hi), hi - np.minimum(1e-6 * (1 + np.abs(hi)), quarter), x0))
         with np.errstate(all="ignore"):
             f0 = fun(x0)
             if not np.all(np.isfinite(f0)) or np.max(np.abs(f0)) >= 1e100:
