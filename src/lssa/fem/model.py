@@ -64,8 +64,9 @@ RELAXATION_STIFFNESS = 0.1
 
 #: Substeps of a pressure ramp (12.5 kPa each to 125 kPa): past 100 kPa the folds close and the
 #: path snaps; from 25 kPa steps the relaxation may land on another fold pattern or not at all
-#: (the paper design on the default mesh: 25 kPa steps stop at 100 kPa, 12.5 kPa steps reach
-#: 125 kPa). [-]
+#: (the paper design on the default mesh: 25 kPa steps reach 125 kPa on another fold pattern,
+#: 118.4 N, and the extension case then fails at 10 mm; 12.5 kPa steps give 122.4 N and the whole
+#: extension case). [-]
 PRESSURE_STEPS = 10
 
 
