@@ -189,3 +189,256 @@ def test_felupe_axisymmetric_path_equals_the_general_one(name):
     # the in-plane-hoop shear entries multiply zero test and trial gradients: left zero
     rest = [i for i in range(9) if i not in idx]
     assert not A.reshape(9, 9, -1)[np.ix_(rest, rest)].any()
+
+
+# ---------------------------------------------------------------------------------------------
+# exact text against the solvers' documented formats (mutation tests, issue 13)
+# ---------------------------------------------------------------------------------------------
+import warnings  # noqa: E402
+
+from lssa.materials import export as export_module  # noqa: E402  (the package re-exports the function)
+from lssa.materials.export import (  # noqa: E402
+    _abq,
+    _felupe_class,
+    check_material_name,
+    felupe_source,
+    material_name_from_path,
+)
+
+export_module = __import__("lssa.materials.export", fromlist=["_CLASS"])
+UNITS = "units mm, N, MPa (N/mm^2), s"
+ANSYS_D0 = "! incompressible: d = 0 (use mixed u-P elements)"
+ABAQUS_D0 = "** incompressible: D = 0 (Abaqus/Standard: use hybrid elements; Abaqus/Explicit needs a finite D)"
+MR9 = {"C10": 0.11, "C01": 0.12, "C20": 0.13, "C11": 0.14, "C02": 0.15, "C30": 0.16, "C21": 0.17, "C12": 0.18, "C03": 0.19}
+POLY2 = {"C10": 0.21, "C01": 0.22, "C20": 0.23, "C11": 0.24, "C02": 0.25}
+
+
+@pytest.fixture(autouse=True)
+def _fresh_felupe_class(monkeypatch):
+    # to_felupe caches its class in _CLASS: build it anew for every test, so that each test
+    # exercises the class body as the code defines it now
+    monkeypatch.setattr(export_module, "_CLASS", None)
+
+
+def test_ansys_exact_text_mooney_and_poly():
+    # ANSYS MAPDL Material Reference, TB,HYPER: TB,HYPER,MAT,NTEMP,NPTS,TBOPT, then TBDATA,STLOC,C1..C6
+    # (six constants a command, STLOC = 1, 7, ...). MOONEY with NPTS = 2, 3, 5 or 9 takes
+    # c10, c01, c20, c11, c02, c30, c21, c12, c03 (as many as NPTS) and then d; here d = 0.
+    text = to_ansys("mooney_rivlin_9", MR9, material=4, name="TPU_95A")
+    assert text == "\n".join([
+        f"! lssa: mooney_rivlin_9 hyperelastic constants of TPU_95A; {UNITS}",
+        ANSYS_D0,
+        "TB,HYPER,4,1,9,MOONEY",
+        "TBDATA,1,0.11,0.12,0.13,0.14,0.15,0.16",
+        "TBDATA,7,0.17,0.18,0.19,0",
+    ])
+    # three-parameter Mooney-Rivlin: c10, c01, c11, d
+    assert to_ansys("mooney_rivlin_3", {"C10": 0.2, "C01": 0.05, "C11": 0.01}).splitlines()[2:] == [
+        "TB,HYPER,1,1,3,MOONEY", "TBDATA,1,0.2,0.05,0.01,0"]
+    # two-parameter: c10, c01, d; 10 significant digits (1/3 -> 0.3333333333)
+    assert to_ansys("mooney_rivlin_2", {"C10": 1 / 3, "C01": 0.05}).splitlines()[2:] == [
+        "TB,HYPER,1,1,2,MOONEY", "TBDATA,1,0.3333333333,0.05,0"]
+    # POLY, NPTS = N: c10, c01, c20, c11, c02 (N = 2), then d1, d2
+    assert to_ansys("polynomial_2", POLY2).splitlines()[2:] == [
+        "TB,HYPER,1,1,2,POLY", "TBDATA,1,0.21,0.22,0.23,0.24,0.25,0", "TBDATA,7,0"]
+    # NEO: mu, d
+    assert to_ansys("neo_hookean", {"mu": 0.5706}).splitlines() == [
+        f"! lssa: neo_hookean hyperelastic constants; {UNITS}", ANSYS_D0, "TB,HYPER,1,1,1,NEO", "TBDATA,1,0.5706,0"]
+
+
+def test_ansys_exact_text_yeoh_ogden_boyce_gent():
+    # YEOH, NPTS = N: c10, c20, c30, ..., then d1..dN (the reduced polynomial)
+    assert to_ansys("yeoh_3", CASES["yeoh_3"]).splitlines()[2:] == [
+        "TB,HYPER,1,1,3,YEOH", "TBDATA,1,0.19,-0.0017,4.4e-05,0,0,0"]
+    assert to_ansys("reduced_polynomial_2", {"C10": 0.3, "C20": -0.02}).splitlines()[2:] == [
+        "TB,HYPER,1,1,2,YEOH", "TBDATA,1,0.3,-0.02,0,0"]
+    # OGDEN: mu1, a1, mu2, a2, ..., d1..dN in Ogden's convention W = sum mu_p/a_p (sum l^a_p - 3).
+    # From Abaqus's convention W = sum 2 mu_p/a_p^2 (...): equal W term by term needs
+    # mu_ogden/a = 2 mu_abaqus/a^2, mu_ogden = 2 mu_abaqus/a: 2 * 0.4095/1.3 = 0.63, 2 * 0.003/5 = 0.0012
+    text = to_ansys("ogden_2_abaqus", {"mu1": 0.4095, "alpha1": 1.3, "mu2": 0.003, "alpha2": 5.0})
+    assert text.splitlines()[2:] == ["TB,HYPER,1,1,2,OGDEN", "TBDATA,1,0.63,1.3,0.0012,5,0,0"]
+    # BOYCE: mu, lambda_L, d; GENT: mu, Jm, d (ANSYS's W = -mu Jm/2 ln(1 - (I1 - 3)/Jm), lssa's Gent)
+    assert to_ansys("arruda_boyce", {"mu": 0.33, "lambda_m": 5.3}, material=2).splitlines()[2:] == [
+        "TB,HYPER,2,1,1,BOYCE", "TBDATA,1,0.33,5.3,0"]
+    assert to_ansys("gent", {"mu": 0.34, "Jm": 112.0}, name="G").splitlines() == [
+        f"! lssa: gent hyperelastic constants of G; {UNITS}", ANSYS_D0, "TB,HYPER,1,1,1,GENT", "TBDATA,1,0.34,112,0"]
+
+
+def test_ansys_checks_the_name():
+    with pytest.raises(InputError) as err:
+        to_ansys("neo_hookean", {"mu": 1.0}, name="9 lives")
+    assert err.value.where == "export ansys"
+    assert str(err.value) == (
+        "export ansys: material name '9 lives' must be 1-80 characters, a letter first, then letters, digits, _ or -")
+    # no name: no "of ..." in the comment
+    assert to_ansys("neo_hookean", {"mu": 1.0}).startswith("! lssa: neo_hookean hyperelastic constants; units")
+
+
+def test_abaqus_exact_text_polynomials():
+    # Abaqus Keywords Reference, *HYPERELASTIC, POLYNOMIAL, N=3: data lines of at most 8 values,
+    # C10, C01, C20, C11, C02, C30, C21, C12 / C03, D1, D2, D3 (here D = 0); floats with a point
+    text = to_abaqus("mooney_rivlin_9", MR9, name="TPU_95A")
+    assert text == "\n".join([
+        f"** lssa: mooney_rivlin_9 hyperelastic constants; {UNITS}",
+        ABAQUS_D0,
+        "*MATERIAL, NAME=TPU_95A",
+        "*HYPERELASTIC, POLYNOMIAL, N=3",
+        "0.11, 0.12, 0.13, 0.14, 0.15, 0.16, 0.17, 0.18",
+        "0.19, 0., 0., 0.",
+    ])
+    # N = 2: C10, C01, C20, C11, C02, D1, D2; MR3 has no C20, C02 (0)
+    assert to_abaqus("polynomial_2", POLY2).splitlines()[2:] == [
+        "*MATERIAL, NAME=MATERIAL", "*HYPERELASTIC, POLYNOMIAL, N=2", "0.21, 0.22, 0.23, 0.24, 0.25, 0., 0."]
+    assert to_abaqus("mooney_rivlin_3", {"C10": 0.2, "C01": 0.05, "C11": 0.01}).splitlines()[3:] == [
+        "*HYPERELASTIC, POLYNOMIAL, N=2", "0.2, 0.05, 0., 0.01, 0., 0., 0."]
+    # MOONEY-RIVLIN: C10, C01, D1
+    assert to_abaqus("mooney_rivlin_2", {"C10": 0.2, "C01": 0.05}).splitlines()[3:] == [
+        "*HYPERELASTIC, MOONEY-RIVLIN", "0.2, 0.05, 0."]
+    # YEOH: C10, C20, C30, D1, D2, D3; REDUCED POLYNOMIAL, N: Ci0 then D1..DN
+    assert to_abaqus("yeoh_3", CASES["yeoh_3"]).splitlines()[3:] == [
+        "*HYPERELASTIC, YEOH", "0.19, -0.0017, 4.4e-05, 0., 0., 0."]
+    assert to_abaqus("yeoh_2", {"C10": 0.3, "C20": -0.02}).splitlines()[3:] == [
+        "*HYPERELASTIC, REDUCED POLYNOMIAL, N=2", "0.3, -0.02, 0., 0."]
+    assert to_abaqus("reduced_polynomial_6", {f"C{i}0": 0.1 * i for i in range(1, 7)}).splitlines()[3:] == [
+        "*HYPERELASTIC, REDUCED POLYNOMIAL, N=6", "0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0., 0.", "0., 0., 0., 0."]
+    # polynomial_6 (27 constants + 6 D): accepted, N=6
+    six = to_abaqus("polynomial_6", {k: 0.0 for k in get_model("polynomial_6").parameter_names})
+    assert "*HYPERELASTIC, POLYNOMIAL, N=6" in six and len(six.splitlines()) == 4 + 5  # 33 values: 8+8+8+8+1
+
+
+def test_abaqus_exact_text_neo_ogden_boyce_and_numbers():
+    # NEO HOOKE: C10, D1 with W = C10 (I1 - 3) = mu/2 (I1 - 3): C10 = mu/2; an integral value gets
+    # a point (2 -> "2."), an exponent form keeps none ("1e-05", a valid Fortran-style real)
+    assert to_abaqus("neo_hookean", {"mu": 4.0}).splitlines()[3:] == ["*HYPERELASTIC, NEO HOOKE", "2., 0."]
+    assert to_abaqus("neo_hookean", {"mu": 2e-5}).splitlines()[4] == "1e-05, 0."
+    assert (_abq(-3.0), _abq(0.0), _abq(1e-5), _abq(2.5e20), _abq(0.5)) == ("-3.", "0.", "1e-05", "2.5e+20", "0.5")
+    # OGDEN, N: mu1, alpha1, ..., D1..DN in Abaqus's 2 mu/alpha^2 convention: from Ogden's,
+    # mu_abaqus = mu_ogden alpha/2: 0.63 * 1.3/2 = 0.4095, 0.0012 * 5/2 = 0.003
+    assert to_abaqus("ogden_2", {"mu1": 0.63, "alpha1": 1.3, "mu2": 0.0012, "alpha2": 5.0}).splitlines()[3:] == [
+        "*HYPERELASTIC, OGDEN, N=2", "0.4095, 1.3, 0.003, 5., 0., 0."]
+    # already in Abaqus's convention: unchanged
+    assert to_abaqus("ogden_2_abaqus", {"mu1": 0.4095, "alpha1": 1.3, "mu2": 0.003, "alpha2": 5.0}).splitlines()[4] == (
+        "0.4095, 1.3, 0.003, 5., 0., 0.")
+    six = to_abaqus("ogden_6", {f"{k}{i}": 1.0 for i in range(1, 7) for k in ("mu", "alpha")})
+    assert six.splitlines()[3:] == ["*HYPERELASTIC, OGDEN, N=6", "0.5, 1., 0.5, 1., 0.5, 1., 0.5, 1.",
+                                     "0.5, 1., 0.5, 1., 0., 0., 0., 0.", "0., 0."]
+    # ARRUDA-BOYCE: mu, lambda_m, D (the five-term series of both solvers)
+    assert to_abaqus("arruda_boyce", {"mu": 0.33, "lambda_m": 5.3}).splitlines()[3:] == ["*HYPERELASTIC, ARRUDA-BOYCE", "0.33, 5.3, 0."]
+
+
+def test_abaqus_errors():
+    cases = [
+        ("polynomial_7", "Abaqus's POLYNOMIAL model has N <= 6; polynomial_7 has N = 7"),
+        ("reduced_polynomial_7", "Abaqus's REDUCED POLYNOMIAL model has N <= 6; reduced_polynomial_7 has N = 7"),
+        ("ogden_7", "Abaqus's OGDEN model has N <= 6; ogden_7 has N = 7"),
+        ("gent", "Abaqus has no built-in gent model (a UHYPER subroutine would be needed)"),
+    ]
+    for name, message in cases:
+        with pytest.raises(InputError) as err:
+            to_abaqus(name, {k: 1.0 for k in get_model(name).parameter_names})
+        assert str(err.value) == f"export abaqus: {message}" and err.value.where == "export abaqus"
+    with pytest.raises(InputError) as err:
+        to_abaqus("neo_hookean", {"mu": 1.0}, name="TPU 85A")
+    assert str(err.value) == (
+        "export abaqus: material name 'TPU 85A' must be 1-80 characters, a letter first, then letters, digits, _ or -")
+
+
+def test_polynomials_without_an_export():
+    from lssa.materials.models import PolynomialModel, _Term, get_model as gm  # noqa: F401
+    from lssa.materials.models import _PATTERNS
+
+    odd = PolynomialModel("odd", [_Term("C02", 0, 2)], "", "")
+    for f in (to_ansys, to_abaqus):
+        with pytest.raises(InputError, match="^no export for the polynomial odd$"):
+            f(odd, {"C02": 0.1})
+    # get_model's orders end at 9; an order-10 polynomial has no export either
+    big = _PATTERNS["polynomial"](10)
+    with pytest.raises(InputError, match="^no export for the polynomial polynomial_10$"):
+        to_ansys(big, {k: 0.0 for k in big.parameter_names})
+
+
+def test_check_material_name():
+    for good in ("A", "a" * 80, "Tpu-85A_2", "z9"):
+        assert check_material_name(good) == good
+    for bad in ("", "1a", "_a", "-a", "a b", "a,b", "a.b", "a'b", 'a"b', "a" * 81, "a\n", "Ä"):
+        with pytest.raises(InputError) as err:
+            check_material_name(bad, "here")
+        assert str(err.value) == f"here: material name {bad!r} must be 1-80 characters, a letter first, then letters, digits, _ or -"
+    with pytest.raises(InputError, match="^material name: material name '1'"):
+        check_material_name(1)
+
+
+def test_material_name_from_path():
+    assert material_name_from_path("85a tpu.csv") == "M_85a_tpu"
+    assert material_name_from_path("/data/run 3/TPU-85A (2).csv") == "TPU-85A__2_"
+    assert material_name_from_path("a.b.c.txt") == "a_b_c"
+    assert material_name_from_path("") == "MATERIAL"
+    assert material_name_from_path("Ab" * 50 + ".csv") == ("Ab" * 50)[:80]
+    long = material_name_from_path("9" * 100 + ".csv")
+    assert long == ("M_" + "9" * 100)[:80] and len(long) == 80
+    for p in ("85a tpu.csv", "/data/run 3/TPU-85A (2).csv", "", "9" * 100, "_x.csv", "ü.csv"):
+        assert check_material_name(material_name_from_path(p)) == material_name_from_path(p)
+    assert material_name_from_path("_x.csv") == "M__x"
+
+
+def test_export_dispatch():
+    assert export("neo_hookean", {"mu": 1.0}, " ANSYS ", material=3, name="N") == to_ansys(
+        "neo_hookean", {"mu": 1.0}, material=3, name="N")
+    assert export("neo_hookean", {"mu": 1.0}, "Abaqus", name="N") == to_abaqus("neo_hookean", {"mu": 1.0}, name="N")
+    assert export("neo_hookean", {"mu": 1.0}, "felupe", name="N") == felupe_source("neo_hookean", {"mu": 1.0})
+    with pytest.raises(InputError) as err:
+        export("neo_hookean", {"mu": 1.0}, "comsol")
+    assert str(err.value) == "export: unknown solver 'comsol'; expected one of ansys, abaqus, felupe"
+    assert err.value.where == "export"
+
+
+FELUPE_HEAD = [f"# lssa: {{}} hyperelastic constants; {UNITS}",
+               "# isochoric part; add the volumetric part with felupe.SolidBodyNearlyIncompressible(umat, field, bulk=...)"]
+TT = "umat = felupe.Hyperelastic(felupe.constitution.tensortrax.models.hyperelastic"
+NEEDS_TT = "# felupe's built-in model; needs felupe and tensortrax (pip install felupe tensortrax)"
+
+
+def test_felupe_source_exact_text():
+    head = lambda name: [FELUPE_HEAD[0].format(name), FELUPE_HEAD[1]]  # noqa: E731
+    assert felupe_source("neo_hookean", {"mu": 0.5706}).splitlines() == head("neo_hookean") + [
+        "# felupe's built-in model; needs felupe only", "import felupe", "umat = felupe.NeoHooke(mu=0.5706)"]
+    assert felupe_source("mooney_rivlin_2", {"C10": 0.2, "C01": 0.05}).splitlines() == head("mooney_rivlin_2") + [
+        NEEDS_TT, "import felupe", f"{TT}.mooney_rivlin, C10=0.2, C01=0.05)"]
+    assert felupe_source("yeoh_3", CASES["yeoh_3"]).splitlines()[2:] == [
+        NEEDS_TT, "import felupe", f"{TT}.yeoh, C10=0.19, C20=-0.0017, C30=4.4e-05)"]
+    assert felupe_source("arruda_boyce", CASES["arruda_boyce"]).splitlines()[4] == f"{TT}.arruda_boyce, C1=0.33, limit=5.3)"
+    # felupe's ogden: W = sum 2 mu_p/alpha_p^2 (...) (Abaqus's): 0.63 * 1.3/2 = 0.4095, 0.0012 * 5/2 = 0.003,
+    # -0.01 * -2/2 = 0.01
+    assert felupe_source("ogden_3", OGDEN).splitlines()[4] == f"{TT}.ogden, mu=[0.4095, 0.003, 0.01], alpha=[1.3, 5, -2])"
+    assert felupe_source("ogden_1_abaqus", {"mu1": 0.4, "alpha1": 2.0}).splitlines()[4] == f"{TT}.ogden, mu=[0.4], alpha=[2])"
+    assert felupe_source("gent", CASES["gent"]).splitlines() == head("gent") + [
+        "# felupe has no built-in gent model: this code needs lssa (lssa.materials.to_felupe)",
+        "from lssa.materials import to_felupe", "umat = to_felupe('gent', dict(mu=0.34, Jm=112))"]
+    assert felupe_source("yeoh_2", {"C10": 0.3, "C20": -0.02}).splitlines()[-1] == "umat = to_felupe('yeoh_2', dict(C10=0.3, C20=-0.02))"
+
+
+@pytest.mark.parametrize("name", ["neo_hookean", "mooney_rivlin_2", "yeoh_3", "arruda_boyce", "ogden_3", "gent"])
+def test_felupe_source_material_gives_the_closed_form_stress(name):
+    # the generated code run: felupe's own built-in model (a peer implementation) on an isochoric
+    # homogeneous F gives lssa's closed-form nominal stress, P = (P11 l1 - P33 l3)/l1
+    pytest.importorskip("felupe")
+    if name != "neo_hookean" and name != "gent":
+        pytest.importorskip("tensortrax")
+    params = {"mooney_rivlin_2": {"C10": 0.2, "C01": 0.05}}.get(name, CASES.get(name))
+    namespace = {}
+    exec(felupe_source(name, params), namespace)
+    umat = namespace["umat"]
+    model = get_model(name)
+    for lc in LOADCASES:
+        lam = np.array([0.8, 1.4, 2.2])
+        l = np.stack(principal_stretches(lc, lam))
+        F = np.zeros((3, 3, 1, lam.size))
+        for a in range(3):
+            F[a, a, 0] = l[a]
+        P = umat.gradient([F, np.zeros((0, 1, lam.size))])[0][:, :, 0]
+        nominal = (P[0, 0] * l[0] - P[2, 2] * l[2]) / l[0]
+        # felupe's ogden takes the eigenvalues of C through tensortrax, which perturbs equal ones
+        # (uniaxial l2 = l3, equibiaxial l1 = l2) to keep its derivative finite: 3e-7 seen; the
+        # invariant models are exact to round-off
+        rtol = 1e-6 if name.startswith("ogden") else 1e-10
+        np.testing.assert_allclose(nominal, model.stress(lc, lam, **params), rtol=rtol)
