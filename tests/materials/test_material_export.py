@@ -442,3 +442,124 @@ def test_felupe_source_material_gives_the_closed_form_stress(name):
         # invariant models are exact to round-off
         rtol = 1e-6 if name.startswith("ogden") else 1e-10
         np.testing.assert_allclose(nominal, model.stress(lc, lam, **params), rtol=rtol)
+
+
+# ---------------------------------------------------------------------------------------------
+# the felupe material object
+# ---------------------------------------------------------------------------------------------
+def test_felupe_material_object():
+    pytest.importorskip("felupe")
+    from lssa.materials import to_felupe
+
+    umat = to_felupe("gent", CASES["gent"])
+    assert umat.model is get_model("gent") and umat.kwargs == CASES["gent"]
+    # no state variables: felupe sizes them from the last entry of x, an empty array
+    assert len(umat.x) == 1 and umat.x[-1].shape == (0,)
+    twin = umat.copy()
+    assert twin is not umat and type(twin) is type(umat) and twin.model is umat.model and twin.kwargs == umat.kwargs
+    # one class for every material (built once)
+    assert type(to_felupe("neo_hookean", {"mu": 1.0})) is type(umat) is _felupe_class()
+    # felupe's optimize and copy may hold the parameters as 1-element arrays
+    F = np.diag([1.3, 0.9, 1 / 1.17])[:, :, None, None]
+    arrays = umat.copy()
+    arrays.kwargs = {k: np.array([v]) for k, v in CASES["gent"].items()}
+    np.testing.assert_array_equal(arrays.gradient([F, None])[0], umat.gradient([F, None])[0])
+    np.testing.assert_array_equal(arrays.hessian([F, None])[0], umat.hessian([F, None])[0])
+
+
+@pytest.mark.parametrize("general", [False, True])
+def test_felupe_gradient_returns_the_state_variables(general):
+    pytest.importorskip("felupe")
+    from lssa.materials import to_felupe
+
+    umat = to_felupe("neo_hookean", {"mu": 0.6})
+    F = np.diag([1.2, 1.0, 1 / 1.2])[:, :, None, None] * np.ones((1, 2))
+    if general:
+        F[0, 2] = 1e-300
+    state = np.zeros((0, 1, 2))
+    P, out = umat.gradient([F, state])
+    assert out is state
+    # isochoric neo-Hooke, J = 1: P = mu (F - I1/3 F^-T), I1 = 1.2^2 + 1 + 1/1.2^2
+    assert P[0, 0] == pytest.approx(0.6 * (1.2 - (1.44 + 1 + 1 / 1.44) / 3 / 1.2), rel=1e-12)
+    assert len(umat.hessian([F, state])) == 1
+
+
+@pytest.mark.parametrize("where", ["F02", "F20", "F12", "F21"])
+def test_felupe_simple_shear_neo_hooke_closed_form(where):
+    # simple shear out of the (z, r) plane is not axisymmetric: the general path. neo-Hooke,
+    # W = mu/2 (I1bar - 3): P = mu J^(-2/3) (F - I1/3 F^-T), here J = 1 and I1 = 3 + gamma^2
+    pytest.importorskip("felupe")
+    from lssa.materials import to_felupe
+
+    mu, gamma = 0.6, 0.4
+    F = np.eye(3)
+    F[int(where[1]), int(where[2])] = gamma
+    expected = mu * (F - (3 + gamma**2) / 3 * np.linalg.inv(F).T)
+    umat = to_felupe("neo_hookean", {"mu": mu})
+    P = umat.gradient([F[:, :, None, None], None])[0][:, :, 0, 0]
+    np.testing.assert_allclose(P, expected, rtol=0, atol=1e-14)
+
+
+@pytest.mark.parametrize("shape", [(5,), (2, 3)])
+def test_felupe_any_trailing_shape(shape):
+    # felupe passes F as (3, 3, quadrature points, cells); any trailing shape gives each point's value
+    pytest.importorskip("felupe")
+    from lssa.materials import to_felupe
+
+    umat = to_felupe("mooney_rivlin_5", TPU85A_MR5)
+    rng = np.random.default_rng(7)
+    for axisymmetric in (False, True):
+        F = np.eye(3).reshape(3, 3, *(1,) * len(shape)) + 0.2 * rng.standard_normal((3, 3) + shape)
+        if axisymmetric:
+            F[:2, 2] = F[2, :2] = 0.0
+        P, A = umat.gradient([F, None])[0], umat.hessian([F, None])[0]
+        assert P.shape == (3, 3) + shape and A.shape == (3, 3, 3, 3) + shape
+        for idx in np.ndindex(*shape):
+            one = F[(slice(None), slice(None)) + idx][:, :, None, None]
+            np.testing.assert_allclose(P[(Ellipsis,) + idx], umat.gradient([one, None])[0][:, :, 0, 0], rtol=1e-12, atol=1e-14)
+            np.testing.assert_allclose(A[(Ellipsis,) + idx], umat.hessian([one, None])[0][..., 0, 0], rtol=1e-12, atol=1e-14)
+
+
+@pytest.mark.parametrize("general", [False, True])
+def test_felupe_degenerate_F_gives_nan_without_warnings(general):
+    # a collapsed element (a zero stretch: log 0) or a huge one (C overflows): NaN, no
+    # RuntimeWarning from numpy (the solver sees the NaN and cuts its step)
+    pytest.importorskip("felupe")
+    from lssa.materials import to_felupe
+
+    umat = to_felupe("mooney_rivlin_5", TPU85A_MR5)
+    F = np.stack([np.diag([0.0, 1.0, 1.0]), np.diag([1e200 if not general else 1e120, 1.0, 1.0]), np.eye(3)], axis=-1)[:, :, None]
+    if general:
+        F[0, 2] = 1e-300
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        P, A = umat.gradient([F, None])[0], umat.hessian([F, None])[0]
+    assert np.isnan(np.diag(P[..., 0, 0])).all() and np.isnan(A[..., 0, 0]).any()
+    assert not np.isfinite(P[..., 0, 1]).all()
+    np.testing.assert_allclose(P[..., 0, 2], 0.0, atol=1e-14)  # the undeformed point is untouched
+
+
+@pytest.mark.parametrize("general", [False, True])
+def test_felupe_tangent_nearly_equal_small_stretches(general):
+    # two in-plane stretches 0.1 and 0.1 + 5e-6 (c = 0.01, dc = 1e-6 ~ 5e-5 of c0 + c1) with a
+    # hoop stretch of 2: far outside the 1e-6 relative band of the equal-stretch limit, so the
+    # spin term is the difference quotient; central differences of P (h = 1e-7: eigh's round-off
+    # on C ~ 4e-16 * 4 moves P by ~1e-12, 1e-5 of the entries after dividing by 2h) check it
+    pytest.importorskip("felupe")
+    from lssa.materials import to_felupe
+
+    umat = to_felupe("ogden_3", OGDEN)
+    F = np.diag([0.1, 0.1 + 5e-6, 2.0])[:, :, None, None]
+    if general:
+        F = F.copy()
+        F[0, 2] = 1e-300
+    A = umat.hessian([F, None])[0]
+    h = 1e-7
+    for k in range(3):
+        for L in range(3):
+            dF = np.zeros_like(F)
+            dF[k, L] = h
+            fd = (umat.gradient([F + dF, None])[0] - umat.gradient([F - dF, None])[0]) / (2 * h)
+            if not general and (k == 2) != (L == 2):
+                continue  # in-plane-hoop shear: not an axisymmetric field's entry
+            np.testing.assert_allclose(A[:, :, k, L], fd, rtol=1e-5, atol=1e-6 * np.abs(A).max(), err_msg=f"{k}{L}")
