@@ -351,6 +351,22 @@ def test_polynomials_without_an_export():
     for f in (to_ansys, to_abaqus):
         with pytest.raises(InputError, match="^no export for the polynomial odd$"):
             f(odd, {"C02": 0.1})
+    # a model with Mooney-Rivlin 3's terms under another name is still ANSYS's 3-parameter MOONEY
+    # (c10, c01, c11, d) and Abaqus's POLYNOMIAL, N=2
+    mr3 = PolynomialModel("my_mr3", [_Term("C10", 1, 0), _Term("C01", 0, 1), _Term("C11", 1, 1)], "", "")
+    params = {"C10": 0.2, "C01": 0.05, "C11": 0.01}
+    assert to_ansys(mr3, params).splitlines()[2:] == ["TB,HYPER,1,1,3,MOONEY", "TBDATA,1,0.2,0.05,0.01,0"]
+    assert to_abaqus(mr3, params).splitlines()[3:] == ["*HYPERELASTIC, POLYNOMIAL, N=2", "0.2, 0.05, 0., 0.01, 0., 0., 0."]
+    # a model that is none of ANSYS's kinds
+    from lssa.materials.models import HyperelasticModel
+
+    class Other(HyperelasticModel):
+        name = "other"
+        parameter_names = ("mu",)
+
+    with pytest.raises(InputError) as err:
+        to_ansys(Other(), {"mu": 1.0})
+    assert str(err.value) == "export ansys: ANSYS has no TB,HYPER option for other" and err.value.where == "export ansys"
     # get_model's orders end at 9; an order-10 polynomial has no export either
     big = _PATTERNS["polynomial"](10)
     with pytest.raises(InputError, match="^no export for the polynomial polynomial_10$"):
@@ -410,7 +426,8 @@ def test_felupe_source_exact_text():
     # felupe's ogden: W = sum 2 mu_p/alpha_p^2 (...) (Abaqus's): 0.63 * 1.3/2 = 0.4095, 0.0012 * 5/2 = 0.003,
     # -0.01 * -2/2 = 0.01
     assert felupe_source("ogden_3", OGDEN).splitlines()[4] == f"{TT}.ogden, mu=[0.4095, 0.003, 0.01], alpha=[1.3, 5, -2])"
-    assert felupe_source("ogden_1_abaqus", {"mu1": 0.4, "alpha1": 2.0}).splitlines()[4] == f"{TT}.ogden, mu=[0.4], alpha=[2])"
+    # already in Abaqus's (felupe's) convention: unchanged (alpha 3, where reading it as Ogden's would give 0.6)
+    assert felupe_source("ogden_1_abaqus", {"mu1": 0.4, "alpha1": 3.0}).splitlines()[4] == f"{TT}.ogden, mu=[0.4], alpha=[3])"
     assert felupe_source("gent", CASES["gent"]).splitlines() == head("gent") + [
         "# felupe has no built-in gent model: this code needs lssa (lssa.materials.to_felupe)",
         "from lssa.materials import to_felupe", "umat = to_felupe('gent', dict(mu=0.34, Jm=112))"]
