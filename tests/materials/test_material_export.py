@@ -196,7 +196,6 @@ def test_felupe_axisymmetric_path_equals_the_general_one(name):
 # ---------------------------------------------------------------------------------------------
 import warnings  # noqa: E402
 
-from lssa.materials import export as export_module  # noqa: E402  (the package re-exports the function)
 from lssa.materials.export import (  # noqa: E402
     _abq,
     _felupe_class,
@@ -205,6 +204,7 @@ from lssa.materials.export import (  # noqa: E402
     material_name_from_path,
 )
 
+# the module itself: lssa.materials re-exports the function export under the same name
 export_module = __import__("lssa.materials.export", fromlist=["_CLASS"])
 UNITS = "units mm, N, MPa (N/mm^2), s"
 ANSYS_D0 = "! incompressible: d = 0 (use mixed u-P elements)"
@@ -344,8 +344,7 @@ def test_abaqus_errors():
 
 
 def test_polynomials_without_an_export():
-    from lssa.materials.models import PolynomialModel, _Term, get_model as gm  # noqa: F401
-    from lssa.materials.models import _PATTERNS
+    from lssa.materials.models import _PATTERNS, PolynomialModel, _Term
 
     odd = PolynomialModel("odd", [_Term("C02", 0, 2)], "", "")
     for f in (to_ansys, to_abaqus):
