@@ -308,3 +308,21 @@ def test_long_segments_are_searched_over_their_whole_length():
     K = contact.assemble.matrix(field=field).toarray()
     assert f[2 * 4] == pytest.approx(100.0 * w[k] * g[k] * n[k, 0], rel=1e-12)
     assert K[2 * 4, 2 * 4] == pytest.approx(100.0 * w[k], rel=1e-12)
+
+
+def test_the_search_runs_once_a_state_and_again_when_the_state_moves():
+    # felupe asks for the residual and then the tangent of one state: the contact search is done
+    # once for both; a moved node (even by 1e-12 mm) is a new state and is searched again
+    field, loops = _two_squares()
+    contact = PenaltyContact(field, loops, [(0, 1)], penalty=100.0, depth=0.4)
+    field[0].values[[4, 7]] = [-0.1, 0.0]
+    calls = []
+    search = contact._active
+    contact._active = lambda x: calls.append(x.copy()) or search(x)
+    first = contact.active()
+    contact.assemble.vector()
+    contact.assemble.matrix()
+    assert len(calls) == 1 and np.array_equal(calls[0], field[0].region.mesh.points + field[0].values)
+    field[0].values[4, 0] -= 1e-12
+    moved = contact.active()
+    assert len(calls) == 2 and moved[4].min() < first[4].min()  # the deeper overlap is seen
