@@ -581,3 +581,24 @@ def test_comparison_plots_use_the_first_fits_load_cases():
     assert [a.get_title() for a in axes] == ["uniaxial", "equibiaxial", "planar"]
     assert cmp.plot().get_lines()
     plt.close("all")
+
+
+def test_fit_plot_options_reach_the_figure():
+    data = [_d("uniaxial", [1.5, 2.0]), _d("planar", [1.5, 2.0])]
+    f = _fit(parameters={"mu": 1.0}, data=data)
+    ax = f.plot(color="red", label="mine", data=False)
+    assert [ln.get_label() for ln in ax.get_lines()] == ["mine, uniaxial", "mine, planar"]
+    assert all(ln.get_color() == "red" for ln in ax.get_lines())
+    ax = f.plot()
+    labels = [ln.get_label() for ln in ax.get_lines()]
+    assert labels == ["uniaxial data", "neo_hookean, uniaxial", "planar data", "neo_hookean, planar"]
+    assert ax.get_title() == "neo_hookean"
+    a1, a2 = plt.subplots(1, 2)[1]
+    assert f.plot_loadcases([a1, a2], color="red", label="mine", data=False) == [a1, a2]
+    assert [ln.get_label() for ln in a1.get_lines()] == ["mine"] and a1.get_lines()[0].get_color() == "red"
+    assert [ln.get_label() for ln in a2.get_lines()] == ["mine"]
+    b1, b2 = plt.subplots(1, 2)[1]
+    f.plot_loadcases([b1, b2])
+    assert [ln.get_label() for ln in b1.get_lines()] == ["uniaxial data", "neo_hookean"]
+    assert b1.get_lines()[0].get_color() == "k"
+    plt.close("all")
