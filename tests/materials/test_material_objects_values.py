@@ -188,6 +188,23 @@ def test_as_data_forms():
     assert third.weight == 1.0 and third.stretch.shape == (3,)
 
 
+def test_as_data_dict_of_bad_pairs_is_an_input_error():
+    # a bug until issue 13: numpy's ValueError (ragged) or a TypeError (one array) escaped
+    with _raises() as info:
+        as_data({"uniaxial": ([1.0, 2.0], [0.0, 1.0, 2.0])})
+    assert str(info.value) == "uniaxial data: 2 stretches but 3 stresses"
+    for bad in (([1.0, 2.0],), 5):
+        with _raises() as info:
+            as_data({"planar": bad})
+        assert str(info.value) == "planar data: data must be a pair (stretch, stress)"
+        assert info.value.__cause__ is None and info.value.__suppress_context__
+    with _raises() as info:
+        as_data({"uniaxial": (["a"], [0.0])})
+    assert str(info.value) == "uniaxial data: stretch must be numbers"
+    (d,) = as_data({"ux": ([1, 2], [0, 1])})
+    assert d.loadcase == "uniaxial" and d.stretch.dtype == float and d.stress.tolist() == [0.0, 1.0]
+
+
 @pytest.mark.parametrize("bad", [[], [1, 2], 5, "uniaxial", [LoadCaseData("uniaxial", [1.5], [0.1]), (1, 2)]])
 def test_as_data_refuses_other_things(bad):
     with _raises() as info:
@@ -373,6 +390,10 @@ def test_plot_dashes_the_unstable_part():
     assert np.all(np.isnan(solid[lam > 1.28])) and not np.any(np.isnan(solid[lam < 1.27]))
     assert np.all(np.isnan(dashed[lam < 1.27])) and not np.any(np.isnan(dashed[lam > 1.28]))
     np.testing.assert_allclose(dashed[lam > 1.28], TPU85A.stress("equibiaxial", lam[lam > 1.28]))
+    np.testing.assert_array_equal(lines[2].get_xdata(), lam)
+    # a new figure the size of every other plot(ax=None) of a material fit
+    fit_ax = _fit(data=[_d("uniaxial", [1.5, 2.0])]).plot()
+    np.testing.assert_array_equal(ax.figure.get_size_inches(), fit_ax.figure.get_size_inches())
     plt.close("all")
 
 
@@ -384,6 +405,11 @@ def test_as_material_forms_and_messages():
     with _raises() as info:
         as_material(m, {"mu": 2.0})
     assert str(info.value) == "a Material already holds its constants"
+    # only a tuple is a (name, constants) pair: a two-letter name or a list is not
+    with _raises(match="unknown model 'xy'"):
+        as_material("xy")
+    with _raises(match="unknown model \\['neo_hookean'"):
+        as_material(["neo_hookean", {"mu": 1.0}])
     with _raises() as info:
         as_material("neo_hookean")
     assert str(info.value) == "neo_hookean: parameters missing mu; expected mu"
@@ -580,6 +606,9 @@ def test_comparison_plots_use_the_first_fits_load_cases():
     axes = cmp.plot_loadcases()
     assert [a.get_title() for a in axes] == ["uniaxial", "equibiaxial", "planar"]
     assert cmp.plot().get_lines()
+    given_axes = list(plt.subplots(1, 3)[1])
+    assert cmp.plot_loadcases(given_axes) == given_axes
+    assert [a.get_title() for a in given_axes] == ["uniaxial", "equibiaxial", "planar"]
     plt.close("all")
 
 

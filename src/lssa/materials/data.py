@@ -125,13 +125,22 @@ def as_data(data) -> tuple[LoadCaseData, ...]:
     if isinstance(data, LoadCaseData):
         return (data,)
     if isinstance(data, Mapping):
-        return tuple(LoadCaseData(lc, *np.asarray(v, dtype=float)[:2]) if not isinstance(v, LoadCaseData) else v
-                     for lc, v in data.items())
+        return tuple(v if isinstance(v, LoadCaseData) else _from_pair(lc, v) for lc, v in data.items())
     if isinstance(data, Iterable):
         out = tuple(data)
         if out and all(isinstance(d, LoadCaseData) for d in out):
             return out
     raise InputError("data must be LoadCaseData, a list of them, or {loadcase: (stretch, stress)}")
+
+
+def _from_pair(loadcase, value) -> LoadCaseData:
+    """The data set of ``{loadcase: (stretch, stress)}``: the first two rows of `value` (a stretch
+    and a stress of different lengths are LoadCaseData's to report)."""
+    try:
+        stretch, stress = list(value)[:2]
+    except (TypeError, ValueError):
+        raise InputError("data must be a pair (stretch, stress)", where=f"{loadcase} data") from None
+    return LoadCaseData(loadcase, stretch, stress)
 
 
 def _fit_mask(d: LoadCaseData, strain_range) -> np.ndarray:
