@@ -427,3 +427,4 @@ def test_penetration_of_nodes_on_interior_edges():
     loops = [np.array([0, 1, 2, 3, 7, 11, 15, 14, 13, 12, 8, 4]), np.array([16, 17, 18, 19])]
     depth, count = penetration(np.vstack([grid, quad]), cells, loops)
     assert depth == pytest.approx(1.0, abs=1e-12) and count == 4
+
