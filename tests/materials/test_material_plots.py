@@ -315,3 +315,55 @@ def test_plot_comparison_dashes_unstable_model_and_labels_once():
     assert solid.get_color() == dashed.get_color() == TAB20[0]
     assert dashed.get_linestyle() == "--"
     assert pts.get_marker() == "s"  # equibiaxial data
+
+
+def test_plot_fit_default_draws_the_data():
+    from lssa.materials.plots import plot_fit
+
+    _, ax = plt.subplots()
+    f = _fit(data=[_d("uniaxial", [1.5, 2.0])])
+    assert plot_fit(f, ax, one=True) is ax
+    assert [ln.get_label() for ln in ax.get_lines()] == ["uniaxial data", "neo_hookean, uniaxial"]
+
+
+def test_plot_fit_dashes_the_compressive_start_only():
+    # MR5 uniaxial: unstable below ≈ 0.615, stable above it up to 2 (Material.drucker_stable)
+    lam = np.linspace(0.4, 2.0, 300)
+    stable = TPU85A.drucker_stable("uniaxial", lam)
+    assert not stable[0] and stable[-1] and stable[lam > 0.7].all()
+    f = _fit("mooney_rivlin_5", dict(TPU85A.parameters), data=[_d("uniaxial", [0.4, 2.0], stress=[-1, 1])])
+    _, solid, dashed = f.plot().get_lines()
+    P = TPU85A.stress("uniaxial", lam)
+    last = np.flatnonzero(~stable)[-1]
+    dashed_mask = ~stable
+    dashed_mask[last + 1] = True  # one sample into the stable part, so the pieces join; no more
+    np.testing.assert_allclose(solid.get_ydata(), np.where(stable, P, np.nan), rtol=1e-12)
+    np.testing.assert_allclose(dashed.get_ydata(), np.where(dashed_mask, P, np.nan), rtol=1e-12)
+    assert np.isnan(dashed.get_ydata()[-1])
+
+
+def test_plot_comparison_strain_range_and_legend_handles():
+    data = [_d("uniaxial", [1.2, 1.5, 2.0, 3.0]), _d("planar", [1.2, 1.8])]
+    fits = {f"m{i}": _fit(parameters={"mu": 1.0 + i}, data=data, objective=float(i), strain_range=(0.0, 1.0))
+            for i in range(3)}
+    ax = ModelComparison(fits).plot()
+    lines = ax.get_lines()
+    np.testing.assert_array_equal(lines[0].get_xdata(), [1.2, 1.5, 2.0])  # strains 0-1 only
+    assert lines[1].get_xdata()[-1] == 2.0
+    (a, b) = ModelComparison(fits).plot_loadcases()
+    np.testing.assert_array_equal(a.get_lines()[0].get_xdata(), [1.2, 1.5, 2.0])
+    # each legend entry's handle is a line of its own model, in its colour
+    legend = ax.get_legend()
+    texts = [t.get_text() for t in legend.get_texts()]
+    assert texts == ["uniaxial data", "m0", "planar data", "m1", "m2"]
+    colours = [matplotlib.colors.to_hex(h.get_color()) for h in legend.legend_handles]
+    assert colours == [matplotlib.colors.to_hex(c) for c in ("k", TAB20[0], "k", TAB20[2], TAB20[4])]
+    assert [h.get_marker() for h in legend.legend_handles[:3]] == ["o", "None", "^"]
+
+
+def test_plot_comparison_unnamed_model_unstable_label():
+    # a model named "" (a user's key): its dashed part is labelled "unstable", not " (unstable)"
+    ax = ModelComparison({"": _mr5_fit()}).plot()
+    solid, dashed = ax.get_lines()[1:]
+    assert dashed.get_label() == "unstable" and dashed.get_linestyle() == "--"
+    assert [t.get_text() for t in ax.get_legend().get_texts()] == ["equibiaxial data", "unstable"]
