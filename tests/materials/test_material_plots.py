@@ -211,8 +211,8 @@ def test_plot_fit_dashed_where_unstable():
 
 
 def test_plot_fit_dashes_an_unstable_start_joined_on_its_right():
-    # compression in equibiaxial for MR5: the curve from 0.5, unstable below some stretch (if
-    # any); the widening adds the sample to the right of the last unstable one
+    # MR5 equibiaxial from 0.3 to 1.6: stable and unstable pieces meet (checked below); the dashed
+    # piece is the unstable samples widened by one sample on each side
     lam = np.linspace(0.3, 1.6, 300)
     stable = TPU85A.drucker_stable("equibiaxial", lam)
     f = _fit("mooney_rivlin_5", dict(TPU85A.parameters), data=[_d("equibiaxial", [0.3, 1.6], stress=[0, 1])])
