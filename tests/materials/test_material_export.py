@@ -19,6 +19,15 @@ CASES = {
 }
 
 
+
+def _principal_F(loadcase, lam):
+    """The principal stretches (3, n) of a load case and F = diag of them, shaped (3, 3, 1, n)."""
+    l = np.stack(principal_stretches(loadcase, lam))
+    F = np.zeros((3, 3, 1, lam.size))
+    for a in range(3):
+        F[a, a, 0] = l[a]
+    return l, F
+
 def test_ansys_table1():
     text = to_ansys("mooney_rivlin_5", TPU85A_MR5)
     assert "units mm, N, MPa" in text
@@ -75,10 +84,7 @@ def test_felupe_homogeneous_stress_equals_closed_form(name):
     model = get_model(name)
     for lc in LOADCASES:
         lam = np.array([0.7, 1.5, 3.0])
-        l = np.stack(principal_stretches(lc, lam))
-        F = np.zeros((3, 3, 1, lam.size))
-        for a in range(3):
-            F[a, a, 0] = l[a]
+        l, F = _principal_F(lc, lam)
         P = umat.gradient([F, None])[0][:, :, 0]
         nominal = (P[0, 0] * l[0] - P[2, 2] * l[2]) / l[0]
         np.testing.assert_allclose(nominal, model.stress(lc, lam, **CASES[name]), rtol=1e-10)
@@ -447,10 +453,7 @@ def test_felupe_source_material_gives_the_closed_form_stress(name):
     model = get_model(name)
     for lc in LOADCASES:
         lam = np.array([0.8, 1.4, 2.2])
-        l = np.stack(principal_stretches(lc, lam))
-        F = np.zeros((3, 3, 1, lam.size))
-        for a in range(3):
-            F[a, a, 0] = l[a]
+        l, F = _principal_F(lc, lam)
         P = umat.gradient([F, np.zeros((0, 1, lam.size))])[0][:, :, 0]
         nominal = (P[0, 0] * l[0] - P[2, 2] * l[2]) / l[0]
         # felupe's ogden takes the eigenvalues of C through tensortrax, which perturbs equal ones

@@ -23,7 +23,8 @@ from lssa.errors import InputError  # noqa: E402
 from lssa.materials import TPU85A, Material, get_model  # noqa: E402
 from lssa.materials.data import LoadCaseData, _fit_mask, as_data  # noqa: E402
 from lssa.materials.material import as_material  # noqa: E402
-from lssa.materials.results import MaterialFit, ModelComparison, _json_float, _range_text  # noqa: E402
+from fit_stub import fit_stub as _fit  # noqa: E402
+from lssa.materials.results import ModelComparison, _json_float, _range_text  # noqa: E402
 
 
 def _raises(exc_type=InputError, **kwargs):
@@ -416,16 +417,6 @@ def test_as_material_forms_and_messages():
 
 
 # results.py -----------------------------------------------------------------------------------
-def _fit(model="neo_hookean", parameters=None, *, data=(), **kwargs):
-    parameters = {"mu": 1.0} if parameters is None else parameters
-    base = dict(model=model, parameters=parameters, standard_errors={k: 0.01 for k in parameters},
-                correlation=np.eye(len(parameters)), error="relative", objective=0.5,
-                rms={"uniaxial": 0.01}, r2=0.99, r2_by_loadcase={"uniaxial": 0.99}, converged=True,
-                message="done", data=tuple(data))
-    base.update(kwargs)
-    return MaterialFit(**base)
-
-
 def _d(lc, lam, **kwargs):
     lam = np.asarray(lam, float)
     return LoadCaseData(lc, lam, np.sign(lam - 1.0) * 0.1, **kwargs)

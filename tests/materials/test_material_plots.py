@@ -20,7 +20,8 @@ from lssa.errors import InputError  # noqa: E402
 from lssa.materials import TPU85A  # noqa: E402
 from lssa.materials.data import LoadCaseData  # noqa: E402
 from lssa.materials.plots import axes_for, single_axes  # noqa: E402
-from lssa.materials.results import MaterialFit, ModelComparison  # noqa: E402
+from fit_stub import fit_stub as _fit  # noqa: E402
+from lssa.materials.results import ModelComparison  # noqa: E402
 
 TAB20 = matplotlib.colormaps["tab20"].colors
 LAB = "stretch [-]"
@@ -31,16 +32,6 @@ def _neo(lc, lam, mu=1.0):
     lam = np.asarray(lam, float)
     n = {"uniaxial": 2, "equibiaxial": 5, "planar": 3}[lc]
     return mu * (lam - lam**-n)
-
-
-def _fit(model="neo_hookean", parameters=None, *, data=(), **kwargs):
-    parameters = {"mu": 1.0} if parameters is None else parameters
-    base = dict(model=model, parameters=parameters, standard_errors={k: 0.01 for k in parameters},
-                correlation=np.eye(len(parameters)), error="relative", objective=0.5,
-                rms={"uniaxial": 0.01}, r2=0.99, r2_by_loadcase={"uniaxial": 0.99}, converged=True,
-                message="done", data=tuple(data))
-    base.update(kwargs)
-    return MaterialFit(**base)
 
 
 def _d(lc, lam, stress=None, **kwargs):

@@ -118,7 +118,7 @@ def stability(K, *, scale: float | None = None) -> Stability:
         k = min(max(negative, 0) + 1, n - 2)
         try:
             values = None
-            if lu is not None and counted:  # shift-invert at 0 with the factorization the inertia came from (fast)
+            if counted:  # shift-invert at 0 with the factorization the inertia came from (fast)
                 inverse = LinearOperator(K.shape, matvec=lu.solve, dtype=float)
                 values = eigsh(K, k=k, sigma=0.0, OPinv=inverse, which="LM", return_eigenvectors=False, tol=1e-8)
                 if np.count_nonzero(values < 0) < negative:  # a negative one lies further out: look below 0

@@ -25,7 +25,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ..units import convert
-from .model import FemCurve, solve_case, solve_pressure_cases
+from .model import MAX_CUTBACKS, FemCurve, solve_case, solve_pressure_cases
 from .section import SectionSettings
 from .ties import NO_TIES, TieSettings
 
@@ -204,7 +204,7 @@ def compare(
     ties: TieSettings | None = None,
     progress: Callable[[int], None] | None = None,
     paper: bool = False,
-    max_cutbacks: int = 2,
+    max_cutbacks: int = MAX_CUTBACKS,
 ) -> FemComparison:
     """Solve the FE stiffness case and, in one run, the blocked and extension cases; set them beside Eq. 14.
 

@@ -69,6 +69,10 @@ RELAXATION_STIFFNESS = 0.1
 #: extension case). [-]
 PRESSURE_STEPS = 10
 
+#: Halvings of a failing substep before it is relaxed past the snap instead (more only spend
+#: failed Newton attempts where the path snaps). [-]
+MAX_CUTBACKS = 2
+
 
 @dataclass(frozen=True)
 class FemCurve:
@@ -365,7 +369,7 @@ class SleeveModel:
         self,
         ramps: Sequence[tuple[np.ndarray, np.ndarray]],
         *,
-        max_cutbacks: int = 2,
+        max_cutbacks: int = MAX_CUTBACKS,
         tol: float = 1e-6,
         progress: Callable[[int], None] | None = None,
     ):
@@ -705,7 +709,7 @@ def solve_pressure_cases(
     material=None,
     ties: TieSettings | None = None,
     pressure_steps: int = PRESSURE_STEPS,
-    max_cutbacks: int = 2,
+    max_cutbacks: int = MAX_CUTBACKS,
     progress: Callable[[int], None] | None = None,
 ) -> tuple[FemCurve, FemCurve]:
     """The blocked and the extension case from one run: one pressure ramp, then the extension.
@@ -756,7 +760,7 @@ def solve_case(
     material=None,
     ties: TieSettings | None = None,
     pressure_steps: int = PRESSURE_STEPS,
-    max_cutbacks: int = 2,
+    max_cutbacks: int = MAX_CUTBACKS,
     progress: Callable[[int], None] | None = None,
     follow: bool = False,
 ) -> FemCurve:
