@@ -240,3 +240,14 @@ def test_a_section_the_fe_cannot_build_is_said_not_solved():
     (section,) = [s for s in report.sections if s.title.startswith("Finite-element")]
     assert section.paragraphs[0].startswith("Not solved: the FE model cannot build this design's section")
     assert "would cross" in report.results["fem"]["skipped"] and any("not solved" in n for n in report.notes)
+
+
+def test_the_identified_wall_thickness_is_not_called_an_assumption():
+    # paper.toml: the FE wall thickness is identified from Eq. 10 (lssa fem-calibrate), the other
+    # [fem] values are assumed; the design table says which is which
+    from lssa.report.build import Context
+    from lssa.report.sections import _fem_inputs
+
+    rows = {r["name"]: r["origin"] for r in _fem_inputs(Context(load_actuator("paper"), [], paper=True, fem=None))}
+    assert rows["wall_thickness"] == "identified (from Eq. 10 by the FE stiffness case, lssa fem-calibrate)"
+    assert rows["cap_thickness"] == "assumption (not in the paper)"

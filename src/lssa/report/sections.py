@@ -194,13 +194,19 @@ def _fem_inputs(ctx: Context) -> list[dict[str, Any]]:
     except Exception:  # noqa: BLE001 - an invalid [fem] table is the FE section's to report
         return []
     given = set(dict(ctx.actuator.fem))
+    identified = dict(ctx.actuator.metadata.get("identified_from", {}) or {})
     rows = []
     for f in fields(settings):
         value = getattr(settings, f.name)
         if not isinstance(value, (int, float)):
             continue
         length = f.name.endswith(("thickness", "height", "fillet", "size", "width"))
-        origin = ("assumption (not in the paper)" if ctx.paper else "design file [fem]") if f.name in given else "lssa default (assumption)"
+        if f.name in identified:
+            origin = _identified_from(identified[f.name], ctx.paper)
+        elif f.name in given:
+            origin = "assumption (not in the paper)" if ctx.paper else "design file [fem]"
+        else:
+            origin = "lssa default (assumption)"
         rows.append(dict(group="FE", name=f.name, symbol="", quantity=f.name.replace("_", " "), value=value,
                          unit="mm" if length else "–", origin=origin))
     return rows
