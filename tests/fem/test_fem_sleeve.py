@@ -244,3 +244,46 @@ def test_linear_solve_turns_a_bad_system_into_a_failed_newton_attempt():
         _linear_solve(good, np.array([np.inf, 0.0]))
     with pytest.raises(fem.NewtonConvergenceError, match="factorized"):
         _linear_solve(sp.csr_matrix(np.array([[1.0, 1.0], [1.0, 1.0]])), np.ones(2))
+
+
+def test_secant_predictor_extrapolates_only_a_continued_smooth_ramp():
+    # after points at y = 5 and 10 mm the predictor for 15 mm is u10 + (15 - 10)/(10 - 5) (u10 - u5),
+    # exactly (the secant); a turn of the load (pressure after extension), a step more than twice
+    # the last and a point reached by a snap give no prediction (the state stays at u10)
+    from lssa.fem.model import SleeveModel, _inputs
+
+    settings, material, ties = _inputs(PAPER, COARSE, None, None)
+    model = SleeveModel(build_section(PAPER.geometry, settings), material, ties)
+    points, complete, _ = model.run([(np.zeros(3), np.array([0.0, 5.0, 10.0]))])
+    assert complete
+    u5, u10 = model._previous[0].copy(), model._converged[0].copy()
+    assert not np.allclose(u5, u10)
+    for p, y in ((0.01, 10.0), (0.0, 25.0 + 1e-9), (0.0, 5.0)):
+        model._predict(p, y)
+        np.testing.assert_array_equal(model.displacement.values, u10)
+    model._predict(0.0, 15.0)
+    np.testing.assert_allclose(model.displacement.values, u10 + 1.0 * (u10 - u5), rtol=0, atol=1e-12)
+    model._back()
+    model._predict(0.0, 12.5)
+    np.testing.assert_allclose(model.displacement.values, u10 + 0.5 * (u10 - u5), rtol=0, atol=1e-12)
+    model._back()
+    model._keep(0.0, 10.0, smooth=False)  # as after a relaxation past a snap
+    model._predict(0.0, 15.0)
+    np.testing.assert_array_equal(model.displacement.values, u10)
+
+
+def test_secant_predictor_saves_newton_iterations_and_changes_no_point():
+    # the predictor only moves the start of each Newton solve: every converged point is the same
+    # equilibrium to the solver's tolerance (1e-6 relative), reached in fewer iterations
+    from lssa.fem.model import SleeveModel, _inputs
+
+    settings, material, ties = _inputs(PAPER, COARSE, None, None)
+    y = np.linspace(0.0, 40.0, 9)
+    runs = {}
+    for predict in (True, False):
+        model = SleeveModel(build_section(PAPER.geometry, settings), material, ties)
+        points, complete, _ = model.run([(np.zeros_like(y), y)], predict=predict)
+        assert complete
+        runs[predict] = np.array(points)
+    np.testing.assert_allclose(runs[True][:, 2], runs[False][:, 2], rtol=1e-6, atol=1e-6)
+    assert runs[True][:, 3].sum() < runs[False][:, 3].sum()

@@ -372,8 +372,13 @@ class SleeveModel:
         max_cutbacks: int = MAX_CUTBACKS,
         tol: float = 1e-6,
         progress: Callable[[int], None] | None = None,
+        predict: bool = True,
     ):
         """Solve steps given as (pressure [MPa], extension [mm]) arrays of equal length.
+
+        Each substep starts from the secant predictor of the last two converged points
+        (:meth:`_predict`; `predict` False: from the last point); a cut-back starts from the last
+        converged point itself.
 
         Returns ``(points, complete, message)`` with points a list of ``(extension, pressure,
         force, iterations, unstable, stable, min_eigenvalue, negative, penetration, volume)``.
@@ -384,6 +389,16 @@ class SleeveModel:
 
         points = []
         model = self
+
+        class Predictor(fem.Plugin):
+            """After the cut-back's checkpoint (the converged point): the secant predictor."""
+
+            def before_substep(self, context, state):
+                if not predict:
+                    return
+                model._predict(float(state.values[model.pressure]), float(state.values[model.boundaries["move"]]))
+                for item in context.items:
+                    item.field.link(context.x0)
 
         class Monitor(fem.Plugin):
             iterations = 0
@@ -400,6 +415,7 @@ class SleeveModel:
             K = Monitor.tangent.tocsr()[Monitor.free][:, Monitor.free]
             check = stability(K)
             force = model.cap_force(context.substep.fun)
+            switched = None
             if not check.stable:  # a bifurcation the symmetric start cannot leave: try its stable branch
                 switched = model._switch_branch(K, Monitor.free, tol)
                 if switched is not None:
@@ -407,7 +423,7 @@ class SleeveModel:
                     Monitor.iterations += spent
             points.append(model._point(y, p, force, Monitor.iterations, check))
             Monitor.iterations = 0
-            model._keep(p, y)
+            model._keep(p, y, smooth=switched is None)
             if progress is not None:
                 progress(1)
 
@@ -416,7 +432,7 @@ class SleeveModel:
         while first < len(targets):
             p, y = np.array(targets[first:]).T
             step = fem.Step(items=self.items, ramp={self.pressure: p, self.boundaries["move"]: y}, boundaries=self.boundaries)
-            job = fem.Job([step], plugins=[fem.CutbackPlugin(max_cutbacks=max_cutbacks), Monitor(), record])
+            job = fem.Job([step], plugins=[fem.CutbackPlugin(max_cutbacks=max_cutbacks), Predictor(), Monitor(), record])
             try:
                 # A trial increment that overshoots (J <= 0, a singular tangent) warns before the
                 # cut-back retries it; the outcome is reported through `complete` and `message`.
@@ -450,7 +466,7 @@ class SleeveModel:
                 return points, False, message
             points.append(self._point(y, p, self.cap_force(fun), spent_on_failure + spent, check))
             snapped.append(k + 1)
-            self._keep(p, y)
+            self._keep(p, y, smooth=False)
             if progress is not None:
                 progress(1)
             first = k + 1
@@ -466,9 +482,42 @@ class SleeveModel:
             check.negative, self.penetration(), self.chamber_volume() if volume is None else volume,
         )
 
-    def _keep(self, p: float, y: float) -> None:
-        """Keep the current state as the last converged point (at pressure p, extension y)."""
+    def _keep(self, p: float, y: float, *, smooth: bool = True) -> None:
+        """Keep the current state as the last converged point (at pressure p, extension y).
+
+        `smooth`: the point was reached by a plain Newton solve from the one before (not a snap),
+        so that the two may be extrapolated (:meth:`_predict`).
+        """
+        last = getattr(self, "_converged", None)
+        self._previous = (last[0], last[1], last[2], last[3]) if last is not None and smooth else None
         self._converged = (self.displacement.values.copy(), self.solid.checkpoint(), float(p), float(y))
+
+    def _predict(self, p: float, y: float) -> None:
+        """Move the state from the last converged point towards the load (p, y) by the secant of
+        the last two points (a linear predictor of the path), if the new increment continues the
+        last one in the same direction (a ramp of pressure or of extension)."""
+        previous = getattr(self, "_previous", None)
+        if previous is None:
+            return
+        u1, c1, p1, y1 = self._converged
+        u0, c0, p0, y0 = previous
+        new, old = np.array([p - p1, y - y1]), np.array([p1 - p0, y1 - y0])
+        scale = np.array([1.0, 1e-3])  # 1 MPa against 1000 mm: only the direction matters
+        new, old = new / scale, old / scale
+        length = float(old @ old)
+        if length <= 0.0:
+            return
+        ratio = float(new @ old) / length
+        if not (0.0 < ratio <= 2.0) or not np.allclose(new, ratio * old, rtol=1e-9, atol=1e-12 * np.sqrt(length)):
+            return
+        self.displacement.values[:] = u1 + ratio * (u1 - u0)
+        # the solid's condensed pressure and volume ratio per cell, extrapolated alike (its next
+        # evaluation updates them by the linearized change from its own last state)
+        state = self.solid.results.state
+        state.u[:] = self.displacement.values
+        for name, value in (("p", state.p), ("J", state.J)):
+            one, zero = c1[f"results.state.{name}"], c0[f"results.state.{name}"]
+            value[:] = one + ratio * (one - zero)
 
     def _back(self) -> tuple[float, float]:
         """Go back to the last converged point; returns its (pressure, extension)."""
@@ -497,16 +546,22 @@ class SleeveModel:
         tangent, spent = {}, 0
 
         class Capture(fem.Plugin):
+            def before_newton(self, context, state):
+                self.iterations = 0
+
             def after_iteration(self, context, state):
                 tangent["K"] = state.jac
+                self.iterations += 1
+
+        counter = Capture()
 
         def solve(items):
             nonlocal spent
             try:
                 res = fem.newtonraphson(items=items, x0=self.field, dof1=dof1, dof0=dof0, ext0=ext0, tol=tol, maxiter=16,
-                                        verbose=0, plugins=[Capture()], solver=_linear_solve)
+                                        verbose=0, plugins=[counter], solver=_linear_solve)
             except fem.NewtonConvergenceError:
-                spent += 16
+                spent += counter.iterations
                 raise
             spent += res.iterations
             self.field.link(res.x)

@@ -479,18 +479,24 @@ def _thickness(xs, ps, g: SleeveGeometry, s: SectionSettings) -> np.ndarray:
 
 
 def _segments_cross(a0, a1, b0, b1) -> np.ndarray:
-    """Pairwise proper intersection of segments a (n) and b (m) -> (n, m) bool."""
+    """Pairwise proper intersection of segments a (n) and b (m) -> (n, m) bool.
+
+    Only pairs whose midpoints are within the sum of the longest half-lengths can meet: a k-d
+    tree finds them, and the orientation test decides each.
+    """
+    from scipy.spatial import cKDTree
 
     def orient(p, q, r):
         return (q[..., 0] - p[..., 0]) * (r[..., 1] - p[..., 1]) - (q[..., 1] - p[..., 1]) * (r[..., 0] - p[..., 0])
 
-    A0, A1 = a0[:, None, :], a1[:, None, :]
-    B0, B1 = b0[None, :, :], b1[None, :, :]
-    d1 = orient(A0, A1, B0)
-    d2 = orient(A0, A1, B1)
-    d3 = orient(B0, B1, A0)
-    d4 = orient(B0, B1, A1)
-    return (d1 * d2 < 0) & (d3 * d4 < 0)
+    reach = 0.5 * (np.linalg.norm(a1 - a0, axis=1).max(initial=0.0) + np.linalg.norm(b1 - b0, axis=1).max(initial=0.0))
+    near = cKDTree(0.5 * (a0 + a1)).sparse_distance_matrix(cKDTree(0.5 * (b0 + b1)), reach, output_type="ndarray")
+    i, j = near["i"].astype(int), near["j"].astype(int)
+    A0, A1, B0, B1 = a0[i], a1[i], b0[j], b1[j]
+    hit = (orient(A0, A1, B0) * orient(A0, A1, B1) < 0) & (orient(B0, B1, A0) * orient(B0, B1, A1) < 0)
+    out = np.zeros((len(a0), len(b0)), dtype=bool)
+    out[i[hit], j[hit]] = True
+    return out
 
 
 def _point_segment_distance(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:

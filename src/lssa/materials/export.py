@@ -466,18 +466,32 @@ def _axisymmetric_response(model: HyperelasticModel, p, F, tangent: bool):
         out[_AXI] = np.einsum("PQn,Qn->Pn", T, S)
         return out.reshape((3, 3) + trailing)
     h = model._h(lam, p)  # (3, 3, n)
-    Pd = np.eye(3) - 1.0 / 3.0
-    k = np.einsum("ac,cdn,bd->abn", Pd, h, Pd)
+    # k = P h P with the deviatoric projector P = I - 1/3 (h symmetric)
+    rows = h.mean(axis=0)
+    k = h - rows[None] - rows[:, None] + rows.mean(axis=0)
     w = tau / (2.0 * c)
     wab = k / (4.0 * c[:, None] * c[None, :]) - np.eye(3)[:, :, None] * (tau / (2.0 * c**2))[None]
-    CC = np.einsum("abn,aPn,bQn->PQn", wab, M, M)
+    # C = sum_ab w_ab M_a (x) M_b in blocks: M_0, M_1 in-plane (the first four components), M_2 the
+    # hoop component alone; wab is symmetric, so the in-plane-hoop blocks are one vector
+    m = M[:2, :4]  # (2, 4, n)
+    u = wab[0, :2, None] * m[0][None] + wab[1, :2, None] * m[1][None]  # u_b = sum_a w_ab m_a
     # the in-plane pair's spin term (the pairs with the hoop direction act on zero entries only)
     near = np.abs(c[0] - c[1]) < 1e-6 * (c[0] + c[1])
     theta = np.where(near, 0.5 * (wab[0, 0] - wab[0, 1] + wab[1, 1] - wab[1, 0]),
                      (w[0] - w[1]) / np.where(near, 1.0, c[0] - c[1]))
-    G = np.stack([-2 * cs * sn, cs * cs - sn * sn, cs * cs - sn * sn, 2 * cs * sn, zero])  # N_A N_Bᵀ + N_B N_Aᵀ
-    CC += 0.5 * theta * G[:, None] * G[None, :]
-    A = 4.0 * np.einsum("PIn,IJn,QJn->PQn", T, CC, T)
+    G = np.stack([-2 * cs * sn, cs * cs - sn * sn, cs * cs - sn * sn, 2 * cs * sn])  # N_A N_Bᵀ + N_B N_Aᵀ
+    plane = u[0][:, None] * m[0][None] + u[1][:, None] * m[1][None] + 0.5 * theta * G[:, None] * G[None, :]
+    hoop = wab[0, 2] * m[0] + wab[1, 2] * m[1]  # C[(IJ), θθ]
+    # the push-forward A_iJkL = 4 F_iI C_IJKL F_kK (+ the geometric part): the in-plane F is 2×2
+    Fi = f[:4].reshape((2, 2) + f00.shape)  # F[i, I]
+    C4 = plane.reshape((2, 2, 2, 2) + f00.shape)  # C[I, J, K, L]
+    X = Fi[:, 0, None, None, None] * C4[None, 0] + Fi[:, 1, None, None, None] * C4[None, 1]  # [i, J, K, L]
+    A = np.empty((5, 5) + f00.shape)
+    A[:4, :4] = 4.0 * (X[:, :, None, 0] * Fi[None, None, :, 0, None] + X[:, :, None, 1] * Fi[None, None, :, 1, None]).reshape(
+        (4, 4) + f00.shape)
+    h4 = hoop.reshape((2, 2) + f00.shape)
+    A[:4, 4] = A[4, :4] = 4.0 * f22 * (Fi[:, 0, None] * h4[None, 0] + Fi[:, 1, None] * h4[None, 1]).reshape((4,) + f00.shape)
+    A[4, 4] = 4.0 * f22 * f22 * wab[2, 2]
     # geometric part δ_ik S_JL
     for i in range(2):
         A[2 * i:2 * i + 2, 2 * i:2 * i + 2] += np.stack([S[0:2], S[2:4]])
