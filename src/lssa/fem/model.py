@@ -245,6 +245,41 @@ def _quadratic(mesh, section, masks):
     return quadratic, out
 
 
+#: Newton iterations of one attempt (felupe's default). [-]
+MAXITER = 16
+
+#: An attempt that ends its :data:`MAXITER` iterations with the residual below this many times the
+#: tolerance is accepted: where folds press on each other the contact's kinks stall Newton's
+#: convergence near 1e-6 of the reactions (measured on the paper design at 162.5-175 kPa:
+#: 1.3e-6 after 16 iterations, where the attempt used to fail and be relaxed for hundreds of
+#: iterations). Every other point converges to the tolerance itself. [-]
+RESIDUAL_FLOOR = 10.0
+
+
+def _convergence():
+    """A felupe plugin whose :meth:`check` is Newton's convergence test: felupe's (the norm of
+    the residual on the free DOFs over that of the reactions, below the tolerance), or below
+    :data:`RESIDUAL_FLOOR` times it at the attempt's last iteration."""
+    import felupe as fem
+
+    class Convergence(fem.Plugin):
+        count = 0
+
+        def before_newton(self, context, state):
+            self.count = 0
+
+        def check(self, dx, x, f, xtol, ftol, dof1=None, dof0=None, items=None):
+            f = np.asarray(f).ravel()
+            free = f[dof1] if dof1 is not None else f
+            fixed = f[dof0] if dof0 is not None else f[:0]
+            fnorm = float(np.linalg.norm(free) / (1e-3 + np.linalg.norm(fixed)))
+            self.count += 1
+            success = fnorm < ftol or (self.count >= MAXITER and fnorm < RESIDUAL_FLOOR * ftol)
+            return float(np.sum(fem.math.norm(dx))), fnorm, success
+
+    return Convergence()
+
+
 def _linear_solve(A, b):
     """The sparse solve of a Newton iteration; a non-finite or singular system fails that attempt.
 
@@ -432,14 +467,15 @@ class SleeveModel:
         while first < len(targets):
             p, y = np.array(targets[first:]).T
             step = fem.Step(items=self.items, ramp={self.pressure: p, self.boundaries["move"]: y}, boundaries=self.boundaries)
-            job = fem.Job([step], plugins=[fem.CutbackPlugin(max_cutbacks=max_cutbacks), Predictor(), Monitor(), record])
+            convergence = _convergence()
+            job = fem.Job([step], plugins=[fem.CutbackPlugin(max_cutbacks=max_cutbacks), Predictor(), Monitor(), convergence, record])
             try:
                 # A trial increment that overshoots (J <= 0, a singular tangent) warns before the
                 # cut-back retries it; the outcome is reported through `complete` and `message`.
                 with warnings.catch_warnings(), np.errstate(invalid="ignore", divide="ignore", over="ignore"):
                     warnings.simplefilter("ignore", RuntimeWarning)
                     warnings.filterwarnings("ignore", message="Matrix is exactly singular")
-                    job.evaluate(verbose=0, tol=tol, solver=_linear_solve)
+                    job.evaluate(verbose=0, tol=tol, solver=_linear_solve, check=convergence.check, maxiter=MAXITER)
                 break
             except (fem.NewtonConvergenceError, ArithmeticError, np.linalg.LinAlgError) as exc:
                 failed = exc
@@ -553,13 +589,14 @@ class SleeveModel:
                 tangent["K"] = state.jac
                 self.iterations += 1
 
-        counter = Capture()
+        counter, convergence = Capture(), _convergence()
 
         def solve(items):
             nonlocal spent
             try:
-                res = fem.newtonraphson(items=items, x0=self.field, dof1=dof1, dof0=dof0, ext0=ext0, tol=tol, maxiter=16,
-                                        verbose=0, plugins=[counter], solver=_linear_solve)
+                res = fem.newtonraphson(items=items, x0=self.field, dof1=dof1, dof0=dof0, ext0=ext0, tol=tol, maxiter=MAXITER,
+                                        verbose=0, plugins=[counter, convergence], solver=_linear_solve,
+                                        check=convergence.check)
             except fem.NewtonConvergenceError:
                 spent += counter.iterations
                 raise
@@ -571,7 +608,7 @@ class SleeveModel:
             warnings.simplefilter("ignore")
             if push is not None:
                 self.displacement.values.reshape(-1)[dof1] += push
-            stiffer, plain, least = 0, None, 1e-3 * c
+            stiffer, plain, least, easy, tried = 0, None, 1e-3 * c, 0, np.inf
             for _ in range(120):
                 pull.previous = self.displacement.values.copy()
                 saved = self.solid.checkpoint()
@@ -583,14 +620,17 @@ class SleeveModel:
                         raise
                     self.displacement.values[:] = pull.previous
                     self.solid.restore(saved)
-                    least = max(least, 2.0 * pull.c)  # easing never goes back to where a pull failed
+                    least = max(least, 2.0 * pull.c)  # easing does not go straight back to where a pull failed
                     pull.c *= 4.0
+                    easy = 0
                     continue
                 stiffer = 0
                 move = float(np.abs(self.displacement.values - pull.previous).max())
                 if move < 1e-3 * t:
                     break
-                if move < 2e-2 * t:  # near rest: the plain solve converges from here, or the pull goes on
+                # near rest the plain solve converges from here, or the pull goes on (and the plain
+                # solve is tried again only once the pull moves half as far as when it last failed)
+                if move < min(2e-2 * t, 0.5 * tried):
                     near, saved = self.displacement.values.copy(), self.solid.checkpoint()
                     try:
                         plain = solve(self.items)
@@ -598,8 +638,14 @@ class SleeveModel:
                     except fem.NewtonConvergenceError:
                         self.displacement.values[:] = near
                         self.solid.restore(saved)
+                        tried = move
                 if res.iterations <= 4:  # an easy pull: let the next one move further
+                    easy += 1
+                    if easy >= 3:  # easy three times in a row at the floor: lower the floor
+                        least, easy = max(least / 4.0, 1e-3 * c), 0
                     pull.c = max(pull.c / 4.0, least)
+                else:
+                    easy = 0
             res = plain if plain is not None else solve(self.items)
         return res.fun, stability(tangent["K"].tocsr()[dof1][:, dof1]), spent
 
