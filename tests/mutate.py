@@ -7,6 +7,8 @@ Run from the repository root::
     .venv/bin/python tests/mutate.py --survivors geometry   # rerun only last run's survivors
     .venv/bin/python tests/mutate.py --list          # the modules and their tests
     .venv/bin/python tests/mutate.py --summary       # the table of the last runs, nothing run
+    .venv/bin/python tests/mutate.py fem_section --only 'lssa.fem.section.x__segments_cross__mutmut_*'
+                                                     # only the mutants of a changed function
 
 For each module it builds a scratch copy in ``.mutmut/<module>/`` (``src/``, ``tests/`` and a
 ``pyproject.toml`` whose ``[tool.mutmut]`` mutates only that module's files and selects only its
@@ -156,7 +158,7 @@ def _import_time(survivors: list[str], spec: dict) -> list[str]:
 
 
 def run_module(name: str, spec: dict, base: dict, max_children: int, survivors_only: bool, summary_only: bool = False,
-               recheck: bool = False) -> dict:
+               recheck: bool = False, only: list[str] | None = None) -> dict:
     work = WORK / name
     start = time.monotonic()
     killed_fresh: set[str] = set()
@@ -170,6 +172,8 @@ def run_module(name: str, spec: dict, base: dict, max_children: int, survivors_o
             if not rerun:
                 print(f"{name}: no survivors to rerun")
             command += rerun
+        elif only:
+            command += only
         if not survivors_only or rerun:
             subprocess.run(command, cwd=work, check=False)
         if survivors_only and rerun:
@@ -190,6 +194,10 @@ def run_module(name: str, spec: dict, base: dict, max_children: int, survivors_o
     if survived_fresh:
         _mark(work, survived_fresh, 0)  # run by the tests after all, and not caught: a survivor
     codes = _results(work)
+    if only:  # the table counts the selected mutants only (the others were not run)
+        import fnmatch
+
+        codes = {k: v for k, v in codes.items() if any(fnmatch.fnmatch(k, p) for p in only)}
     elapsed = time.monotonic() - start
     equivalent = _equivalent()
     survived = [k for k, v in codes.items() if v in SURVIVED]
@@ -227,6 +235,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--list", action="store_true", help="print the modules and their tests")
     parser.add_argument("--summary", action="store_true", help="only print the table of the last runs")
     parser.add_argument("--recheck", action="store_true", help="with --summary: the fresh-process recheck of the last run's survivors")
+    parser.add_argument("--only", action="append", metavar="PATTERN",
+                        help="run (and count) only the mutants whose names match this fnmatch pattern (repeatable)")
     args = parser.parse_args(argv)
     base, modules = _config()
     if args.list:
@@ -240,7 +250,7 @@ def main(argv: list[str] | None = None) -> int:
     for name in args.modules or list(modules):
         if args.summary and not (WORK / name / "mutants").exists():
             continue
-        row = run_module(name, modules[name], base, args.max_children, args.survivors, args.summary, args.recheck)
+        row = run_module(name, modules[name], base, args.max_children, args.survivors, args.summary, args.recheck, args.only)
         rows.append(row)
         print(_table([row]))
         for key in row["survivors"]:

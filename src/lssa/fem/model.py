@@ -525,35 +525,33 @@ class SleeveModel:
         so that the two may be extrapolated (:meth:`_predict`).
         """
         last = getattr(self, "_converged", None)
-        self._previous = (last[0], last[1], last[2], last[3]) if last is not None and smooth else None
+        self._previous = (last[0], last[2], last[3]) if last is not None and smooth else None
         self._converged = (self.displacement.values.copy(), self.solid.checkpoint(), float(p), float(y))
 
     def _predict(self, p: float, y: float) -> None:
-        """Move the state from the last converged point towards the load (p, y) by the secant of
-        the last two points (a linear predictor of the path), if the new increment continues the
-        last one in the same direction (a ramp of pressure or of extension)."""
+        """Move the state from the last converged point towards the extension y by the secant of
+        the last two points (a linear predictor of the path), on a ramp of extension at zero
+        pressure whose new step continues the last one (at most twice as long).
+
+        Only there: felupe's nearly-incompressible body linearizes its condensed volume ratio and
+        pressure about its last evaluated state, and under a chamber pressure a predicted start
+        costs more Newton iterations than it saves (measured on the paper design: 12-16 instead
+        of 4 for a 25 kPa step, 19 instead of 5 from 20 to 30 mm at 125 kPa); at zero pressure it
+        saves about one iteration a step.
+        """
         previous = getattr(self, "_previous", None)
         if previous is None:
             return
-        u1, c1, p1, y1 = self._converged
-        u0, c0, p0, y0 = previous
-        new, old = np.array([p - p1, y - y1]), np.array([p1 - p0, y1 - y0])
-        scale = np.array([1.0, 1e-3])  # 1 MPa against 1000 mm: only the direction matters
-        new, old = new / scale, old / scale
-        length = float(old @ old)
-        if length <= 0.0:
+        u1, _, p1, y1 = self._converged
+        u0, p0, y0 = previous
+        if p != 0.0 or p1 != 0.0 or p0 != 0.0 or y1 == y0:
             return
-        ratio = float(new @ old) / length
-        if not (0.0 < ratio <= 2.0) or not np.allclose(new, ratio * old, rtol=1e-9, atol=1e-12 * np.sqrt(length)):
+        ratio = (y - y1) / (y1 - y0)
+        if not 0.0 < ratio <= 2.0:
             return
         self.displacement.values[:] = u1 + ratio * (u1 - u0)
-        # the solid's condensed pressure and volume ratio per cell, extrapolated alike (its next
-        # evaluation updates them by the linearized change from its own last state)
-        state = self.solid.results.state
-        state.u[:] = self.displacement.values
-        for name, value in (("p", state.p), ("J", state.J)):
-            one, zero = c1[f"results.state.{name}"], c0[f"results.state.{name}"]
-            value[:] = one + ratio * (one - zero)
+        # the solid linearizes about its last state: start it there at the predicted displacement
+        self.solid.results.state.u[:] = self.displacement.values
 
     def _back(self) -> tuple[float, float]:
         """Go back to the last converged point; returns its (pressure, extension)."""
