@@ -294,11 +294,21 @@ def _linear_solve(A, b):
         raise fem.NewtonConvergenceError("the linear system is not finite (a trial state past an overshoot)")
     try:
         # the tangent is symmetric up to the follower pressure's round-off: a symmetric ordering with
-        # diagonal pivots preferred halves SuperLU's time against spsolve's default (COLAMD, partial pivoting)
+        # diagonal pivots halves SuperLU's time against spsolve's default (COLAMD, partial pivoting).
+        # Diagonal pivots always (threshold 0): in a trial state far from equilibrium (an overshoot
+        # past a snap, thousands of negative pivots) a threshold of 0.1 pivoted off the diagonal
+        # and tripled the fill (80 against 22 ms on the default mesh); where the tangent is
+        # positive definite the two are the same factorization. One step of iterative refinement
+        # makes up for a poor pivot.
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
-            lu = splu(A.tocsc(), permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.1, options={"SymmetricMode": True})
-            x = lu.solve(np.asarray(b, dtype=float))
+            A = A.tocsc()
+            b = np.asarray(b, dtype=float)
+            lu = splu(A, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0, options={"SymmetricMode": True})
+            x = lu.solve(b)
+            r = b - A @ x
+            if np.linalg.norm(r) > 1e-10 * np.linalg.norm(b):
+                x = x + lu.solve(r)
     except RuntimeError as exc:  # SuperLU: "Factor is exactly singular", "failed to factorize matrix"
         raise fem.NewtonConvergenceError(f"the tangent could not be factorized ({exc})") from None
     if not np.isfinite(x).all():
