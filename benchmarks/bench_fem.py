@@ -5,7 +5,8 @@ Newton iterations (failed attempts included), wall time, FK at 15 mm and 40 mm (
 0-40 mm, zero pressure) and the blocked force at 75 kPa (below the limit point of the pressure
 ramp), each against the finest mesh and against the limit extrapolated through the wall; then the three cases of the default mesh with the checks of
 every point (stable, lowest eigenvalue, penetration), the time of the stiffness case against the
-3 s target, of all three cases against 10 s, and the load of the machine (1-minute load average
+3 s target, of all three cases against 10 s, of the FE identification of the wall thickness against
+60 s, and the load of the machine (1-minute load average
 over the cores) at the start and the end, since the machine is shared.
 
 The baseline of the ratio is the stiffness case of the old default mesh (Q1 0.5 mm x 2), measured in the
@@ -93,4 +94,15 @@ for curve in (st, bl, ex):
 base = rows[0][1].wall_time
 print(f"\nstiffness 0-40 mm, default mesh: {t_st:.2f} s (target 3 s; {t_st / base:.2f} x the old default mesh's {base:.2f} s in this run)")
 print(f"all three cases, default mesh: {total:.2f} s (target 10 s)")
+
+# the identification of item 5: the paper design's wall thickness from Eq. 10 at 0-40 mm (5 mm steps)
+from lssa.fem.identify import fem_calibrate  # noqa: E402
+
+y_id = np.arange(0.0, 40.01, 5.0)
+start = time.perf_counter()
+fit = fem_calibrate(actuator, y_id, actuator.stiffness.force(y_id), free=("wall_thickness",))
+t_id = time.perf_counter() - start
+print(f"FE identification of the wall from Eq. 10 (9 points): {t_id:.2f} s (target 60 s; {fit.evaluations} FE stiffness runs, "
+      f"{t_id / max(fit.evaluations, 1) / t_st:.2f} x this run's default-mesh stiffness case each): "
+      f"{fit.parameters['wall_thickness']:.4f} ± {fit.standard_errors['wall_thickness']:.4f} mm, RMS {fit.rmse:.1f} N")
 print(f"end: {load()}")
