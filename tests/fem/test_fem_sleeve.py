@@ -248,8 +248,9 @@ def test_linear_solve_turns_a_bad_system_into_a_failed_newton_attempt():
 
 def test_secant_predictor_extrapolates_only_a_continued_smooth_ramp():
     # after points at y = 5 and 10 mm the predictor for 15 mm is u10 + (15 - 10)/(10 - 5) (u10 - u5),
-    # exactly (the secant); a turn of the load (pressure after extension), a step more than twice
-    # the last and a point reached by a snap give no prediction (the state stays at u10)
+    # exactly (the secant); a pressure (the predictor works at zero pressure only), a step more
+    # than twice the last, one backwards and a point reached by a snap give no prediction (the
+    # state stays at u10)
     from lssa.fem.model import SleeveModel, _inputs
 
     settings, material, ties = _inputs(PAPER, COARSE, None, None)
@@ -287,3 +288,42 @@ def test_secant_predictor_saves_newton_iterations_and_changes_no_point():
         runs[predict] = np.array(points)
     np.testing.assert_allclose(runs[True][:, 2], runs[False][:, 2], rtol=1e-6, atol=1e-6)
     assert runs[True][:, 3].sum() < runs[False][:, 3].sum()
+
+
+def test_linear_solve_pivots_on_the_diagonal_and_refines():
+    # tridiag(1, e, 1) with e = 1e-9, indefinite: every symmetric ordering meets a pivot of order e
+    # (growth 1/e); the solve on diagonal pivots, with its refinement step, must still agree with
+    # LAPACK's partially pivoted dense solve (an independent reference) to 1e-10
+    import scipy.sparse as sp
+
+    from lssa.fem.model import _linear_solve
+
+    e = 1e-9
+    A = np.array([[e, 1.0, 0.0], [1.0, e, 1.0], [0.0, 1.0, e]])
+    b = np.array([1.0, 2.0, 3.0])
+    np.testing.assert_allclose(_linear_solve(sp.csr_matrix(A), b), np.linalg.solve(A, b), rtol=1e-10)
+
+
+def test_newton_accepts_a_stalled_attempt_only_at_its_last_iteration_and_below_the_floor():
+    # felupe's measure: |r on the free DOFs| / (1e-3 + |r on the fixed ones|); here 3e-6 / (1e-3 + 1)
+    # = 2.997e-6: above a tolerance of 1e-6, below 10x it. Accepted only at iteration 16 (MAXITER);
+    # 2e-5 / 1.001 is above 10x and never accepted; 5e-7 / 1.001 always is
+    from lssa.fem.model import MAXITER, RESIDUAL_FLOOR, _convergence
+
+    assert MAXITER == 16 and RESIDUAL_FLOOR == 10.0
+    free, fixed = np.array([0, 1]), np.array([2])
+    residual = lambda r: np.array([r * 0.6, r * 0.8, 1.0])  # |free| = r, |fixed| = 1
+
+    def run(r):
+        plugin = _convergence()
+        plugin.before_newton(None, None)
+        return [plugin.check(np.zeros(3), None, residual(r), np.inf, 1e-6, free, fixed)[2] for _ in range(MAXITER)]
+
+    stalled = run(3e-6)
+    assert stalled == [False] * (MAXITER - 1) + [True]
+    assert run(2e-5) == [False] * MAXITER
+    assert run(5e-7) == [True] * MAXITER
+    plugin = _convergence()
+    plugin.before_newton(None, None)
+    fnorm = plugin.check(np.zeros(3), None, residual(3e-6), np.inf, 1e-6, free, fixed)[1]
+    assert fnorm == pytest.approx(3e-6 / 1.001, rel=1e-12)
