@@ -421,9 +421,10 @@ class SleeveModel:
     ):
         """Solve steps given as (pressure [MPa], extension [mm]) arrays of equal length.
 
-        Each substep starts from the secant predictor of the last two converged points
-        (:meth:`_predict`; `predict` False: from the last point); a cut-back starts from the last
-        converged point itself.
+        On an extension ramp at zero pressure each substep starts from the secant predictor of
+        the last two converged points (:meth:`_predict`; `predict` False: from the last point); a
+        cut-back starts from the last converged point itself. Newton's test is felupe's, with
+        the :data:`RESIDUAL_FLOOR` at an attempt's last iteration.
 
         Returns ``(points, complete, message)`` with points a list of ``(extension, pressure,
         force, iterations, unstable, stable, min_eigenvalue, negative, penetration, volume)``.
