@@ -340,6 +340,21 @@ def test_segments_cross_only_properly():
     assert sec._segments_cross(np.array([[0.0, 0.0]]), np.array([[1.0, 1.0]]), np.array([[0.0, 2.0]]), np.array([[2.0, 0.0]])).tolist() == [[False]]
 
 
+def test_segments_cross_far_from_the_origin_among_short_segments():
+    # where the sleeve is (z, r around (20, 25) mm) and with its 0.25 mm segments: a zigzag of
+    # 40 short segments along z and one short segment across its 7th (by hand: the zigzag's
+    # segment 6 runs from (21.5, 25) to (21.75, 25.1), the crossing one from (21.6, 24.9) to
+    # (21.65, 25.2), both through z = 21.6..21.65); a copy moved 1 mm up crosses nothing. The
+    # broad phase must find the pair from the true midpoints, and the answer is a bool matrix
+    z = 20.0 + 0.25 * np.arange(41)
+    r = 25.0 + 0.1 * (np.arange(41) % 2)
+    a0, a1 = np.stack([z[:-1], r[:-1]], axis=1), np.stack([z[1:], r[1:]], axis=1)
+    b0, b1 = np.array([[21.6, 24.9], [21.6, 25.9]]), np.array([[21.65, 25.2], [21.65, 26.2]])
+    out = sec._segments_cross(a0, a1, b0, b1)
+    assert out.dtype == bool and out.shape == (40, 2)
+    assert np.argwhere(out).tolist() == [[6, 0]]
+
+
 def test_point_segment_distance_by_hand():
     # segment (0,0)-(4,0) and a degenerate one at (1, 1); points above the middle, past each end,
     # on the segment
