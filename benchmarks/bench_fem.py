@@ -22,6 +22,7 @@ import numpy as np
 
 from lssa import load_actuator
 from lssa.fem import SectionSettings
+from lssa.fem.identify import fem_calibrate
 from lssa.fem.model import solve_case, solve_pressure_cases
 
 warnings.simplefilter("ignore")
@@ -96,8 +97,6 @@ print(f"\nstiffness 0-40 mm, default mesh: {t_st:.2f} s (target 3 s; {t_st / bas
 print(f"all three cases, default mesh: {total:.2f} s (target 10 s)")
 
 # the identification of item 5: the paper design's wall thickness from Eq. 10 at 0-40 mm (5 mm steps)
-from lssa.fem.identify import fem_calibrate  # noqa: E402
-
 y_id = np.arange(0.0, 40.01, 5.0)
 start = time.perf_counter()
 fit = fem_calibrate(actuator, y_id, actuator.stiffness.force(y_id), free=("wall_thickness",))

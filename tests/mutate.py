@@ -29,6 +29,7 @@ equivalent in ``docs/testing.md`` are counted apart (they cannot be killed by an
 from __future__ import annotations
 
 import argparse
+import fnmatch
 import json
 import os
 import re
@@ -151,8 +152,6 @@ def _fresh_recheck(work: Path, spec: dict, base: dict, survivors: list[str]) -> 
 
 def _import_time(survivors: list[str], spec: dict) -> list[str]:
     """The mutants in functions that run at import (the module's ``fresh_process`` patterns)."""
-    import fnmatch
-
     patterns = spec["fresh_process"]
     return [k for k in survivors if any(fnmatch.fnmatch(k, p) for p in patterns)]
 
@@ -195,8 +194,6 @@ def run_module(name: str, spec: dict, base: dict, max_children: int, survivors_o
         _mark(work, survived_fresh, 0)  # run by the tests after all, and not caught: a survivor
     codes = _results(work)
     if only:  # the table counts the selected mutants only (the others were not run)
-        import fnmatch
-
         codes = {k: v for k, v in codes.items() if any(fnmatch.fnmatch(k, p) for p in only)}
     elapsed = time.monotonic() - start
     equivalent = _equivalent()

@@ -28,6 +28,14 @@ def _principal_F(loadcase, lam):
         F[a, a, 0] = l[a]
     return l, F
 
+
+def _central_difference(umat, F, k, L, h):
+    """∂P/∂F_kL of a felupe material by a central difference of its gradient, step h."""
+    dF = np.zeros_like(F)
+    dF[k, L] = h
+    return (umat.gradient([F + dF, None])[0] - umat.gradient([F - dF, None])[0]) / (2 * h)
+
+
 def test_ansys_table1():
     text = to_ansys("mooney_rivlin_5", TPU85A_MR5)
     assert "units mm, N, MPa" in text
@@ -103,9 +111,7 @@ def test_felupe_tangent_against_finite_differences(name):
     h = 1e-6
     for k in range(3):
         for L in range(3):
-            dF = np.zeros_like(F)
-            dF[k, L] = h
-            fd = (umat.gradient([F + dF, None])[0] - umat.gradient([F - dF, None])[0]) / (2 * h)
+            fd = _central_difference(umat, F, k, L, h)
             np.testing.assert_allclose(A[:, :, k, L], fd, rtol=1e-5, atol=1e-6 * np.abs(A).max())
 
 
@@ -168,9 +174,7 @@ def test_felupe_axisymmetric_tangent_against_finite_differences(name):
     h = 1e-6
     pairs = [(0, 0), (0, 1), (1, 0), (1, 1), (2, 2)]
     for k, L in pairs:
-        dF = np.zeros_like(F)
-        dF[k, L] = h
-        fd = (umat.gradient([F + dF, None])[0] - umat.gradient([F - dF, None])[0]) / (2 * h)
+        fd = _central_difference(umat, F, k, L, h)
         for i, J in pairs:
             np.testing.assert_allclose(A[i, J, k, L], fd[i, J], rtol=1e-5, atol=1e-6 * np.abs(A).max())
 
@@ -576,9 +580,7 @@ def test_felupe_tangent_nearly_equal_small_stretches(general):
     h = 1e-7
     for k in range(3):
         for L in range(3):
-            dF = np.zeros_like(F)
-            dF[k, L] = h
-            fd = (umat.gradient([F + dF, None])[0] - umat.gradient([F - dF, None])[0]) / (2 * h)
+            fd = _central_difference(umat, F, k, L, h)
             if not general and (k == 2) != (L == 2):
                 continue  # in-plane-hoop shear: not an axisymmetric field's entry
             np.testing.assert_allclose(A[:, :, k, L], fd, rtol=1e-5, atol=1e-6 * np.abs(A).max(), err_msg=f"{k}{L}")

@@ -261,21 +261,18 @@ def _convergence():
     the residual on the free DOFs over that of the reactions, below the tolerance), or below
     :data:`RESIDUAL_FLOOR` times it at the attempt's last iteration."""
     import felupe as fem
+    from felupe.tools._newton import check
 
     class Convergence(fem.Plugin):
-        count = 0
+        count = 0  # Newton iterations of the current attempt (one check each)
 
         def before_newton(self, context, state):
             self.count = 0
 
         def check(self, dx, x, f, xtol, ftol, dof1=None, dof0=None, items=None):
-            f = np.asarray(f).ravel()
-            free = f[dof1] if dof1 is not None else f
-            fixed = f[dof0] if dof0 is not None else f[:0]
-            fnorm = float(np.linalg.norm(free) / (1e-3 + np.linalg.norm(fixed)))
+            xnorm, fnorm, success = check(dx, x, f, xtol, ftol, dof1, dof0, items)
             self.count += 1
-            success = fnorm < ftol or (self.count >= MAXITER and fnorm < RESIDUAL_FLOOR * ftol)
-            return float(np.sum(fem.math.norm(dx))), fnorm, success
+            return xnorm, fnorm, success or (self.count >= MAXITER and fnorm < RESIDUAL_FLOOR * ftol)
 
     return Convergence()
 
@@ -440,11 +437,7 @@ class SleeveModel:
             """After the cut-back's checkpoint (the converged point): the secant predictor."""
 
             def before_substep(self, context, state):
-                if not predict:
-                    return
                 model._predict(float(state.values[model.pressure]), float(state.values[model.boundaries["move"]]))
-                for item in context.items:
-                    item.field.link(context.x0)
 
         class Monitor(fem.Plugin):
             iterations = 0
@@ -479,7 +472,8 @@ class SleeveModel:
             p, y = np.array(targets[first:]).T
             step = fem.Step(items=self.items, ramp={self.pressure: p, self.boundaries["move"]: y}, boundaries=self.boundaries)
             convergence = _convergence()
-            job = fem.Job([step], plugins=[fem.CutbackPlugin(max_cutbacks=max_cutbacks), Predictor(), Monitor(), convergence, record])
+            job = fem.Job([step], plugins=[fem.CutbackPlugin(max_cutbacks=max_cutbacks), *([Predictor()] if predict else []),
+                                           Monitor(), convergence, record])
             try:
                 # A trial increment that overshoots (J <= 0, a singular tangent) warns before the
                 # cut-back retries it; the outcome is reported through `complete` and `message`.
@@ -591,23 +585,19 @@ class SleeveModel:
         tangent, spent = {}, 0
 
         class Capture(fem.Plugin):
-            def before_newton(self, context, state):
-                self.iterations = 0
-
             def after_iteration(self, context, state):
                 tangent["K"] = state.jac
-                self.iterations += 1
 
-        counter, convergence = Capture(), _convergence()
+        convergence = _convergence()
 
         def solve(items):
             nonlocal spent
             try:
                 res = fem.newtonraphson(items=items, x0=self.field, dof1=dof1, dof0=dof0, ext0=ext0, tol=tol, maxiter=MAXITER,
-                                        verbose=0, plugins=[counter, convergence], solver=_linear_solve,
+                                        verbose=0, plugins=[Capture(), convergence], solver=_linear_solve,
                                         check=convergence.check)
             except fem.NewtonConvergenceError:
-                spent += counter.iterations
+                spent += convergence.count
                 raise
             spent += res.iterations
             self.field.link(res.x)

@@ -454,14 +454,14 @@ def _axisymmetric_response(model: HyperelasticModel, p, F, tangent: bool):
     g = model._g(lam, p)  # (3, n)
     tau = g - g.mean(axis=0)
     S = np.einsum("an,aPn->Pn", tau / c, M)  # (5, n): S00, S01, S10, S11, S22
-    # T[(iJ), (IJ)] = F_iI: P_iJ = F_iI S_IJ and the push-forward of the tangent
-    T = np.zeros((5, 5) + f00.shape)
-    for i in range(2):
-        for J in range(2):
-            for I in range(2):
-                T[2 * i + J, 2 * I + J] = f[2 * i + I]
-    T[4, 4] = f22
     if not tangent:
+        # T[(iJ), (IJ)] = F_iI: P_iJ = F_iI S_IJ
+        T = np.zeros((5, 5) + f00.shape)
+        for i in range(2):
+            for J in range(2):
+                for I in range(2):
+                    T[2 * i + J, 2 * I + J] = f[2 * i + I]
+        T[4, 4] = f22
         out = np.zeros((9,) + f00.shape)
         out[_AXI] = np.einsum("PQn,Qn->Pn", T, S)
         return out.reshape((3, 3) + trailing)
