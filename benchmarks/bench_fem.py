@@ -41,7 +41,8 @@ y = np.linspace(5.0, 40.0, 8)
 # each cell). Through the wall both converge from below, about as 1/m² in the number m of cells
 # through it (with P0 a cell may bend with a volume change varying across it; more cells enforce
 # incompressibility more closely): the 9-node series 0.25 mm x4, 0.25 mm x5, 0.2 mm x6 follows
-# f(m) = f_inf - C/m² to 0.3 %. The reference is that series' limit, extrapolated from x5 and x6.
+# f(m) = f_inf - C/m² to 0.3 %. The reference is that series' limit, extrapolated from x6 and x7
+# (both 0.2 mm along the wall, so that only the cells through it differ).
 meshes = [
     ("Q1 0.5 mm x2 (old default)", SectionSettings(element_size=0.5, elements_through_wall=2)),
     ("Q1 0.25 mm x3", SectionSettings(element_size=0.25, elements_through_wall=3)),
@@ -52,7 +53,8 @@ if not QUICK:
         ("Q1 0.2 mm x4", SectionSettings(element_size=0.2, elements_through_wall=4)),
         ("Q2 0.25 mm x4", SectionSettings(element_size=0.25, elements_through_wall=4, element_order=2)),
         ("Q2 0.25 mm x5", SectionSettings(element_size=0.25, elements_through_wall=5, element_order=2)),
-        ("Q2 0.2 mm x6 (finest)", SectionSettings(element_size=0.2, elements_through_wall=6, element_order=2)),
+        ("Q2 0.2 mm x6", SectionSettings(element_size=0.2, elements_through_wall=6, element_order=2)),
+        ("Q2 0.2 mm x7 (finest)", SectionSettings(element_size=0.2, elements_through_wall=7, element_order=2)),
     ]
 rows = []
 head = f"{'mesh':27} {'dofs':>6} {'newton':>7} {'time [s]':>9} {'FK(15) [N]':>11} {'FK(40) [N]':>11} {'F(75 kPa) [N]':>14}  checks"
@@ -67,9 +69,9 @@ for name, s in meshes:
     print(f"{name:27} {st.dofs:>6} {iters:>7} {st.wall_time + bl.wall_time:>9.2f} {fk15:>11.3f} {fk40:>11.2f} {bl.force[-1]:>14.2f}  "
           f"{'all stable, no penetration' if ok else 'UNTRUSTED POINTS'}; {st.message}")
 references = [("the finest mesh", rows[-1][3:])]
-if not QUICK:  # from f(m) = f_inf - C/m²: f_inf = f6 + (f6 - f5) 25/11 (x5 at 0.25 mm, x6 at 0.2 mm: nearly the same along the wall)
-    f5, f6 = np.array(rows[-2][3:]), np.array(rows[-1][3:])
-    limit = f6 + (f6 - f5) * 25.0 / (36.0 - 25.0)
+if not QUICK:  # from f(m) = f_inf - C/m²: f_inf = f7 + (f7 - f6) 36/13
+    f6, f7 = np.array(rows[-2][3:]), np.array(rows[-1][3:])
+    limit = f7 + (f7 - f6) * 36.0 / (49.0 - 36.0)
     print(f"\nextrapolated through the wall (Q2, m -> inf): FK(15) {limit[0]:.3f} N, FK(40) {limit[1]:.2f} N, F(75 kPa) {limit[2]:.2f} N")
     references.insert(0, ("the extrapolated limit", tuple(limit)))
 for label, ref in references:

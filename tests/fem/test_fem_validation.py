@@ -195,6 +195,31 @@ def test_thin_neo_hookean_balloon_limit_point_by_volume_control():
     assert p_max == pytest.approx(2 * mu * t / R * (7 ** (-1 / 6) - 7 ** (-7 / 6)), rel=2e-3)
 
 
+def test_failed_volume_step_leaves_the_last_converged_state():
+    # A volume step that cannot converge (two Newton iterations, no cut-back) must leave the
+    # model where it was: the displacement and the body's internal cell pressures and volume
+    # ratios (which each evaluation updates). Before, only the displacement went back, and a
+    # diverged attempt's NaN pressures made every cut-back after it fail as well.
+    from lssa.fem.path import follow_volume
+
+    field, solid, pressure, boundaries, volume, inner_stretch, _ = _balloon()
+    V0 = volume()
+    u0 = field[0].values.copy()
+    state0 = solid.checkpoint()
+    points, complete, message = follow_volume(field, [solid], pressure, boundaries, volume, [1.3**3 * V0], maxiter=2, max_cutbacks=0)
+    assert not complete and points == [] and "did not converge" in message
+    assert np.array_equal(field[0].values, u0)
+    for key in ("results.state.p", "results.state.J", "results.state.u"):
+        assert np.array_equal(solid.checkpoint()[key], state0[key]), key
+    # and from there the same volume is reached as from a fresh model (the balloon's pressure
+    # at that volume, to the solver's tolerance)
+    again, complete, message = follow_volume(field, [solid], pressure, boundaries, volume, [1.1**3 * V0])
+    fresh = _balloon()
+    reference, _, _ = follow_volume(fresh[0], [fresh[1]], fresh[2], fresh[3], fresh[4], [1.1**3 * V0])
+    assert complete, message
+    assert again[-1].pressure == pytest.approx(reference[-1].pressure, rel=1e-9)
+
+
 @pytest.mark.parametrize("design", ["paper", "second"])
 def test_reciprocity_blocked_force_per_pressure_is_dv_dy(design):
     # Maxwell-Betti in the linear range: the force at the blocked cap per unit chamber pressure

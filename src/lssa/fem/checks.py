@@ -69,6 +69,13 @@ def _inertia(K) -> int:
     return _negative_pivots(_symmetric_lu(K))
 
 
+def _lanczos_vectors(k: int, n: int) -> int:
+    """Lanczos vectors of a shift-invert :func:`~scipy.sparse.linalg.eigsh` for the k eigenvalues
+    nearest the shift: 2k + 1, at least 8 (ARPACK's default, 20, costs 21 solves where 9 give the
+    sleeve's lowest eigenvalue to the same 10 digits). [-]"""
+    return min(n, max(2 * k + 1, 8))
+
+
 def stability(K, *, scale: float | None = None) -> Stability:
     """Check a tangent stiffness on the free degrees of freedom.
 
@@ -120,11 +127,13 @@ def stability(K, *, scale: float | None = None) -> Stability:
             values = None
             if counted:  # shift-invert at 0 with the factorization the inertia came from (fast)
                 inverse = LinearOperator(K.shape, matvec=lu.solve, dtype=float)
-                values = eigsh(K, k=k, sigma=0.0, OPinv=inverse, which="LM", return_eigenvectors=False, tol=1e-8)
+                values = eigsh(K, k=k, sigma=0.0, OPinv=inverse, which="LM", return_eigenvectors=False, tol=1e-8,
+                               ncv=_lanczos_vectors(k, n))
                 if np.count_nonzero(values < 0) < negative:  # a negative one lies further out: look below 0
                     values = None
             if values is None:
-                values = eigsh(K, k=k, sigma=-1e-6 * scale, which="LM", return_eigenvectors=False, tol=1e-8)
+                values = eigsh(K, k=k, sigma=-1e-6 * scale, which="LM", return_eigenvectors=False, tol=1e-8,
+                               ncv=_lanczos_vectors(k, n))
         except (ArpackNoConvergence, RuntimeError) as exc:  # a singular shift: the tangent is singular there
             # what converged (an array, possibly empty), else nothing found: 0
             found = np.ravel(np.asarray(getattr(exc, "eigenvalues", ()), dtype=float))
@@ -169,7 +178,8 @@ def lowest_mode(K) -> tuple[float, np.ndarray]:
     else:
         # the eigenvalue algebraically lowest: a shift below the spectrum's lower end would need
         # its bound; the few nearest a small negative shift hold it for a tangent near stability
-        values, vectors = eigsh(K, k=min(4, n - 2), sigma=-1e-6 * scale, which="LM", tol=1e-8)
+        k = min(4, n - 2)
+        values, vectors = eigsh(K, k=k, sigma=-1e-6 * scale, which="LM", tol=1e-8, ncv=_lanczos_vectors(k, n))
     i = int(np.argmin(values))
     return float(values[i]), vectors[:, i] / np.linalg.norm(vectors[:, i])
 

@@ -437,7 +437,7 @@ class SleeveModel:
             """After the cut-back's checkpoint (the converged point): the secant predictor."""
 
             def before_substep(self, context, state):
-                model._predict(float(state.values[model.pressure]), float(state.values[model.boundaries["move"]]))
+                model._predict(float(state.values.get(model.pressure, 0.0)), float(state.values[model.boundaries["move"]]))
 
         class Monitor(fem.Plugin):
             iterations = 0
@@ -450,7 +450,7 @@ class SleeveModel:
                     Monitor.tangent, Monitor.free = state.jac, context.dof1
 
         def record(context, state):
-            p, y = state.values[model.pressure], state.values[model.boundaries["move"]]
+            p, y = state.values.get(model.pressure, 0.0), state.values[model.boundaries["move"]]
             K = Monitor.tangent.tocsr()[Monitor.free][:, Monitor.free]
             check = stability(K)
             force = model.cap_force(context.substep.fun)
@@ -470,7 +470,11 @@ class SleeveModel:
         first, snapped = 0, []
         while first < len(targets):
             p, y = np.array(targets[first:]).T
-            step = fem.Step(items=self.items, ramp={self.pressure: p, self.boundaries["move"]: y}, boundaries=self.boundaries)
+            # at zero pressure all along, the pressure's item is left out (its assembly is 7 % of an iteration)
+            loaded = bool(np.any(p != 0.0)) or self.pressure.results.pressure != 0.0
+            items = self.items if loaded else [i for i in self.items if i is not self.pressure]
+            ramp = {self.pressure: p, self.boundaries["move"]: y} if loaded else {self.boundaries["move"]: y}
+            step = fem.Step(items=items, ramp=ramp, boundaries=self.boundaries)
             convergence = _convergence()
             job = fem.Job([step], plugins=[fem.CutbackPlugin(max_cutbacks=max_cutbacks), *([Predictor()] if predict else []),
                                            Monitor(), convergence, record])

@@ -226,18 +226,27 @@ def follow_volume(
     p = -sigma * float(pressure0)  # the item's value: a positive chamber pressure is -sigma p
 
     K = None
-    ok_u, ok_p, ok_v = flat.copy(), p, v_now
+    # the items' internal state (the nearly-incompressible body's cell pressures and volume
+    # ratios) goes back with the displacement after a failed attempt
+    stateful = [item for item in items if hasattr(item, "checkpoint") and hasattr(item, "restore")]
+
+    def checkpoint():
+        return flat.copy(), p, volume(), [item.checkpoint() for item in stateful]
+
+    ok_u, ok_p, ok_v, ok_items = checkpoint()
     for target in targets:
         step = target - ok_v
         cut = 0
         while True:
             goal = target if abs(target - (ok_v + step)) <= 1e-12 * abs(target) else ok_v + step
             if attempt(goal):
-                ok_u, ok_p, ok_v = flat.copy(), p, volume()
+                ok_u, ok_p, ok_v, ok_items = checkpoint()
                 if goal == target:
                     break
                 continue
             flat[:], p = ok_u, ok_p
+            for item, saved in zip(stateful, ok_items):
+                item.restore(saved)
             cut += 1
             if cut > max_cutbacks:
                 return points, False, (
