@@ -238,7 +238,7 @@ def test_a_section_the_fe_cannot_build_is_said_not_solved():
                                               fold_walls=8)
     report = build_report(crossing, [], fem=True)
     (section,) = [s for s in report.sections if s.title.startswith("Finite-element")]
-    assert section.paragraphs[0].startswith("Not solved: the FE model cannot build this design's section")
+    assert section.paragraphs[0].startswith("Not solved: the FE model cannot take this design")
     assert "would cross" in report.results["fem"]["skipped"] and any("not solved" in n for n in report.notes)
 
 

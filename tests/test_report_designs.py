@@ -73,7 +73,13 @@ def test_every_data_file_is_used_and_shown(written):
     assert len(results["prescribed_extension"]) == 2
     assert len(results["static_load"]["tests"]) == 2
     figures = {p.stem for p in (out / "figures").glob("*.png")}
-    assert {"design", "stiffness", "prescribed_1", "prescribed_2", "static_load", "maps", "fem_forces", "fem_blocked", "fem_shape"} <= figures
+    expected = {"design", "stiffness", "prescribed_1", "prescribed_2", "static_load", "maps", "fem_blocked", "fem_shape"}
+    # the FE forces against extension only where the extension case got beyond y = 0 (else a note says why)
+    if max(results["fem"]["points"]["extension"]["extension [mm]"]) > 0:
+        expected.add("fem_forces")
+    else:
+        assert "The FE forces against extension are not drawn" in html
+    assert expected <= figures
     if name == "wide":  # two tensile tests, both drawn and tabulated
         assert len(results["material"]["tests"]) == 2
 
@@ -84,7 +90,9 @@ def test_the_fe_section_says_which_material_and_where_it_came_from(written):
     fem = results["fem"]
     extensions = fem["extensions [mm]"]
     stroke = load_actuator(folder / f"{name}.toml").geometry.stroke
-    assert max(extensions) <= stroke and max(extensions) == pytest.approx(stroke, abs=1e-5)
+    # the stroke in four steps, never beyond it, reaching it within the 2 µm by which a value is put
+    # on the 0.01 mm grid (fem_section._jobs)
+    assert max(extensions) <= stroke and max(extensions) == pytest.approx(stroke, abs=2e-3)
     if name == "short":
         assert fem["material"]["model"] == "neo_hookean" and fem["material"]["origin"] == "the design's [material]"
     else:  # no [material]: the FE falls back to Table 1's MR5, and says so

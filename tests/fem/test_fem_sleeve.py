@@ -189,9 +189,10 @@ def test_curve_frame_plot_and_shape(coarse_curves):
     curve = coarse_curves["stiffness"]
     frame = curve.to_frame()
     assert list(frame.columns) == [
-        "extension [mm]", "pressure [kPa]", "force [N]", "stable", "min eigenvalue [N/mm]", "negative eigenvalues [-]",
-        "penetration [mm]", "chamber volume [mm^3]", "newton_iterations [-]", "unstable_points [-]",
+        "extension [mm]", "pressure [kPa]", "force [N]", "trusted", "stable", "min eigenvalue [N/mm]", "negative eigenvalues [-]",
+        "penetration [mm]", "chamber volume [mm^3]", "Newton iterations [-]", "Drucker-unstable points [-]",
     ]
+    assert frame["trusted"].tolist() == curve.trusted.tolist()
     assert curve.plot().get_xlabel() == "extension y [mm]"
     ax = curve.plot_shape()
     assert len(ax.collections) == 2
@@ -327,3 +328,39 @@ def test_newton_accepts_a_stalled_attempt_only_at_its_last_iteration_and_below_t
     plugin.before_newton(None, None)
     fnorm = plugin.check(np.zeros(3), None, residual(3e-6), np.inf, 1e-6, free, fixed)[1]
     assert fnorm == pytest.approx(3e-6 / 1.001, rel=1e-12)
+
+
+def test_the_blocked_curve_of_a_shared_run_has_the_shape_at_the_end_of_its_ramp(coarse_curves):
+    # one model runs the pressure ramp and then the extension: the blocked curve's deformed section
+    # is the state at the end of the ramp (the cap where it was held, y = 0), not the last extension's
+    bl, ex = coarse_curves["blocked"], coarse_curves["extension"]
+    top = bl.section.cap_top
+    assert np.allclose(bl.deformed[top, 0], bl.section.points[top, 0], atol=1e-9)
+    assert np.allclose(ex.deformed[top, 0], bl.section.points[top, 0] + ex.extension[-1], atol=1e-9)
+
+
+def test_a_ramp_that_ends_where_the_extension_case_fails_is_complete(monkeypatch):
+    # the pressure ramp reached P (all its points) and the first extension step failed: the blocked
+    # case is complete, the extension case ends early with the failure's message (before, the
+    # blocked curve got the extension's message)
+    import lssa.fem.model as model
+
+    def run(self, ramps, **kwargs):
+        p = ramps[0][0]
+        points = [(0.0, float(q), 100 * float(q), 3, 0, True, 1e-3, 0, 0.0, 1.0) for q in p]
+        return points, False, "step 5 of 6, to y = 10 mm at P = 75 kPa, did not converge"
+
+    monkeypatch.setattr(model.SleeveModel, "run", run)
+    bl, ex = solve_pressure_cases(PAPER, 0.075, [10, 20], settings=COARSE, pressure_steps=3)
+    assert bl.complete and bl.message == "converged" and bl.pressure.tolist() == pytest.approx([0, 0.025, 0.05, 0.075])
+    assert not ex.complete and "y = 10 mm" in ex.message and ex.extension.tolist() == [0.0]
+
+
+def test_a_material_with_no_positive_shear_modulus_is_refused_before_solving():
+    # a neo-Hookean wall with μ = -1 MPa: the FE's bulk modulus and contact penalty scale with μ0, and
+    # such a wall is unstable at small strain; the run used to hang in the eigen solve
+    from lssa.errors import InputError
+    from lssa.materials import Material
+
+    with pytest.raises(InputError, match=r"initial shear modulus -1 MPa"):
+        solve_case(PAPER, "stiffness", extension=[5.0], settings=COARSE, material=Material("neo_hookean", {"mu": -1.0}))

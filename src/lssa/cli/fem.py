@@ -57,9 +57,10 @@ def _need_felupe():
 def fem(design, case, pressure, extension, follow, fmt, output, plot, overwrite):
     """Solve one FE load case of DESIGN (a design file or a shipped name) with felupe.
 
-    Every point carries its checks: `stable` (the tangent on the free DOFs is positive
-    definite), `min eigenvalue [N/mm]`, `penetration [mm]` (self-penetration of the deformed
-    section) and `chamber volume [mm^3]`. A step that does not converge ends the table there,
+    Every point carries its checks: `trusted` (a result: stable and not passing through
+    itself), `stable` (the tangent on the free DOFs is positive definite), `min eigenvalue
+    [N/mm]`, `penetration [mm]` (self-penetration of the deformed section) and `chamber volume
+    [mm^3]`. A step that does not converge ends the table there,
     with a warning naming the step.
 
     \b
@@ -98,12 +99,13 @@ def fem(design, case, pressure, extension, follow, fmt, output, plot, overwrite)
         check_figure_path(plot, overwrite=overwrite)
     _need_felupe()
     from ..fem import solve_case
-    from ..fem.model import PRESSURE_STEPS
+    from ..fem.model import PRESSURE_STEPS, fem_material
     from ..fem.section import build_section, section_settings
     from ..fem.ties import tie_settings
 
     settings = section_settings(actuator.fem, where=f"{design}: [fem]")
     tie_settings(actuator.ties, where=f"{design}: [ties]")
+    fem_material(actuator)
     try:  # a bad section fails before the progress bar, naming the design's [fem] table
         build_section(actuator.geometry, settings)
     except InputError as exc:
@@ -113,7 +115,9 @@ def fem(design, case, pressure, extension, follow, fmt, output, plot, overwrite)
     with click.progressbar(length=steps, label=f"FE {case} ({design})", file=sys.stderr, show_pos=True) as bar:
         curve = solve_case(actuator, solver_case, pressure=p, extension=y, settings=settings, progress=bar.update, follow=follow)
     frame = curve.to_frame()
-    header = f"lssa fem {case}: {curve.message}; {curve.dofs} dofs, {curve.newton_iterations} Newton iterations"
+    bad = int(np.count_nonzero(~curve.trusted))
+    flagged = f"; {bad} of {len(frame)} points not results (column trusted)" if bad else ""
+    header = f"lssa fem {case}: {curve.message}{flagged}; {curve.dofs} dofs, {curve.newton_iterations} Newton iterations"
     if fmt is None:  # a CSV file unless the suffix says JSON; a table on the terminal
         fmt = "json" if output and output.lower().endswith(".json") else "csv" if output else "table"
     if output:
@@ -134,9 +138,8 @@ def fem(design, case, pressure, extension, follow, fmt, output, plot, overwrite)
         save_figure(fig, plot, overwrite=overwrite, dpi=120)
     if not curve.complete:
         click.echo(f"lssa: warning: {curve.message}", err=True)
-    bad = int(np.count_nonzero(~curve.trusted))
     if bad:
-        click.echo(f"lssa: warning: {bad} point(s) unstable or self-penetrating (columns stable, penetration [mm]): not results", err=True)
+        click.echo(f"lssa: warning: {bad} point(s) unstable or self-penetrating (columns trusted, stable, penetration [mm]): not results", err=True)
     summary = f"{case}: {len(frame)} points, {curve.dofs} dofs, {curve.newton_iterations} Newton iterations (failed attempts included)"
     click.echo(f"{summary}; wrote {output}" if output else summary, err=True)
 

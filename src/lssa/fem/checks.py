@@ -76,6 +76,11 @@ def _lanczos_vectors(k: int, n: int) -> int:
     return min(n, max(2 * k + 1, 8))
 
 
+#: Restarts of the stability check's ARPACK at most (its default, 10 n, let a tangent of a material
+#: with a negative shear modulus run for many minutes; a tangent of the sleeve needs a few). [-]
+LANCZOS_RESTARTS = 1000
+
+
 def stability(K, *, scale: float | None = None) -> Stability:
     """Check a tangent stiffness on the free degrees of freedom.
 
@@ -128,12 +133,12 @@ def stability(K, *, scale: float | None = None) -> Stability:
             if counted:  # shift-invert at 0 with the factorization the inertia came from (fast)
                 inverse = LinearOperator(K.shape, matvec=lu.solve, dtype=float)
                 values = eigsh(K, k=k, sigma=0.0, OPinv=inverse, which="LM", return_eigenvectors=False, tol=1e-8,
-                               ncv=_lanczos_vectors(k, n))
+                               ncv=_lanczos_vectors(k, n), maxiter=LANCZOS_RESTARTS)
                 if np.count_nonzero(values < 0) < negative:  # a negative one lies further out: look below 0
                     values = None
             if values is None:
                 values = eigsh(K, k=k, sigma=-1e-6 * scale, which="LM", return_eigenvectors=False, tol=1e-8,
-                               ncv=_lanczos_vectors(k, n))
+                               ncv=_lanczos_vectors(k, n), maxiter=LANCZOS_RESTARTS)
         except (ArpackNoConvergence, RuntimeError) as exc:  # a singular shift: the tangent is singular there
             # what converged (an array, possibly empty), else nothing found: 0
             found = np.ravel(np.asarray(getattr(exc, "eigenvalues", ()), dtype=float))

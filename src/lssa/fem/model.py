@@ -32,7 +32,7 @@ import warnings
 
 import time
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -45,7 +45,7 @@ from .contact import PenaltyContact, material_on_right
 from .section import MeshedSection, SectionSettings, build_section, section_settings
 from .ties import NO_TIES, TieSettings, TieSprings, tie_pairs, tie_settings
 
-__all__ = ["CASES", "FemCurve", "SleeveModel", "default_extension", "solve_case", "solve_pressure_cases"]
+__all__ = ["CASES", "FemCurve", "SleeveModel", "default_extension", "fem_material", "solve_case", "solve_pressure_cases"]
 
 CASES = ("stiffness", "blocked", "extension")
 
@@ -160,21 +160,23 @@ class FemCurve:
         return int(self.iterations.sum())
 
     def to_frame(self):
-        """One row per converged point, units in the column names (pandas DataFrame)."""
+        """One row per converged point, units in the column names (pandas DataFrame); ``trusted``
+        is False where the point is not a result (unstable, or the section passes through itself)."""
         import pandas as pd
 
         return pd.DataFrame(
             {
                 "extension [mm]": self.extension,
                 "pressure [kPa]": convert(self.pressure, "pressure", "kPa"),
-                "force [N]": self.force,
+                "force [N]": self.force + 0.0,  # no -0
+                "trusted": self.trusted,
                 "stable": self.stable,
                 "min eigenvalue [N/mm]": self.min_eigenvalue,
                 "negative eigenvalues [-]": self.negative_eigenvalues,
                 "penetration [mm]": self.penetration,
                 "chamber volume [mm^3]": self.chamber_volume,
-                "newton_iterations [-]": self.iterations,
-                "unstable_points [-]": self.unstable_points,
+                "Newton iterations [-]": self.iterations,
+                "Drucker-unstable points [-]": self.unstable_points,
             }
         )
 
@@ -664,9 +666,14 @@ class SleeveModel:
         """
         import felupe as fem
 
+        from scipy.sparse.linalg import ArpackNoConvergence
+
         from .checks import lowest_mode
 
-        value, mode = lowest_mode(K)
+        try:
+            value, mode = lowest_mode(K)
+        except (ArpackNoConvergence, RuntimeError):  # no mode to push along
+            return None
         u0 = self.displacement.values.copy()
         saved = self.solid.checkpoint()
         push = 0.2 * self.section.settings.wall_thickness / max(float(np.abs(mode).max()), 1e-300) * mode
@@ -767,9 +774,26 @@ def _inputs(actuator, settings, material, ties):
         settings = section_settings(actuator.fem, where=f"{actuator.name or 'design'}: [fem]")
     if ties is None:
         ties = tie_settings(getattr(actuator, "ties", None), where=f"{actuator.name or 'design'}: [ties]")
-    if material is None:
-        material = actuator.material if actuator.material is not None else TPU85A
-    return settings, as_material(material), ties
+    return settings, fem_material(actuator, material), ties
+
+
+def fem_material(actuator, material=None):
+    """The wall material of the FE model: `material`, else the design's, else Table 1's MR5.
+
+    Raises
+    ------
+    InputError
+        Its initial shear modulus is not positive (the model's bulk modulus and contact penalty
+        scale with it, and such a material is unstable at small strain).
+    """
+    given = material is not None or actuator.material is not None
+    material = as_material(material if material is not None else actuator.material if actuator.material is not None else TPU85A)
+    mu0 = material.initial_shear_modulus()
+    if not (np.isfinite(mu0) and mu0 > 0):
+        where = f"{actuator.name or 'design'}: [material]" if given else None
+        raise InputError(f"{material.model} with initial shear modulus {mu0:g} MPa: the FE model needs a positive one "
+                         "(a material stable at small strain)", where=where)
+    return material
 
 
 def _check_pressure(pressure: float, case: str) -> None:
@@ -846,10 +870,22 @@ def solve_pressure_cases(
     pressures = np.linspace(0.0, pressure, pressure_steps + 1)
     y = y[1:]  # the ramp's last point is y = 0 at P
     ramps = [(pressures, np.zeros_like(pressures))] + ([(np.full_like(y, pressure), y)] if y.size else [])
-    points, complete, message = model.run(ramps, max_cutbacks=max_cutbacks, progress=progress)
     n = len(pressures)
-    ramp_complete = complete or len(points) > n
+    done, ramp_shape = 0, []
+
+    def step(k: int) -> None:  # the deformed section at the end of the ramp, for the blocked curve
+        nonlocal done
+        done += k
+        if done >= n and not ramp_shape:
+            ramp_shape.append(model.deformed.copy())
+        if progress is not None:
+            progress(k)
+
+    points, complete, message = model.run(ramps, max_cutbacks=max_cutbacks, progress=step)
+    ramp_complete = complete or len(points) >= n
     blocked = _curve("blocked", points[:n], ramp_complete, "converged" if ramp_complete else message, model, section, start, ties)
+    if ramp_complete and ramp_shape:
+        blocked = replace(blocked, deformed=ramp_shape[0])
     extension_curve = _curve("extension", points[n - 1 :] if len(points) >= n else [], complete, message, model, section, start, ties)
     return blocked, extension_curve
 

@@ -270,6 +270,12 @@ class Report:
 
         return render_html(self)
 
+    def tables(self) -> list[dict]:
+        """Every table of the page at full precision (``results.json["tables"]``): its section,
+        caption and one record per row, keyed by the column headers (with their units)."""
+        return [{"section": section.title, "caption": block.caption, "rows": block.frame.to_dict("records")}
+                for section in self.sections for block in section.blocks if isinstance(block, ReportTable)]
+
     def write(self, out: str | os.PathLike, *, overwrite: bool = False) -> Path:
         """Write ``report.html``, ``figures/*.png``, ``results.json`` into `out` (atomically).
 
@@ -287,7 +293,7 @@ class Report:
             for name, png in pngs.items():
                 (build / "figures" / f"{name}.png").write_bytes(png)
             (build / "report.html").write_text(render_html(self, pngs), encoding="utf-8")
-            text = json.dumps(jsonable(self.results), indent=2, allow_nan=False, ensure_ascii=False)
+            text = json.dumps(jsonable(self.results | {"tables": self.tables()}), indent=2, allow_nan=False, ensure_ascii=False)
             (build / "results.json").write_text(text + "\n", encoding="utf-8")
             replace_directory(build, target, overwrite=overwrite)
         except BaseException:
@@ -411,6 +417,11 @@ def build_report(
     from . import fem_section
 
     if fem_section.fem_section in builders:
+        from ..identify.compare import predict
+
+        for e in experiments:  # data the design cannot meet (an extension past its stroke) fail before the FE starts
+            if e.kind == "prescribed_extension":
+                predict(e, actuator)
         fem_section.prepare(ctx)  # the FE cases solve in worker processes while the other sections are built
     try:
         built = [s for s in (builder(ctx) for builder in builders) if s is not None]

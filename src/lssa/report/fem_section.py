@@ -5,7 +5,7 @@ It consumes :mod:`lssa.fem` through :func:`lssa.fem.model.solve_case` and
 :class:`lssa.fem.comparison.FemComparison` (the three load cases: stiffness, blocked, extension),
 at the report's reference pressure and at extensions from a quarter of the design's stroke to the
 stroke. Whatever per-point flags a :class:`~lssa.fem.model.FemCurve` frame carries (``stable``,
-``penetration [mm]``, ``unstable_points [-]``) are shown; a flagged point is drawn hollow and never
+``penetration [mm]``, ``Drucker-unstable points [-]``) are shown; a flagged point is drawn hollow and never
 quoted as a result. The three cases run in parallel processes, and, with a cache directory, are
 kept on disk keyed by the design, the mesh, the material, the lssa version and lssa.fem's source (``--no-cache``
 solves afresh).
@@ -201,7 +201,11 @@ def solve_cases(actuator, jobs: dict[str, tuple[str, float, Any]], *, cache: str
 def _jobs(ctx: Context):
     g = ctx.actuator.geometry
     pressure, _ = ctx.reference_pressure
-    extension = np.floor(np.linspace(0.0, g.stroke, 5)[1:] * 1e6) / 1e6  # within the stroke, whatever the rounding
+    # the stroke in four steps, within it whatever the rounding; a value within 2 µm of the 0.01 mm grid
+    # is put on it (the paper's identified stroke, 40.001 mm, gives 10, 20, 30, 40 mm: its Fig. 5 points)
+    exact = np.linspace(0.0, g.stroke, 5)[1:]
+    grid = np.round(exact, 2)
+    extension = np.where((grid <= g.stroke) & (np.abs(grid - exact) <= 2e-3), grid, np.floor(exact * 1e6) / 1e6)
     # the blocked and the extension case share their pressure ramp: one job, two curves
     return extension, {"stiffness": ("stiffness", 0.0, extension), "pressure": ("pressure", pressure, extension)}
 
@@ -216,6 +220,9 @@ def prepare(ctx: Context) -> None:
 
     try:
         build_section(ctx.actuator.geometry, section_settings(ctx.actuator.fem, where=f"{ctx.actuator.name or 'design'}: [fem]"))
+        from ..fem.model import fem_material
+
+        fem_material(ctx.actuator)
         _, jobs = _jobs(ctx)
     except Exception:  # noqa: BLE001 - the section itself reports a bad [fem] table or a section that cannot exist
         return
@@ -243,8 +250,8 @@ def _flags(curve) -> "np.ndarray":
     for column in frame.columns:
         if column.startswith("penetration"):
             ok &= ~(frame[column].to_numpy(dtype=float) > _overlap(curve))
-    if "unstable_points [-]" in frame:
-        ok &= frame["unstable_points [-]"].to_numpy() == 0
+    if "Drucker-unstable points [-]" in frame:
+        ok &= frame["Drucker-unstable points [-]"].to_numpy() == 0
     return ok
 
 
@@ -258,8 +265,8 @@ def _flag_columns(curve) -> "dict[str, np.ndarray]":
             out["min eigenvalue [N/mm]"] = frame[column].to_numpy(dtype=float)
         if column.startswith("penetration"):
             out["penetration [mm]"] = frame[column].to_numpy(dtype=float)
-    if "unstable_points [-]" in frame:
-        out["Drucker-unstable points [-]"] = frame["unstable_points [-]"].to_numpy()
+    if "Drucker-unstable points [-]" in frame:
+        out["Drucker-unstable points [-]"] = frame["Drucker-unstable points [-]"].to_numpy()
     return out
 
 
@@ -317,7 +324,7 @@ def fem_section(ctx: Context) -> Section | None:
     import pandas as pd
 
     from ..fem.comparison import FemComparison
-    from ..fem.model import CONTACT_OVERLAP
+    from ..fem.model import CONTACT_OVERLAP, fem_material
     from ..fem.section import section_settings
     from .figures import key_legend
     from .style import PALETTE, mark_off_scale, new_figure, robust_limits, style
@@ -330,14 +337,15 @@ def fem_section(ctx: Context) -> Section | None:
     from ..errors import InputError
     from ..fem.section import build_section
 
-    try:  # a section that cannot exist (walls crossing, a fillet that does not fit): said, not solved
+    try:  # a section that cannot exist (walls crossing, a fillet that does not fit), a material it cannot use: said, not solved
         build_section(g, settings)
+        fem_material(a)
     except InputError as exc:
         ctx.notes.append(f"finite-element section not solved: {exc}")
         ctx.results["fem"] = {"skipped": str(exc)}
         return Section("Finite-element model", [Note(
-            f"Not solved: the FE model cannot build this design's section ({exc}). The analytical sections above do "
-            "not need it; change the geometry or the [fem] table (docs/fem.md) to add this section.", "skipped")],
+            f"Not solved: the FE model cannot take this design ({exc}). The analytical sections above do "
+            "not need it; change the geometry, the [fem] table or the [material] (docs/fem.md) to add this section.", "skipped")],
             anchor="fem")
     material, material_origin = _material_of(a)
     extension, jobs = _jobs(ctx)
@@ -351,7 +359,7 @@ def fem_section(ctx: Context) -> Section | None:
     section = Section("Finite-element model (felupe)", anchor="fem")
     section.add("An axisymmetric finite-element model of the same sleeve (lssa.fem, with felupe) solves what the analytical "
                 "model assumes away: walls that bend and stretch instead of hinged, inextensible segments, and a chamber "
-                "that changes shape under pressure. It runs the three tests of the paper's method on the design's section.")
+                "that changes shape under pressure. It runs the three tests (stiffness, blocked force, force at prescribed extension) on the design's section.")
     section.add(Bullets([
         f"Material: {_MODEL_NAMES.get(material[0], material[0])}, from {material_origin}; nearly incompressible "
         f"(bulk modulus {number(settings.bulk_ratio)} × the initial shear modulus).",
@@ -393,7 +401,9 @@ def fem_section(ctx: Context) -> Section | None:
     flags = []
     for name, curve, good in (("stiffness", comparison.stiffness, _flags(comparison.stiffness)), ("extension", comparison.extension, ok_ext),
                               ("blocked", blocked, ok_blocked)):
-        if not curve.complete:
+        if name == "extension" and not blocked.complete:  # its ramp is the blocked case's: said there
+            flags.append("extension case not run: its pressure ramp (the blocked case) ends early")
+        elif not curve.complete:
             flags.append(f"{name} case ends early: {curve.message}")
         columns = _flag_columns(curve)
         bad = int((~_flags(curve)).sum())
@@ -433,7 +443,7 @@ def fem_section(ctx: Context) -> Section | None:
         checked = "stable" in blocked.to_frame()
         summary.append((f"FE blocked force at {kpa} kPa" + ("" if checked else " (stability not checked)"), fe_blocked, "N"))
         record["blocked force [N]"] = {"fe": fe_blocked, "analytical": an_blocked, "difference [%]": diff}
-        area0 = (fe_blocked + float(a.stiffness.force(0.0))) / pressure
+        area0 = fe_blocked / pressure  # (F(P) - F(0)) / P at y = 0, where the FE's own F(0) = -F_K(0) = 0
         a0 = float(a.pressure_area(0.0))
         findings.append(f"Pressure area at rest: FE {number(area0)} mm², Eqs 6–8 {number(a0)} mm² "
                         f"({'+' if area0 >= a0 else '−'}{number(abs(area0 - a0) / a0 * 100)} %).")
@@ -446,26 +456,35 @@ def fem_section(ctx: Context) -> Section | None:
     else:
         findings.append(f"The FE blocked force at {kpa} kPa is not quoted: "
                         + (blocked.message if not blocked.complete else "the last point is flagged (see above)") + ".")
-    if ok_stf.any():
-        good = ok_stf & (y > 0) & (np.abs(fk) > 1e-9)  # at rest both are ~0: no ratio
-        ratio = fk_fe[good] / fk[good]
+    # the stiffness case over its own extensions (whether or not the extension case reached them)
+    st = comparison.stiffness
+    y_st, fk_fe_st, fk_st, ok_st = st.extension, -st.force, a.stiffness.force(st.extension), _flags(st)
+    if ok_st.any():
+        good = ok_st & (y_st > 0) & (np.abs(fk_st) > 1e-9)  # at rest both are ~0: no ratio
+        ratio = fk_fe_st[good] / fk_st[good]
         if ratio.size:
             j = int(np.argmax(np.abs(np.log(np.abs(ratio) + 1e-12))))
             findings.append(f"Stiffness force: the FE $F_K$ is {number(ratio.min())}–{number(ratio.max())} × the design's "
-                            f"$F_K$ over {number(y[good].min())}–{number(y[good].max())} mm (worst at {number(y[good][j])} mm: "
-                            f"{number(fk_fe[good][j])} N against {number(fk[good][j])} N).")
+                            f"$F_K$ over {number(y_st[good].min())}–{number(y_st[good].max())} mm (worst at {number(y_st[good][j])} mm: "
+                            f"{number(fk_fe_st[good][j])} N against {number(fk_st[good][j])} N).")
             reasons = []
-            if ratio[0] > 1.5 or ratio[0] < 0.67:
-                reasons.append(f"already at {number(y[good][0])} mm the FE walls are {'stiffer' if ratio[0] > 1 else 'softer'} than the "
+            fitted = "wall_thickness" in dict(a.metadata.get("identified_from", {}) or {})
+            if fitted and ratio.min() < 0.8 and ratio.max() > 1.2:
+                reasons.append(f"the FE $F_K$ has another shape than the design's: {'softer' if ratio[0] < 1 else 'stiffer'} at small "
+                               f"extensions, {'stiffer' if ratio[-1] > 1 else 'softer'} near the stroke, so the wall thickness identified "
+                               f"from it ({number(settings.wall_thickness)} mm) matches it on average and at neither end (no single "
+                               "thickness does: bending walls of true fold length against hinged, inextensible segments)")
+            elif ratio[0] > 1.5 or ratio[0] < 0.67:
+                reasons.append(f"already at {number(y_st[good][0])} mm the FE walls are {'stiffer' if ratio[0] > 1 else 'softer'} than the "
                                f"sleeve the design's $F_K$ describes: the wall thickness ({number(settings.wall_thickness)} mm, "
                                "bending stiffness grows with its cube) or the material do not match that sleeve"
                                + (" — and the FE uses Table 1's material, not one of this design" if a.material is None else ""))
-            if ratio.size > 1 and ratio[-1] > 3 * max(ratio[0], 1e-9):
+            if ratio.size > 1 and ratio[-1] > 2 * max(ratio[0], 1e-9):
                 reasons.append("the ratio rises steeply toward the stroke: there the FE walls straighten and then stretch, which "
                                "inextensible hinged segments cannot (the sooner, the shorter the FE walls' centre line against $n S$)")
             if reasons:
                 findings.append("Likely reason: " + "; ".join(reasons) + ".")
-            record["stiffness force ratio FE/design"] = dict(zip(y[good].tolist(), ratio.tolist()))
+            record["stiffness force ratio FE/design"] = dict(zip(y_st[good].tolist(), ratio.tolist()))
     if ok.any():
         diff = f_fe[ok] - f_an[ok]
         j = int(np.argmax(np.abs(diff)))
@@ -480,33 +499,44 @@ def fem_section(ctx: Context) -> Section | None:
                                 f"{number(rms['fe [N]'])} N RMS, Eq. 14 {number(rms['analytical [N]'])} N RMS, on the "
                                 f"{rms['points']} extensions where the paper quotes a force and the FE point is unflagged.")
                 record["fig5 rmse [N]"] = {"fe": rms["fe [N]"], "analytical": rms["analytical [N]"], "points": rms["points"]}
+    elif y.size:
+        findings.append("No extension point of the FE is unflagged: the FE force curve is shown but not compared.")
     static = _static_load(ctx, blocked)
     if static is not None:
         findings.append(static[0])
         record["static load"] = static[1]
-    elif y.size:
-        findings.append("No extension point of the FE is unflagged: the FE force curve is shown but not compared.")
     section.add(Bullets(findings, "Where the FE agrees with the analytical model, and where not:"))
     checked = "stable" in comparison.extension.to_frame()
     note = "" if checked else ", stability not checked"
-    ctx.results["fem"] = record | {"finding": f"Finite elements{note}: {findings[0]}"} if findings else record
-    ctx.results["fem"]["summary"] = summary
+    if findings:
+        record["finding"] = f"Finite elements{note}: {findings[0]}"
+    record["summary"] = summary
+    ctx.results["fem"] = record  # the same dict: the points and tables below are added to it
 
     # -- tables --------------------------------------------------------------------------------------
-    table = pd.DataFrame({"extension y [mm]": y, "FE F_y [N]": f_fe, "Eq. 14 F_y [N]": f_an})
-    table.columns = ["extension y [mm]", "FE $F_y$ [N]", "Eq. 14 $F_y$ [N]"]
-    if ctx.paper:
-        table["paper $F_y$ [N]"] = frame["paper_force [N]"].to_numpy()
-    table["FE $F_K$ [N]"] = fk_fe
-    table["design $F_K$ [N]"] = fk
-    table["FE area [mm²]"] = area_fe
-    table["$A_1 + A_2 - A_3$ [mm²]"] = area_an
-    for name, values in _flag_columns(comparison.extension).items():
-        if len(values) == len(comparison.extension.extension):
-            table[f"{name}"] = values[np.isin(comparison.extension.extension, y)]
-    table["quoted"] = ok
-    section.add(ReportTable(f"FE and analytical model: net force at {kpa} kPa, stiffness force at 0 kPa, and the pressure areas (FE: (F(P) − F(0))/P).", table,
-                            missing="no value quoted by the paper at this extension"))
+    extended = y.size >= 2  # the extension case has points to draw against extension
+    if not extended:
+        why = comparison.extension.message if not comparison.extension.complete else "no extension given"
+        section.add(Note(f"The FE forces against extension are not drawn: the extension case has no converged point "
+                         f"beyond $y$ = 0 ({why}).", "warning"))
+        if y_st.size > 1:
+            section.add(ReportTable("FE and design stiffness force at 0 kPa over the stiffness case's extensions.", pd.DataFrame(
+                {"extension y [mm]": y_st, "FE $F_K$ [N]": fk_fe_st, "design $F_K$ [N]": fk_st, **_flag_columns(st)})))
+    if extended:
+        table = pd.DataFrame({"extension y [mm]": y, "FE F_y [N]": f_fe, "Eq. 14 F_y [N]": f_an})
+        table.columns = ["extension y [mm]", "FE $F_y$ [N]", "Eq. 14 $F_y$ [N]"]
+        if ctx.paper:
+            table["paper $F_y$ [N]"] = frame["paper_force [N]"].to_numpy()
+        table["FE $F_K$ [N]"] = fk_fe
+        table["design $F_K$ [N]"] = fk
+        table["FE area [mm²]"] = area_fe
+        table["$A_1 + A_2 - A_3$ [mm²]"] = area_an
+        for name, values in _flag_columns(comparison.extension).items():
+            if len(values) == len(comparison.extension.extension):
+                table[f"{name}"] = values[np.isin(comparison.extension.extension, y)]
+        table["quoted"] = ok
+        section.add(ReportTable(f"FE and analytical model: net force at {kpa} kPa, stiffness force at 0 kPa, and the pressure areas (FE: (F(P) − F(0))/P).", table,
+                                missing="no value quoted by the paper at this extension"))
     btable = blocked.to_frame()
     btable = pd.DataFrame({"pressure P [kPa]": convert(blocked.pressure, "pressure", "kPa"), "FE blocked force [N]": blocked.force,
                            "Eq. 14 blocked force [N]": a.blocked_force(blocked.pressure).force,
@@ -515,38 +545,39 @@ def fem_section(ctx: Context) -> Section | None:
     record["points"] = {"extension": frame.assign(quoted=ok).to_dict("list"), "blocked": blocked.to_frame().to_dict("list"),
                         "stiffness": comparison.stiffness.to_frame().to_dict("list")}
 
-    # -- figures -------------------------------------------------------------------------------------
-    fig, (left, right) = new_figure(2, height=3.2)
-    with style():
-        for ax, fe, an, label in ((left, f_fe, f_an, "net force $F_y$ [N]"), (right, fk_fe, fk, "stiffness force $F_K$ [N]")):
-            good = ok if ax is left else ok_stf
-            ax.plot(y, an, "-", color=PALETTE[0])
-            ax.plot(y, fe, "-", color=PALETTE[1], lw=1)
-            ax.plot(y[good], fe[good], "o", color=PALETTE[1], mec="0.2", mew=0.4)
-            ax.plot(y[~good], fe[~good], "o", mfc="none", color=PALETTE[1])
-            lo, hi = robust_limits([an] + ([frame["paper_force [N]"].to_numpy()] if ctx.paper else []), include=[0.0], pad=0.0)
-            span = hi - lo
-            # the analytical curve sets the scale; FE points beyond 1.5 times its span are clipped and marked
-            fe_lo, fe_hi = np.nanmin(fe), np.nanmax(fe)
-            ax.set_ylim(max(lo - 0.75 * span, fe_lo - 0.08 * span), min(hi + 0.75 * span, fe_hi + 0.08 * span))
-            ax.set_ylim(min(ax.get_ylim()[0], lo - 0.08 * span), max(ax.get_ylim()[1], hi + 0.08 * span))
-            mark_off_scale(ax, y, fe, color=PALETTE[1], unit="N")
-            ax.set_xlabel("extension $y$ [mm]")
-            ax.set_ylabel(label)
-        if ctx.paper and frame["paper_force [N]"].notna().any():
-            left.plot(y, frame["paper_force [N]"], "k^", ms=5)
-        left.set_title(f"at {kpa} kPa")
-        right.set_title("at 0 kPa")
-        styles = [("analytical (Eq. 14 / design $F_K$)", {"ls": "-", "color": PALETTE[0]}),
-                  ("FE", {"ls": "-", "marker": "o", "color": PALETTE[1], "mec": "0.2"})]
-        if not (ok.all() and ok_stf.all()):
-            styles.append(("FE, flagged (not a result)", {"ls": "none", "marker": "o", "mfc": "none", "color": PALETTE[1]}))
-        if ctx.paper:
-            styles.append(("paper (§3.1)", {"ls": "none", "marker": "^", "color": "k"}))
-        key_legend(left, [], styles, below=True)
-    section.add(ReportFigure("fem_forces", fig, title="FE and analytical forces against extension", caption=
-                             f"FE against the analytical model: net force at {kpa} kPa (left) and stiffness force at 0 kPa "
-                             "(right) against extension; hollow points are flagged, off-scale points are marked at the edge."))
+    if extended:
+        # -- figures -------------------------------------------------------------------------------------
+        fig, (left, right) = new_figure(2, height=3.2)
+        with style():
+            for ax, fe, an, label in ((left, f_fe, f_an, "net force $F_y$ [N]"), (right, fk_fe, fk, "stiffness force $F_K$ [N]")):
+                good = ok if ax is left else ok_stf
+                ax.plot(y, an, "-", color=PALETTE[0])
+                ax.plot(y, fe, "-", color=PALETTE[1], lw=1)
+                ax.plot(y[good], fe[good], "o", color=PALETTE[1], mec="0.2", mew=0.4)
+                ax.plot(y[~good], fe[~good], "o", mfc="none", color=PALETTE[1])
+                lo, hi = robust_limits([an] + ([frame["paper_force [N]"].to_numpy()] if ctx.paper else []), include=[0.0], pad=0.0)
+                span = hi - lo
+                # the analytical curve sets the scale; FE points beyond 1.5 times its span are clipped and marked
+                fe_lo, fe_hi = np.nanmin(fe), np.nanmax(fe)
+                ax.set_ylim(max(lo - 0.75 * span, fe_lo - 0.08 * span), min(hi + 0.75 * span, fe_hi + 0.08 * span))
+                ax.set_ylim(min(ax.get_ylim()[0], lo - 0.08 * span), max(ax.get_ylim()[1], hi + 0.08 * span))
+                mark_off_scale(ax, y, fe, color=PALETTE[1], unit="N")
+                ax.set_xlabel("extension $y$ [mm]")
+                ax.set_ylabel(label)
+            if ctx.paper and frame["paper_force [N]"].notna().any():
+                left.plot(y, frame["paper_force [N]"], "k^", ms=5)
+            left.set_title(f"at {kpa} kPa")
+            right.set_title("at 0 kPa")
+            styles = [("analytical (Eq. 14 / design $F_K$)", {"ls": "-", "color": PALETTE[0]}),
+                      ("FE", {"ls": "-", "marker": "o", "color": PALETTE[1], "mec": "0.2"})]
+            if not (ok.all() and ok_stf.all()):
+                styles.append(("FE, flagged (not a result)", {"ls": "none", "marker": "o", "mfc": "none", "color": PALETTE[1]}))
+            if ctx.paper:
+                styles.append(("paper (§3.1)", {"ls": "none", "marker": "^", "color": "k"}))
+            key_legend(left, [], styles, below=True)
+        section.add(ReportFigure("fem_forces", fig, title="FE and analytical forces against extension", caption=
+                                 f"FE against the analytical model: net force at {kpa} kPa (left) and stiffness force at 0 kPa "
+                                 "(right) against extension; hollow points are flagged, off-scale points are marked at the edge."))
     fig, (ax,) = new_figure(height=3.0, width=5.0)
     with style():
         ax.plot(convert(blocked.pressure, "pressure", "kPa"), a.blocked_force(blocked.pressure).force, "-", color=PALETTE[0], label="analytical (Eq. 14, $y$ = 0)")
@@ -558,17 +589,21 @@ def fem_section(ctx: Context) -> Section | None:
         ax.set_ylabel("blocked force [N]")
         ax.legend()
     section.add(ReportFigure("fem_blocked", fig, title="FE and analytical blocked force", caption=f"Blocked force against pressure up to {kpa} kPa: FE and analytical model."))
-    fig, axes = new_figure(2, height=3.6)
+    # the deformed section at the end of the blocked ramp and at the last extension (if it got beyond y = 0)
+    shapes = [(blocked, "blocked")] + ([(comparison.extension, "extension")] if (comparison.extension.extension > 0).any() else [])
+    fig, axes = new_figure(len(shapes), height=3.6)
     with style():
-        for ax, curve, title in ((axes[0], blocked, f"blocked, {kpa} kPa"), (axes[1], comparison.extension, None)):
+        for ax, (curve, case) in zip(np.atleast_1d(axes), shapes):
             curve.section.plot(ax, facecolor="none", edgecolor="0.75", linewidth=0.3)
             curve.section.plot(ax, points=curve.deformed, facecolor=PALETTE[5], edgecolor="0.25", linewidth=0.2, alpha=0.8)
             ax.grid(False)
-            if title is None:
-                last = f"$y$ = {number(curve.extension[-1])} mm" if curve.extension.size else "the last converged step"
-                title = f"{last}, {kpa} kPa"
+            at = f"{number(convert(float(curve.pressure[-1]), 'pressure', 'kPa'))} kPa" if curve.force.size else "at rest"
+            title = f"blocked, {at}" if case == "blocked" else f"$y$ = {number(curve.extension[-1])} mm, {at}"
+            if curve.force.size and not _flags(curve)[-1]:
+                title += " (flagged: not a result)"
             ax.set_title(title)
+    where = ("at the last converged point of the blocked case (left) and of the extension case (right)" if len(shapes) == 2
+             else "at the last converged point of the blocked case")
     section.add(ReportFigure("fem_shape", fig, title="the FE section deformed", caption=
-                             "The FE section undeformed (grey outline) and deformed (blue) at the end of the blocked case (left) "
-                             "and at the last converged extension (right)."))
+                             f"The FE section undeformed (grey outline) and deformed (blue) {where}."))
     return section

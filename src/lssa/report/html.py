@@ -203,8 +203,8 @@ def render_html(report: Report, pngs: Mapping[str, bytes] | None = None) -> str:
         parts.extend(_block(b, counters, pngs, anchor) for b in section.blocks)
         parts.append("</section>")
     version = e(str(report.results.get("lssa version", "")))
-    parts.append(f"<footer>Written by lssa {version}. Every number on this page is in results.json at full precision; "
-                 "figures are also in figures/.</footer></body></html>")
+    parts.append(f"<footer>Written by lssa {version}. The summary's and every table's numbers are in results.json at full "
+                 "precision (“summary”, “tables”); figures are also in figures/.</footer></body></html>")
     return "\n".join(parts)
 
 

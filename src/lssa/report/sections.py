@@ -82,24 +82,29 @@ def _g(ctx) -> Any:
 # -- the inputs: every value of the design, with unit and origin ------------------------------------
 
 
-def _identified_from(ident: str, paper: bool) -> str:
+def _identified_from(ident: str, paper: bool, how: str | None = None) -> str:
+    """The origin of an identified value: from which published value (the paper's) and how."""
     if paper:
         from ..io.paper import paper_values
 
         rows = paper_values().set_index("id")
         if ident in rows.index:
             r = rows.loc[ident]
-            return f"identified from the paper's {r['quantity']}, {number(float(r['value']))} {unit(str(r['unit']))} ({ident})"
+            at = [f"{pre}{number(float(r[c]))} {u}" for c, pre, u in (("pressure [kPa]", "", "kPa"), ("extension [mm]", "y = ", "mm"))
+                  if c in r and np.isfinite(r[c])]
+            value = f"the paper's {r['quantity']}{' at ' + ' and '.join(at) if at else ''}, {number(float(r['value']))} {unit(str(r['unit']))}"
+            return f"identified: {how} {value}" if how else f"identified from {value}"
     return f"identified (from {ident})"
 
 
 def _origins(ctx: Context) -> dict[str, str]:
     meta = dict(ctx.actuator.metadata)
     identified = dict(meta.get("identified_from", {}) or {})
+    how = dict(meta.get("identified_how", {}) or {})
     out = {}
     for name in _SYMBOLS:
         if name in identified:
-            out[name] = _identified_from(identified[name], ctx.paper)
+            out[name] = _identified_from(identified[name], ctx.paper, how.get(name))
         elif ctx.paper:
             out[name] = "assumption (not in the paper)"
         else:
@@ -333,8 +338,9 @@ def _material(ctx: Context) -> Section | None:
         for case, ranges in stable.items():
             text = ", ".join(f"{number(lo)} to {number(hi)}" for lo, hi in ranges) or "none"
             items.append(f"{case}: stretch {text}")
-        section.add(Bullets(items, "Drucker-stable stretch ranges within 0.1–10 (outside them the constants must not be trusted; "
-                                   "the FE model flags such points):"))
+        flagged = "; the FE section flags such points" if ctx.fem is not False else ""
+        section.add(Bullets(items, "Drucker-stable stretch ranges within 0.1–10 (outside them the constants must not be "
+                                   f"trusted{flagged}):"))
     if tensile:
         import pandas as pd
 
@@ -492,7 +498,7 @@ def _calibration(ctx: Context) -> Section | None:
         "free": list(fit.names), "values": fit.values, "standard errors": fit.standard_errors,
         "correlation": fit.correlation.tolist(), "rmse [N]": fit.rmse, "warnings": list(fit.warnings), "not identified": shaky,
         "contact extension [mm]": fit.contact_extension,
-        "converged": bool(getattr(fit, "converged", True)), "identifiable": bool(getattr(fit, "identifiable", True)),
+        "converged": bool(getattr(fit, "converged", True)), "identifiable": bool(getattr(fit, "identifiable", True)) and not shaky,
         "message": str(getattr(fit, "message", "")),
     }
     return section
@@ -829,7 +835,7 @@ def _closing(ctx: Context) -> Section:
         if "calibrated" in record:
             text += f"; {cal} RMSE {number(record['calibrated']['rmse'])} N"
         if "best non-increasing area RMS [N]" in record:
-            text += f"; no projected-area model does better than {number(record['best non-increasing area RMS [N]'])} N RMS"
+            text += f"; with $F_K$ as measured no projected-area model does better than {number(record['best non-increasing area RMS [N]'])} N RMS"
         items.append(text + ".")
     for record in ctx.results.get("static_load", {}).get("tests", []):
         m = record["model"]
@@ -898,7 +904,7 @@ def summary_frame(ctx: Context) -> "pd.DataFrame":
         if "calibrated" in record:
             rows.append((f"{record['label']}: {cal} RMSE", record["calibrated"]["rmse"], "N"))
         if "best non-increasing area RMS [N]" in record:
-            rows.append((f"{record['label']}: best non-increasing area RMSE", record["best non-increasing area RMS [N]"], "N"))
+            rows.append((f"{record['label']}: best non-increasing area RMSE (stiffness force as measured)", record["best non-increasing area RMS [N]"], "N"))
     for record in ctx.results.get("static_load", {}).get("tests", []):
         rows.append((f"{record['label']}: model RMSE", record["model"]["rmse"], "N"))
         if "calibrated" in record:
