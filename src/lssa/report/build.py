@@ -184,7 +184,7 @@ class Context:
     def max_pressure(self) -> tuple[float, str]:
         """The top of the pressure ranges drawn, and where it comes from. ([MPa], text)"""
         if self.paper:
-            return 0.2, "the paper's 0–200 kPa (Fig. 6)"
+            return 0.2, "the top of the paper's 0–200 kPa, Fig. 6"
         p = self.test_pressures
         if p.size:
             return float(p.max()), "the highest pressure of the tests"

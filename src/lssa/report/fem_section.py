@@ -299,7 +299,7 @@ def _static_load(ctx: Context, blocked):
     beyond = int((~inside).sum())
     return (f"{name}: FE {number(rms_fe)} N RMS, Eq. 14 "
             f"{number(rms_an)} N RMS, on the {int(inside.sum())} measured point{'s' if inside.sum() != 1 else ''} within the FE's "
-            f"pressure ramp (to {top} kPa)" + (f"; {beyond} at higher pressures are beyond it and not predicted." if beyond else "."),
+            f"pressure ramp (to {top} kPa)" + (f"; {beyond} point{'s' if beyond != 1 else ''} at higher pressures {'are' if beyond != 1 else 'is'} beyond it and not predicted." if beyond else "."),
             rec)
 
 

@@ -37,8 +37,19 @@ _SYMBOLS = {
 from .sections_names import MODEL_NAMES as _MODEL_NAMES
 
 
+#: The page's symbol of each parameter a fit or table names (no snake_case on the page).
+_PARAMETER_SYMBOLS = {name: symbol for name, (symbol, _) in _SYMBOLS.items()} | {"stiffness_scale": "s", "contact_extension": "y_c"}
+
+
+def symbols(text: str) -> str:
+    """`text` with each parameter name written as its symbol (``fold_length`` -> ``$S$``)."""
+    pattern = r"(?<![\w$])(" + "|".join(map(re.escape, _PARAMETER_SYMBOLS)) + r")(?![\w$])"
+    return re.sub(pattern, lambda m: f"${_PARAMETER_SYMBOLS[m.group(1)]}$", str(text))
+
+
 def tidy(text: str) -> str:
-    """A message from a fit or solver as the page shows it: numbers to 4 figures, no 'nan'."""
+    """A message from a fit or solver as the page shows it: numbers to 4 figures, no 'nan', parameters
+    by their symbols."""
     text = re.sub(r"±\s*nan\b\s*(mm|N|rad|-)?", "(no standard error)", str(text))
     text = re.sub(r"\bnan\b", "–", text)
 
@@ -52,7 +63,7 @@ def tidy(text: str) -> str:
 
     text = re.sub(r"(?<![\w.])-?\d+\.\d{4,}(?:e[+-]?\d+)?|(?<![\w.])-?\d+(?:\.\d+)?e[+-]?\d+", repl, text)
     text = re.sub(r"(\d) -(?=;|\)|$|:|,)", r"\1", text)  # a dimensionless value's '-' unit
-    return text.replace("<=", "≤").replace(">=", "≥").replace("N/mm^2", "N/mm²").replace("N/mm^3", "N/mm³")
+    return symbols(text.replace("<=", "≤").replace(">=", "≥").replace("N/mm^2", "N/mm²").replace("N/mm^3", "N/mm³"))
 
 
 _PROBLEMS = (
@@ -71,7 +82,7 @@ def condense(messages, names) -> str:
 
     flagged = [n for n in names if any(_re.search(rf"\b{_re.escape(n)}\b", m) for m in messages)]
     why = [text for key, text in _PROBLEMS if any(key in m for m in messages)]
-    who = ", ".join(flagged) if flagged else "the parameters"
+    who = symbols(", ".join(flagged)) if flagged else "the parameters"
     return f"{who} not identified ({'; '.join(why) or 'see the fit'})"
 
 
@@ -396,16 +407,16 @@ def _stiffness(ctx: Context) -> Section:
     data = ctx.of_kind("stiffness")
     section = Section("Axial stiffness (Fig. 4, Eqs 9–12)" if ctx.paper else "Axial stiffness", anchor="stiffness")
     source = a.stiffness.source or ""
-    source = "the design file's" if not source or source.endswith(".toml") else f"{source}:"
-    section.add(f"The walls resist extension with the stiffness force $F_K(y)$, a polynomial in the extension $y$ ({source} "
-                "coefficients), and the axial stiffness is its derivative:")
+    source = "from the design file" if not source or source.endswith(".toml") else f"from {source}"
+    section.add(f"The walls resist extension with the stiffness force $F_K(y)$, a polynomial in the extension $y$ (its "
+                f"coefficients {source}), and the axial stiffness is its derivative:")
     section.add(Formula(f"F_K(y) = {_poly_tex(a.stiffness.coefficients)} \\quad [\\text{{N}}, y \\text{{ in mm}}]",
                         "Eq. 10" if ctx.paper else ""))
     section.add(Formula("K_{axial}(y) = \\frac{dF_K}{dy}", "Eqs 11–12" if ctx.paper else ""))
     if ctx.paper:
         section.add("Eq. 12 of the paper is the derivative of Eq. 10 (1.24443 × 10⁻³ = 3 × 4.1481 × 10⁻⁴).")
     y = ctx.extensions
-    frame = pd.DataFrame({"extension y [mm]": y, "F_K [N]": a.stiffness.force(y), "K_axial [N/mm]": a.stiffness.stiffness(y)})
+    frame = pd.DataFrame({"extension y [mm]": y, "$F_K$ [N]": a.stiffness.force(y), "$K_{axial}$ [N/mm]": a.stiffness.stiffness(y)})
     frame.columns = ["extension y [mm]", "$F_K$ [N]", "$K_{axial}$ [N/mm]"]
     section.add(ReportTable(f"Stiffness force and axial stiffness from rest to the stroke ({number(a.geometry.stroke)} mm).", frame))
     record: dict[str, Any] = {"coefficients (highest power first)": list(a.stiffness.coefficients),
@@ -461,7 +472,7 @@ def _calibration(ctx: Context) -> Section | None:
         f"meets all {fit.dof + len(fit.names)} points of the actuator tests together "
         f"({', '.join(t.label for t in tests)}). The free parameters:"
     )
-    section.add(Bullets([f"{name}: {_MEANING.get(name, name)}" for name in fit.names]))
+    section.add(Bullets([_MEANING.get(name, name) for name in fit.names]))
     section.add(f"The calibrated model misses the points by {number(fit.rmse)} N RMS. Standard errors come from the Jacobian at the "
                 "optimum. A calibration fits; it does not confirm the model: a parameter the data do not identify can take any "
                 "value along a valley of equal error.")
@@ -472,7 +483,7 @@ def _calibration(ctx: Context) -> Section | None:
         section.add(Note("The data do not identify these parameters together; every value of this calibrated model is "
                          "marked † wherever it appears.", "warning"))
     if shaky:
-        section.add(Note(f"Not identified by these data: {', '.join(shaky)} (see the warnings). Every value of this calibrated "
+        section.add(Note(f"Not identified by these data: {symbols(', '.join(shaky))} (see the warnings). Every value of this calibrated "
                          "model is marked † wherever it appears: it is a fit, not a measurement of the design.", "warning"))
     if fit.warnings:
         section.add(Bullets([tidy(w) for w in fit.warnings], "What the fit's own checks found:", "warning"))
@@ -481,7 +492,7 @@ def _calibration(ctx: Context) -> Section | None:
         u = _unit(name)
         k = 180.0 / math.pi if u == "rad" else 1.0
         se = fit.standard_errors[name]
-        rows.append({"parameter": name, "unit": "deg" if u == "rad" else unit(u), "initial": fit.initial_values[name] * k,
+        rows.append({"parameter": symbols(name), "unit": "deg" if u == "rad" else unit(u), "initial": fit.initial_values[name] * k,
                      "calibrated": fit.values[name] * k, "standard error": se * k, "lower bound": fit.lower[name] * k,
                      "upper bound": fit.upper[name] * k, "identified": "no" if name in shaky else "yes"})
     for row in rows:
@@ -601,14 +612,19 @@ def _prescribed(ctx: Context) -> Section | None:
                 if tail:
                     names = [n.strip() for n in str(table["free parameters"].iloc[k]).split(",")]
                     notes.append(f"hypothesis {k + 1}: {condense(tail.rstrip(')').split(' | '), names)}")
-            table = table.assign(values=values, hypothesis=[tidy(h) for h in table["hypothesis"]])
+            flagged = [bool(str(v or "").partition(" (warnings: ")[2]) for v in table["values"]]
+            # a fit that flags a parameter as not identified: its values are marked (†), never a design
+            values = [f"† {v}" if bad else v for v, bad in zip(values, flagged)]
+            table = table.assign(values=values, hypothesis=[tidy(h) for h in table["hypothesis"]],
+                                 **{"free parameters": [symbols(f) for f in table["free parameters"]]})
             table = table.rename(columns={"values": "fitted values"})
             table.insert(0, "", [str(k + 1) for k in range(len(table))])
             section.add(ReportTable(f"{test.label}: which explanation of these points holds, and how well (least squares; $F_K$ "
                                     "as measured unless a factor s is free).", table,
                                     missing="a bound, not one fitted curve: no single worst point"))
             if notes:
-                section.add(Bullets(list(dict.fromkeys(notes)), "The fits' own checks (a parameter they flag is not identified):", "warning"))
+                section.add(Bullets(list(dict.fromkeys(notes)), "The fits' own checks (a parameter they flag is not identified; "
+                                    "† marks such a fit's values, which are not a design):", "warning"))
             record["hypotheses"] = table.to_dict("list")
             section.add(ReportFigure(f"{name}_hypothesis", hypothesis_figure(diag), title=f"{test.label}: error against a factor on $F_K$",
                                      caption=
@@ -649,7 +665,7 @@ def _static(ctx: Context) -> Section | None:
     onset = convert(onset_pressure(masses * STANDARD_GRAVITY, a), "pressure", "kPa")
     record: dict[str, Any] = {"masses [kg]": masses.tolist(), "onset pressure [kPa] (y_c = 0)": dict(zip([f"{m:g} kg" for m in masses], onset.tolist())),
                               "tests": []}
-    frame = pd.DataFrame({"mass m [kg]": masses, "load W [N]": masses * STANDARD_GRAVITY, "onset pressure (y_c = 0) [kPa]": onset,
+    frame = pd.DataFrame({"mass m [kg]": masses, "load W [N]": masses * STANDARD_GRAVITY, "onset pressure ($y_c$ = 0) [kPa]": onset,
                           "cell force at top pressure [N]": [float(a.force(p_max, 0.0).force) - m * STANDARD_GRAVITY
                                                              if convert(p_max, "pressure", "kPa") >= o else 0.0 for m, o in zip(masses, onset)]})
     frame = frame.rename(columns={"cell force at top pressure [N]": f"cell force at {number(convert(p_max, 'pressure', 'kPa'))} kPa [N]"})
@@ -848,7 +864,7 @@ def _closing(ctx: Context) -> Section:
         items.append(fem["finding"])
     if ctx.unidentified():
         shaky = ctx.unidentified()
-        items.append(f"† marks values of a calibration whose parameter{'s' if len(shaky) > 1 else ''} {', '.join(shaky)} "
+        items.append(f"† marks values of a calibration whose parameter{'s' if len(shaky) > 1 else ''} {symbols(', '.join(shaky))} "
                      f"the data do not identify.")
     section.add(Bullets(items))
     return section
