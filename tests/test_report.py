@@ -251,3 +251,27 @@ def test_the_identified_wall_thickness_is_not_called_an_assumption():
     rows = {r["name"]: r["origin"] for r in _fem_inputs(Context(load_actuator("paper"), [], paper=True, fem=None))}
     assert rows["wall_thickness"] == "identified (from Eq. 10 by the FE stiffness case, lssa fem-calibrate)"
     assert rows["cap_thickness"] == "assumption (not in the paper)"
+
+
+def test_stiffness_figure_shades_where_f_k_is_extrapolated_beyond_the_tests():
+    # the paper's sleeve (stroke 40.001 mm) with a stiffness test to 20 mm: F_K beyond 20 mm is the
+    # polynomial's, not the data's, and both panels shade 20 mm to the stroke; a test to the stroke
+    # leaves nothing to shade
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from lssa.io.experiments import Experiment
+    from lssa.report.figures import stiffness_figure
+
+    paper = load_actuator("paper")
+
+    def test_to(top):
+        y = np.linspace(0.0, top, 5)
+        return Experiment("stiffness", pd.DataFrame({"extension": y, "force": paper.stiffness.force(y)}), {}, "t.csv", "test")
+
+    fig = stiffness_figure(paper, [test_to(20.0)])
+    for ax in fig.axes[:2]:
+        (span,) = ax.patches
+        assert span.get_x() == pytest.approx(20.0) and span.get_x() + span.get_width() == pytest.approx(paper.geometry.stroke)
+    assert "beyond the tests ($F_K$ extrapolated)" in [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
+    assert not stiffness_figure(paper, [test_to(paper.geometry.stroke)]).axes[0].patches

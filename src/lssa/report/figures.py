@@ -84,6 +84,12 @@ def stiffness_figure(actuator: "Actuator", data: Sequence["Experiment"] = (), *,
         for j, test in enumerate(data or ()):
             left.plot(test.data["extension"], test.data["force"], _DATA_MARKERS[j % 8], color=PALETTE[(j + 1) % 8], ms=4, mec="0.2",
                       mew=0.4, label=plain(test.label))
+        if data:  # where F_K is extrapolated beyond every test: shaded, on both panels
+            top = max(float(np.max(test.data["extension"])) for test in data)
+            if top < y[-1] * (1 - 1e-9):
+                for ax in (left, right):
+                    ax.axvspan(top, y[-1], color="0.9", zorder=0, lw=0)
+                left.plot([], [], "s", color="0.9", ms=8, label="beyond the tests ($F_K$ extrapolated)")
         left.set_xlabel("extension $y$ [mm]")
         left.set_ylabel("stiffness force $F_K$ [N]")
         left.legend()

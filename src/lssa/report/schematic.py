@@ -66,7 +66,7 @@ def _draw(ax, g, angle: float, ties: bool, labels: bool) -> None:
         names = groups[r]
         ax.axvline(r, color="0.45", lw=0.6, ls=":", zorder=0)
         above = i % 2 == 1
-        y = top + cap * (1.6 + 2.6 * (i // 2)) if above else -cap * (1.8 + 2.6 * (i // 2))
+        y = top + cap * (2.6 + 2.6 * (i // 2)) if above else -cap * (1.8 + 2.6 * (i // 2))
         ax.text(r, y, f"{' = '.join(names)} = {number(r)} mm", ha="center", va="bottom" if above else "top", fontsize=7,
                 bbox=dict(boxstyle="round,pad=0.15", fc="white", ec="none", alpha=0.9))
     (r0, z0), (r1, z1) = outer[0], outer[1]
@@ -79,7 +79,7 @@ def _draw(ax, g, angle: float, ties: bool, labels: bool) -> None:
         ax.plot(q0 + radius * np.cos(arc), p0 + radius * np.sin(arc), color="0.2", lw=0.8)
         ax.plot([q0, q0 + 1.15 * radius], [p0, p0], color="0.2", lw=0.6)
         ax.annotate(f"θ₀ = {number(math.degrees(angle))}°", (q0 + radius * math.cos(angle / 2), p0 + radius * math.sin(angle / 2)),
-                    xytext=(10, 7), textcoords="offset points", fontsize=7, ha="left", va="bottom",
+                    xytext=(-14, 12), textcoords="offset points", fontsize=7, ha="right", va="bottom",
                     arrowprops=dict(arrowstyle="-", lw=0.5, color="0.3"))
 
 
@@ -103,7 +103,7 @@ def schematic_figure(actuator) -> "Figure":
         _draw(rest, g, g.fold_angle, ties, True)
         _draw(full, g, math.pi / 2, ties, False)
         margin = 0.12 * span
-        rest.set_xlim(low - margin, high + margin)
+        rest.set_xlim(low - 4 * margin, high + margin)  # room on the left for the angle's label
         cap = 0.05 * max(g.outer_wall_radius + g.fold_length - low, 5.0)
         rest.set_ylim(-cap * 8.5, rest_height + cap * 8.5)
         full.set_xlim(low - margin, high + margin)

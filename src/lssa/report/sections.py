@@ -12,6 +12,7 @@ from __future__ import annotations
 import math
 import re
 from collections.abc import Callable
+from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -149,8 +150,12 @@ def design_inputs(ctx: Context) -> list[dict[str, Any]]:
     coefficients = list(a.stiffness.coefficients)
     degree = len(coefficients) - 1
     source = a.stiffness.source or ("design file" if not ctx.paper else "Eq. 10")
+    if source.endswith(".toml"):  # the file's name, not where it lies on this machine
+        source = Path(source).name
+    letters = ctx.paper and degree == 3  # Eq. 10 names them a, b, c, d
     for power, c in zip(range(degree, -1, -1), coefficients):
-        rows.append(dict(group="stiffness", name=f"k{power}", symbol=f"k_{power}", quantity=f"coefficient of $y^{power}$ in $F_K$",
+        rows.append(dict(group="stiffness", name=f"k{power}", symbol="dcba"[power] if letters else f"k_{power}",
+                         quantity=f"coefficient of $y^{power}$ in $F_K$" + (f" (Eq. 10's {'dcba'[power]})" if letters else ""),
                          value=c, unit="N" if power == 0 else "N/mm" if power == 1 else f"N/mm{power}",
                          origin="paper value (Eq. 10)" if ctx.paper else f"design file: {source}"))
     if a.material is not None:
@@ -178,22 +183,41 @@ def design_inputs(ctx: Context) -> list[dict[str, Any]]:
     return rows
 
 
+_TIE_QUANTITIES = {
+    "levels": ("fold levels tied", "", "which pairs of fold tips a tie joins: all, the outer or the inner ones, or none"),
+    "thickness": ("strip thickness", "mm", ""),
+    "width": ("strip width", "mm", ""),
+    "count": ("strips around the circumference at a level", "", ""),
+    "stiffness": ("a level's axial stiffness", "N/mm", ""),
+    "representation": ("FE representation", "", "axial springs between the paired fold tips, lssa.fem.ties"),
+}
+
+
 def _tie_inputs(ctx: Context) -> list[dict[str, Any]]:
-    """The tie-restraining layers, as the design gives them (a mapping or a dataclass), one row per entry."""
+    """The tie-restraining layers of the design, one row per setting, with unit and meaning."""
     import dataclasses
 
     from .schematic import ties_of
 
-    ties = ties_of(ctx.actuator)
-    if ties is None:
+    given = ties_of(ctx.actuator)
+    if given is None:
         return []
-    items = dataclasses.asdict(ties).items() if dataclasses.is_dataclass(ties) else dict(ties).items() if hasattr(ties, "items") else []
+    try:
+        from ..fem.ties import tie_settings
+
+        ties = tie_settings(given, where="[ties]")
+    except Exception:  # noqa: BLE001 - an invalid [ties] table is the FE section's to report; shown as given
+        ties = None
+    items = dataclasses.asdict(ties).items() if ties is not None else dict(given).items() if hasattr(given, "items") else []
+    keys = set(dict(given)) if hasattr(given, "items") else set()
     rows = []
     for key, value in items:
-        text = value if isinstance(value, (int, float, str, bool)) else str(value)
-        length = isinstance(value, (int, float)) and key.endswith(("thickness", "width", "length", "height"))
-        rows.append(dict(group="ties", name=f"ties.{key}", symbol="", quantity=key.replace("_", " "), value=text,
-                         unit="mm" if length else "", origin="assumption (not in the paper)" if ctx.paper else "design file [ties]"))
+        quantity, u, meaning = _TIE_QUANTITIES.get(key, (key.replace("_", " "), "", ""))
+        if value is None:
+            value = "from the strips: E × thickness × width × count / length"
+        origin = ("assumption (not in the paper)" if ctx.paper else "design file [ties]") if key in keys else "lssa default (assumption)"
+        rows.append(dict(group="ties", name=f"ties.{key}", symbol="", quantity=quantity + (f" — {meaning}" if meaning else ""),
+                         value=value, unit=u, origin=origin))
     return rows
 
 
@@ -426,8 +450,11 @@ def _stiffness(ctx: Context) -> Section:
         for test in data:
             c = compare(test, a)
             rows.append({"stiffness test": test.label, "file": test.source, "points": len(test),
-                         "RMSE [N]": c.rmse, "max error [N]": c.max_error, "R²": c.r2})
+                         "RMSE [N]": c.rmse, "max error [N]": c.max_error, "R²": c.r2,
+                         "source (the file's own line)": str(test.metadata.get("source", "")).strip() or "not given"})
         comparisons = pd.DataFrame(rows)
+        if (comparisons["source (the file's own line)"] == "not given").all():
+            comparisons = comparisons.drop(columns=["source (the file's own line)"])
         section.add(f"{len(data)} stiffness test{'s' if len(data) > 1 else ''} given, each set against $F_K$:")
         section.add(ReportTable("The design's $F_K$ against each stiffness test.", comparisons))
         record["comparisons"] = comparisons.to_dict("records")
