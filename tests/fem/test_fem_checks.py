@@ -428,3 +428,12 @@ def test_penetration_of_nodes_on_interior_edges():
     depth, count = penetration(np.vstack([grid, quad]), cells, loops)
     assert depth == pytest.approx(1.0, abs=1e-12) and count == 4
 
+
+
+def test_the_lanczos_vectors_of_the_stability_check():
+    # 2k + 1 vectors for the k eigenvalues nearest the shift, at least 8 (ARPACK's default is 20:
+    # 21 solves where 9 give the sleeve's lowest eigenvalue to 10 digits), at most the dimension
+    from lssa.fem.checks import _lanczos_vectors
+
+    assert [_lanczos_vectors(k, 1000) for k in (1, 3, 4, 5, 10)] == [8, 8, 9, 11, 21]
+    assert _lanczos_vectors(3, 5) == 5 and _lanczos_vectors(1, 4) == 4
