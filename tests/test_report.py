@@ -63,7 +63,8 @@ def test_unidentified_calibration_is_marked(paper):
     assert "contact_extension" in paper.results["calibration"]["not identified"]
     assert any("calibrated†" in q for q in paper.summary["quantity"])
     html = paper.to_html()
-    assert "†: from a calibration whose parameter contact_extension the data do not identify" in html
+    # the parameter by its symbol, y_c, typeset (no snake_case on the page)
+    assert "†: from a calibration whose parameter <math><msub><mi>y</mi><mi>c</mi></msub></math> the data do not identify" in html
 
 
 def test_material_figure_is_labelled_regenerated(paper):
@@ -167,8 +168,8 @@ def test_identified_values_are_not_shown_as_agreement():
     from lssa.report import paper_comparison_table
 
     table = paper_comparison_table(load_actuator("paper")).set_index("id")
-    assert "identify the design's cap_outer_radius" in table.loc["fig5.y0", "note"]
-    assert "identify the design's fold_length" in table.loc["fig5.limit", "note"]
+    assert "identify the design's $R_{1o}$" in table.loc["fig5.y0", "note"]
+    assert "identify the design's $S$" in table.loc["fig5.limit", "note"]
     assert table.loc["fig5.limit", "paper"] == 40.0 and table.loc["fig5.limit", "unit"] == "mm"
     # the model's own limit, by bisection of Eq. 14 typed by hand (Fy(0.125, y) = 0 with paper.toml:
     # R1o = R2i = 25.35, R1i = R3i = 20, S = 4.33 mm, θ0 = 25°, n = 16; sin θ = sin 25° + y / 69.28):

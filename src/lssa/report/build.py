@@ -178,7 +178,7 @@ class Context:
         static = [float(p) for t in self.of_kind("static_load") for p in t.data["pressure"] if p > 0]
         if static:
             return max(static), "the highest pressure of the static-load tests"
-        return DEFAULT_MAX_PRESSURE, f"no test pressure given: the default range's top, {convert(DEFAULT_MAX_PRESSURE, 'pressure', 'kPa'):g} kPa"
+        return DEFAULT_MAX_PRESSURE, "the top of the default range (no test pressure was given)"
 
     @property
     def max_pressure(self) -> tuple[float, str]:

@@ -201,11 +201,13 @@ def solve_cases(actuator, jobs: dict[str, tuple[str, float, Any]], *, cache: str
 def _jobs(ctx: Context):
     g = ctx.actuator.geometry
     pressure, _ = ctx.reference_pressure
-    # the stroke in four steps, within it whatever the rounding; a value within 2 µm of the 0.01 mm grid
-    # is put on it (the paper's identified stroke, 40.001 mm, gives 10, 20, 30, 40 mm: its Fig. 5 points)
+    # the stroke in four steps, within it whatever the rounding; where all four lie within 2 µm of the
+    # 0.01 mm grid they are put on it (the paper's identified stroke, 40.001 mm, gives 10, 20, 30, 40 mm:
+    # its Fig. 5 points)
     exact = np.linspace(0.0, g.stroke, 5)[1:]
     grid = np.round(exact, 2)
-    extension = np.where((grid <= g.stroke) & (np.abs(grid - exact) <= 2e-3), grid, np.floor(exact * 1e6) / 1e6)
+    on_grid = bool(np.all(grid <= g.stroke) and np.all(np.abs(grid - exact) <= 2e-3))  # all of them or none
+    extension = grid if on_grid else np.floor(exact * 1e6) / 1e6
     # the blocked and the extension case share their pressure ramp: one job, two curves
     return extension, {"stiffness": ("stiffness", 0.0, extension), "pressure": ("pressure", pressure, extension)}
 
@@ -365,7 +367,8 @@ def fem_section(ctx: Context) -> Section | None:
         f"(bulk modulus {number(settings.bulk_ratio)} × the initial shear modulus).",
         f"Section: walls {number(settings.wall_thickness)} mm thick, cap {number(settings.cap_thickness)} mm, base "
         f"{number(settings.base_thickness)} mm, fold fillets {number(settings.fold_fillet)} mm "
-        f"({'from the design file' if a.fem else 'lssa defaults'}; the Design section lists each value and its origin).",
+        f"({'from the design file where it gives them, else lssa defaults' if a.fem else 'lssa defaults'}; the Design section lists each "
+        "value and its origin).",
         f"Mesh: {settings.elements_through_wall} elements through the wall, {number(settings.element_size)} mm along it, "
         f"{comparison.extension.dofs} degrees of freedom.",
         "Loads: the base's outer face clamped; the cap's outer face held radially and moved axially; the pressure acts on "
@@ -485,7 +488,10 @@ def fem_section(ctx: Context) -> Section | None:
             if reasons:
                 findings.append("Likely reason: " + "; ".join(reasons) + ".")
             record["stiffness force ratio FE/design"] = dict(zip(y_st[good].tolist(), ratio.tolist()))
-    if ok.any():
+    if ok.any() and y.size < 2:  # the extension case ends at y = 0: one point, no RMS
+        findings.append(f"Force at {kpa} kPa, at $y$ = 0 only (the extension case got no further): FE {number(f_fe[0])} N, "
+                        f"Eq. 14 {number(f_an[0])} N.")
+    elif ok.any():
         diff = f_fe[ok] - f_an[ok]
         j = int(np.argmax(np.abs(diff)))
         findings.append(f"Force at {kpa} kPa: FE and Eq. 14 differ by {number(float(np.sqrt(np.mean(diff**2))))} N RMS over "
@@ -517,6 +523,7 @@ def fem_section(ctx: Context) -> Section | None:
     extended = y.size >= 2  # the extension case has points to draw against extension
     if not extended:
         why = comparison.extension.message if not comparison.extension.complete else "no extension given"
+        why = why.replace("; the curve ends at the last converged point", "")
         section.add(Note(f"The FE forces against extension are not drawn: the extension case has no converged point "
                          f"beyond $y$ = 0 ({why}).", "warning"))
         if y_st.size > 1:

@@ -195,8 +195,10 @@ def render_html(report: Report, pngs: Mapping[str, bytes] | None = None) -> str:
                                     missing="not computed (see its section)"), "summary-table"))
     dagger = report.results.get("calibration", {}).get("not identified")
     if dagger:
+        from .sections import symbols
+
         parts.append(f'<p class="missing">†: from a calibration whose parameter{"s" if len(dagger) > 1 else ""} '
-                     f'{e(", ".join(dagger))} the data do not identify (see Calibration).</p>')
+                     f'{inline(symbols(", ".join(dagger)))} the data do not identify (see Calibration).</p>')
     parts.append("</section>")
     for section, anchor in zip(report.sections, anchors):
         parts.append(f'<section id="{anchor}"><h2>{inline(section.title)}</h2>')

@@ -51,7 +51,9 @@ def symbols(text: str) -> str:
 def tidy(text: str) -> str:
     """A message from a fit or solver as the page shows it: numbers to 4 figures, no 'nan', parameters
     by their symbols."""
-    text = re.sub(r"±\s*nan\b\s*(mm|N|rad|-)?", "(no standard error)", str(text))
+    # "25.89 ± nan mm": the value keeps its unit, the missing standard error is said
+    text = re.sub(r"±\s*nan\b\s*(mm|N|rad|-)?", lambda m: (f"{m.group(1)} " if m.group(1) not in (None, "-") else "") + "(no standard error)",
+                  str(text))
     text = re.sub(r"\bnan\b", "–", text)
 
     def repl(m):
@@ -177,7 +179,7 @@ def design_inputs(ctx: Context) -> list[dict[str, Any]]:
             if u == "rad":
                 value, se, u = math.degrees(value), math.degrees(se), "deg"
             symbol = _SYMBOLS.get(name, ({"stiffness_scale": "s", "contact_extension": "y_c"}.get(name, ""),))[0]
-            rows.append(dict(group="calibrated", name=name, symbol=symbol, quantity=f"{name.replace('_', ' ')}, calibrated",
+            rows.append(dict(group="calibrated", name=name, symbol=symbol, quantity=f"{name.replace('_', ' ')}, {ctx.calibrated_label()}",
                              value=value, unit=u, standard_error=se,
                              origin="calibrated, not identified by the data" if name in shaky else "calibrated (identified)"))
     return rows
@@ -189,7 +191,7 @@ _TIE_QUANTITIES = {
     "width": ("strip width", "mm", ""),
     "count": ("strips around the circumference at a level", "", ""),
     "stiffness": ("a level's axial stiffness", "N/mm", ""),
-    "representation": ("FE representation", "", "axial springs between the paired fold tips, lssa.fem.ties"),
+    "representation": ("FE representation", "", "axial springs between the paired fold tips"),
 }
 
 
@@ -214,7 +216,7 @@ def _tie_inputs(ctx: Context) -> list[dict[str, Any]]:
     for key, value in items:
         quantity, u, meaning = _TIE_QUANTITIES.get(key, (key.replace("_", " "), "", ""))
         if value is None:
-            value = "from the strips: E × thickness × width × count / length"
+            value = "from the strips: 3 μ0 × thickness × width × count / ℓ0 (μ0 the wall's initial shear modulus, ℓ0 a tie's rest length)"
         origin = ("assumption (not in the paper)" if ctx.paper else "design file [ties]") if key in keys else "lssa default (assumption)"
         rows.append(dict(group="ties", name=f"ties.{key}", symbol="", quantity=quantity + (f" — {meaning}" if meaning else ""),
                          value=value, unit=u, origin=origin))
@@ -279,7 +281,7 @@ def _design(ctx: Context) -> Section:
     )
     section.add(ReportFigure(
         "design", schematic_figure(a), title="the half-section at rest and at full stroke", caption=
-        f"Half-section of {a.name or 'the design'} drawn from its numbers, to scale: at rest (left) and at full stroke "
+        f"Half-section of {'the paper’s sleeve' if ctx.paper else a.name or 'the design'} drawn from its numbers, to scale: at rest (left) and at full stroke "
         f"$y$ = {number(g.stroke)} mm (right), where the walls stand vertical; radii are measured from the axis (r = 0)."
         + ("" if ties_of(a) else " The design file gives no tie-restraining layers; none are drawn."),
     ))
@@ -296,19 +298,20 @@ def _design(ctx: Context) -> Section:
     })
     section.add(ReportTable("Inputs: every value with its unit and origin (full precision in results.json, “inputs”).",
                             frame, name="inputs"))
-    notes = [f"{k.replace('_', ' ')}: {v}" for k, v in meta.items() if k in {"geometry_status", "source", "print_settings"} and v]
+    notes = [f"{k.replace('_', ' ')}: {symbols(v)}" for k, v in meta.items() if k in {"geometry_status", "source", "print_settings"} and v]
     if ctx.paper:
         notes.insert(0, "The radii, fold length, fold angle and number of walls are not published (they are only in the "
                         "paper's Fig. 3); lssa assumes round values and identifies two of them from published forces "
-                        "(src/lssa/data/paper.toml says how).")
+                        "(the shipped design file, paper.toml, says how).")
     reach = g.inner_wall_radius + g.fold_length * math.cos(g.fold_angle)
     if reach > g.outer_wall_radius:
         notes.append(f"The internal wall's folds reach $R_{{3i}} + S \\cos θ_0$ = {number(reach)} mm, past the external wall at "
                      f"$R_{{2i}}$ = {number(g.outer_wall_radius)} mm: as drawn, the two walls pass through each other at rest. "
                      "The analytical model does not see this (it uses only the projected areas); a printed sleeve cannot be so.")
     if a.material is None:
-        notes.append("The design has no [material]: the material section shows only the tensile tests given, and the FE "
-                     "model (if run) says which material it used.")
+        notes.append("The design has no [material]: the analytical model needs none (its stiffness is the measured $F_K$)"
+                     + (", the material section shows only the tensile tests given" if ctx.of_kind("tensile") else "")
+                     + ", and the FE model (if run) says which material it used.")
     if notes:
         section.add(Bullets(notes, "Where the values come from:", "assumption"))
     return section
@@ -500,7 +503,7 @@ def _calibration(ctx: Context) -> Section | None:
         f"({', '.join(t.label for t in tests)}). The free parameters:"
     )
     section.add(Bullets([_MEANING.get(name, name) for name in fit.names]))
-    section.add(f"The calibrated model misses the points by {number(fit.rmse)} N RMS. Standard errors come from the Jacobian at the "
+    section.add(f"The {ctx.calibrated_label()} model misses the points by {number(fit.rmse)} N RMS. Standard errors come from the Jacobian at the "
                 "optimum. A calibration fits; it does not confirm the model: a parameter the data do not identify can take any "
                 "value along a valley of equal error.")
     if not getattr(fit, "converged", True):
@@ -526,10 +529,12 @@ def _calibration(ctx: Context) -> Section | None:
         for bound in ("lower bound", "upper bound"):
             if not math.isfinite(row[bound]):
                 row[bound] = "none"
-    section.add(ReportTable("Calibrated parameters.", pd.DataFrame(rows),
+    section.add(ReportTable("Calibrated parameters.", pd.DataFrame(rows).rename(columns={"calibrated": ctx.calibrated_label()}),
                             missing="no standard error: the data do not determine the parameter (or no bound)"))
     if len(fit.names) > 1:
         corr = fit.correlation_frame().reset_index(names="parameter")
+        corr = corr.rename(columns={c: symbols(c) for c in corr.columns if c != "parameter"})
+        corr["parameter"] = [symbols(v) for v in corr["parameter"]]
         section.add(ReportTable("Correlation of the calibrated parameters (±1: only a combination is identified).", corr,
                                 missing="not computed (no standard errors)"))
     ctx.results["calibration"] = {
@@ -769,7 +774,8 @@ def _maps(ctx: Context) -> Section:
     reasons = sorted(set(limit.limited_by.tolist()))
     frame = pd.DataFrame({"pressure $P$ [kPa]": convert(p, "pressure", "kPa"), "blocked force $F_y(P, 0)$ [N]": a.blocked_force(p).force,
                           "extension limit $y^*$ [mm]": limit.extension, "limited by": limit.limited_by})
-    section.add(ReportTable("Blocked force and extension limit at the tests' pressures and across the range.", frame))
+    section.add(ReportTable("Blocked force and extension limit " + ("at the tests' pressures and " if ctx.test_pressures.size else "")
+                            + "across the range.", frame))
     section.add(Bullets([f"“{r}”: {_LIMITED.get(r, r)}" for r in reasons], "What limits the extension:"))
     ctx.results["maps"] = {"pressure range [kPa]": [0.0, convert(p_max, "pressure", "kPa")], "extension range [mm]": [0.0, stroke],
                            "pressure [kPa]": convert(p, "pressure", "kPa"), "blocked force [N]": a.blocked_force(p).force, "extension limit [mm]": limit.extension,
@@ -828,7 +834,7 @@ def paper_comparison_table(actuator, calibration=None) -> "pd.DataFrame":
         row = {"id": ident, "quantity": r["quantity"], "paper": r["value"] if r["kind"] != "qualitative" else math.nan,
                "unit": r["unit"], "model": model, "difference": model - r["value"] if math.isfinite(r["value"]) else math.nan}
         if ident in identified:
-            row["note"] = f"used to identify the design's {identified[ident]}: not an independent check"
+            row["note"] = f"used to identify the design's {symbols(identified[ident])}: not an independent check"
         elif ident == "fig6.2kg":
             row["note"] = "qualitative; model: parallel to the 0 kg curve, 19.6 N (W) lower above the onset"
         elif ident == "fig6.3.5kg.onset":
@@ -854,6 +860,8 @@ def _paper_values(ctx: Context) -> Section | None:
                 "“model” is the shipped design (src/lssa/data/paper.toml: geometry assumed or identified, Eq. 10); "
                 f"“{cal}” the model calibrated above. Differences are model − paper.")
     shown = table.drop(columns=["id"]).rename(columns={"calibrated": cal})  # ids are in results.json
+    if "quantity" in shown:  # the data file's plain names, typeset
+        shown["quantity"] = [re.sub(r"\bFK\b", "$F_K$", str(q)).replace("K_axial", "$K_{axial}$") for q in shown["quantity"]]
     shown["unit"] = [unit(u) for u in shown["unit"]]
     section.add(ReportTable("Paper values, model values and differences.", shown,
                             missing="no number: a qualitative statement, or a constant the calibration does not change"))
