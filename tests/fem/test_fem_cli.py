@@ -99,3 +99,20 @@ def test_real_subprocess(tmp_path, coarse_design):
     frame = pd.read_csv(out, comment="#")
     assert frame["pressure [kPa]"].iloc[-1] == pytest.approx(50.0)
     assert frame["force [N]"].iloc[-1] > 0
+
+
+def test_nested_walls_are_noted_and_the_csv_says_which_points_are_results(tmp_path, coarse_design):
+    # R3i 22 + S cos θ0 = 22 + 4.33 cos 25° = 25.92 mm reaches past R2i = 25.35 mm: the walls nest (allowed
+    # where the gap exceeds a wall, docs/fem.md), which the terminal says; the CSV carries `trusted`
+    nested = tmp_path / "nested.toml"
+    text = coarse_design.read_text()
+    for key in ("inner_wall_radius", "cap_inner_radius"):
+        old = next(line for line in text.splitlines() if line.startswith(f"{key} ="))
+        text = text.replace(old, f'{key} = "22 mm"')
+    nested.write_text(text)
+    out = tmp_path / "fk.csv"
+    result = CliRunner().invoke(cli, ["fem", str(nested), "--case", "stiffness", "-y", "5 mm", "-o", str(out)])
+    assert result.exit_code == 0, result.output
+    assert "the walls nest" in result.output and "25.92 mm" in result.output
+    frame = pd.read_csv(out, comment="#")
+    assert frame["trusted"].tolist() == (frame["stable"] & (frame["penetration [mm]"] <= 0.02 * 0.4834)).tolist()

@@ -110,6 +110,11 @@ def fem(design, case, pressure, extension, follow, fmt, output, plot, overwrite)
         build_section(actuator.geometry, settings)
     except InputError as exc:
         raise InputError(str(exc), where=f"{design}: [fem]") from None
+    g = actuator.geometry
+    reach = g.inner_wall_radius + g.fold_length * np.cos(g.fold_angle)
+    if reach > g.outer_wall_radius:  # allowed where the gap between them is more than a wall (docs/fem.md), but say so
+        click.echo(f"lssa: note: the walls nest: the internal wall's folds reach R3i + S cos θ0 = {reach:.4g} mm, past the "
+                   f"external wall at R2i = {g.outer_wall_radius:.4g} mm (watch the penetration column)", err=True)
     flush_notes()
     steps = {"stiffness": 0, "blocked": PRESSURE_STEPS + 1, "extension": PRESSURE_STEPS + 1}[solver_case] + (0 if y is None else len(y) + 1)
     with click.progressbar(length=steps, label=f"FE {case} ({design})", file=sys.stderr, show_pos=True) as bar:

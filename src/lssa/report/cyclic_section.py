@@ -12,6 +12,7 @@ converge is said and its numbers are not quoted. Data without a cyclic test give
 from __future__ import annotations
 
 import math
+from pathlib import Path
 from typing import Any
 
 from .build import Context, Note, ReportFigure, ReportTable, Section
@@ -61,7 +62,7 @@ def _one(ctx: Context, section: Section, test, index: int) -> dict[str, Any]:
     record: dict[str, Any] = {"label": test.label, "source": test.source, "model": "bouc_wen", "success": converged,
                               "message": str(fit.message), "samples": len(data), "cycles": len(c.energy),
                               "cycles left out": int(c.skipped)}
-    section.add(f"**{test.label}** ({test.source}): {len(data)} samples, {len(c.energy)} whole "
+    section.add(f"**{test.label}** ({Path(test.source).name}): {len(data)} samples, {len(c.energy)} whole "
                 f"cycle{'s' if len(c.energy) != 1 else ''}"
                 + (f"; the first {'cycle is' if c.skipped == 1 else f'{c.skipped} cycles are'} left out of the fit "
                    "(Mullins-type softening of the first loading)" if c.skipped else "") + ".")

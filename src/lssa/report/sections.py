@@ -385,7 +385,7 @@ def _material(ctx: Context) -> Section | None:
         rows = []
         for test in tensile:
             d = test.data
-            row = {"test": test.label, "file": test.source, "load cases": ", ".join(dict.fromkeys(d["loadcase"])),
+            row = {"test": test.label, "file": Path(test.source).name, "load cases": ", ".join(dict.fromkeys(d["loadcase"])),
                    "points": len(d), "max strain [%]": float((d["stretch"].max() - 1) * 100),
                    "max stress [MPa]": float(d["nominal stress"].max())}
             if material is not None:
@@ -452,7 +452,7 @@ def _stiffness(ctx: Context) -> Section:
         rows = []
         for test in data:
             c = compare(test, a)
-            rows.append({"stiffness test": test.label, "file": test.source, "points": len(test),
+            rows.append({"stiffness test": test.label, "file": Path(test.source).name, "points": len(test),
                          "RMSE [N]": c.rmse, "max error [N]": c.max_error, "R²": c.r2,
                          "source (the file's own line)": str(test.metadata.get("source", "")).strip() or "not given"})
         comparisons = pd.DataFrame(rows)
