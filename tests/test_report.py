@@ -276,3 +276,28 @@ def test_stiffness_figure_shades_where_f_k_is_extrapolated_beyond_the_tests():
         assert span.get_x() == pytest.approx(20.0) and span.get_x() + span.get_width() == pytest.approx(paper.geometry.stroke)
     assert "beyond the tests ($F_K$ extrapolated)" in [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
     assert not stiffness_figure(paper, [test_to(paper.geometry.stroke)]).axes[0].patches
+
+
+def test_a_blocked_ramp_that_ends_while_the_walls_balloon_says_so():
+    # the FE pressure area F/P at y = 0 grows from 900 mm² (about Eqs 6-8's 894 mm² for the paper's
+    # sleeve) to 1240 mm² when the ramp stops: the report names the ballooning as the likely reason
+    # (1240/894.14 = +38.68 %, 1240/900 = +37.78 %); a ramp whose area stays put gets no such line
+    from lssa.fem import SectionSettings
+    from lssa.fem.model import FemCurve
+    from lssa.fem.section import build_section
+    from lssa.report.fem_section import _ballooning
+
+    paper = load_actuator("paper")
+    section = build_section(paper.geometry, SectionSettings())
+
+    def ramp(areas):
+        p = np.linspace(0.0, 0.08, len(areas))
+        n = len(p)
+        return FemCurve("blocked", np.zeros(n), p, p * np.asarray(areas), np.ones(n, int), np.zeros(n, int), np.ones(n, bool),
+                        np.full(n, 1e-3), np.zeros(n, int), np.zeros(n), np.full(n, 2e4), 4, False, "step 6 did not converge",
+                        1, 0.0, section, None)
+
+    text = _ballooning(ramp([0.0, 900.0, 980.0, 1100.0, 1240.0]), paper)
+    assert text.startswith("Likely reason: the walls balloon under pressure. At 80 kPa")
+    assert "1240 mm²" in text and "38.68 % above Eqs 6–8's 894.1 mm²" in text and "37.78 % above its own" in text
+    assert _ballooning(ramp([0.0, 900.0, 905.0, 910.0, 915.0]), paper) == ""

@@ -305,6 +305,24 @@ def _static_load(ctx: Context, blocked):
             rec)
 
 
+def _ballooning(blocked, actuator) -> str:
+    """Why a blocked ramp ended early, where its last trusted point says: the walls balloon (the FE
+    pressure area, F/P at y = 0, has grown well past the analytical one), or '' if it does not."""
+    ok = _flags(blocked) & (blocked.pressure > 0)
+    if not ok.any():
+        return ""
+    k = int(np.flatnonzero(ok)[-1])
+    area, a0 = float(blocked.force[k] / blocked.pressure[k]), float(actuator.pressure_area(0.0))
+    first = float(blocked.force[ok][0] / blocked.pressure[ok][0])
+    if area < 1.2 * a0 or area < 1.1 * first:
+        return ""
+    kpa = number(convert(float(blocked.pressure[k]), "pressure", "kPa"))
+    return (f"Likely reason: the walls balloon under pressure. At {kpa} kPa, the last trusted point, the FE pressure area "
+            f"(F/P at y = 0) is {number(area)} mm², {number(100 * (area / a0 - 1))} % above Eqs 6–8's {number(a0)} mm² and "
+            f"{number(100 * (area / first - 1))} % above its own at the first step; a section that keeps bulging has no "
+            "equilibrium nearby. Tie-restraining layers at more fold levels (the design's [ties]) hold the walls together.")
+
+
 def _skipped(ctx: Context) -> Section:
     text = (f"Not run: felupe, the finite-element package, is not installed. To add this section: {HOW_TO_GET_FEM}, "
             "then run the command again.")
@@ -459,6 +477,9 @@ def fem_section(ctx: Context) -> Section | None:
     else:
         findings.append(f"The FE blocked force at {kpa} kPa is not quoted: "
                         + (blocked.message if not blocked.complete else "the last point is flagged (see above)") + ".")
+        reason = _ballooning(blocked, a)
+        if reason:
+            findings.append(reason)
     # the stiffness case over its own extensions (whether or not the extension case reached them)
     st = comparison.stiffness
     y_st, fk_fe_st, fk_st, ok_st = st.extension, -st.force, a.stiffness.force(st.extension), _flags(st)
