@@ -18,6 +18,17 @@ def test_stroke_hand_computed():
     assert float(stroke(math.radians(30), 10.0, 4)) == pytest.approx(20.0, rel=1e-12)
 
 
+def test_inner_fold_reach_hand_computed():
+    # R3i + S cos θ0 with R3i = 12 mm, S = 10 mm, θ0 = 60°: 12 + 10 × 0.5 = 17 mm exactly; for an
+    # array of designs, one reach each (θ0 = 0: the folds lie flat, 12 + 10 = 22 mm)
+    g = SleeveGeometry(cap_outer_radius=20.0, cap_inner_radius=12.0, outer_wall_radius=20.0, inner_wall_radius=12.0,
+                       fold_length=10.0, fold_angle=math.radians(60), fold_walls=4)
+    assert g.inner_fold_reach == pytest.approx(17.0, rel=1e-12)
+    both = SleeveGeometry(cap_outer_radius=25.0, cap_inner_radius=12.0, outer_wall_radius=25.0, inner_wall_radius=12.0,
+                          fold_length=10.0, fold_angle=np.radians([60.0, 0.0]), fold_walls=4)
+    assert np.allclose(both.inner_fold_reach, [17.0, 22.0], rtol=1e-12)
+
+
 def test_fold_angle_hand_computed():
     # sin θ = sin 30° + 10 / 40 = 0.75 -> θ = asin(0.75) = 48.590378°.
     theta = fold_angle_at(10.0, math.radians(30), 10.0, 4)

@@ -111,7 +111,7 @@ def fem(design, case, pressure, extension, follow, fmt, output, plot, overwrite)
     except InputError as exc:
         raise InputError(str(exc), where=f"{design}: [fem]") from None
     g = actuator.geometry
-    reach = g.inner_wall_radius + g.fold_length * np.cos(g.fold_angle)
+    reach = g.inner_fold_reach
     if reach > g.outer_wall_radius:  # allowed where the gap between them is more than a wall (docs/fem.md), but say so
         click.echo(f"lssa: note: the walls nest: the internal wall's folds reach R3i + S cos θ0 = {reach:.4g} mm, past the "
                    f"external wall at R2i = {g.outer_wall_radius:.4g} mm (watch the penetration column)", err=True)

@@ -666,13 +666,11 @@ class SleeveModel:
         """
         import felupe as fem
 
-        from scipy.sparse.linalg import ArpackNoConvergence
-
         from .checks import lowest_mode
 
         try:
             value, mode = lowest_mode(K)
-        except (ArpackNoConvergence, RuntimeError):  # no mode to push along
+        except RuntimeError:  # ARPACK did not converge (ArpackNoConvergence is one): no mode to push along
             return None
         u0 = self.displacement.values.copy()
         saved = self.solid.checkpoint()

@@ -301,6 +301,12 @@ class SleeveGeometry:
         """Geometric stroke ``n S (1 - sin θ0)``. [mm] (a float for one design, else an array)"""
         return _item(stroke(self.fold_angle, self.fold_length, self.fold_walls))
 
+    @property
+    def inner_fold_reach(self):
+        """Radius the internal wall's folds reach at rest, ``R3i + S cos θ0``; past ``R2i`` the two
+        walls nest. [mm] (a float for one design, else an array)"""
+        return _item(np.asarray(self.inner_wall_radius) + np.asarray(self.fold_length) * np.cos(self.fold_angle))
+
     def fold_angle_at(self, extension: ArrayLike) -> np.ndarray:
         """Fold angle θ(y) at `extension` [mm], NaN outside the stroke. [rad]"""
         return fold_angle_at(extension, self.fold_angle, self.fold_length, self.fold_walls)

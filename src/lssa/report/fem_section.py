@@ -40,13 +40,13 @@ def default_cache_dir() -> Path:
 
 
 def _material_of(actuator) -> tuple[tuple[str, dict], str]:
-    """(model name, constants) the FE uses, and where they come from (lssa.fem's fallback: Table 1)."""
-    if actuator.material is not None:
-        return (actuator.material.model, dict(actuator.material.parameters)), "the design's [material]"
-    from ..materials import TPU85A
+    """(model name, constants) the FE uses (:func:`lssa.fem.model.fem_material`), and where they come from."""
+    from ..fem.model import fem_material
 
-    return (TPU85A.model, dict(TPU85A.parameters)), ("Table 1's five-parameter Mooney-Rivlin (TPU 85A of the paper): the design "
-                                                     "has no [material], so lssa.fem falls back to it")
+    material = fem_material(actuator)
+    origin = ("the design's [material]" if actuator.material is not None else
+              "Table 1's five-parameter Mooney-Rivlin (TPU 85A of the paper): the design has no [material], so lssa.fem falls back to it")
+    return (material.model, dict(material.parameters)), origin
 
 
 def _fem_code() -> str:

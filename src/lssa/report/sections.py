@@ -178,7 +178,7 @@ def design_inputs(ctx: Context) -> list[dict[str, Any]]:
             value, se = fit.values[name], fit.standard_errors[name]
             if u == "rad":
                 value, se, u = math.degrees(value), math.degrees(se), "deg"
-            symbol = _SYMBOLS.get(name, ({"stiffness_scale": "s", "contact_extension": "y_c"}.get(name, ""),))[0]
+            symbol = _PARAMETER_SYMBOLS.get(name, "")
             rows.append(dict(group="calibrated", name=name, symbol=symbol, quantity=f"{name.replace('_', ' ')}, {ctx.calibrated_label()}",
                              value=value, unit=u, standard_error=se,
                              origin="calibrated, not identified by the data" if name in shaky else "calibrated (identified)"))
@@ -303,7 +303,7 @@ def _design(ctx: Context) -> Section:
         notes.insert(0, "The radii, fold length, fold angle and number of walls are not published (they are only in the "
                         "paper's Fig. 3); lssa assumes round values and identifies two of them from published forces "
                         "(the shipped design file, paper.toml, says how).")
-    reach = g.inner_wall_radius + g.fold_length * math.cos(g.fold_angle)
+    reach = g.inner_fold_reach
     if reach > g.outer_wall_radius:
         notes.append(f"The internal wall's folds reach $R_{{3i}} + S \\cos θ_0$ = {number(reach)} mm, past the external wall at "
                      f"$R_{{2i}}$ = {number(g.outer_wall_radius)} mm: as drawn, the two walls pass through each other at rest. "
@@ -640,13 +640,10 @@ def _prescribed(ctx: Context) -> Section | None:
             values, notes = [], []
             for k, v in enumerate(table["values"]):
                 head, _, tail = str(v or "").partition(" (warnings: ")
-                values.append(tidy(head))
+                values.append(f"† {tidy(head)}" if tail else tidy(head))  # a fit that flags a parameter: not a design
                 if tail:
                     names = [n.strip() for n in str(table["free parameters"].iloc[k]).split(",")]
                     notes.append(f"hypothesis {k + 1}: {condense(tail.rstrip(')').split(' | '), names)}")
-            flagged = [bool(str(v or "").partition(" (warnings: ")[2]) for v in table["values"]]
-            # a fit that flags a parameter as not identified: its values are marked (†), never a design
-            values = [f"† {v}" if bad else v for v, bad in zip(values, flagged)]
             table = table.assign(values=values, hypothesis=[tidy(h) for h in table["hypothesis"]],
                                  **{"free parameters": [symbols(f) for f in table["free parameters"]]})
             table = table.rename(columns={"values": "fitted values"})
