@@ -301,3 +301,13 @@ def test_a_blocked_ramp_that_ends_while_the_walls_balloon_says_so():
     assert text.startswith("Likely reason: the walls balloon under pressure. At 80 kPa")
     assert "1240 mm²" in text and "38.68 % above Eqs 6–8's 894.1 mm²" in text and "37.78 % above its own" in text
     assert _ballooning(ramp([0.0, 900.0, 905.0, 910.0, 915.0]), paper) == ""
+
+
+def test_a_header_without_a_unit_typesets_its_symbols():
+    # the correlation table's columns are parameters by symbol ($R_{1o}$, $s$): rendered as math,
+    # not shown as TeX; other text is escaped as before
+    from lssa.report.html import header
+
+    assert header("$s$") == "<math><mi>s</mi></math>"
+    assert "$" not in header("$R_{1o}$") and "<msub>" in header("$R_{1o}$")
+    assert header("a < b") == "a &lt; b"

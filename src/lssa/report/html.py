@@ -81,10 +81,10 @@ def _bold(escaped: str) -> str:
 
 
 def header(name: str) -> str:
-    """A column header ``name [unit]`` with the unit typeset (mm², N/mm³)."""
+    """A column header ``name [unit]`` with the unit typeset (mm², N/mm³); ``$...$`` in the name as math."""
     m = re.fullmatch(r"(.*?)\s*\[([^\]]*)\]\s*", str(name))
     if not m:
-        return html.escape(str(name))
+        return inline(str(name))
     return f"{inline(m.group(1))} [{html.escape(unit(m.group(2)))}]"
 
 
