@@ -91,6 +91,26 @@ def test_lowest_mode_of_known_matrices():
     assert np.linalg.norm(vector) == pytest.approx(1.0) and (np.all(vector > 0) or np.all(vector < 0))
 
 
+def test_eigen_searches_give_the_same_answer_on_every_run():
+    # An eigenvector's sign is arbitrary, and scipy's Lanczos starts from fresh entropy unless
+    # told otherwise: a push along the lowest mode (the branch switch past a snap) then went
+    # either way from one run to the next. The mode's largest component is positive, and two
+    # searches agree to the last bit.
+    from lssa.fem.checks import lowest_mode, stability
+
+    value, vector = lowest_mode(sp.diags([2.0, -0.5, 3.0, 4.0, 5.0]))
+    assert vector[1] == pytest.approx(1.0, abs=1e-9)
+    n = 200
+    main = np.full(n, 2.0)
+    main[-1] = 1.0
+    K = sp.diags([main, -np.ones(n - 1), -np.ones(n - 1)], [0, -1, 1], format="csr") - 1e-4 * sp.identity(n)
+    first, again = lowest_mode(K), lowest_mode(K)
+    assert np.all(first[1] > 0)
+    assert first[0] == again[0] and np.array_equal(first[1], again[1])
+    assert stability(K).min_eigenvalue == stability(K).min_eigenvalue
+    assert stability(K + 2e-4 * sp.identity(n)).min_eigenvalue == stability(K + 2e-4 * sp.identity(n)).min_eigenvalue
+
+
 def test_penetration_depth_and_count_of_tilted_and_nested_meshes():
     # A 3 x 3 block of unit quads (z 0..3, r 0..3) and a second body, one quad z 1.5..2.5,
     # r -1..0.6, straddling the block's face r = 0; all turned by 30° about the origin (so that

@@ -1,4 +1,5 @@
-"""Relaxation past snaps and branch switching (lssa.fem.path.Relaxation, SleeveModel._relaxed)."""
+"""Relaxation past snaps and branch switching (lssa.fem.path.Relaxation, SleeveModel._relaxed:
+pseudo-time first, converged pulls where it gives up)."""
 
 import numpy as np
 import pytest
@@ -40,3 +41,67 @@ def test_relaxed_solve_ends_on_the_plain_equilibrium():
     assert check.stable and spent > 2
     assert relaxed.cap_force(fun) == pytest.approx(points[-1][2], rel=1e-6)
     assert np.abs(relaxed.deformed - plain.deformed).max() < 1e-5
+
+
+def _paper_model():
+    from lssa import load_actuator
+    from lssa.fem.model import SleeveModel, _inputs
+    from lssa.fem.section import build_section
+
+    a = load_actuator("paper")
+    settings, material, ties = _inputs(a, None, None, None)
+    return SleeveModel(build_section(a.geometry, settings), material, ties)
+
+
+def test_pseudo_time_ends_on_the_plain_equilibrium_and_every_iteration_moves():
+    # From rest at 10 kPa: the pseudo-time steps (one Newton iteration each, the pull easing off
+    # near rest) must end on the state of a plain Newton solve, to the solver's tolerance (1e-8
+    # of the reactions: the force to 1e-6), and in fewer iterations than the converged pulls,
+    # which spend 3-12 iterations a pull.
+    plain = _paper_model()
+    points, complete, _ = plain.run([(np.array([0.0, 0.01]), np.zeros(2))])
+    assert complete
+    fast, sure = _paper_model(), _paper_model()
+    for m in (fast, sure):
+        m.pressure.update(0.01)
+    fun, check, spent = fast._pseudo_time(0.1, 1e-8)
+    _, _, pulled = sure._pulled(0.1, 1e-8)
+    assert check.stable and 2 < spent < pulled
+    assert fast.cap_force(fun) == pytest.approx(points[-1][2], rel=1e-6)
+    assert np.abs(fast.deformed - plain.deformed).max() < 1e-5
+
+
+def test_pseudo_time_leaves_a_new_extension_to_the_converged_pulls():
+    # A prescribed jump of the cap (5 mm from rest) is not for pseudo-time: it gives up at once
+    # (no iteration spent), and the relaxation reaches the stiffness case's point by pulls
+    # (FK(5 mm) of a plain solve, to the solver's tolerance).
+    import felupe as fem
+
+    plain = _paper_model()
+    points, complete, _ = plain.run([(np.zeros(2), np.array([0.0, 5.0]))])
+    assert complete
+    m = _paper_model()
+    m.run([(np.zeros(1), np.zeros(1))])
+    m.boundaries["move"].value = 5.0
+    with pytest.raises(fem.NewtonConvergenceError, match="prescribed displacements change") as info:
+        m._pseudo_time(0.1, 1e-6)
+    assert info.value.iterations == 0
+    fun, check, spent = m._relaxed(0.1, 1e-6)
+    assert m.cap_force(fun) == pytest.approx(points[-1][2], rel=1e-6)
+    assert spent > 0
+
+
+def test_relaxation_turns_to_pulls_where_pseudo_time_gives_up(monkeypatch):
+    # With a budget of one pseudo-time step the relaxation at 10 kPa from rest cannot finish in
+    # pseudo-time; it starts again from the same state with pulls and still ends on the plain
+    # equilibrium, counting the step it spent first.
+    import lssa.fem.model as fm
+
+    monkeypatch.setattr(fm, "RELAXATION_STEPS", 1)
+    m, ref = _paper_model(), _paper_model()
+    for x in (m, ref):
+        x.pressure.update(0.01)
+    fun, check, spent = m._relaxed(0.1, 1e-8)
+    rfun, _, pulled = ref._pulled(0.1, 1e-8)
+    assert spent == pulled + 1
+    assert m.cap_force(fun) == pytest.approx(ref.cap_force(rfun), rel=1e-9)

@@ -81,6 +81,18 @@ def _lanczos_vectors(k: int, n: int) -> int:
 LANCZOS_RESTARTS = 1000
 
 
+def _start(n: int) -> np.ndarray:
+    """The Lanczos start vector of every eigen search: fixed pseudo-random (seed 0).
+
+    scipy's default draws it from fresh entropy, so that round-off in the eigenvalues, the sign
+    of an eigenvector and hence a branch switch past a snap changed from one run to the next
+    (measured: the paper sleeve's shipped section landed on 122.4 N at 125 kPa in some runs and
+    on 118.4 N, after which the extension case failed, in others). A random vector (not ones) so
+    that it is not orthogonal to a mode by symmetry.
+    """
+    return np.random.default_rng(0).uniform(-1.0, 1.0, n)
+
+
 def stability(K, *, scale: float | None = None) -> Stability:
     """Check a tangent stiffness on the free degrees of freedom.
 
@@ -133,12 +145,12 @@ def stability(K, *, scale: float | None = None) -> Stability:
             if counted:  # shift-invert at 0 with the factorization the inertia came from (fast)
                 inverse = LinearOperator(K.shape, matvec=lu.solve, dtype=float)
                 values = eigsh(K, k=k, sigma=0.0, OPinv=inverse, which="LM", return_eigenvectors=False, tol=1e-8,
-                               ncv=_lanczos_vectors(k, n), maxiter=LANCZOS_RESTARTS)
+                               ncv=_lanczos_vectors(k, n), maxiter=LANCZOS_RESTARTS, v0=_start(n))
                 if np.count_nonzero(values < 0) < negative:  # a negative one lies further out: look below 0
                     values = None
             if values is None:
                 values = eigsh(K, k=k, sigma=-1e-6 * scale, which="LM", return_eigenvectors=False, tol=1e-8,
-                               ncv=_lanczos_vectors(k, n), maxiter=LANCZOS_RESTARTS)
+                               ncv=_lanczos_vectors(k, n), maxiter=LANCZOS_RESTARTS, v0=_start(n))
         except (ArpackNoConvergence, RuntimeError) as exc:  # a singular shift: the tangent is singular there
             # what converged (an array, possibly empty), else nothing found: 0
             found = np.ravel(np.asarray(getattr(exc, "eigenvalues", ()), dtype=float))
@@ -184,9 +196,12 @@ def lowest_mode(K) -> tuple[float, np.ndarray]:
         # the eigenvalue algebraically lowest: a shift below the spectrum's lower end would need
         # its bound; the few nearest a small negative shift hold it for a tangent near stability
         k = min(4, n - 2)
-        values, vectors = eigsh(K, k=k, sigma=-1e-6 * scale, which="LM", tol=1e-8, ncv=_lanczos_vectors(k, n))
+        values, vectors = eigsh(K, k=k, sigma=-1e-6 * scale, which="LM", tol=1e-8, ncv=_lanczos_vectors(k, n), v0=_start(n))
     i = int(np.argmin(values))
-    return float(values[i]), vectors[:, i] / np.linalg.norm(vectors[:, i])
+    vector = vectors[:, i] / np.linalg.norm(vectors[:, i])
+    # an eigenvector's sign is arbitrary: its largest component positive, so that a push along it
+    # goes the same way on every run
+    return float(values[i]), vector * np.sign(vector[np.argmax(np.abs(vector))])
 
 
 def revolved_volume(loop: np.ndarray) -> float:

@@ -62,6 +62,27 @@ CONTACT_OVERLAP = 0.02
 #: magnitude of the negative eigenvalues the sleeve's tangents show (0.03-0.04 N/mm). [N/mm]
 RELAXATION_STIFFNESS = 0.1
 
+#: Move of a pseudo-time step of the relaxation (:meth:`SleeveModel._pseudo_time`) as a fraction
+#: of the wall thickness: the pull adapts to it. The paper sleeve's snap from 112.5 to 125 kPa
+#: (wall 0.5 mm) lands on the same equilibrium, 121.672 N, for moves of 0.1-0.5 t, in 54-26 steps;
+#: at 0.8 t the state wanders off. [-]
+RELAXATION_MOVE = 0.4
+
+#: A pseudo-time step that would move more than this many times the target is undone and
+#: retried with a pull four times as stiff: near rest, where the pull has eased off, an
+#: indefinite tangent can throw the state millimetres away. [-]
+RELAXATION_REJECT = 3.0
+
+#: Undone pseudo-time steps in a row before the pseudo-time gives up. [-]
+RELAXATION_RETRIES = 6
+
+#: The pull's floor, as a fraction of its start: near rest the steps are Newton's own. [-]
+RELAXATION_FLOOR = 1e-4
+
+#: Pseudo-time steps (one Newton iteration each) before the relaxation turns to converged
+#: pulls instead (about twice what the paper sleeve's snap takes). [-]
+RELAXATION_STEPS = 60
+
 #: Substeps of a pressure ramp (12.5 kPa each to 125 kPa): past 100 kPa the folds close and the
 #: path snaps; from 25 kPa steps the relaxation may land on another fold pattern or not at all
 #: (the paper design on the default mesh: 25 kPa steps reach 125 kPa on another fold pattern,
@@ -256,6 +277,15 @@ MAXITER = 16
 #: 1.3e-6 after 16 iterations, where the attempt used to fail and be relaxed for hundreds of
 #: iterations). Every other point converges to the tolerance itself. [-]
 RESIDUAL_FLOOR = 10.0
+
+
+def _gave_up(message: str, iterations: int):
+    """felupe's NewtonConvergenceError for a relaxation that gave up, with the iterations it ran."""
+    import felupe as fem
+
+    exc = fem.NewtonConvergenceError(message)
+    exc.iterations = iterations
+    return exc
 
 
 def _convergence():
@@ -572,7 +602,97 @@ class SleeveModel:
         return p, y
 
     def _relaxed(self, c: float, tol: float, push=None):
-        """Relax the current state at the current load in pseudo-time, then solve it plainly.
+        """Relax the current state at the current load to an equilibrium nearby.
+
+        First in pseudo-time (:meth:`_pseudo_time`, one Newton iteration a step); where that
+        does not come to rest, from the same start by converged pulls (:meth:`_pulled`), which is
+        slower and surer. Returns ``(residual, stability, iterations)``, the iterations of both.
+        """
+        import felupe as fem
+
+        u0, saved = self.displacement.values.copy(), self.solid.checkpoint()
+        try:
+            return self._pseudo_time(c, tol, push)
+        except fem.NewtonConvergenceError as exc:
+            spent = exc.iterations
+        self.displacement.values[:] = u0
+        self.solid.restore(saved)
+        fun, check, more = self._pulled(c, tol, push)
+        return fun, check, spent + more
+
+    def _pseudo_time(self, c: float, tol: float, push=None):
+        """Relax the current state at the current load in pseudo-time to an equilibrium.
+
+        Each step is one Newton iteration on the energy plus ``½ c |u - u_prev|²``, u_prev the
+        step's start (a :class:`~lssa.fem.path.Relaxation` pull; so the residual is the model's
+        own): ``(K + c I) du = -r`` on the free DOFs. After each step ``c ← c · max(move / target,
+        ¼)``, the target :data:`RELAXATION_MOVE` of the wall thickness, at least
+        :data:`RELAXATION_FLOOR` times the first c: the pull holds the steps to the target while
+        the state travels and eases off near rest, where the steps become Newton's own. A step
+        that fails (a non-finite or singular system) or would move more than
+        :data:`RELAXATION_REJECT` times the target is undone and tried again with c four times as
+        stiff. Done when the residual is within Newton's tolerance: an equilibrium of the model
+        itself. Unlike converged pulls (:meth:`_pulled`: 3-12 iterations each), every iteration
+        moves the state. `push` (a displacement vector on the free DOFs) is added first.
+
+        Not for a change of the prescribed displacements (a new extension): its first step would
+        throw the cells next to the cap far from equilibrium. Returns ``(residual, stability,
+        iterations)``; raises felupe's NewtonConvergenceError (with the ``iterations`` spent)
+        for a new extension, after :data:`RELAXATION_STEPS` steps, or after more than
+        :data:`RELAXATION_RETRIES` undone steps in a row.
+        """
+        import felupe as fem
+        from felupe.tools._newton import check, fun_items, jac_items, solve, update_statevars
+
+        from .path import Relaxation
+
+        dof0, dof1 = fem.dof.partition(self.field, self.boundaries)
+        ext0 = fem.dof.apply(self.field, self.boundaries, dof0)
+        target = RELAXATION_MOVE * self.section.settings.wall_thickness
+        pull = Relaxation(self.field, c)
+        floor = RELAXATION_FLOOR * c
+        items = [*self.items, pull]
+        if not np.array_equal(self.displacement.values.ravel()[dof0], ext0):
+            # a new extension: one step would drag the cells next to the cap far from equilibrium
+            raise _gave_up("the prescribed displacements change: no pseudo-time", 0)
+        failed = 0
+        with warnings.catch_warnings(), np.errstate(all="ignore"):
+            warnings.simplefilter("ignore")
+            if push is not None:
+                self.displacement.values.reshape(-1)[dof1] += push
+            for spent in range(RELAXATION_STEPS + 1):
+                pull.previous = self.displacement.values.copy()
+                saved = self.solid.checkpoint()
+                fun = fun_items(items, self.field)
+                _, fnorm, converged = check(np.zeros(1), self.field, fun, np.inf, tol, dof1, dof0)
+                if converged:
+                    update_statevars(self.items)
+                    K = (jac_items(items, self.field) - pull.assemble.matrix()).tocsr()
+                    return fun, stability(K[dof1][:, dof1]), spent + 1
+                if spent == RELAXATION_STEPS:
+                    break
+                try:
+                    if not np.isfinite(fnorm):
+                        raise fem.NewtonConvergenceError("the residual is not finite (an overshoot)")
+                    du = solve(jac_items(items, self.field), -fun, self.field, dof1, dof0, ext0=ext0, solver=_linear_solve)
+                    move = float(np.abs(du[dof1]).max())
+                    if not move <= RELAXATION_REJECT * target:  # NaN included
+                        raise fem.NewtonConvergenceError(f"a pseudo-time step of {move:.3g} mm")
+                    self.field += du
+                except fem.NewtonConvergenceError:
+                    failed += 1
+                    if failed > RELAXATION_RETRIES:
+                        raise _gave_up(f"{failed} pseudo-time steps in a row failed", spent + 1) from None
+                    self.displacement.values[:] = pull.previous
+                    self.solid.restore(saved)
+                    pull.c *= 4.0
+                    continue
+                failed = 0
+                pull.c = max(pull.c * max(move / target, 0.25), floor)
+        raise _gave_up(f"not at rest after {RELAXATION_STEPS} pseudo-time steps", RELAXATION_STEPS)
+
+    def _pulled(self, c: float, tol: float, push=None):
+        """Relax the current state at the current load by converged pulls, then solve it plainly.
 
         Solves with a :class:`~lssa.fem.path.Relaxation` pull of stiffness `c` [N/mm] (its
         reference updated after each solve) until the state moves less than a thousandth of the
