@@ -5,7 +5,8 @@ Newton iterations (failed attempts included), wall time, FK at 15 mm and 40 mm (
 0-40 mm, zero pressure) and the blocked force at 75 kPa (below the limit point of the pressure
 ramp), each against the finest mesh and against the limit extrapolated through the wall; then the three cases of the default mesh with the checks of
 every point (stable, lowest eigenvalue, penetration), the time of the stiffness case against the
-3 s target, of all three cases against 10 s, of the FE identification of the wall thickness against
+3 s target, of all three cases against 10 s (one after the other, and in two worker processes as
+the report solves them), of the FE identification of the wall thickness against
 60 s, and the load of the machine (1-minute load average
 over the cores) at the start and the end, since the machine is shared.
 
@@ -13,10 +14,12 @@ The baseline of the ratio is the stiffness case of the old default mesh (Q1 0.5 
 same run.
 """
 
+import multiprocessing
 import os
 import sys
 import time
 import warnings
+from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
 
@@ -96,7 +99,27 @@ for curve in (st, bl, ex):
               f"penetration {curve.penetration[i]:.3g} mm  V = {curve.chamber_volume[i]:.0f} mm³  newton {curve.iterations[i]}")
 base = rows[0][1].wall_time
 print(f"\nstiffness 0-40 mm, default mesh: {t_st:.2f} s (target 3 s; {t_st / base:.2f} x the old default mesh's {base:.2f} s in this run)")
-print(f"all three cases, default mesh: {total:.2f} s (target 10 s)")
+print(f"all three cases, default mesh: {total:.2f} s one after the other (target 10 s)")
+
+
+def _stiffness():
+    return solve_case(actuator, "stiffness", extension=np.linspace(5.0, 40.0, 8), settings=s)
+
+
+def _pressure():
+    return solve_pressure_cases(actuator, 0.125, [10.0, 20.0, 30.0, 40.0], settings=s, pressure_steps=10)
+
+
+# as the report solves them: the pressure ramp in one worker process, the stiffness case in the other
+if os.cpu_count() and os.cpu_count() > 1 and "fork" in multiprocessing.get_all_start_methods():
+    start = time.perf_counter()
+    with ProcessPoolExecutor(max_workers=2, mp_context=multiprocessing.get_context("fork")) as pool:
+        jobs = [pool.submit(_pressure), pool.submit(_stiffness)]
+        same = [j.result() for j in jobs]
+    both = time.perf_counter() - start
+    agree = same[0][1].force.tolist() == ex.force.tolist() and same[1].force.tolist() == st.force.tolist()
+    print(f"all three cases, default mesh, in two worker processes as the report solves them: {both:.2f} s "
+          f"(target 10 s; the same forces: {agree})")
 
 # the identification of item 5: the paper design's wall thickness from Eq. 10 at 0-40 mm (5 mm steps)
 y_id = np.arange(0.0, 40.01, 5.0)
