@@ -105,3 +105,42 @@ def test_relaxation_turns_to_pulls_where_pseudo_time_gives_up(monkeypatch):
     rfun, _, pulled = ref._pulled(0.1, 1e-8)
     assert spent == pulled + 1
     assert m.cap_force(fun) == pytest.approx(ref.cap_force(rfun), rel=1e-9)
+
+
+def test_an_extension_too_far_to_relax_is_reached_through_shorter_ones(monkeypatch):
+    # One 40 mm step from rest with no cut-backs (wall mesh 0.5 mm x 2): Newton fails, and so does
+    # the relaxation of the whole jump; relaxing a quarter of it first (10 mm, kept but not
+    # recorded) and going on from there reaches 40 mm, at the force the curve has when it is
+    # stepped there by cut-backs (the same equilibrium: to the solver's tolerance). Without the
+    # shorter extensions the step fails.
+    import lssa.fem.model as fm
+    from lssa import load_actuator
+    from lssa.fem import SectionSettings, solve_case
+
+    paper, mesh = load_actuator("paper"), SectionSettings(element_size=0.5, elements_through_wall=2)
+    stepped = solve_case(paper, "stiffness", extension=[10.0, 20.0, 30.0, 40.0], settings=mesh)
+    jumped = solve_case(paper, "stiffness", extension=[40.0], settings=mesh, max_cutbacks=0)
+    assert jumped.complete and "by relaxation" in jumped.message
+    assert jumped.extension.tolist() == [0.0, 40.0]  # the 10 mm on the way is not a point of the curve
+    assert jumped.force[-1] == pytest.approx(stepped.force[-1], rel=1e-5)
+    monkeypatch.setattr(fm, "RELAXATION_RUNGS", 0)
+    direct = solve_case(paper, "stiffness", extension=[40.0], settings=mesh, max_cutbacks=0)
+    assert not direct.complete and "nor by relaxation" in direct.message
+
+
+def test_a_failed_target_leaves_the_last_recorded_point_not_a_step_on_the_way(monkeypatch):
+    # On the coarse mesh (1 mm x 2) one 40 mm jump from rest fails even through shorter
+    # extensions; the model (its deformed shape, the curve's last point) is then at rest, the
+    # recorded point, not at a shorter extension it relaxed to on the way.
+    from lssa import load_actuator
+    from lssa.fem import SectionSettings
+    from lssa.fem.model import SleeveModel, _inputs
+    from lssa.fem.section import build_section
+
+    a = load_actuator("paper")
+    _, material, ties = _inputs(a, None, None, None)
+    m = SleeveModel(build_section(a.geometry, SectionSettings(element_size=1.0, elements_through_wall=2)), material, ties)
+    points, complete, message = m.run([(np.zeros(2), np.array([0.0, 40.0]))], max_cutbacks=0)
+    assert not complete and len(points) == 1
+    assert "shorter extensions" in message
+    assert np.abs(m.displacement.values).max() < 1e-9  # at rest, as recorded

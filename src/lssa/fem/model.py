@@ -83,6 +83,16 @@ RELAXATION_FLOOR = 1e-4
 #: pulls instead (about twice what the paper sleeve's snap takes). [-]
 RELAXATION_STEPS = 60
 
+#: Newton iterations of one relaxation by converged pulls before it gives up (the paper sleeve's
+#: snaps took up to 240: 175 kPa with converged pulls alone). [-]
+PULL_ITERATIONS = 400
+
+#: Shorter extensions (each a quarter of the jump that failed), at most this many for one target,
+#: relaxed on the way to an extension target that neither the cut-backs nor the relaxation reach: from a fold pattern that snaps under a small
+#: extension (the paper sleeve after 25 kPa pressure steps: at 1 mm) the relaxation of a 10 mm
+#: jump fails, that of 2.5 mm succeeds. [-]
+RELAXATION_RUNGS = 2
+
 #: Substeps of a pressure ramp (12.5 kPa each to 125 kPa): past 100 kPa the folds close and the
 #: path snaps; from 25 kPa steps the relaxation may land on another fold pattern or not at all
 #: (the paper design on the default mesh: 25 kPa steps reach 125 kPa on another fold pattern,
@@ -499,7 +509,8 @@ class SleeveModel:
                 progress(1)
 
         targets = [(float(pp), float(yy)) for p, y in ramps for pp, yy in zip(p, y)]
-        first, snapped = 0, []
+        # per target: shorter extensions tried, and the last recorded point before the first of them
+        first, snapped, shortened, anchor = 0, [], {}, {}
         while first < len(targets):
             p, y = np.array(targets[first:]).T
             # at zero pressure all along, the pressure's item is left out (its assembly is 7 % of an iteration)
@@ -525,22 +536,43 @@ class SleeveModel:
             k = len(points)
             spent_on_failure = Monitor.iterations
             Monitor.iterations = 0
-            self._back()
+            _, y_from = self._back()
             p, y = targets[k]
             self.pressure.update(p)
-            self.boundaries["move"].value = y
-            try:
-                fun, check, spent = self._relaxed(RELAXATION_STIFFNESS, tol)
-            except (fem.NewtonConvergenceError, ArithmeticError, np.linalg.LinAlgError, ValueError) as exc:
-                self._back()  # the curve's shape is its last converged point
-                message = (
-                    f"step {k + 1} of {len(targets)}, to y = {y:.4g} mm at P = {convert(p, 'pressure', 'kPa'):.4g} kPa, did not converge "
-                    f"after {max_cutbacks} cut-backs ({type(failed).__name__}, {spent_on_failure} Newton iterations) nor by relaxation "
-                    f"({type(exc).__name__}); the curve ends at the last converged point"
-                )
-                if progress is not None:
-                    progress(len(targets) - len(points))
-                return points, False, message
+            toward, spent = y, 0
+            rungs = shortened.get(k, 0)
+            while True:
+                self.boundaries["move"].value = toward
+                try:
+                    fun, check, more = self._relaxed(RELAXATION_STIFFNESS, tol)
+                    spent += more
+                    break
+                except (fem.NewtonConvergenceError, ArithmeticError, np.linalg.LinAlgError, ValueError) as exc:
+                    spent += getattr(exc, "iterations", 0)
+                    self._back()
+                    if toward != y_from and rungs < RELAXATION_RUNGS:
+                        # a jump of the extension too far to relax: relax a quarter of it first
+                        toward, rungs = y_from + 0.25 * (toward - y_from), rungs + 1
+                        shortened[k] = rungs
+                        continue
+                    if k in anchor:  # the curve's shape is its last recorded point, not a step on the way
+                        self._converged = anchor[k]
+                        self._back()
+                    message = (
+                        f"step {k + 1} of {len(targets)}, to y = {y:.4g} mm at P = {convert(p, 'pressure', 'kPa'):.4g} kPa, did not converge "
+                        f"after {max_cutbacks} cut-backs ({type(failed).__name__}, {spent_on_failure} Newton iterations) nor by relaxation "
+                        f"({type(exc).__name__}{f', also from {rungs} shorter extensions' if rungs else ''}); the curve ends at the last converged point"
+                    )
+                    if progress is not None:
+                        progress(len(targets) - len(points))
+                    return points, False, message
+            if toward != y:  # a step on the way: kept, not recorded; from it on to the target under control
+                snapped.append(k + 1)
+                anchor.setdefault(k, self._converged)
+                self._keep(p, toward, smooth=False)
+                Monitor.iterations = spent_on_failure + spent
+                first = k
+                continue
             points.append(self._point(y, p, self.cap_force(fun), spent_on_failure + spent, check))
             snapped.append(k + 1)
             self._keep(p, y, smooth=False)
@@ -548,6 +580,7 @@ class SleeveModel:
                 progress(1)
             first = k + 1
         if snapped:
+            snapped = sorted(set(snapped))
             return points, True, f"converged (step{'s' if len(snapped) > 1 else ''} {', '.join(map(str, snapped))} by relaxation: the path snaps there)"
         return points, True, "converged"
 
@@ -606,7 +639,8 @@ class SleeveModel:
 
         First in pseudo-time (:meth:`_pseudo_time`, one Newton iteration a step); where that
         does not come to rest, from the same start by converged pulls (:meth:`_pulled`), which is
-        slower and surer. Returns ``(residual, stability, iterations)``, the iterations of both.
+        slower and surer. Returns ``(residual, stability, iterations)``, the iterations of both;
+        felupe's NewtonConvergenceError if both fail, its ``iterations`` those of both.
         """
         import felupe as fem
 
@@ -617,7 +651,11 @@ class SleeveModel:
             spent = exc.iterations
         self.displacement.values[:] = u0
         self.solid.restore(saved)
-        fun, check, more = self._pulled(c, tol, push)
+        try:
+            fun, check, more = self._pulled(c, tol, push)
+        except fem.NewtonConvergenceError as exc:
+            exc.iterations = spent + getattr(exc, "iterations", 0)
+            raise
         return fun, check, spent + more
 
     def _pseudo_time(self, c: float, tol: float, push=None):
@@ -722,11 +760,14 @@ class SleeveModel:
                 res = fem.newtonraphson(items=items, x0=self.field, dof1=dof1, dof0=dof0, ext0=ext0, tol=tol, maxiter=MAXITER,
                                         verbose=0, plugins=[Capture(), convergence], solver=_linear_solve,
                                         check=convergence.check)
-            except fem.NewtonConvergenceError:
+            except fem.NewtonConvergenceError as exc:
                 spent += convergence.count
+                exc.iterations = spent  # all of this relaxation's, for the point it leads to
                 raise
             spent += res.iterations
             self.field.link(res.x)
+            if spent > PULL_ITERATIONS:  # creeping, not settling
+                raise _gave_up(f"no rest after {spent} iterations of pulls", spent)
             return res
 
         with warnings.catch_warnings(), np.errstate(all="ignore"):
