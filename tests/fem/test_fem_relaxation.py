@@ -144,3 +144,24 @@ def test_a_failed_target_leaves_the_last_recorded_point_not_a_step_on_the_way(mo
     assert not complete and len(points) == 1
     assert "shorter extensions" in message
     assert np.abs(m.displacement.values).max() < 1e-9  # at rest, as recorded
+
+
+def test_a_failed_relaxation_counts_the_iterations_of_both_tries(monkeypatch):
+    # One pseudo-time step allowed, and the pulls give up after their first solve: the relaxation
+    # at 10 kPa from rest fails, and its error carries the one pseudo-time step plus the pulls'
+    # iterations (those of the pulls alone from the same state), so that the point the curve
+    # reaches next counts every iteration spent on the way.
+    import felupe as fem
+    import lssa.fem.model as fm
+
+    monkeypatch.setattr(fm, "RELAXATION_STEPS", 1)
+    monkeypatch.setattr(fm, "PULL_ITERATIONS", 1)
+    m, ref = _paper_model(), _paper_model()
+    for x in (m, ref):
+        x.pressure.update(0.01)
+    with pytest.raises(fem.NewtonConvergenceError) as alone:
+        ref._pulled(0.1, 1e-8)
+    with pytest.raises(fem.NewtonConvergenceError) as both:
+        m._relaxed(0.1, 1e-8)
+    assert alone.value.iterations > 1
+    assert both.value.iterations == alone.value.iterations + 1
