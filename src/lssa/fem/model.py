@@ -64,7 +64,7 @@ RELAXATION_STIFFNESS = 0.1
 
 #: Move of a pseudo-time step of the relaxation (:meth:`SleeveModel._pseudo_time`) as a fraction
 #: of the wall thickness: the pull adapts to it. The paper sleeve's snap from 112.5 to 125 kPa
-#: (wall 0.5 mm) lands on the same equilibrium, 121.672 N, for moves of 0.1-0.5 t, in 54-26 steps;
+#: (wall 0.5 mm) lands on the same equilibrium, 121.672 N, for moves of 0.1-0.5 t, in 102-26 steps;
 #: at 0.8 t the state wanders off. [-]
 RELAXATION_MOVE = 0.4
 
