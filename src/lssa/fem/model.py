@@ -686,13 +686,13 @@ class SleeveModel:
 
         dof0, dof1 = fem.dof.partition(self.field, self.boundaries)
         ext0 = fem.dof.apply(self.field, self.boundaries, dof0)
+        if not np.array_equal(self.displacement.values.ravel()[dof0], ext0):
+            # a new extension: one step would drag the cells next to the cap far from equilibrium
+            raise _gave_up("the prescribed displacements change: no pseudo-time", 0)
         target = RELAXATION_MOVE * self.section.settings.wall_thickness
         pull = Relaxation(self.field, c)
         floor = RELAXATION_FLOOR * c
         items = [*self.items, pull]
-        if not np.array_equal(self.displacement.values.ravel()[dof0], ext0):
-            # a new extension: one step would drag the cells next to the cap far from equilibrium
-            raise _gave_up("the prescribed displacements change: no pseudo-time", 0)
         failed = 0
         with warnings.catch_warnings(), np.errstate(all="ignore"):
             warnings.simplefilter("ignore")
@@ -705,7 +705,7 @@ class SleeveModel:
                 _, fnorm, converged = check(np.zeros(1), self.field, fun, np.inf, tol, dof1, dof0)
                 if converged:
                     update_statevars(self.items)
-                    K = (jac_items(items, self.field) - pull.assemble.matrix()).tocsr()
+                    K = jac_items(self.items, self.field).tocsr()  # the model's own tangent, without the pull
                     return fun, stability(K[dof1][:, dof1]), spent + 1
                 if spent == RELAXATION_STEPS:
                     break
