@@ -8,26 +8,28 @@ import pytest
 import felupe as fem
 
 from lssa.fem.material import felupe_material
+from lssa.fem.solid import AxisymmetricSolid
 from lssa.materials import TPU85A_MR5
 from lssa.materials import Material
 
 
-def _tube(inner, outer, length, n_radial, umat, bulk):
+def _tube(inner, outer, length, n_radial, umat, bulk, solid=fem.SolidBodyNearlyIncompressible):
     mesh = fem.Rectangle(a=(0.0, inner), b=(length, outer), n=(2, n_radial + 1))
     u = fem.FieldAxisymmetric(fem.RegionQuad(mesh), dim=2)
     field = fem.FieldContainer([u])
-    solid = fem.SolidBodyNearlyIncompressible(umat, field, bulk=bulk)
+    solid = solid(umat, field, bulk=bulk)
     return mesh, u, field, solid
 
 
-def test_thick_walled_tube_plane_strain_internal_pressure():
+@pytest.mark.parametrize("solid", [fem.SolidBodyNearlyIncompressible, AxisymmetricSolid], ids=["felupe", "lssa five-component"])
+def test_thick_walled_tube_plane_strain_internal_pressure(solid):
     # Closed form for an incompressible neo-Hookean tube in plane strain (e.g. Ogden, Non-linear
     # Elastic Deformations, §5.3): p = (μ/2)[ln(λa²/λb²) + λb⁻² - λa⁻²],
     # λb² = 1 + (A/B)²(λa² - 1). The limit pressure for B/A = 2 is μ ln 2 ≈ 0.69 μ; p = 0.5 μ
     # inflates the bore by ≈ 69 %. Tolerance 0.1 % (the issue's): compressibility with K = 5000 μ
     # and Q1/P0 discretisation with 8 radial elements are both below 2e-4 here.
     A, B, mu, p = 1.0, 2.0, 1.0, 0.5
-    mesh, u, field, solid = _tube(A, B, 0.1, 8, fem.NeoHooke(mu=mu), 5000 * mu)
+    mesh, u, field, solid = _tube(A, B, 0.1, 8, fem.NeoHooke(mu=mu), 5000 * mu, solid)
     boundaries = {"plane_strain": fem.Boundary(u, mask=np.ones(mesh.npoints, bool), skip=(0, 1))}
     inner = fem.RegionQuadBoundary(mesh, mask=np.isclose(mesh.points[:, 1], A), ensure_3d=True)
     pressure = fem.SolidBodyPressure(fem.FieldContainer([fem.FieldAxisymmetric(inner, dim=2)]))

@@ -43,6 +43,7 @@ from ..units import convert
 from .checks import penetration, revolved_volume, stability
 from .contact import PenaltyContact, material_on_right
 from .section import MeshedSection, SectionSettings, build_section, section_settings
+from .solid import AxisymmetricSolid
 from .ties import NO_TIES, TieSettings, TieSprings, tie_pairs, tie_settings
 
 __all__ = ["CASES", "FemCurve", "SleeveModel", "default_extension", "fem_material", "solve_case", "solve_pressure_cases"]
@@ -390,7 +391,8 @@ class SleeveModel:
         self.material = as_material(material)
         self.umat = self.material.to_felupe()
         self.mu0 = self.material.initial_shear_modulus()
-        self.solid = fem.SolidBodyNearlyIncompressible(self.umat, self.field, bulk=section.settings.bulk_ratio * self.mu0)
+        # felupe's nearly-incompressible solid, assembled on the five components of an axisymmetric F
+        self.solid = AxisymmetricSolid(self.umat, self.field, bulk=section.settings.bulk_ratio * self.mu0)
         self.pressure = fem.SolidBodyPressure(fem.FieldContainer([fem.FieldAxisymmetric(boundary, dim=2)]))
         self.items = [self.solid, self.pressure]
         self.ties = ties

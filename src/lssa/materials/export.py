@@ -355,6 +355,12 @@ def _felupe_class():
                 S, _ = _second_piola(self.model, self._p(), F, tangent=False)
             return [np.einsum("iI...,IJ...->iJ...", F, S), x[-1]]
 
+        def axisymmetric(self, f, tangent: bool = False):
+            """P (5, ...), or A (5, 5, ...) if `tangent`, of the five components f (5, ...) of an
+            axisymmetric F (:func:`axisymmetric_response`)."""
+            with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+                return axisymmetric_response(self.model, self._p(), f, tangent)
+
         def hessian(self, x, out=None):
             F = x[0]
             with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
@@ -426,7 +432,25 @@ def _axisymmetric(F) -> bool:
 
 
 def _axisymmetric_response(model: HyperelasticModel, p, F, tangent: bool):
-    r"""First Piola–Kirchhoff stress ``P = F S`` or the tangent ``A = ∂P/∂F`` of an axisymmetric F.
+    """First Piola–Kirchhoff stress ``P = F S`` or the tangent ``A = ∂P/∂F`` of an axisymmetric F,
+    as felupe's full (3, 3, ...) or (3, 3, 3, 3, ...) arrays (:func:`axisymmetric_response`)."""
+    trailing = F.shape[2:]
+    parts = _axisymmetric_flat(model, p, F.reshape(9, -1)[_AXI], tangent)
+    if tangent:
+        out = np.zeros((81,) + parts.shape[2:])
+        out[(9 * _AXI[:, None] + _AXI[None, :]).ravel()] = parts.reshape((25,) + parts.shape[2:])
+        return out.reshape((3, 3, 3, 3) + trailing)
+    out = np.zeros((9,) + parts.shape[1:])
+    out[_AXI] = parts
+    return out.reshape((3, 3) + trailing)
+
+
+def axisymmetric_response(model: HyperelasticModel, p, f, tangent: bool):
+    r"""P = F S, or the tangent A = ∂P/∂F, on the five components of an axisymmetric F.
+
+    `f` (5, ...) holds F's components 00, 01, 10, 11, 22 (z, r in-plane, θ the hoop); returns
+    P in the same order (5, ...) or A (5, 5, ...) (the in-plane–hoop shear entries of F, zero
+    in an axisymmetric field, are left out).
 
     The same spectral formulas as :func:`_second_piola`, on the five components that an
     axisymmetric F has (the in-plane 2×2 block and the hoop stretch): the in-plane eigen-problem
@@ -435,8 +459,13 @@ def _axisymmetric_response(model: HyperelasticModel, p, F, tangent: bool):
     gradient of an axisymmetric field can both be non-zero (the in-plane–hoop shear entries, which
     multiply zeros there, are left zero). About four times faster than the general path.
     """
-    trailing = F.shape[2:]
-    f = F.reshape(9, -1)[_AXI]  # (5, n): f00, f01, f10, f11, f22
+    shape = np.shape(f)[1:]
+    out = _axisymmetric_flat(model, p, np.reshape(f, (5, -1)), tangent)
+    return out.reshape(out.shape[: 2 if tangent else 1] + shape)
+
+
+def _axisymmetric_flat(model: HyperelasticModel, p, f, tangent: bool):
+    """:func:`axisymmetric_response` of f (5, n)."""
     f00, f01, f10, f11, f22 = f
     c00, c01, c11, c22 = f00**2 + f10**2, f00 * f01 + f10 * f11, f01**2 + f11**2, f22**2
     half, mean = 0.5 * (c00 - c11), 0.5 * (c00 + c11)
@@ -462,9 +491,7 @@ def _axisymmetric_response(model: HyperelasticModel, p, F, tangent: bool):
                 for I in range(2):
                     T[2 * i + J, 2 * I + J] = f[2 * i + I]
         T[4, 4] = f22
-        out = np.zeros((9,) + f00.shape)
-        out[_AXI] = np.einsum("PQn,Qn->Pn", T, S)
-        return out.reshape((3, 3) + trailing)
+        return np.einsum("PQ...,Q...->P...", T, S)
     h = model._h(lam, p)  # (3, 3, n)
     # k = P h P with the deviatoric projector P = I - 1/3 (h symmetric)
     rows = h.mean(axis=0)
@@ -496,6 +523,4 @@ def _axisymmetric_response(model: HyperelasticModel, p, F, tangent: bool):
     for i in range(2):
         A[2 * i:2 * i + 2, 2 * i:2 * i + 2] += np.stack([S[0:2], S[2:4]])
     A[4, 4] += S[4]
-    out = np.zeros((81,) + f00.shape)
-    out[(9 * _AXI[:, None] + _AXI[None, :]).ravel()] = A.reshape((25,) + f00.shape)
-    return out.reshape((3, 3, 3, 3) + trailing)
+    return A

@@ -1,0 +1,179 @@
+"""The sleeve's wall as a felupe solid, assembled on the five components of an axisymmetric F.
+
+:class:`AxisymmetricSolid` is felupe's :class:`~felupe.SolidBodyNearlyIncompressible` (the same
+fields, state, condensed pressure and volume ratio per cell, checkpoints) whose vector and matrix
+are integrated on the components that an axisymmetric deformation gradient can make non-zero:
+the in-plane 2×2 block and the hoop stretch (00, 01, 10, 11, 22; z, r in-plane, θ the hoop).
+felupe's general axisymmetric form sums four cartesian forms of the full 3×3×3×3 tangent; here
+each integration point's tangent is a 5×5 matrix and the integrals are two small contractions.
+Same equations, same results to round-off (``tests/fem/test_solid.py`` compares the two),
+about half the time of an assembly (``benchmarks/bench_fem.py``).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["AXI", "AxisymmetricSolid"]
+
+#: Flat indices i·3 + J of the five components of an axisymmetric 3×3 tensor: 00, 01, 10, 11, 22.
+AXI = np.array([0, 1, 3, 4, 8])
+
+# For each displacement component i (0: z, 1: r) and test-gradient entry s (0: ∂/∂z, 1: ∂/∂r,
+# 2: the hoop N/R), the component of δF it fills (-1: none): δF_iJ = δu_i ∂N/∂X_J, δF_22 = δu_r N/R.
+_SLOT = np.array([[0, 1, -1], [2, 3, 4]])
+
+
+def _fast_solid_class():
+    import felupe as fem
+
+    class _AxisymmetricSolid(fem.SolidBodyNearlyIncompressible):
+        __doc__ = AxisymmetricSolid.__doc__
+
+        def __init__(self, umat, field, bulk):
+            region = field.region
+            shape = region.dhdX.shape  # (a, J, q, c)
+            R = field[0].radius  # (q, c)
+            # g[a, s, q, c]: the test gradient's three non-zero entries per shape function
+            g = np.empty((shape[0], 3) + shape[2:])
+            g[:, :2] = region.dhdX
+            g[:, 2] = region.h / R  # h: (a, q, 1) or (a, q, c)
+            self._g = g
+            self._w = 2.0 * np.pi * R * region.dV  # (q, c) [mm³]
+            super().__init__(umat, field, bulk)
+
+        # --- five-component kinematics and integrals -------------------------------------------
+
+        @staticmethod
+        def _parts(F):
+            """The five components (5, q, c) of F (3, 3, q, c)."""
+            return F.reshape((9,) + F.shape[2:])[AXI]
+
+        @staticmethod
+        def _cofactor(f):
+            """∂J/∂F on the five components, J = F22 (F00 F11 − F01 F10)."""
+            f00, f01, f10, f11, f22 = f
+            return np.stack([f22 * f11, -f22 * f10, -f22 * f01, f22 * f00, f00 * f11 - f01 * f10])
+
+        def _integrate(self, P):
+            """∫ δF : P dV on each cell, P (5, q, c) → (a, i, c) as felupe's linear forms."""
+            Pw = P * self._w
+            Pt = np.zeros((2, 3) + Pw.shape[1:])
+            for i in range(2):
+                for s in range(3):
+                    if _SLOT[i, s] >= 0:
+                        Pt[i, s] = Pw[_SLOT[i, s]]
+            return np.einsum("asqc,isqc->aic", self._g, Pt)
+
+        def _shape_gradient(self, f):
+            """(h, v): ∫ δF : ∂J/∂F dV (a, i, c) and the deformed cell volumes ∫ J dV (c)."""
+            f00, f01, f10, f11, f22 = f
+            return self._integrate(self._cofactor(f)), np.einsum("qc,qc->c", f22 * (f00 * f11 - f01 * f10), self._w)
+
+        def _response(self, f, tangent=False):
+            """The material's P (5, q, c) or A (5, 5, q, c): its own five-component response where
+            it has one (:func:`lssa.materials.to_felupe`), else felupe's full one, sliced."""
+            if hasattr(self.umat, "axisymmetric"):
+                return self.umat.axisymmetric(f, tangent=tangent)
+            x = [self.results.kinematics[0], self.results.statevars]
+            if tangent:
+                A = self.umat.hessian(x)[0]
+                return A.reshape((9, 9) + A.shape[4:])[AXI][:, AXI]
+            P, self.results._statevars = self.umat.gradient(x)
+            return P.reshape((9,) + P.shape[2:])[AXI]
+
+        # --- felupe's item protocol ------------------------------------------------------------
+
+        def _extract(self, field, parallel=False):
+            state = self.results.state
+            u, u0 = field[0].values, state.u
+            # the volume ratio is linearized about the last evaluated state (felupe's _extract)
+            h, v = self._shape_gradient(self._parts(state.F[0]))
+            du = (u - u0)[field.region.mesh.cells].transpose([1, 2, 0])
+            self.field = field
+            self.results.kinematics = state.F = self.field.extract(out=self.results.kinematics)
+            state.J[:] = (np.einsum("aic,aic->c", du, h) + v) / self.V
+            state.p[:] = self.bulk * (state.J - 1)
+            state.u[:] = u
+            return self.results.kinematics
+
+        def _vector(self, field=None, parallel=False, items=None, args=(), kwargs=None, block=True):
+            if field is not None:
+                self.results.kinematics = self._extract(field)
+            state = self.results.state
+            f = self._parts(self.results.kinematics[0])
+            P = self._response(f) + state.p * self._cofactor(f)
+            h, v = self._shape_gradient(f)
+            values = self._integrate(P) + h * (self.bulk * (v / self.V - 1) - state.p)
+            self.results.force = self._linear.assemble(values=[values])
+            return self.results.force
+
+        def _matrix(self, field=None, parallel=False, items=None, args=(), kwargs=None, block=True):
+            if field is not None:
+                self.results.kinematics = self._extract(field)
+            state = self.results.state
+            f = self._parts(self.results.kinematics[0])
+            f00, f01, f10, f11, f22 = f
+            A = self._response(f, tangent=True)  # (5, 5, q, c)
+            # p ∂²J/∂F∂F: J = F22 (F00 F11 − F01 F10)
+            p = state.p
+            for (P, Q), value in {(0, 3): f22, (1, 2): -f22, (0, 4): f11, (3, 4): f00, (1, 4): -f10, (2, 4): -f01}.items():
+                A[P, Q] += p * value
+                A[Q, P] += p * value
+            Aw = A * self._w
+            D = np.zeros((2, 3, 2, 3) + Aw.shape[2:])
+            for i in range(2):
+                for s in range(3):
+                    if _SLOT[i, s] < 0:
+                        continue
+                    for k in range(2):
+                        for t in range(3):
+                            if _SLOT[k, t] >= 0:
+                                D[i, s, k, t] = Aw[_SLOT[i, s], _SLOT[k, t]]
+            g = self._g
+            values = np.einsum("asqc,iskbqc->aibkc", g, np.einsum("isktqc,btqc->iskbqc", D, g))
+            h, _ = self._shape_gradient(f)
+            values += (self.bulk / self.V) * h[:, :, None, None] * h[None, None]
+            self.results.stiffness = self._bilinear.assemble(values=[values])
+            return self.results.stiffness
+
+        @property
+        def _linear(self):
+            form = getattr(self, "_linear_form", None)
+            if form is None:
+                form = self._linear_form = fem.IntegralForm(fun=[np.zeros((3, 3, 1, 1))], v=self.field, dV=self.field.region.dV)
+            return form
+
+        @property
+        def _bilinear(self):
+            form = getattr(self, "_bilinear_form", None)
+            if form is None:
+                form = self._bilinear_form = fem.IntegralForm(
+                    fun=[np.zeros((3, 3, 3, 3, 1, 1))], v=self.field, u=self.field, dV=self.field.region.dV
+                )
+            return form
+
+    return _AxisymmetricSolid
+
+
+_CLASS = None
+
+
+def AxisymmetricSolid(umat, field, bulk):  # noqa: N802 - a class made on first use (felupe is an extra)
+    """felupe's nearly-incompressible solid of an axisymmetric field, assembled on five components.
+
+    Parameters
+    ----------
+    umat : felupe material
+        The isochoric material. lssa's (:func:`lssa.materials.to_felupe`) give P (5, ...) and
+        A (5, 5, ...) of F's five components directly; any other felupe material's full response
+        is sliced to them.
+    field : felupe.FieldContainer
+        One :class:`~felupe.FieldAxisymmetric` displacement field.
+    bulk : float
+        Bulk modulus of the condensed volumetric part. [MPa]
+    """
+    global _CLASS
+    if _CLASS is None:
+        _CLASS = _fast_solid_class()
+    return _CLASS(umat, field, bulk)

@@ -1,0 +1,69 @@
+"""The five-component axisymmetric solid against felupe's own nearly-incompressible solid."""
+
+import numpy as np
+import pytest
+
+import felupe as fem
+
+from lssa.fem.solid import AxisymmetricSolid
+from lssa.materials import TPU85A
+
+
+def _ring(order):
+    """A ring section (z 0..2 mm, r 5..7 mm), Q1 or Q2 cells, slightly distorted."""
+    mesh = fem.Rectangle(a=(0.0, 5.0), b=(2.0, 7.0), n=(5, 4))
+    mesh.points[:, 0] += 0.05 * np.sin(3.0 * mesh.points[:, 1])  # not a grid of rectangles
+    if order == 2:
+        mesh = fem.mesh.convert(mesh, order=2, calc_midfaces=True)
+        return mesh, fem.RegionBiQuadraticQuad(mesh)
+    return mesh, fem.RegionQuad(mesh)
+
+
+MATERIALS = {
+    "lssa MR5 (its own five components)": lambda: TPU85A.to_felupe(),
+    "felupe NeoHooke (sliced full response)": lambda: fem.NeoHooke(mu=1.5),
+}
+
+
+@pytest.mark.parametrize("order", [1, 2], ids=["Q1", "Q2"])
+@pytest.mark.parametrize("material", list(MATERIALS), ids=["lssa", "felupe"])
+def test_same_state_vector_and_matrix_as_felupe(order, material):
+    # The same equations as felupe's SolidBodyNearlyIncompressible, integrated on five components:
+    # after the same two displacement updates (the volume ratio is linearized about the last
+    # evaluated state) the condensed J and p, the residual and the tangent agree to round-off.
+    # 1e-12 relative: the sums run in another order; a wrong term (the hoop N/R, a missing
+    # p ∂²J/∂F∂F entry, a swapped component) is off by far more than 1e-3.
+    mesh, region = _ring(order)
+    rng = np.random.default_rng(7)
+    solids = []
+    for make in (fem.SolidBodyNearlyIncompressible, AxisymmetricSolid):
+        field = fem.FieldContainer([fem.FieldAxisymmetric(region, dim=2)])
+        solids.append((make(MATERIALS[material](), field, bulk=400.0), field))
+    for step in range(2):
+        du = 0.02 * rng.standard_normal(solids[0][1][0].values.shape)
+        results = []
+        for solid, field in solids:
+            field[0].values += du
+            r = solid.assemble.vector(field).toarray().ravel()
+            K = solid.assemble.matrix()
+            results.append((solid.results.state.J.copy(), solid.results.state.p.copy(), r, K))
+        (J1, p1, r1, K1), (J2, p2, r2, K2) = results
+        assert np.abs(J1 - 1).max() > 1e-3  # a real volume change, not the identity
+        np.testing.assert_allclose(J2, J1, rtol=1e-12)
+        np.testing.assert_allclose(p2, p1, rtol=1e-10, atol=1e-12 * np.abs(p1).max())
+        assert np.abs(r2 - r1).max() <= 1e-12 * np.abs(r1).max()
+        assert abs(K2 - K1).max() <= 1e-12 * abs(K1).max()
+
+
+def test_checkpoint_and_restore_are_felupes():
+    # felupe's checkpoint/restore of the condensed state carry over (the relaxation relies on it)
+    mesh, region = _ring(1)
+    field = fem.FieldContainer([fem.FieldAxisymmetric(region, dim=2)])
+    solid = AxisymmetricSolid(fem.NeoHooke(mu=1.0), field, bulk=100.0)
+    saved = solid.checkpoint()
+    r0 = solid.assemble.vector(field).toarray().ravel()
+    field[0].values += 0.1
+    solid.assemble.vector(field)
+    solid.restore(saved)
+    np.testing.assert_array_equal(field[0].values, 0.0)
+    np.testing.assert_allclose(solid.assemble.vector(field).toarray().ravel(), r0, atol=1e-14)
