@@ -184,7 +184,7 @@ def lowest_mode(K) -> tuple[float, np.ndarray]:
     (-0.5, [0.0, 1.0, 0.0, 0.0, 0.0])
     """
     import scipy.sparse as sp
-    from scipy.sparse.linalg import eigsh
+    from scipy.sparse.linalg import LinearOperator, eigsh
 
     K = sp.csr_matrix(K, dtype=float)
     K = 0.5 * (K + K.T)
@@ -193,10 +193,27 @@ def lowest_mode(K) -> tuple[float, np.ndarray]:
     if n <= 3:
         values, vectors = np.linalg.eigh(K.toarray())
     else:
-        # the eigenvalue algebraically lowest: a shift below the spectrum's lower end would need
-        # its bound; the few nearest a small negative shift hold it for a tangent near stability
-        k = min(4, n - 2)
-        values, vectors = eigsh(K, k=k, sigma=-1e-6 * scale, which="LM", tol=1e-8, ncv=_lanczos_vectors(k, n), v0=_start(n))
+        values = None
+        try:
+            lu = _symmetric_lu(K)
+            negative = _negative_pivots(lu)
+        except RuntimeError:  # exactly singular
+            negative = -1
+        if negative >= 0:
+            # shift-invert at 0 with the symmetric factorization: the pivots count the negative
+            # eigenvalues, so the lowest is found once that many negative ones are among those
+            # nearest 0 (the sleeve's at a bifurcation: 0.01 s against 0.6 s at the shift below)
+            k = min(negative + 2, n - 2)
+            inverse = LinearOperator(K.shape, matvec=lu.solve, dtype=float)
+            values, vectors = eigsh(K, k=k, sigma=0.0, OPinv=inverse, which="LM", tol=1e-8, ncv=_lanczos_vectors(k, n),
+                                    maxiter=LANCZOS_RESTARTS, v0=_start(n))
+            if np.count_nonzero(values < 0) < negative:  # a negative one lies further out
+                values = None
+        if values is None:
+            # the eigenvalue algebraically lowest: a shift below the spectrum's lower end would need
+            # its bound; the few nearest a small negative shift hold it for a tangent near stability
+            k = min(4, n - 2)
+            values, vectors = eigsh(K, k=k, sigma=-1e-6 * scale, which="LM", tol=1e-8, ncv=_lanczos_vectors(k, n), v0=_start(n))
     i = int(np.argmin(values))
     vector = vectors[:, i] / np.linalg.norm(vectors[:, i])
     # an eigenvector's sign is arbitrary: its largest component positive, so that a push along it
