@@ -472,55 +472,51 @@ def _axisymmetric_flat(model: HyperelasticModel, p, f, tangent: bool):
     d = np.hypot(half, c01)
     c = np.stack([mean + d, mean - d, c22])  # (3, n)
     phi = 0.5 * np.arctan2(c01, half)
+    # the principal directions N_A = (cos φ, sin φ, 0), N_B = (-sin φ, cos φ, 0), N_3 = e_θ;
+    # M_a = N_a N_aᵀ: M_A = (c², cs, cs, s²), M_B = (s², -cs, -cs, c²) in-plane, M_3 the hoop
     cs, sn = np.cos(phi), np.sin(phi)
-    zero, one = np.zeros_like(cs), np.ones_like(cs)
-    # M_a = N_a N_aᵀ as 5-vectors, N_A = (cos φ, sin φ, 0), N_B = (-sin φ, cos φ, 0), N_3 = e_θ
-    M = np.stack([np.stack([cs * cs, cs * sn, cs * sn, sn * sn, zero]),
-                  np.stack([sn * sn, -cs * sn, -cs * sn, cs * cs, zero]),
-                  np.stack([zero, zero, zero, zero, one])])  # (a, 5, n)
     e = 0.5 * np.log(c)
     lam = np.exp(e - e.mean(axis=0))
     g = model._g(lam, p)  # (3, n)
     tau = g - g.mean(axis=0)
-    S = np.einsum("an,aPn->Pn", tau / c, M)  # (5, n): S00, S01, S10, S11, S22
-    if not tangent:
-        # T[(iJ), (IJ)] = F_iI: P_iJ = F_iI S_IJ
-        T = np.zeros((5, 5) + f00.shape)
-        for i in range(2):
-            for J in range(2):
-                for I in range(2):
-                    T[2 * i + J, 2 * I + J] = f[2 * i + I]
-        T[4, 4] = f22
-        return np.einsum("PQ...,Q...->P...", T, S)
+    t = tau / c
+    cc, ss, cn = cs * cs, sn * sn, cs * sn
+    # S = Σ_a (τ_a / c_a) M_a: S00, S01 (= S10), S11, S22
+    s00, s01, s11 = t[0] * cc + t[1] * ss, (t[0] - t[1]) * cn, t[0] * ss + t[1] * cc
+
+    def push(m00, m01, m11):
+        """F·M of a symmetric in-plane M: (iJ) = 00, 01, 10, 11, as (4, n)."""
+        return np.stack([f00 * m00 + f01 * m01, f00 * m01 + f01 * m11, f10 * m00 + f11 * m01, f10 * m01 + f11 * m11])
+
+    if not tangent:  # P = F S
+        return np.concatenate([push(s00, s01, s11), (f22 * t[2])[None]])
     h = model._h(lam, p)  # (3, 3, n)
     # k = P h P with the deviatoric projector P = I - 1/3 (h symmetric)
     rows = h.mean(axis=0)
     k = h - rows[None] - rows[:, None] + rows.mean(axis=0)
     w = tau / (2.0 * c)
     wab = k / (4.0 * c[:, None] * c[None, :]) - np.eye(3)[:, :, None] * (tau / (2.0 * c**2))[None]
-    # C = sum_ab w_ab M_a (x) M_b in blocks: M_0, M_1 in-plane (the first four components), M_2 the
-    # hoop component alone; wab is symmetric, so the in-plane-hoop blocks are one vector
-    m = M[:2, :4]  # (2, 4, n)
-    u = wab[0, :2, None] * m[0][None] + wab[1, :2, None] * m[1][None]  # u_b = sum_a w_ab m_a
     # the in-plane pair's spin term (the pairs with the hoop direction act on zero entries only)
     near = np.abs(c[0] - c[1]) < 1e-6 * (c[0] + c[1])
     theta = np.where(near, 0.5 * (wab[0, 0] - wab[0, 1] + wab[1, 1] - wab[1, 0]),
                      (w[0] - w[1]) / np.where(near, 1.0, c[0] - c[1]))
-    G = np.stack([-2 * cs * sn, cs * cs - sn * sn, cs * cs - sn * sn, 2 * cs * sn])  # N_A N_Bᵀ + N_B N_Aᵀ
-    plane = u[0][:, None] * m[0][None] + u[1][:, None] * m[1][None] + 0.5 * theta * G[:, None] * G[None, :]
-    hoop = wab[0, 2] * m[0] + wab[1, 2] * m[1]  # C[(IJ), θθ]
-    # the push-forward A_iJkL = 4 F_iI C_IJKL F_kK (+ the geometric part): the in-plane F is 2×2
-    Fi = f[:4].reshape((2, 2) + f00.shape)  # F[i, I]
-    C4 = plane.reshape((2, 2, 2, 2) + f00.shape)  # C[I, J, K, L]
-    X = Fi[:, 0, None, None, None] * C4[None, 0] + Fi[:, 1, None, None, None] * C4[None, 1]  # [i, J, K, L]
+    # The in-plane C = Σ_ab w_ab M_a ⊗ M_b + ½ θ G ⊗ G has rank 3 (M_0, M_1 and G = N_A N_Bᵀ +
+    # N_B N_Aᵀ), so its push-forward A_iJkL = 4 F_iI C_IJKL F_kK is a sum of outer products of
+    # F·M_0, F·M_1 and F·G; the hoop column is 4 F22 Σ_a w_aθ F·M_a; plus δ_ik S_JL.
+    m0, m1 = push(cc, cn, ss), push(ss, -cn, cc)
+    gg = push(-2.0 * cn, cc - ss, 2.0 * cn)
     A = np.empty((5, 5) + f00.shape)
-    A[:4, :4] = 4.0 * (X[:, :, None, 0] * Fi[None, None, :, 0, None] + X[:, :, None, 1] * Fi[None, None, :, 1, None]).reshape(
-        (4, 4) + f00.shape)
-    h4 = hoop.reshape((2, 2) + f00.shape)
-    A[:4, 4] = A[4, :4] = 4.0 * f22 * (Fi[:, 0, None] * h4[None, 0] + Fi[:, 1, None] * h4[None, 1]).reshape((4,) + f00.shape)
-    A[4, 4] = 4.0 * f22 * f22 * wab[2, 2]
-    # geometric part δ_ik S_JL
-    for i in range(2):
-        A[2 * i:2 * i + 2, 2 * i:2 * i + 2] += np.stack([S[0:2], S[2:4]])
-    A[4, 4] += S[4]
+    w00, w01, w11 = 4.0 * wab[0, 0], 4.0 * wab[0, 1], 4.0 * wab[1, 1]
+    for P in range(4):
+        a0, a1 = w00 * m0[P] + w01 * m1[P], w01 * m0[P] + w11 * m1[P]
+        for Q in range(P, 4):
+            A[P, Q] = A[Q, P] = a0 * m0[Q] + a1 * m1[Q] + 2.0 * theta * gg[P] * gg[Q]
+    A[:4, 4] = A[4, :4] = 4.0 * f22 * (wab[0, 2] * m0 + wab[1, 2] * m1)
+    A[4, 4] = 4.0 * f22 * f22 * wab[2, 2] + t[2]
+    # the geometric part δ_ik S_JL
+    for i in (0, 2):
+        A[i, i] += s00
+        A[i, i + 1] += s01
+        A[i + 1, i] += s01
+        A[i + 1, i + 1] += s11
     return A
