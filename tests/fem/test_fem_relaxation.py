@@ -165,3 +165,52 @@ def test_a_failed_relaxation_counts_the_iterations_of_both_tries(monkeypatch):
         m._relaxed(0.1, 1e-8)
     assert alone.value.iterations > 1
     assert both.value.iterations == alone.value.iterations + 1
+
+
+D10 = """
+[metadata]
+name = "D10"
+[geometry]
+cap_outer_radius = "17 mm"
+cap_inner_radius = "12 mm"
+outer_wall_radius = "17 mm"
+inner_wall_radius = "12 mm"
+fold_length = "4 mm"
+fold_angle = "35 deg"
+fold_walls = 10
+[stiffness]
+coefficients = [0.0, 0.01, 1.5, 0.0]
+extension_unit = "mm"
+force_unit = "N"
+[fem]
+wall_thickness = "0.4 mm"
+fold_fillet = "0.3 mm"
+"""
+
+
+def test_a_branch_switch_that_rests_on_saddles_holds_the_pull(tmp_path, monkeypatch):
+    # A ten-fold sleeve (an outside design of the review) at 125 kPa, extended 4.26 mm: Newton
+    # converges to a saddle (one negative eigenvalue, -0.0019 N/mm). Pushed along its mode both
+    # ways and relaxed with the pull easing to Newton's own steps, it comes to rest on saddles
+    # again (-0.0007 and -0.0019 N/mm, measured); with the pull held at twice the negative
+    # eigenvalue's magnitude each step descends, and it ends on a stable point (58.41 N). Every
+    # point of the case must be stable, and the held pull must be what found this one.
+    import lssa.fem.model as fm
+    from lssa import load_actuator
+
+    path = tmp_path / "d10.toml"
+    path.write_text(D10)
+    a = load_actuator(str(path))
+    held = []
+    relaxed = fm.SleeveModel._relaxed
+
+    def spy(self, c, tol, push=None, *, hold=False):
+        result = relaxed(self, c, tol, push, hold=hold)
+        held.append((hold, result[1].stable))
+        return result
+
+    monkeypatch.setattr(fm.SleeveModel, "_relaxed", spy)
+    blocked, extension = fm.solve_pressure_cases(a, 0.125, fm.default_extension(a.geometry, 4)[:1])
+    assert extension.complete and extension.stable.all() and blocked.stable.all()
+    assert (True, True) in held and (False, False) in held
+    assert extension.force[-1] == pytest.approx(58.41, abs=0.05)

@@ -220,13 +220,36 @@ def test_a_step_that_does_not_converge_ends_the_curve_and_says_so():
     assert curve.extension.tolist() == [0.0]  # only the converged rest point, nothing extrapolated
 
 
-def test_newton_iterations_count_the_failed_attempts():
-    # one 40 mm step from rest: the full step fails (felupe's Newton gives up after 16
-    # iterations at most), the cut-backs then converge in halves; the point at 40 mm carries every
-    # iteration, the failed ones included, so more than the 16 of the first, failed attempt
+def test_newton_iterations_count_the_failed_attempts(monkeypatch):
+    # one 40 mm step from rest: the full step fails (it diverges, or felupe's Newton gives up
+    # after 16 iterations), the cut-backs then converge in halves; the points carry every
+    # iteration, the failed ones included: as many as Newton's convergence checks, one an
+    # iteration, over every attempt
+    import lssa.fem.model as fm
+
+    checks, attempts = [], []
+    made = fm._convergence
+
+    def counting(**kwargs):
+        plugin = made(**kwargs)
+        check, before = plugin.check, plugin.before_newton
+
+        def counted_check(*args, **kw):
+            checks.append(1)
+            return check(*args, **kw)
+
+        def counted_before(*args, **kw):
+            attempts.append(1)
+            return before(*args, **kw)
+
+        plugin.check, plugin.before_newton = counted_check, counted_before
+        return plugin
+
+    monkeypatch.setattr(fm, "_convergence", counting)
     curve = solve_case(PAPER, "stiffness", extension=[40], settings=COARSE, max_cutbacks=6)
     assert curve.complete, curve.message
-    assert curve.iterations[-1] > 16
+    assert len(attempts) > 2  # the full step failed and was cut back
+    assert int(curve.iterations.sum()) == len(checks)
 
 
 def test_linear_solve_turns_a_bad_system_into_a_failed_newton_attempt():
@@ -303,6 +326,25 @@ def test_linear_solve_pivots_on_the_diagonal_and_refines():
     A = np.array([[e, 1.0, 0.0], [1.0, e, 1.0], [0.0, 1.0, e]])
     b = np.array([1.0, 2.0, 3.0])
     np.testing.assert_allclose(_linear_solve(sp.csr_matrix(A), b), np.linalg.solve(A, b), rtol=1e-10)
+
+
+def test_a_diverging_load_step_attempt_fails_at_once():
+    # A load step's attempt whose residual passes 1e6 of the reactions (or is NaN) ends at once,
+    # so that the cut-back tries sooner; 1e5 goes on (a converging attempt of the paper sleeve
+    # peaks at 3e4), and so does any attempt of a relaxation's own solves (give_up False).
+    from types import SimpleNamespace
+
+    import felupe as fem
+
+    from lssa.fem.model import DIVERGED_RESIDUAL, _convergence
+
+    assert DIVERGED_RESIDUAL == 1e6
+    load_step, relaxation = _convergence(give_up=True), _convergence()
+    for fnorm in (2e6, np.nan):
+        with pytest.raises(fem.NewtonConvergenceError, match="diverged"):
+            load_step.after_iteration(None, SimpleNamespace(success=False, fnorm=fnorm))
+        relaxation.after_iteration(None, SimpleNamespace(success=False, fnorm=fnorm))
+    load_step.after_iteration(None, SimpleNamespace(success=False, fnorm=1e5))
 
 
 def test_newton_accepts_a_stalled_attempt_only_at_its_last_iteration_and_below_the_floor():

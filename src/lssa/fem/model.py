@@ -299,10 +299,24 @@ def _gave_up(message: str, iterations: int):
     return exc
 
 
-def _convergence():
+#: An attempt of a load step whose residual (over the reactions) passes this has diverged: it
+#: ends at once, as if at :data:`MAXITER` (the paper sleeve's first try of 100 kPa: 5e5, 4e8,
+#: ... NaN over 10 iterations; a converging attempt's largest is 3e4). [-]
+DIVERGED_RESIDUAL = 1e6
+
+
+def _convergence(give_up: bool = False):
     """A felupe plugin whose :meth:`check` is Newton's convergence test: felupe's (the norm of
     the residual on the free DOFs over that of the reactions, below the tolerance), or below
-    :data:`RESIDUAL_FLOOR` times it at the attempt's last iteration."""
+    :data:`RESIDUAL_FLOOR` times it at the attempt's last iteration. `give_up`: an attempt that
+    diverges (:data:`DIVERGED_RESIDUAL`) fails at once, so that the cut-backs and the relaxation
+    get to it sooner (for the load steps of :meth:`SleeveModel.run`; a relaxation's own solves
+    run their course).
+
+    An attempt that stalls far from equilibrium is left to run: the paper sleeve's extension
+    at 125 kPa has attempts that converge after the residual has not halved for 4 iterations in
+    a row (a fold flipping between contact states), and ending those earlier sent the case into
+    relaxations three times as long."""
     import felupe as fem
     from felupe.tools._newton import check
 
@@ -316,6 +330,10 @@ def _convergence():
             xnorm, fnorm, success = check(dx, x, f, xtol, ftol, dof1, dof0, items)
             self.count += 1
             return xnorm, fnorm, success or (self.count >= MAXITER and fnorm < RESIDUAL_FLOOR * ftol)
+
+        def after_iteration(self, context, state):  # after the iteration is counted (plugin order)
+            if give_up and not state.success and not state.fnorm <= DIVERGED_RESIDUAL:  # NaN included
+                raise fem.NewtonConvergenceError(f"diverged (residual {state.fnorm:.3g} of the reactions)")
 
     return Convergence()
 
@@ -520,7 +538,7 @@ class SleeveModel:
             items = self.items if loaded else [i for i in self.items if i is not self.pressure]
             ramp = {self.pressure: p, self.boundaries["move"]: y} if loaded else {self.boundaries["move"]: y}
             step = fem.Step(items=items, ramp=ramp, boundaries=self.boundaries)
-            convergence = _convergence()
+            convergence = _convergence(give_up=True)
             job = fem.Job([step], plugins=[fem.CutbackPlugin(max_cutbacks=max_cutbacks), *([Predictor()] if predict else []),
                                            Monitor(), convergence, record])
             try:
@@ -636,7 +654,7 @@ class SleeveModel:
         self.solid.restore(checkpoint)
         return p, y
 
-    def _relaxed(self, c: float, tol: float, push=None):
+    def _relaxed(self, c: float, tol: float, push=None, *, hold: bool = False):
         """Relax the current state at the current load to an equilibrium nearby.
 
         First in pseudo-time (:meth:`_pseudo_time`, one Newton iteration a step); where that
@@ -648,7 +666,7 @@ class SleeveModel:
 
         u0, saved = self.displacement.values.copy(), self.solid.checkpoint()
         try:
-            return self._pseudo_time(c, tol, push)
+            return self._pseudo_time(c, tol, push, hold=hold)
         except fem.NewtonConvergenceError as exc:
             spent = exc.iterations
         self.displacement.values[:] = u0
@@ -660,7 +678,7 @@ class SleeveModel:
             raise
         return fun, check, spent + more
 
-    def _pseudo_time(self, c: float, tol: float, push=None):
+    def _pseudo_time(self, c: float, tol: float, push=None, *, hold: bool = False):
         """Relax the current state at the current load in pseudo-time to an equilibrium.
 
         Each step is one Newton iteration on the energy plus ``½ c |u - u_prev|²``, u_prev the
@@ -673,7 +691,10 @@ class SleeveModel:
         :data:`RELAXATION_REJECT` times the target is undone and tried again with c four times as
         stiff. Done when the residual is within Newton's tolerance: an equilibrium of the model
         itself. Unlike converged pulls (:meth:`_pulled`: 3-12 iterations each), every iteration
-        moves the state. `push` (a displacement vector on the free DOFs) is added first.
+        moves the state. `push` (a displacement vector on the free DOFs) is added first. `hold`:
+        the pull never eases below c, so that with c above the magnitude of the tangent's negative
+        eigenvalues each step descends and a saddle repels the state (eased to Newton's own steps,
+        the state may come to rest on a saddle).
 
         Not for a change of the prescribed displacements (a new extension): its first step would
         throw the cells next to the cap far from equilibrium. Returns ``(residual, stability,
@@ -693,7 +714,7 @@ class SleeveModel:
             raise _gave_up("the prescribed displacements change: no pseudo-time", 0)
         target = RELAXATION_MOVE * self.section.settings.wall_thickness
         pull = Relaxation(self.field, c)
-        floor = RELAXATION_FLOOR * c
+        floor = c if hold else RELAXATION_FLOOR * c
         items = [*self.items, pull]
         failed = 0
         with warnings.catch_warnings(), np.errstate(all="ignore"):
@@ -823,7 +844,8 @@ class SleeveModel:
         At a bifurcation the mirror-symmetric section stays on the symmetric branch, which turns
         unstable (Newton's method converges to saddles as readily as to minima). The state is
         pushed along the eigenvector of the lowest eigenvalue (a fifth of the wall thickness,
-        both ways) and relaxed (:meth:`_relaxed`, c twice the negative eigenvalue's magnitude).
+        both ways) and relaxed (:meth:`_relaxed`, c twice the negative eigenvalue's magnitude);
+        where both come to rest on saddles, both ways again with the pull held at c (``hold``).
         Returns ``(check, force, iterations)`` of the stable point found, or None (the state is
         then the unstable point again).
         """
@@ -839,14 +861,18 @@ class SleeveModel:
         saved = self.solid.checkpoint()
         push = 0.2 * self.section.settings.wall_thickness / max(float(np.abs(mode).max()), 1e-300) * mode
         spent = 0
-        for sign in (1.0, -1.0):
+        # both ways with the pull eased off near rest (Newton's own steps), then both ways with the
+        # pull held, which a saddle cannot hold: the paper sleeve's bifurcation at 112.5 kPa comes to
+        # rest on a stable point the first way; a ten-fold design at 4.3 mm extension and 125 kPa
+        # only with the pull held
+        for hold, sign in ((False, 1.0), (False, -1.0), (True, 1.0), (True, -1.0)):
             try:
-                fun, found, n = self._relaxed(2.0 * abs(value), tol, push=sign * push)
+                fun, found, n = self._relaxed(2.0 * abs(value), tol, push=sign * push, hold=hold)
                 spent += n
                 if found.stable:
                     return found, self.cap_force(fun), spent
-            except (fem.NewtonConvergenceError, ArithmeticError, np.linalg.LinAlgError, ValueError):
-                spent += 16
+            except (fem.NewtonConvergenceError, ArithmeticError, np.linalg.LinAlgError, ValueError) as exc:
+                spent += getattr(exc, "iterations", 16)
             self.displacement.values[:] = u0
             self.solid.restore(saved)
         return None
