@@ -112,9 +112,13 @@ def _need_matplotlib() -> None:
     """One clean line, not a traceback, when a drawing command runs without matplotlib."""
     from ..errors import InputError
 
-    try:
-        import matplotlib  # noqa: F401 - the figures need it anyway
-    except ImportError:
+    import importlib.util
+
+    try:  # found, not imported: the report starts its FE workers before it imports matplotlib
+        found = importlib.util.find_spec("matplotlib") is not None
+    except ValueError:  # set to None in sys.modules: hidden
+        found = False
+    if not found:
         raise InputError("this command draws figures and needs matplotlib: pip install 'lssa[report]' (or `make demo`)") from None
 
 

@@ -59,6 +59,7 @@ class ReportFigure:
     figure: "MplFigure"
     caption: str
     title: str = ""
+    png: bytes | None = field(default=None, repr=False)  # once rendered (:func:`render_figures`)
 
 
 @dataclass
@@ -311,26 +312,39 @@ def _render(index: int) -> bytes:
     return to_png(_TO_RENDER[index].figure)
 
 
+def prerender(figures: Sequence[ReportFigure]) -> None:
+    """Render the figures not rendered yet now, in this process (kept in ``figure.png``)."""
+    from .style import to_png
+
+    for f in figures:
+        if f.png is None:
+            f.png = to_png(f.figure)
+
+
 def render_figures(figures: Sequence[ReportFigure]) -> dict[str, bytes]:
-    """PNG bytes of each figure, rendered in two forked worker processes where there are enough."""
+    """PNG bytes of each figure (those not rendered before in two forked worker processes where
+    there are enough)."""
     import multiprocessing
 
     from .style import to_png
 
+    todo = [f for f in figures if f.png is None]
     workers = min(2, os.cpu_count() or 1)
     from .fem_section import _can_fork
 
-    if len(figures) < 4 or workers < 2 or not _can_fork():
-        return {f.name: to_png(f.figure) for f in figures}
-    from concurrent.futures import ProcessPoolExecutor
+    if len(todo) < 4 or workers < 2 or not _can_fork():
+        prerender(todo)
+    else:
+        from concurrent.futures import ProcessPoolExecutor
 
-    _TO_RENDER[:] = list(figures)
-    try:
-        with ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("fork")) as pool:
-            pngs = list(pool.map(_render, range(len(figures))))
-    finally:
-        _TO_RENDER.clear()
-    return {f.name: png for f, png in zip(figures, pngs)}
+        _TO_RENDER[:] = todo
+        try:
+            with ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("fork")) as pool:
+                for f, png in zip(todo, pool.map(_render, range(len(todo)))):
+                    f.png = png
+        finally:
+            _TO_RENDER.clear()
+    return {f.name: f.png for f in figures}
 
 
 def prepare_output(out: str | os.PathLike, *, overwrite: bool = False, create: bool = False) -> Path:
@@ -408,11 +422,6 @@ def build_report(
 
     start = time.perf_counter()
     ctx = Context(actuator, list(experiments), paper=paper, free=tuple(free), fem=fem, fem_cache=fem_cache)
-    ctx.results["lssa version"] = __version__
-    ctx.results["inputs"] = design_inputs(ctx)
-    ctx.results["data"] = [
-        {"label": e.label, "kind": e.kind, "source": e.source, "points": len(e), "metadata": dict(e.metadata)} for e in experiments
-    ]
     builders = list(SECTIONS if sections is None else sections)
     from . import fem_section
 
@@ -422,10 +431,22 @@ def build_report(
         for e in experiments:  # data the design cannot meet (an extension past its stroke) fail before the FE starts
             if e.kind == "prescribed_extension":
                 predict(e, actuator)
-        fem_section.prepare(ctx)  # the FE cases solve in worker processes while the other sections are built
+        # first: the FE cases solve in worker processes while the inputs and the other sections are built
+        fem_section.prepare(ctx)
+    ctx.results["lssa version"] = __version__
+    built: list[Section] = []
+    ctx.cache["built"] = built  # the sections so far (the FE section draws their figures while it waits)
     try:
-        built = [s for s in (builder(ctx) for builder in builders) if s is not None]
+        ctx.results["inputs"] = design_inputs(ctx)
+        ctx.results["data"] = [
+            {"label": e.label, "kind": e.kind, "source": e.source, "points": len(e), "metadata": dict(e.metadata)} for e in experiments
+        ]
+        for builder in builders:
+            section = builder(ctx)
+            if section is not None:
+                built.append(section)
     finally:
+        ctx.cache.pop("built", None)
         fem_section.finish(ctx)
     summary = summary_frame(ctx)
     ctx.results["summary"] = summary.to_dict("records")

@@ -87,7 +87,18 @@ def _can_fork() -> bool:
 _PENDING: dict[str, tuple] = {}  # the jobs a forked worker reads (an Actuator does not pickle)
 
 
-def _solve_pending(name: str):
+#: Niceness of the workers of the shorter FE jobs: the pressure ramp, the report's critical path,
+#: keeps a core while the report's other sections are built beside it (measured on 2 cores: the
+#: ramp 1 s faster when the stiffness case yields to the main process). [-]
+SHORT_JOB_NICENESS = 5
+
+
+def _solve_pending(name: str, niceness: int = 0):
+    if niceness:
+        try:
+            os.nice(niceness)  # this worker process only, which ends with the report's pool
+        except OSError:
+            pass
     return _solve(_PENDING[name])
 
 
@@ -138,8 +149,12 @@ class PendingCases:
             _PENDING.update(self.todo)
             self.pool = ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("fork"))
             # the slowest first, so that the short stiffness case fills a free worker
-            for name in sorted(self.todo, key=lambda n: self.todo[n][1] == "stiffness"):
-                self.futures[name] = self.pool.submit(_solve_pending, name)
+            for k, name in enumerate(sorted(self.todo, key=lambda n: self.todo[n][1] == "stiffness")):
+                self.futures[name] = self.pool.submit(_solve_pending, name, SHORT_JOB_NICENESS if k else 0)
+
+    def waiting(self) -> bool:
+        """Whether some case is still being solved."""
+        return any(not future.done() for future in self.futures.values())
 
     def _path(self, case, pressure, extension):
         return self.folder / f"{_key(self.actuator, case, pressure, extension)}.pickle" if self.folder else None
@@ -169,9 +184,12 @@ class PendingCases:
         except OSError:
             pass  # a cache that cannot be written is no cache
 
-    def close(self) -> None:
-        """Stop the workers (cancels what has not started)."""
+    def close(self, *, terminate: bool = False) -> None:
+        """Stop the workers (cancels what has not started; `terminate`: also what is running)."""
         if self.pool is not None:
+            if terminate:
+                for process in list(getattr(self.pool, "_processes", {}).values()):  # no public way before Python 3.14
+                    process.terminate()
             self.pool.shutdown(wait=True, cancel_futures=True)
             self.pool = None
             _PENDING.clear()
@@ -232,10 +250,10 @@ def prepare(ctx: Context) -> None:
 
 
 def finish(ctx: Context) -> None:
-    """Stop FE workers a failed build left running."""
+    """Stop FE workers a failed build left running (at once: their results are not wanted)."""
     pending = ctx.cache.pop("fem_pending", None)
     if pending is not None:
-        pending.close()
+        pending.close(terminate=True)
 
 
 def _overlap(curve) -> float:
@@ -370,6 +388,10 @@ def fem_section(ctx: Context) -> Section | None:
     material, material_origin = _material_of(a)
     extension, jobs = _jobs(ctx)
     pending = ctx.cache.pop("fem_pending", None) or start_cases(a, jobs, cache=ctx.fem_cache)
+    if pending.waiting():  # draw the figures of the sections built so far on the core the FE leaves idle
+        from .build import prerender
+
+        prerender([f for built in ctx.cache.get("built", ()) for f in built.figures])
     curves, cached = pending.results()
     curves["blocked"], curves["extension"] = curves.pop("pressure")
     cached["blocked"] = cached["extension"] = cached.pop("pressure")
