@@ -341,17 +341,16 @@ class InvariantModel(HyperelasticModel):
         W11, W12, W22 = self._d2W(I1, I2, p)
         a = 2.0 * l2  # dI1/de_a
         b = 2.0 * l2 * (I1 - l2)  # dI2/de_a
-        eye = np.eye(3).reshape((3, 3) + (1,) * (lam.ndim - 1))
-        # d2I1/de_a de_b = 4 l_a^2 delta_ab ; d2I2 = 4 l_a^2 l_b^2 (a != b), 4 l_a^2 (I1 - l_a^2) (a = b)
-        d2I1 = eye * (2.0 * a)[:, None]
-        d2I2 = a[:, None] * a[None, :] * (1.0 - eye) + eye * (2.0 * b)[:, None]
-        return (
-            W1 * d2I1
-            + W2 * d2I2
-            + W11 * a[:, None] * a[None, :]
-            + W12 * (a[:, None] * b[None, :] + b[:, None] * a[None, :])
-            + W22 * b[:, None] * b[None, :]
-        )
+        # d2I1/de_a de_b = 4 l_a^2 delta_ab = 2 a_a delta_ab; d2I2 = 4 l_a^2 l_b^2 = a_a a_b (a != b),
+        # 4 l_a^2 (I1 - l_a^2) = 2 b_a (a = b); h = W1 d2I1 + W2 d2I2 + W11 a a + W12 (a b + b a) + W22 b b,
+        # formed entry by entry (symmetric: six of them)
+        h = np.empty((3, 3) + np.shape(I1))
+        off = W11 + W2
+        for i in range(3):
+            h[i, i] = a[i] * (W11 * a[i] + 2.0 * (W12 * b[i] + W1)) + b[i] * (W22 * b[i] + 2.0 * W2)
+            for j in range(i + 1, 3):
+                h[i, j] = h[j, i] = off * a[i] * a[j] + W12 * (a[i] * b[j] + b[i] * a[j]) + W22 * b[i] * b[j]
+        return h
 
     def _dg(self, lam, p):
         l2, I1, I2 = self._invariants(lam)

@@ -394,6 +394,7 @@ def build_report(
     fem: bool | None = False,
     sections: Sequence[Callable[[Context], Section | None]] | None = None,
     fem_cache: str | os.PathLike | None = None,
+    _started=None,
 ) -> Report:
     """Run the builders on a design and its tests.
 
@@ -422,6 +423,8 @@ def build_report(
 
     start = time.perf_counter()
     ctx = Context(actuator, list(experiments), paper=paper, free=tuple(free), fem=fem, fem_cache=fem_cache)
+    if _started is not None:  # the FE cases the paper's report started before it read its data
+        ctx.cache["fem_pending"] = _started
     builders = list(SECTIONS if sections is None else sections)
     from . import fem_section
 
@@ -468,16 +471,26 @@ def paper_report(*, fem: bool | None = None, fem_cache: str | os.PathLike | None
     """
     from ..io.design import load_actuator
     from ..io.paper import paper_experiments
+    from . import fem_section
 
-    data = paper_experiments()
+    actuator = load_actuator("paper")
+    # the FE first: the paper's pressure and stroke need none of its data (it solves while the data are read)
+    early = Context(actuator, [], paper=True, fem=fem, fem_cache=fem_cache)
+    fem_section.prepare(early)
+    try:
+        data = paper_experiments()
+    except BaseException:
+        fem_section.finish(early)
+        raise
     return build_report(
-        load_actuator("paper"),
+        actuator,
         [data["fig5"], data["fig6"]],
         title="LSSA force analysis (Abboodi): the paper re-run by lssa",
         paper=True,
         free=PAPER_CALIBRATION,
         fem=fem,
         fem_cache=fem_cache,
+        _started=early.cache.get("fem_pending"),
     )
 
 
