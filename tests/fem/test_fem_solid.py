@@ -1,10 +1,11 @@
-"""The five-component axisymmetric solid against felupe's own nearly-incompressible solid."""
+"""The five-component axisymmetric solid and pressure against felupe's own items."""
 
 import numpy as np
 import pytest
 
 import felupe as fem
 
+from lssa.fem.pressure import AxisymmetricPressure
 from lssa.fem.solid import AxisymmetricSolid
 from lssa.materials import TPU85A
 
@@ -67,3 +68,29 @@ def test_checkpoint_and_restore_are_felupes():
     solid.restore(saved)
     np.testing.assert_array_equal(field[0].values, 0.0)
     np.testing.assert_allclose(solid.assemble.vector(field).toarray().ravel(), r0, atol=1e-14)
+
+
+@pytest.mark.parametrize("order", [1, 2], ids=["Q1", "Q2"])
+def test_same_follower_pressure_vector_and_matrix_as_felupe(order):
+    # felupe's SolidBodyPressure (δW = -p ∫ δu · J F⁻ᵀ N dA on the revolved deformed surface) and
+    # the five-component one, on two faces of a distorted ring moved at random: the same vector
+    # and the same (unsymmetric) tangent to round-off (1e-12 relative; a wrong cofactor entry or a
+    # missing hoop term is off by far more)
+    mesh, _ = _ring(order)
+    boundary = fem.RegionBiQuadraticQuadBoundary if order == 2 else fem.RegionQuadBoundary
+    # the bore and the distorted end (z = 2 ± 0.05 mm; the cells before it end at 1.5 ± 0.05): both normals
+    faces = np.isclose(mesh.points[:, 1], 5.0) | (mesh.points[:, 0] > 1.9)
+    u = 0.05 * np.random.default_rng(2).standard_normal((mesh.npoints, 2))
+    results = []
+    for make in (fem.SolidBodyPressure, AxisymmetricPressure):
+        field = fem.FieldContainer([fem.FieldAxisymmetric(boundary(mesh, mask=faces, ensure_3d=True), dim=2)])
+        item = make(field)
+        item.update(0.3)
+        field[0].values[:] = u
+        results.append((item.assemble.vector(field).toarray().ravel(), item.assemble.matrix().toarray(), item.assemble.multiplier))
+    (r1, K1, m1), (r2, K2, m2) = results
+    assert m1 == m2 == -1.0
+    assert np.count_nonzero(r1) > 2 * np.count_nonzero(np.isclose(mesh.points[:, 1], 5.0))  # the end face is loaded too
+    assert np.abs(K1 - K1.T).max() > 1e-3 * np.abs(K1).max()  # a follower load: not symmetric here
+    assert np.abs(r2 - r1).max() <= 1e-12 * np.abs(r1).max()
+    assert np.abs(K2 - K1).max() <= 1e-12 * np.abs(K1).max()

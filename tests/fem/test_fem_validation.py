@@ -8,6 +8,7 @@ import pytest
 import felupe as fem
 
 from lssa.fem.material import felupe_material
+from lssa.fem.pressure import AxisymmetricPressure
 from lssa.fem.solid import AxisymmetricSolid
 from lssa.materials import TPU85A_MR5
 from lssa.materials import Material
@@ -21,8 +22,9 @@ def _tube(inner, outer, length, n_radial, umat, bulk, solid=fem.SolidBodyNearlyI
     return mesh, u, field, solid
 
 
-@pytest.mark.parametrize("solid", [fem.SolidBodyNearlyIncompressible, AxisymmetricSolid], ids=["felupe", "lssa five-component"])
-def test_thick_walled_tube_plane_strain_internal_pressure(solid):
+@pytest.mark.parametrize("solid, load", [(fem.SolidBodyNearlyIncompressible, fem.SolidBodyPressure),
+                                         (AxisymmetricSolid, AxisymmetricPressure)], ids=["felupe", "lssa five-component"])
+def test_thick_walled_tube_plane_strain_internal_pressure(solid, load):
     # Closed form for an incompressible neo-Hookean tube in plane strain (e.g. Ogden, Non-linear
     # Elastic Deformations, §5.3): p = (μ/2)[ln(λa²/λb²) + λb⁻² - λa⁻²],
     # λb² = 1 + (A/B)²(λa² - 1). The limit pressure for B/A = 2 is μ ln 2 ≈ 0.69 μ; p = 0.5 μ
@@ -32,7 +34,7 @@ def test_thick_walled_tube_plane_strain_internal_pressure(solid):
     mesh, u, field, solid = _tube(A, B, 0.1, 8, fem.NeoHooke(mu=mu), 5000 * mu, solid)
     boundaries = {"plane_strain": fem.Boundary(u, mask=np.ones(mesh.npoints, bool), skip=(0, 1))}
     inner = fem.RegionQuadBoundary(mesh, mask=np.isclose(mesh.points[:, 1], A), ensure_3d=True)
-    pressure = fem.SolidBodyPressure(fem.FieldContainer([fem.FieldAxisymmetric(inner, dim=2)]))
+    pressure = load(fem.FieldContainer([fem.FieldAxisymmetric(inner, dim=2)]))
     step = fem.Step([solid, pressure], ramp={pressure: fem.math.linsteps([0, p], num=8)}, boundaries=boundaries)
     fem.Job([step], plugins=[fem.CutbackPlugin()]).evaluate(verbose=0)
     i = np.argmin(mesh.points[:, 1])

@@ -42,6 +42,7 @@ from ..materials import TPU85A, as_material
 from ..units import convert
 from .checks import penetration, revolved_volume, stability
 from .contact import PenaltyContact, material_on_right
+from .pressure import AxisymmetricPressure
 from .section import MeshedSection, SectionSettings, build_section, section_settings
 from .solid import AxisymmetricSolid
 from .ties import NO_TIES, TieSettings, TieSprings, tie_pairs, tie_settings
@@ -411,7 +412,8 @@ class SleeveModel:
         self.mu0 = self.material.initial_shear_modulus()
         # felupe's nearly-incompressible solid, assembled on the five components of an axisymmetric F
         self.solid = AxisymmetricSolid(self.umat, self.field, bulk=section.settings.bulk_ratio * self.mu0)
-        self.pressure = fem.SolidBodyPressure(fem.FieldContainer([fem.FieldAxisymmetric(boundary, dim=2)]))
+        # felupe's follower pressure, assembled on the five components of an axisymmetric F
+        self.pressure = AxisymmetricPressure(fem.FieldContainer([fem.FieldAxisymmetric(boundary, dim=2)]))
         self.items = [self.solid, self.pressure]
         self.ties = ties
         pairs, self.tie_levels = tie_pairs(section, ties)
