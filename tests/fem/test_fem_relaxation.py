@@ -214,3 +214,49 @@ def test_a_branch_switch_that_rests_on_saddles_holds_the_pull(tmp_path, monkeypa
     assert extension.complete and extension.stable.all() and blocked.stable.all()
     assert (True, True) in held and (False, False) in held
     assert extension.force[-1] == pytest.approx(58.41, abs=0.05)
+
+
+def test_the_step_after_a_snap_is_cut_back_like_any_other(monkeypatch):
+    # Stiffness steps 0, 5, 10 mm (wall mesh 0.5 mm x 2) with every Newton attempt at 5 mm made to
+    # fail: 5 mm is reached by relaxation, and the ramp goes on in a new felupe job from there. Its
+    # first attempt at 10 mm is made to fail too: the cut-back to 7.5 mm must then go ahead as
+    # anywhere else (felupe's cut-backs interpolate from the previous substep, which a new job has
+    # only because it begins with the last converged point), so that 10 mm is reached by Newton
+    # and only step 2 is by relaxation; the point at 10 mm is FK(10 mm) of the plain run.
+    import felupe as fem
+
+    import lssa.fem.model as fm
+    from lssa import load_actuator
+    from lssa.fem import SectionSettings
+    from lssa.fem.section import build_section
+
+    a = load_actuator("paper")
+    _, material, ties = fm._inputs(a, None, None, None)
+    section = build_section(a.geometry, SectionSettings(element_size=0.5, elements_through_wall=2))
+    ramp = [(np.zeros(3), np.array([0.0, 5.0, 10.0]))]
+    plain, _, _ = fm.SleeveModel(section, material, ties).run(ramp)
+    m = fm.SleeveModel(section, material, ties)
+    made, tries = fm._convergence, {5.0: 0, 10.0: 0}
+
+    def failing(**kwargs):
+        plugin = made(**kwargs)
+        before = plugin.before_newton
+
+        def before_newton(context, state):
+            y = float(m.boundaries["move"].value)
+            if kwargs.get("give_up") and y in tries:  # the load steps' attempts, not the relaxation's solves
+                tries[y] += 1
+                reached = getattr(m, "_converged", None) is not None and m._converged[3] == 5.0  # the new job's first substep
+                if (y == 5.0 and not reached) or (y == 10.0 and tries[y] == 1):
+                    raise fem.NewtonConvergenceError(f"made to fail at {y} mm")
+            return before(context, state)
+
+        plugin.before_newton = before_newton
+        return plugin
+
+    monkeypatch.setattr(fm, "_convergence", failing)
+    points, complete, message = m.run(ramp)
+    assert complete and "step 2 by relaxation" in message, message
+    assert tries[10.0] >= 2  # cut back, then 10 mm again
+    assert [p[0] for p in points] == [0.0, 5.0, 10.0]
+    assert points[2][2] == pytest.approx(plain[2][2], rel=1e-6)

@@ -513,7 +513,12 @@ class SleeveModel:
                 if state.success:
                     Monitor.tangent, Monitor.free = state.jac, context.dof1
 
+        seeding = [False]  # the first substep of a restarted ramp repeats its last point: not recorded
+
         def record(context, state):
+            if seeding[0]:  # its iteration counts toward the next point
+                seeding[0] = False
+                return
             p, y = state.values.get(model.pressure, 0.0), state.values[model.boundaries["move"]]
             K = Monitor.tangent.tocsr()[Monitor.free][:, Monitor.free]
             check = stability(K)
@@ -534,7 +539,11 @@ class SleeveModel:
         # per target: shorter extensions tried, and the last recorded point before the first of them
         first, snapped, shortened, anchor = 0, [], {}, {}
         while first < len(targets):
-            p, y = np.array(targets[first:]).T
+            # a ramp restarted after a snap begins with its last converged point: felupe's cut-backs
+            # interpolate from the previous substep's values, which a new job's first substep has
+            # not, so that the step after a snap could not be cut back at all
+            seeding[0] = first > 0
+            p, y = np.array(([self._converged[2:]] if seeding[0] else []) + targets[first:]).T
             # at zero pressure all along, the pressure's item is left out (its assembly is 7 % of an iteration)
             loaded = bool(np.any(p != 0.0)) or self.pressure.results.pressure != 0.0
             items = self.items if loaded else [i for i in self.items if i is not self.pressure]
