@@ -21,7 +21,7 @@ _CLASS = None
 def _pressure_class():
     import felupe as fem
 
-    from .solid import AXI
+    from .solid import AXI, axisymmetric_gradients
 
     class _AxisymmetricPressure(fem.SolidBodyPressure):
         __doc__ = AxisymmetricPressure.__doc__
@@ -29,28 +29,26 @@ def _pressure_class():
         def __init__(self, field, pressure=None):
             region = field.region
             R = field[0].radius  # (q, c)
-            shape = region.dhdX.shape  # (a, J, q, c)
             self._w = 2.0 * np.pi * R * region.dV  # (q, c) [mm²]
-            self._h = np.broadcast_to(region.h, (shape[0],) + R.shape)  # (a, q, c)
-            # the trial gradient's entries per shape function: ∂/∂z, ∂/∂r, the hoop N/R
-            g = np.empty((shape[0], 3) + shape[2:])
-            g[:, :2] = region.dhdX
-            g[:, 2] = region.h / R
-            self._g = g
+            self._h = np.broadcast_to(region.h, (region.h.shape[0],) + R.shape)  # (a, q, c)
+            self._g = axisymmetric_gradients(region, R)  # the trial's gradient entries (a, s, q, c)
             super().__init__(field, pressure)
+            # felupe's forms of the field, for their assembly of the integrated values
+            self._linear = fem.IntegralForm(fun=[np.zeros((3, 1, 1))], v=field, dV=region.dV, grad_v=[False])
+            self._bilinear = fem.IntegralForm(fun=[np.zeros((3, 3, 3, 1, 1))], v=field, u=field, dV=region.dV,
+                                              grad_v=[False], grad_u=[True])
 
-        def _parts(self):
-            F = self.results.kinematics[0]
-            return F.reshape((9,) + F.shape[2:])[AXI]
-
-        def _vector(self, field=None, pressure=None, parallel=False, resize=None):
+        def _state(self, field, pressure):
+            """F's five components, the normal's two and -p times the weights, after an update."""
             if field is not None:
                 self._update(field)
             if pressure is not None:
                 self.results.pressure = pressure
-            f00, f01, f10, f11, f22 = self._parts()
-            n0, n1 = self._normals[0], self._normals[1]
-            scale = -self.results.pressure * self._w
+            F = self.results.kinematics[0]
+            return F.reshape((9,) + F.shape[2:])[AXI], self._normals[0], self._normals[1], -self.results.pressure * self._w
+
+        def _vector(self, field=None, pressure=None, parallel=False, resize=None):
+            (f00, f01, f10, f11, f22), n0, n1, scale = self._state(field, pressure)
             # J F⁻ᵀ N: the cofactor of F on N (its hoop component is zero: N has none)
             a = np.stack([(f22 * (f11 * n0 - f10 * n1)) * scale, (f22 * (f00 * n1 - f01 * n0)) * scale])  # (i, q, c)
             values = np.einsum("aqc,iqc->aic", self._h, a)
@@ -60,13 +58,7 @@ def _pressure_class():
             return self.results.force
 
         def _matrix(self, field=None, pressure=None, parallel=False, resize=None):
-            if field is not None:
-                self._update(field)
-            if pressure is not None:
-                self.results.pressure = pressure
-            f00, f01, f10, f11, f22 = self._parts()
-            n0, n1 = self._normals[0], self._normals[1]
-            scale = -self.results.pressure * self._w
+            (f00, f01, f10, f11, f22), n0, n1, scale = self._state(field, pressure)
             zero = np.zeros_like(f00)
             # ∂(J F⁻ᵀ N)_i / ∂F by the trial's (k, s): k = 0 with ∂/∂z, ∂/∂r (F00, F01); k = 1 with
             # ∂/∂z, ∂/∂r, N/R (F10, F11, F22)
@@ -78,25 +70,6 @@ def _pressure_class():
             if resize is not None:
                 self.results.stiffness.resize(*resize.shape)
             return self.results.stiffness
-
-        @property
-        def _linear(self):
-            form = getattr(self, "_linear_form", None)
-            if form is None:
-                form = self._linear_form = fem.IntegralForm(
-                    fun=[np.zeros((3, 1, 1))], v=self.field, dV=self.field.region.dV, grad_v=[False]
-                )
-            return form
-
-        @property
-        def _bilinear(self):
-            form = getattr(self, "_bilinear_form", None)
-            if form is None:
-                form = self._bilinear_form = fem.IntegralForm(
-                    fun=[np.zeros((3, 3, 3, 1, 1))], v=self.field, u=self.field, dV=self.field.region.dV,
-                    grad_v=[False], grad_u=[True],
-                )
-            return form
 
     return _AxisymmetricPressure
 

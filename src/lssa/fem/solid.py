@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["AXI", "AxisymmetricSolid"]
+__all__ = ["AXI", "AxisymmetricSolid", "axisymmetric_gradients"]
 
 #: Flat indices i·3 + J of the five components of an axisymmetric 3×3 tensor: 00, 01, 10, 11, 22.
 AXI = np.array([0, 1, 3, 4, 8])
@@ -22,6 +22,16 @@ AXI = np.array([0, 1, 3, 4, 8])
 # For each displacement component i (0: z, 1: r) and test-gradient entry s (0: ∂/∂z, 1: ∂/∂r,
 # 2: the hoop N/R), the component of δF it fills (-1: none): δF_iJ = δu_i ∂N/∂X_J, δF_22 = δu_r N/R.
 _SLOT = np.array([[0, 1, -1], [2, 3, 4]])
+
+
+def axisymmetric_gradients(region, radius) -> np.ndarray:
+    """The non-zero entries (a, 3, q, c) of a shape function's gradient in an axisymmetric field:
+    ∂N/∂z, ∂N/∂r and the hoop entry N/R, at the region's integration points (`radius` (q, c))."""
+    dhdX = region.dhdX  # (a, J, q, c)
+    g = np.empty((dhdX.shape[0], 3) + dhdX.shape[2:])
+    g[:, :2] = dhdX
+    g[:, 2] = region.h / radius  # h: (a, q, 1) or (a, q, c)
+    return g
 
 
 def _fast_solid_class():
@@ -32,15 +42,13 @@ def _fast_solid_class():
 
         def __init__(self, umat, field, bulk):
             region = field.region
-            shape = region.dhdX.shape  # (a, J, q, c)
             R = field[0].radius  # (q, c)
-            # g[a, s, q, c]: the test gradient's three non-zero entries per shape function
-            g = np.empty((shape[0], 3) + shape[2:])
-            g[:, :2] = region.dhdX
-            g[:, 2] = region.h / R  # h: (a, q, 1) or (a, q, c)
-            self._g = g
+            self._g = axisymmetric_gradients(region, R)  # g[a, s, q, c]
             self._w = 2.0 * np.pi * R * region.dV  # (q, c) [mm³]
             super().__init__(umat, field, bulk)
+            # felupe's forms of the field, for their assembly of the integrated values
+            self._linear = fem.IntegralForm(fun=[np.zeros((3, 3, 1, 1))], v=field, dV=region.dV)
+            self._bilinear = fem.IntegralForm(fun=[np.zeros((3, 3, 3, 3, 1, 1))], v=field, u=field, dV=region.dV)
 
         # --- five-component kinematics and integrals -------------------------------------------
 
@@ -136,22 +144,6 @@ def _fast_solid_class():
             values += (self.bulk / self.V) * h[:, :, None, None] * h[None, None]
             self.results.stiffness = self._bilinear.assemble(values=[values])
             return self.results.stiffness
-
-        @property
-        def _linear(self):
-            form = getattr(self, "_linear_form", None)
-            if form is None:
-                form = self._linear_form = fem.IntegralForm(fun=[np.zeros((3, 3, 1, 1))], v=self.field, dV=self.field.region.dV)
-            return form
-
-        @property
-        def _bilinear(self):
-            form = getattr(self, "_bilinear_form", None)
-            if form is None:
-                form = self._bilinear_form = fem.IntegralForm(
-                    fun=[np.zeros((3, 3, 3, 3, 1, 1))], v=self.field, u=self.field, dV=self.field.region.dV
-                )
-            return form
 
     return _AxisymmetricSolid
 
