@@ -428,18 +428,18 @@ def build_report(
     builders = list(SECTIONS if sections is None else sections)
     from . import fem_section
 
-    if fem_section.fem_section in builders:
-        from ..identify.compare import predict
-
-        for e in experiments:  # data the design cannot meet (an extension past its stroke) fail before the FE starts
-            if e.kind == "prescribed_extension":
-                predict(e, actuator)
-        # first: the FE cases solve in worker processes while the inputs and the other sections are built
-        fem_section.prepare(ctx)
     ctx.results["lssa version"] = __version__
     built: list[Section] = []
     ctx.cache["built"] = built  # the sections so far (the FE section draws their figures while it waits)
     try:
+        if fem_section.fem_section in builders:
+            from ..identify.compare import predict
+
+            for e in experiments:  # data the design cannot meet (an extension past its stroke) fail before the FE starts
+                if e.kind == "prescribed_extension":
+                    predict(e, actuator)
+            # first: the FE cases solve in worker processes while the inputs and the other sections are built
+            fem_section.prepare(ctx)
         ctx.results["inputs"] = design_inputs(ctx)
         ctx.results["data"] = [
             {"label": e.label, "kind": e.kind, "source": e.source, "points": len(e), "metadata": dict(e.metadata)} for e in experiments

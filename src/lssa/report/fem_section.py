@@ -87,18 +87,7 @@ def _can_fork() -> bool:
 _PENDING: dict[str, tuple] = {}  # the jobs a forked worker reads (an Actuator does not pickle)
 
 
-#: Niceness of the workers of the shorter FE jobs: the pressure ramp, the report's critical path,
-#: keeps a core while the report's other sections are built beside it (measured on 2 cores: the
-#: ramp 1 s faster when the stiffness case yields to the main process). [-]
-SHORT_JOB_NICENESS = 5
-
-
-def _solve_pending(name: str, niceness: int = 0):
-    if niceness:
-        try:
-            os.nice(niceness)  # this worker process only, which ends with the report's pool
-        except OSError:
-            pass
+def _solve_pending(name: str):
     return _solve(_PENDING[name])
 
 
@@ -149,8 +138,8 @@ class PendingCases:
             _PENDING.update(self.todo)
             self.pool = ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("fork"))
             # the slowest first, so that the short stiffness case fills a free worker
-            for k, name in enumerate(sorted(self.todo, key=lambda n: self.todo[n][1] == "stiffness")):
-                self.futures[name] = self.pool.submit(_solve_pending, name, SHORT_JOB_NICENESS if k else 0)
+            for name in sorted(self.todo, key=lambda n: self.todo[n][1] == "stiffness"):
+                self.futures[name] = self.pool.submit(_solve_pending, name)
 
     def waiting(self) -> bool:
         """Whether some case is still being solved."""
