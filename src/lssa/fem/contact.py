@@ -157,6 +157,7 @@ class PenaltyContact:
         self.results = Results()
         self._ndof = field[0].values.size
         self._last = None  # (x, contacts) of the last search
+        self._scale = float(np.ptp(X, axis=0).max())  # the section's size [mm]
 
     @property
     def overlap_allowed(self) -> float:
@@ -176,8 +177,7 @@ class PenaltyContact:
 
     def _active(self, x):
         found = []
-        scale = np.ptp(self.field[0].region.mesh.points, axis=0).max()
-        if not np.all(np.abs(x) < 1e6 * scale):  # a diverged trial increment: its residual fails anyway
+        if not np.all(np.abs(x) < 1e6 * self._scale):  # a diverged trial increment: its residual fails anyway
             return _nothing()
         for k, m in self.pairs:
             for slave, master in ((k, m), (m, k)) if k != m else ((k, k),):

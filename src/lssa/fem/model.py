@@ -454,10 +454,16 @@ class SleeveModel:
         return -float(fem.tools.force(self.field, residual, self.boundaries["move"])[0])
 
     def principal_stretches(self) -> np.ndarray:
-        """(npoints, 3) principal stretches at the integration points. [-]"""
+        """(npoints, 3) principal stretches at the integration points, ascending. [-]
+
+        Of C = FᵀF in closed form: an axisymmetric F is block-diagonal, so the hoop stretch is one
+        and the in-plane 2×2 block of C gives the other two.
+        """
         F = self.displacement.extract()  # (3, 3, nqp, ncells)
-        C = np.einsum("ki...,kj...->...ij", F, F).reshape(-1, 3, 3)
-        return np.sqrt(np.clip(np.linalg.eigvalsh(C), 0.0, None))
+        c00, c01, c11 = F[0, 0] ** 2 + F[1, 0] ** 2, F[0, 0] * F[0, 1] + F[1, 0] * F[1, 1], F[0, 1] ** 2 + F[1, 1] ** 2
+        mean, d = 0.5 * (c00 + c11), np.hypot(0.5 * (c00 - c11), c01)
+        c = np.stack([mean - d, mean + d, F[2, 2] ** 2], axis=-1).reshape(-1, 3)
+        return np.sqrt(np.clip(np.sort(c, axis=1), 0.0, None))
 
     def unstable_points(self) -> int:
         """Integration points outside the Drucker-stable range now. [-]"""
