@@ -224,6 +224,35 @@ def test_failed_volume_step_leaves_the_last_converged_state():
     assert again[-1].pressure == pytest.approx(reference[-1].pressure, rel=1e-9)
 
 
+def test_a_non_finite_tangent_fails_the_volume_step_before_superlu_sees_it(monkeypatch):
+    # A trial state past an overshoot gives NaN stresses: the attempt fails like any other, before
+    # SuperLU factorizes the matrix (on such a matrix its BLAS calls printed "parameter number 6 had
+    # an illegal value" to the terminal, measured on the paper sleeve under volume control from
+    # 175 kPa)
+    import scipy.sparse.linalg
+
+    from lssa.fem.path import follow_volume
+
+    field, solid, pressure, boundaries, volume, _, _ = _balloon()
+    matrix, factorized = solid.assemble.matrix, []
+
+    def poisoned(*args, **kwargs):
+        K = matrix(*args, **kwargs).copy()
+        K.data[0] = np.nan
+        return K
+
+    def spy(A, *args, **kwargs):
+        factorized.append(bool(np.isfinite(A.data).all()))
+        return splu(A, *args, **kwargs)
+
+    splu = scipy.sparse.linalg.splu
+    monkeypatch.setattr(scipy.sparse.linalg, "splu", spy)
+    solid.assemble.matrix = poisoned
+    points, complete, message = follow_volume(field, [solid], pressure, boundaries, volume, [1.1**3 * volume()], max_cutbacks=1)
+    assert not complete and points == [] and "did not converge" in message
+    assert factorized == []
+
+
 @pytest.mark.parametrize("design", ["paper", "second"])
 def test_reciprocity_blocked_force_per_pressure_is_dv_dy(design):
     # Maxwell-Betti in the linear range: the force at the blocked cap per unit chamber pressure

@@ -198,7 +198,10 @@ def follow_volume(
                     scale = max(np.linalg.norm(gf) * max(abs(p), 1e-6), 1e-300)
                     if np.linalg.norm(rf) / scale < tol and abs(dv) < tol * abs(goal):
                         return True
-                    lu = splu(K[dof1][:, dof1].tocsc())
+                    A = K[dof1][:, dof1].tocsc()
+                    if not (np.isfinite(A.data).all() and np.isfinite(rf).all()):
+                        return False  # a trial state past an overshoot: SuperLU would fail on it, noisily
+                    lu = splu(A)
                     a, b = lu.solve(rf), lu.solve(gf)
                     # dV/du = sigma g (felupe's pressure residual is minus its load, sigma = -1,
                     # for a boundary whose normal points out of the chamber)
