@@ -406,3 +406,20 @@ def test_a_material_with_no_positive_shear_modulus_is_refused_before_solving():
 
     with pytest.raises(InputError, match=r"initial shear modulus -1 MPa"):
         solve_case(PAPER, "stiffness", extension=[5.0], settings=COARSE, material=Material("neo_hookean", {"mu": -1.0}))
+
+
+def test_principal_stretches_are_those_of_c_in_closed_form():
+    # The Drucker check's principal stretches come from the in-plane 2×2 block of C = FᵀF and the
+    # hoop stretch; on a randomly moved coarse section they must be the square roots of the
+    # eigenvalues of the whole 3×3 C from LAPACK, ascending, to round-off
+    from lssa.fem.model import SleeveModel, _inputs
+    from lssa.fem.section import build_section
+
+    _, material, ties = _inputs(PAPER, None, None, None)
+    m = SleeveModel(build_section(PAPER.geometry, COARSE), material, ties)
+    m.displacement.values[:] = 0.01 * np.random.default_rng(4).standard_normal(m.displacement.values.shape)
+    F = m.displacement.extract()
+    C = np.einsum("ki...,kj...->...ij", F, F).reshape(-1, 3, 3)
+    expected = np.sqrt(np.linalg.eigvalsh(C))
+    assert np.ptp(expected, axis=1).min() > 1e-3  # three distinct stretches somewhere, not the identity
+    np.testing.assert_allclose(m.principal_stretches(), expected, rtol=1e-12, atol=1e-12)
