@@ -431,6 +431,10 @@ class SleeveModel:
                 self.field, loops, [(0, 0), (1, 1)], penalty=section.settings.contact_penalty * self.mu0 / t, depth=0.45 * t
             )
             self.items.append(self.contact)
+        # the solid last: felupe sums the items' sparse matrices in their order, and the small ones
+        # first cost one copy of the solid's (3 of 16 ms an iteration with the solid first; the job is
+        # given the field, which felupe otherwise takes from the first item)
+        self.items = [*self.items[1:], self.solid]
         self.boundaries = {
             "base": fem.Boundary(self.displacement, mask=base),
             "cap_radial": fem.Boundary(self.displacement, mask=cap, skip=(1, 0)),
@@ -564,7 +568,7 @@ class SleeveModel:
                 with warnings.catch_warnings(), np.errstate(invalid="ignore", divide="ignore", over="ignore"):
                     warnings.simplefilter("ignore", RuntimeWarning)
                     warnings.filterwarnings("ignore", message="Matrix is exactly singular")
-                    job.evaluate(verbose=0, tol=tol, solver=_linear_solve, check=convergence.check, maxiter=MAXITER)
+                    job.evaluate(x0=self.field, verbose=0, tol=tol, solver=_linear_solve, check=convergence.check, maxiter=MAXITER)
                 break
             except (fem.NewtonConvergenceError, ArithmeticError, np.linalg.LinAlgError) as exc:
                 failed = exc
