@@ -93,6 +93,40 @@ def _start(n: int) -> np.ndarray:
     return np.random.default_rng(0).uniform(-1.0, 1.0, n)
 
 
+def _symmetric_part(K):
+    """½ (K + Kᵀ) as a float CSR matrix."""
+    import scipy.sparse as sp
+
+    K = sp.csr_matrix(K, dtype=float)
+    return 0.5 * (K + K.T)
+
+
+def _factorized(K):
+    """``(lu, negative)``: the symmetric LU and the negative eigenvalues its pivots count (-1 if
+    they cannot); ``(None, -1)`` where K is exactly singular."""
+    try:
+        lu = _symmetric_lu(K)
+    except RuntimeError:
+        return None, -1
+    return lu, _negative_pivots(lu)
+
+
+def _near_zero(K, lu, negative: int, k: int, *, below: int, scale: float, vectors: bool):
+    """eigsh's k eigenvalues (and vectors) nearest 0, by shift-invert with the factorization `lu`
+    where its pivots count the `negative` eigenvalues and that many negative ones are among them;
+    else the `below` nearest ``-1e-6 scale`` (a negative one lies further out, or no inertia)."""
+    from scipy.sparse.linalg import LinearOperator, eigsh
+
+    n = K.shape[0]
+    options = {"which": "LM", "tol": 1e-8, "maxiter": LANCZOS_RESTARTS, "return_eigenvectors": vectors}
+    if negative >= 0:
+        inverse = LinearOperator(K.shape, matvec=lu.solve, dtype=float)
+        found = eigsh(K, k=k, sigma=0.0, OPinv=inverse, ncv=_lanczos_vectors(k, n), v0=_start(n), **options)
+        if np.count_nonzero((found[0] if vectors else found) < 0) >= negative:
+            return found
+    return eigsh(K, k=below, sigma=-1e-6 * scale, ncv=_lanczos_vectors(below, n), v0=_start(n), **options)
+
+
 def stability(K, *, scale: float | None = None) -> Stability:
     """Check a tangent stiffness on the free degrees of freedom.
 
@@ -119,19 +153,13 @@ def stability(K, *, scale: float | None = None) -> Stability:
     >>> s.stable, s.negative, s.min_eigenvalue
     (False, 1, -0.5)
     """
-    import scipy.sparse as sp
-    from scipy.sparse.linalg import ArpackNoConvergence, LinearOperator, eigsh
+    from scipy.sparse.linalg import ArpackNoConvergence
 
-    K = sp.csr_matrix(K, dtype=float)
-    K = 0.5 * (K + K.T)
+    K = _symmetric_part(K)
     diag = np.abs(K.diagonal())
     if scale is None:
         scale = float(diag.mean()) if diag.size else 1.0
-    try:
-        lu = _symmetric_lu(K)
-        negative = _negative_pivots(lu)
-    except RuntimeError:  # exactly singular
-        lu, negative = None, -1
+    lu, negative = _factorized(K)
     # a zero pivot on a symmetric ordering: some leading minor is singular, so K is not positive
     # definite whatever the eigenvalues found near zero say
     counted = negative >= 0
@@ -140,17 +168,8 @@ def stability(K, *, scale: float | None = None) -> Stability:
         values = np.linalg.eigvalsh(K.toarray())
     else:
         k = min(max(negative, 0) + 1, n - 2)
-        try:
-            values = None
-            if counted:  # shift-invert at 0 with the factorization the inertia came from (fast)
-                inverse = LinearOperator(K.shape, matvec=lu.solve, dtype=float)
-                values = eigsh(K, k=k, sigma=0.0, OPinv=inverse, which="LM", return_eigenvectors=False, tol=1e-8,
-                               ncv=_lanczos_vectors(k, n), maxiter=LANCZOS_RESTARTS, v0=_start(n))
-                if np.count_nonzero(values < 0) < negative:  # a negative one lies further out: look below 0
-                    values = None
-            if values is None:
-                values = eigsh(K, k=k, sigma=-1e-6 * scale, which="LM", return_eigenvectors=False, tol=1e-8,
-                               ncv=_lanczos_vectors(k, n), maxiter=LANCZOS_RESTARTS, v0=_start(n))
+        try:  # shift-invert at 0 with the factorization the inertia came from (fast)
+            values = _near_zero(K, lu, negative, k, below=k, scale=scale, vectors=False)
         except (ArpackNoConvergence, RuntimeError) as exc:  # a singular shift: the tangent is singular there
             # what converged (an array, possibly empty), else nothing found: 0
             found = np.ravel(np.asarray(getattr(exc, "eigenvalues", ()), dtype=float))
@@ -183,37 +202,19 @@ def lowest_mode(K) -> tuple[float, np.ndarray]:
     >>> round(value, 12), [round(abs(float(v)), 12) for v in vector]
     (-0.5, [0.0, 1.0, 0.0, 0.0, 0.0])
     """
-    import scipy.sparse as sp
-    from scipy.sparse.linalg import LinearOperator, eigsh
-
-    K = sp.csr_matrix(K, dtype=float)
-    K = 0.5 * (K + K.T)
+    K = _symmetric_part(K)
     scale = float(np.abs(K.diagonal()).mean()) or 1.0
     n = K.shape[0]
     if n <= 3:
         values, vectors = np.linalg.eigh(K.toarray())
     else:
-        values = None
-        try:
-            lu = _symmetric_lu(K)
-            negative = _negative_pivots(lu)
-        except RuntimeError:  # exactly singular
-            negative = -1
-        if negative >= 0:
-            # shift-invert at 0 with the symmetric factorization: the pivots count the negative
-            # eigenvalues, so the lowest is found once that many negative ones are among those
-            # nearest 0 (the sleeve's at a bifurcation: 0.01 s against 0.6 s at the shift below)
-            k = min(negative + 2, n - 2)
-            inverse = LinearOperator(K.shape, matvec=lu.solve, dtype=float)
-            values, vectors = eigsh(K, k=k, sigma=0.0, OPinv=inverse, which="LM", tol=1e-8, ncv=_lanczos_vectors(k, n),
-                                    maxiter=LANCZOS_RESTARTS, v0=_start(n))
-            if np.count_nonzero(values < 0) < negative:  # a negative one lies further out
-                values = None
-        if values is None:
-            # the eigenvalue algebraically lowest: a shift below the spectrum's lower end would need
-            # its bound; the few nearest a small negative shift hold it for a tangent near stability
-            k = min(4, n - 2)
-            values, vectors = eigsh(K, k=k, sigma=-1e-6 * scale, which="LM", tol=1e-8, ncv=_lanczos_vectors(k, n), v0=_start(n))
+        # shift-invert at 0 with the symmetric factorization: the pivots count the negative
+        # eigenvalues, so the lowest is found once that many negative ones are among those nearest
+        # 0 (the sleeve's at a bifurcation: 0.01 s against 0.6 s at the shift below). Else the
+        # few nearest a small negative shift, which hold it for a tangent near stability (a shift
+        # below the spectrum's lower end would need its bound).
+        lu, negative = _factorized(K)
+        values, vectors = _near_zero(K, lu, negative, min(negative + 2, n - 2), below=min(4, n - 2), scale=scale, vectors=True)
     i = int(np.argmin(values))
     vector = vectors[:, i] / np.linalg.norm(vectors[:, i])
     # an eigenvector's sign is arbitrary: its largest component positive, so that a push along it

@@ -414,7 +414,10 @@ class SleeveModel:
         self.solid = AxisymmetricSolid(self.umat, self.field, bulk=section.settings.bulk_ratio * self.mu0)
         # felupe's follower pressure, assembled on the five components of an axisymmetric F
         self.pressure = AxisymmetricPressure(fem.FieldContainer([fem.FieldAxisymmetric(boundary, dim=2)]))
-        self.items = [self.solid, self.pressure]
+        # the solid last: felupe sums the items' sparse matrices in their order, and the small ones
+        # first cost one copy of the solid's (3 of 16 ms an iteration with the solid first; the job is
+        # given the field, which felupe otherwise takes from the first item)
+        self.items = [self.pressure]
         self.ties = ties
         pairs, self.tie_levels = tie_pairs(section, ties)
         self.tie_springs = None
@@ -431,10 +434,7 @@ class SleeveModel:
                 self.field, loops, [(0, 0), (1, 1)], penalty=section.settings.contact_penalty * self.mu0 / t, depth=0.45 * t
             )
             self.items.append(self.contact)
-        # the solid last: felupe sums the items' sparse matrices in their order, and the small ones
-        # first cost one copy of the solid's (3 of 16 ms an iteration with the solid first; the job is
-        # given the field, which felupe otherwise takes from the first item)
-        self.items = [*self.items[1:], self.solid]
+        self.items.append(self.solid)
         self.boundaries = {
             "base": fem.Boundary(self.displacement, mask=base),
             "cap_radial": fem.Boundary(self.displacement, mask=cap, skip=(1, 0)),

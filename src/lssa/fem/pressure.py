@@ -21,7 +21,7 @@ _CLASS = None
 def _pressure_class():
     import felupe as fem
 
-    from .solid import AXI, axisymmetric_gradients
+    from .solid import AXI, ENTRIES, axisymmetric_gradients, det_hessian_entries
 
     class _AxisymmetricPressure(fem.SolidBodyPressure):
         __doc__ = AxisymmetricPressure.__doc__
@@ -39,7 +39,7 @@ def _pressure_class():
                                               grad_v=[False], grad_u=[True])
 
         def _state(self, field, pressure):
-            """F's five components, the normal's two and -p times the weights, after an update."""
+            """F's five components (5, q, c), the normal's two and -p times the weights, after an update."""
             if field is not None:
                 self._update(field)
             if pressure is not None:
@@ -58,13 +58,17 @@ def _pressure_class():
             return self.results.force
 
         def _matrix(self, field=None, pressure=None, parallel=False, resize=None):
-            (f00, f01, f10, f11, f22), n0, n1, scale = self._state(field, pressure)
-            zero = np.zeros_like(f00)
-            # ∂(J F⁻ᵀ N)_i / ∂F by the trial's (k, s): k = 0 with ∂/∂z, ∂/∂r (F00, F01); k = 1 with
-            # ∂/∂z, ∂/∂r, N/R (F10, F11, F22)
-            d0 = [[zero, zero, zero], [-f22 * n1, f22 * n0, f11 * n0 - f10 * n1]]
-            d1 = [[f22 * n1, -f22 * n0, zero], [zero, zero, f00 * n1 - f01 * n0]]
-            D = np.array([d0, d1]) * scale  # (i, k, s, q, c)
+            f, n0, n1, scale = self._state(field, pressure)
+            n = (n0, n1)
+            # ∂(J F⁻ᵀ N)_i / ∂F_kL = Σ_J ∂²J/∂F_iJ∂F_kL N_J, by the trial's (k, s) (ENTRIES); the hoop
+            # row (i, J) = (θ, θ) meets N_θ = 0
+            D = np.zeros((2, 2, 3) + f.shape[1:])  # (i, k, s, q, c)
+            for P, Q, value in det_hessian_entries(f):
+                for row, column in ((P, Q), (Q, P)):
+                    if row < 4:
+                        i, J = divmod(row, 2)
+                        D[(i, *ENTRIES[column])] += value * n[J]
+            D *= scale
             values = np.einsum("aqc,iksqc,bsqc->aibkc", self._h, D, self._g, optimize=True)
             self.results.stiffness = self._bilinear.assemble(values=[values])
             if resize is not None:

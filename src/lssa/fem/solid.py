@@ -6,7 +6,7 @@ are integrated on the components that an axisymmetric deformation gradient can m
 the in-plane 2×2 block and the hoop stretch (00, 01, 10, 11, 22; z, r in-plane, θ the hoop).
 felupe's general axisymmetric form sums four cartesian forms of the full 3×3×3×3 tangent; here
 each integration point's tangent is a 5×5 matrix and the integrals are two small contractions.
-Same equations, same results to round-off (``tests/fem/test_solid.py`` compares the two),
+Same equations, same results to round-off (``tests/fem/test_fem_solid.py`` compares the two),
 about half the time of an assembly (``benchmarks/bench_fem.py``).
 """
 
@@ -14,14 +14,30 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["AXI", "AxisymmetricSolid", "axisymmetric_gradients"]
+__all__ = ["AXI", "ENTRIES", "AxisymmetricSolid", "axisymmetric_gradients", "cofactor", "det_hessian_entries"]
 
-#: Flat indices i·3 + J of the five components of an axisymmetric 3×3 tensor: 00, 01, 10, 11, 22.
+#: Flat indices i·3 + J of the five components of an axisymmetric 3×3 tensor: 00, 01, 10, 11, 22
+#: (as ``lssa.materials.export``'s own; importing that module here would shadow the package's
+#: ``lssa.materials.export`` function with it).
 AXI = np.array([0, 1, 3, 4, 8])
 
-# For each displacement component i (0: z, 1: r) and test-gradient entry s (0: ∂/∂z, 1: ∂/∂r,
-# 2: the hoop N/R), the component of δF it fills (-1: none): δF_iJ = δu_i ∂N/∂X_J, δF_22 = δu_r N/R.
-_SLOT = np.array([[0, 1, -1], [2, 3, 4]])
+#: For each of the five components of δF (00, 01, 10, 11, 22) the displacement component i (0: z,
+#: 1: r) and the shape-function gradient entry s (0: ∂/∂z, 1: ∂/∂r, 2: the hoop N/R) it comes
+#: from: δF_iJ = δu_i ∂N/∂X_J, δF_22 = δu_r N/R.
+ENTRIES = ((0, 0), (0, 1), (1, 0), (1, 1), (1, 2))
+
+
+def cofactor(f):
+    """∂J/∂F on the five components f (5, ...) of an axisymmetric F, J = F22 (F00 F11 − F01 F10)."""
+    f00, f01, f10, f11, f22 = f
+    return np.stack([f22 * f11, -f22 * f10, -f22 * f01, f22 * f00, f00 * f11 - f01 * f10])
+
+
+def det_hessian_entries(f):
+    """The non-zero entries ``(P, Q, ∂²J/∂F_P∂F_Q)``, P < Q, of J's Hessian on the five components
+    (symmetric, zero diagonal; J = F22 (F00 F11 − F01 F10))."""
+    f00, f01, f10, f11, f22 = f
+    return ((0, 3, f22), (1, 2, -f22), (0, 4, f11), (3, 4, f00), (1, 4, -f10), (2, 4, -f01))
 
 
 def axisymmetric_gradients(region, radius) -> np.ndarray:
@@ -57,26 +73,18 @@ def _fast_solid_class():
             """The five components (5, q, c) of F (3, 3, q, c)."""
             return F.reshape((9,) + F.shape[2:])[AXI]
 
-        @staticmethod
-        def _cofactor(f):
-            """∂J/∂F on the five components, J = F22 (F00 F11 − F01 F10)."""
-            f00, f01, f10, f11, f22 = f
-            return np.stack([f22 * f11, -f22 * f10, -f22 * f01, f22 * f00, f00 * f11 - f01 * f10])
-
         def _integrate(self, P):
             """∫ δF : P dV on each cell, P (5, q, c) → (a, i, c) as felupe's linear forms."""
             Pw = P * self._w
             Pt = np.zeros((2, 3) + Pw.shape[1:])
-            for i in range(2):
-                for s in range(3):
-                    if _SLOT[i, s] >= 0:
-                        Pt[i, s] = Pw[_SLOT[i, s]]
+            for component, (i, s) in enumerate(ENTRIES):
+                Pt[i, s] = Pw[component]
             return np.einsum("asqc,isqc->aic", self._g, Pt)
 
         def _shape_gradient(self, f):
             """(h, v): ∫ δF : ∂J/∂F dV (a, i, c) and the deformed cell volumes ∫ J dV (c)."""
             f00, f01, f10, f11, f22 = f
-            return self._integrate(self._cofactor(f)), np.einsum("qc,qc->c", f22 * (f00 * f11 - f01 * f10), self._w)
+            return self._integrate(cofactor(f)), np.einsum("qc,qc->c", f22 * (f00 * f11 - f01 * f10), self._w)
 
         def _response(self, f, tangent=False):
             """The material's P (5, q, c) or A (5, 5, q, c): its own five-component response where
@@ -110,7 +118,7 @@ def _fast_solid_class():
                 self.results.kinematics = self._extract(field)
             state = self.results.state
             f = self._parts(self.results.kinematics[0])
-            P = self._response(f) + state.p * self._cofactor(f)
+            P = self._response(f) + state.p * cofactor(f)
             h, v = self._shape_gradient(f)
             values = self._integrate(P) + h * (self.bulk * (v / self.V - 1) - state.p)
             self.results.force = self._linear.assemble(values=[values])
@@ -121,23 +129,16 @@ def _fast_solid_class():
                 self.results.kinematics = self._extract(field)
             state = self.results.state
             f = self._parts(self.results.kinematics[0])
-            f00, f01, f10, f11, f22 = f
             A = self._response(f, tangent=True)  # (5, 5, q, c)
-            # p ∂²J/∂F∂F: J = F22 (F00 F11 − F01 F10)
             p = state.p
-            for (P, Q), value in {(0, 3): f22, (1, 2): -f22, (0, 4): f11, (3, 4): f00, (1, 4): -f10, (2, 4): -f01}.items():
+            for P, Q, value in det_hessian_entries(f):  # + p ∂²J/∂F∂F
                 A[P, Q] += p * value
                 A[Q, P] += p * value
             Aw = A * self._w
             D = np.zeros((2, 3, 2, 3) + Aw.shape[2:])
-            for i in range(2):
-                for s in range(3):
-                    if _SLOT[i, s] < 0:
-                        continue
-                    for k in range(2):
-                        for t in range(3):
-                            if _SLOT[k, t] >= 0:
-                                D[i, s, k, t] = Aw[_SLOT[i, s], _SLOT[k, t]]
+            for P, (i, s) in enumerate(ENTRIES):
+                for Q, (k, t) in enumerate(ENTRIES):
+                    D[i, s, k, t] = Aw[P, Q]
             g = self._g
             values = np.einsum("asqc,iskbqc->aibkc", g, np.einsum("isktqc,btqc->iskbqc", D, g))
             h, _ = self._shape_gradient(f)
