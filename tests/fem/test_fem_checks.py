@@ -14,6 +14,14 @@ from lssa.fem.ties import TieSettings, TieSprings, tie_pairs, tie_settings
 PAPER = load_actuator("paper")
 
 
+def _chain(n):
+    """A chain of n unit springs fixed at one end, K = tridiag(-1, 2, -1) with the last diagonal 1,
+    and its lowest eigenvalue 2 - 2 cos(π / (2n + 1)) (a textbook result)."""
+    main = np.full(n, 2.0)
+    main[-1] = 1.0
+    return sp.diags([main, -np.ones(n - 1), -np.ones(n - 1)], [0, -1, 1], format="csr"), 2 - 2 * math.cos(math.pi / (2 * n + 1))
+
+
 def test_stability_of_a_matrix_with_known_spectrum():
     # a 1-d chain of springs k = 1 fixed at one end: K = tridiag(-1, 2, -1) with the last
     # diagonal 1; its eigenvalues are 2 - 2 cos((2j - 1) π / (2n + 1)) (a textbook result), all
@@ -21,10 +29,7 @@ def test_stability_of_a_matrix_with_known_spectrum():
     # to 1e-6 relative; a negative shift of the diagonal by 1e-4 makes exactly one eigenvalue
     # negative, and the pivots of the factorization count it.
     n = 200
-    main = np.full(n, 2.0)
-    main[-1] = 1.0
-    K = sp.diags([main, -np.ones(n - 1), -np.ones(n - 1)], [0, -1, 1], format="csr")
-    exact = 2 - 2 * math.cos(math.pi / (2 * n + 1))
+    K, exact = _chain(n)
     s = stability(K)
     assert s.stable and s.negative == 0
     assert s.min_eigenvalue == pytest.approx(exact, rel=1e-6)
@@ -34,6 +39,26 @@ def test_stability_of_a_matrix_with_known_spectrum():
     # three negative eigenvalues: λ_j < 0.01 for j = 1..3 (6.1e-5, 5.5e-4, 1.5e-3)
     three = stability(K - 0.002 * sp.identity(n))
     assert three.negative == 3 and three.min_eigenvalue == pytest.approx(exact - 0.002, rel=1e-6)
+
+
+def test_stability_from_the_newton_solves_factorization():
+    # A converged point's check reuses the factorization of its last Newton solve when it was of
+    # the same matrix (the same sparse entries): the same inertia and lowest eigenvalue as its
+    # own factorization of the symmetric part, found with the chain's known spectrum (above).
+    from lssa.fem.model import _factorization, _linear_solve
+
+    n = 200
+    chain, exact = _chain(n)
+    for shift, negative in ((0.0, 0), (0.002, 3)):
+        K = (chain - shift * sp.identity(n)).tocsr()
+        _linear_solve(K, np.ones(n))
+        lu = _factorization(K.copy())
+        assert lu is not None
+        s = stability(K, lu=lu)
+        assert s.negative == negative and s.stable == (negative == 0)
+        assert s.min_eigenvalue == pytest.approx(exact - shift, rel=1e-6)
+        assert _factorization(2.0 * K) is None  # another matrix: factorized anew
+        assert _factorization(K[:-1, :-1]) is None
 
 
 def test_stability_of_small_and_singular_tangents():

@@ -4,6 +4,7 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given, settings, strategies as st
 
 fem = pytest.importorskip("felupe")
 
@@ -326,3 +327,21 @@ def test_the_search_runs_once_a_state_and_again_when_the_state_moves():
     field[0].values[4, 0] -= 1e-12
     moved = contact.active()
     assert len(calls) == 2 and moved[4].min() < first[4].min()  # the deeper overlap is seen
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.lists(st.tuples(st.integers(0, 2 ** 31 - 1), st.sampled_from([1e-4, 1e-2, 0.05, 0.3])), min_size=1, max_size=8))
+def test_the_kept_candidate_pairs_find_what_a_fresh_search_finds(moves):
+    # The candidate pairs of a k-d tree search with a wider radius are kept while no node has
+    # moved a third of the margin: after any sequence of small and large moves the active
+    # contacts are those a contact item that never searched before finds (exactly: the same
+    # formulas on the same pairs). Two stacked blocks of 5 x 5 cells pressed together by 0.05 mm.
+    field, _, contact, _, _ = _stack(-0.05, n=(6, 6))
+    base = field[0].values.copy()
+    for seed, size in moves:
+        field[0].values[:] = base + size * np.random.default_rng(seed).uniform(-1.0, 1.0, base.shape)
+        fresh = PenaltyContact(field, contact.loops, contact.pairs, penalty=contact.penalty, depth=contact.depth)
+        kept, new = contact.active(), fresh.active()
+        assert len(new[0]) > 0  # the blocks overlap: there is something to find
+        for a, b in zip(kept, new):  # each search's contacts come in node order
+            np.testing.assert_array_equal(a, b)

@@ -71,6 +71,44 @@ def test_checkpoint_and_restore_are_felupes():
 
 
 @pytest.mark.parametrize("order", [1, 2], ids=["Q1", "Q2"])
+def test_deformation_gradient_and_restore_are_felupes_to_the_bit(order):
+    # The solid forms F itself (felupe's contractions without its padded copies) and restores a
+    # checkpoint without felupe's full 3x3 evaluation of the material: F is felupe's bit for bit,
+    # and after a restore the state, residual and tangent are those of felupe's own restore (the
+    # cut-backs and the relaxation restore checkpoints; exact equality: the same operations).
+    mesh, region = _ring(order)
+    rng = np.random.default_rng(11)
+    field = fem.FieldContainer([fem.FieldAxisymmetric(region, dim=2)])
+    solid = AxisymmetricSolid(TPU85A.to_felupe(), field, bulk=400.0)
+    field[0].values += 0.05 * rng.standard_normal(field[0].values.shape)
+    np.testing.assert_array_equal(solid._deformation_gradient(field)[0], field.extract()[0])
+    solid.assemble.vector(field)
+    saved = solid.checkpoint()
+    field[0].values += 0.03 * rng.standard_normal(field[0].values.shape)
+    solid.assemble.vector(field)
+    solid.assemble.matrix()
+    after = []
+    for restore in (solid.restore, lambda c: fem.SolidBodyNearlyIncompressible.restore(solid, c)):
+        restore(saved)
+        state = solid.results.state
+        after.append((state.F[0].copy(), state.J.copy(), state.p.copy(), solid.assemble.vector(field).toarray(),
+                      solid.assemble.matrix().toarray()))
+    for mine, felupes in zip(*after):
+        np.testing.assert_array_equal(mine, felupes)
+
+
+def test_the_material_state_kept_between_stress_and_tangent_is_never_stale():
+    # The umat keeps the principal state of the last F (the solid asks for the stress, then the
+    # tangent, at the same F): each answer equals a fresh material's, whatever came before it
+    rng = np.random.default_rng(5)
+    umat = TPU85A.to_felupe()
+    shape = (5, 4, 6)
+    fs = [np.eye(3).reshape(9, 1, 1)[[0, 1, 3, 4, 8]] + 0.1 * rng.standard_normal(shape) for _ in range(2)]
+    for f, tangent in ((fs[0], False), (fs[0], True), (fs[0], False), (fs[1], True), (fs[1], False), (fs[0], True)):
+        np.testing.assert_array_equal(umat.axisymmetric(f, tangent=tangent), TPU85A.to_felupe().axisymmetric(f, tangent=tangent))
+
+
+@pytest.mark.parametrize("order", [1, 2], ids=["Q1", "Q2"])
 def test_same_follower_pressure_vector_and_matrix_as_felupe(order):
     # felupe's SolidBodyPressure (δW = -p ∫ δu · J F⁻ᵀ N dA on the revolved deformed surface) and
     # the five-component one, on two faces of a distorted ring moved at random: the same vector

@@ -110,7 +110,14 @@ def cli() -> None:
 
 def main(argv: list[str] | None = None) -> None:
     """Entry point of the console script; exits with 0 on success, 2 on bad input."""
-    cli.main(args=argv, prog_name="lssa")
+    import gc
+
+    try:
+        cli.main(args=argv, prog_name="lssa")
+    finally:
+        # the process ends here: the interpreter's last garbage collections would walk every object
+        # the command left (0.3 s after `lssa reproduce`); frozen, they are freed without the walk
+        gc.freeze()
 
 
 if __name__ == "__main__":  # pragma: no cover

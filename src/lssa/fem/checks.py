@@ -127,7 +127,7 @@ def _near_zero(K, lu, negative: int, k: int, *, below: int, scale: float, vector
     return eigsh(K, k=below, sigma=-1e-6 * scale, ncv=_lanczos_vectors(below, n), v0=_start(n), **options)
 
 
-def stability(K, *, scale: float | None = None) -> Stability:
+def stability(K, *, scale: float | None = None, lu=None) -> Stability:
     """Check a tangent stiffness on the free degrees of freedom.
 
     Parameters
@@ -139,6 +139,10 @@ def stability(K, *, scale: float | None = None) -> Stability:
         A typical diagonal entry. The eigen solve looks near 0 with the factorization's solves;
         where the pivots cannot count the inertia, or it finds fewer negative eigenvalues than
         they count, it looks near ``-1e-6 scale`` (default: the mean absolute diagonal). [N/mm]
+    lu : scipy.sparse.linalg.SuperLU, optional
+        A factorization of K itself on a symmetric ordering with diagonal pivots, made already
+        (the Newton solve's of the same tangent): used instead of factorizing the symmetric part
+        (K symmetric to round-off, 1e-16 of its largest entry on the sleeve).
 
     Returns
     -------
@@ -155,11 +159,14 @@ def stability(K, *, scale: float | None = None) -> Stability:
     """
     from scipy.sparse.linalg import ArpackNoConvergence
 
-    K = _symmetric_part(K)
+    if lu is None:
+        K = _symmetric_part(K)
+        lu, negative = _factorized(K)
+    else:
+        negative = _negative_pivots(lu)
     diag = np.abs(K.diagonal())
     if scale is None:
         scale = float(diag.mean()) if diag.size else 1.0
-    lu, negative = _factorized(K)
     # a zero pivot on a symmetric ordering: some leading minor is singular, so K is not positive
     # definite whatever the eigenvalues found near zero say
     counted = negative >= 0

@@ -36,6 +36,10 @@ import numpy as np
 
 __all__ = ["PenaltyContact", "material_on_right", "signed_distance", "tributary_area"]
 
+#: The candidate search's radius exceeds the largest reach by this times the search depth, so
+#: that its pairs serve the next iterations until a node moves a third of that (√2 in a norm). [-]
+SEARCH_MARGIN = 0.5
+
 
 def material_on_right(loop: np.ndarray, cells: np.ndarray) -> np.ndarray:
     """The boundary loop ordered so that the material lies on the right of each edge ``a → b``.
@@ -157,6 +161,7 @@ class PenaltyContact:
         self.results = Results()
         self._ndof = field[0].values.size
         self._last = None  # (x, contacts) of the last search
+        self._cached = {}  # (slave, master) -> candidate pairs, the positions and the radius they were found at
         self._scale = float(np.ptp(X, axis=0).max())  # the section's size [mm]
 
     @property
@@ -184,26 +189,51 @@ class PenaltyContact:
                 found.append(self._search(x, slave, master))
         return tuple(np.concatenate(parts) for parts in zip(*found)) if found else _nothing()
 
-    def _search(self, x, slave: int, master: int):
+    def _candidates(self, x, slave: int, master: int, mid, reach):
+        """(segment, slave position) pairs whose node lies within the segment's reach of its midpoint.
+
+        From a k-d tree search with a radius :data:`SEARCH_MARGIN` times the depth wider, kept
+        while no node has moved a third of that margin since: within it every pair that is
+        within reach now was within the wider radius then (a node and a midpoint each move at
+        most that far, and the reach by half of it).
+        """
         from scipy.spatial import cKDTree
 
+        nodes = self.loops[slave]
+        cached = self._cached.get((slave, master))
+        if cached is not None:
+            pairs, x0, radius = cached
+            moved = float(np.abs(x - x0).max())  # the max norm bounds each point's move by √2 of it
+            if float(reach.max()) + 3.0 * np.sqrt(2.0) * moved > radius:
+                cached = None
+        if cached is None:
+            radius = float(reach.max()) + SEARCH_MARGIN * self.depth
+            found = cKDTree(mid).sparse_distance_matrix(cKDTree(x[nodes]), radius, output_type="ndarray")
+            pairs = np.stack([found["i"], found["j"]]).astype(int)
+            self._cached[(slave, master)] = (pairs, x.copy(), radius)
+        seg, i = pairs
+        d = mid[seg] - x[nodes[i]]
+        inside = np.sqrt(d[:, 0] ** 2 + d[:, 1] ** 2) <= reach[seg]
+        return seg[inside], i[inside]
+
+    def _search(self, x, slave: int, master: int):
         nodes, ends = self.loops[slave], self.loops[master]
         a_id, b_id = ends, np.roll(ends, -1)
         a, b = x[a_id], x[b_id]
-        half = 0.5 * np.linalg.norm(b - a, axis=1)
+        t = b - a
+        length = np.linalg.norm(t, axis=1)
+        normal = _normals(a, b)
         # candidate pairs: the nodes within half a segment (plus the search depth) of its midpoint
-        reach = half + self.depth
-        pairs = cKDTree(0.5 * (a + b)).sparse_distance_matrix(cKDTree(x[nodes]), float(reach.max()), output_type="ndarray")
-        pairs = pairs[pairs["v"] <= reach[pairs["i"]]]
-        seg, i = pairs["i"].astype(int), pairs["j"].astype(int)
+        seg, i = self._candidates(x, slave, master, 0.5 * (a + b), 0.5 * length + self.depth)
         node = nodes[i]
         keep = (node != a_id[seg]) & (node != b_id[seg])
         i, seg, node = i[keep], seg[keep], node[keep]
-        g, xi = signed_distance(x[node], a[seg], b[seg])
+        d = x[node] - a[seg]  # signed_distance, with each segment's normal and length formed once
+        g, xi = np.sum(d * normal[seg], axis=1), np.sum(d * t[seg], axis=1) / length[seg] ** 2
         # the node's area: the halves of its two segments that face the master segment (their
         # normals within 60° of opposite; a rim's side face is not its contact face)
-        n_slave = _normals(x[nodes], x[np.roll(nodes, -1)])
-        n_master = _normals(a[seg], b[seg])
+        n_slave = normal if slave == master else _normals(x[nodes], x[np.roll(nodes, -1)])
+        n_master = normal[seg]
         ahead, behind = self.halves[slave]
         w = ahead[i] * (np.sum(n_slave[i] * n_master, axis=1) < -0.5) + behind[i] * (
             np.sum(np.roll(n_slave, 1, axis=0)[i] * n_master, axis=1) < -0.5
@@ -218,7 +248,7 @@ class PenaltyContact:
         first[1:] = node[order][1:] != node[order][:-1]
         pick = order[first]
         pick = pick[g[pick] < 0.0]
-        n = _normals(a[seg[pick]], b[seg[pick]])
+        n = normal[seg[pick]]
         return node[pick], a_id[seg[pick]], b_id[seg[pick]], xi[pick], g[pick], n, w[pick]
 
     def pressure(self) -> float:

@@ -339,6 +339,19 @@ def _convergence(give_up: bool = False):
     return Convergence()
 
 
+_FACTORED: list = []  # [matrix (CSC), its SuperLU] of the last Newton solve, for the point's stability check
+
+
+def _factorization(K):
+    """The last Newton solve's factorization if it was of K (the same sparse matrix), else None."""
+    if not _FACTORED:
+        return None
+    A, lu = _FACTORED
+    K = K.tocsc()
+    same = K.shape == A.shape and K.nnz == A.nnz and all(np.array_equal(getattr(K, k), getattr(A, k)) for k in ("indptr", "indices", "data"))
+    return lu if same else None
+
+
 def _linear_solve(A, b):
     """The sparse solve of a Newton iteration; a non-finite or singular system fails that attempt.
 
@@ -364,6 +377,7 @@ def _linear_solve(A, b):
             A = A.tocsc()
             b = np.asarray(b, dtype=float)
             lu = splu(A, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0, options={"SymmetricMode": True})
+            _FACTORED[:] = [A, lu]
             x = lu.solve(b)
             r = b - A @ x
             if np.linalg.norm(r) > 1e-10 * np.linalg.norm(b):
@@ -531,7 +545,7 @@ class SleeveModel:
                 return
             p, y = state.values.get(model.pressure, 0.0), state.values[model.boundaries["move"]]
             K = Monitor.tangent.tocsr()[Monitor.free][:, Monitor.free]
-            check = stability(K)
+            check = stability(K, lu=_factorization(K))
             force = model.cap_force(context.substep.fun)
             switched = None
             if not check.stable:  # a bifurcation the symmetric start cannot leave: try its stable branch
@@ -857,7 +871,8 @@ class SleeveModel:
                 else:
                     easy = 0
             res = plain if plain is not None else solve(self.items)
-        return res.fun, stability(tangent["K"].tocsr()[dof1][:, dof1]), spent
+        K = tangent["K"].tocsr()[dof1][:, dof1]
+        return res.fun, stability(K, lu=_factorization(K)), spent
 
     def _switch_branch(self, K, free, tol):
         """From an unstable converged point, descend to a stable one at the same load.

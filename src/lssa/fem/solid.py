@@ -73,18 +73,44 @@ def _fast_solid_class():
             """The five components (5, q, c) of F (3, 3, q, c)."""
             return F.reshape((9,) + F.shape[2:])[AXI]
 
+        def _blocks(self, shape):
+            """Zeroed (2, 3, ...) and (2, 3, 2, 3, ...) arrays of the integrands on (i, s), made once:
+            the entries no component fills ((0, 2): the axial displacement has no hoop strain)
+            stay zero, the others are overwritten at each use."""
+            if getattr(self, "_scratch", None) is None or self._scratch[0].shape[2:] != shape:
+                self._scratch = (np.zeros((2, 3) + shape), np.zeros((2, 3, 2, 3) + shape))
+            return self._scratch
+
         def _integrate(self, P):
             """∫ δF : P dV on each cell, P (5, q, c) → (a, i, c) as felupe's linear forms."""
             Pw = P * self._w
-            Pt = np.zeros((2, 3) + Pw.shape[1:])
+            Pt = self._blocks(Pw.shape[1:])[0]
             for component, (i, s) in enumerate(ENTRIES):
                 Pt[i, s] = Pw[component]
             return np.einsum("asqc,isqc->aic", self._g, Pt)
 
         def _shape_gradient(self, f):
-            """(h, v): ∫ δF : ∂J/∂F dV (a, i, c) and the deformed cell volumes ∫ J dV (c)."""
+            """(h, v, ∂J/∂F): ∫ δF : ∂J/∂F dV (a, i, c), the deformed cell volumes ∫ J dV (c) and the
+            cofactor (5, q, c). The last f's are kept: the residual, the tangent and the next
+            linearization of the volume ratio ask for them at the same F."""
+            last = getattr(self, "_last_shape", None)
+            if last is not None and np.array_equal(last[0], f):
+                return last[1]
             f00, f01, f10, f11, f22 = f
-            return self._integrate(cofactor(f)), np.einsum("qc,qc->c", f22 * (f00 * f11 - f01 * f10), self._w)
+            cof = cofactor(f)
+            out = self._integrate(cof), np.einsum("qc,qc->c", f22 * (f00 * f11 - f01 * f10), self._w), cof
+            self._last_shape = (f.copy(), out)
+            return out
+
+        def _deformation_gradient(self, field):
+            """F (3, 3, q, c) of the displacement field, as felupe's ``field.extract()`` (the same
+            contractions, so the same values) without its padded copies."""
+            u = field[0]
+            values = u.values[u.region.mesh.cells]
+            F = np.zeros((3, 3) + u.radius.shape)
+            F[:2, :2] = np.einsum("ca...,aJqc->...Jqc", values, u.region.dhdX, order="C")
+            F[2, 2] = np.einsum("ca...,aqc->...qc", values, u.region.h, order="C")[1] / u.radius
+            return (np.add(F, np.eye(3).reshape(3, 3, 1, 1), out=F),)
 
         def _response(self, f, tangent=False):
             """The material's P (5, q, c) or A (5, 5, q, c): its own five-component response where
@@ -100,14 +126,31 @@ def _fast_solid_class():
 
         # --- felupe's item protocol ------------------------------------------------------------
 
+        def restore(self, checkpoint, restore_statevars=True, restore_state=True):
+            """felupe's restore of a checkpoint, without its evaluation of the full 3×3 material
+            stress and tangent (25 ms on the sleeve's default mesh; this solid's vector and
+            matrix ask the material themselves)."""
+            if not restore_state:  # felupe's re-initialization of the internal fields
+                return super().restore(checkpoint, restore_statevars, restore_state)
+            self.field.restore(checkpoint)
+            state = self.results.state
+            self.results.kinematics = state.F = self._deformation_gradient(self.field)
+            state.u[:] = checkpoint["results.state.u"]
+            state.p[:] = checkpoint["results.state.p"]
+            state.J[:] = checkpoint["results.state.J"]
+            if restore_statevars:
+                self.results.statevars[:] = checkpoint["results.statevars"]
+            self.results.force = None
+            self.results.stiffness = None
+
         def _extract(self, field, parallel=False):
             state = self.results.state
             u, u0 = field[0].values, state.u
             # the volume ratio is linearized about the last evaluated state (felupe's _extract)
-            h, v = self._shape_gradient(self._parts(state.F[0]))
+            h, v, _ = self._shape_gradient(self._parts(state.F[0]))
             du = (u - u0)[field.region.mesh.cells].transpose([1, 2, 0])
             self.field = field
-            self.results.kinematics = state.F = self.field.extract(out=self.results.kinematics)
+            self.results.kinematics = state.F = self._deformation_gradient(field)
             state.J[:] = (np.einsum("aic,aic->c", du, h) + v) / self.V
             state.p[:] = self.bulk * (state.J - 1)
             state.u[:] = u
@@ -118,8 +161,8 @@ def _fast_solid_class():
                 self.results.kinematics = self._extract(field)
             state = self.results.state
             f = self._parts(self.results.kinematics[0])
-            P = self._response(f) + state.p * cofactor(f)
-            h, v = self._shape_gradient(f)
+            h, v, cof = self._shape_gradient(f)
+            P = self._response(f) + state.p * cof
             values = self._integrate(P) + h * (self.bulk * (v / self.V - 1) - state.p)
             self.results.force = self._linear.assemble(values=[values])
             return self.results.force
@@ -135,13 +178,13 @@ def _fast_solid_class():
                 A[P, Q] += p * value
                 A[Q, P] += p * value
             Aw = A * self._w
-            D = np.zeros((2, 3, 2, 3) + Aw.shape[2:])
+            D = self._blocks(Aw.shape[2:])[1]
             for P, (i, s) in enumerate(ENTRIES):
                 for Q, (k, t) in enumerate(ENTRIES):
                     D[i, s, k, t] = Aw[P, Q]
             g = self._g
             values = np.einsum("asqc,iskbqc->aibkc", g, np.einsum("isktqc,btqc->iskbqc", D, g))
-            h, _ = self._shape_gradient(f)
+            h, _, _ = self._shape_gradient(f)
             values += (self.bulk / self.V) * h[:, :, None, None] * h[None, None]
             self.results.stiffness = self._bilinear.assemble(values=[values])
             return self.results.stiffness

@@ -27,6 +27,7 @@ Sect. 22.5.1 "Hyperelastic behavior of rubberlike materials" (*HYPERELASTIC).
 from __future__ import annotations
 
 import re
+from typing import NamedTuple
 
 import numpy as np
 
@@ -357,9 +358,16 @@ def _felupe_class():
 
         def axisymmetric(self, f, tangent: bool = False):
             """P (5, ...), or A (5, 5, ...) if `tangent`, of the five components f (5, ...) of an
-            axisymmetric F (:func:`axisymmetric_response`)."""
+            axisymmetric F (:func:`axisymmetric_response`). The principal state of the last f is
+            kept: an FE solid asks for the stress and then the tangent at the same f."""
+            flat = np.reshape(f, (5, -1))
+            last = getattr(self, "_last", None)
+            state = last if last is not None and last.f.shape == flat.shape and np.array_equal(last.f, flat) else None
+            p = self._p()
             with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-                return axisymmetric_response(self.model, self._p(), f, tangent)
+                if state is None:
+                    state = self._last = _principal(self.model, p, flat.copy(), tangent)
+                return axisymmetric_response(self.model, p, f, tangent, state)
 
         def hessian(self, x, out=None):
             F = x[0]
@@ -395,13 +403,14 @@ def _second_piola(model: HyperelasticModel, p, F, tangent: bool):
     e = 0.5 * np.log(c)
     ebar = e - e.mean(axis=1, keepdims=True)
     lam = np.exp(ebar).T  # (3, n) isochoric stretches
-    g = model._g(lam, p).T  # (n, 3)
+    g, h = model._gh(lam, p) if tangent else (model._g(lam, p), None)
+    g = g.T  # (n, 3)
     tau = g - g.mean(axis=1, keepdims=True)
     M = np.einsum("nIa,nJa->naIJ", N, N)  # (n, a, 3, 3)
     S = np.einsum("na,naIJ->nIJ", tau / c, M, optimize=True)
     CC = None
     if tangent:
-        h = np.moveaxis(model._h(lam, p), -1, 0)  # (n, 3, 3)
+        h = np.moveaxis(h, -1, 0)  # (n, 3, 3)
         P = np.eye(3) - 1.0 / 3.0
         k = np.einsum("ac,ncd,bd->nab", P, h, P, optimize=True)
         w = tau / (2.0 * c)
@@ -445,7 +454,7 @@ def _axisymmetric_response(model: HyperelasticModel, p, F, tangent: bool):
     return out.reshape((3, 3) + trailing)
 
 
-def axisymmetric_response(model: HyperelasticModel, p, f, tangent: bool):
+def axisymmetric_response(model: HyperelasticModel, p, f, tangent: bool, state: _Principal | None = None):
     r"""P = F S, or the tangent A = ∂P/∂F, on the five components of an axisymmetric F.
 
     `f` (5, ...) holds F's components 00, 01, 10, 11, 22 (z, r in-plane, θ the hoop); returns
@@ -460,12 +469,26 @@ def axisymmetric_response(model: HyperelasticModel, p, f, tangent: bool):
     multiply zeros there, are left zero). About four times faster than the general path.
     """
     shape = np.shape(f)[1:]
-    out = _axisymmetric_flat(model, p, np.reshape(f, (5, -1)), tangent)
+    out = _axisymmetric_flat(model, p, np.reshape(f, (5, -1)), tangent, state)
     return out.reshape(out.shape[: 2 if tangent else 1] + shape)
 
 
-def _axisymmetric_flat(model: HyperelasticModel, p, f, tangent: bool):
-    """:func:`axisymmetric_response` of f (5, n)."""
+class _Principal(NamedTuple):
+    """What the stress and the tangent of :func:`_axisymmetric_flat` share at one f (5, n)."""
+
+    f: np.ndarray
+    c: np.ndarray  # (3, n) principal values of C
+    lam: np.ndarray  # (3, n) isochoric principal stretches
+    tau: np.ndarray  # (3, n) deviatoric principal Kirchhoff stresses
+    t: np.ndarray  # (3, n) S's principal values
+    h: np.ndarray | None  # (3, 3, n) the model's Hessian, where it was asked for
+    cc: np.ndarray  # cos² φ, sin² φ, cos φ sin φ of the in-plane principal angle
+    ss: np.ndarray
+    cn: np.ndarray
+
+
+def _principal(model: HyperelasticModel, p, f, hessian: bool) -> _Principal:
+    """The principal stretches and stresses of f (5, n) (and the Hessian h if `hessian`)."""
     f00, f01, f10, f11, f22 = f
     c00, c01, c11, c22 = f00**2 + f10**2, f00 * f01 + f10 * f11, f01**2 + f11**2, f22**2
     half, mean = 0.5 * (c00 - c11), 0.5 * (c00 + c11)
@@ -477,10 +500,17 @@ def _axisymmetric_flat(model: HyperelasticModel, p, f, tangent: bool):
     cs, sn = np.cos(phi), np.sin(phi)
     e = 0.5 * np.log(c)
     lam = np.exp(e - e.mean(axis=0))
-    g = model._g(lam, p)  # (3, n)
+    g, h = model._gh(lam, p) if hessian else (model._g(lam, p), None)  # (3, n), (3, 3, n)
     tau = g - g.mean(axis=0)
-    t = tau / c
-    cc, ss, cn = cs * cs, sn * sn, cs * sn
+    return _Principal(f, c, lam, tau, tau / c, h, cs * cs, sn * sn, cs * sn)
+
+
+def _axisymmetric_flat(model: HyperelasticModel, p, f, tangent: bool, state: _Principal | None = None):
+    """:func:`axisymmetric_response` of f (5, n); `state`: its :func:`_principal` if known."""
+    if state is None:
+        state = _principal(model, p, f, tangent)
+    f00, f01, f10, f11, f22 = f
+    c, tau, t, cc, ss, cn = state.c, state.tau, state.t, state.cc, state.ss, state.cn
     # S = Σ_a (τ_a / c_a) M_a: S00, S01 (= S10), S11, S22
     s00, s01, s11 = t[0] * cc + t[1] * ss, (t[0] - t[1]) * cn, t[0] * ss + t[1] * cc
 
@@ -490,7 +520,7 @@ def _axisymmetric_flat(model: HyperelasticModel, p, f, tangent: bool):
 
     if not tangent:  # P = F S
         return np.concatenate([push(s00, s01, s11), (f22 * t[2])[None]])
-    h = model._h(lam, p)  # (3, 3, n)
+    h = state.h if state.h is not None else model._h(state.lam, p)
     # k = P h P with the deviatoric projector P = I - 1/3 (h symmetric)
     rows = h.mean(axis=0)
     k = h - rows[None] - rows[:, None] + rows.mean(axis=0)

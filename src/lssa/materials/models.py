@@ -160,6 +160,10 @@ class HyperelasticModel:
     def _h(self, lam, p):  # pragma: no cover - abstract
         raise NotImplementedError
 
+    def _gh(self, lam, p):
+        """``(_g, _h)`` at the same stretches (a model may share their common terms)."""
+        return self._g(lam, p), self._h(lam, p)
+
     def _dg(self, lam, p):  # pragma: no cover - abstract
         raise NotImplementedError
 
@@ -331,13 +335,18 @@ class InvariantModel(HyperelasticModel):
         return self._W(I1, I2, p)
 
     def _g(self, lam, p):
-        l2, I1, I2 = self._invariants(lam)
-        W1, W2 = self._dW(I1, I2, p)
-        return 2.0 * l2 * (W1 + W2 * (I1 - l2))
+        return self._gh(lam, p, hessian=False)[0]
 
     def _h(self, lam, p):
+        return self._gh(lam, p)[1]
+
+    def _gh(self, lam, p, *, hessian: bool = True):
+        """``(g, h)``, the invariants and W's first derivatives computed once (h None if not `hessian`)."""
         l2, I1, I2 = self._invariants(lam)
         W1, W2 = self._dW(I1, I2, p)
+        g = 2.0 * l2 * (W1 + W2 * (I1 - l2))
+        if not hessian:
+            return g, None
         W11, W12, W22 = self._d2W(I1, I2, p)
         a = 2.0 * l2  # dI1/de_a
         b = 2.0 * l2 * (I1 - l2)  # dI2/de_a
@@ -350,7 +359,7 @@ class InvariantModel(HyperelasticModel):
             h[i, i] = a[i] * (W11 * a[i] + 2.0 * (W12 * b[i] + W1)) + b[i] * (W22 * b[i] + 2.0 * W2)
             for j in range(i + 1, 3):
                 h[i, j] = h[j, i] = off * a[i] * a[j] + W12 * (a[i] * b[j] + b[i] * a[j]) + W22 * b[i] * b[j]
-        return h
+        return g, h
 
     def _dg(self, lam, p):
         l2, I1, I2 = self._invariants(lam)

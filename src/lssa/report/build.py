@@ -332,7 +332,7 @@ def render_figures(figures: Sequence[ReportFigure]) -> dict[str, bytes]:
     workers = min(2, os.cpu_count() or 1)
     from .fem_section import _can_fork
 
-    if len(todo) < 4 or workers < 2 or not _can_fork():
+    if len(todo) < 2 or workers < 2 or not _can_fork():
         prerender(todo)
     else:
         from concurrent.futures import ProcessPoolExecutor
