@@ -352,6 +352,12 @@ def _factorization(K):
     return lu if same else None
 
 
+def _stability(K):
+    """:func:`~lssa.fem.checks.stability` of K, with the last Newton solve's factorization where
+    it was of K."""
+    return stability(K, lu=_factorization(K))
+
+
 def _linear_solve(A, b):
     """The sparse solve of a Newton iteration; a non-finite or singular system fails that attempt.
 
@@ -545,7 +551,7 @@ class SleeveModel:
                 return
             p, y = state.values.get(model.pressure, 0.0), state.values[model.boundaries["move"]]
             K = Monitor.tangent.tocsr()[Monitor.free][:, Monitor.free]
-            check = stability(K, lu=_factorization(K))
+            check = _stability(K)
             force = model.cap_force(context.substep.fun)
             switched = None
             if not check.stable:  # a bifurcation the symmetric start cannot leave: try its stable branch
@@ -871,8 +877,7 @@ class SleeveModel:
                 else:
                     easy = 0
             res = plain if plain is not None else solve(self.items)
-        K = tangent["K"].tocsr()[dof1][:, dof1]
-        return res.fun, stability(K, lu=_factorization(K)), spent
+        return res.fun, _stability(tangent["K"].tocsr()[dof1][:, dof1]), spent
 
     def _switch_branch(self, K, free, tol):
         """From an unstable converged point, descend to a stable one at the same load.

@@ -61,6 +61,11 @@ def _fast_solid_class():
             R = field[0].radius  # (q, c)
             self._g = axisymmetric_gradients(region, R)  # g[a, s, q, c]
             self._w = 2.0 * np.pi * R * region.dV  # (q, c) [mm³]
+            # the integrands' (i, s) arrays: the entries no component fills ((0, 2): the axial
+            # displacement has no hoop strain) stay zero, the others are overwritten at each use
+            self._Pt = np.zeros((2, 3) + R.shape)
+            self._D = np.zeros((2, 3, 2, 3) + R.shape)
+            self._last_shape = None  # (f, its _shape_gradient)
             super().__init__(umat, field, bulk)
             # felupe's forms of the field, for their assembly of the integrated values
             self._linear = fem.IntegralForm(fun=[np.zeros((3, 3, 1, 1))], v=field, dV=region.dV)
@@ -73,18 +78,10 @@ def _fast_solid_class():
             """The five components (5, q, c) of F (3, 3, q, c)."""
             return F.reshape((9,) + F.shape[2:])[AXI]
 
-        def _blocks(self, shape):
-            """Zeroed (2, 3, ...) and (2, 3, 2, 3, ...) arrays of the integrands on (i, s), made once:
-            the entries no component fills ((0, 2): the axial displacement has no hoop strain)
-            stay zero, the others are overwritten at each use."""
-            if getattr(self, "_scratch", None) is None or self._scratch[0].shape[2:] != shape:
-                self._scratch = (np.zeros((2, 3) + shape), np.zeros((2, 3, 2, 3) + shape))
-            return self._scratch
-
         def _integrate(self, P):
             """∫ δF : P dV on each cell, P (5, q, c) → (a, i, c) as felupe's linear forms."""
             Pw = P * self._w
-            Pt = self._blocks(Pw.shape[1:])[0]
+            Pt = self._Pt
             for component, (i, s) in enumerate(ENTRIES):
                 Pt[i, s] = Pw[component]
             return np.einsum("asqc,isqc->aic", self._g, Pt)
@@ -93,7 +90,7 @@ def _fast_solid_class():
             """(h, v, ∂J/∂F): ∫ δF : ∂J/∂F dV (a, i, c), the deformed cell volumes ∫ J dV (c) and the
             cofactor (5, q, c). The last f's are kept: the residual, the tangent and the next
             linearization of the volume ratio ask for them at the same F."""
-            last = getattr(self, "_last_shape", None)
+            last = self._last_shape
             if last is not None and np.array_equal(last[0], f):
                 return last[1]
             f00, f01, f10, f11, f22 = f
@@ -156,11 +153,15 @@ def _fast_solid_class():
             state.u[:] = u
             return self.results.kinematics
 
-        def _vector(self, field=None, parallel=False, items=None, args=(), kwargs=None, block=True):
+        def _current(self, field):
+            """F's five components (5, q, c) at `field` (None: the last extracted state)."""
             if field is not None:
-                self.results.kinematics = self._extract(field)
+                self._extract(field)
+            return self._parts(self.results.kinematics[0])
+
+        def _vector(self, field=None, parallel=False, items=None, args=(), kwargs=None, block=True):
+            f = self._current(field)
             state = self.results.state
-            f = self._parts(self.results.kinematics[0])
             h, v, cof = self._shape_gradient(f)
             P = self._response(f) + state.p * cof
             values = self._integrate(P) + h * (self.bulk * (v / self.V - 1) - state.p)
@@ -168,17 +169,14 @@ def _fast_solid_class():
             return self.results.force
 
         def _matrix(self, field=None, parallel=False, items=None, args=(), kwargs=None, block=True):
-            if field is not None:
-                self.results.kinematics = self._extract(field)
-            state = self.results.state
-            f = self._parts(self.results.kinematics[0])
+            f = self._current(field)
             A = self._response(f, tangent=True)  # (5, 5, q, c)
-            p = state.p
+            p = self.results.state.p
             for P, Q, value in det_hessian_entries(f):  # + p ∂²J/∂F∂F
                 A[P, Q] += p * value
                 A[Q, P] += p * value
             Aw = A * self._w
-            D = self._blocks(Aw.shape[2:])[1]
+            D = self._D
             for P, (i, s) in enumerate(ENTRIES):
                 for Q, (k, t) in enumerate(ENTRIES):
                     D[i, s, k, t] = Aw[P, Q]

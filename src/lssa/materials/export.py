@@ -341,6 +341,7 @@ def _felupe_class():
             self.model = model
             self.kwargs = dict(kwargs)
             self.x = [np.zeros(0)]
+            self._last = None  # the principal state of the last f (:meth:`axisymmetric`)
 
         def copy(self):
             return IsochoricHyperelastic(self.model, **self.kwargs)
@@ -361,7 +362,7 @@ def _felupe_class():
             axisymmetric F (:func:`axisymmetric_response`). The principal state of the last f is
             kept: an FE solid asks for the stress and then the tangent at the same f."""
             flat = np.reshape(f, (5, -1))
-            last = getattr(self, "_last", None)
+            last = self._last
             state = last if last is not None and last.f.shape == flat.shape and np.array_equal(last.f, flat) else None
             p = self._p()
             with np.errstate(divide="ignore", invalid="ignore", over="ignore"):

@@ -322,11 +322,9 @@ def prerender(figures: Sequence[ReportFigure]) -> None:
 
 
 def render_figures(figures: Sequence[ReportFigure]) -> dict[str, bytes]:
-    """PNG bytes of each figure (those not rendered before in two forked worker processes where
-    there are enough)."""
+    """PNG bytes of each figure; those not rendered yet are rendered now, in two forked worker
+    processes where there are two or more."""
     import multiprocessing
-
-    from .style import to_png
 
     todo = [f for f in figures if f.png is None]
     workers = min(2, os.cpu_count() or 1)
