@@ -8,7 +8,9 @@ from hypothesis import given, settings, strategies as st
 
 fem = pytest.importorskip("felupe")
 
-from lssa.fem.contact import PenaltyContact, material_on_right, signed_distance, tributary_area  # noqa: E402
+from lssa.fem.contact import (  # noqa: E402
+    PenaltyContact, gap_hessian, material_on_right, project, segment_curves, signed_distance, tributary_area,
+)
 
 
 def _loop(mesh_points, cells):
@@ -133,23 +135,95 @@ def test_an_open_gap_carries_nothing():
     assert len(contact.active()[0]) == 0
 
 
-def test_the_paper_sleeve_reaches_125_kpa_blocked_with_its_folds_in_contact():
+def test_the_paper_sleeve_reaches_200_kpa_blocked_with_its_folds_in_contact():
     # Without contact the shipped section's blocked ramp crossed itself from 112.5 kPa (0.24 mm
-    # deep) and stopped short of 125 kPa. With contact the folds that close touch: the ramp
-    # reaches 125 kPa, every point is stable and the deepest overlap is the penalty's, a small
-    # fraction of the wall (the penetration tolerance is 2 % of it), but not zero: the folds
-    # do touch there.
+    # deep) and stopped short of 125 kPa; with node-to-segment contact (a polyline master, its
+    # gap jumping where a node changes segment) it stopped at 187.5 kPa. With the smooth master
+    # the folds that close touch and the ramp reaches Fig. 6's 200 kPa: every point stable, the
+    # deepest overlap the penalty's, a small fraction of the wall (the penetration tolerance is
+    # 2 % of it) but not zero, and the blocked force rising with the pressure.
     from lssa import load_actuator
     from lssa.fem import solve_case
 
-    curve = solve_case(load_actuator("paper"), "blocked", pressure=0.125, pressure_steps=10, max_cutbacks=4)
+    curve = solve_case(load_actuator("paper"), "blocked", pressure=0.2, pressure_steps=16)
     assert curve.complete, curve.message
-    assert curve.pressure[-1] == pytest.approx(0.125)
+    assert curve.pressure[-1] == pytest.approx(0.2)
     assert curve.trusted.all()
     t = curve.section.settings.wall_thickness
     assert curve.penetration_tolerance == pytest.approx(0.02 * t)
     assert 0 < curve.penetration[-1] < 0.01 * t
-    assert np.all(np.diff(curve.force) > 0)  # the blocked force rises with the pressure
+    assert np.all(np.diff(curve.force) > 0)
+    # above the analytical model's pressure area: the walls balloon (Eq. 14 at 200 kPa: 178.8 N;
+    # the FE pressure area at rest, 841 mm², times 200 kPa is 168 N)
+    assert curve.force[-1] > 0.2 * 894.0
+
+
+def _arc_and_square(n=10, r_in=4.0, r_out=5.0):
+    """A curved block (an annular sector about (0, 10) from 60° to 120°, n cells) and a small square."""
+    phi = np.radians(np.linspace(60, 120, n + 1))
+    c = np.array([0.0, 10.0])
+    ring = [c + r * np.stack([np.cos(phi), np.sin(phi)], axis=1) for r in (r_in, r_out)]
+    square = np.array([[0, 0], [0.1, 0], [0.1, 0.1], [0, 0.1]]) + [0.0, 20.0]
+    pts = np.concatenate(ring + [square])
+    cells = [[k + 1, k, n + 1 + k, n + 2 + k] for k in range(n)] + [[2 * n + 2, 2 * n + 3, 2 * n + 4, 2 * n + 5]]
+    cells = np.array(cells)
+    mesh = fem.Mesh(pts, cells, "quad")
+    field = fem.FieldContainer([fem.Field(fem.RegionQuad(mesh), dim=2)])
+    loops = [material_on_right(_loop(pts, cells[:n]), cells), material_on_right(_loop(pts, cells[n:]), cells)]
+    return field, loops, c, 2 * n + 2
+
+
+def test_a_node_sliding_along_a_curved_face_keeps_its_gap():
+    # A node 0.01 mm inside a circular face (R = 5 mm, one segment each 6°) slides across four of
+    # its vertices. On the polyline the gap would follow the chords: the sagitta R (1 - cos 3°) =
+    # 0.0069 mm, with a kink at each vertex. On the smooth master (cubics through the vertices)
+    # it is -0.01 to the cubics' distance from the circle (1.4e-5 mm here: 2e-5 allowed) and, the
+    # curve being C¹, changes by far less than the node moves (a gap that jumped or kinked at a
+    # vertex would change by a sizeable fraction of the move).
+    field, loops, c, k0 = _arc_and_square()
+    contact = PenaltyContact(field, loops, [(0, 1)], penalty=100.0, depth=0.3)
+    x0 = field[0].region.mesh.points[k0]
+    gaps, where = [], []
+    for a in np.radians(np.linspace(80.0, 100.0, 401)):
+        target = c + 4.99 * np.array([np.cos(a), np.sin(a)])
+        field[0].values[k0:] = target - x0  # the square moved rigidly, its corner k0 at the target
+        node, master, phi, g, n, w = contact.active()
+        gaps.append(g[list(node).index(k0)])
+        where.append(target)
+    gaps, where = np.array(gaps), np.array(where)
+    assert np.abs(gaps + 0.01).max() < 2e-5
+    assert (np.abs(np.diff(gaps)) / np.linalg.norm(np.diff(where, axis=0), axis=1)).max() < 1e-3
+
+
+def test_the_gaps_gradient_and_hessian_are_its_derivatives():
+    # g = (x - c(s*)) · n on the cubic of a segment of a curved, unevenly spaced loop: the
+    # gradient (n, -φ_k n) against central differences of g, the Hessian (gap_hessian) against
+    # central differences of the gradient, over the node and the curve's four nodes. h = 1e-6 mm:
+    # the differences' error is h² times third derivatives of order one here, about 1e-10 of the
+    # entries (a missing curvature or sliding term is of order one).
+    rng = np.random.default_rng(7)
+    for _ in range(25):
+        pts = np.array([[-1, 0], [0, 0], [1, 0], [2, 0], [3, 0], [1, -3]], dtype=float) + rng.normal(0, 0.15, (6, 2))
+        pts[:5, 1] += 0.3 * rng.uniform(-1, 1) * pts[:5, 0] ** 2
+        nodes, weights, window, _ = segment_curves(pts, np.arange(6))
+        w = weights[1][None]
+
+        def gap_and_gradient(q):
+            s, g, n = project(q[None, :2], q[2:].reshape(1, 4, 2), w)
+            phi = np.array([1, s[0], s[0] ** 2, s[0] ** 3]) @ weights[1]
+            return s[0], g[0], np.concatenate([n[0]] + [-f * n[0] for f in phi])
+
+        at = np.array([1, 0.4, 0.16, 0.064]) @ weights[1] @ pts[nodes[1]]
+        q = np.concatenate([at + rng.normal(0, 0.05, 2), pts[nodes[1]].ravel()])
+        s, g, grad = gap_and_gradient(q)
+        assert np.isfinite(s) and window[1, 0] <= s <= window[1, 1]
+        h, eye = 1e-6, np.eye(10)
+        dg = np.array([(gap_and_gradient(q + h * e)[1] - gap_and_gradient(q - h * e)[1]) / (2 * h) for e in eye])
+        ddg = np.array([(gap_and_gradient(q + h * e)[2] - gap_and_gradient(q - h * e)[2]) / (2 * h) for e in eye])
+        hess = gap_hessian(q[None, :2], q[2:].reshape(1, 4, 2), w, np.array([s]))[0]
+        assert np.abs(dg - grad).max() < 1e-8
+        assert np.abs(ddg - hess).max() < 1e-7 * np.abs(hess).max()
+        assert np.allclose(hess, hess.T, atol=1e-12)
 
 
 def test_contact_off_keeps_round_off_as_the_penetration_tolerance():
@@ -182,7 +256,7 @@ def test_a_face_pushed_into_another_is_found_with_its_gaps_projections_normals_a
     field, loops = _two_squares()
     contact = PenaltyContact(field, loops, [(0, 1)], penalty=100.0, depth=0.4)
     field[0].values[[4, 7]] = [-0.1, 0.0]
-    node, a, b, xi, g, n, w = contact.active()
+    node, master, phi, g, n, w = contact.active()
     assert sorted(node.tolist()) == [1, 2, 4, 7]
     assert np.allclose(g, -0.1, atol=1e-12)
     r = field[0].region.mesh.points[node, 1]
@@ -199,28 +273,32 @@ def test_a_face_pushed_into_another_is_found_with_its_gaps_projections_normals_a
     assert contact.overlap_allowed == pytest.approx(0.01)
 
 
-def test_the_tangent_is_the_jacobian_of_the_contact_force_but_for_the_turning_normal():
-    # The tangent keeps ε w ∇g ∇gᵀ and leaves out the terms from the master normal turning,
-    # of size ε w |g| / ℓ (ℓ the segment length): a central difference of the force must match
-    # it within that (and the full ε w of a node's own normal dof is then within 1 % of it).
+def test_the_tangent_is_the_jacobian_of_the_contact_force_with_its_curvature_part():
+    # With `curvature` the tangent is ε w (∇g ∇gᵀ + g ∇²g): central differences of the assembled
+    # force match it to their own error (h = 1e-6 mm: h² times the force's third derivative,
+    # about 1e-9 of the entries here). Without it (the Gauss–Newton part) it leaves out the terms
+    # of the master normal turning, of size ε w |g| / ℓ (ℓ the segment length): the difference is
+    # found within that, and not below a tenth of it (the part left out is there).
     field, loops = _two_squares()
     eps = 50.0
-    contact = PenaltyContact(field, loops, [(0, 1)], penalty=eps, depth=0.4)
-    field[0].values[[4, 7]] = [-0.1, 0.0]
-    K = contact.assemble.matrix().toarray()
+    field[0].values[[4, 7]] = [-0.1, 0.03]  # B's bottom face 0.1 into A, slid 0.03 along r
+    exact = PenaltyContact(field, loops, [(0, 1)], penalty=eps, depth=0.4, curvature=True)
+    gauss_newton = PenaltyContact(field, loops, [(0, 1)], penalty=eps, depth=0.4)
+    K, K_gn = exact.assemble.matrix().toarray(), gauss_newton.assemble.matrix().toarray()
     flat = field[0].values.reshape(-1)
-    h = 1e-7
-    neglected = eps * 1.75 * math.pi * 0.1 / 1.0
-    for j in (2, 4, 8, 14):  # z of nodes 1, 2, 4, 7
+    h = 1e-6
+    fd = np.zeros_like(K)
+    for j in range(len(flat)):
         flat[j] += h
-        fp = contact.assemble.vector().toarray().ravel()
+        fp = exact.assemble.vector().toarray().ravel()
         flat[j] -= 2 * h
-        fm = contact.assemble.vector().toarray().ravel()
+        fm = exact.assemble.vector().toarray().ravel()
         flat[j] += h
-        fd = (fp - fm) / (2 * h)
-        assert np.abs(fd - K[:, j]).max() <= 1.001 * neglected  # the neglected term, found as large as estimated
-        assert fd[j] == pytest.approx(K[j, j], rel=0.01)
-    assert np.allclose(K, K.T)
+        fd[:, j] = (fp - fm) / (2 * h)
+    assert np.abs(fd - K).max() <= 1e-6 * np.abs(K).max()
+    neglected = eps * 1.75 * math.pi * 0.1 / 1.0
+    assert 0.1 * neglected <= np.abs(fd - K_gn).max() <= 1.001 * neglected
+    assert np.allclose(K, K.T) and np.allclose(K_gn, K_gn.T)
 
 
 @pytest.mark.parametrize(
@@ -238,10 +316,13 @@ def test_which_overlaps_are_contact(move, found, corner, outwards):
     field, loops = _two_squares()
     contact = PenaltyContact(field, loops, [(0, 1)], penalty=100.0, depth=0.4)
     field[0].values[corner] = [move[0], outwards * move[1]]
-    node, a, b, xi, g, n, w = contact.active()
+    node, master, phi, g, n, w = contact.active()
     assert (corner in set(node.tolist())) is found
-    if found:  # on the rim: its projection is clipped onto the segment's end (either end)
-        assert xi[list(node).index(corner)] in (0.0, 1.0)
+    if found:  # on the rim: the nearest point is the corner's foot on the face's line, past its end
+        k = list(node).index(corner)
+        x = field[0].region.mesh.points + field[0].values
+        assert g[k] == pytest.approx(-0.1, abs=1e-12)
+        assert phi[k] @ x[master[k]] == pytest.approx(x[corner] - g[k] * n[k], abs=1e-12)
 
 
 def test_a_loop_touching_itself():
@@ -265,12 +346,13 @@ def test_a_loop_touching_itself():
     contact = PenaltyContact(field, [loop], [(0, 0)], penalty=100.0, depth=0.4)
     assert len(contact.active()[0]) == 0
     field[0].values[p(2, 2)] = [-0.3, 0.0]
-    node, a, b, xi, g, n, w = contact.active()
+    node, master, phi, g, n, w = contact.active()
     assert len(node) == len(set(node.tolist()))  # one loop against itself: searched once
     k = list(node).index(p(2, 2))
     assert g[k] == pytest.approx(-0.1, abs=1e-12)
     assert n[k].tolist() == pytest.approx([1.0, 0.0])
-    assert {int(a[k]), int(b[k])} == {p(1, 1), p(1, 2)}
+    # on the lower arm's top face p(1, 1) → p(1, 2), straight over its outer corner p(1, 2)
+    assert master[k][np.abs(phi[k]) > 1e-12].tolist() == [p(1, 2)] and phi[k].max() == pytest.approx(1.0, abs=1e-12)
 
 
 def test_no_pairs_no_contact_and_a_diverged_state_is_left_to_the_solver():
@@ -281,9 +363,9 @@ def test_no_pairs_no_contact_and_a_diverged_state_is_left_to_the_solver():
     assert none.assemble.vector(field=field).nnz == 0 and none.assemble.matrix(field=field).nnz == 0
     contact = PenaltyContact(field, loops, [(0, 1)], penalty=100.0, depth=0.4)
     field[0].values[5] = [1e9, 0.0]  # a trial increment that blew up: no contact forces from it
-    node, a, b, xi, g, n, w = contact.active()
-    assert node.shape == a.shape == b.shape == xi.shape == g.shape == w.shape == (0,) and n.shape == (0, 2)
-    assert node.dtype.kind == a.dtype.kind == b.dtype.kind == "i"
+    node, master, phi, g, n, w = contact.active()
+    assert node.shape == g.shape == w.shape == (0,) and master.shape == phi.shape == (0, 4) and n.shape == (0, 2)
+    assert node.dtype.kind == master.dtype.kind == "i"
     assert contact.pressure() == 0.0
 
 
@@ -298,12 +380,12 @@ def test_long_segments_are_searched_over_their_whole_length():
     loops = [material_on_right(np.array([0, 1, 2, 3]), cells), material_on_right(np.array([4, 5, 6, 7]), cells)]
     contact = PenaltyContact(field, loops, [(0, 1)], penalty=100.0, depth=0.4)
     field[0].values[[4, 7]] = [-0.1, 0.0]
-    node, a, b, xi, g, n, w = contact.active()
+    node, master, phi, g, n, w = contact.active()
     assert {4, 7} <= set(node.tolist())
     k = list(node).index(4)
-    # node 4 at r = 1.5, 1.5 mm from the face's midpoint, over A's face from r = 5 to r = 1 (or
-    # back): ξ = 0.875 or 0.125
-    assert min(xi[k], 1 - xi[k]) == pytest.approx(0.125, abs=1e-12)
+    # node 4 at r = 1.5, 1.5 mm from the face's midpoint, over A's face from r = 5 to r = 1: the
+    # weights of its ends 0.875 (r = 1) and 0.125 (r = 5), the face straight (its ends sharp corners)
+    assert sorted(phi[k][np.abs(phi[k]) > 1e-12].tolist()) == pytest.approx([0.125, 0.875], abs=1e-12)
     # the assembled force and tangent read the field they are given
     f = contact.assemble.vector(field=field).toarray().ravel()
     K = contact.assemble.matrix(field=field).toarray()
@@ -326,7 +408,7 @@ def test_the_search_runs_once_a_state_and_again_when_the_state_moves():
     assert len(calls) == 1 and np.array_equal(calls[0], field[0].region.mesh.points + field[0].values)
     field[0].values[4, 0] -= 1e-12
     moved = contact.active()
-    assert len(calls) == 2 and moved[4].min() < first[4].min()  # the deeper overlap is seen
+    assert len(calls) == 2 and moved[3].min() < first[3].min()  # the deeper overlap is seen
 
 
 @settings(max_examples=40, deadline=None)

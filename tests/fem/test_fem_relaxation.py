@@ -190,11 +190,14 @@ fold_fillet = "0.3 mm"
 
 def test_a_branch_switch_that_rests_on_saddles_holds_the_pull(tmp_path, monkeypatch):
     # A ten-fold sleeve (an outside design of the review) at 125 kPa, extended 4.26 mm: Newton
-    # converges to a saddle (one negative eigenvalue, -0.0019 N/mm). Pushed along its mode both
-    # ways and relaxed with the pull easing to Newton's own steps, it comes to rest on saddles
-    # again (-0.0007 and -0.0019 N/mm, measured); with the pull held at twice the negative
-    # eigenvalue's magnitude each step descends, and it ends on a stable point (58.41 N). Every
-    # point of the case must be stable, and the held pull must be what found this one.
+    # converges to a saddle (one negative eigenvalue). Pushed along its mode and relaxed with the
+    # pull easing to Newton's own steps, it came to rest on saddles both ways with the polyline
+    # contact (-0.0007 and -0.0019 N/mm, measured); with the smooth contact one way still does,
+    # the other finds the stable point. Here the eased relaxations from a push are refused, so
+    # that the held pull (twice the negative eigenvalue's magnitude: each step descends) must find
+    # it: every point of the case stable, the same 58.41 N.
+    import felupe
+
     import lssa.fem.model as fm
     from lssa import load_actuator
 
@@ -205,6 +208,9 @@ def test_a_branch_switch_that_rests_on_saddles_holds_the_pull(tmp_path, monkeypa
     relaxed = fm.SleeveModel._relaxed
 
     def spy(self, c, tol, push=None, *, hold=False):
+        if push is not None and not hold:
+            held.append((hold, None))
+            raise felupe.NewtonConvergenceError("refused by the test")
         result = relaxed(self, c, tol, push, hold=hold)
         held.append((hold, result[1].stable))
         return result
@@ -212,7 +218,7 @@ def test_a_branch_switch_that_rests_on_saddles_holds_the_pull(tmp_path, monkeypa
     monkeypatch.setattr(fm.SleeveModel, "_relaxed", spy)
     blocked, extension = fm.solve_pressure_cases(a, 0.125, fm.default_extension(a.geometry, 4)[:1])
     assert extension.complete and extension.stable.all() and blocked.stable.all()
-    assert (True, True) in held and (False, False) in held
+    assert (True, True) in held and (False, None) in held
     assert extension.force[-1] == pytest.approx(58.41, abs=0.05)
 
 

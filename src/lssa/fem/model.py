@@ -306,13 +306,16 @@ def _gave_up(message: str, iterations: int):
 DIVERGED_RESIDUAL = 1e6
 
 
-def _convergence(give_up: bool = False):
+def _convergence(give_up: bool = False, refuse: Callable[[], bool] | None = None):
     """A felupe plugin whose :meth:`check` is Newton's convergence test: felupe's (the norm of
     the residual on the free DOFs over that of the reactions, below the tolerance), or below
     :data:`RESIDUAL_FLOOR` times it at the attempt's last iteration. `give_up`: an attempt that
     diverges (:data:`DIVERGED_RESIDUAL`) fails at once, so that the cut-backs and the relaxation
     get to it sooner (for the load steps of :meth:`SleeveModel.run`; a relaxation's own solves
-    run their course).
+    run their course). `refuse`: a converged state for which it returns True fails the attempt
+    at once (a load step whose Newton iterates carried a node through a wall, deeper than the
+    contact reaches, converges to a state that passes through itself: cut back, the smaller
+    step keeps the contact; measured on an eight-fold outside design's 45 → 60 kPa step).
 
     An attempt that stalls far from equilibrium is left to run: the paper sleeve's extension
     at 125 kPa has attempts that converge after the residual has not halved for 4 iterations in
@@ -323,16 +326,21 @@ def _convergence(give_up: bool = False):
 
     class Convergence(fem.Plugin):
         count = 0  # Newton iterations of the current attempt (one check each)
+        refused = False
 
         def before_newton(self, context, state):
-            self.count = 0
+            self.count, self.refused = 0, False
 
         def check(self, dx, x, f, xtol, ftol, dof1=None, dof0=None, items=None):
             xnorm, fnorm, success = check(dx, x, f, xtol, ftol, dof1, dof0, items)
             self.count += 1
-            return xnorm, fnorm, success or (self.count >= MAXITER and fnorm < RESIDUAL_FLOOR * ftol)
+            success = success or (self.count >= MAXITER and fnorm < RESIDUAL_FLOOR * ftol)
+            self.refused = bool(success and refuse is not None and refuse())
+            return xnorm, fnorm, success and not self.refused
 
         def after_iteration(self, context, state):  # after the iteration is counted (plugin order)
+            if self.refused:
+                raise fem.NewtonConvergenceError("converged to a state that passes through itself")
             if give_up and not state.success and not state.fnorm <= DIVERGED_RESIDUAL:  # NaN included
                 raise fem.NewtonConvergenceError(f"diverged (residual {state.fnorm:.3g} of the reactions)")
 
@@ -501,6 +509,11 @@ class SleeveModel:
         """Deepest self-penetration of the deformed boundary. [mm]"""
         return penetration(self.deformed, self.section.cells, [self.section.surface, self.section.chamber])[0]
 
+    def _crossing(self) -> bool:
+        """Whether the section passes through itself now, deeper than the contact's overlap
+        (:data:`CONTACT_OVERLAP` of the wall)."""
+        return self.penetration() > CONTACT_OVERLAP * self.section.settings.wall_thickness
+
     def run(
         self,
         ramps: Sequence[tuple[np.ndarray, np.ndarray]],
@@ -579,7 +592,7 @@ class SleeveModel:
             items = self.items if loaded else [i for i in self.items if i is not self.pressure]
             ramp = {self.pressure: p, self.boundaries["move"]: y} if loaded else {self.boundaries["move"]: y}
             step = fem.Step(items=items, ramp=ramp, boundaries=self.boundaries)
-            convergence = _convergence(give_up=True)
+            convergence = _convergence(give_up=True, refuse=self._crossing if self.contact is not None else None)
             job = fem.Job([step], plugins=[fem.CutbackPlugin(max_cutbacks=max_cutbacks), *([Predictor()] if predict else []),
                                            Monitor(), convergence, record])
             try:
@@ -712,11 +725,16 @@ class SleeveModel:
             spent = exc.iterations
         self.displacement.values[:] = u0
         self.solid.restore(saved)
+        if self.contact is not None:  # the pulls' Newton solves with the contact's whole Jacobian (see _pulled)
+            self.contact.curvature = True
         try:
             fun, check, more = self._pulled(c, tol, push)
         except fem.NewtonConvergenceError as exc:
             exc.iterations = spent + getattr(exc, "iterations", 0)
             raise
+        finally:
+            if self.contact is not None:
+                self.contact.curvature = False
         return fun, check, spent + more
 
     def _pseudo_time(self, c: float, tol: float, push=None, *, hold: bool = False):
@@ -801,6 +819,14 @@ class SleeveModel:
         wall thickness, then without the pull: the result is an equilibrium of the model itself.
         `push` (a displacement vector on the free DOFs) is added first. Returns ``(residual,
         stability, iterations)``; raises felupe's NewtonConvergenceError if a solve fails.
+
+        :meth:`_relaxed` gives these solves the contact's whole Jacobian (its curvature part
+        with it): with the Gauss–Newton tangent alone, about 10 % off along the pulls' moves, they
+        crept at µm moves (the paper sleeve at 187.5 kPa blocked: no rest within
+        :data:`PULL_ITERATIONS`; with it 180 iterations and on to 200 kPa). The ramp's own Newton
+        steps and the pseudo-time keep the Gauss–Newton tangent, which is positive semi-definite:
+        with the whole one there the paper sleeve's ramp lands on another fold pattern at 125 kPa
+        (118.4 N), and a ten-fold design's step to 100 kPa takes 638 iterations instead of 23.
         """
         import felupe as fem
 
