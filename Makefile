@@ -20,8 +20,9 @@ $(VENV)/.dev: pyproject.toml | $(BIN)/python
 	$(BIN)/python -m pip install -q -e '.[dev]'
 	touch $@ $(VENV)/.demo
 
+# the FE blocked ramp on to Fig. 6's 200 kPa (--fe-full-ramp): the whole of Fig. 6 predicted
 demo: $(VENV)/.demo
-	$(BIN)/lssa reproduce -o $(OUT) --overwrite
+	$(BIN)/lssa reproduce -o $(OUT) --overwrite --fe-full-ramp
 
 test: $(VENV)/.dev
 	$(BIN)/python -m pytest -q

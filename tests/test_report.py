@@ -311,3 +311,17 @@ def test_a_header_without_a_unit_typesets_its_symbols():
     assert header("$s$") == "<math><mi>s</mi></math>"
     assert "$" not in header("$R_{1o}$") and "<msub>" in header("$R_{1o}$")
     assert header("a < b") == "a &lt; b"
+
+
+def test_the_full_fe_ramp_is_one_more_job_in_the_reference_ramps_steps():
+    # the paper: reference pressure 125 kPa (Fig. 5) in 10 steps; the full ramp goes on to Fig. 6's
+    # 200 kPa in the same 12.5 kPa steps (16 of them); without the option, no such job
+    from lssa.report.build import Context
+    from lssa.report.fem_section import _jobs
+
+    short = _jobs(Context(load_actuator("paper"), [], paper=True, fem=True))[1]
+    assert set(short) == {"stiffness", "pressure"}
+    full = _jobs(Context(load_actuator("paper"), [], paper=True, fem=True, fem_full_ramp=True))[1]
+    case, pressure, step = full["ramp"]
+    assert case == "ramp" and pressure == pytest.approx(0.2) and step.tolist() == pytest.approx([0.0125])
+    assert {k: v for k, v in full.items() if k != "ramp"}.keys() == short.keys()

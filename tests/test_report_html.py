@@ -28,3 +28,35 @@ def test_the_paper_report_reads_right(written):
                                            ("5000", 1), ("1041", 4)])
 def test_significant_figures_are_counted_right(text, figures):
     assert significant_figures(text) == figures
+
+
+def test_the_full_fe_ramp_predicts_all_of_fig_6(tmp_path):
+    # --fe-full-ramp: the FE blocked ramp goes on from Fig. 5's 125 kPa to Fig. 6's 200 kPa in the
+    # same 12.5 kPa steps, so all five Fig. 6 points are predicted (none beyond the ramp). The
+    # RMSE is recomputed here from the ramp's own points: the load cell reads max(F(P) - W, 0),
+    # F interpolated linearly between the ramp's points (the report's model, §2.3).
+    import numpy as np
+
+    from lssa.io.paper import paper_experiments
+
+    out = tmp_path / "report"
+    paper_report(fem=True, fem_full_ramp=True).write(out)
+    page, results = check_report(out)
+    fem = results["fem"]
+    ramp = fem["points"]["blocked ramp"]
+    p, f = np.array(ramp["pressure [kPa]"]), np.array(ramp["force [N]"])
+    assert p[-1] == pytest.approx(200.0) and np.allclose(np.diff(p), 12.5)
+    assert all(ramp["trusted"])
+    # the ramp's first part is the 125 kPa blocked case itself (the same steps, the same path)
+    blocked = fem["points"]["blocked"]
+    assert np.allclose(f[: len(blocked["force [N]"])], blocked["force [N]"], rtol=1e-9)
+    d = paper_experiments()["fig6"].data
+    predicted = np.maximum(np.interp(d["pressure"].to_numpy() * 1e3, p, f) - d["load"].to_numpy(), 0.0)
+    rms = float(np.sqrt(np.mean((predicted - d["force"].to_numpy()) ** 2)))
+    static = fem["static load"]
+    assert static["points"] == 5 and static["points beyond the FE ramp"] == 0
+    assert static["fe [N]"] == pytest.approx(rms, rel=1e-9)
+    summary = {r["quantity"]: r["value"] for r in results["summary"]}
+    assert static["analytical [N]"] == pytest.approx(summary["paper, Fig. 6 (§3.2): model RMSE"], rel=1e-9)
+    assert (out / "figures" / "fem_static_load.png").is_file()
+    assert "Blocked force over the pressure ramp to 200 kPa" in (out / "report.html").read_text()

@@ -69,6 +69,9 @@ def test_blocked_case_of_a_design_with_a_short_stroke(tmp_path, coarse_design):
         (["--case", "blocked", "--pressure", "0 kPa"], "needs a positive pressure"),
         (["--case", "blocked", "--extension", "10 mm"], "the blocked case holds the cap at y = 0"),
         (["--follow"], "volume control follows the pressure ramp of the blocked case only"),
+        (["--pressure-step", "5 kPa"], "--pressure-step applies to blocked and prescribed_extension"),
+        (["--case", "blocked", "--pressure-step", "0 kPa"], "the step must be positive and at most the end pressure"),
+        (["--case", "blocked", "-p", "50 kPa", "--pressure-step", "60 kPa"], "the step must be positive and at most the end pressure"),
     ],
 )
 def test_bad_input_one_line_exit_2_nothing_written(tmp_path, coarse_design, extra, message):
@@ -116,3 +119,13 @@ def test_nested_walls_are_noted_and_the_csv_says_which_points_are_results(tmp_pa
     assert "the walls nest" in result.output and "25.92 mm" in result.output
     frame = pd.read_csv(out, comment="#")
     assert frame["trusted"].tolist() == (frame["stable"] & (frame["penetration [mm]"] <= 0.02 * 0.4834)).tolist()
+
+
+def test_the_pressure_step_sets_the_ramp(tmp_path, coarse_design):
+    # 25 kPa in 12.5 kPa steps: the points 0, 12.5 and 25 kPa (default: 10 steps of 2.5 kPa)
+    out = tmp_path / "blocked.csv"
+    result = CliRunner().invoke(cli, ["fem", str(coarse_design), "--case", "blocked", "-p", "25kPa", "--pressure-step", "12.5 kPa",
+                                      "-o", str(out)])
+    assert result.exit_code == 0, result.output
+    frame = pd.read_csv(out, comment="#")
+    assert frame["pressure [kPa]"].tolist() == pytest.approx([0.0, 12.5, 25.0])

@@ -95,6 +95,11 @@ _FEM = click.option(
     "--fem/--no-fem", default=None,
     help="Add the finite-element section (needs the 'fem' extra). Default: when felupe is installed; without it the report says how to get it.",
 )
+_FULL_RAMP = click.option(
+    "--fe-full-ramp", is_flag=True,
+    help="Take the finite-element blocked ramp on past the reference pressure to the report's top pressure, so that every "
+         "static-load test is predicted (the paper's Fig. 6: to 200 kPa, about 20 s more).",
+)
 _NO_CACHE = click.option(
     "--no-cache", is_flag=True,
     help="Solve the finite-element cases afresh (default: reuse results kept in ~/.cache/lssa/fem for the same design, mesh and lssa version).",
@@ -168,8 +173,9 @@ def _summary(result, fmt: str | None) -> None:
 @overwrite_option
 @format_option
 @_FEM
+@_FULL_RAMP
 @_NO_CACHE
-def reproduce(output: str, overwrite: bool, fmt: str | None, fem: bool | None, no_cache: bool) -> None:
+def reproduce(output: str, overwrite: bool, fmt: str | None, fem: bool | None, fe_full_ramp: bool, no_cache: bool) -> None:
     """Re-run the paper's analysis from its embedded data: report.html, figures/, results.json.
 
     \b
@@ -184,7 +190,7 @@ def reproduce(output: str, overwrite: bool, fmt: str | None, fem: bool | None, n
     _check_out(output, overwrite)
     flush_notes()
     _announce_fem(fem)
-    result = paper_report(fem=fem, fem_cache=_cache(no_cache))
+    result = paper_report(fem=fem, fem_cache=_cache(no_cache), fem_full_ramp=fe_full_ramp)
     result.write(output, overwrite=overwrite)
     _finish(result, output, fmt, start)
 
@@ -209,8 +215,9 @@ def _free(text: str | None) -> list[str]:
 @overwrite_option
 @format_option
 @_FEM
+@_FULL_RAMP
 @_NO_CACHE
-def report(design, data, case, pressure, load, meta, free, output, overwrite, fmt, fem, no_cache) -> None:
+def report(design, data, case, pressure, load, meta, free, output, overwrite, fmt, fem, fe_full_ramp, no_cache) -> None:
     """The report for DESIGN (a TOML file or a shipped name) and your test DATA files.
 
     \b
@@ -227,7 +234,7 @@ def report(design, data, case, pressure, load, meta, free, output, overwrite, fm
     experiments = _read(data, case, pressure, load, meta)
     flush_notes()
     _announce_fem(fem)
-    result = design_report(actuator, experiments, free=_free(free), fem=fem, fem_cache=_cache(no_cache))
+    result = design_report(actuator, experiments, free=_free(free), fem=fem, fem_cache=_cache(no_cache), fem_full_ramp=fe_full_ramp)
     result.write(output, overwrite=overwrite)
     _finish(result, output, fmt, start)
 

@@ -45,6 +45,11 @@ def _need_felupe():
 @extension_option("Extensions: START:STOP:STEP or a,b,c, with a unit; bare numbers in mm. Default: the design's stroke "
                   "in 8 steps. Not used by --case blocked.")
 @click.option(
+    "--pressure-step", metavar="PRESSURE",
+    help="Step of the pressure ramp (blocked, prescribed_extension), e.g. '12.5 kPa'; bare numbers in kPa. Default: the "
+    "end pressure in 10 steps. The paper's sleeve reaches 200 kPa in 12.5 kPa steps.",
+)
+@click.option(
     "--follow", is_flag=True,
     help="Blocked case: where the pressure ramp stops at a limit point, go on under volume control (the chamber's "
     "volume prescribed, the pressure solved for) until the end pressure is reached again.",
@@ -54,7 +59,7 @@ def _need_felupe():
                type=click.Path(dir_okay=False))
 @plot_option
 @overwrite_option
-def fem(design, case, pressure, extension, follow, fmt, output, plot, overwrite):
+def fem(design, case, pressure, pressure_step, extension, follow, fmt, output, plot, overwrite):
     """Solve one FE load case of DESIGN (a design file or a shipped name) with felupe.
 
     Every point carries its checks: `trusted` (a result: stable and not passing through
@@ -67,6 +72,7 @@ def fem(design, case, pressure, extension, follow, fmt, output, plot, overwrite)
     Example:
       lssa fem paper --case stiffness -y 5:40:5mm -o out/fk.csv --plot out/fk.png
       lssa fem paper --case prescribed_extension -p 75kPa -y 10,20,30
+      lssa fem paper --case blocked -p 200kPa --pressure-step 12.5kPa
     """
     from ..errors import InputError
     from ..io.design import load_actuator
@@ -82,6 +88,13 @@ def fem(design, case, pressure, extension, follow, fmt, output, plot, overwrite)
     elif case == "stiffness":
         raise InputError("the stiffness case is solved at zero pressure; --pressure applies to blocked and prescribed_extension", where="--pressure")
     (p,) = parse_values((pressure,), "pressure", "kPa", "--pressure")
+    if pressure_step is not None:
+        if case == "stiffness":
+            raise InputError("the stiffness case is solved at zero pressure; --pressure-step applies to blocked and prescribed_extension",
+                             where="--pressure-step")
+        (dp,) = parse_values((pressure_step,), "pressure", "kPa", "--pressure-step")
+        if not 0 < dp <= p:
+            raise InputError(f"{pressure_step}: the step must be positive and at most the end pressure", where="--pressure-step")
     if case == "blocked":
         if extension is not None:
             raise InputError("the blocked case holds the cap at y = 0; --extension applies to stiffness and prescribed_extension", where="--extension")
@@ -116,9 +129,11 @@ def fem(design, case, pressure, extension, follow, fmt, output, plot, overwrite)
         click.echo(f"lssa: note: the walls nest: the internal wall's folds reach R3i + S cos θ0 = {reach:.4g} mm, past the "
                    f"external wall at R2i = {g.outer_wall_radius:.4g} mm (watch the penetration column)", err=True)
     flush_notes()
-    steps = {"stiffness": 0, "blocked": PRESSURE_STEPS + 1, "extension": PRESSURE_STEPS + 1}[solver_case] + (0 if y is None else len(y) + 1)
+    ramp = PRESSURE_STEPS if pressure_step is None else int(np.ceil(p / dp - 1e-9))
+    steps = {"stiffness": 0, "blocked": ramp + 1, "extension": ramp + 1}[solver_case] + (0 if y is None else len(y) + 1)
     with click.progressbar(length=steps, label=f"FE {case} ({design})", file=sys.stderr, show_pos=True) as bar:
-        curve = solve_case(actuator, solver_case, pressure=p, extension=y, settings=settings, progress=bar.update, follow=follow)
+        curve = solve_case(actuator, solver_case, pressure=p, extension=y, settings=settings, progress=bar.update, follow=follow,
+                           pressure_steps=ramp)
     frame = curve.to_frame()
     bad = int(np.count_nonzero(~curve.trusted))
     flagged = f"; {bad} of {len(frame)} points not results (column trusted)" if bad else ""

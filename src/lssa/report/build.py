@@ -144,6 +144,9 @@ class Context:
         What was skipped and how to get it (the CLI prints these on the terminal).
     fem_cache : path or None
         Directory of the on-disk FE cache (None: no cache).
+    fem_full_ramp : bool
+        The FE blocked ramp goes on past the reference pressure to :attr:`max_pressure`, so that
+        the static-load tests up to it are predicted (the paper's Fig. 6: to 200 kPa).
     """
 
     actuator: "Actuator"
@@ -155,6 +158,7 @@ class Context:
     cache: dict[str, Any] = field(default_factory=dict)
     notes: list[str] = field(default_factory=list)
     fem_cache: str | os.PathLike | None = None
+    fem_full_ramp: bool = False
 
     def of_kind(self, kind: str) -> list["Experiment"]:
         """The experiments of one kind."""
@@ -392,6 +396,7 @@ def build_report(
     fem: bool | None = False,
     sections: Sequence[Callable[[Context], Section | None]] | None = None,
     fem_cache: str | os.PathLike | None = None,
+    fem_full_ramp: bool = False,
     _started=None,
 ) -> Report:
     """Run the builders on a design and its tests.
@@ -413,6 +418,8 @@ def build_report(
         Default :data:`lssa.report.sections.SECTIONS`.
     fem_cache : path, optional
         Directory of the on-disk FE cache (results keyed by design, mesh and lssa version).
+    fem_full_ramp : bool
+        Take the FE blocked ramp on to the report's top pressure (:attr:`Context.max_pressure`).
     """
     import time
 
@@ -420,7 +427,8 @@ def build_report(
     from .sections import SECTIONS, design_inputs, summary_frame
 
     start = time.perf_counter()
-    ctx = Context(actuator, list(experiments), paper=paper, free=tuple(free), fem=fem, fem_cache=fem_cache)
+    ctx = Context(actuator, list(experiments), paper=paper, free=tuple(free), fem=fem, fem_cache=fem_cache,
+                  fem_full_ramp=fem_full_ramp)
     if _started is not None:  # the FE cases the paper's report started before it read its data
         ctx.cache["fem_pending"] = _started
     builders = list(SECTIONS if sections is None else sections)
@@ -457,7 +465,7 @@ def build_report(
                   list(ctx.notes), ctx.cache.get("intro", []))
 
 
-def paper_report(*, fem: bool | None = None, fem_cache: str | os.PathLike | None = None) -> Report:
+def paper_report(*, fem: bool | None = None, fem_cache: str | os.PathLike | None = None, fem_full_ramp: bool = False) -> Report:
     """The paper's analysis re-run from the embedded data (what ``lssa reproduce`` writes).
 
     Parameters
@@ -466,6 +474,8 @@ def paper_report(*, fem: bool | None = None, fem_cache: str | os.PathLike | None
         Add the finite-element section; None: when felupe is installed.
     fem_cache : path, optional
         See :func:`build_report`.
+    fem_full_ramp : bool
+        The FE blocked ramp on to 200 kPa, so that all of Fig. 6 is predicted (about 20 s more).
     """
     from ..io.design import load_actuator
     from ..io.paper import paper_experiments
@@ -473,7 +483,7 @@ def paper_report(*, fem: bool | None = None, fem_cache: str | os.PathLike | None
 
     actuator = load_actuator("paper")
     # the FE first: the paper's pressure and stroke need none of its data (it solves while the data are read)
-    early = Context(actuator, [], paper=True, fem=fem, fem_cache=fem_cache)
+    early = Context(actuator, [], paper=True, fem=fem, fem_cache=fem_cache, fem_full_ramp=fem_full_ramp)
     fem_section.prepare(early)
     try:
         data = paper_experiments()
@@ -488,16 +498,17 @@ def paper_report(*, fem: bool | None = None, fem_cache: str | os.PathLike | None
         free=PAPER_CALIBRATION,
         fem=fem,
         fem_cache=fem_cache,
+        fem_full_ramp=fem_full_ramp,
         _started=early.cache.get("fem_pending"),
     )
 
 
 def design_report(
     actuator: "Actuator", experiments: Sequence["Experiment"], *, free: Sequence[str] = (), fem: bool | None = None,
-    fem_cache: str | os.PathLike | None = None,
+    fem_cache: str | os.PathLike | None = None, fem_full_ramp: bool = False,
 ) -> Report:
     """The same report for your design and your data (what ``lssa report`` writes).
 
     Parameters are those of :func:`build_report`.
     """
-    return build_report(actuator, experiments, free=free, fem=fem, fem_cache=fem_cache)
+    return build_report(actuator, experiments, free=free, fem=fem, fem_cache=fem_cache, fem_full_ramp=fem_full_ramp)

@@ -92,12 +92,16 @@ def _solve_pending(name: str):
 
 
 def _solve(args):
-    """One job: a load case's FemCurve, or for ``"pressure"`` the (blocked, extension) pair of one ramp."""
+    """One job: a load case's FemCurve, for ``"pressure"`` the (blocked, extension) pair of one ramp,
+    for ``"ramp"`` the blocked case to `pressure` in steps of ``extension[0]`` (those of the ramp
+    to the reference pressure, so that the two share their points)."""
     actuator, case, pressure, extension = args
     from ..fem.model import solve_case, solve_pressure_cases
 
     if case == "pressure":
         return solve_pressure_cases(actuator, pressure, extension)
+    if case == "ramp":
+        return solve_case(actuator, "blocked", pressure=pressure, pressure_steps=int(np.ceil(pressure / extension[0] - 1e-9)))
     kwargs = {"pressure": pressure}
     if extension is not None:
         kwargs["extension"] = extension
@@ -216,7 +220,13 @@ def _jobs(ctx: Context):
     on_grid = bool(np.all(grid <= g.stroke) and np.all(np.abs(grid - exact) <= 2e-3))  # all of them or none
     extension = grid if on_grid else np.floor(exact * 1e6) / 1e6
     # the blocked and the extension case share their pressure ramp: one job, two curves
-    return extension, {"stiffness": ("stiffness", 0.0, extension), "pressure": ("pressure", pressure, extension)}
+    jobs = {"stiffness": ("stiffness", 0.0, extension), "pressure": ("pressure", pressure, extension)}
+    top, _ = ctx.max_pressure
+    if ctx.fem_full_ramp and top > pressure * (1 + 1e-9):  # the blocked ramp on to the top pressure, in the same steps
+        from ..fem.model import PRESSURE_STEPS
+
+        jobs["ramp"] = ("ramp", top, np.array([pressure / PRESSURE_STEPS]))
+    return extension, jobs
 
 
 def prepare(ctx: Context) -> None:
@@ -308,8 +318,50 @@ def _static_load(ctx: Context, blocked):
     beyond = int((~inside).sum())
     return (f"{name}: FE {number(rms_fe)} N RMS, Eq. 14 "
             f"{number(rms_an)} N RMS, on the {int(inside.sum())} measured point{'s' if inside.sum() != 1 else ''} within the FE's "
-            f"pressure ramp (to {top} kPa)" + (f"; {beyond} point{'s' if beyond != 1 else ''} at higher pressures {'are' if beyond != 1 else 'is'} beyond it and not predicted." if beyond else "."),
+            f"pressure ramp (to {top} kPa)" + (f"; {beyond} point{'s' if beyond != 1 else ''} at higher pressures {'are' if beyond != 1 else 'is'} beyond it and not predicted" if beyond else "")
+            + (f" (the option --fe-full-ramp takes the FE ramp on to {number(convert(ctx.max_pressure[0], 'pressure', 'kPa'))} kPa)." if beyond and not ctx.fem_full_ramp else "."),
             rec)
+
+
+def _static_load_figure(ctx: Context, blocked):
+    """Measured static-load forces against pressure, each load's FE prediction max(F_blocked - W, 0)
+    over the FE ramp's trusted points and the analytical model's (a ReportFigure, or None)."""
+    import pandas as pd
+
+    from ..fem.comparison import static_load_force as fe_static
+    from ..model.static_load import static_load_force
+    from ..units import STANDARD_GRAVITY
+    from .figures import key_legend
+    from .style import PALETTE, new_figure, style
+
+    tests = ctx.of_kind("static_load")
+    if not tests or not blocked.force.size:
+        return None
+    data = pd.concat([t.data[["pressure", "load", "force"]] for t in tests], ignore_index=True)
+    loads = np.unique(data["load"].to_numpy(dtype=float))
+    top = float(max(np.max(data["pressure"]), np.max(blocked.pressure)))
+    p = np.linspace(0.0, top, 161)
+    fig, (ax,) = new_figure(height=3.2, width=5.6)
+    with style():
+        for k, w in enumerate(loads):
+            color = PALETTE[k % len(PALETTE)]
+            d = data[data["load"] == w]
+            ax.plot(convert(d["pressure"].to_numpy(dtype=float), "pressure", "kPa"), d["force"], "^", color=color, ms=5)
+            ax.plot(convert(p, "pressure", "kPa"), fe_static(blocked, p, np.full_like(p, w)), "-", color=color, lw=1.6)
+            ax.plot(convert(p, "pressure", "kPa"), static_load_force(p, np.full_like(p, w), ctx.actuator), "--", color=color, lw=0.9)
+            ax.annotate(f"{number(w / STANDARD_GRAVITY)} kg", (convert(top, "pressure", "kPa"), float(fe_static(blocked, [top], [w])[0])
+                        if np.isfinite(fe_static(blocked, [top], [w])[0]) else float(static_load_force([top], [w], ctx.actuator)[0])),
+                        xytext=(3, 0), textcoords="offset points", fontsize=7, va="center", color=color)
+        ax.set_xlabel("pressure $P$ [kPa]")
+        ax.set_ylabel("load-cell force [N]")
+        key_legend(ax, [], [("FE: max($F_{blocked}$ − W, 0)", {"ls": "-", "color": "0.3"}),
+                            ("Eq. 14, the same model", {"ls": "--", "color": "0.3"}),
+                            ("measured" if not ctx.paper else "paper (Fig. 6)", {"ls": "none", "marker": "^", "color": "0.3"})], below=True)
+    fe_top = number(convert(float(np.max(blocked.pressure[_flags(blocked)])) if _flags(blocked).any() else 0.0, "pressure", "kPa"))
+    what = "Blind prediction of Fig. 6" if ctx.paper else "Prediction of the static-load tests"
+    return ReportFigure("fem_static_load", fig, title=f"{what} by the FE blocked ramp", caption=(
+        f"{what}: the load cell's force against pressure for each hung load, measured (triangles), predicted by the FE blocked "
+        f"force (solid, over its trusted points up to {fe_top} kPa, never extrapolated) and by Eq. 14 (dashed)."))
 
 
 def _ballooning(blocked, actuator) -> str:
@@ -386,6 +438,10 @@ def fem_section(ctx: Context) -> Section | None:
     cached["blocked"] = cached["extension"] = cached.pop("pressure")
     comparison = FemComparison(a, pressure, curves["stiffness"], curves["extension"], ctx.paper)
     blocked = curves["blocked"]
+    ramp = curves.pop("ramp", None)  # the blocked ramp on to the top pressure (fem_full_ramp)
+    if ramp is not None:
+        cached[f"the blocked ramp to {number(convert(float(ramp.pressure[-1] if ramp.pressure.size else 0), 'pressure', 'kPa'))} kPa"] = cached.pop("ramp")
+    longest = ramp if ramp is not None else blocked  # what the static-load tests, the blocked table and figure use
 
     section = Section("Finite-element model (felupe)", anchor="fem")
     section.add("An axisymmetric finite-element model of the same sleeve (lssa.fem, with felupe) solves what the analytical "
@@ -431,8 +487,11 @@ def fem_section(ctx: Context) -> Section | None:
 
     # -- flags -------------------------------------------------------------------------------------
     flags = []
-    for name, curve, good in (("stiffness", comparison.stiffness, _flags(comparison.stiffness)), ("extension", comparison.extension, ok_ext),
-                              ("blocked", blocked, ok_blocked)):
+    cases = [("stiffness", comparison.stiffness, _flags(comparison.stiffness)), ("extension", comparison.extension, ok_ext),
+             ("blocked", blocked, ok_blocked)]
+    if ramp is not None:
+        cases.append((f"blocked to {number(convert(ctx.max_pressure[0], 'pressure', 'kPa'))} kPa", ramp, _flags(ramp)))
+    for name, curve, good in cases:
         if name == "extension" and not blocked.complete:  # its ramp is the blocked case's: said there
             flags.append("extension case not run: its pressure ramp (the blocked case) ends early")
         elif not curve.complete:
@@ -539,10 +598,11 @@ def fem_section(ctx: Context) -> Section | None:
                 record["fig5 rmse [N]"] = {"fe": rms["fe [N]"], "analytical": rms["analytical [N]"], "points": rms["points"]}
     elif y.size:
         findings.append("No extension point of the FE is unflagged: the FE force curve is shown but not compared.")
-    static = _static_load(ctx, blocked)
+    static = _static_load(ctx, longest)
     if static is not None:
         findings.append(static[0])
         record["static load"] = static[1]
+    static_figure = _static_load_figure(ctx, longest) if static is not None and static[1].get("points") else None
     section.add(Bullets(findings, "Where the FE agrees with the analytical model, and where not:"))
     checked = "stable" in comparison.extension.to_frame()
     note = "" if checked else ", stability not checked"
@@ -576,13 +636,15 @@ def fem_section(ctx: Context) -> Section | None:
         table["quoted"] = ok
         section.add(ReportTable(f"FE and analytical model: net force at {kpa} kPa, stiffness force at 0 kPa, and the pressure areas (FE: (F(P) − F(0))/P).", table,
                                 missing="no value quoted by the paper at this extension"))
-    btable = blocked.to_frame()
-    btable = pd.DataFrame({"pressure P [kPa]": convert(blocked.pressure, "pressure", "kPa"), "FE blocked force [N]": blocked.force,
-                           "Eq. 14 blocked force [N]": a.blocked_force(blocked.pressure).force,
-                           **{k: v for k, v in _flag_columns(blocked).items()}, "Newton iterations": blocked.iterations})
-    section.add(ReportTable(f"Blocked force over the pressure ramp to {kpa} kPa.", btable))
+    top = number(convert(float(longest.pressure[-1]), "pressure", "kPa")) if longest.pressure.size else kpa
+    btable = pd.DataFrame({"pressure P [kPa]": convert(longest.pressure, "pressure", "kPa"), "FE blocked force [N]": longest.force,
+                           "Eq. 14 blocked force [N]": a.blocked_force(longest.pressure).force,
+                           **{k: v for k, v in _flag_columns(longest).items()}, "Newton iterations": longest.iterations})
+    section.add(ReportTable(f"Blocked force over the pressure ramp to {top} kPa.", btable))
     record["points"] = {"extension": frame.assign(quoted=ok).to_dict("list"), "blocked": blocked.to_frame().to_dict("list"),
                         "stiffness": comparison.stiffness.to_frame().to_dict("list")}
+    if ramp is not None:
+        record["points"]["blocked ramp"] = ramp.to_frame().to_dict("list")
 
     if extended:
         # -- figures -------------------------------------------------------------------------------------
@@ -618,18 +680,27 @@ def fem_section(ctx: Context) -> Section | None:
                                  f"FE against the analytical model: net force at {kpa} kPa (left) and stiffness force at 0 kPa "
                                  "(right) against extension; hollow points are flagged, off-scale points are marked at the edge."))
     fig, (ax,) = new_figure(height=3.0, width=5.0)
+    ok_longest = _flags(longest)
     with style():
-        ax.plot(convert(blocked.pressure, "pressure", "kPa"), a.blocked_force(blocked.pressure).force, "-", color=PALETTE[0], label="analytical (Eq. 14, $y$ = 0)")
-        ax.plot(convert(blocked.pressure[ok_blocked], "pressure", "kPa"), blocked.force[ok_blocked], "o-", color=PALETTE[1], mec="0.2", mew=0.4, label="FE")
-        if (~ok_blocked).any():
-            ax.plot(convert(blocked.pressure[~ok_blocked], "pressure", "kPa"), blocked.force[~ok_blocked], "o", mfc="none", color=PALETTE[1],
+        ax.plot(convert(longest.pressure, "pressure", "kPa"), a.blocked_force(longest.pressure).force, "-", color=PALETTE[0], label="analytical (Eq. 14, $y$ = 0)")
+        ax.plot(convert(longest.pressure[ok_longest], "pressure", "kPa"), longest.force[ok_longest], "o-", color=PALETTE[1], mec="0.2", mew=0.4, label="FE")
+        if (~ok_longest).any():
+            ax.plot(convert(longest.pressure[~ok_longest], "pressure", "kPa"), longest.force[~ok_longest], "o", mfc="none", color=PALETTE[1],
                     label="FE, flagged (not a result)")
+        if ctx.paper:  # Fig. 6's blocked force without load (§3.2: about 160 N at 200 kPa)
+            zero = [t.data[t.data["load"] == 0] for t in ctx.of_kind("static_load")]
+            zero = [d for d in zero if len(d)]
+            if zero:
+                d = pd.concat(zero)
+                ax.plot(convert(d["pressure"].to_numpy(dtype=float), "pressure", "kPa"), d["force"], "k^", ms=5, label="paper (Fig. 6, no load)")
         ax.set_xlabel("pressure $P$ [kPa]")
         ax.set_ylabel("blocked force [N]")
         ax.legend()
-    section.add(ReportFigure("fem_blocked", fig, title="FE and analytical blocked force", caption=f"Blocked force against pressure up to {kpa} kPa: FE and analytical model."))
+    section.add(ReportFigure("fem_blocked", fig, title="FE and analytical blocked force", caption=f"Blocked force against pressure up to {top} kPa: FE and analytical model."))
+    if static_figure is not None:
+        section.add(static_figure)
     # the deformed section at the end of the blocked ramp and at the last extension (if it got beyond y = 0)
-    shapes = [(blocked, "blocked")] + ([(comparison.extension, "extension")] if (comparison.extension.extension > 0).any() else [])
+    shapes = [(longest, "blocked")] + ([(comparison.extension, "extension")] if (comparison.extension.extension > 0).any() else [])
     fig, axes = new_figure(len(shapes), height=3.6)
     with style():
         for ax, (curve, case) in zip(np.atleast_1d(axes), shapes):
