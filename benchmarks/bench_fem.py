@@ -26,6 +26,7 @@ import numpy as np
 from lssa import load_actuator
 from lssa.fem import SectionSettings
 from lssa.fem.identify import fem_calibrate
+from lssa.fem.section import section_settings
 from lssa.fem.model import solve_case, solve_pressure_cases
 
 warnings.simplefilter("ignore")
@@ -84,22 +85,33 @@ for label, ref in references:
         flag = "within 2 %" if max(map(abs, d)) <= 2 else "NOT within 2 %"
         print(f"  {name:27} FK(15) {d[0]:+6.2f} %   FK(40) {d[1]:+6.2f} %   blocked {d[2]:+6.2f} %   {flag}")
 
-print("\nthe default mesh, all three cases at 125 kPa (blocked and extension from one pressure ramp):")
-s = SectionSettings()
-start = time.perf_counter()
-st = solve_case(actuator, "stiffness", extension=np.linspace(5.0, 40.0, 8), settings=s)
-t_st = time.perf_counter() - start
-bl, ex = solve_pressure_cases(actuator, 0.125, [10.0, 20.0, 30.0, 40.0], settings=s, pressure_steps=10)
-total = time.perf_counter() - start
-for curve in (st, bl, ex):
-    print(f"  {curve.case}: {curve.message}; {curve.dofs} dofs, {curve.newton_iterations} Newton iterations (failed included)")
-    for i in range(len(curve.extension)):
-        print(f"    y = {curve.extension[i]:5.1f} mm  P = {curve.pressure[i] * 1000:6.1f} kPa  F = {curve.force[i]:9.3f} N  "
-              f"stable {str(bool(curve.stable[i])):5}  λmin = {curve.min_eigenvalue[i]:9.3g} N/mm  "
-              f"penetration {curve.penetration[i]:.3g} mm  V = {curve.chamber_volume[i]:.0f} mm³  newton {curve.iterations[i]}")
+# all three cases at 125 kPa on the default mesh: the shipped paper design (its [fem] table: the wall
+# identified from Fig. 4, as `lssa fem paper` and the report solve it; the target is for this one),
+# and the default section's 0.5 mm wall (its snap at 125 kPa relaxes in another number of iterations)
+sections = [("the shipped paper design (wall 0.4834 mm, identified)", section_settings(actuator.fem)),
+            ("the default section (wall 0.5 mm)", SectionSettings())]
+times = {}
+for label, s in sections:
+    print(f"\nthe default mesh, {label}, all three cases at 125 kPa (blocked and extension from one pressure ramp):")
+    start = time.perf_counter()
+    st = solve_case(actuator, "stiffness", extension=np.linspace(5.0, 40.0, 8), settings=s)
+    t_st = time.perf_counter() - start
+    bl, ex = solve_pressure_cases(actuator, 0.125, [10.0, 20.0, 30.0, 40.0], settings=s, pressure_steps=10)
+    total = time.perf_counter() - start
+    times[label] = (t_st, total, st, ex)
+    for curve in (st, bl, ex):
+        print(f"  {curve.case}: {curve.message}; {curve.dofs} dofs, {curve.newton_iterations} Newton iterations (failed included)")
+        for i in range(len(curve.extension)):
+            print(f"    y = {curve.extension[i]:5.1f} mm  P = {curve.pressure[i] * 1000:6.1f} kPa  F = {curve.force[i]:9.3f} N  "
+                  f"stable {str(bool(curve.stable[i])):5}  λmin = {curve.min_eigenvalue[i]:9.3g} N/mm  "
+                  f"penetration {curve.penetration[i]:.3g} mm  V = {curve.chamber_volume[i]:.0f} mm³  newton {curve.iterations[i]}")
 base = rows[0][1].wall_time
-print(f"\nstiffness 0-40 mm, default mesh: {t_st:.2f} s (target 3 s; {t_st / base:.2f} x the old default mesh's {base:.2f} s in this run)")
-print(f"all three cases, default mesh: {total:.2f} s one after the other (target 10 s)")
+print()
+for label, (t_st, total, _, _) in times.items():
+    print(f"{label}: stiffness 0-40 mm {t_st:.2f} s (target 3 s; {t_st / base:.2f} x the old default mesh's {base:.2f} s in this run), "
+          f"all three cases {total:.2f} s one after the other" + (" (target 10 s)" if label == sections[0][0] else ""))
+label, s = sections[0]
+t_st, _, st, ex = times[label]
 
 
 def _stiffness():
@@ -118,7 +130,7 @@ if os.cpu_count() and os.cpu_count() > 1 and "fork" in multiprocessing.get_all_s
         same = [j.result() for j in jobs]
     both = time.perf_counter() - start
     agree = same[0][1].force.tolist() == ex.force.tolist() and same[1].force.tolist() == st.force.tolist()
-    print(f"all three cases, default mesh, in two worker processes as the report solves them: {both:.2f} s "
+    print(f"{label}, all three cases in two worker processes as the report solves them: {both:.2f} s "
           f"(target 10 s; the same forces: {agree})")
 
 # the identification of item 5: the paper design's wall thickness from Eq. 10 at 0-40 mm (5 mm steps)
