@@ -65,6 +65,10 @@ OVERHANG = 0.02
 
 # Cubic Hermite bases in powers (1, s, s², s³): h00, h10, h01, h11
 _HERMITE = np.array([[1.0, 0.0, -3.0, 2.0], [0.0, 1.0, -2.0, 1.0], [0.0, 0.0, 3.0, -2.0], [0.0, 0.0, -1.0, 1.0]])
+#: A candidate faces a segment where one of its segments' normals is more than 75° from the chord's
+#: normal (this cosine): the contact area asks for 120° from the curve's normal, which turns from
+#: the chord's by less than 45° (a sharper vertex keeps its corner). [-]
+_FACING = float(np.cos(np.radians(75.0)))
 #: A projection's parameter s within round-off of a curve's end belongs to it. [-]
 _ENDS = 1e-9
 #: Newton iterations, at most, of the closest-point projection on a segment's curve (from the chord's).
@@ -258,7 +262,11 @@ def project(x: np.ndarray, corners: np.ndarray, weights: np.ndarray):
     n : numpy.ndarray
         (k, 2) that unit normal.
     """
-    q = np.einsum("kpj,kjd->kpd", weights, corners)  # c(s) = Σ q_p s^p
+    return _project(x, np.einsum("kpj,kjd->kpd", weights, corners))
+
+
+def _project(x, q):
+    """:func:`project` with the curves' polynomial coefficients ``q`` ((k, 4, 2): ``c(s) = Σ q_p s^p``)."""
 
     def at(s):
         s = s[:, None]
@@ -267,13 +275,19 @@ def project(x: np.ndarray, corners: np.ndarray, weights: np.ndarray):
 
     chord = q[:, 1] + q[:, 2] + q[:, 3]
     s = np.sum((x - q[:, 0]) * chord, axis=1) / np.sum(chord * chord, axis=1)
+    todo = np.arange(len(s))  # the projections still moving (a straight segment's is done in one step)
     for _ in range(_PROJECTION_ITERATIONS):
-        r, cs, css = at(s)
-        slope = np.sum(r * css, axis=1) - np.sum(cs * cs, axis=1)
-        slope = np.where(slope < 0.0, slope, -np.sum(cs * cs, axis=1))  # past the centre of curvature: a descent step
+        qt, st = q[todo], s[todo, None]
+        r = x[todo] - (qt[:, 0] + (qt[:, 1] + (qt[:, 2] + qt[:, 3] * st) * st) * st)
+        cs = qt[:, 1] + (2 * qt[:, 2] + 3 * qt[:, 3] * st) * st
+        css = 2 * qt[:, 2] + 6 * qt[:, 3] * st
+        speed = np.sum(cs * cs, axis=1)
+        slope = np.sum(r * css, axis=1) - speed
+        slope = np.where(slope < 0.0, slope, -speed)  # past the centre of curvature: a descent step
         step = np.sum(r * cs, axis=1) / slope
-        s = np.clip(s - step, -1.0, 2.0)
-        if not np.abs(step).max(initial=0.0) > 1e-14:  # quadratic convergence: done (a straight segment in one)
+        s[todo] = np.clip(s[todo] - step, -1.0, 2.0)
+        todo = todo[(np.abs(step) > 1e-13) & (np.abs(s[todo] - 0.5) < 1.0)]  # moving, and not far off the segment
+        if not todo.size:
             break
     r, cs, css = at(s)
     scale = np.sum(cs * cs, axis=1)
@@ -445,24 +459,29 @@ class PenaltyContact:
         corners, weights, window, stray = self.curves[master]
         node = nodes[i]
         # near the segment's chord (the curve strays from it by h10 (T0 - d) + h11 (T1 - d), at
-        # most 4/27 (|T0 - d| + |T1 - d|)), and not one of the node's own two segments; a node may
-        # shape, through a tangent, the curve of the segment beyond its neighbour's (at a fold's
-        # tip on a coarse mesh the other leg is that near): its two parts of ∇g add up
-        far = np.linalg.norm(np.einsum("sek,skd->sed", stray[seg], x[corners[seg]]), axis=2).sum(axis=1) * (4 / 27)
+        # most 4/27 (|T0 - d| + |T1 - d|)), facing it (one of the node's two segments' normals
+        # more than 75° from the chord's: the area below asks for 120° from the curve's, which
+        # turns from the chord's by less than 45°), and not one of the node's own two segments; a
+        # node may shape, through a tangent, the curve of the segment beyond its neighbour's (at a
+        # fold's tip on a coarse mesh the other leg is that near): its two parts of ∇g add up
+        xc = x[corners]  # each segment's curve: its coefficients and how far it strays from its chord
+        q = np.einsum("spj,sjd->spd", weights, xc)
+        far = np.linalg.norm(np.einsum("sek,skd->sed", stray, xc), axis=2).sum(axis=1) * (4 / 27)
+        n_slave = _normals(x[nodes], x[np.roll(nodes, -1)])  # each slave segment's (i → i + 1)
+        n_behind = np.roll(n_slave, 1, axis=0)  # the one before it (i - 1 → i)
         d, t = x[node] - a[seg], b[seg] - a[seg]
         along = np.sum(d * t, axis=1) / length[seg] ** 2
         across = np.abs(d[:, 0] * t[:, 1] - d[:, 1] * t[:, 0]) / length[seg]
-        keep = (np.abs(along - 0.5) <= 1.5) & (across <= self.depth + far)
+        chord = np.stack([-t[:, 1], t[:, 0]], axis=1) / length[seg, None]
+        facing = (np.sum(n_slave[i] * chord, axis=1) < _FACING) | (np.sum(n_behind[i] * chord, axis=1) < _FACING)
+        keep = (np.abs(along - 0.5) <= 1.5) & (across <= self.depth + far[seg]) & facing
         keep &= (corners[seg, 1] != node) & (corners[seg, 2] != node)  # the node's own segments: no contact
         seg, i, node = seg[keep], i[keep], node[keep]
-        s, g, n = project(x[node], x[corners[seg]], weights[seg])
+        s, g, n = _project(x[node], q[seg])
         # the node's area: the halves of its two segments that face the master surface (their
         # normals within 60° of opposite; a rim's side face is not its contact face)
-        n_slave = _normals(x[nodes], x[np.roll(nodes, -1)])
         ahead, behind = self.halves[slave]
-        w = ahead[i] * (np.sum(n_slave[i] * n, axis=1) < -0.5) + behind[i] * (
-            np.sum(np.roll(n_slave, 1, axis=0)[i] * n, axis=1) < -0.5
-        )
+        w = ahead[i] * (np.sum(n_slave[i] * n, axis=1) < -0.5) + behind[i] * (np.sum(n_behind[i] * n, axis=1) < -0.5)
         lo, hi = window[seg].T
         ok = (s >= lo) & (s <= hi) & (np.abs(g) < self.depth) & (w > 0.0)  # s is NaN where no nearest point
         seg, node, s, g, n, w = seg[ok], node[ok], s[ok], g[ok], n[ok], w[ok]
