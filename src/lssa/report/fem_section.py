@@ -347,11 +347,12 @@ def _static_load_figure(ctx: Context, blocked):
             color = PALETTE[k % len(PALETTE)]
             d = data[data["load"] == w]
             ax.plot(convert(d["pressure"].to_numpy(dtype=float), "pressure", "kPa"), d["force"], "^", color=color, ms=5)
-            ax.plot(convert(p, "pressure", "kPa"), fe_static(blocked, p, np.full_like(p, w)), "-", color=color, lw=1.6)
-            ax.plot(convert(p, "pressure", "kPa"), static_load_force(p, np.full_like(p, w), ctx.actuator), "--", color=color, lw=0.9)
-            ax.annotate(f"{number(w / STANDARD_GRAVITY)} kg", (convert(top, "pressure", "kPa"), float(fe_static(blocked, [top], [w])[0])
-                        if np.isfinite(fe_static(blocked, [top], [w])[0]) else float(static_load_force([top], [w], ctx.actuator)[0])),
-                        xytext=(3, 0), textcoords="offset points", fontsize=7, va="center", color=color)
+            fe, an = fe_static(blocked, p, np.full_like(p, w)), static_load_force(p, np.full_like(p, w), ctx.actuator)
+            ax.plot(convert(p, "pressure", "kPa"), fe, "-", color=color, lw=1.6)
+            ax.plot(convert(p, "pressure", "kPa"), an, "--", color=color, lw=0.9)
+            end = fe[-1] if np.isfinite(fe[-1]) else an[-1]  # the label at the FE curve's end, or the analytical one's
+            ax.annotate(f"{number(w / STANDARD_GRAVITY)} kg", (convert(top, "pressure", "kPa"), float(end)), xytext=(3, 0),
+                        textcoords="offset points", fontsize=7, va="center", color=color)
         ax.set_xlabel("pressure $P$ [kPa]")
         ax.set_ylabel("load-cell force [N]")
         key_legend(ax, [], [("FE: max($F_{blocked}$ − W, 0)", {"ls": "-", "color": "0.3"}),
