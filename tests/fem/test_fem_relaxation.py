@@ -266,3 +266,29 @@ def test_the_step_after_a_snap_is_cut_back_like_any_other(monkeypatch):
     assert tries[10.0] >= 2  # cut back, then 10 mm again
     assert [p[0] for p in points] == [0.0, 5.0, 10.0]
     assert points[2][2] == pytest.approx(plain[2][2], rel=1e-6)
+
+
+def test_a_step_that_converges_through_a_wall_is_refused_and_cut_back(monkeypatch):
+    # A load step's Newton iterates can carry a node through a wall, deeper than the contact
+    # reaches, and converge to a state that passes through itself. Such a converged attempt fails
+    # and is cut back. Here the first converged state of the step to 10 kPa (the second state
+    # checked: the first is the ramp's start at rest) is declared crossing: the step is then
+    # reached through its cut-back, with more Newton iterations, on the same force.
+    import lssa.fem.model as fm
+    from lssa import load_actuator
+    from lssa.fem import SectionSettings
+
+    a = load_actuator("paper")
+    s = SectionSettings(element_size=1.0, elements_through_wall=2)
+    plain = fm.solve_case(a, "blocked", pressure=0.02, settings=s, pressure_steps=2)
+    calls = []
+
+    def crossing(self):
+        calls.append(True)
+        return len(calls) == 2
+
+    monkeypatch.setattr(fm.SleeveModel, "_crossing", crossing)
+    refused = fm.solve_case(a, "blocked", pressure=0.02, settings=s, pressure_steps=2)
+    assert refused.complete and plain.complete
+    assert refused.iterations[1] > plain.iterations[1]
+    assert refused.force == pytest.approx(plain.force, rel=1e-6, abs=1e-9)
