@@ -58,5 +58,8 @@ def test_the_full_fe_ramp_predicts_all_of_fig_6(tmp_path):
     assert static["fe [N]"] == pytest.approx(rms, rel=1e-9)
     summary = {r["quantity"]: r["value"] for r in results["summary"]}
     assert static["analytical [N]"] == pytest.approx(summary["paper, Fig. 6 (§3.2): model RMSE"], rel=1e-9)
+    # the summary quotes both blind predictions, Fig. 6's only because all of its points are predicted
+    assert summary["paper, Fig. 6 (§3.2): FE blind prediction RMSE"] == pytest.approx(rms, rel=1e-9)
+    assert summary["paper, Fig. 5 (§3.1): FE blind prediction RMSE"] == pytest.approx(fem["fig5 rmse [N]"]["fe"], rel=1e-12)
     assert (out / "figures" / "fem_static_load.png").is_file()
     assert "Blocked force over the pressure ramp to 200 kPa" in (out / "report.html").read_text()

@@ -106,11 +106,12 @@ _NO_CACHE = click.option(
 )
 
 
-def _announce_fem(fem: bool | None) -> None:
+def _announce_fem(fem: bool | None, full_ramp: bool = False) -> None:
     from ..report.build import fem_available
 
     if fem or (fem is None and fem_available()):
-        click.echo("finite-element section: solving the stiffness, blocked and extension cases with felupe (--no-fem skips it) ...", err=True)
+        cases = "the stiffness, blocked and extension cases" + (" and the blocked ramp on to the top test pressure" if full_ramp else "")
+        click.echo(f"finite-element section: solving {cases} with felupe (--no-fem skips it) ...", err=True)
 
 
 def _need_matplotlib() -> None:
@@ -189,7 +190,7 @@ def reproduce(output: str, overwrite: bool, fmt: str | None, fem: bool | None, f
 
     _check_out(output, overwrite)
     flush_notes()
-    _announce_fem(fem)
+    _announce_fem(fem, fe_full_ramp)
     result = paper_report(fem=fem, fem_cache=_cache(no_cache), fem_full_ramp=fe_full_ramp)
     result.write(output, overwrite=overwrite)
     _finish(result, output, fmt, start)
@@ -233,7 +234,7 @@ def report(design, data, case, pressure, load, meta, free, output, overwrite, fm
     actuator = load_actuator(design)
     experiments = _read(data, case, pressure, load, meta)
     flush_notes()
-    _announce_fem(fem)
+    _announce_fem(fem, fe_full_ramp)
     result = design_report(actuator, experiments, free=_free(free), fem=fem, fem_cache=_cache(no_cache), fem_full_ramp=fe_full_ramp)
     result.write(output, overwrite=overwrite)
     _finish(result, output, fmt, start)

@@ -597,12 +597,15 @@ def fem_section(ctx: Context) -> Section | None:
                                 f"{number(rms['fe [N]'])} N RMS, Eq. 14 {number(rms['analytical [N]'])} N RMS, on the "
                                 f"{rms['points']} extensions where the paper quotes a force and the FE point is unflagged.")
                 record["fig5 rmse [N]"] = {"fe": rms["fe [N]"], "analytical": rms["analytical [N]"], "points": rms["points"]}
+                summary.append(("paper, Fig. 5 (§3.1): FE blind prediction RMSE", rms["fe [N]"], "N"))
     elif y.size:
         findings.append("No extension point of the FE is unflagged: the FE force curve is shown but not compared.")
     static = _static_load(ctx, longest)
     if static is not None:
         findings.append(static[0])
         record["static load"] = static[1]
+        if ctx.paper and static[1].get("points") and not static[1]["points beyond the FE ramp"]:  # all of Fig. 6 predicted
+            summary.append(("paper, Fig. 6 (§3.2): FE blind prediction RMSE", static[1]["fe [N]"], "N"))
     static_figure = _static_load_figure(ctx, longest) if static is not None and static[1].get("points") else None
     section.add(Bullets(findings, "Where the FE agrees with the analytical model, and where not:"))
     checked = "stable" in comparison.extension.to_frame()
