@@ -129,3 +129,20 @@ def test_the_pressure_step_sets_the_ramp(tmp_path, coarse_design):
     assert result.exit_code == 0, result.output
     frame = pd.read_csv(out, comment="#")
     assert frame["pressure [kPa]"].tolist() == pytest.approx([0.0, 12.5, 25.0])
+
+
+def test_a_ramp_that_stops_says_the_pressure_step_may_help(tmp_path, coarse_design, monkeypatch):
+    # a blocked ramp that ends early on its way up: the warning names the step it used
+    from lssa.fem import solve_case as real
+
+    def stopped(*args, **kwargs):
+        curve = real(*args, **kwargs)
+        from dataclasses import replace
+
+        return replace(curve, complete=False, message="step 3 of 3, to y = 0 mm at P = 20 kPa, did not converge")
+
+    monkeypatch.setattr("lssa.fem.solve_case", stopped)
+    result = CliRunner().invoke(cli, ["fem", str(coarse_design), "--case", "blocked", "-p", "20kPa", "--pressure-step", "10kPa",
+                                      "-o", str(tmp_path / "b.csv")])
+    assert result.exit_code == 0, result.output
+    assert "smaller pressure steps may go further: --pressure-step, now 10 kPa" in result.output

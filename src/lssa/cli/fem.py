@@ -157,7 +157,10 @@ def fem(design, case, pressure, pressure_step, extension, follow, fmt, output, p
         curve.plot_shape(ax[1])
         save_figure(fig, plot, overwrite=overwrite, dpi=120)
     if not curve.complete:
-        click.echo(f"lssa: warning: {curve.message}", err=True)
+        hint = ""
+        if solver_case != "stiffness" and "to y = 0 mm" in curve.message:  # on the pressure ramp: its steps may be too long
+            hint = f" (smaller pressure steps may go further: --pressure-step, now {p / ramp * 1000:.4g} kPa)"
+        click.echo(f"lssa: warning: {curve.message}{hint}", err=True)
     if bad:
         click.echo(f"lssa: warning: {bad} point(s) unstable or self-penetrating (columns trusted, stable, penetration [mm]): not results", err=True)
     summary = f"{case}: {len(frame)} points, {curve.dofs} dofs, {curve.newton_iterations} Newton iterations (failed attempts included)"
