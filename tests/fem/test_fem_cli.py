@@ -135,8 +135,8 @@ def test_a_ramp_that_stops_says_the_pressure_step_may_help(tmp_path, coarse_desi
     # a blocked ramp that ends early on its way up: the warning names the step it used
     from lssa.fem import solve_case as real
 
-    def stopped(*args, **kwargs):
-        curve = real(*args, **kwargs)
+    def stopped(*args, **kwargs):  # the ramp to 20 kPa stops after its 10 kPa point
+        curve = real(*args, **{**kwargs, "pressure": 0.01, "pressure_steps": 1})
         from dataclasses import replace
 
         return replace(curve, complete=False, message="step 3 of 3, to y = 0 mm at P = 20 kPa, did not converge")

@@ -158,7 +158,8 @@ def fem(design, case, pressure, pressure_step, extension, follow, fmt, output, p
         save_figure(fig, plot, overwrite=overwrite, dpi=120)
     if not curve.complete:
         hint = ""
-        if solver_case != "stiffness" and "to y = 0 mm" in curve.message:  # on the pressure ramp: its steps may be too long
+        on_ramp = not curve.pressure.size or curve.pressure[-1] < p * (1 - 1e-9)  # the pressure ramp stopped: its steps may be too long
+        if solver_case != "stiffness" and on_ramp:
             hint = f" (smaller pressure steps may go further: --pressure-step, now {p / ramp * 1000:.4g} kPa)"
         click.echo(f"lssa: warning: {curve.message}{hint}", err=True)
     if bad:

@@ -117,8 +117,10 @@ def signed_distance(x: np.ndarray, a: np.ndarray, b: np.ndarray) -> tuple[np.nda
 
 
 def _nothing():
-    """No contact: empty node, master-node, weight, gap, normal and area arrays."""
-    return (np.zeros(0, int), np.zeros((0, 4), int), np.zeros((0, 4)), np.zeros(0), np.zeros((0, 2)), np.zeros(0))
+    """No contact: empty arrays of :meth:`PenaltyContact._records` (nodes, curve nodes, weights,
+    gaps, normals, areas, the curves' coefficients, the projections' s)."""
+    return (np.zeros(0, int), np.zeros((0, 4), int), np.zeros((0, 4)), np.zeros(0), np.zeros((0, 2)), np.zeros(0),
+            np.zeros((0, 4, 4)), np.zeros(0))
 
 
 def _normals(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -415,12 +417,12 @@ class PenaltyContact:
     def _active(self, x):
         found = []
         if not np.all(np.abs(x) < 1e6 * self._scale):  # a diverged trial increment: its residual fails anyway
-            return _nothing() + (np.zeros((0, 4, 4)), np.zeros(0))
+            return _nothing()
         for k, m in self.pairs:
             for slave, master in ((k, m), (m, k)) if k != m else ((k, k),):
                 found.append(self._search(x, slave, master))
         if not found:
-            return _nothing() + (np.zeros((0, 4, 4)), np.zeros(0))
+            return _nothing()
         return tuple(np.concatenate(parts) for parts in zip(*found))
 
     def _candidates(self, x, slave: int, master: int, mid, reach):
@@ -469,12 +471,10 @@ class PenaltyContact:
         far = np.linalg.norm(np.einsum("sek,skd->sed", stray, xc), axis=2).sum(axis=1) * (4 / 27)
         n_slave = _normals(x[nodes], x[np.roll(nodes, -1)])  # each slave segment's (i → i + 1)
         n_behind = np.roll(n_slave, 1, axis=0)  # the one before it (i - 1 → i)
-        d, t = x[node] - a[seg], b[seg] - a[seg]
-        along = np.sum(d * t, axis=1) / length[seg] ** 2
-        across = np.abs(d[:, 0] * t[:, 1] - d[:, 1] * t[:, 0]) / length[seg]
-        chord = np.stack([-t[:, 1], t[:, 0]], axis=1) / length[seg, None]
+        across, along = signed_distance(x[node], a[seg], b[seg])
+        chord = _normals(a, b)[seg]
         facing = (np.sum(n_slave[i] * chord, axis=1) < _FACING) | (np.sum(n_behind[i] * chord, axis=1) < _FACING)
-        keep = (np.abs(along - 0.5) <= 1.5) & (across <= self.depth + far[seg]) & facing
+        keep = (np.abs(along - 0.5) <= 1.5) & (np.abs(across) <= self.depth + far[seg]) & facing
         keep &= (corners[seg, 1] != node) & (corners[seg, 2] != node)  # the node's own segments: no contact
         seg, i, node = seg[keep], i[keep], node[keep]
         s, g, n = _project(x[node], q[seg])

@@ -469,6 +469,7 @@ class SleeveModel:
             "move": fem.Boundary(self.displacement, mask=cap, skip=(0, 1)),
         }
         self.integration_points = int(np.prod(self.displacement.extract()[0].shape[-2:]))
+        self._penetrated = None  # (displacement, depth) of the last penetration check
 
     @property
     def dofs(self) -> int:
@@ -506,8 +507,16 @@ class SleeveModel:
         return revolved_volume(self.deformed[self.section.chamber])
 
     def penetration(self) -> float:
-        """Deepest self-penetration of the deformed boundary. [mm]"""
-        return penetration(self.deformed, self.section.cells, [self.section.surface, self.section.chamber])[0]
+        """Deepest self-penetration of the deformed boundary. [mm]
+
+        Kept for the state it was measured at: a load step's converged state is measured for
+        :meth:`_crossing` and again for its recorded point.
+        """
+        u = self.displacement.values
+        if self._penetrated is None or not np.array_equal(self._penetrated[0], u):
+            depth = penetration(self.deformed, self.section.cells, [self.section.surface, self.section.chamber])[0]
+            self._penetrated = (u.copy(), depth)
+        return self._penetrated[1]
 
     def _crossing(self) -> bool:
         """Whether the section passes through itself now, deeper than the contact's overlap

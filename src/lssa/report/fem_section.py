@@ -289,18 +289,24 @@ def _flag_columns(curve) -> "dict[str, np.ndarray]":
     return out
 
 
+def _static_data(ctx: Context):
+    """The static-load tests' points in one frame (pressure, load, force), or None without such tests."""
+    import pandas as pd
+
+    tests = ctx.of_kind("static_load")
+    return pd.concat([t.data[["pressure", "load", "force"]] for t in tests], ignore_index=True) if tests else None
+
+
 def _static_load(ctx: Context, blocked):
     """The static-load tests predicted by the FE blocked ramp (model of §2.3, cap on the cell):
     a finding and its record, or None without such tests."""
-    import pandas as pd
-
     from ..fem.comparison import static_load_force as fe_static
     from ..model.static_load import static_load_force
 
-    tests = ctx.of_kind("static_load")
-    if not tests:
+    data = _static_data(ctx)
+    if data is None:
         return None
-    data = pd.concat([t.data[["pressure", "load", "force"]] for t in tests], ignore_index=True)
+    tests = ctx.of_kind("static_load")
     p, w, measured = (data[c].to_numpy(dtype=float) for c in ("pressure", "load", "force"))
     fe = fe_static(blocked, p, w)
     analytical = static_load_force(p, w, ctx.actuator)
@@ -326,18 +332,15 @@ def _static_load(ctx: Context, blocked):
 def _static_load_figure(ctx: Context, blocked):
     """Measured static-load forces against pressure, each load's FE prediction max(F_blocked - W, 0)
     over the FE ramp's trusted points and the analytical model's (a ReportFigure, or None)."""
-    import pandas as pd
-
     from ..fem.comparison import static_load_force as fe_static
     from ..model.static_load import static_load_force
     from ..units import STANDARD_GRAVITY
     from .figures import key_legend
     from .style import PALETTE, new_figure, style
 
-    tests = ctx.of_kind("static_load")
-    if not tests or not blocked.force.size:
+    data = _static_data(ctx)
+    if data is None or not blocked.force.size:
         return None
-    data = pd.concat([t.data[["pressure", "load", "force"]] for t in tests], ignore_index=True)
     loads = np.unique(data["load"].to_numpy(dtype=float))
     top = float(max(np.max(data["pressure"]), np.max(blocked.pressure)))
     p = np.linspace(0.0, top, 161)
@@ -440,8 +443,9 @@ def fem_section(ctx: Context) -> Section | None:
     comparison = FemComparison(a, pressure, curves["stiffness"], curves["extension"], ctx.paper)
     blocked = curves["blocked"]
     ramp = curves.pop("ramp", None)  # the blocked ramp on to the top pressure (fem_full_ramp)
+    ramp_name = f"blocked to {number(convert(ctx.max_pressure[0], 'pressure', 'kPa'))} kPa"
     if ramp is not None:
-        cached[f"the blocked ramp to {number(convert(float(ramp.pressure[-1] if ramp.pressure.size else 0), 'pressure', 'kPa'))} kPa"] = cached.pop("ramp")
+        cached[ramp_name] = cached.pop("ramp")
     longest = ramp if ramp is not None else blocked  # what the static-load tests, the blocked table and figure use
 
     section = Section("Finite-element model (felupe)", anchor="fem")
@@ -491,7 +495,7 @@ def fem_section(ctx: Context) -> Section | None:
     cases = [("stiffness", comparison.stiffness, _flags(comparison.stiffness)), ("extension", comparison.extension, ok_ext),
              ("blocked", blocked, ok_blocked)]
     if ramp is not None:
-        cases.append((f"blocked to {number(convert(ctx.max_pressure[0], 'pressure', 'kPa'))} kPa", ramp, _flags(ramp)))
+        cases.append((ramp_name, ramp, _flags(ramp)))
     for name, curve, good in cases:
         if name == "extension" and not blocked.complete:  # its ramp is the blocked case's: said there
             flags.append("extension case not run: its pressure ramp (the blocked case) ends early")
