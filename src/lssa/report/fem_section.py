@@ -443,7 +443,8 @@ def fem_section(ctx: Context) -> Section | None:
     comparison = FemComparison(a, pressure, curves["stiffness"], curves["extension"], ctx.paper)
     blocked = curves["blocked"]
     ramp = curves.pop("ramp", None)  # the blocked ramp on to the top pressure (fem_full_ramp)
-    ramp_name = f"blocked to {number(convert(ctx.max_pressure[0], 'pressure', 'kPa'))} kPa"
+    ramp_top = f"{number(convert(ctx.max_pressure[0], 'pressure', 'kPa'))} kPa"
+    ramp_name = f"blocked to {ramp_top}"
     if ramp is not None:
         cached[ramp_name] = cached.pop("ramp")
     longest = ramp if ramp is not None else blocked  # what the static-load tests, the blocked table and figure use
@@ -469,7 +470,9 @@ def fem_section(ctx: Context) -> Section | None:
          "unstable point is pushed along its falling mode to look for a stable one at the same load." if settings.contact_penalty > 0 else
          "Contact: off (contact_penalty = 0): surfaces that meet pass through each other, and such points are flagged."),
         f"Cases: stiffness (extension at 0 kPa), blocked (0 → {kpa} kPa at $y$ = 0) and extension (at {kpa} kPa, "
-        f"$y$ = {', '.join(number(v) for v in extension)} mm); {kpa} kPa is {origin}.",
+        f"$y$ = {', '.join(number(v) for v in extension)} mm); {kpa} kPa is {origin}"
+        + (f"; and the blocked ramp on in the same steps to {ramp_top}, the top of the tests' pressures, for the "
+           "static-load tests (--fe-full-ramp)." if ramp is not None else "."),
     ], "What the FE model assumes:", "assumption"))
     if any(cached.values()):
         section.add(Note("Results of " + ", ".join(n for n, c in cached.items() if c) + " read from the FE cache "
