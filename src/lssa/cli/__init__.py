@@ -13,8 +13,6 @@ import sys
 
 import click
 
-from .. import __version__
-
 # name -> (module:function, one-line help). The help is here so that `lssa --help` imports nothing.
 COMMANDS: dict[str, tuple[str, str]] = {
     "reproduce": ("lssa.cli.experiments:reproduce", "Re-run the paper's analysis from its embedded data (the main job)."),
@@ -102,8 +100,19 @@ class LazyGroup(click.Group):
         return result
 
 
+def _print_versions(ctx: click.Context, param: click.Parameter, value: bool) -> None:
+    """``lssa --version``: lssa's version, then Python's and each dependency's, one a line."""
+    if not value or ctx.resilient_parsing:
+        return
+    from ..provenance import provenance  # read from the packages' metadata: nothing heavy is imported
+
+    click.echo("\n".join(provenance().lines()))
+    ctx.exit()
+
+
 @click.group(cls=LazyGroup, context_settings={"help_option_names": ["-h", "--help"]})
-@click.version_option(__version__, prog_name="lssa")
+@click.option("--version", is_flag=True, expose_value=False, is_eager=True, callback=_print_versions,
+              help="Show the versions of lssa, Python and the packages it runs with, and exit.")
 def cli() -> None:
     """Force analysis of soft pneumatic actuators (units: mm, N, MPa, s inside; any unit at the edges)."""
 
