@@ -397,6 +397,7 @@ def build_report(
     sections: Sequence[Callable[[Context], Section | None]] | None = None,
     fem_cache: str | os.PathLike | None = None,
     fem_full_ramp: bool = False,
+    design: str | os.PathLike | None = None,
     _started=None,
 ) -> Report:
     """Run the builders on a design and its tests.
@@ -420,10 +421,15 @@ def build_report(
         Directory of the on-disk FE cache (results keyed by design, mesh and lssa version).
     fem_full_ramp : bool
         Take the FE blocked ramp on to the report's top pressure (:attr:`Context.max_pressure`).
+    design : str or path-like, optional
+        The design file (or shipped design's name) `actuator` was read from, for the provenance:
+        ``results["provenance"]`` and the page's last lines give its SHA-256 and the versions
+        (:func:`lssa.provenance.provenance`); None: the design is said not read from a file.
     """
     import time
 
     from .. import __version__
+    from ..provenance import provenance
     from .sections import SECTIONS, design_inputs, summary_frame
 
     start = time.perf_counter()
@@ -435,6 +441,7 @@ def build_report(
     from . import fem_section
 
     ctx.results["lssa version"] = __version__
+    ctx.results["provenance"] = provenance(design).to_dict()
     built: list[Section] = []
     ctx.cache["built"] = built  # the sections so far (the FE section draws their figures while it waits)
     try:
@@ -499,16 +506,18 @@ def paper_report(*, fem: bool | None = None, fem_cache: str | os.PathLike | None
         fem=fem,
         fem_cache=fem_cache,
         fem_full_ramp=fem_full_ramp,
+        design="paper",
         _started=early.cache.get("fem_pending"),
     )
 
 
 def design_report(
     actuator: "Actuator", experiments: Sequence["Experiment"], *, free: Sequence[str] = (), fem: bool | None = None,
-    fem_cache: str | os.PathLike | None = None, fem_full_ramp: bool = False,
+    fem_cache: str | os.PathLike | None = None, fem_full_ramp: bool = False, design: str | os.PathLike | None = None,
 ) -> Report:
     """The same report for your design and your data (what ``lssa report`` writes).
 
-    Parameters are those of :func:`build_report`.
+    Parameters are those of :func:`build_report` (`design`: the file `actuator` was read from).
     """
-    return build_report(actuator, experiments, free=free, fem=fem, fem_cache=fem_cache, fem_full_ramp=fem_full_ramp)
+    return build_report(actuator, experiments, free=free, fem=fem, fem_cache=fem_cache, fem_full_ramp=fem_full_ramp,
+                        design=design)

@@ -17,6 +17,7 @@ from typing import Any
 
 import numpy as np
 
+from ..provenance import NO_DESIGN_FILE
 from .build import Bullets, Formula, Note, Report, ReportFigure, ReportTable, Section
 from .fmt import MISSING, is_number, number, unit
 from .math import mathml
@@ -47,6 +48,7 @@ ul.warning li::marker{color:#D55E00}ul{margin:.3rem 0 .8rem;padding-left:1.4rem}
 math[display=block]{margin:.6rem 0;font-size:1.05em}
 .formula{display:flex;align-items:center;gap:1rem}.formula math{flex:1}.formula .label{color:var(--muted);font-size:.85rem;white-space:nowrap}
 footer{margin-top:2.5rem;color:var(--muted);font-size:.8rem;border-top:1px solid var(--rule);padding-top:.5rem}
+footer p{margin:.2rem 0}footer code{overflow-wrap:anywhere}
 @page{size:A4;margin:15mm 14mm}
 @media print{
  body{font-size:10.5pt;max-width:none;margin:0;padding:0}
@@ -204,10 +206,26 @@ def render_html(report: Report, pngs: Mapping[str, bytes] | None = None) -> str:
         parts.append(f'<section id="{anchor}"><h2>{inline(section.title)}</h2>')
         parts.extend(_block(b, counters, pngs, anchor) for b in section.blocks)
         parts.append("</section>")
-    version = e(str(report.results.get("lssa version", "")))
-    parts.append(f"<footer>Written by lssa {version}. The summary's and every table's numbers are in results.json at full "
-                 "precision (“summary”, “tables”); figures are also in figures/.</footer></body></html>")
+    parts.append(f'<footer id="provenance">{_provenance(report.results)}<p>The summary\'s and every table\'s numbers are in '
+                 "results.json at full precision (“summary”, “tables”; these lines in “provenance”); figures are also in "
+                 "figures/.</p></footer></body></html>")
     return "\n".join(parts)
+
+
+def _provenance(results: Mapping[str, Any]) -> str:
+    """The page's last lines: the versions that wrote it, and the design file with its SHA-256."""
+    e = html.escape
+    record = results.get("provenance")
+    if not record:  # a report built without it: its lssa version alone
+        return f"<p>Written by lssa {e(str(results.get('lssa version', '')))}.</p>"
+    versions = dict(record["versions"])
+    lssa, python = versions.pop("lssa", ""), versions.pop("python", "")
+    others = ", ".join(f"{e(name)} {e(version)}" for name, version in versions.items())
+    if record["design_sha256"] == NO_DESIGN_FILE:
+        design = "<p>Design: not read from a file (made in Python), so no SHA-256 of it.</p>"
+    else:
+        design = f"<p>Design: {e(record['design'])}; SHA-256 <code>{e(record['design_sha256'])}</code>.</p>"
+    return f"<p>Written by lssa {e(lssa)} with Python {e(python)}, {others}.</p>{design}"
 
 
 def jsonable(value: Any) -> Any:
