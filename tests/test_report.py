@@ -151,14 +151,23 @@ def test_no_fem_section_unless_asked():
 
 
 def test_missing_felupe_is_said_in_the_report_and_for_the_terminal(monkeypatch):
-    import lssa.report.fem_section as fem_section
-
-    monkeypatch.setattr(fem_section, "fem_available", lambda: False)
+    monkeypatch.setattr("lssa.felupe_compat.felupe_version", lambda: None)  # as its metadata reads where it is not installed
     report = build_report(load_actuator("paper"), [], fem=None)
     (section,) = [s for s in report.sections if s.title.startswith("Finite-element")]
-    assert "felupe" in section.paragraphs[0] and "pip install 'lssa[fem]'" in section.paragraphs[0]
+    assert "felupe is not installed" in section.paragraphs[0] and "pip install 'lssa[fem]'" in section.paragraphs[0]
     assert report.notes and "pip install 'lssa[fem]'" in report.notes[0]
     with pytest.raises(InputError, match="needs felupe"):
+        build_report(load_actuator("paper"), [], fem=True)
+
+
+@pytest.mark.parametrize("version", ["11.2.0", "10.1.0", "9.5.0"])
+def test_an_unsupported_felupe_is_named_with_the_supported_range(monkeypatch, version):
+    # felupe 11.2 and before lack what the FE uses: the report says which is installed and which are supported
+    monkeypatch.setattr("lssa.felupe_compat.felupe_version", lambda: version)
+    report = build_report(load_actuator("paper"), [], fem=None)
+    (section,) = [s for s in report.sections if s.title.startswith("Finite-element")]
+    assert f"felupe {version} is installed; the FE model supports felupe >= 11.3" in section.paragraphs[0]
+    with pytest.raises(InputError, match=f"felupe {version} is installed"):
         build_report(load_actuator("paper"), [], fem=True)
 
 

@@ -43,10 +43,7 @@ def test_output_parents_are_created_and_the_time_is_the_commands(tmp_path):
 
 
 def test_missing_felupe_is_said_on_the_terminal(tmp_path, monkeypatch):
-    import lssa.report.fem_section as fem_section
-
-    monkeypatch.setattr(fem_section, "fem_available", lambda: False)
-    monkeypatch.setattr("lssa.report.build.fem_available", lambda: False)
+    monkeypatch.setattr("lssa.felupe_compat.felupe_version", lambda: None)  # as its metadata reads where it is not installed
     result = CliRunner().invoke(cli, ["report", "paper", "-o", str(tmp_path / "r")])
     assert result.exit_code == 0, result.output
     assert "lssa: note: finite-element section skipped: felupe is not installed; pip install 'lssa[fem]'" in result.output

@@ -25,12 +25,13 @@ CASES = {"stiffness": "stiffness", "blocked": "blocked", "prescribed_extension":
 
 
 def _need_felupe():
-    from ..errors import InputError
+    """One line naming the installed and the supported felupe where the FE cannot run (exit 2)."""
+    from ..felupe_compat import check_felupe, felupe_untested
+    from ._common import warn
 
-    try:
-        import felupe  # noqa: F401
-    except ImportError:
-        raise InputError("the FE model needs felupe: pip install 'lssa[fem]'") from None
+    check_felupe()
+    if (untested := felupe_untested()) is not None:
+        warn(untested)
 
 
 @click.command("fem")

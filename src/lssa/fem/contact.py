@@ -374,7 +374,7 @@ class PenaltyContact:
     """
 
     def __init__(self, field, loops, pairs, *, penalty: float, depth: float, curvature: bool = False):
-        from felupe.mechanics._helpers import Assemble, Results
+        from felupe.mechanics import Assemble, Results
 
         self.field = field
         X = field[0].region.mesh.points

@@ -41,6 +41,7 @@ from ..errors import InputError
 from ..materials import TPU85A, as_material
 from ..units import convert
 from .checks import penetration, revolved_volume, stability
+from ..felupe_compat import newton_options
 from .contact import PenaltyContact, material_on_right
 from .pressure import AxisymmetricPressure
 from .section import MeshedSection, SectionSettings, build_section, section_settings
@@ -306,6 +307,24 @@ def _gave_up(message: str, iterations: int):
 DIVERGED_RESIDUAL = 1e6
 
 
+#: Added to the norm of the reactions in :func:`relative_residual`, so that a state without
+#: reactions (nothing loaded yet) does not divide by zero: felupe 11's constant. [N]
+REACTION_FLOOR = 1e-3
+
+
+def relative_residual(f: np.ndarray, dof1=None, dof0=None) -> float:
+    """Newton's convergence measure: the norm of the residual on the free DOFs over that of the
+    reactions on the prescribed ones, ``|f1| / (REACTION_FLOOR + |f0|)``. [-]
+
+    lssa's own test, the same on every felupe version: it is felupe 11's, and felupe 12's default
+    test (an absolute tolerance from an estimate of round-off, and a reference norm of the forces
+    between the items) would change where the sleeve's steps stop iterating.
+    """
+    f1 = f if dof1 is None else f[dof1]
+    f0 = f[:0] if dof0 is None else f[dof0]
+    return float(np.linalg.norm(f1) / (REACTION_FLOOR + np.linalg.norm(f0)))
+
+
 def _convergence(give_up: bool = False, refuse: Callable[[], bool] | None = None):
     """A felupe plugin whose :meth:`check` is Newton's convergence test: felupe's (the norm of
     the residual on the free DOFs over that of the reactions, below the tolerance), or below
@@ -322,7 +341,6 @@ def _convergence(give_up: bool = False, refuse: Callable[[], bool] | None = None
     a row (a fold flipping between contact states), and ending those earlier sent the case into
     relaxations three times as long."""
     import felupe as fem
-    from felupe.tools._newton import check
 
     class Convergence(fem.Plugin):
         count = 0  # Newton iterations of the current attempt (one check each)
@@ -331,8 +349,10 @@ def _convergence(give_up: bool = False, refuse: Callable[[], bool] | None = None
         def before_newton(self, context, state):
             self.count, self.refused = 0, False
 
-        def check(self, dx, x, f, xtol, ftol, dof1=None, dof0=None, items=None):
-            xnorm, fnorm, success = check(dx, x, f, xtol, ftol, dof1, dof0, items)
+        def check(self, dx, x, f, xtol, ftol, dof1=None, dof0=None, items=None, **later):
+            # later: felupe 12's atol and reference, which lssa's test does not use (lssa.felupe_compat)
+            xnorm, fnorm = float(np.linalg.norm(dx)), relative_residual(f, dof1, dof0)
+            success = bool(fnorm < ftol and xnorm < xtol)
             self.count += 1
             success = success or (self.count >= MAXITER and fnorm < RESIDUAL_FLOOR * ftol)
             self.refused = bool(success and refuse is not None and refuse())
@@ -610,7 +630,8 @@ class SleeveModel:
                 with warnings.catch_warnings(), np.errstate(invalid="ignore", divide="ignore", over="ignore"):
                     warnings.simplefilter("ignore", RuntimeWarning)
                     warnings.filterwarnings("ignore", message="Matrix is exactly singular")
-                    job.evaluate(x0=self.field, verbose=0, tol=tol, solver=_linear_solve, check=convergence.check, maxiter=MAXITER)
+                    job.evaluate(x0=self.field, verbose=0, tol=tol, solver=_linear_solve, check=convergence.check, maxiter=MAXITER,
+                                 **newton_options())
                 break
             except (fem.NewtonConvergenceError, ArithmeticError, np.linalg.LinAlgError) as exc:
                 failed = exc
@@ -771,7 +792,6 @@ class SleeveModel:
         :data:`RELAXATION_RETRIES` undone steps in a row.
         """
         import felupe as fem
-        from felupe.tools._newton import check, fun_items, jac_items, solve, update_statevars
 
         from .path import Relaxation
 
@@ -792,18 +812,20 @@ class SleeveModel:
             for spent in range(RELAXATION_STEPS + 1):
                 pull.previous = self.displacement.values.copy()
                 saved = self.solid.checkpoint()
-                fun = fun_items(items, self.field)
-                _, fnorm, converged = check(np.zeros(1), self.field, fun, np.inf, tol, dof1, dof0)
-                if converged:
-                    update_statevars(self.items)
-                    K = jac_items(self.items, self.field).tocsr()  # the model's own tangent, without the pull
+                fun = fem.tools.fun(items, self.field)
+                fnorm = relative_residual(fun, dof1, dof0)
+                if fnorm < tol:
+                    for item in self.items:  # accept the items' trial state (as felupe's Newton does)
+                        item.results.update_statevars()
+                    K = fem.tools.jac(self.items, self.field).tocsr()  # the model's own tangent, without the pull
                     return fun, stability(K[dof1][:, dof1]), spent + 1
                 if spent == RELAXATION_STEPS:
                     break
                 try:
                     if not np.isfinite(fnorm):
                         raise fem.NewtonConvergenceError("the residual is not finite (an overshoot)")
-                    du = solve(jac_items(items, self.field), -fun, self.field, dof1, dof0, ext0=ext0, solver=_linear_solve)
+                    system = fem.solve.partition(self.field, fem.tools.jac(items, self.field), dof1, dof0, fun)
+                    du = fem.solve.solve(*system, ext0, solver=_linear_solve)
                     move = float(np.abs(du[dof1]).max())
                     if not move <= RELAXATION_REJECT * target:  # NaN included
                         raise fem.NewtonConvergenceError(f"a pseudo-time step of {move:.3g} mm")
@@ -858,7 +880,7 @@ class SleeveModel:
             try:
                 res = fem.newtonraphson(items=items, x0=self.field, dof1=dof1, dof0=dof0, ext0=ext0, tol=tol, maxiter=MAXITER,
                                         verbose=0, plugins=[Capture(), convergence], solver=_linear_solve,
-                                        check=convergence.check)
+                                        check=convergence.check, **newton_options())
             except fem.NewtonConvergenceError as exc:
                 spent += convergence.count
                 exc.iterations = spent  # all of this relaxation's, for the point it leads to

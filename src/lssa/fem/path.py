@@ -70,7 +70,7 @@ class Relaxation:
     """
 
     def __init__(self, field, c: float):
-        from felupe.mechanics._helpers import Assemble, Results
+        from felupe.mechanics import Assemble, Results
 
         self.field = field
         self.c = float(c)

@@ -228,7 +228,7 @@ class TieSprings:
     """
 
     def __init__(self, field, pairs: np.ndarray, stiffness: np.ndarray):
-        from felupe.mechanics._helpers import Assemble, Results
+        from felupe.mechanics import Assemble, Results
 
         self.field = field
         self.pairs = np.asarray(pairs, dtype=int).reshape(-1, 2)

@@ -380,10 +380,17 @@ def prepare_output(out: str | os.PathLike, *, overwrite: bool = False, create: b
 
 
 def fem_available() -> bool:
-    """Whether felupe (the ``fem`` extra) is installed, so that the report can add its FE section."""
-    import importlib.util
+    """Whether a felupe the FE supports (the ``fem`` extra) is installed, so that the report can add
+    its FE section (:func:`lssa.felupe_compat.check_felupe`)."""
+    return fem_unavailable() is None
 
-    return importlib.util.find_spec("felupe") is not None
+
+def fem_unavailable() -> str | None:
+    """Why the FE section cannot be run here (felupe missing, or a version the FE does not
+    support), or None where it can."""
+    from ..felupe_compat import felupe_problem
+
+    return felupe_problem()
 
 
 def build_report(

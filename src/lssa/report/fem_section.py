@@ -24,7 +24,7 @@ from typing import Any
 import numpy as np
 
 from ..units import convert
-from .build import Bullets, Context, Note, ReportFigure, ReportTable, Section, fem_available
+from .build import Bullets, Context, Note, ReportFigure, ReportTable, Section, fem_available, fem_unavailable
 from .fmt import number
 from .sections_names import MODEL_NAMES as _MODEL_NAMES
 
@@ -386,24 +386,29 @@ def _ballooning(blocked, actuator) -> str:
             "equilibrium nearby. Tie-restraining layers at more fold levels (the design's [ties]) hold the walls together.")
 
 
-def _skipped(ctx: Context) -> Section:
-    text = (f"Not run: felupe, the finite-element package, is not installed. To add this section: {HOW_TO_GET_FEM}, "
-            "then run the command again.")
-    ctx.notes.append("finite-element section skipped: felupe is not installed; " + HOW_TO_GET_FEM)
-    ctx.results["fem"] = {"skipped": "felupe is not installed", "how to get it": HOW_TO_GET_FEM}
+def _skipped(ctx: Context, why: str) -> Section:
+    text = f"Not run: {why} (felupe is the finite-element package). To add this section: {HOW_TO_GET_FEM}, then run the command again."
+    ctx.notes.append(f"finite-element section skipped: {why}; {HOW_TO_GET_FEM}")
+    ctx.results["fem"] = {"skipped": why, "how to get it": HOW_TO_GET_FEM}
     return Section("Finite-element model", [Note(text, "skipped")], anchor="fem")
 
 
 def fem_section(ctx: Context) -> Section | None:
-    """The FE section (None with ``fem=False``; a note saying how to get it when felupe is missing)."""
+    """The FE section (None with ``fem=False``; a note saying how to get it when felupe is missing
+    or of a version the FE does not support)."""
     if ctx.fem is False:
         return None
-    if not fem_available():
+    why = fem_unavailable()
+    if why is not None:
         if ctx.fem is None:
-            return _skipped(ctx)
+            return _skipped(ctx, why)
         from ..errors import InputError
 
-        raise InputError(f"the finite-element section needs felupe: {HOW_TO_GET_FEM}")
+        raise InputError(f"the finite-element section needs felupe ({why}): {HOW_TO_GET_FEM}")
+    from ..felupe_compat import felupe_untested
+
+    if (untested := felupe_untested()) is not None:
+        ctx.notes.append(untested)
     import pandas as pd
 
     from ..fem.comparison import FemComparison
