@@ -21,7 +21,6 @@ from lssa.materials import fit
 from lssa.io.tensile import read_tensile_data
 
 felupe = pytest.importorskip("felupe")
-pytest.importorskip("tensortrax")
 
 DATA = Path(__file__).parent / "data" / "srmd"
 FILES = ["Dragon Skin 10 MEDIUM.csv", "Ecoflex 00-10.csv", "Psycho Paint.csv"]
@@ -35,9 +34,22 @@ PEERS = {
 }
 
 
-def ogden_1(C, mu, alpha):
-    """felupe's Ogden with one term (its optimize passes scalars; ``ogden`` takes lists)."""
-    return felupe.ogden(C, [mu], [alpha])
+def _felupe_material(model: str, function: str, start: dict):
+    """felupe's own tensortrax model where it imports (felupe 11, with tensortrax); where it does
+    not (felupe 12.3: its tensortrax models need a ``tensortrax.math.no_variation`` that no release
+    has), lssa's strain energy as a felupe material, so that felupe's optimizer is still the peer."""
+    from lssa.felupe_compat import tensortrax_models_work
+    from lssa.materials import get_model, to_felupe
+
+    if tensortrax_models_work():
+        from felupe.constitution.tensortrax import Hyperelastic
+        from felupe.constitution.tensortrax.models import hyperelastic
+
+        if function == "ogden_1":  # felupe's optimize passes scalars; its ``ogden`` takes lists
+            return Hyperelastic(lambda C, mu, alpha: hyperelastic.ogden(C, [mu], [alpha]), **start)
+        return Hyperelastic(getattr(hyperelastic, function), **start)
+    names = get_model(model).parameter_names  # the same start, in lssa's names
+    return to_felupe(model, dict(zip(names, start.values())))
 
 
 def engineering(name):
@@ -74,7 +86,7 @@ def test_fit_at_least_as_good_as_felupe(name, model, relative):
     data = engineering(name)
     lam, P = data.stretch, data.stress
     function, start = PEERS[model]
-    umat = felupe.Hyperelastic(ogden_1 if function == "ogden_1" else getattr(felupe, function), **start)
+    umat = _felupe_material(model, function, start)
     _, result = umat.optimize(ux=[lam, P], incompressible=True, relative=relative)
     theirs = float(np.sqrt(np.mean(result.fun ** 2)))
     ours_fit = fit(model, [data], error="relative" if relative else "absolute")

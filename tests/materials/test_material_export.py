@@ -419,11 +419,13 @@ def test_export_dispatch():
 
 FELUPE_HEAD = [f"# lssa: {{}} hyperelastic constants; {UNITS}",
                "# isochoric part; add the volumetric part with felupe.SolidBodyNearlyIncompressible(umat, field, bulk=...)"]
-TT = "umat = felupe.Hyperelastic(felupe.constitution.tensortrax.models.hyperelastic"
+TT = "umat = felupe.constitution.tensortrax.Hyperelastic(felupe.constitution.tensortrax.models.hyperelastic"
 NEEDS_TT = "# felupe's built-in model; needs felupe and tensortrax (pip install felupe tensortrax)"
 
 
-def test_felupe_source_exact_text():
+def test_felupe_source_exact_text(monkeypatch):
+    # where felupe's tensortrax models import (felupe 11): the same text on every felupe that has them
+    monkeypatch.setattr("lssa.felupe_compat.tensortrax_models_work", lambda: True)
     head = lambda name: [FELUPE_HEAD[0].format(name), FELUPE_HEAD[1]]  # noqa: E731
     assert felupe_source("neo_hookean", {"mu": 0.5706}).splitlines() == head("neo_hookean") + [
         "# felupe's built-in model; needs felupe only", "import felupe", "umat = felupe.NeoHooke(mu=0.5706)"]
@@ -434,13 +436,24 @@ def test_felupe_source_exact_text():
     assert felupe_source("arruda_boyce", CASES["arruda_boyce"]).splitlines()[4] == f"{TT}.arruda_boyce, C1=0.33, limit=5.3)"
     # felupe's ogden: W = sum 2 mu_p/alpha_p^2 (...) (Abaqus's): 0.63 * 1.3/2 = 0.4095, 0.0012 * 5/2 = 0.003,
     # -0.01 * -2/2 = 0.01
-    assert felupe_source("ogden_3", OGDEN).splitlines()[4] == f"{TT}.ogden, mu=[0.4095, 0.003, 0.01], alpha=[1.3, 5, -2])"
+    line = felupe_source("ogden_3", OGDEN).splitlines()[4]
+    assert line.startswith(f"{TT}.ogden, mu=[") and line.endswith("], alpha=[1.3, 5.0, -2.0])")
+    mu = [float(v) for v in line.split("mu=[")[1].split("]")[0].split(",")]  # written to the last bit
+    assert mu == pytest.approx([0.4095, 0.003, 0.01], rel=1e-15)
     # already in Abaqus's (felupe's) convention: unchanged (alpha 3, where reading it as Ogden's would give 0.6)
-    assert felupe_source("ogden_1_abaqus", {"mu1": 0.4, "alpha1": 3.0}).splitlines()[4] == f"{TT}.ogden, mu=[0.4], alpha=[3])"
-    assert felupe_source("gent", CASES["gent"]).splitlines() == head("gent") + [
-        "# felupe has no built-in gent model: this code needs lssa (lssa.materials.to_felupe)",
-        "from lssa.materials import to_felupe", "umat = to_felupe('gent', dict(mu=0.34, Jm=112))"]
+    assert felupe_source("ogden_1_abaqus", {"mu1": 0.4, "alpha1": 3.0}).splitlines()[4] == f"{TT}.ogden, mu=[0.4], alpha=[3.0])"
+    assert felupe_source("gent", CASES["gent"]).splitlines() == [
+        "# felupe has no built-in gent model: this code needs lssa (lssa.materials.to_felupe)", *head("gent"),
+        "from lssa.materials import to_felupe", "umat = to_felupe('gent', dict(mu=0.34, Jm=112.0))"]
     assert felupe_source("yeoh_2", {"C10": 0.3, "C20": -0.02}).splitlines()[-1] == "umat = to_felupe('yeoh_2', dict(C10=0.3, C20=-0.02))"
+    # where they do not (felupe 12.3): lssa's own material, and the first line says why
+    monkeypatch.setattr("lssa.felupe_compat.tensortrax_models_work", lambda: False)
+    monkeypatch.setattr("lssa.felupe_compat.felupe_version", lambda: "12.3.0")
+    assert felupe_source("mooney_rivlin_2", {"C10": 0.2, "C01": 0.05}).splitlines() == [
+        "# felupe 12.3.0's own mooney_rivlin_2 (its tensortrax models) does not import here: this code needs lssa "
+        "(lssa.materials.to_felupe)", *head("mooney_rivlin_2"),
+        "from lssa.materials import to_felupe", "umat = to_felupe('mooney_rivlin_2', dict(C10=0.2, C01=0.05))"]
+    assert felupe_source("neo_hookean", {"mu": 0.5706}).splitlines()[-1] == "umat = felupe.NeoHooke(mu=0.5706)"
 
 
 @pytest.mark.parametrize("name", ["neo_hookean", "mooney_rivlin_2", "yeoh_3", "arruda_boyce", "ogden_3", "gent"])

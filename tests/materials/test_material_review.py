@@ -176,11 +176,14 @@ FELUPE_CASES = {
 @pytest.mark.parametrize("name", list(FELUPE_CASES))
 def test_felupe_source_is_felupe_only_and_matches(name):
     pytest.importorskip("felupe")
-    pytest.importorskip("tensortrax")
+    from lssa.felupe_compat import tensortrax_models_work
     from lssa.materials import felupe_source, to_felupe
 
     code = felupe_source(name, FELUPE_CASES[name])
-    assert "lssa" not in code.split("\n", 2)[2]  # no lssa import after the two comment lines
+    if name == "neo_hookean" or tensortrax_models_work():
+        assert "lssa" not in code.split("\n", 2)[2]  # no lssa import after the two comment lines
+    else:  # felupe 12.3: its tensortrax models do not import, the code is lssa's (and says so first)
+        assert code.startswith("# felupe ") and "does not import here" in code.splitlines()[0]
     ns = {}
     exec(code, ns)  # noqa: S102 - our own generated code
     F = np.array([[1.4, 0.2, 0.0], [0.1, 0.8, 0.05], [0.0, 0.1, 0.95]])

@@ -48,6 +48,12 @@ def _num(x: float) -> str:
     return s
 
 
+def _exact(x: float) -> str:
+    """A float as Python reads it back to the last bit (felupe's code: ten digits lose up to 5e-7
+    of the stress of a polynomial whose terms cancel, as Mooney-Rivlin 9 fitted to Treloar's)."""
+    return repr(float(x))
+
+
 def _abq(x: float) -> str:
     s = _num(x)
     return s if any(c in s for c in ".eE") else s + "."
@@ -214,32 +220,42 @@ def to_abaqus(model, parameters: dict, *, name: str = "MATERIAL") -> str:
 
 
 def _felupe_builtin(model, p: dict):
-    """felupe-only code (a line) for a model felupe 11 has built in, or None."""
+    """felupe code (a line) for a model felupe has built in, and what it needs; or None.
+
+    neo_hookean is ``felupe.NeoHooke`` (felupe 11 and 12); mooney_rivlin_2, yeoh_3, ogden_N and
+    arruda_boyce are felupe's tensortrax models (named as felupe 11 and 12 both name them).
+    """
     if model.name == "neo_hookean":
-        return f"umat = felupe.NeoHooke(mu={_num(p['mu'])})"
-    tt = "felupe.Hyperelastic(felupe.constitution.tensortrax.models.hyperelastic"
+        return f"umat = felupe.NeoHooke(mu={_exact(p['mu'])})", "felupe only"
+    from ..felupe_compat import TENSORTRAX_HYPERELASTIC, TENSORTRAX_MODELS
+
+    tt = f"{TENSORTRAX_HYPERELASTIC}({TENSORTRAX_MODELS}"
     if model.name == "mooney_rivlin_2":
-        return f"umat = {tt}.mooney_rivlin, C10={_num(p['C10'])}, C01={_num(p['C01'])})"
-    if model.name == "yeoh_3":
-        return f"umat = {tt}.yeoh, C10={_num(p['C10'])}, C20={_num(p['C20'])}, C30={_num(p['C30'])})"
-    if model.name == "arruda_boyce":  # felupe's C1 and limit are lssa's mu and lambda_m
-        return f"umat = {tt}.arruda_boyce, C1={_num(p['mu'])}, limit={_num(p['lambda_m'])})"
-    if isinstance(model, Ogden):  # felupe's ogden is in Abaqus's convention, 2 mu / alpha^2
+        line = f"umat = {tt}.mooney_rivlin, C10={_exact(p['C10'])}, C01={_exact(p['C01'])})"
+    elif model.name == "yeoh_3":
+        line = f"umat = {tt}.yeoh, C10={_exact(p['C10'])}, C20={_exact(p['C20'])}, C30={_exact(p['C30'])})"
+    elif model.name == "arruda_boyce":  # felupe's C1 and limit are lssa's mu and lambda_m
+        line = f"umat = {tt}.arruda_boyce, C1={_exact(p['mu'])}, limit={_exact(p['lambda_m'])})"
+    elif isinstance(model, Ogden):  # felupe's ogden is in Abaqus's convention, 2 mu / alpha^2
         q = ogden_convert(p, source=model.convention, target="abaqus")
-        mu = ", ".join(_num(q[f"mu{k}"]) for k in range(1, model.n + 1))
-        alpha = ", ".join(_num(q[f"alpha{k}"]) for k in range(1, model.n + 1))
-        return f"umat = {tt}.ogden, mu=[{mu}], alpha=[{alpha}])"
-    return None
+        mu = ", ".join(_exact(q[f"mu{k}"]) for k in range(1, model.n + 1))
+        alpha = ", ".join(_exact(q[f"alpha{k}"]) for k in range(1, model.n + 1))
+        line = f"umat = {tt}.ogden, mu=[{mu}], alpha=[{alpha}])"
+    else:
+        return None
+    return line, "felupe and tensortrax (pip install felupe tensortrax)"
 
 
 def felupe_source(model, parameters: dict) -> str:
     """Python code that builds a felupe material of the model (isochoric part).
 
-    For the models felupe 11 has built in (neo_hookean: ``felupe.NeoHooke``; mooney_rivlin_2,
+    For the models felupe has built in (neo_hookean: ``felupe.NeoHooke``; mooney_rivlin_2,
     yeoh_3, ogden_N (converted to felupe's 2 mu/alpha^2 convention) and arruda_boyce
-    (``C1`` = mu, ``limit`` = lambda_m): ``felupe.Hyperelastic`` with felupe's tensortrax
-    models, which need tensortrax too) the code does not need lssa. For the others (e.g. mooney_rivlin_5 with its C02,
-    polynomials, gent) it needs lssa: ``lssa.materials.to_felupe``; the text says so.
+    (``C1`` = mu, ``limit`` = lambda_m): felupe's tensortrax models, which need tensortrax too)
+    the code does not need lssa. For the others (e.g. mooney_rivlin_5 with its C02,
+    polynomials, gent), and for felupe's tensortrax models where they do not import in the
+    installed versions (felupe 12.3), it needs lssa: ``lssa.materials.to_felupe``; its first
+    comment line says so, and why.
 
     Parameters
     ----------
@@ -252,18 +268,19 @@ def felupe_source(model, parameters: dict) -> str:
     p = model.parameters(model.vector(parameters))
     head = [f"# lssa: {model.name} hyperelastic constants; {_UNITS}",
             "# isochoric part; add the volumetric part with felupe.SolidBodyNearlyIncompressible(umat, field, bulk=...)"]
-    line = _felupe_builtin(model, p)
-    if line is not None:
-        needs = "felupe and tensortrax (pip install felupe tensortrax)" if "Hyperelastic" in line else "felupe only"
+    from ..felupe_compat import felupe_version, tensortrax_models_work
+
+    builtin = _felupe_builtin(model, p)
+    if builtin is None:
+        why = f"# felupe has no built-in {model.name} model: this code needs lssa (lssa.materials.to_felupe)"
+    elif "tensortrax" in builtin[1] and not tensortrax_models_work():
+        why = (f"# felupe {felupe_version() or '(not installed)'}'s own {model.name} (its tensortrax models) does not "
+               "import here: this code needs lssa (lssa.materials.to_felupe)")
+    else:
+        line, needs = builtin
         return "\n".join(head + [f"# felupe's built-in model; needs {needs}", "import felupe", line])
-    args = ", ".join(f"{k}={_num(v)}" for k, v in p.items())
-    return "\n".join(
-        head + [
-            f"# felupe has no built-in {model.name} model: this code needs lssa (lssa.materials.to_felupe)",
-            "from lssa.materials import to_felupe",
-            f"umat = to_felupe({model.name!r}, dict({args}))",
-        ]
-    )
+    args = ", ".join(f"{k}={_exact(v)}" for k, v in p.items())
+    return "\n".join([why] + head + ["from lssa.materials import to_felupe", f"umat = to_felupe({model.name!r}, dict({args}))"])
 
 
 def export(model, parameters: dict, solver: str, **kwargs) -> str:
