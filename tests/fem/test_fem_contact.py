@@ -111,7 +111,11 @@ def test_two_blocks_in_frictionless_contact_are_in_homogeneous_uniaxial_compress
     # wrong contact area or a missing 2π r weight is far above it.
     field, solid, contact, boundaries, _ = _stack(0.05)
     items = [solid, contact]
-    for step in np.linspace(0.0, d, 7)[1:]:
+    # steps of 0.025 mm: the first Newton iterate of the step that closes the gap does not see the
+    # contact yet and overlaps the blocks by the whole step; from 0.05 mm (a gap's worth) that
+    # iterate's penalty force is 1e6 times the reaction, and whether Newton recovers from there
+    # depends on the linear solver's round-off (it does with scipy 1.17, not with 1.15)
+    for step in np.linspace(0.0, d, round(d / 0.025) + 1)[1:]:
         _solve(field, items, boundaries, step)
     lam = (2.05 - d) / 2
     expected = 3 * math.pi * 1.0 * (lam**-2 - lam)

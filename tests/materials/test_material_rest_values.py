@@ -905,7 +905,9 @@ def test_starts_at_best_and_evaluations_count_every_start():
     best = min(s.objective for s in singles)
     assert whole.objective == pytest.approx(best, rel=1e-9)
     expected = sum(s.objective <= best * (1 + 1e-6) + 1e-14 for s in singles)
-    assert 1 < expected < 12  # some starts end elsewhere: the count has something to count
+    # more than one start reaches the best, so the count has something to count (with scipy 1.17
+    # some starts end elsewhere; with scipy 1.15's least_squares all twelve reach it)
+    assert 1 < expected <= 12
     assert whole.starts_at_best == expected and whole.starts == 12
     assert whole.message.endswith(f"; {expected} of 12 starts reached the best objective")
     assert whole.nfev == sum(s.nfev for s in singles)
