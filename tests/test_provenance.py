@@ -162,7 +162,6 @@ def test_reproduce_writes_the_shipped_designs_hash(tmp_path):
     assert sha256_of(PAPER_TOML) in (out / "report.html").read_text(encoding="utf-8")
 
 
-@pytest.mark.xfail(strict=True, reason="lssa.cli.experiments.report does not pass design= to design_report yet")
 def test_report_of_a_design_file_writes_its_hash(tmp_path):
     mine = tmp_path / "mine.toml"
     mine.write_bytes(PAPER_TOML.read_bytes() + b"# mine\n")

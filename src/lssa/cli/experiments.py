@@ -235,7 +235,8 @@ def report(design, data, case, pressure, load, meta, free, output, overwrite, fm
     experiments = _read(data, case, pressure, load, meta)
     flush_notes()
     _announce_fem(fem, fe_full_ramp)
-    result = design_report(actuator, experiments, free=_free(free), fem=fem, fem_cache=_cache(no_cache), fem_full_ramp=fe_full_ramp)
+    result = design_report(actuator, experiments, free=_free(free), fem=fem, fem_cache=_cache(no_cache), fem_full_ramp=fe_full_ramp,
+                           design=design)
     result.write(output, overwrite=overwrite)
     _finish(result, output, fmt, start)
 
