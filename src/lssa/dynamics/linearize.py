@@ -76,12 +76,12 @@ class LinearModel:
 
     @property
     def natural_frequencies(self) -> np.ndarray:
-        """|λ| of each pole, as a frequency. [Hz]"""
+        """``|λ|`` of each pole, as a frequency. [Hz]"""
         return np.abs(self.poles) / (2 * math.pi)
 
     @property
     def damping_ratios(self) -> np.ndarray:
-        """ζ = -Re λ / |λ| of each pole. [-]"""
+        """ζ = -Re λ / ``|λ|`` of each pole. [-]"""
         p = self.poles
         with np.errstate(invalid="ignore", divide="ignore"):
             return np.where(np.abs(p) > 0, -p.real / np.abs(p), np.nan)

@@ -1,6 +1,6 @@
 """Axisymmetric finite-element model of the sleeve (felupe; the ``fem`` extra).
 
-The paper's future work (§5 of [1]): a numerical model of the LSSA, compared with the analytical
+The paper's future work (§5 of [1]_): a numerical model of the LSSA, compared with the analytical
 model (Eq. 14) and the measurements. :mod:`lssa.fem.section` builds and meshes the section from the
 design, :mod:`lssa.fem.material` turns the wall material into a nearly-incompressible felupe
 material (Drucker checks are the material's own, :meth:`lssa.materials.Material.drucker_stable_at`), :mod:`lssa.fem.model` solves the three load cases,

@@ -44,7 +44,7 @@ def metrics(measured: ArrayLike, predicted: ArrayLike) -> dict[str, float]:
     Returns
     -------
     dict
-        ``n``; ``rmse`` sqrt(mean(r²)), ``mae`` mean(|r|), ``max_error`` max(|r|), ``bias``
+        ``n``; ``rmse`` sqrt(mean(r²)), ``mae`` ``mean(|r|)``, ``max_error`` ``max(|r|)``, ``bias``
         mean(r) with r = predicted - measured (same unit as the data); ``r2`` = 1 - Σr²/Σ(m - m̄)²
         [-] (NaN when the data do not vary); ``nrmse`` = rmse / (max(m) - min(m)) [-].
 

@@ -2,18 +2,18 @@
 
 The four tests of the paper (§2.1, §2.3, §2.4, §3) and what their files hold:
 
-===================== ==================================================== ===========================
-kind                  columns (any unit pint knows, in the header)         metadata (``# key: value``)
-===================== ==================================================== ===========================
-``tensile``           ``stretch`` or ``strain``, ``nominal stress``;        ``gauge_length``,
-                      or ``extension``, ``force`` (coupon, §2.1)            ``cross_section`` (area)
-``stiffness``         ``extension``, ``force``; no ``pressure`` (Fig. 4)
-``prescribed_extension`` ``extension``, ``force``, ``pressure`` (Fig. 5)  ``pressure`` if no column
-``static_load``       ``pressure``, ``force``; ``mass`` or                  ``load`` (a mass or force)
-                      ``external load`` (Fig. 6)                            if no column
-``cyclic``            ``extension``, ``force``; optional ``time``,          ``test: cyclic`` (never
-                      ``pressure`` (loading and unloading, several cycles)  guessed)
-===================== ==================================================== ===========================
+======================== ==================================================== ===========================
+kind                     columns (any unit pint knows, in the header)         metadata (``# key: value``)
+======================== ==================================================== ===========================
+``tensile``              ``stretch`` or ``strain``, ``nominal stress``;        ``gauge_length``,
+                         or ``extension``, ``force`` (coupon, §2.1)            ``cross_section`` (area)
+``stiffness``            ``extension``, ``force``; no ``pressure`` (Fig. 4)
+``prescribed_extension`` ``extension``, ``force``, ``pressure`` (Fig. 5)      ``pressure`` if no column
+``static_load``          ``pressure``, ``force``; ``mass`` or                  ``load`` (a mass or force)
+                         ``external load`` (Fig. 6)                            if no column
+``cyclic``               ``extension``, ``force``; optional ``time``,          ``test: cyclic`` (never
+                         ``pressure`` (loading and unloading, several cycles)  guessed)
+======================== ==================================================== ===========================
 
 Headers are ``name [unit]`` (``force [kN]``, ``pressure [psi]``, ``extension [in]``) or what
 instruments write (``Extension (mm)``, ``Load (N)``, ``Pressure_kPa``); the names are mapped by
@@ -40,8 +40,8 @@ The paper's own values are in :mod:`lssa.io.paper`.
 
 References
 ----------
-.. [1] M. Abboodi, "Analytical and Experimental Force Analysis of a Soft Linear Pneumatic
-   Actuator", §2.1, §2.3, §3.
+M. Abboodi, "Analytical and Experimental Force Analysis of a Soft Linear Pneumatic Actuator",
+§2.1, §2.3, §3.
 """
 
 from __future__ import annotations

@@ -6,8 +6,8 @@
 
 References
 ----------
-.. [1] M. Abboodi, "Analytical and Experimental Force Analysis of a Soft Linear Pneumatic
-   Actuator", §2.1, §3.1, §3.2, Table 1.
+M. Abboodi, "Analytical and Experimental Force Analysis of a Soft Linear Pneumatic Actuator",
+§2.1, §3.1, §3.2, Table 1.
 """
 
 from __future__ import annotations

@@ -430,7 +430,9 @@ _AB_K = np.arange(1, 6)
 
 
 class ArrudaBoyce(InvariantModel):
-    r"""Arruda–Boyce eight-chain model, the five-term series used by ANSYS and Abaqus [4]_.
+    r"""Arruda–Boyce eight-chain model, the five-term series used by ANSYS and Abaqus.
+
+    Arruda and Boyce (1993) [4]_:
 
     .. math::
 
@@ -441,6 +443,11 @@ class ArrudaBoyce(InvariantModel):
     number of chain segments). Initial shear modulus
     :math:`\mu_0 = \mu(1 + \tfrac{3}{5\lambda_m^2} + \tfrac{99}{175\lambda_m^4} +
     \tfrac{513}{875\lambda_m^6} + \tfrac{42039}{67375\lambda_m^8})`.
+
+    References
+    ----------
+    .. [4] E. M. Arruda, M. C. Boyce, "A three-dimensional constitutive model for the large stretch
+       behavior of rubber elastic materials", J. Mech. Phys. Solids 41 (1993) 389-412.
     """
 
     name = "arruda_boyce"
@@ -490,10 +497,14 @@ class ArrudaBoyce(InvariantModel):
 
 
 class Gent(InvariantModel):
-    r"""Gent model [5]_: :math:`W = -\frac{\mu J_m}{2}\ln\left(1 - \frac{I_1 - 3}{J_m}\right)`.
+    r"""Gent model: :math:`W = -\frac{\mu J_m}{2}\ln\left(1 - \frac{I_1 - 3}{J_m}\right)`.
 
-    Parameters: initial shear modulus ``mu`` [MPa] and the limit ``Jm`` [-] of :math:`I_1 - 3`.
+    Gent (1996) [5]_. Parameters: initial shear modulus ``mu`` [MPa] and the limit ``Jm`` [-] of :math:`I_1 - 3`.
     Defined for :math:`I_1 - 3 < J_m` only (NaN beyond: the chains are locked).
+
+    References
+    ----------
+    .. [5] A. N. Gent, "A new constitutive relation for rubber", Rubber Chem. Technol. 69 (1996) 59-61.
     """
 
     name = "gent"
@@ -597,7 +608,9 @@ def _away_from_zero(alpha, least: float):
 
 
 class Ogden(HyperelasticModel):
-    r"""Ogden model of N terms [3]_, in Ogden's (and ANSYS's) convention by default.
+    r"""Ogden model of N terms, in Ogden's (and ANSYS's) convention by default.
+
+    Ogden (1972) [3]_:
 
     .. math::
 
@@ -607,6 +620,11 @@ class Ogden(HyperelasticModel):
     With ``convention="abaqus"`` the terms are :math:`2\mu_p/\alpha_p^2(\ldots)` (Abaqus, felupe)
     and :math:`\mu_0 = \sum\mu_p`; :func:`ogden_convert` converts. Parameters ``mu1, alpha1,
     mu2, alpha2, ...`` [MPa, -]. The optimum of a fit is not unique; fits use several starts.
+
+    References
+    ----------
+    .. [3] R. W. Ogden, "Large deformation isotropic elasticity - on the correlation of theory and
+       experiment for incompressible rubberlike solids", Proc. R. Soc. A 326 (1972) 565-584.
     """
 
     def __init__(self, n: int, convention: str = "ogden"):
@@ -696,7 +714,7 @@ class Ogden(HyperelasticModel):
     nstarts = 12
 
     def degenerate_terms(self, p) -> list[str]:
-        """Terms whose share |m_p alpha_p| of the initial shear modulus is at most 1e-6 of the total
+        """Terms whose share ``|m_p alpha_p|`` of the initial shear modulus is at most 1e-6 of the total
         (every term, where all moduli are 0): they do nothing at small strain, and unless alpha_p
         is large they do nothing at all."""
         _, alpha, m = self._split(np.asarray(p, dtype=float))

@@ -172,7 +172,7 @@ def virtual_work_area(extension: ArrayLike, geometry: SleeveGeometry) -> np.ndar
 
     A pressure P does work ``P dV`` when the actuator extends by ``dy``; with no other energy
     stored in the folds, the axial pressure force is ``P dV/dy``. With the volume of
-    :func:`chamber_volume` and ``dy/dθ = n S cos θ`` (inextensible folds),
+    :func:`chamber_volume` and ``dy/dθ = n S cos θ`` (inextensible folds)::
 
         dV/dθ = n S [π (R2i² - R3i²) cos θ + π S (R2i - R3i) (cos²θ - sin²θ)]
         dV/dy = π (R2i² - R3i²) + π S (R2i - R3i) cos 2θ / cos θ
