@@ -334,3 +334,18 @@ def test_the_full_fe_ramp_is_one_more_job_in_the_reference_ramps_steps():
     case, pressure, step = full["ramp"]
     assert case == "ramp" and pressure == pytest.approx(0.2) and step.tolist() == pytest.approx([0.0125])
     assert {k: v for k, v in full.items() if k != "ramp"}.keys() == short.keys()
+
+
+def test_the_fe_cache_key_changes_with_felupe_numpy_and_scipy(monkeypatch):
+    # a result solved with another felupe (or numpy, scipy) is not taken from the cache: CI's two
+    # environments (the lowest and the newest versions) share ~/.cache/lssa/fem
+    from lssa.report.fem_section import _key
+
+    paper = load_actuator("paper")
+    key = _key(paper, "stiffness", 0.0, [5.0, 10.0])
+    assert _key(paper, "stiffness", 0.0, [5.0, 10.0]) == key
+    real = __import__("lssa.provenance", fromlist=["package_versions"]).package_versions
+    for name in ("felupe", "numpy", "scipy"):
+        monkeypatch.setattr("lssa.provenance.package_versions",
+                            lambda names, name=name: {**real(names), name: "0.0.1"})
+        assert _key(paper, "stiffness", 0.0, [5.0, 10.0]) != key, name

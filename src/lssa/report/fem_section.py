@@ -50,22 +50,26 @@ def _material_of(actuator) -> tuple[tuple[str, dict], str]:
 
 
 def _fem_code() -> str:
-    """A digest of lssa.fem's own source: a cached result is stale once the FE code changes, whatever the version."""
-    from .. import fem
+    """A digest of lssa.fem's own source and of its felupe adapter: a cached result is stale once the
+    FE code changes, whatever the version."""
+    from .. import felupe_compat, fem
 
     digest = hashlib.sha256()
-    for path in sorted(Path(fem.__file__).parent.glob("*.py")):
+    for path in [*sorted(Path(fem.__file__).parent.glob("*.py")), Path(felupe_compat.__file__)]:
         digest.update(path.read_bytes())
     return digest.hexdigest()[:16]
 
 
 def _key(actuator, case: str, pressure: float, extension) -> str:
     from .. import __version__
+    from ..provenance import package_versions
 
     g = actuator.geometry
     material, _ = _material_of(actuator)
     payload = {
         "version": __version__, "fem code": _fem_code(), "case": case, "pressure": round(float(pressure), 12),
+        # another felupe, numpy or scipy solves the same model to other round-off (or, untested, otherwise)
+        "numerics": package_versions(("felupe", "numpy", "scipy")),
         "extension": [round(float(v), 9) for v in (extension if extension is not None else [])],
         "geometry": [round(float(getattr(g, f)), 12) for f in ("cap_outer_radius", "cap_inner_radius", "outer_wall_radius",
                                                                 "inner_wall_radius", "fold_length", "fold_angle", "fold_walls")],
