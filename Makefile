@@ -5,7 +5,7 @@ VENV   ?= .venv
 BIN     = $(VENV)/bin
 OUT    ?= out/report
 
-.PHONY: demo test bench mutate clean
+.PHONY: demo test test-lowest bench docs mutate clean
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -27,8 +27,30 @@ demo: $(VENV)/.demo
 test: $(VENV)/.dev
 	$(BIN)/python -m pytest -q
 
+# The suite on the lowest versions the declared bounds allow (uv's lowest-direct resolution: numpy
+# 1.26, scipy 1.15, felupe 11.3, ...), in an environment of its own; `make test` gets the newest.
+# CI runs both.
+LOWEST ?= .venv-lowest
+$(LOWEST)/.dev: pyproject.toml
+	$(PYTHON) -m venv $(LOWEST)
+	$(LOWEST)/bin/python -m pip install -q --upgrade pip 'uv>=0.4'
+	$(LOWEST)/bin/uv pip install -q --python $(LOWEST)/bin/python --resolution lowest-direct -e '.[dev]'
+	touch $@
+
+test-lowest: $(LOWEST)/.dev
+	$(LOWEST)/bin/python -m pytest -q
+
 bench: $(VENV)/.dev
 	for b in benchmarks/bench_*.py; do $(BIN)/python $$b || exit 1; done
+
+# The documentation site (docs/): user guide, examples (run), API and CLI reference, in
+# docs/_build/html/index.html. Warnings are errors.
+$(VENV)/.docs: pyproject.toml | $(BIN)/python
+	$(BIN)/python -m pip install -q -e '.[docs]'
+	touch $@ $(VENV)/.demo
+
+docs: $(VENV)/.docs
+	$(BIN)/python -m sphinx -b html -W --keep-going docs docs/_build/html
 
 # Mutation testing (docs/testing.md): each module against its own tests, in .mutmut/<module>/.
 #   make mutate                          every module in pyproject's [tool.mutmut.modules]
@@ -43,4 +65,4 @@ mutate: $(VENV)/.dev $(VENV)/.mutmut
 	$(BIN)/python tests/mutate.py --max-children $(JOBS) $(MODULES)
 
 clean:
-	rm -rf $(VENV) out .pytest_cache .hypothesis .mutmut
+	rm -rf $(VENV) $(LOWEST) out .pytest_cache .hypothesis .mutmut
