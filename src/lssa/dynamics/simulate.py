@@ -649,10 +649,14 @@ def _integrate(model: _Model, solver_class, t0: float, t_bound: float, x0, grid,
         event, t_event = None, math.inf
         for which, level, direction in watched:
             a, b = y_old - level, y_new - level
-            if (direction > 0 and a <= 0 <= b) or (direction < 0 and a >= 0 >= b):
+            # a crossing moves the cap (a != b): a cap held exactly on a level (at rest on a stop
+            # with no force on it) crosses nothing, step after step
+            if (direction > 0 and a <= 0 <= b and a < b) or (direction < 0 and a >= 0 >= b and a > b):
                 if dense is None:
                     dense = solver.dense_output()
-                root = brentq(lambda s: float(dense(s)[2]) - level, solver.t_old, t_new, xtol=eps4, rtol=eps4)
+                # leaving from exactly on the level (a cap that rested on its stop), the crossing is
+                # the step's start (the interpolant there may differ from y_old by round-off)
+                root = solver.t_old if a == 0.0 else brentq(lambda s: float(dense(s)[2]) - level, solver.t_old, t_new, xtol=eps4, rtol=eps4)
                 if root < t_event:
                     event, t_event = which, root
         if event is not None:
