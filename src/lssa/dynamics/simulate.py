@@ -60,12 +60,32 @@ class System:
     pneumatics : Pneumatics
     mechanics : Mechanics
     name : str
+
+    Raises
+    ------
+    InputError
+        Where the chamber's volume (the sleeve's and the dead volume) is not positive at a stop
+        (flat folds at rest, sin θ0 = 0, and no dead volume): a chamber that holds no air.
     """
 
     force_model: SleeveForce | ForceTable
     pneumatics: Pneumatics
     mechanics: Mechanics
     name: str = ""
+
+    def __post_init__(self) -> None:
+        # The chamber must hold air wherever the cap can be: its volume is smallest at a stop (the
+        # sleeve's V(y) is 0 only at rest with flat folds, sin θ0 = 0). An InputError whose
+        # `where` is the Pneumatics field that fixes it (a Scenario names the key's source).
+        dead = self.pneumatics.dead_volume
+        for y in dict.fromkeys(self.stops):
+            volume = self.volume(y)
+            if not volume > 0:
+                raise InputError(
+                    f"chamber volume {volume:g} mm3 at y = {y:g} mm (sleeve {volume - dead:g} mm3 + dead volume {dead:g} mm3): "
+                    "must be positive (give a dead volume: the tube and ports)",
+                    where="dead_volume",
+                )
 
     @classmethod
     def from_actuator(cls, actuator, pneumatics: Pneumatics, mechanics: Mechanics, *, area: str = "paper") -> "System":
