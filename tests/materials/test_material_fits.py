@@ -260,10 +260,20 @@ def test_fit_recovers_known_parameters_and_ok_means_stable_on_the_data(c10, c01,
         return
     assert result.parameters["C10"] == pytest.approx(c10, rel=1e-6, abs=1e-9)
     assert result.parameters["C01"] == pytest.approx(c01, rel=1e-6, abs=1e-9)
-    if result.status == "ok":
-        # the reported stable ranges contain the data, and the model's tangent is positive there
-        assert result.stability.stable_between(case, 1.0, top)
-        tangent = np.gradient(MODELS["mooney_rivlin_2"].stress(case, lam, **result.parameters), lam)
-        assert (tangent > 0).all()
-    # C10, C01 >= 0 is Drucker-stable everywhere: these fits must all be "ok"
-    assert result.status == "ok"
+    # the stable ranges contain the data, and the model's tangent is positive there
+    assert result.stability.stable_between(case, 1.0, top)
+    tangent = np.gradient(MODELS["mooney_rivlin_2"].stress(case, lam, **result.parameters), lam)
+    assert (tangent > 0).all()
+    # C10, C01 >= 0 is Drucker-stable everywhere: these fits are all "ok", unless the data cannot
+    # tell C10 from C01 (lssa.identifiability, (c)): the correlation of the two estimates is minus
+    # the cosine of the Jacobian's columns a = 2 (λ - λ^-2), b = a/λ (uniaxial) or a = 2 (λ - λ^-5),
+    # b = a λ² (equibiaxial), written out here; a short stretch range makes them nearly parallel
+    a = 2 * (lam - lam**-2) if case == "uniaxial" else 2 * (lam - lam**-5)
+    b = a / lam if case == "uniaxial" else a * lam**2
+    r = -(a @ b) / np.sqrt((a @ a) * (b @ b))
+    assert result.correlation[0, 1] == pytest.approx(r, abs=1e-9)
+    if abs(r) > 0.99:
+        assert result.status == "not identifiable"
+        assert result.identifiability.not_identifiable == ("C10", "C01") and "correlated at" in result.unidentified
+    else:
+        assert result.status == "ok"

@@ -518,6 +518,10 @@ def test_to_dict_by_hand():
         "status": "not identifiable",
         "identifiable": False,
         "unidentified": "rank 0 of 1",
+        # the one criterion (lssa.identifiability), case (b): no finite standard error; the scale
+        # of a modulus is the initial shear modulus, μ for neo-Hookean
+        "identifiability": {"mu": {"verdict": "not identifiable", "reason": "no finite standard error: the data do not determine it",
+                                   "value": 2.0, "standard error": float("inf"), "scale": 2.0}},
         "degenerate": [],
         "warnings": ["neo_hookean: not identifiable from these data: rank 0 of 1"],
         "message": "m",

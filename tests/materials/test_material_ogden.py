@@ -178,7 +178,10 @@ def test_treloar_uniaxial_absolute_is_a_degenerate_optimum_flagged_as_such(trelo
     p = result.parameters
     spike = max((1, 2, 3), key=lambda k: abs(p[f"alpha{k}"]))
     assert abs(p[f"alpha{spike}"]) > 50 and abs(p[f"mu{spike}"] * p[f"alpha{spike}"]) < 1e-20
-    assert result.status == "degenerate"
+    # degenerate, and before that (the status says the first that applies) not identifiable: the
+    # spike's mu and alpha are correlated beyond 0.99 (lssa.identifiability, (c))
+    assert result.degenerate and result.status == "not identifiable"
+    assert f"mu{spike} and alpha{spike} correlated at" in result.unidentified
 
 
 def test_treloar_uniaxial_bounded_exponents(treloar):

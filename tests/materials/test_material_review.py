@@ -52,8 +52,12 @@ def test_mr9_standard_errors_finite_when_well_identified():
     r = fit("mooney_rivlin_9", {"uniaxial": (lam, P)})
     J = m9.stress_jacobian("uniaxial", lam, **r.parameters) / np.abs(P)[:, None]
     assert np.linalg.cond(J / np.linalg.norm(J, axis=0)) < 1e8  # well posed once scaled
-    assert r.identifiable and r.status != "not identifiable"
+    assert r.rank == 9
     assert all(np.isfinite(v) and v > 0 for v in r.standard_errors.values())
+    # finite, and honest: nine terms on one uniaxial curve are determined only in combinations
+    # (correlations above 0.99, lssa.identifiability (c)), so the fit is not identifiable
+    corr = np.abs(r.correlation - np.eye(9)).max()
+    assert corr > 0.99 and r.status == "not identifiable" and "correlated at" in r.unidentified
     # the SVD route equals (J^T J)^-1 s^2 where the latter is accurate (a small model)
     nh = fit("mooney_rivlin_2", {"uniaxial": (lam, P)})
     J = get_model("mooney_rivlin_2").stress_jacobian("uniaxial", lam, **nh.parameters) / np.abs(P)[:, None]
@@ -65,15 +69,23 @@ def test_mr9_standard_errors_finite_when_well_identified():
 def test_degenerate_ogden_is_not_ok(treloar):
     r = fit("ogden_3", treloar["uniaxial"], error="absolute")
     assert r.rms["uniaxial"] == pytest.approx(0.037114, abs=2e-6)
-    assert r.status == "degenerate" and not r.trustworthy
+    # degenerate and, first in the status, not identifiable (term 1's mu and alpha correlated at -1)
+    assert r.status == "not identifiable" and not r.trustworthy
     assert any("term 1" in w and "negligible" in w for w in r.degenerate)
+    assert any("degenerate: term 1" in w for w in r.warnings)
     assert any("unstable beyond the data" in w and "equibiaxial" in w for w in r.warnings)
-    assert r.to_dict()["status"] == "degenerate"
+    assert r.to_dict()["status"] == "not identifiable" and r.to_dict()["degenerate"] == r.degenerate
 
 
-def test_well_posed_ogden_is_ok(treloar):
+def test_ogden_on_all_three_load_cases(treloar):
+    # Ogden-1 is identified on Treloar's three load cases; Ogden-3 fits better but its terms 1 and 3
+    # are determined only as mu·alpha-like combinations (correlations -0.998 and -0.994)
+    one = fit("ogden_1", list(treloar.values()))
+    assert one.status == "ok" and not one.degenerate and one.identifiable
     r = fit("ogden_3", list(treloar.values()))
-    assert r.status == "ok" and not r.degenerate and r.identifiable
+    assert not r.degenerate and r.rank == 6 and r.status == "not identifiable"
+    assert r.identifiability.not_identifiable == ("mu1", "alpha1", "mu3", "alpha3")
+    assert abs(r.correlation[0, 1]) > 0.99 and abs(r.correlation[4, 5]) > 0.99 and abs(r.correlation[2, 3]) < 0.99
 
 
 # finding 6 -------------------------------------------------------------------------------------
@@ -131,7 +143,7 @@ def test_cli_degenerate_ogden_export_warns_and_bound_flag(tmp_path):
     df[df["loadcase"] == "uniaxial"].to_csv(ux, index=False)
     r = _cli(ux, "--model", "ogden_3", "--error", "absolute", "--export", "abaqus")
     assert r.exit_code == 0, r.output
-    assert r.stdout.splitlines()[1].split()[2] == "degenerate"
+    assert r.stdout.splitlines()[1].split()[2:4] == ["not", "identifiable"]
     assert "degenerate: term 1" in r.stderr and "export of ogden_3" in r.stderr
     assert "*MATERIAL, NAME=ux" in r.stdout
     b = _cli(ux, "--model", "ogden_3", "--error", "absolute", "--alpha-bound", "30", "--format", "json")

@@ -54,7 +54,10 @@ def _table(results) -> str:
     error = next(iter(results[0][1].fits.values())).error
     out.write(f"\nranked: converged, identifiable, not degenerate, Drucker-stable over the data, then by objective "
               f"({error} residuals); stable = Drucker-stable stretch ranges within 0.1-10; only status 'ok' is a "
-              "trustworthy fit; ok* = ok on the data, Drucker-unstable beyond it (see the warnings)\n")
+              "trustworthy fit; ok* = ok on the data, Drucker-unstable beyond it (see the warnings); a parameter is NOT "
+              "IDENTIFIABLE when its standard error exceeds 10 times its value and 10 times the initial shear modulus (1 for "
+              "an exponent), is not finite, or it is correlated beyond 0.99 with another (docs/materials.md), and not "
+              "significant when its standard error merely exceeds its value\n")
     for label, comparison, export_text in results:
         fits = comparison.fits
         for name in comparison.ranking():
@@ -62,10 +65,11 @@ def _table(results) -> str:
             out.write(f"\n{label + ': ' if many else ''}{name}: {f.status}; {f.message}\n")
             for w in f.warnings:
                 out.write(f"  warning: {w.split(': ', 1)[1]}\n")
+            verdicts = f.identifiability.verdicts
             for k, v in f.parameters.items():
-                out.write(f"  {k:<9} = {v: .8g} MPa  (standard error {f.standard_errors[k]:.3g})\n"
-                          if not k.startswith("alpha") and k not in ("lambda_m", "Jm")
-                          else f"  {k:<9} = {v: .8g}  (standard error {f.standard_errors[k]:.3g})\n")
+                unit = " MPa" if f.model_object.parameter_unit(k) == "MPa" else ""
+                flag = {"not identifiable": "  NOT IDENTIFIABLE", "not significant": "  not significant"}.get(verdicts[k], "")
+                out.write(f"  {k:<9} = {v: .8g}{unit}  (standard error {f.standard_errors[k]:.3g}){flag}\n")
             if name in export_text:
                 out.write(export_text[name] + "\n")
     return out.getvalue()
@@ -73,12 +77,14 @@ def _table(results) -> str:
 
 def _long_rows(results) -> dict[str, list]:
     """One row per (file, model, parameter): the CSV form."""
-    columns: dict[str, list] = {k: [] for k in ("data", "rank", "model", "status", "converged", "r2", "parameter", "value", "standard error")}
+    columns: dict[str, list] = {k: [] for k in ("data", "rank", "model", "status", "converged", "r2", "parameter", "value", "standard error",
+                                                "identifiability")}
     for label, comparison, _ in results:
         for rank, name in enumerate(comparison.ranking(), 1):
             f = comparison.fits[name]
+            verdicts = f.identifiability.verdicts
             for k, v in f.parameters.items():
-                for key, value in zip(columns, (label, rank, name, f.status, f.converged, f.r2, k, v, f.standard_errors[k])):
+                for key, value in zip(columns, (label, rank, name, f.status, f.converged, f.r2, k, v, f.standard_errors[k], verdicts[k])):
                     columns[key].append(value)
     return columns
 

@@ -17,7 +17,10 @@ bounds); the others use :func:`scipy.optimize.least_squares` from several starts
 keeping the best and counting how many starts reached it.
 
 Standard errors come from the Jacobian at the optimum,
-:math:`\mathrm{cov} = s^2 (J^T J)^{-1}` with :math:`s^2 = \Phi/(m - n)` (m points, n parameters).
+:math:`\mathrm{cov} = s^2 (J^T J)^{-1}` with :math:`s^2 = \Phi/(m - n)` (m points, n parameters),
+and each parameter is judged by the one criterion of :mod:`lssa.identifiability` (not
+identifiable, not significant, identified; the scale of a modulus is the fit's initial shear
+modulus): a fit with a parameter the data cannot pin has status ``"not identifiable"``.
 
 >>> import numpy as np
 >>> from lssa.materials import fit, MODELS, TPU85A_MR5
@@ -35,10 +38,12 @@ from typing import Mapping
 import numpy as np
 
 from ..errors import InputError
+from ..identifiability import IDENTIFIABLE_COND  # noqa: F401 (IDENTIFIABLE_COND: the rank test's limit, kept here)
+from ..identifiability import uncertainty as _uncertainty
 from .data import _ERRORS, LoadCaseData, _check_range, _fit_mask, as_data
 from .loadcases import check_loadcase, principal_stretches
 from .models import HyperelasticModel, _stack, get_model  # noqa: F401 (HyperelasticModel: type in docs)
-from .results import MaterialFit, ModelComparison
+from .results import MaterialFit, ModelComparison, material_identifiability
 
 __all__ = ["LoadCaseData", "MaterialFit", "ModelComparison", "fit", "fit_models", "as_data"]
 
@@ -174,10 +179,14 @@ def fit(
     with np.errstate(over="ignore", invalid="ignore"):
         J_opt = jacobian(p)
     se, corr, rank, null = _uncertainty(J_opt, objective, npts, npar)
-    identifiable = bool(rank == npar and np.all(np.isfinite(se)))
-    unidentified = "" if identifiable else (
-        f"rank {rank} of {npar}: the data determine " + _describe_null(model.parameter_names, null)
-        if rank < npar else _describe_null(model.parameter_names, null))
+    structural = bool(rank == npar and np.all(np.isfinite(se)))
+    verdict = material_identifiability(model, model.parameters(p), model.parameters(se), corr)
+    identifiable = structural and verdict.identifiable
+    if not structural:
+        unidentified = (f"rank {rank} of {npar}: the data determine " + _describe_null(model.parameter_names, null)
+                        if rank < npar else _describe_null(model.parameter_names, null))
+    else:  # the one criterion (lssa.identifiability): what it flags, and why
+        unidentified = verdict.describe()
     rms, r2_lc, ss_res, ss_all = {}, {}, 0.0, []
     for d in datasets:
         m = _fit_mask(d, strain_range)
@@ -393,46 +402,6 @@ def _projected(jacobian, target, lin, nl, n, paired=False):
         return None if sol is None else sol[4]
 
     return fun, jac, moduli
-
-
-#: Condition number of the column-scaled Jacobian above which the parameters are taken as not
-#: identifiable from the data (the covariance would be lost in rounding).
-IDENTIFIABLE_COND = 1e10
-
-
-def _uncertainty(J, objective, m, n):
-    """Standard errors, correlation, rank and undetermined directions from the Jacobian at the optimum.
-
-    The columns of J are scaled to unit norm first (parameters of very different size, e.g.
-    MR9's C03 and C10, would otherwise give a condition number of JᵀJ of 1e20 for a well-posed
-    fit); the covariance follows from the SVD of the scaled J, never from JᵀJ. A scaled
-    condition number above :data:`IDENTIFIABLE_COND`, a zero column, or a non-finite J make the
-    fit not identifiable: standard errors inf, correlation NaN.
-
-    Returns
-    -------
-    se : ndarray (n,), corr : ndarray (n, n), rank : int, null : ndarray (k, n)
-        `null` holds the undetermined directions in parameter units (rows), empty if identifiable.
-    """
-    inf = np.full(n, np.inf), np.full((n, n), np.nan)
-    if not np.all(np.isfinite(J)):
-        return (*inf, 0, np.zeros((0, n)))
-    c = np.sqrt(np.einsum("mj,mj->j", J, J))
-    scale = np.where(c > 0, c, 1.0)
-    _, S, Vt = np.linalg.svd(J / scale, full_matrices=True)
-    S = np.concatenate([S, np.zeros(n - S.size)])
-    rank = int(np.sum(S > S[0] / IDENTIFIABLE_COND)) if S[0] > 0 else 0
-    if rank < n:
-        null = Vt[rank:] / scale  # directions that leave the residuals unchanged, parameter units
-        return (*inf, rank, null)
-    dof = m - n
-    s2 = objective / dof if dof > 0 else np.nan
-    cov = (Vt.T / S**2) @ Vt / np.outer(scale, scale)  # (JᵀJ)^-1
-    se = np.sqrt(np.abs(np.diag(cov)) * s2)
-    if not np.all(np.isfinite(se)):
-        return (*inf, rank, np.zeros((0, n)))
-    d = np.sqrt(np.abs(np.diag(cov)))
-    return se, cov / np.outer(d, d), rank, np.zeros((0, n))
 
 
 def _describe_null(names, null) -> str:

@@ -11,12 +11,34 @@ from functools import cached_property
 
 import numpy as np
 
+from ..identifiability import Identifiability, assess
 from .data import _fit_mask
 from .loadcases import LOADCASES
 from .models import HyperelasticModel, get_model
 from .stability import DEFAULT_RANGE, StabilityReport, stability_report
 
-__all__ = ["MaterialFit", "ModelComparison"]
+__all__ = ["MaterialFit", "ModelComparison", "material_identifiability"]
+
+
+def material_identifiability(model, parameters: dict, standard_errors: dict, correlation=None) -> Identifiability:
+    """The one criterion (:mod:`lssa.identifiability`) on a material fit's parameters.
+
+    The scale of a modulus [MPa] is the magnitude of the fit's initial shear modulus
+    (:meth:`HyperelasticModel.initial_shear_modulus`, e.g. ½ Σ mu_p alpha_p for Ogden): what
+    the data show of the material's stiffness, whatever the split between terms. The scale of an
+    exponent or a limit [-] (alpha_p, lambda_m, Jm) is 1: a standard error of 10 on an exponent
+    (2 is neo-Hookean) moves the curve beyond anything a tensile test shows.
+    """
+    m = get_model(model)
+    with np.errstate(all="ignore"):
+        try:
+            mu0 = abs(float(m.initial_shear_modulus(**parameters)))
+        except (ValueError, ArithmeticError):
+            mu0 = float("nan")
+    scales = {k: 1.0 if m.parameter_unit(k) == "-" else mu0 for k in parameters}
+    texts = {k: "the order of an exponent" if m.parameter_unit(k) == "-" else "the fit's initial shear modulus" for k in parameters}
+    return assess(dict(parameters), {k: standard_errors[k] for k in parameters}, scale=scales, correlation=correlation,
+                  scale_text=texts, units={k: m.parameter_unit(k) for k in parameters})
 
 
 @dataclass(frozen=True, eq=False)
@@ -59,11 +81,15 @@ class MaterialFit:
     identifiable : bool
         False if the data cannot determine all parameters: the column-scaled Jacobian at the
         optimum has rank below the number of parameters (condition number above
-        :data:`IDENTIFIABLE_COND`), or the standard errors are not finite. Such a fit has status
-        ``"not identifiable"``: another split of the parameters fits the data equally well.
+        :data:`IDENTIFIABLE_COND`), the standard errors are not finite, or a parameter is not
+        identifiable by the one criterion of :mod:`lssa.identifiability` (a standard error more
+        than 10 times its value and 10 times the initial shear modulus, or a correlation above
+        0.99; see :attr:`identifiability`). Such a fit has status ``"not identifiable"``: another
+        split of the parameters fits the data equally well.
     unidentified : str
         For a fit that is not identifiable, which parameters or combination the data do and do
-        not determine, e.g. ``"rank 1 of 2: the data determine C10 and C01 only as C10 + 1·C01"``.
+        not determine, e.g. ``"rank 1 of 2: the data determine C10 and C01 only as C10 + 1·C01"``,
+        or ``"mu2: not identifiable: -76.22 ± 944 MPa: ..."``.
     rank : int
         Rank of the column-scaled Jacobian at the optimum.
     """
@@ -87,6 +113,15 @@ class MaterialFit:
     identifiable: bool = True
     unidentified: str = ""
     rank: int = -1
+
+    @cached_property
+    def identifiability(self) -> Identifiability:
+        """Each parameter's verdict by the one criterion (:func:`material_identifiability`):
+        identified, not significant (indistinguishable from zero) or not identifiable."""
+        return material_identifiability(self.model, self.parameters, self.standard_errors, self.correlation)
+
+    def _identified(self) -> bool:
+        return bool(self.identifiable) and self.identifiability.identifiable
 
     @property
     def success(self) -> bool:
@@ -146,14 +181,16 @@ class MaterialFit:
         """The fit's verdict, the first that applies:
 
         ``"NOT CONVERGED"`` (the optimizer did not converge), ``"not identifiable"`` (rank-deficient
-        Jacobian or non-finite standard errors, see :attr:`unidentified`), ``"degenerate"`` (see
+        Jacobian, non-finite standard errors, or a parameter the one criterion flags: see
+        :attr:`unidentified` and :attr:`identifiability`), ``"degenerate"`` (see
         :attr:`degenerate`), ``"unstable"`` (Drucker-unstable within the data), ``"ok"``.
         Only ``"ok"`` is a trustworthy fit; it may still be unstable beyond the data
-        (:attr:`unstable_beyond_data`).
+        (:attr:`unstable_beyond_data`), and a parameter of it may be not significant (a small
+        term indistinguishable from zero, :attr:`identifiability`).
         """
         if not self.converged:
             return "NOT CONVERGED"
-        if not self.identifiable:
+        if not self._identified():
             return "not identifiable"
         if self.degenerate:
             return "degenerate"
@@ -172,6 +209,8 @@ class MaterialFit:
             out.append(f"{self.model}: the fit did NOT converge (best point found is shown)")
         if not self.identifiable:
             out.append(f"{self.model}: not identifiable from these data: {self.unidentified}")
+        elif not self.identifiability.identifiable:
+            out.append(f"{self.model}: not identifiable from these data: {self.identifiability.describe()}")
         for reason in self.degenerate:
             out.append(f"{self.model}: degenerate: {reason}")
         if self.converged and not self.stable_on_data:
@@ -194,6 +233,7 @@ class MaterialFit:
             "status": self.status,
             "identifiable": self.identifiable,
             "unidentified": self.unidentified,
+            "identifiability": self.identifiability.to_dict(),
             "degenerate": self.degenerate,
             "warnings": self.warnings,
             "message": self.message,
@@ -267,9 +307,9 @@ class ModelComparison:
 
     def ranking(self) -> list[str]:
         """Model names, best first: converged before not converged, identifiable before not
-        identifiable, not degenerate before degenerate, stable over the data before unstable,
+        identifiable (:attr:`MaterialFit.status`), not degenerate before degenerate, stable over the data before unstable,
         then by the objective (the fits' common error measure)."""
-        return sorted(self.fits, key=lambda k: (not self.fits[k].converged, not self.fits[k].identifiable,
+        return sorted(self.fits, key=lambda k: (not self.fits[k].converged, not self.fits[k]._identified(),
                                                bool(self.fits[k].degenerate), not self.fits[k].stable_on_data,
                                                self.fits[k].objective))
 
