@@ -13,7 +13,7 @@ from importlib.resources import files
 import matplotlib.pyplot as plt
 
 from lssa.io.tensile import read_tensile_data
-from lssa.materials import fit, fit_models
+from lssa.materials import fit_models
 
 path = files("lssa.data") / "treloar1944.csv"
 data = read_tensile_data(path)  # one LoadCaseData per load case
@@ -40,17 +40,29 @@ plt.show()
 # %%
 # The best fit, load case by load case
 # ------------------------------------
-# The three-term Ogden model follows all three tests; its constants come with standard errors.
+# The first of the ranking, with its constants and their standard errors.
 
-ogden = fit("ogden_3", data, error="relative")
-print(ogden)
-axes = ogden.plot_loadcases()
+best = comparison.fits[comparison.ranking()[0]]
+print(best)
+axes = best.plot_loadcases()
 for ax in axes:
     ax.set_xlabel("stretch λ [-]")
     ax.set_ylabel("nominal stress [MPa]")
 axes[0].figure.set_size_inches(11, 3.6)
-axes[0].figure.suptitle("Ogden 3 fitted to all three load cases (relative error)")
+axes[0].figure.suptitle(f"{best.model} fitted to all three load cases (relative error)")
 plt.show()
+
+# %%
+# The lowest error is not enough
+# ------------------------------
+# The fit with the smallest objective need not be the one to use: its status says whether the data
+# determine every constant (``not identifiable`` where two are so correlated that only a
+# combination of them is known) and whether the model is stable on the data.
+
+closest = comparison.fits[comparison.by_error()[0]]
+print(f"{closest.model}: objective {closest.objective:.4g}, status {closest.status}")
+for warning in closest.warnings:
+    print(" ", warning)
 
 # %%
 # Where is it stable?
@@ -58,6 +70,6 @@ plt.show()
 # A fit is only trustworthy where the model is Drucker-stable; the report gives the stable stretch
 # ranges per load case.
 
-print(ogden.stability)
+print(best.stability)
 
 # sphinx_gallery_thumbnail_number = 2
