@@ -160,7 +160,8 @@ class Identifiability:
 
     def describe(self) -> str:
         """The parameters not identifiable and why, each reason once ("" if none), e.g.
-        ``"mu2 = -76.22 ± 944 MPa: the standard error is ...; mu2 and alpha2 correlated at -1.0000"``."""
+        ``"mu2 = -76.22 ± 944 MPa: the standard error is ...; correlated beyond 0.99: mu2 and alpha2
+        (-1.0000): the data determine only a combination"``."""
         parts, pairs = [], []
         for f in self.findings:
             if f.verdict != NOT_IDENTIFIABLE:
@@ -169,12 +170,10 @@ class Identifiability:
                 parts.append(f"{f.name}: no finite standard error")
             elif f.large:
                 parts.append(f"{f.name} = {f.reason.split('; correlated with ')[0]}")
-            for other, r in f.correlated:
-                if (other, f.name) not in pairs:
-                    pairs.append((f.name, other))
-                    parts.append(f"{f.name} and {other} correlated at {r:+.4f}")
+            pairs += [(f.name, other, r) for other, r in f.correlated if not any(p[:2] == (other, f.name) for p in pairs)]
         if pairs:
-            parts[-1] += " (the data determine only a combination)" if len(pairs) == 1 else " (the data determine only combinations)"
+            parts.append(f"correlated beyond {CORRELATION_LIMIT:g}: " + ", ".join(f"{a} and {b} ({r:+.4f})" for a, b, r in pairs)
+                         + (": the data determine only a combination" if len(pairs) == 1 else ": the data determine only combinations"))
         return "; ".join(parts)
 
     def summary(self) -> str:

@@ -21,7 +21,12 @@ Three models of the loop between an input ``x`` (extension [mm], or pressure) an
 :func:`cycles` splits a record into cycles (minimum to minimum of the input);
 :func:`loop_energy` is the area ∮ F dx of each, the energy dissipated per cycle [N·mm = mJ].
 :func:`fit_hysteresis` fits a model with standard errors, leaving the first cycles apart (the
-Mullins-type softening of a virgin elastomer, reported separately).
+Mullins-type softening of a virgin elastomer, reported separately): the model runs over the whole
+record from rest (its state at the fitted cycles' start is what the left-out cycles left), the
+residuals count on the fitted cycles only. Each fitted parameter is judged by the one criterion of
+:mod:`lssa.identifiability` (scales: the force range F_R over the input range X_R for a slope
+or a weight, 1/X_R for β, γ and the envelope a, F_R for the offset, F_R/X_R^k for the coefficient
+of x^k of the Prony equilibrium force, 1 for a Prony modulus g and the fitted duration for τ).
 
 References
 ----------
@@ -51,6 +56,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ..errors import InputError
+from ..identifiability import Identifiability, assess, uncertainty
 
 __all__ = [
     "branches",
@@ -135,7 +141,7 @@ def _bw_branch(xi: np.ndarray, u0: float, lam1: float, lam2: float) -> np.ndarra
     if abs(lam2) > 1e-12:
         arg = 1.0 + lam2 * u0
         xi_star = -math.log(arg) / lam2 if arg > 0 else math.inf
-        with np.errstate(over="ignore"):
+        with np.errstate(over="ignore", invalid="ignore"):  # where it overflows, xi >= xi* picks `pos`
             neg = u0 * np.exp(lam2 * xi) + np.expm1(lam2 * xi) / lam2
     else:
         xi_star = -u0
@@ -400,18 +406,26 @@ class HysteresisFit:
         Keyed like the model function's arguments (for ``prandtl_ishlinskii``: ``weights``,
         ``thresholds``, ``envelope``).
     standard_errors : dict
-        Same keys. NaN where not identifiable.
+        Same keys (0 for what is not fitted: the thresholds and the input origin). NaN or inf
+        where the data give none.
     rms : float
         Root-mean-square residual on the fitted cycles. [unit of the output]
     r2 : float
     success : bool
+        True if the optimizer converged (and, for Prandtl–Ishlinskii, the model is invertible).
     status : str
+        ``"converged"``, ``"not identifiable"`` (converged, but a parameter the data cannot pin:
+        :attr:`identifiability`) or ``"failed"``.
     message : str
+        The optimizer's message, and what :attr:`identifiability` found.
     cycles : CycleSummary
     x, force, fitted, time : numpy.ndarray
         The data (all cycles), the model over all of it, and time (or None).
     first : int
         Index of the first fitted sample.
+    identifiability : Identifiability or None
+        Each fitted parameter's verdict (:mod:`lssa.identifiability`), keyed ``"k"``,
+        ``"weights[0]"``, ``"g[1]"``, ...
     """
 
     model: str
@@ -428,6 +442,22 @@ class HysteresisFit:
     fitted: np.ndarray = field(repr=False)
     time: Any = field(default=None, repr=False)
     first: int = 0
+    identifiability: Identifiability | None = field(default=None, repr=False)
+
+    def to_dict(self) -> dict:
+        """A JSON-ready summary: model, status, parameters with standard errors, each parameter's
+        verdict, RMS, R² (NaN and inf as floats: the CLI's JSON spells them)."""
+        def plain(v):
+            return np.asarray(v, dtype=float).tolist() if np.ndim(v) else float(v)
+
+        return {
+            "model": self.model, "success": bool(self.success), "status": self.status, "message": self.message,
+            "parameters": {k: plain(v) for k, v in self.parameters.items()},
+            "standard errors": {k: plain(v) for k, v in self.standard_errors.items()},
+            "identifiable": self.identifiability.identifiable if self.identifiability is not None else True,
+            "identifiability": self.identifiability.to_dict() if self.identifiability is not None else {},
+            "rms": self.rms, "r2": self.r2, "cycles": len(self.cycles.energy), "left out": self.cycles.skipped,
+        }
 
     def to_frame(self):
         """Data, model and residual per sample."""
@@ -464,10 +494,16 @@ class HysteresisFit:
                 return "[" + ", ".join(f"{float(a):.10g}" for a in v) + "]"
             return f"{float(v):.10g}" if math.isfinite(float(v)) else "nan"
 
+        def text(t):
+            return '"' + str(t).replace("\\", "\\\\").replace('"', '\\"') + '"'
+
         lines = ["[hysteresis]", f'model = "{self.model}"', f"success = {'true' if self.success else 'false'}",
-                 f'message = "{self.message}"', f"rms = {value(self.rms)}", f"r2 = {value(self.r2)}", "", "[hysteresis.parameters]"]
+                 f"status = {text(self.status)}", f"message = {text(self.message)}", f"rms = {value(self.rms)}",
+                 f"r2 = {value(self.r2)}", "", "[hysteresis.parameters]"]
         lines += [f"{k} = {value(v)}" for k, v in self.parameters.items()]
         lines += ["", "[hysteresis.standard_errors]"] + [f"{k} = {value(v)}" for k, v in self.standard_errors.items()]
+        if self.identifiability is not None:  # lssa.identifiability: identified, not significant, not identifiable
+            lines += ["", "[hysteresis.identifiability]"] + [f"{text(f.name)} = {text(f.verdict)}" for f in self.identifiability.findings]
         c = self.cycles
         lines += ["", "[hysteresis.cycles]", f"count = {len(c.energy)}", f"left_out = {c.skipped}",
                   f"energy_per_cycle = {value(c.energy)}  # N*mm (mJ), data", f"model_energy_per_cycle = {value(c.model_energy)}",
@@ -475,16 +511,28 @@ class HysteresisFit:
         return "\n".join(lines) + "\n"
 
 
-def _standard_errors(jac: np.ndarray, residual: np.ndarray) -> np.ndarray:
+#: What the scales of lssa.identifiability are, for its reasons.
+_OUTPUT, _PER_INPUT, _INVERSE = "the output range", "the output range per input range", "1/(the input range)"
+
+
+def _covariance(jac: np.ndarray, residual: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Standard errors and covariance from the Jacobian at the optimum (lssa.identifiability's
+    column-scaled SVD: inf and NaN where the data give none)."""
     n, p = jac.shape
-    dof = max(n - p, 1)
-    s2 = float(residual @ residual) / dof
-    try:
-        cov = np.linalg.inv(jac.T @ jac) * s2
-        se = np.sqrt(np.clip(np.diag(cov), 0, None))
-    except np.linalg.LinAlgError:
-        return np.full(p, np.nan), np.full((p, p), np.nan)
+    se, corr, _, _ = uncertainty(jac, float(residual @ residual), n, p)
+    with np.errstate(invalid="ignore"):
+        cov = corr * np.outer(se, se) if np.all(np.isfinite(se)) else np.full((p, p), np.nan)
     return se, cov
+
+
+def _verdict(names, values, cov, scales, texts) -> Identifiability:
+    """The one criterion on parameters with covariance `cov` (in the order of `names`)."""
+    cov = np.asarray(cov, dtype=float)
+    se = np.sqrt(np.clip(np.diag(cov), 0, None)) if np.all(np.isfinite(np.diag(cov))) else np.full(len(names), np.inf)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        corr = cov / np.outer(se, se)
+    return assess(dict(zip(names, map(float, values))), dict(zip(names, map(float, se))), scale=dict(zip(names, scales)),
+                  correlation=corr, scale_text=dict(zip(names, texts)))
 
 
 def fit_hysteresis(
@@ -550,6 +598,8 @@ def fit_hysteresis(
     ts = t[first:] - t[first] if t is not None else None
 
     message = ""
+    force_range = max(float(np.ptp(fs)), 1e-300)  # F_R and X_R: the scales of lssa.identifiability
+    input_range = max(float(np.ptp(xs)), 1e-300)
     if model == "bouc_wen":
         k0 = float(np.polyfit(xs, fs, 1)[0])
         span = max(float(np.ptp(xs)), 1e-9)
@@ -568,24 +618,37 @@ def fit_hysteresis(
         res = least_squares(
             lambda p: model_f(p, x)[first:] - fs, p0, bounds=([-np.inf, 0, 0, 1e-9, -np.inf], np.inf), x_scale="jac", method="trf"
         )
-        se, cov = _standard_errors(res.jac, res.fun)
+        se, cov = _covariance(res.jac, res.fun)
         k, h, beta, lam1, off = res.x
-        se_gamma = math.sqrt(max(cov[3, 3] + cov[2, 2] - 2 * cov[2, 3], 0.0)) if np.all(np.isfinite(cov)) else math.nan
+        # the reported (k, h, beta, gamma = lam1 - beta, offset) are a linear map T of the fitted ones
+        T = np.eye(5)
+        T[3, 2] = -1.0
+        cov = T @ cov @ T.T
+        se = np.sqrt(np.clip(np.diag(cov), 0, None)) if np.all(np.isfinite(cov)) else np.full(5, math.nan)
         params = {"k": k, "h": h, "beta": beta, "gamma": lam1 - beta, "offset": off}
-        errors = {"k": se[0], "h": se[1], "beta": se[2], "gamma": se_gamma, "offset": se[4]}
+        errors = dict(zip(params, se))
+        slope, inverse = force_range / input_range, 1.0 / input_range
+        verdict = _verdict(list(params), list(params.values()), cov, [slope, slope, inverse, inverse, force_range],
+                           [_PER_INPUT] * 2 + [_INVERSE] * 2 + [_OUTPUT])
         fitted = model_f(res.x, x)
         success, message = bool(res.success), res.message
     elif model == "prandtl_ishlinskii":
         from scipy.optimize import minimize_scalar, nnls
 
-        x0 = xs[0]
-        base = xs - x0  # the play states start at 0 at the first fitted sample
+        x0 = float(x[0])
+        # the play operators start at 0 at the record's first sample (the test starts at rest) and
+        # run over the whole record, as Bouc-Wen's z does: at the fitted cycles' start their states
+        # are what the left-out cycles left. The least squares counts the fitted samples only.
+        base = x - x0
         span = max(float(np.ptp(base)), 1e-9)
 
-        def solve(a):
+        def operators(a):
             pi_r = np.linspace(0.0, 1.0, thresholds, endpoint=False) * (span + a * span * span) / 2.0
             phi = base + a * base * np.abs(base)
-            P = np.c_[play(phi, pi_r), np.ones(len(base))]
+            return pi_r, np.c_[play(phi, pi_r)[first:], np.ones(len(fs))]
+
+        def solve(a):
+            pi_r, P = operators(a)
             # invertible when every partial sum W_j = Σ_{i<=j} w_i is positive (Kuhnen): solve for
             # W >= 0 (w = diff W, so single weights may be negative: either loop orientation),
             # with the constant (F at the first fitted sample) free
@@ -619,13 +682,20 @@ def fit_hysteresis(
         a = math.exp(sol.x) if sol.fun < cost(-31.0) else 0.0
         r_, w, P = solve(a)
         residual = P @ w - fs
-        active = np.abs(w[:-1]) > 0
-        se_w = np.full(len(w), np.nan)
-        cols = np.r_[np.nonzero(active)[0], len(w) - 1]
-        se_a, _ = _standard_errors(P[:, cols], residual)
-        se_w[cols] = se_a
+        # the Jacobian of the fitted samples in (weights, offset, a): the play outputs, ones, and
+        # dF/da at fixed weights (thresholds and envelope move with a) by a difference of 1e-6/X_R,
+        # one-sided at a = 0 (a >= 0)
+        step = 1e-6 / span
+        lo_a, hi_a = (a - step, a + step) if a > step else (a, a + step)
+        dfda = (operators(hi_a)[1] @ w - operators(lo_a)[1] @ w) / (hi_a - lo_a)
+        se_all, cov = _covariance(np.c_[P, dfda], residual)
         params = {"weights": w[:-1], "thresholds": r_, "envelope": a, "offset": w[-1], "input_origin": x0}
-        errors = {"weights": se_w[:-1], "thresholds": np.zeros(len(r_)), "envelope": math.nan, "offset": se_w[-1], "input_origin": 0.0}
+        errors = {"weights": se_all[: len(r_)], "thresholds": np.zeros(len(r_)), "envelope": float(se_all[-1]),
+                  "offset": float(se_all[len(r_)]), "input_origin": 0.0}
+        names = [f"weights[{i}]" for i in range(len(r_))] + ["offset", "envelope"]
+        phi_range = max(float(np.ptp(base + a * base * np.abs(base))), 1e-300)
+        verdict = _verdict(names, [*w[:-1], w[-1], a], cov, [force_range / phi_range] * len(r_) + [force_range, 1.0 / input_range],
+                           ["the output range per range of φ"] * len(r_) + [_OUTPUT, _INVERSE])
         partial = np.cumsum(w[:-1])
         success = bool(np.all(partial > 0))
         message = (
@@ -633,10 +703,8 @@ def fit_hysteresis(
             if success else "a partial sum of the weights is 0: the fitted model is not invertible"
         )
         pi = PrandtlIshlinskii(tuple(r_), tuple(w[:-1]), a) if success else None
-        fitted = np.full(len(x), np.nan)
-        fitted[first:] = (pi(base) if pi is not None else P[:, :-1] @ w[:-1]) + w[-1]
-        if first:
-            fitted[:first] = np.nan
+        # the model over the whole record, from rest at the first sample
+        fitted = (pi(base) if pi is not None else play(base + a * base * np.abs(base), r_) @ w[:-1]) + w[-1]
     else:  # prony
         deg = int(degree)
         c0 = np.polyfit(xs, fs, deg)
@@ -650,10 +718,19 @@ def fit_hysteresis(
 
         # no bounds: MINPACK's Levenberg-Marquardt (QR), much cheaper than trf's SVD on long records
         res = least_squares(lambda p: model_f(p, ts, xs) - fs, p0, x_scale="jac", method="lm")
-        se, _ = _standard_errors(res.jac, res.fun)
+        se, cov = _covariance(res.jac, res.fun)
         c, g, lt = res.x[: deg + 1], res.x[deg + 1 : deg + 1 + terms], res.x[deg + 1 + terms :]
-        params = {"coefficients": c, "g": g, "tau": np.exp(lt)}
-        errors = {"coefficients": se[: deg + 1], "g": se[deg + 1 : deg + 1 + terms], "tau": np.exp(lt) * se[deg + 1 + terms :]}
+        tau = np.exp(lt)
+        # τ = exp(log τ): to first order se(τ) = τ se(log τ), the correlations unchanged
+        J = np.diag(np.r_[np.ones(deg + 1 + terms), tau])
+        cov = J @ cov @ J.T
+        params = {"coefficients": c, "g": g, "tau": tau}
+        errors = {"coefficients": se[: deg + 1], "g": se[deg + 1 : deg + 1 + terms], "tau": tau * se[deg + 1 + terms :]}
+        names = [f"coefficients[{i}]" for i in range(deg + 1)] + [f"g[{i}]" for i in range(terms)] + [f"tau[{i}]" for i in range(terms)]
+        scales = [force_range / input_range ** (deg - i) for i in range(deg + 1)] + [1.0] * terms + [dur] * terms
+        texts = [_PER_INPUT + ("" if deg - i == 1 else f"^{deg - i}") if deg - i else _OUTPUT for i in range(deg + 1)]
+        texts += ["the order of a relative modulus"] * terms + ["the fitted duration"] * terms
+        verdict = _verdict(names, [*c, *g, *tau], cov, scales, texts)
         fitted = np.full(len(x), np.nan)
         fitted[first:] = model_f(res.x, ts, xs)
         success, message = bool(res.success), res.message
@@ -666,10 +743,13 @@ def fit_hysteresis(
     peaks = np.array([float(np.max(f[a : b + 1])) for a, b in spans])
     softening = float((peaks[0] - np.mean(peaks[skip:])) / peaks[0] * 100.0) if skip and len(peaks) > skip and peaks[0] != 0 else math.nan
     summary = CycleSummary(energy, model_energy, peaks, skip, softening)
-    if success and any(not np.all(np.isfinite(np.atleast_1d(v))) for v in errors.values() if v is not None) and model != "prandtl_ishlinskii":
-        message += "; some standard errors are not finite (a parameter is not identifiable from these data)"
+    status = "failed" if not success else "not identifiable" if not verdict.identifiable else "converged"
+    if verdict.not_identifiable:
+        message += f"; NOT IDENTIFIABLE from these data: {verdict.describe()}"
+    if verdict.not_significant:
+        message += f"; not significant (indistinguishable from zero): {', '.join(verdict.not_significant)}"
     return HysteresisFit(
         model, {k: (np.asarray(v) if isinstance(v, np.ndarray) else float(v)) for k, v in params.items()},
         {k: (np.asarray(v) if isinstance(v, np.ndarray) else float(v)) for k, v in errors.items()},
-        rms, r2, success, "converged" if success else "failed", str(message), summary, x, f, fitted, t, first,
+        rms, r2, success, status, str(message), summary, x, f, fitted, t, first, verdict,
     )
