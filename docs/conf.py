@@ -105,18 +105,6 @@ numpydoc_class_members_toctree = False
 numpydoc_attributes_as_param_list = True
 
 
-def _public_object(module, name):
-    """``module.name``, and the autosummary entry that documents it.
-
-    A lazily imported function whose name is also its submodule's (``lssa.materials.export``) is
-    shadowed by the submodule once that is imported: the entry then names the function itself.
-    """
-    value = getattr(module, name)
-    if isinstance(value, types.ModuleType) and callable(getattr(value, name, None)):
-        return getattr(value, name), f"~{value.__name__.removeprefix(module.__name__ + '.')}.{name}"
-    return value, name
-
-
 def _kind(value) -> str:
     if isinstance(value, types.ModuleType):
         return "Modules"
@@ -144,7 +132,7 @@ def api_groups():
         module = importlib.import_module(package)
         kinds: dict[str, list[str]] = {}
         for name in module.__all__:
-            value, entry = _public_object(module, name)
+            value, entry = getattr(module, name), name
             if _documentable(value) and id(value) in documented:
                 aliases.setdefault(package, []).append((name, documented[id(value)]))
                 continue

@@ -165,7 +165,7 @@ def test_felupe_axisymmetric_tangent_against_finite_differences(name):
     # truncation ~h² A''' ~ 1e-11, round-off ~1e-16/h ~ 1e-10 relative)
     pytest.importorskip("felupe")
     from lssa.materials import to_felupe
-    from lssa.materials.export import _axisymmetric
+    from lssa.materials.exporters import _axisymmetric
 
     umat = to_felupe(name, CASES[name])
     F = _axisymmetric_F(np.random.default_rng(2), 6)
@@ -206,7 +206,7 @@ def test_felupe_axisymmetric_path_equals_the_general_one(name):
 # ---------------------------------------------------------------------------------------------
 import warnings  # noqa: E402
 
-from lssa.materials.export import (  # noqa: E402
+from lssa.materials.exporters import (  # noqa: E402
     _abq,
     _felupe_class,
     check_material_name,
@@ -215,7 +215,7 @@ from lssa.materials.export import (  # noqa: E402
 )
 
 # the module itself: lssa.materials re-exports the function export under the same name
-export_module = __import__("lssa.materials.export", fromlist=["_CLASS"])
+export_module = __import__("lssa.materials.exporters", fromlist=["_CLASS"])
 UNITS = "units mm, N, MPa (N/mm^2), s"
 ANSYS_D0 = "! incompressible: d = 0 (use mixed u-P elements)"
 ABAQUS_D0 = "** incompressible: D = 0 (Abaqus/Standard: use hybrid elements; Abaqus/Explicit needs a finite D)"

@@ -155,7 +155,7 @@ def test_cli_degenerate_ogden_export_warns_and_bound_flag(tmp_path):
 @pytest.mark.parametrize("name, ok", [("TPU_85A", True), ("m-1", True), ("85A", False), ("a b", False),
                                       ("x,y", False), ("", False), ("a" * 81, False)])
 def test_material_name_rules(name, ok):
-    from lssa.materials.export import check_material_name, to_abaqus
+    from lssa.materials.exporters import check_material_name, to_abaqus
 
     if ok:
         assert f"*MATERIAL, NAME={name}" in to_abaqus("neo_hookean", {"mu": 1.0}, name=name)

@@ -129,7 +129,7 @@ def fit_material(data, models, loadcase, error, strain_range, fmt, output, solve
     """
     from ..io.files import check_writable, save_figure, write_atomic
     from ..materials import MODELS, Ogden, export, fit, get_model
-    from ..materials.export import check_material_name, material_name_from_path
+    from ..materials.exporters import check_material_name, material_name_from_path
     from ..materials.fitting import ModelComparison
     from ..io.tensile import read_tensile_data
 

@@ -14,12 +14,10 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..materials.exporters import AXI  # the five components of an axisymmetric 3×3 tensor: 00, 01, 10, 11, 22
+
 __all__ = ["AXI", "ENTRIES", "AxisymmetricSolid", "axisymmetric_gradients", "cofactor", "det_hessian_entries"]
 
-#: Flat indices i·3 + J of the five components of an axisymmetric 3×3 tensor: 00, 01, 10, 11, 22
-#: (as ``lssa.materials.export``'s own; importing that module here would shadow the package's
-#: ``lssa.materials.export`` function with it).
-AXI = np.array([0, 1, 3, 4, 8])
 
 #: For each of the five components of δF (00, 01, 10, 11, 22) the displacement component i (0: z,
 #: 1: r) and the shape-function gradient entry s (0: ∂/∂z, 1: ∂/∂r, 2: the hoop N/R) it comes

@@ -20,7 +20,7 @@ from importlib import import_module
 #: Where each public name lives; imported on first use, so that reading a design file (which
 #: needs only :class:`Material` and its model) does not import the fits and exports.
 _WHERE = {
-    **dict.fromkeys(("SOLVERS", "export", "felupe_source", "to_abaqus", "to_ansys", "to_felupe"), "export"),
+    **dict.fromkeys(("SOLVERS", "export", "felupe_source", "to_abaqus", "to_ansys", "to_felupe"), "exporters"),
     **dict.fromkeys(("LoadCaseData", "MaterialFit", "ModelComparison", "as_data", "fit", "fit_models"), "fitting"),
     **dict.fromkeys(("ASTM_D638_TYPE_IV", "LOADCASES", "check_loadcase", "coupon_to_stretch_stress",
                      "principal_stretches", "stretch_from_strain"), "loadcases"),

@@ -201,25 +201,25 @@ class Material:
     # -- export -------------------------------------------------------------------------------
     def to_felupe(self):
         """A felupe constitutive material of the isochoric part (:func:`lssa.materials.to_felupe`)."""
-        from .export import to_felupe
+        from .exporters import to_felupe
 
         return to_felupe(self._model, dict(self._constants))
 
     def to_ansys(self, **kwargs) -> str:
         """ANSYS MAPDL ``TB,HYPER`` commands (:func:`lssa.materials.to_ansys`)."""
-        from .export import to_ansys
+        from .exporters import to_ansys
 
         return to_ansys(self._model, dict(self._constants), **kwargs)
 
     def to_abaqus(self, **kwargs) -> str:
         """An Abaqus ``*HYPERELASTIC`` card (:func:`lssa.materials.to_abaqus`)."""
-        from .export import to_abaqus
+        from .exporters import to_abaqus
 
         return to_abaqus(self._model, dict(self._constants), **kwargs)
 
     def export(self, solver: str, **kwargs) -> str:
         """The constants as text for ``"ansys"``, ``"abaqus"`` or ``"felupe"``."""
-        from .export import export
+        from .exporters import export
 
         return export(self._model, dict(self._constants), solver, **kwargs)
 

@@ -450,7 +450,7 @@ def _second_piola(model: HyperelasticModel, p, F, tangent: bool):
 
 # The components of a 3×3 tensor that an axisymmetric deformation (z, r in-plane, θ the hoop)
 # can make non-zero, in the order 00, 01, 10, 11, 22: their flat indices i·3 + J.
-_AXI = np.array([0, 1, 3, 4, 8])
+AXI = np.array([0, 1, 3, 4, 8])
 
 
 def _axisymmetric(F) -> bool:
@@ -462,13 +462,13 @@ def _axisymmetric_response(model: HyperelasticModel, p, F, tangent: bool):
     """First Piola–Kirchhoff stress ``P = F S`` or the tangent ``A = ∂P/∂F`` of an axisymmetric F,
     as felupe's full (3, 3, ...) or (3, 3, 3, 3, ...) arrays (:func:`axisymmetric_response`)."""
     trailing = F.shape[2:]
-    parts = _axisymmetric_flat(model, p, F.reshape(9, -1)[_AXI], tangent)
+    parts = _axisymmetric_flat(model, p, F.reshape(9, -1)[AXI], tangent)
     if tangent:
         out = np.zeros((81,) + parts.shape[2:])
-        out[(9 * _AXI[:, None] + _AXI[None, :]).ravel()] = parts.reshape((25,) + parts.shape[2:])
+        out[(9 * AXI[:, None] + AXI[None, :]).ravel()] = parts.reshape((25,) + parts.shape[2:])
         return out.reshape((3, 3, 3, 3) + trailing)
     out = np.zeros((9,) + parts.shape[1:])
-    out[_AXI] = parts
+    out[AXI] = parts
     return out.reshape((3, 3) + trailing)
 
 
