@@ -200,4 +200,4 @@ def test_fit_stiffness_json_and_csv_keep_the_summary_apart(tmp_path):
     assert [c["power"] for c in record["coefficients"]] == [3, 2, 1, 0]
     assert record["r2 [-]"] == pytest.approx(1.0) and record["points"] == 21
     lines = invoke("fit-stiffness", data, "--format", "csv").stdout.splitlines()
-    assert lines[0].startswith("# r2 [-]: ") and lines[3] == "power,coefficient,standard error,unit"
+    assert lines[0].startswith("# r2 [-]: ") and lines[3] == "power,coefficient,standard error,unit,identifiability"

@@ -188,7 +188,8 @@ def test_str_of_eq10():
 
 def test_fit_to_frame():
     frame = fit_stiffness(np.linspace(0, 40, 9), PAPER_EQ10.force(np.linspace(0, 40, 9))).to_frame()
-    assert list(frame.columns) == ["power", "coefficient", "standard error", "unit"]
+    assert list(frame.columns) == ["power", "coefficient", "standard error", "unit", "identifiability"]
+    assert frame["identifiability"].tolist() == ["identified"] * 4  # lssa.identifiability: exact data
     assert frame["power"].tolist() == [3, 2, 1, 0]
     assert frame["unit"].tolist() == ["N/mm^3", "N/mm^2", "N/mm", "N"]
     np.testing.assert_allclose(frame["coefficient"], PAPER_EQ10.coefficients, rtol=1e-9)

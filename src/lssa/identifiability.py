@@ -274,7 +274,7 @@ def assess(
         elif se > abs(value):
             findings.append(Finding(name, value, se, s, NOT_SIGNIFICANT,
                                     f"{value:.4g} ± {se:.3g}{unit}: the standard error exceeds the value (indistinguishable from zero)"
-                                    + (f", but is small beside {what} ({se / s:.2g} times {_number(s)}{unit})" if s_ok else "")))
+                                    + (f", but only {se / s:.2g} times {what} ({_number(s)}{unit})" if s_ok else "")))
         else:
             findings.append(Finding(name, value, se, s, IDENTIFIED))
     return Identifiability(tuple(findings))

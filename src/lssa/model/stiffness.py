@@ -2,7 +2,8 @@
 
 The stiffness force is what the unpressurised actuator resists an extension ``y`` with. The paper
 measures it and fits a cubic (Fig. 4, Eq. 10); :func:`fit_stiffness` does that fit for any degree,
-with standard errors and R², and :data:`PAPER_EQ10` is the paper's result.
+with standard errors, correlations and R², each coefficient judged by the one criterion of
+:mod:`lssa.identifiability`, and :data:`PAPER_EQ10` is the paper's result.
 
 Eq. 12 of the paper is the derivative of Eq. 10: 1.24443e-3 = 3 × 4.1481e-4 and
 2.5730e-2 = 2 × 1.2865e-2.
@@ -22,6 +23,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ..errors import InputError
+from ..identifiability import Identifiability, assess
 
 __all__ = ["StiffnessPolynomial", "StiffnessFit", "fit_stiffness", "PAPER_EQ10"]
 
@@ -115,6 +117,8 @@ class StiffnessFit:
         Root-mean-square residual. [N]
     extension, force : numpy.ndarray
         The data fitted. [mm], [N]
+    correlation : numpy.ndarray or None
+        Correlation matrix of the coefficients, highest power first (None: not computed).
     """
 
     polynomial: StiffnessPolynomial
@@ -123,6 +127,24 @@ class StiffnessFit:
     rms: float
     extension: np.ndarray = field(repr=False)
     force: np.ndarray = field(repr=False)
+    correlation: np.ndarray | None = field(default=None, repr=False)
+
+    @property
+    def identifiability(self) -> Identifiability:
+        """Each coefficient's verdict (:mod:`lssa.identifiability`), keyed ``"k3"``, ..., ``"k0"``
+        (the coefficient of y**k). The scale of the coefficient of y**k is F_R / Y_R**k [N/mm**k],
+        F_R the force range of the data and Y_R the largest extension: the coefficient that alone
+        would span the measured forces at the largest extension."""
+        n = self.polynomial.degree
+        names = [f"k{k}" for k in range(n, -1, -1)]
+        force_range = float(np.ptp(self.force)) if self.force.size else 0.0
+        reach = float(np.max(np.abs(self.extension))) if self.extension.size else 0.0
+        scales = {name: force_range / reach**k if reach > 0 else force_range for name, k in zip(names, range(n, -1, -1))}
+        units = {name: "N" if k == 0 else "N/mm" if k == 1 else f"N/mm^{k}" for name, k in zip(names, range(n, -1, -1))}
+        texts = {name: "the force range" if k == 0 else "the force range per extension reached" + (f"^{k}" if k > 1 else "")
+                 for name, k in zip(names, range(n, -1, -1))}
+        return assess(dict(zip(names, self.coefficients)), dict(zip(names, self.standard_errors)), scale=scales,
+                      correlation=self.correlation, scale_text=texts, units=units)
 
     @property
     def success(self) -> bool:
@@ -137,10 +159,13 @@ class StiffnessFit:
 
     @property
     def message(self) -> str:
-        """One line on how the fit was solved."""
+        """One line on how the fit was solved, and what :attr:`identifiability` found."""
+        found = self.identifiability
+        flags = (f"; NOT IDENTIFIABLE from these data: {found.describe()}" if found.not_identifiable else "") + (
+            f"; not significant (indistinguishable from zero): {', '.join(found.not_significant)}" if found.not_significant else "")
         if self.success:
-            return f"linear least squares (QR), exact; R² = {self.r2:.6g}, RMS {self.rms:.4g} N"
-        return "linear least squares: a coefficient or standard error is not finite (too few distinct points?)"
+            return f"linear least squares (QR), exact; R² = {self.r2:.6g}, RMS {self.rms:.4g} N" + flags
+        return "linear least squares: a coefficient or standard error is not finite (too few distinct points?)" + flags
 
     @property
     def coefficients(self) -> tuple[float, ...]:
@@ -153,7 +178,8 @@ class StiffnessFit:
         return self.force - self.polynomial.force(self.extension)
 
     def to_frame(self):
-        """The coefficients with their standard errors, as a pandas DataFrame."""
+        """The coefficients with their standard errors, units and verdicts (identified, not
+        significant, not identifiable: :attr:`identifiability`), as a pandas DataFrame."""
         import pandas as pd
 
         n = self.polynomial.degree
@@ -163,6 +189,7 @@ class StiffnessFit:
                 "coefficient": self.coefficients,
                 "standard error": self.standard_errors,
                 "unit": [f"N/mm^{k}" if k > 1 else "N/mm" if k == 1 else "N" for k in range(n, -1, -1)],
+                "identifiability": list(self.identifiability.verdicts.values()),
             }
         )
 
@@ -201,8 +228,9 @@ def fit_stiffness(extension: ArrayLike, force: ArrayLike, degree: int = 3) -> St
     Returns
     -------
     StiffnessFit
-        Coefficients (highest power first) with standard errors from the covariance
-        ``s² (XᵀX)⁻¹``, ``s²`` the residual variance on ``N - degree - 1`` degrees of freedom.
+        Coefficients (highest power first) with standard errors and correlations from the
+        covariance ``s² (XᵀX)⁻¹``, ``s²`` the residual variance on ``N - degree - 1`` degrees of
+        freedom, each coefficient judged by :mod:`lssa.identifiability`.
 
     Raises
     ------
@@ -245,6 +273,10 @@ def fit_stiffness(extension: ArrayLike, force: ArrayLike, degree: int = 3) -> St
     variance = float(residual @ residual) / dof if dof > 0 else math.nan
     r_inv = np.linalg.inv(r)
     errors = np.sqrt(variance * np.sum(r_inv**2, axis=1)) / scale**powers
+    # (XᵀX)⁻¹ = R⁻¹ R⁻ᵀ of the scaled columns: the correlation does not depend on the scaling
+    gram_inv = r_inv @ r_inv.T
+    d = np.sqrt(np.diag(gram_inv))
+    correlation = gram_inv / np.outer(d, d) if dof > 0 else np.full((n_coef, n_coef), np.nan)
     total = float(np.sum((f - f.mean()) ** 2))
     r2 = 1.0 - float(residual @ residual) / total if total > 0 else math.nan
     rms = float(np.sqrt(np.mean(residual**2)))
@@ -255,4 +287,5 @@ def fit_stiffness(extension: ArrayLike, force: ArrayLike, degree: int = 3) -> St
         rms,
         y,
         f,
+        correlation,
     )
