@@ -354,7 +354,8 @@ def test_result_tables_and_design_file_comments():
     start = PAPER.replace(stiffness=type(PAPER.stiffness)((0.0, 0.0, 2.0, 0.0)))
     fit = calibrate(start, data, "k1,k0")
     frame = fit.to_frame()
-    assert list(frame.columns) == ["parameter", "unit", "initial", "value", "standard error", "lower", "upper"]
+    assert list(frame.columns) == ["parameter", "unit", "initial", "value", "standard error", "lower", "upper", "identifiability"]
+    assert frame["identifiability"].tolist() == ["identified", "identified"]  # lssa.identifiability: 0.1 N of scatter pins both
     assert frame["parameter"].tolist() == ["k1", "k0"] and frame["unit"].tolist() == ["N/mm", "N"]
     assert frame["initial"].tolist() == [2.0, 0.0]
     np.testing.assert_allclose(frame["value"], [fit.values["k1"], fit.values["k0"]])
@@ -474,7 +475,12 @@ def test_a_standard_error_above_the_value_is_flagged():
         fit = calibrate(start, data, ["k1", "k0"])
     k0, se = fit.values["k0"], fit.standard_errors["k0"]
     assert abs(k0) < se
-    assert f"k0 = {k0:.4g} ± {se:.3g} N: the standard error exceeds the value" in [str(w.message) for w in caught]
+    # lssa.identifiability: above the value, but far below 10 times the scale of k0 (the force range,
+    # 2.5 x 40 + 2 = 102 N less the scatter): not significant, not "not identifiable"
+    scale = float(np.ptp(force))
+    assert se < 10 * scale and fit.identifiability["k0"].verdict == "not significant" and fit.identifiable
+    assert (f"not significant: k0 = {k0:.4g} ± {se:.3g} N: the standard error exceeds the value (indistinguishable from zero), "
+            f"but only {se / scale:.2g} times the force range ({scale:.3g} N)") in [str(w.message) for w in caught]
 
 
 def test_a_value_within_one_standard_error_of_its_bound_is_flagged():

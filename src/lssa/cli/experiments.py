@@ -361,13 +361,19 @@ def calibrate(design, data, free, bounds, case, pressure, load, meta, contact_ex
     fmt = fmt or "table"
     if fmt == "json":
         correlation = fit.correlation_frame().reset_index(names="parameter")
+        ident = fit.identifiability
         click.echo(to_json({"parameters": _records(fit.to_frame()), "rmse [N]": fit.rmse,
-                            "points": fit.dof + len(fit.names), "correlation": _records(correlation)}), nl=False)
+                            "points": fit.dof + len(fit.names), "correlation": _records(correlation),
+                            "converged": fit.converged, "identifiable": fit.identifiable,
+                            "not identifiable": list(ident.not_identifiable), "not significant": list(ident.not_significant),
+                            "warnings": list(fit.warnings)}), nl=False)
     elif fmt == "csv":
         click.echo(render(fit.to_frame(), "csv"), nl=False)
     else:
         click.echo(format_table(fit.to_frame()), nl=False)
         click.echo(f"RMSE {fit.rmse:.4g} N on {fit.dof + len(fit.names)} points")
+        if fit.identifiability.summary():  # lssa.identifiability; the reasons are the warnings below
+            click.echo(fit.identifiability.summary() + " (see the warnings; docs/materials.md, 'Identifiability')")
         if len(fit.names) > 1:
             click.echo("correlation:")
             click.echo(format_table(fit.correlation_frame().reset_index(names="parameter")), nl=False)

@@ -18,9 +18,14 @@ the width of its bounds, or of 1 where they are infinite), so that a cubic coeff
 4e-4 N/mm³ and a radius of 25 mm have steps of the same size; the Jacobian is analytic (the
 derivatives of Eqs 6-8 and 14 with the fold kinematics, :func:`_jacobian`). Standard errors come from the Jacobian at the optimum,
 ``cov = s² (JᵀJ)⁻¹`` with ``s²`` the residual variance on ``N - p`` degrees of freedom, and the
-correlation matrix from ``cov``. A :class:`CalibrationWarning` (never silence) says when the data
-cannot identify the parameters: fewer points than parameters, a (nearly) singular Jacobian,
-correlations above 0.99, standard errors larger than the values, or a value on its bound.
+correlation matrix from ``cov``. Each parameter is judged by the one criterion of
+:mod:`lssa.identifiability` (:attr:`Calibration.identifiability`), with these scales: a length or
+the fold angle, the starting design's value; the coefficient ``k_i``, the range of the measured
+forces over the largest measured extension to the power i; ``stiffness_scale``, 1; the contact
+extension, the stroke. A :class:`CalibrationWarning` (never silence) says when the data cannot
+identify the parameters: fewer points than parameters, a (nearly) singular Jacobian, correlations
+above 0.99, a standard error more than 10 times the value and 10 times the scale (not
+identifiable), a standard error merely above the value (not significant), or a value on its bound.
 
 The model-free diagnostic of the pressure area and the table of hypotheses are in
 :mod:`lssa.identify.diagnostics`.
@@ -37,6 +42,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from ..errors import InputError
+from ..identifiability import CORRELATION_LIMIT, NOT_IDENTIFIABLE, NOT_SIGNIFICANT, Identifiability, assess
 from ..model.geometry import SleeveGeometry
 from ..model.stiffness import StiffnessPolynomial
 
@@ -54,7 +60,7 @@ __all__ = [
 
 _GEOMETRY = tuple(f.name for f in fields(SleeveGeometry) if f.name != "fold_walls")
 _UNITS = {name: "mm" for name in _GEOMETRY} | {"fold_angle": "rad", "stiffness_scale": "-", "contact_extension": "mm"}
-_CORRELATION_LIMIT = 0.99
+_CORRELATION_LIMIT = CORRELATION_LIMIT  # lssa.identifiability's (c)
 _CONDITION_LIMIT = 1e-8
 #: Default upper bound of a free length, in units of its starting value: the sleeve stays a sleeve.
 _GROWTH = 4.0
@@ -139,8 +145,12 @@ class Calibration:
         True only if :func:`scipy.optimize.least_squares` stopped on a tolerance (its status
         > 0); a fit stopped by the evaluation limit (status 0) is not converged.
     identifiable : bool
-        False when the data cannot determine the free parameters: no degrees of freedom left, or
-        a (nearly) singular Jacobian (see `warnings`); the standard errors are NaN then.
+        False when the data cannot determine the free parameters: no degrees of freedom left, a
+        (nearly) singular Jacobian (the standard errors are NaN then), or a parameter that the one
+        criterion of :mod:`lssa.identifiability` finds not identifiable (see `identifiability`
+        and `warnings`).
+    identifiability : Identifiability
+        Each free parameter's verdict: identified, not significant or not identifiable.
     status : int
         ``least_squares``'s status: -1 improper input, 0 the evaluation limit, 1-4 a tolerance met.
     message : str
@@ -171,6 +181,7 @@ class Calibration:
     identifiable: bool = True
     status: int = 1
     message: str = ""
+    identifiability: Identifiability | None = field(repr=False, default=None)
 
     @property
     def success(self) -> bool:
@@ -192,9 +203,11 @@ class Calibration:
         ]
 
     def to_frame(self):
-        """Parameter, unit, initial value, identified value, standard error, bounds (pandas)."""
+        """Parameter, unit, initial value, identified value, standard error, bounds, and the verdict
+        of :mod:`lssa.identifiability` (identified, not significant, not identifiable) (pandas)."""
         import pandas as pd
 
+        verdicts = self.identifiability.verdicts if self.identifiability is not None else {}
         return pd.DataFrame(
             {
                 "parameter": list(self.names),
@@ -204,6 +217,7 @@ class Calibration:
                 "standard error": [self.standard_errors[n] for n in self.names],
                 "lower": [self.lower[n] for n in self.names],
                 "upper": [self.upper[n] for n in self.names],
+                "identifiability": [verdicts.get(n, "") for n in self.names],
             }
         )
 
@@ -254,12 +268,19 @@ class Calibration:
         metadata = dict(self.actuator.metadata)
         verdict = " and ".join(t for ok, t in ((self.converged, "NOT CONVERGED"), (self.identifiable, "NOT IDENTIFIABLE")) if not ok)
         metadata["calibration_status"] = verdict or "converged"
-        if verdict:
-            for name in self.names:  # every identified value says it is not a result
-                key = f"geometry.{name}" if name in _GEOMETRY else "stiffness.coefficients" if name not in (
-                    "contact_extension",) else None
-                if key:
-                    comments[key] = f"{verdict}: " + comments.get(key, "")
+        flagged = set(self.identifiability.not_identifiable) if self.identifiability is not None else set(self.names)
+        insignificant = set(self.identifiability.not_significant) if self.identifiability is not None else set()
+        marks: dict[str, list[str]] = {}
+        for name in self.names:  # each value says what it is not: not converged, not identifiable (lssa.identifiability)
+            key = f"geometry.{name}" if name in _GEOMETRY else "stiffness.coefficients" if name not in (
+                "contact_extension",) else None
+            own = [t for ok, t in ((self.converged, "NOT CONVERGED"), (self.identifiable or name not in flagged, "NOT IDENTIFIABLE"))
+                   if not ok] or (["not significant"] if name in insignificant else [])
+            if key and own:
+                marks.setdefault(key, [])
+                marks[key] += [t for t in own if t not in marks[key]]
+        for key, own in marks.items():
+            comments[key] = f"{' and '.join(own)}: " + comments.get(key, "")
         metadata["calibration"] = (
             f"lssa calibrate: free {', '.join(self.names)}; RMSE {self.rmse:.4g} N"
             + (f"; static-load contact_extension {self.contact_extension:.4g} mm" if "contact_extension" in self.names else "")
@@ -592,9 +613,13 @@ def calibrate(
         for j in range(i + 1, p):
             if abs(correlation[i, j]) > _CORRELATION_LIMIT:
                 messages.append(f"{names[i]} and {names[j]} are correlated at {correlation[i, j]:+.4f}: the data identify only a combination")
+    verdict = _identifiability(names, values, se, correlation, start, typical, experiments, actuator)
     for i, name in enumerate(names):
-        if math.isfinite(se[i]) and se[i] > abs(values[name]):
-            messages.append(f"{name} = {values[name]:.4g} ± {se[i]:.3g} {_unit(name)}: the standard error exceeds the value")
+        finding = verdict[name]
+        if finding.verdict == NOT_IDENTIFIABLE and finding.large:  # (b) and (c) are said above
+            messages.append(f"not identifiable: {name} = {finding.reason.split('; correlated with ')[0]}")
+        elif finding.verdict == NOT_SIGNIFICANT:
+            messages.append(f"not significant: {name} = {finding.reason}")
         if np.isclose(u[i], lb[i], rtol=1e-6, atol=1e-9) or np.isclose(u[i], ub[i], rtol=1e-6, atol=1e-9):
             messages.append(f"{name} = {values[name]:.4g} {_unit(name)} is on its bound; its standard error is not meaningful")
         elif math.isfinite(se[i]) and min(values[name] - lower[name], upper[name] - values[name]) < se[i]:
@@ -602,6 +627,7 @@ def calibrate(
                 f"{name} = {values[name]:.4g} {_unit(name)} is within one standard error ({se[i]:.3g}) of its bound: "
                 "the symmetric interval is not meaningful there"
             )
+    identifiable = identifiable and verdict.identifiable
     for message in messages:
         warnings.warn(message, CalibrationWarning, stacklevel=2)
     return Calibration(
@@ -624,4 +650,27 @@ def calibrate(
         identifiable=identifiable,
         status=int(result.status),
         message=str(result.message) + ("" if identifiable else "; not identifiable from these data"),
+        identifiability=verdict,
     )
+
+
+def _identifiability(names, values, se, correlation, start, typical, experiments, actuator) -> Identifiability:
+    """The one criterion (lssa.identifiability) with the scales of the module's notes."""
+    forces = np.concatenate([e.data["force"].to_numpy(dtype=float) for e in experiments])
+    reach = max((float(np.max(np.abs(e.data["extension"].to_numpy(dtype=float)))) for e in experiments if "extension" in e.data),
+                default=0.0) or actuator.geometry.stroke
+    force_range = float(np.ptp(forces))
+    scales, texts = {}, {}
+    for name, t in zip(names, typical):
+        if name == "stiffness_scale":
+            scales[name], texts[name] = 1.0, "a factor of order one"
+        elif name == "contact_extension":
+            scales[name], texts[name] = actuator.geometry.stroke, "the stroke"
+        elif name in _GEOMETRY:
+            scales[name], texts[name] = abs(start[name]) or float(t), "the starting design's value"
+        else:  # k_i [N/mm^i]
+            i = int(name[1:])
+            scales[name] = force_range / reach**i
+            texts[name] = "the force range" if i == 0 else "the force range per extension reached" + (f"^{i}" if i > 1 else "")
+    return assess(dict(values), {n: float(s) for n, s in zip(names, se)}, scale=scales, correlation=correlation,
+                  scale_text=texts, units={n: _unit(n) for n in names})

@@ -89,6 +89,27 @@ def condense(messages, names) -> str:
     return f"{who} not identified ({'; '.join(why) or 'see the fit'})"
 
 
+def _not_identified(ctx: Context) -> list[str]:
+    """The calibrated parameters the data do not pin: not identifiable by the one criterion
+    (:mod:`lssa.identifiability`), or on (or within one standard error of) a bound. A parameter
+    that is merely not significant (indistinguishable from zero) is not among them."""
+    fit = ctx.calibration()
+    if fit is None:
+        return []
+    ident = getattr(fit, "identifiability", None)
+    if ident is None:
+        return ctx.unidentified()
+    bound = {n for n in fit.names for w in fit.warnings if re.search(rf"\b{re.escape(n)}\b", w) and "bound" in w}
+    return [n for n in fit.names if n in ident.not_identifiable or n in bound]
+
+
+def _not_significant(ctx: Context) -> list[str]:
+    """The calibrated parameters indistinguishable from zero but small on the fit's scale."""
+    fit = ctx.calibration()
+    ident = getattr(fit, "identifiability", None) if fit is not None else None
+    return [n for n in ident.not_significant if n not in _not_identified(ctx)] if ident is not None else []
+
+
 def _g(ctx) -> Any:
     return ctx.actuator.geometry
 
@@ -170,7 +191,7 @@ def design_inputs(ctx: Context) -> list[dict[str, Any]]:
         rows.append(row)
     fit = ctx.calibration()
     if fit is not None:
-        shaky = set(ctx.unidentified())
+        shaky, small = set(_not_identified(ctx)), set(_not_significant(ctx))
         from ..identify.calibrate import _unit
 
         for name in fit.names:
@@ -181,7 +202,8 @@ def design_inputs(ctx: Context) -> list[dict[str, Any]]:
             symbol = _PARAMETER_SYMBOLS.get(name, "")
             rows.append(dict(group="calibrated", name=name, symbol=symbol, quantity=f"{name.replace('_', ' ')}, {ctx.calibrated_label()}",
                              value=value, unit=u, standard_error=se,
-                             origin="calibrated, not identified by the data" if name in shaky else "calibrated (identified)"))
+                             origin="calibrated, not identified by the data" if name in shaky else
+                             "calibrated, not significant (indistinguishable from zero)" if name in small else "calibrated (identified)"))
     return rows
 
 
@@ -493,7 +515,7 @@ def _calibration(ctx: Context) -> Section | None:
         return None
     from ..identify.calibrate import _unit
 
-    shaky = ctx.unidentified()
+    shaky, small = _not_identified(ctx), _not_significant(ctx)
     tests = [e for e in ctx.experiments if e.kind in {"prescribed_extension", "static_load"}]
     section = Section("Calibration", anchor="calibration")
     section.add(
@@ -515,6 +537,11 @@ def _calibration(ctx: Context) -> Section | None:
     if shaky:
         section.add(Note(f"Not identified by these data: {symbols(', '.join(shaky))} (see the warnings). Every value of this calibrated "
                          "model is marked † wherever it appears: it is a fit, not a measurement of the design.", "warning"))
+    if small:
+        section.add(Note(f"Not significant: {symbols(', '.join(small))}, indistinguishable from zero (a standard error above the value, "
+                         "but small on the fit's scale); the data do not show this parameter's effect.", "warning"))
+    section.add("A parameter is not identifiable when its standard error exceeds 10 times its value and 10 times the fit's "
+                "scale of it, is not finite, or when it is correlated beyond 0.99 with another (lssa.identifiability).")
     if fit.warnings:
         section.add(Bullets([tidy(w) for w in fit.warnings], "What the fit's own checks found:", "warning"))
     rows = []
@@ -524,7 +551,8 @@ def _calibration(ctx: Context) -> Section | None:
         se = fit.standard_errors[name]
         rows.append({"parameter": symbols(name), "unit": "deg" if u == "rad" else unit(u), "initial": fit.initial_values[name] * k,
                      "calibrated": fit.values[name] * k, "standard error": se * k, "lower bound": fit.lower[name] * k,
-                     "upper bound": fit.upper[name] * k, "identified": "no" if name in shaky else "yes"})
+                     "upper bound": fit.upper[name] * k,
+                     "identified": "no" if name in shaky else "not significant" if name in small else "yes"})
     for row in rows:
         for bound in ("lower bound", "upper bound"):
             if not math.isfinite(row[bound]):
@@ -540,6 +568,8 @@ def _calibration(ctx: Context) -> Section | None:
     ctx.results["calibration"] = {
         "free": list(fit.names), "values": fit.values, "standard errors": fit.standard_errors,
         "correlation": fit.correlation.tolist(), "rmse [N]": fit.rmse, "warnings": list(fit.warnings), "not identified": shaky,
+        "not significant": small,
+        "identifiability": fit.identifiability.to_dict() if getattr(fit, "identifiability", None) is not None else {},
         "contact extension [mm]": fit.contact_extension,
         "converged": bool(getattr(fit, "converged", True)), "identifiable": bool(getattr(fit, "identifiable", True)) and not shaky,
         "message": str(getattr(fit, "message", "")),
@@ -894,10 +924,15 @@ def _closing(ctx: Context) -> Section:
     fem = ctx.results.get("fem", {})
     if fem.get("finding"):
         items.append(fem["finding"])
-    if ctx.unidentified():
-        shaky = ctx.unidentified()
-        items.append(f"† marks values of a calibration whose parameter{'s' if len(shaky) > 1 else ''} {symbols(', '.join(shaky))} "
-                     f"the data do not identify.")
+    if ctx.unidentified():  # what the † of ctx.calibrated_label() stands for
+        flagged = ctx.unidentified()
+        shaky = [n for n in flagged if n in _not_identified(ctx)]
+        small = [n for n in flagged if n not in shaky]
+        text = (f"† marks values of a calibration whose parameter{'s' if len(shaky) > 1 else ''} {symbols(', '.join(shaky))} "
+                "the data do not identify" if shaky else "† marks values of a calibration its own checks flag")
+        if small:
+            text += f" ({symbols(', '.join(small))}: not significant, indistinguishable from zero)"
+        items.append(text + ".")
     section.add(Bullets(items))
     return section
 
