@@ -6,8 +6,10 @@ a measured stiffness force FK(y) at zero pressure (Fig. 4 / Eq. 10, or a user's 
 case reproduces it: bounded nonlinear least squares (:func:`scipy.optimize.least_squares`,
 trust-region reflective) on the residuals ``FK_FE(y_i) - FK_i`` [N], with a forward-difference
 Jacobian (each column one FE run), standard errors from ``s² (JᵀJ)⁻¹`` with
-``s² = Σ r² / (m - k)``, and the RMS residual. The identified model is then used, with no further
-fitting, for predictions (the blind prediction of Figs 5 and 6).
+``s² = Σ r² / (m - k)``, and the RMS residual. Each parameter is judged by the one criterion of
+:mod:`lssa.identifiability`, the scale of a parameter being the width of its bounds (what the fit
+may choose from). The identified model is then used, with no further fitting, for predictions (the
+blind prediction of Figs 5 and 6).
 
 Parameters that can be freed (:data:`FREE_PARAMETERS`): ``wall_thickness``, ``fold_fillet``,
 ``cap_thickness``, ``base_thickness`` (the ``[fem]`` table) and ``tie_stiffness`` (the ring
@@ -29,6 +31,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..errors import InputError
+from ..identifiability import Identifiability, assess, uncertainty
 from .section import SectionSettings, section_settings
 from .ties import TieSettings, tie_settings
 
@@ -94,6 +97,7 @@ class FemCalibration:
     rmse : float
         RMS residual. [N]
     success : bool
+        Converged, no parameter on a bound, and every parameter identifiable.
     message : str
     evaluations : int
         FE runs. [-]
@@ -101,6 +105,9 @@ class FemCalibration:
         [s]
     actuator : Actuator
         The design with the fitted ``[fem]`` and ``[ties]`` values.
+    identifiability : Identifiability or None
+        Each parameter's verdict (:mod:`lssa.identifiability`): identified, not significant or
+        not identifiable.
     """
 
     parameters: dict
@@ -115,6 +122,7 @@ class FemCalibration:
     evaluations: int
     wall_time: float
     actuator: object = field(repr=False)
+    identifiability: Identifiability | None = field(default=None, repr=False)
 
     @property
     def residual(self) -> np.ndarray:
@@ -122,9 +130,11 @@ class FemCalibration:
         return self.fitted - self.measured
 
     def to_frame(self):
-        """One row per parameter: value, standard error, bounds, unit; plus the RMS residual."""
+        """One row per parameter: value, standard error, bounds, unit, on a bound, identifiability;
+        plus the RMS residual."""
         import pandas as pd
 
+        verdicts = self.identifiability.verdicts if self.identifiability is not None else {}
         rows = [
             {
                 "parameter": k,
@@ -134,10 +144,12 @@ class FemCalibration:
                 "upper": self.bounds[k][1],
                 "unit": FREE_PARAMETERS[k][2],
                 "on bound": bool(np.isclose(v, self.bounds[k][0]) or np.isclose(v, self.bounds[k][1])),
+                "identifiability": verdicts.get(k, ""),
             }
             for k, v in self.parameters.items()
         ]
-        rows.append({"parameter": "RMS residual", "value": self.rmse, "standard error": np.nan, "lower": np.nan, "upper": np.nan, "unit": "N", "on bound": False})
+        rows.append({"parameter": "RMS residual", "value": self.rmse, "standard error": np.nan, "lower": np.nan, "upper": np.nan, "unit": "N",
+                     "on bound": False, "identifiability": ""})
         return pd.DataFrame(rows)
 
     def plot(self, ax=None):
@@ -157,10 +169,12 @@ class FemCalibration:
         from ..io.design import design_toml
 
         comments = {}
+        verdicts = self.identifiability.verdicts if self.identifiability is not None else {}
         for k, v in self.parameters.items():
             table, key = ("ties", "stiffness") if k == "tie_stiffness" else ("fem", k)
+            how = {"not identifiable": "NOT IDENTIFIABLE, fitted", "not significant": "not significant, fitted"}.get(verdicts.get(k), "identified")
             comments[f"{table}.{key}"] = (
-                f"identified by lssa fem-calibrate: {v:.4g} ± {self.standard_errors[k]:.2g} {FREE_PARAMETERS[k][2]}, "
+                f"{how} by lssa fem-calibrate: {v:.4g} ± {self.standard_errors[k]:.2g} {FREE_PARAMETERS[k][2]}, "
                 f"RMS residual {self.rmse:.3g} N over {len(self.extension)} points"
             )
         return design_toml(self.actuator, comments=comments)
@@ -304,20 +318,21 @@ def fem_calibrate(
     )
     r = result.fun
     m, k = r.size, len(names)
-    s2 = float(r @ r) / max(m - k, 1)
-    J = result.jac
-    try:
-        cov = s2 * np.linalg.inv(J.T @ J)
-        se = np.sqrt(np.clip(np.diag(cov), 0, None))
-    except np.linalg.LinAlgError:
-        se = np.full(k, np.nan)
+    # the column-scaled SVD of lssa.identifiability (inf where the Jacobian is rank-deficient)
+    se, corr, _, _ = uncertainty(result.jac, float(r @ r), m, k)
     values = {n: float(v) for n, v in zip(names, result.x)}
     errors = {n: float(e) for n, e in zip(names, se)}
+    verdict = assess(values, errors, scale={n: bnd[n][1] - bnd[n][0] for n in names}, correlation=corr,
+                     scale_text="the width of its bounds", units={n: FREE_PARAMETERS[n][2] for n in names})
     on_bound = [n for n in names if np.isclose(values[n], bnd[n][0], rtol=1e-4) or np.isclose(values[n], bnd[n][1], rtol=1e-4)]
-    success = bool(result.success) and not on_bound
+    success = bool(result.success) and not on_bound and verdict.identifiable
     message = result.message if result.success else f"not converged: {result.message}"
     if on_bound:
         message += f"; {', '.join(on_bound)} on its bound (its standard error is not meaningful)"
+    if verdict.not_identifiable:
+        message += f"; NOT IDENTIFIABLE from these data: {verdict.describe()}"
+    if verdict.not_significant:
+        message += f"; not significant (indistinguishable from zero): {', '.join(verdict.not_significant)}"
     s, t = _apply(actuator, base, ties, names, result.x)
     return FemCalibration(
         parameters=values,
@@ -332,4 +347,5 @@ def fem_calibrate(
         evaluations=count[0],
         wall_time=time.perf_counter() - started,
         actuator=_fitted_actuator(actuator, s, t, names),
+        identifiability=verdict,
     )
