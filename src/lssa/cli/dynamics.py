@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 import math
 import sys
 
@@ -13,160 +12,105 @@ from ..units import convert
 from ._common import overwrite_option
 
 
+#: Options of earlier releases, each a --set KEY=VALUE in disguise: hidden, deprecated, kept for one
+#: release. (option names, metavar, scenario key)
+_ALIASES = (
+    (("--supply",), "P", "supply"),
+    (("--valve",), "SPEC", "valve"),
+    (("--exhaust-valve",), "SPEC", "exhaust_valve"),
+    (("--valve-kind",), "KIND", "valve_kind"),
+    (("--mass",), "M", "mass"),
+    (("-L", "--load"), "F", "load"),
+    (("--damping",), "C", "damping"),
+    (("--dead-volume",), "V", "dead_volume"),
+    (("--polytropic",), "N", "polytropic_index"),
+    (("--leak",), "SPEC", "leakage"),
+    (("--load-cell",), "Y[,K]", "load_cell"),
+    (("--area",), "AREA", "area"),
+    (("--hysteresis",), "FIT.toml", "hysteresis"),
+    (("--command",), "CMD", "command"),
+    (("--duration",), "T", "duration"),
+    (("--rate",), "F", "output_rate"),
+    (("--method",), "METHOD", "method"),
+)
 
-def _design_pneumatics(design: str):
-    """The design's [pneumatics] table (parsed TOML), or None (shipped designs have none)."""
-    import tomllib
-    from pathlib import Path
 
-    path = Path(design)
-    if not path.is_file():
-        return None
-    try:
-        data = tomllib.loads(path.read_text(encoding="utf-8-sig"))
-    except (OSError, UnicodeDecodeError, tomllib.TOMLDecodeError):
-        return None  # load_actuator reports it
-    table = data.get("pneumatics")
-    return table if isinstance(table, dict) else None
+def _aliases(f):
+    for names, metavar, key in reversed(_ALIASES):
+        f = click.option(*names, f"alias_{key}", metavar=metavar, hidden=True, help=f"Deprecated: --set {key}=VALUE.")(f)
+    return f
 
 
-@click.command("simulate")
+def _keys_epilog() -> str:
+    """The scenario's keys for --help: name, default (with its unit), meaning; from the one table."""
+    from ..dynamics.scenario import KEYS
+
+    import textwrap
+
+    width = max(len(k) for k in KEYS)
+    defaults = {k: key.shown_default() for k, key in KEYS.items()}
+    dwidth = max(len(d) for d in defaults.values())
+    indent = " " * (2 + width + 2 + dwidth + 2)
+    lines = ["\b", "Keys and defaults (a bare number is read in the default's unit, with a note):"]
+    for k, key in KEYS.items():
+        lines += textwrap.wrap(key.help, 78, initial_indent=f"  {k:<{width}}  {defaults[k]:<{dwidth}}  ", subsequent_indent=indent)
+    return "\n".join(lines)
+
+
+@click.command("simulate", epilog=_keys_epilog())
 @click.argument("design", metavar="DESIGN")
-@click.option("--supply", metavar="P", help="Supply gauge pressure ('200kPa', '2 bar'); bare numbers in kPa.")
-@click.option("--valve", metavar="SPEC", help="Supply-side valve: 'C=1.5 dm3/(s*bar), b=0.3[, m=0.5]', 'Cv=0.35, b=0.3', 'Kv=...', or 'd=1.2mm, Cd=0.8'.")
-@click.option("--exhaust-valve", metavar="SPEC", help="Exhaust-side valve, as --valve (default: the same).")
-@click.option("--valve-kind", type=click.Choice(["3/2", "5/3", "proportional"]), help="3/2 on/off (default), 5/3 closed centre, proportional 3/2 (command = opening 0-1).")
-@click.option("--mass", metavar="M", help="Moving mass ('1kg', '250 g'); bare numbers in kg. Default 0.1 kg.")
-@click.option("-L", "--load", metavar="F", help="Constant external load against extension: a force ('10N') or a hung mass ('1kg', weighed with g); bare numbers in N.")
-@click.option("--damping", metavar="C", help="Viscous damping ('0.02 N*s/mm', '20 N*s/m'); bare numbers in N*s/mm.")
-@click.option("--dead-volume", metavar="V", help="Dead volume of tube and ports ('2 cm^3'); bare numbers in mm^3.")
-@click.option("--polytropic", metavar="N", help="Polytropic index 1 (isothermal) ... 1.4 (adiabatic), or 'NC,ND' (charging, discharging).")
-@click.option("--leak", metavar="SPEC", help="A leak to atmosphere, as --valve (e.g. 'C=0.005 dm3/(s*bar), b=0.5').")
-@click.option("--load-cell", metavar="Y[,K]", help="A load cell the cap meets at Y ('10mm'), stiffness K ('1e4 N/mm', default).")
-@click.option("--area", type=click.Choice(["paper", "virtual_work"]), help="Pressure area: Eq. 14's A1+A2-A3 (default) or dV/dy.")
-@click.option("--hysteresis", "hysteresis_fit", metavar="FIT.toml", help="Add the material's hysteresis from a Bouc-Wen or Prony fit (lssa fit-hysteresis -o).")
-@click.option("--command", "command_text", metavar="CMD", help="Valve command: step:T[,LEVEL], ramp:T0,T1, sine:F[,A[,OFFSET]], chirp:F0,F1,T, pwm:F,DUTY, csv:FILE. Default step:0s.")
-@click.option("--duration", metavar="T", help="Simulated time ('2s', '500ms'); bare numbers in s. Default 1 s.")
-@click.option("--rate", default="1kHz", show_default=True, metavar="F", help="Output samples per second.")
-@click.option("--method", type=click.Choice(["LSODA", "BDF", "Radau", "odeint"]), default="LSODA", show_default=True,
-              help="Integrator: solve_ivp's LSODA/BDF/Radau (restart at every contact) or odeint (the same ODE, faster for PWM).")
+@click.argument("scenario", metavar="[SCENARIO.toml]", required=False)
+@click.option("--set", "settings", multiple=True, metavar="KEY=VALUE",
+              help="Set one key (below), over the scenario file and the design's [pneumatics] table; repeat for several.")
 @click.option("--linearize", "linear", is_flag=True, help="Add the linear model's poles about the final command's steady state to the summary.")
 @click.option("--format", "fmt", type=click.Choice(["table", "csv", "json"]), default="table", show_default=True, help="Format of the summary on stdout.")
 @click.option("-o", "--output", metavar="FILE.csv", help="Write the run as CSV (time [s], pressure [kPa], extension [mm], velocity [mm/s], force [N], mass flow [g/s], ...).")
 @click.option("--plot", metavar="FILE.png", help="A figure of pressure, extension, force and mass flow against time.")
 @overwrite_option
-def simulate(design, supply, valve, exhaust_valve, valve_kind, mass, load, damping, dead_volume, polytropic, leak, load_cell,
-             area, hysteresis_fit, command_text, duration, rate, method, linear, fmt, output, plot, overwrite):
+@_aliases
+def simulate(design, scenario, settings, linear, fmt, output, plot, overwrite, **aliases):
     """Simulate DESIGN driven through a valve: pressure, extension, force and air use in time.
 
-    DESIGN is a design file or a shipped design ('paper'). Its [pneumatics] table, if any, gives
-    the defaults; the options override it.
+    DESIGN is a design file or a shipped design ('paper'). The run's settings are the keys below:
+    from the design's [pneumatics] table, then SCENARIO.toml (a TOML file of keys), then --set, each
+    over the one before.
 
     \b
     Example:
-      lssa simulate paper --supply 200kPa --valve "C=1.5 dm3/(s*bar), b=0.3" --mass 1kg \\
-          --command step:0.1s --duration 2s -o run.csv --plot run.png
+      lssa simulate paper examples/step-125kPa.toml -o run.csv --plot run.png
+      lssa simulate paper examples/step-125kPa.toml --set supply=200kPa --set mass=1kg
     """
-    from ..dynamics import LoadCell, Mechanics, Pneumatics, System, Load, simulate as run_simulation
-    from ..dynamics.config import parse_damping, parse_valve, read_pneumatics
-    from ..dynamics.inputs import PWM, parse_command
-    from ..errors import InputError
+    import os
+    import shlex
+
+    from ..dynamics.quantities import UnitNote
+    from ..dynamics.scenario import Layer, Scenario
     from ..io.design import load_actuator
     from ..io.files import check_figure_path, check_writable, save_figure, write_atomic
-    from ..units import parse, parse_load, registry
+    from ._common import note, relayed
 
     if output:
         check_writable(output, overwrite=overwrite)
     if plot:
         check_figure_path(plot, overwrite=overwrite)
     actuator = load_actuator(design)
-    table = _design_pneumatics(design)
-    config = read_pneumatics(table, where=f"{design}: [pneumatics]") if table is not None else None
-    if config is None and (supply is None or valve is None):
-        missing = "--supply" if supply is None else "--valve"
-        raise InputError(f"required: the design has no [pneumatics] table, so give {missing}", where=missing)
-    base_p = config.pneumatics if config else None
-    base_m = config.mechanics if config else None
-
-    p_supply = parse(supply, "pressure", where="--supply", default_unit="kPa") if supply else base_p.supply_pressure
-    if p_supply < 0:
-        raise InputError(f"{supply!r}: a supply pressure must not be negative", where="--supply")
-    v_supply = parse_valve(valve, where="--valve", name="valve") if valve else base_p.valve
-    v_exhaust = parse_valve(exhaust_valve, where="--exhaust-valve", name="exhaust") if exhaust_valve else (base_p.exhaust_valve if base_p and not valve else None)
-    v_leak = parse_valve(leak, where="--leak", name="leak") if leak else (base_p.leakage if base_p else None)
-    kind = valve_kind or (base_p.kind if base_p else "3/2")
-    if dead_volume is not None:
-        dead = parse(dead_volume, "volume", where="--dead-volume", default_unit="mm**3")
-        if dead < 0:
-            raise InputError(f"{dead_volume!r}: a volume must not be negative", where="--dead-volume")
-    else:
-        dead = base_p.dead_volume if base_p else 0.0
-    if polytropic is not None:
-        parts = [p.strip() for p in polytropic.split(",")]
-        try:
-            values = [float(p) for p in parts]
-        except ValueError:
-            raise InputError(f"{polytropic!r}: one number or two separated by a comma", where="--polytropic") from None
-        if len(values) not in (1, 2):
-            raise InputError(f"{polytropic!r}: one number or two separated by a comma", where="--polytropic")
-        index = values[0] if len(values) == 1 else tuple(values)
-    else:
-        index = base_p.polytropic_index if base_p else 1.0
-    try:
-        pneumatics = Pneumatics(p_supply, v_supply, v_exhaust, kind, dead, index, leakage=v_leak)
-    except InputError as exc:
-        option = "--polytropic" if "polytropic" in str(exc) else "--dead-volume" if "dead volume" in str(exc) else "--supply"
-        raise InputError(str(exc).removeprefix("pneumatics: "), where=option) from None
-
-    if mass is not None:
-        m = parse(mass, "mass", where="--mass", default_unit="kg")
-        if not m > 0:
-            raise InputError(f"{mass!r}: the moving mass must be positive", where="--mass")
-    else:
-        m = base_m.mass if base_m else 1e-4
-    c = parse_damping(damping) if damping is not None else (base_m.damping if base_m else 0.0)
-    f_load = parse_load(load, where="--load") if load is not None else (base_m.load.force if base_m else 0.0)
-    if load is not None and not any(ch.isalpha() for ch in load):
-        click.echo(f"lssa: note: --load {load} read as {f_load:g} N", err=True)
-    cell = None
-    if load_cell:
-        parts = [p.strip() for p in load_cell.split(",")]
-        position = parse(parts[0], "length", where="--load-cell", default_unit="mm")
-        k = parse(parts[1], "stiffness", where="--load-cell", default_unit="N/mm") if len(parts) > 1 else 1e4
-        try:
-            cell = LoadCell(position, k)
-        except InputError as exc:
-            raise InputError(str(exc), where="--load-cell") from None
-    material = ()
-    if hysteresis_fit:
-        import tomllib
-
-        from ..dynamics.material import from_toml
-
-        try:
-            with open(hysteresis_fit, "rb") as fh:
-                material = (from_toml(tomllib.load(fh), where=hysteresis_fit),)
-        except FileNotFoundError:
-            raise InputError("no such file", where=hysteresis_fit) from None
-        except tomllib.TOMLDecodeError as exc:
-            raise InputError(f"not valid TOML ({exc})", where=hysteresis_fit) from None
-    mechanics = Mechanics(m, c, Load(f_load), cell, material=material)
-    force_area = area or (config.area if config else "paper")
-    command = parse_command(command_text) if command_text else (config.command if config else parse_command("step:0s"))
-    t_end = parse(duration, "time", where="--duration", default_unit="s") if duration else (config.duration if config else 1.0)
-    if not t_end > 0:
-        raise InputError(f"{duration!r}: must be positive", where="--duration")
-    ureg = registry()
-    try:
-        q = ureg.Quantity(rate)
-        out_rate = float(q.to("Hz").magnitude) if isinstance(q, ureg.Quantity) and not q.dimensionless else float(q if not isinstance(q, ureg.Quantity) else q.magnitude)
-    except Exception:
-        raise InputError(f"{rate!r}: expected a frequency such as '1kHz'", where="--rate") from None
-    if not out_rate > 0 or t_end * out_rate > 5e6:
-        raise InputError(f"{rate!r}: must be positive and give at most 5e6 samples", where="--rate")
-
-    system = System.from_actuator(actuator, pneumatics, mechanics, area=force_area)
-    long_run = t_end > 2.0 or hasattr(command, "frequency") and getattr(command, "frequency", 0) * t_end > 20
+    given = [(key, aliases[f"alias_{key}"], names[-1]) for names, _, key in _ALIASES if aliases[f"alias_{key}"] is not None]
+    for key, value, option in given:
+        note(f"{option} is deprecated: write --set {shlex.quote(f'{key}={value}')} (or the key in a scenario file)")
+    with relayed(UnitNote):
+        layers = []
+        if actuator.pneumatics is not None:
+            base = os.path.dirname(os.path.abspath(design)) if os.path.isfile(design) else None
+            layers.append(Layer.from_table(actuator.pneumatics, f"{design}: [pneumatics]", base=base))
+        if scenario is not None:
+            layers.append(Layer.from_file(scenario))
+        if given:
+            layers.append(Layer.from_options(given))
+        layers.append(Layer.from_settings(settings))
+        run = Scenario.read(*layers)
+        system = run.system(actuator)
+    command, t_end = run.command, run.duration
+    long_run = t_end > 2.0 or (command.period is not None and t_end / command.period > 20)
     if long_run:
         with click.progressbar(length=1000, label="simulating", file=sys.stderr) as bar:
             state = {"done": 0}
@@ -176,9 +120,9 @@ def simulate(design, supply, valve, exhaust_valve, valve_kind, mass, load, dampi
                 bar.update(n - state["done"])
                 state["done"] = n
 
-            result = run_simulation(system, command, t_end, output_rate=out_rate, method=method, progress=progress)
+            result = run.run(actuator, progress=progress)
     else:
-        result = run_simulation(system, command, t_end, output_rate=out_rate, method=method)
+        result = run.run(actuator)
     if not result.success:
         click.echo(f"lssa: error: simulation of {actuator.name!r} did not finish: {result.message}; nothing written", err=True)
         sys.exit(1)
@@ -187,6 +131,7 @@ def simulate(design, supply, valve, exhaust_valve, valve_kind, mass, load, dampi
     summary = _summary(result, system, command, step_time)
     if linear:
         from ..dynamics import linearize
+        from ..errors import InputError
 
         try:
             final = float(command(result.time[-1]))
@@ -198,8 +143,9 @@ def simulate(design, supply, valve, exhaust_valve, valve_kind, mass, load, dampi
             summary["linear model stable"] = lin.stable
         except InputError as exc:
             summary["linear model"] = f"not available: {exc}"
+    supply = f"supply {convert(run.supply, 'pressure', 'kPa'):g} kPa"
     if output:
-        header = f"# lssa simulate {actuator.name}: {result.message}; {v_supply}; supply {convert(p_supply, 'pressure', 'kPa'):g} kPa\n"
+        header = f"# lssa simulate {actuator.name}: {result.message}; {supply}; {run.valve}\n"
         write_atomic(output, header + result.to_frame().to_csv(index=False, float_format="%.8g", lineterminator="\n"), overwrite=overwrite)
         click.echo(f"wrote {output}", err=True)
     if plot:
@@ -207,15 +153,25 @@ def simulate(design, supply, valve, exhaust_valve, valve_kind, mass, load, dampi
 
         matplotlib.use("Agg")
         fig = result.plot_panels()
-        fig.suptitle(f"{actuator.name}: {v_supply}, supply {convert(p_supply, 'pressure', 'kPa'):g} kPa")
+        fig.suptitle(f"{actuator.name}: {supply}\n{run.valve}", fontsize=9)
         save_figure(fig, plot, overwrite=overwrite)
         click.echo(f"wrote {plot}", err=True)
     _print_summary(summary, fmt)
 
 
+def _text(value, floatfmt: str) -> str:
+    """A value of the summary as text: floats to `floatfmt`, NaN and infinities spelt as in JSON."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return "NaN" if math.isnan(value) else ("inf" if value > 0 else "-inf")
+    return floatfmt.format(value) if isinstance(value, float) else str(value)
+
+
 def _print_summary(summary: dict, fmt: str) -> None:
+    """The summary on stdout: a table, CSV or JSON (NaN and infinities spelt out, as everywhere)."""
+    from ._common import to_json
+
     if fmt == "json":
-        click.echo(json.dumps({k: (None if isinstance(v, float) and not math.isfinite(v) else v) for k, v in summary.items()}, indent=2))
+        click.echo(to_json(summary), nl=False)
     elif fmt == "csv":
         import csv
         import io
@@ -224,12 +180,12 @@ def _print_summary(summary: dict, fmt: str) -> None:
         writer = csv.writer(buffer, lineterminator="\n")
         writer.writerow(["quantity", "value"])
         for key, value in summary.items():
-            writer.writerow([key, "; ".join(value) if isinstance(value, list) else value])
+            writer.writerow([key, "; ".join(value) if isinstance(value, list) else _text(value, "{:.10g}")])
         click.echo(buffer.getvalue(), nl=False)
     else:
         width = max(len(k) for k in summary)
         for key, value in summary.items():
-            text = f"{value:.4g}" if isinstance(value, float) else ", ".join(value) if isinstance(value, list) else str(value)
+            text = ", ".join(value) if isinstance(value, list) else _text(value, "{:.4g}")
             click.echo(f"{key:<{width}}  {text}")
 
 

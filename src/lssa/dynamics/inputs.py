@@ -24,7 +24,7 @@ from numpy.typing import ArrayLike
 
 from ..errors import InputError
 
-__all__ = ["Command", "Step", "Ramp", "Sine", "Chirp", "PWM", "Table", "parse_command", "read_commands"]
+__all__ = ["Command", "Step", "Ramp", "Sine", "Chirp", "PWM", "Table", "SPELLINGS", "parse_command", "read_commands", "spec"]
 
 
 class Command:
@@ -33,6 +33,8 @@ class Command:
     #: True where u holds its value from one breakpoint to the next (a step, a PWM, a table):
     #: the simulation then opens the valve once per segment instead of at every evaluation.
     piecewise_constant = False
+    #: The period of a command that repeats (a sine, a PWM) [s]; None for one that does not.
+    period: float | None = None
 
     def __call__(self, t: ArrayLike) -> np.ndarray:  # pragma: no cover - abstract
         raise NotImplementedError
@@ -103,6 +105,11 @@ class Sine(Command):
     def __post_init__(self):
         if not self.frequency > 0:
             raise InputError(f"sine: frequency {self.frequency:g} Hz must be positive")
+
+    @property
+    def period(self) -> float:
+        """1/f. [s]"""
+        return 1.0 / self.frequency
 
     def __call__(self, t):
         t = np.asarray(t, dtype=float)
@@ -275,47 +282,111 @@ def read_commands(path: str | os.PathLike) -> Table:
         raise InputError(str(exc), where=where) from None
 
 
-def parse_command(text: str, *, where: str = "--command") -> Command:
+#: The commands' CLI spellings: name -> (class, its arguments in order as (field, unit), how many
+#: are required). A unit "s" is a time, "Hz" a frequency (bare numbers are read in them, with a
+#: note), "" a plain number [-].
+SPELLINGS: dict[str, tuple[type, tuple[tuple[str, str], ...], int]] = {
+    "step": (Step, (("time", "s"), ("level", "")), 0),
+    "ramp": (Ramp, (("start", "s"), ("stop", "s"), ("level", "")), 2),
+    "sine": (Sine, (("frequency", "Hz"), ("amplitude", ""), ("offset", "")), 1),
+    "chirp": (Chirp, (("f0", "Hz"), ("f1", "Hz"), ("duration", "s")), 3),
+    "pwm": (PWM, (("frequency", "Hz"), ("duty", ""), ("start", "s")), 2),
+}
+
+
+def spec(command: Command) -> str:
+    """The CLI spelling of `command` (:func:`parse_command` reads it back), or its repr where it
+    has none (a table, a step from a non-zero initial command).
+
+    >>> spec(Step(0.05)), spec(PWM(5.0, 0.5))
+    ('step:0.05 s', 'pwm:5 Hz,0.5')
+    """
+    for name, (cls, arguments, required) in SPELLINGS.items():
+        if type(command) is cls:
+            values = [getattr(command, f) for f, _ in arguments]
+            defaults = [getattr(cls, f, None) for f, _ in arguments]
+            if isinstance(command, Step) and command.initial != 0.0:
+                break
+            n = len(values)
+            while n > max(required, 1) and values[n - 1] == defaults[n - 1]:
+                n -= 1
+            return f"{name}:" + ",".join(f"{_shortest(v)}{' ' + u if u else ''}" for v, (_, u) in zip(values[:n], arguments))
+    return repr(command)
+
+
+def _shortest(value: float) -> str:
+    """The shortest decimal that reads back as `value` ('0.05', '1000')."""
+    text = repr(float(value))
+    return text[:-2] if text.endswith(".0") else text
+
+
+def parse_command(text: str, *, where: str = "--command", base=None) -> Command:
     """A command from its CLI spelling.
 
     ``step:T[,LEVEL]``, ``ramp:T0,T1[,LEVEL]``, ``sine:F[,AMPLITUDE[,OFFSET]]``,
     ``chirp:F0,F1,DURATION``, ``pwm:F,DUTY[,START]``, or ``csv:PATH`` (a file of ``time [s]``,
     ``command [-]``). Times take units ("0.1s", "100ms"; bare numbers are seconds), frequencies
-    "Hz" (bare numbers are Hz).
-    """
-    from ..units import registry
+    "Hz" (bare numbers are Hz); a :class:`~lssa.dynamics.quantities.UnitNote` says where a bare
+    number was read in its unit.
 
-    kind, _, rest = text.partition(":")
+    Parameters
+    ----------
+    text : str
+        The spelling (:data:`SPELLINGS`).
+    where : str
+        Where it came from, for messages.
+    base : path-like, optional
+        The folder a relative ``csv:`` path is read from (a scenario file's); the working
+        directory by default.
+    """
+    from ..units import parse
+    from .quantities import FREQUENCY, is_bare, note_bare, parse_derived
+
+    kind, _, rest = str(text).partition(":")
     kind = kind.strip().lower()
     if kind == "csv":
-        return read_commands(rest.strip())
+        path = rest.strip()
+        if base is not None and not os.path.isabs(path):
+            path = os.path.join(base, path)
+        return read_commands(path)
+    if kind not in SPELLINGS:
+        raise InputError(f"{text!r}: expected step:, ramp:, sine:, chirp:, pwm: or csv:", where=where)
+    cls, arguments, required = SPELLINGS[kind]
     args = [a.strip() for a in rest.split(",")] if rest.strip() else []
-
-    def number(a: str, unit: str) -> float:
-        ureg = registry()
+    if len(args) < required:
+        raise InputError(f"{text!r}: too few values for {kind} (it takes {_usage(kind)})", where=where)
+    if len(args) > len(arguments):
+        raise InputError(f"{text!r}: too many values for {kind} (it takes {_usage(kind)})", where=where)
+    values, written, bare = [], [], False
+    for a, (_, unit) in zip(args, arguments):
         try:
-            q = ureg.Quantity(a)
-            if isinstance(q, ureg.Quantity) and not q.dimensionless:
-                return float(q.to(unit).magnitude)
-            return float(q.magnitude if isinstance(q, ureg.Quantity) else q)
-        except Exception:
-            raise InputError(f"{text!r}: cannot read {a!r} (in {unit})", where=where) from None
-
+            if unit == "Hz":
+                value = parse_derived(a, FREQUENCY, note=False)
+            elif unit == "s":
+                value = parse(a, "time", default_unit="s")
+            else:
+                value = parse(a, "dimensionless")
+        except InputError as exc:
+            raise InputError(f"{text!r}: {exc}", where=where) from None
+        values.append(value)
+        if unit and is_bare(a):
+            bare = True
+            written.append(f"{a} {unit}")
+        else:
+            written.append(a)
     try:
-        if kind == "step":
-            return Step(number(args[0], "s") if args else 0.0, *(number(a, "") for a in args[1:2]))
-        if kind == "ramp":
-            return Ramp(number(args[0], "s"), number(args[1], "s"), *(number(a, "") for a in args[2:3]))
-        if kind == "sine":
-            return Sine(number(args[0], "Hz"), *(number(a, "") for a in args[1:3]))
-        if kind == "chirp":
-            return Chirp(number(args[0], "Hz"), number(args[1], "Hz"), number(args[2], "s"))
-        if kind == "pwm":
-            return PWM(number(args[0], "Hz"), number(args[1], ""), *(number(a, "s") for a in args[2:3]))
-    except IndexError:
-        raise InputError(f"{text!r}: too few values for {kind}", where=where) from None
+        command = cls(*values)
     except InputError as exc:
-        if exc.where:
-            raise
         raise InputError(f"{text!r}: {exc}", where=where) from None
-    raise InputError(f"{text!r}: expected step:, ramp:, sine:, chirp:, pwm: or csv:", where=where)
+    if bare:
+        note_bare(where, text, f"{kind}:" + ",".join(written))
+    return command
+
+
+def _usage(kind: str) -> str:
+    _, arguments, required = SPELLINGS[kind]
+    names = [f.upper() for f, _ in arguments]
+    out = ",".join(names[:required])
+    for name in names[required:]:
+        out += f"[,{name}" if out else f"[{name}"
+    return f"{kind}:{out}" + "]" * (len(names) - required)

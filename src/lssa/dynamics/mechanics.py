@@ -217,9 +217,9 @@ class Load:
         for key in ("force", "stiffness"):
             v = getattr(self, key)
             if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
-                raise InputError(f"load: {key} = {v!r}: must be a finite number")
+                raise InputError(f"load {key} = {v!r}: must be a finite number", where="load")
         if self.stiffness < 0:
-            raise InputError(f"load: spring stiffness {self.stiffness:g} N/mm: must not be negative")
+            raise InputError(f"load spring stiffness {self.stiffness:g} N/mm: must not be negative", where="load")
 
     def __call__(self, t: float, y: float) -> float:
         out = self.force + self.stiffness * y
@@ -237,7 +237,7 @@ class LoadCell:
 
     def __post_init__(self):
         if not self.position >= 0 or not self.stiffness > 0:
-            raise InputError(f"load cell: position {self.position:g} mm must be >= 0 and stiffness {self.stiffness:g} N/mm positive")
+            raise InputError(f"load cell position {self.position:g} mm must be >= 0 and stiffness {self.stiffness:g} N/mm positive", where="load_cell")
 
 
 @dataclass(frozen=True)
@@ -277,15 +277,16 @@ class Mechanics:
         terms = tuple(self.material) if isinstance(self.material, (tuple, list)) else (self.material,)
         for term in terms:
             if not all(hasattr(term, a) for a in ("size", "initial", "force", "rates")):
-                raise InputError(f"mechanics: material term {term!r} is not a force term (see lssa.dynamics.material)")
+                raise InputError(f"material term {term!r} is not a force term (see lssa.dynamics.material)", where="material")
         object.__setattr__(self, "material", terms)
         if isinstance(self.mass, bool) or not isinstance(self.mass, (int, float)) or not math.isfinite(self.mass) or not self.mass > 0:
-            raise InputError(f"mechanics: moving mass {convert(self.mass, 'mass', 'kg') if isinstance(self.mass, (int, float)) else self.mass!r} kg: must be positive")
+            shown = f"{convert(self.mass, 'mass', 'kg'):g} kg" if isinstance(self.mass, (int, float)) and not isinstance(self.mass, bool) else repr(self.mass)
+            raise InputError(f"moving mass {shown}: must be positive", where="mass")
         if not math.isfinite(self.damping) or self.damping < 0:
-            raise InputError(f"mechanics: damping {self.damping:g} N*s/mm: must not be negative")
+            raise InputError(f"damping {self.damping:g} N*s/mm: must not be negative", where="damping")
         if self.lower_stop < 0:
-            raise InputError(f"mechanics: lower stop {self.lower_stop:g} mm: must not be negative (the folds cannot close beyond rest)")
+            raise InputError(f"lower stop {self.lower_stop:g} mm: must not be negative (the folds cannot close beyond rest)", where="lower_stop")
         if not self.stop_stiffness > 0:
-            raise InputError(f"mechanics: stop stiffness {self.stop_stiffness:g} N/mm: must be positive")
+            raise InputError(f"stop stiffness {self.stop_stiffness:g} N/mm: must be positive", where="stop_stiffness")
         if self.upper_stop is not None and not self.upper_stop > self.lower_stop:
-            raise InputError(f"mechanics: upper stop {self.upper_stop:g} mm must be above the lower stop {self.lower_stop:g} mm")
+            raise InputError(f"upper stop {self.upper_stop:g} mm must be above the lower stop {self.lower_stop:g} mm", where="upper_stop")

@@ -39,7 +39,7 @@ from .inputs import Command
 from .mechanics import ForceTable, Mechanics, SleeveForce
 from .valve import ANR_DENSITY, GAS_CONSTANT, HEAT_RATIO, _laminar_coefficients, flow_scalar
 
-__all__ = ["System", "SimulationResult", "StepMetrics", "simulate", "step_metrics"]
+__all__ = ["METHODS", "System", "SimulationResult", "StepMetrics", "check_run", "simulate", "step_metrics"]
 
 #: Penetration over which an end stop's damping grows to critical (continuity at contact). [mm]
 STOP_DEPTH = 0.01
@@ -47,6 +47,8 @@ STOP_DEPTH = 0.01
 HEAT_CAPACITY = HEAT_RATIO * GAS_CONSTANT / (HEAT_RATIO - 1.0)
 #: The solvers of :func:`scipy.integrate.solve_ivp` that `simulate` steps (by their names there)
 _METHODS = ("LSODA", "BDF", "Radau", "RK45", "RK23", "DOP853")
+#: Every integrator `simulate` takes: those of solve_ivp, and scipy's odeint
+METHODS = (*_METHODS, "odeint")
 
 
 @dataclass(frozen=True)
@@ -496,6 +498,31 @@ def _initial_state(model: _Model, initial_pressure: float, initial_extension: fl
     return np.array([p, mair, y, 0.0, 0.0, 0.0, 0.0, *extra])
 
 
+#: The most output samples a run may ask for (duration × output rate): 5e6 samples of the ten
+#: outputs are 400 MB of float64.
+MOST_SAMPLES = 5e6
+
+
+def check_run(duration: float, output_rate: float) -> None:
+    """Refuse a run's `duration` [s] and `output_rate` [Hz] unless both are positive and finite and
+    give at most :data:`MOST_SAMPLES` output samples. The InputError's `where` is the argument's name.
+
+    Parameters
+    ----------
+    duration : float
+        Simulated time. [s]
+    output_rate : float
+        Output samples per second. [Hz]
+    """
+    for name, value, unit in (("duration", duration, "s"), ("output_rate", output_rate, "Hz")):
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) or not value > 0:
+            shown = f"{value:g}" if isinstance(value, (int, float)) and not isinstance(value, bool) else repr(value)
+            raise InputError(f"{shown} {unit}: must be positive", where=name)
+    if duration * output_rate > MOST_SAMPLES:
+        raise InputError(f"{duration:g} s at {output_rate:g} Hz: {duration * output_rate:.3g} output samples, at most {MOST_SAMPLES:g}",
+                         where="output_rate")
+
+
 def simulate(
     system: System,
     command: Command,
@@ -545,10 +572,7 @@ def simulate(
     SimulationResult
         ``success`` False, with the time and the integrator's reason, if the run did not finish.
     """
-    if not (isinstance(duration, (int, float)) and math.isfinite(duration) and duration > 0):
-        raise InputError(f"duration {duration!r} s: must be positive")
-    if not output_rate > 0:
-        raise InputError(f"output rate {output_rate!r} Hz: must be positive")
+    check_run(duration, output_rate)
     if initial_pressure < 0:
         raise InputError(f"initial pressure {convert(initial_pressure, 'pressure', 'kPa'):g} kPa: must not be negative (gauge)")
     model = _Model(system, command)

@@ -182,34 +182,25 @@ def mass_flow(
 def conductance(text: str | float, *, where: str | None = None) -> float:
     """Read a sonic conductance with its unit ("1.5 dm3/(s*bar)", "1.5 l/(s bar)") into [mm³/(s·MPa)].
 
-    A bare number is taken in dm³/(s·bar), the catalogue unit.
+    A bare number is taken in dm³/(s·bar), the catalogue unit (written as text, with a
+    :class:`~lssa.dynamics.quantities.UnitNote` saying so).
+
+    Parameters
+    ----------
+    text : str or float
+        C with a unit of volume per time per pressure (ANR volume), or a bare number in dm³/(s·bar).
+    where : str, optional
+        Where it came from, for messages.
 
     >>> conductance("1.5 dm3/(s*bar)")
     15000000.0
     >>> conductance(1.5)
     15000000.0
     """
-    if isinstance(text, (int, float)) and not isinstance(text, bool):
-        value = float(text) * 1e7
-    else:
-        from ..units import registry
+    from .quantities import CONDUCTANCE, parse_derived
 
-        import re
-
-        ureg = registry()
-        spelled = re.sub(r"(?<=[a-zA-Z])([23])(?![\d.])", r"**\1", str(text).strip())  # dm3 -> dm**3
-        try:
-            q = ureg.Quantity(spelled)
-        except Exception:
-            raise InputError(f"cannot read {text!r} as a sonic conductance (e.g. '1.5 dm3/(s*bar)')", where=where) from None
-        if not isinstance(q, ureg.Quantity) or q.dimensionless:
-            value = float(q if not isinstance(q, ureg.Quantity) else q.magnitude) * 1e7
-        else:
-            try:
-                value = float(q.to("mm**3/(s*MPa)").magnitude)
-            except Exception:
-                raise InputError(f"{text!r} is not a sonic conductance (a volume per time per pressure, e.g. dm3/(s*bar))", where=where) from None
-    if not math.isfinite(value) or value < 0:
+    value = parse_derived(text, CONDUCTANCE, where=where, note=isinstance(text, str))
+    if value < 0:
         raise InputError(f"sonic conductance C = {text!r}: must not be negative", where=where)
     return value
 
@@ -306,8 +297,11 @@ class Valve:
         return float(out) if np.ndim(out) == 0 else out
 
     def __str__(self) -> str:
+        """The constants by their ISO 6358 names, e.g. ``sonic conductance C = 1 dm3/(s*bar), critical
+        pressure ratio b = 0.3, subsonic index m = 0.5`` (after ``name: `` if it has a name)."""
         label = f"{self.name}: " if self.name else ""
-        return f"{label}C = {self.conductance_dm3_s_bar:.4g} dm3/(s*bar), b = {self.critical_ratio:.3g}, m = {self.subsonic_index:.3g}"
+        return (f"{label}sonic conductance C = {self.conductance_dm3_s_bar:.4g} dm3/(s*bar), "
+                f"critical pressure ratio b = {self.critical_ratio:.3g}, subsonic index m = {self.subsonic_index:.3g}")
 
 
 def flow_scalar(p1: float, p2: float, c: float, b: float, m: float, t1: float, alpha: float, beta: float, laminar_ratio: float) -> float:
