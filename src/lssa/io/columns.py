@@ -1,45 +1,61 @@
-"""Columns recognised by name, in the spellings instruments and people use.
+"""The one vocabulary of test-file columns, and the one parser of their header cells.
 
-:func:`recognise` maps a header (``'Engineering Stress (MPa)'``, ``'Standard force'``,
-``'True Strain'``) to what it measures: a quantity and, for strain and stress, whether it is the
-nominal (engineering) or the true one. A strain whose unit is a length (testXpert writes
-``Strain`` in mm) is an extension.
+Every reader of test data (:func:`lssa.read_test`, :func:`lssa.io.experiments.read_experiment`,
+:func:`lssa.io.tables.read_table`, the tensile readers) recognises a column through this module:
+:data:`NAMES` lists what each quantity is called by instruments and people, and
+:func:`parse_header` splits a header cell into its name, its unit and the channel some instruments
+name in parentheses (Instron Bluehill's ``Tensile strain (Extension)``).
 
 >>> recognise("Engineering Stress"), recognise("True Strain"), recognise("Standard force")
 ('stress', 'strain:true', 'force')
 >>> recognise("Eng. strain"), recognise("Crosshead displacement"), recognise("Temperature") is None
 ('strain', 'extension', True)
+>>> h = parse_header("Tensile strain (Extension)")
+>>> h.name, h.unit, h.channel, h.key
+('Tensile strain', None, 'Extension', 'strain')
+>>> parse_header("Load (N)").unit, parse_header("Pressure_kPa").unit, parse_header("Strain [mm]").key
+('N', 'kPa', 'extension')
+
+This module imports nothing else of :mod:`lssa.io` (the layout finder, :mod:`lssa.io.sniff`,
+imports it; never the other way round).
 """
 
 from __future__ import annotations
 
 import re
+from dataclasses import dataclass
+from functools import lru_cache
 
-__all__ = ["NAMES", "KEYS", "recognise", "OPTION_KEYS"]
+__all__ = ["NAMES", "KEYS", "LSSA_NAMES", "OPTION_KEYS", "Header", "parse_header", "split_header", "recognise",
+           "normal", "is_unit", "STRAIN_UNITS"]
 
 #: Spellings (normalised: lower case, one space, no dots) of what each column measures.
 NAMES: dict[str, tuple[str, ...]] = {
-    "time": ("time", "t", "test time", "elapsed time", "zeit", "running time", "timestamp"),
+    "time": ("time", "t", "test time", "elapsed time", "zeit", "running time", "timestamp", "prüfzeit"),
     "extension": ("extension", "displacement", "elongation", "position", "deflection", "crosshead",
                   "crosshead displacement", "crosshead extension", "crosshead travel", "standard travel", "travel",
-                  "y", "tensile extension", "deformation", "weg", "stroke", "grip separation change"),
+                  "y", "tensile extension", "deformation", "weg", "stroke", "grip separation change",
+                  "standardweg", "traversenweg", "verlängerung"),
     "force": ("force", "load", "fy", "standard force", "tensile load", "tensile force", "force y", "kraft",
-              "standardkraft", "load cell", "actuator force", "blocked force"),
+              "standardkraft", "load cell", "actuator force", "blocked force", "prüfkraft"),
     "pressure": ("pressure", "p", "supply pressure", "chamber pressure", "gauge pressure", "druck",
                  "input pressure"),
-    "strain": ("strain", "engineering strain", "nominal strain", "tensile strain", "eng strain", "eng strain",
-               "strain engineering", "dehnung", "nominal tensile strain"),
-    "strain:true": ("true strain", "logarithmic strain", "log strain", "hencky strain", "true tensile strain"),
+    "strain": ("strain", "engineering strain", "nominal strain", "tensile strain", "eng strain",
+               "strain engineering", "dehnung", "nominal tensile strain", "nominelle dehnung"),
+    "strain:true": ("true strain", "logarithmic strain", "log strain", "hencky strain", "true tensile strain",
+                    "wahre dehnung"),
     "stress": ("stress", "engineering stress", "nominal stress", "tensile stress", "eng stress",
                "stress engineering", "spannung", "nominal tensile stress", "first piola kirchhoff stress"),
-    "stress:true": ("true stress", "cauchy stress", "true tensile stress"),
+    "stress:true": ("true stress", "cauchy stress", "true tensile stress", "wahre spannung"),
     "stretch": ("stretch", "lambda", "stretch ratio", "λ", "stretch [-]"),
     "mass": ("mass", "hung mass"),
     "external load": ("external load", "hung load", "weight"),
     "loadcase": ("loadcase", "load case"),
 }
 
-_LOOKUP = {name: key for key, names in NAMES.items() for name in names}
+#: The name of each quantity in lssa's tables and data frames (``lssa.io.tables``, ``Experiment.data``).
+LSSA_NAMES: dict[str, str] = {key: key for key in NAMES} | {
+    "stress": "nominal stress", "strain:true": "true strain", "stress:true": "true stress"}
 
 #: The keys of ``--column KEY=HEADER`` and the quantity each names.
 OPTION_KEYS: dict[str, str] = {
@@ -51,10 +67,122 @@ OPTION_KEYS: dict[str, str] = {
 
 KEYS = tuple(NAMES)
 
+#: Units of a dimensionless strain, and their factor to a fraction.
+STRAIN_UNITS: dict[str, float] = {"%": 0.01, "-": 1.0, "1": 1.0, "mm/mm": 1.0, "m/m": 1.0, "in/in": 1.0}
 
-def _normal(name: str) -> str:
+_LOOKUP = {name: key for key, names in NAMES.items() for name in names}
+_LOOKUP.update({LSSA_NAMES[key]: key for key in NAMES})  # lssa's own names ('nominal stress', 'true strain')
+_TRAILING = re.compile(r"^(?P<name>.*?)\s*(?P<open>[\[(])(?P<inner>[^\[\]()]*)[\])]\s*$")
+_SUFFIX = re.compile(r"^(?P<name>.*?)_(?P<unit>[A-Za-z%]+[0-9]*)$")  # Pressure_kPa
+_UNITISH = re.compile(r"^[A-Za-zµμ°%/*^0-9. ²³-]+$")
+_LENGTHS = {"mm", "cm", "m", "in", "inch", "µm", "um", "μm"}
+
+
+def normal(name: str) -> str:
+    """A name in lower case, ``_`` and ``.`` and runs of spaces read as one space."""
     name = name.replace("_", " ").replace(".", " ").replace("\ufeff", "").lower()
     return " ".join(name.split())
+
+
+@lru_cache(maxsize=512)
+def is_unit(text: str) -> bool:
+    """Whether `text` is a unit (through :func:`lssa.units.registry`; ``%``, ``-``, ``mm/mm`` too)."""
+    text = text.strip()
+    if not text:
+        return False
+    if text in STRAIN_UNITS:
+        return True
+    if not _UNITISH.match(text):
+        return False
+    from ..units import registry
+
+    try:
+        registry().parse_units(text.replace("µ", "u").replace("μ", "u").replace("²", "**2").replace("³", "**3"))
+    except Exception:  # noqa: BLE001 (pint raises several kinds)
+        return False
+    return True
+
+
+@dataclass(frozen=True)
+class Header:
+    """A header cell, parsed.
+
+    Attributes
+    ----------
+    text : str
+        The cell as written (stripped).
+    name : str
+        The name without its unit and channel (``'Tensile strain'``).
+    unit : str or None
+        The unit written in the cell (brackets, parentheses, or ``Name_unit``).
+    channel : str or None
+        A parenthesised word that is not a unit (``'Extension'`` in ``Tensile strain (Extension)``).
+    key : str or None
+        What the column measures (a key of :data:`NAMES`), or None for a column lssa does not use.
+    """
+
+    text: str
+    name: str
+    unit: str | None
+    channel: str | None
+    key: str | None
+
+
+def _is_channel(inner: str) -> bool:
+    if is_unit(inner):
+        return False
+    return _LOOKUP.get(normal(inner)) is not None or len(inner) > 6 or " " in inner.strip()
+
+
+def split_header(text: str) -> tuple[str, str | None]:
+    """``'Load (N)'`` -> ``('Load', 'N')``; ``'force [kN]'`` -> ``('force', 'kN')``; no unit: None.
+
+    A parenthesised word that is not a unit is a channel, not a unit (see :func:`parse_header`).
+
+    >>> split_header("Engineering Stress (MPa)"), split_header("Time"), split_header("Tensile strain (Extension)")
+    (('Engineering Stress', 'MPa'), ('Time', None), ('Tensile strain', None))
+    """
+    header = parse_header(text, recognise_key=False)
+    return header.name, header.unit
+
+
+def parse_header(text: str, unit: str | None = None, *, recognise_key: bool = True) -> Header:
+    """Split a header cell into name, unit and channel, and recognise what it measures.
+
+    Parameters
+    ----------
+    text : str
+        The cell: ``name [unit]``, ``Name (unit)``, ``Name (channel)``, ``Name (channel) (unit)`` or
+        ``Name_unit``.
+    unit : str, optional
+        The column's unit from elsewhere (a units row): a strain whose unit is a length is an
+        extension (testXpert writes ``Strain`` in mm).
+    """
+    raw = text.strip().lstrip("\ufeff")
+    name, found, channel = raw, None, None
+    for _ in range(2):  # a unit and a channel, each at most once, the unit last
+        match = _TRAILING.match(name)
+        if not match or not match["name"].strip():
+            break
+        inner = match["inner"].strip()
+        if found is None and (match["open"] == "[" or not _is_channel(inner)):
+            found = inner or None
+        elif channel is None and match["open"] == "(" and _is_channel(inner):
+            channel = inner
+        else:
+            break
+        name = match["name"].strip()
+    if found is None and channel is None:
+        match = _SUFFIX.match(name)
+        if match and _LOOKUP.get(normal(match["name"])) is not None:
+            name, found = match["name"], match["unit"]
+    key = None
+    if recognise_key:
+        key = _LOOKUP.get(normal(name))
+        measured = unit or found
+        if key in {"strain", "strain:true"} and measured and measured.strip().lower() in _LENGTHS:
+            key = "extension"
+    return Header(raw, name, found, channel, key)
 
 
 def recognise(header: str, unit: str | None = None) -> str | None:
@@ -67,22 +195,4 @@ def recognise(header: str, unit: str | None = None) -> str | None:
     unit : str, optional
         The column's unit: a strain in a length unit is an extension.
     """
-    from .sniff import split_header
-
-    name, inline = split_header(header)
-    key = _LOOKUP.get(_normal(name))
-    if key is None:
-        match = re.match(r"^(?P<name>.*?)[ _]?(?P<unit>[A-Za-z%]+[0-9]*)$", name)  # Pressure_kPa
-        if match and "_" in name:
-            key = _LOOKUP.get(_normal(match["name"]))
-            inline = inline or match["unit"]
-    unit = unit or inline
-    if key in {"strain", "strain:true"} and unit and _is_length(unit):
-        return "extension"
-    return key
-
-
-def _is_length(unit: str) -> bool:
-    if unit.strip().lower() in {"mm", "cm", "m", "in", "inch", "µm", "um", "μm"}:
-        return True
-    return False
+    return parse_header(header, unit).key

@@ -32,7 +32,6 @@ from __future__ import annotations
 
 import math
 import os
-import re
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -42,8 +41,8 @@ import numpy as np
 
 from ..errors import InputError
 from ..units import convert
-from .columns import OPTION_KEYS, recognise
-from .sniff import Layout, normal, sniff, split_header
+from .columns import OPTION_KEYS, STRAIN_UNITS, normal, parse_header, recognise
+from .sniff import Layout, sniff
 
 if TYPE_CHECKING:  # pragma: no cover
     import pandas as pd
@@ -301,7 +300,8 @@ def _raw_columns(layout: Layout, where: str, overrides: Mapping[str, str]) -> li
         found: dict[str, list[int]] = {}
         units: list[str | None] = []
         for i, cell in enumerate(block.names):
-            name, inline = split_header(cell)
+            parsed = parse_header(cell)
+            inline = parsed.unit
             row_unit = block.units[i] if block.units is not None and i < len(block.units) else None
             if inline and row_unit and not _units_agree(inline, row_unit):
                 raise InputError(
@@ -311,18 +311,14 @@ def _raw_columns(layout: Layout, where: str, overrides: Mapping[str, str]) -> li
                     where=where,
                 )
             unit = inline or row_unit
-            if unit is None:
-                match = re.match(r"^(?P<name>.*?)_(?P<unit>[A-Za-z%]+[0-9]*)$", name)
-                if match and recognise(match["name"]) is not None:
-                    unit = match["unit"]
             units.append(unit)
-            key = recognise(cell, unit)
+            key = parse_header(cell, unit).key
             if key is not None:
                 found.setdefault(key, []).append(i)
         # overrides: the named header takes that quantity
         for key, header in overrides.items():
             matches = [i for i, c in enumerate(block.names)
-                       if c.strip().lower() == header.lower() or normal(split_header(c)[0]) == normal(header)]
+                       if c.strip().lower() == header.lower() or normal(parse_header(c).name) == normal(header)]
             if not matches:
                 have = ", ".join(repr(c) for c in block.names if c)
                 raise InputError(f"{_option_key(key)}={header!r}: no such column (the header, line "
@@ -362,7 +358,7 @@ def _raw_columns(layout: Layout, where: str, overrides: Mapping[str, str]) -> li
                         where=where,
                     )
             if kind == "dimensionless":
-                scale = {"%": 0.01, "-": 1.0, "1": 1.0, "mm/mm": 1.0, "m/m": 1.0, "in/in": 1.0}.get(unit.strip())
+                scale = STRAIN_UNITS.get(unit.strip())
                 if scale is None:
                     try:
                         scale = factor(unit, "dimensionless")

@@ -24,6 +24,7 @@ import re
 from dataclasses import dataclass, field
 
 from ..errors import InputError
+from .columns import is_unit, normal, recognise, split_header
 
 __all__ = ["DELIMITERS", "Block", "Layout", "sniff", "is_number", "split_header", "normal"]
 
@@ -33,28 +34,9 @@ DELIMITERS: dict[str, str] = {",": "comma", ";": "semicolon", "\t": "tab"}
 _DOT = re.compile(r"^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$")
 _COMMA = re.compile(r"^[+-]?(\d+,?\d*|,\d+)([eE][+-]?\d+)?$")
 _NONFINITE = {"nan", "-nan", "inf", "-inf", "+inf", "infinity", "-infinity"}
-_BRACKET = re.compile(r"^(?P<name>.*?)\s*[\[(](?P<unit>[^\])]*)[\])]\s*$")
 _HASH_META = re.compile(r"^#\s*(?P<key>[A-Za-z][A-Za-z0-9_ -]{0,40}?)\s*:\s*(?P<value>.*)$")
 _LABEL_KEYS = ("specimen", "specimen id", "specimen label", "specimen name", "specimen no", "sample", "sample id",
                "probe", "test", "name")
-
-
-def normal(name: str) -> str:
-    """A name in lower case, ``_`` and runs of spaces read as one space."""
-    return " ".join(name.replace("_", " ").replace("\ufeff", "").lower().split())
-
-
-def split_header(text: str) -> tuple[str, str | None]:
-    """``'Load (N)'`` -> ``('Load', 'N')``; ``'force [kN]'`` -> ``('force', 'kN')``; no unit: None.
-
-    >>> split_header("Engineering Stress (MPa)"), split_header("Time")
-    (('Engineering Stress', 'MPa'), ('Time', None))
-    """
-    text = text.strip().lstrip("\ufeff")
-    match = _BRACKET.match(text)
-    if match and match["name"].strip():
-        return match["name"].strip(), match["unit"].strip() or None
-    return text, None
 
 
 def is_number(cell: str, decimal: str = ".") -> bool:
@@ -159,25 +141,13 @@ def _score(rows, decimal) -> int:
 
 
 def _unit_like(cell: str) -> bool:
-    from .columns import recognise
-
     if not cell:
         return True
     if re.match(r"^[\[(].*[\])]$", cell):
         return True
-    if cell in {"-", "%", "1", "mm/mm", "m/m", "in/in"}:
-        return True
     if recognise(cell) is not None:
         return False
-    if not re.match(r"^[A-Za-zµμ°%/*^0-9. ²³-]+$", cell):
-        return False
-    try:
-        from ..units import registry
-
-        registry().parse_units(cell.replace("µ", "u").replace("μ", "u").replace("²", "**2").replace("³", "**3"))
-    except Exception:
-        return False
-    return True
+    return is_unit(cell)
 
 
 def _unit_cell(cell: str | None) -> str | None:

@@ -34,43 +34,19 @@ from typing import TYPE_CHECKING
 
 from ..errors import InputError
 from ..units import UNITS, factor
+from .columns import LSSA_NAMES, NAMES
+from .columns import parse_header as _parse_header
 
 if TYPE_CHECKING:  # pragma: no cover
     import pandas as pd
 
 __all__ = ["VARIABLE_MAP", "Table", "read_table", "read_preamble", "parse_header"]
 
-#: Names that instrument exports use, mapped to lssa's column names (compared in lower case,
-#: with ``_`` and repeated spaces read as one space).
-VARIABLE_MAP: dict[str, str] = {
-    "extension": "extension",
-    "displacement": "extension",
-    "position": "extension",
-    "elongation": "extension",
-    "deflection": "extension",
-    "crosshead": "extension",
-    "y": "extension",
-    "force": "force",
-    "load": "force",
-    "fy": "force",
-    "pressure": "pressure",
-    "p": "pressure",
-    "stretch": "stretch",
-    "lambda": "stretch",
-    "strain": "strain",
-    "engineering strain": "strain",
-    "stress": "nominal stress",
-    "nominal stress": "nominal stress",
-    "engineering stress": "nominal stress",
-    "load case": "loadcase",
-    "loadcase": "loadcase",
-    "mass": "mass",
-    "time": "time",
-}
+#: Names that instrument exports use, mapped to lssa's column names: derived from the one
+#: vocabulary, :data:`lssa.io.columns.NAMES` (kept for the callers of this name).
+VARIABLE_MAP: dict[str, str] = {spelling: LSSA_NAMES[key] for key, spellings in NAMES.items() for spelling in spellings}
 
-_BRACKET = re.compile(r"^(?P<name>.*?)\s*[\[(](?P<unit>[^\])]*)[\])]\s*$")
 _METADATA = re.compile(r"^#\s*(?P<key>[A-Za-z][A-Za-z0-9_ -]{0,40}?)\s*:\s*(?P<value>.*)$")
-_SUFFIX = re.compile(r"^(?P<name>.*?)_(?P<unit>[A-Za-z%]+[0-9]*)$")
 
 
 def _normal(name: str) -> str:
@@ -78,25 +54,15 @@ def _normal(name: str) -> str:
 
 
 def parse_header(header: str) -> tuple[str, str | None]:
-    """Split a column header into (lssa name, unit or None).
+    """Split a column header into (lssa name, unit or None), by :func:`lssa.io.columns.parse_header`.
 
     >>> parse_header("Extension (mm)"), parse_header("force [kN]"), parse_header("Pressure_kPa")
     (('extension', 'mm'), ('force', 'kN'), ('pressure', 'kPa'))
-    >>> parse_header("loadcase")
-    ('loadcase', None)
+    >>> parse_header("loadcase"), parse_header("Engineering Stress (MPa)")
+    (('loadcase', None), ('nominal stress', 'MPa'))
     """
-    text = header.strip().lstrip("\ufeff")
-    match = _BRACKET.match(text)
-    if match:
-        name, unit = match["name"], match["unit"].strip()
-    else:
-        match = _SUFFIX.match(text)
-        if match and _normal(match["name"]) in VARIABLE_MAP:
-            name, unit = match["name"], match["unit"]
-        else:
-            name, unit = text, None
-    name = _normal(name)
-    return VARIABLE_MAP.get(name, name), (unit or None)
+    parsed = _parse_header(header)
+    return (LSSA_NAMES[parsed.key] if parsed.key else _normal(parsed.name)), parsed.unit
 
 
 @dataclass(frozen=True)
