@@ -24,7 +24,10 @@ $(VENV)/.dev: pyproject.toml | $(BIN)/python
 demo: $(VENV)/.demo
 	$(BIN)/lssa reproduce -o $(OUT) --overwrite --fe-full-ramp
 
+# the format and lint (ruff: pyproject's [tool.ruff]) first, then the suite
 test: $(VENV)/.dev
+	$(BIN)/ruff format --check --quiet src tests benchmarks docs
+	$(BIN)/ruff check --quiet src tests benchmarks docs
 	$(BIN)/python -m pytest -q
 
 # The suite on the lowest versions the declared bounds allow (uv's lowest-direct resolution: numpy

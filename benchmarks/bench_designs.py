@@ -47,18 +47,18 @@ def designs(count: int, seed: int = 1) -> dict[str, np.ndarray]:
 def fused_arcsin(p, y, d, c):
     # Eq. 14 as printed (Eqs 6-8 with θ(y) from the fold kinematics), one numpy expression.
     theta = np.arcsin(np.sin(d["fold_angle"]) + y / (d["fold_walls"] * d["fold_length"]))
-    area = np.pi * (d["cap_outer_radius"] ** 2 - d["cap_inner_radius"] ** 2) + 2 * np.pi * d["fold_length"] * np.cos(theta) * (
-        d["outer_wall_radius"] - d["inner_wall_radius"]
-    )
+    area = np.pi * (d["cap_outer_radius"] ** 2 - d["cap_inner_radius"] ** 2) + 2 * np.pi * d[
+        "fold_length"
+    ] * np.cos(theta) * (d["outer_wall_radius"] - d["inner_wall_radius"])
     return p * area - (((c[0] * y + c[1]) * y + c[2]) * y + c[3])
 
 
 def fused_sqrt(p, y, d, c):
     # The same with cos θ = sqrt(1 - sin²θ) (0 <= θ <= 90°), the identity lssa uses.
     sine = np.sin(d["fold_angle"]) + y / (d["fold_walls"] * d["fold_length"])
-    area = np.pi * (d["cap_outer_radius"] ** 2 - d["cap_inner_radius"] ** 2) + 2 * np.pi * d["fold_length"] * np.sqrt(1 - sine * sine) * (
-        d["outer_wall_radius"] - d["inner_wall_radius"]
-    )
+    area = np.pi * (d["cap_outer_radius"] ** 2 - d["cap_inner_radius"] ** 2) + 2 * np.pi * d[
+        "fold_length"
+    ] * np.sqrt(1 - sine * sine) * (d["outer_wall_radius"] - d["inner_wall_radius"])
     return p * area - (((c[0] * y + c[1]) * y + c[2]) * y + c[3])
 
 
@@ -87,7 +87,9 @@ def main(count: int = 1_000_000, points: int = 50) -> None:
     print(f"  SleeveGeometry of {count} designs (built and validated once): {build:.3f} s")
     print(f"  lssa Actuator.force(P, y).force, one call:                    {t_lssa:.3f} s  (target <= 2 s)")
     print(f"  fused numpy Eq. 14, arcsin then cos (baseline):              {t_arcsin:.3f} s")
-    print(f"  ratio lssa / fused Eq. 14:                                   {t_lssa / t_arcsin:.2f}  (target <= 1.3)")
+    print(
+        f"  ratio lssa / fused Eq. 14:                                   {t_lssa / t_arcsin:.2f}  (target <= 1.3)"
+    )
     print(f"  fused numpy Eq. 14 with cos = sqrt(1 - sin^2):               {t_sqrt:.3f} s")
     print(f"  ratio lssa / fused sqrt form (bookkeeping alone):            {t_lssa / t_sqrt:.2f}")
 
@@ -99,11 +101,17 @@ def main(count: int = 1_000_000, points: int = 50) -> None:
     loop = min(few, 1000)
     start = time.perf_counter()
     for i in range(loop):
-        lssa.Actuator(lssa.SleeveGeometry(**{k: v[i, 0].item() for k, v in d.items()}), lssa.PAPER_EQ10).extension_limit(p)
+        lssa.Actuator(
+            lssa.SleeveGeometry(**{k: v[i, 0].item() for k, v in d.items()}), lssa.PAPER_EQ10
+        ).extension_limit(p)
     t_loop = (time.perf_counter() - start) * few / loop
-    print(f"extension limit of {few} designs at {p * 1000:g} kPa, one call: {t_roots:.3f} s "
-          f"({int(limit.success.sum())} converged; {limit.message})")
-    print(f"  a loop of one-design calls, extrapolated from {loop}:         {t_loop:.1f} s  (ratio {t_loop / t_roots:.0f}x)")
+    print(
+        f"extension limit of {few} designs at {p * 1000:g} kPa, one call: {t_roots:.3f} s "
+        f"({int(limit.success.sum())} converged; {limit.message})"
+    )
+    print(
+        f"  a loop of one-design calls, extrapolated from {loop}:         {t_loop:.1f} s  (ratio {t_loop / t_roots:.0f}x)"
+    )
 
 
 if __name__ == "__main__":

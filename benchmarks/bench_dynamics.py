@@ -103,14 +103,27 @@ def fused_run(actuator, supply, conductance, b, mass, damping, dead, command, du
     for seg_end in breaks[1:]:
         u = command.value(0.5 * (t + seg_end))
         while t < seg_end - 1e-12:
+
             def ev_lo(tt, xx, _u):
                 return xx[2] - lo
+
             def ev_hi(tt, xx, _u):
                 return xx[2] - hi
+
             ev_lo.terminal, ev_lo.direction = True, (1 if flags["lo"] else -1)
             ev_hi.terminal, ev_hi.direction = True, (-1 if flags["hi"] else 1)
             scale = np.array([1e-3, x[1], 1e-2, 1e-1])
-            sol = solve_ivp(rhs, (t, seg_end), x, method="LSODA", args=(u,), events=[ev_lo, ev_hi], dense_output=True, rtol=1e-5, atol=1e-5 * scale)
+            sol = solve_ivp(
+                rhs,
+                (t, seg_end),
+                x,
+                method="LSODA",
+                args=(u,),
+                events=[ev_lo, ev_hi],
+                dense_output=True,
+                rtol=1e-5,
+                atol=1e-5 * scale,
+            )
             j = int(np.searchsorted(grid, sol.t[-1], side="right"))
             if j > k:
                 out.append(sol.sol(grid[k:j]))
@@ -151,28 +164,46 @@ def bw_loop(x, k, h, beta, gamma, offset):
 
 
 def main() -> None:
-    print(f"(OPENBLAS_NUM_THREADS = {os.environ['OPENBLAS_NUM_THREADS']}; load average "
-          f"{' '.join(f'{x:.2f}' for x in os.getloadavg())} over 1, 5, 15 min: timings need a quiet machine)")
+    print(
+        f"(OPENBLAS_NUM_THREADS = {os.environ['OPENBLAS_NUM_THREADS']}; load average "
+        f"{' '.join(f'{x:.2f}' for x in os.getloadavg())} over 1, 5, 15 min: timings need a quiet machine)"
+    )
     paper = lssa.load_actuator("paper")
     supply, C, b, mass, damping, dead = 0.125, 1.5e7, 0.3, 1e-3, 0.05, 2000.0
-    system = System.from_actuator(paper, Pneumatics(supply, Valve(C, b), dead_volume=dead), Mechanics(mass, damping))
+    system = System.from_actuator(
+        paper, Pneumatics(supply, Valve(C, b), dead_volume=dead), Mechanics(mass, damping)
+    )
     simulate(system, Step(0.1), 0.05)  # warm the imports
-    print("1. simulation, 10 s simulated at 1 kHz output (paper actuator, 125 kPa, C = 1.5 dm3/(s*bar), b = 0.3, 1 kg)")
-    print(f"   {'command':<18} {'lssa [s]':>9} {'fused [s]':>10} {'ratio':>6} {'target':>7}  {'steps agree':>11}")
-    for name, command, method in (("step", Step(0.1), "LSODA"), ("pwm 5 Hz", PWM(5.0, 0.5), "LSODA"),
-                                  ("step", Step(0.1), "odeint"), ("pwm 5 Hz", PWM(5.0, 0.5), "odeint")):
+    print(
+        "1. simulation, 10 s simulated at 1 kHz output (paper actuator, 125 kPa, C = 1.5 dm3/(s*bar), b = 0.3, 1 kg)"
+    )
+    print(
+        f"   {'command':<18} {'lssa [s]':>9} {'fused [s]':>10} {'ratio':>6} {'target':>7}  {'steps agree':>11}"
+    )
+    for name, command, method in (
+        ("step", Step(0.1), "LSODA"),
+        ("pwm 5 Hz", PWM(5.0, 0.5), "LSODA"),
+        ("step", Step(0.1), "odeint"),
+        ("pwm 5 Hz", PWM(5.0, 0.5), "odeint"),
+    ):
         name = f"{name} ({method})"
         t_ours, run = best_of(lambda: simulate(system, command, 10.0, method=method), repeat=3)
-        t_base, (tb, xb) = best_of(lambda: fused_run(paper, supply, C, b, mass, damping, dead, command, 10.0), repeat=3)
+        t_base, (tb, xb) = best_of(
+            lambda: fused_run(paper, supply, C, b, mass, damping, dead, command, 10.0), repeat=3
+        )
         agree = np.max(np.abs(run.extension - xb[2])) if len(tb) == len(run.time) else math.nan
-        print(f"   {name:<18} {t_ours:9.3f} {t_base:10.3f} {t_ours / t_base:6.2f} {'<= 0.5 s':>7}  {agree:11.2e} mm  {'OK' if t_ours <= 0.5 else 'ABOVE TARGET'}")
+        print(
+            f"   {name:<18} {t_ours:9.3f} {t_base:10.3f} {t_ours / t_base:6.2f} {'<= 0.5 s':>7}  {agree:11.2e} mm  {'OK' if t_ours <= 0.5 else 'ABOVE TARGET'}"
+        )
 
     print("2. hysteresis fit, 100 cycles x 200 samples, 1 % noise")
     t = np.linspace(0, 100, 100 * 200 + 1)
     x = 15 * (1 - np.cos(2 * np.pi * t))
     f = bouc_wen(x, 2.0, 3.0, 0.15, 0.05, 1.0)
     f = f + 0.01 * np.ptp(f) * np.random.default_rng(0).standard_normal(len(f))
-    np.testing.assert_allclose(bw_loop(x, 2.0, 3.0, 0.15, 0.05, 1.0), bouc_wen(x, 2.0, 3.0, 0.15, 0.05, 1.0), atol=1e-9)
+    np.testing.assert_allclose(
+        bw_loop(x, 2.0, 3.0, 0.15, 0.05, 1.0), bouc_wen(x, 2.0, 3.0, 0.15, 0.05, 1.0), atol=1e-9
+    )
     fit_hysteresis(x[:2001], f[:2001])  # warm
     t_ours, fit = best_of(lambda: fit_hysteresis(x, f, model="bouc_wen"), repeat=3)
 
@@ -181,12 +212,19 @@ def main() -> None:
 
         first = 200
         p0 = np.array([2.5, 1.0, 0.2, 0.27, 0.0])
-        return least_squares(lambda p: bw_loop(x, p[0], p[1], p[2], p[3] - p[2], p[4])[first:] - f[first:], p0,
-                             bounds=([-np.inf, 0, 0, 1e-9, -np.inf], np.inf), x_scale="jac", method="trf")
+        return least_squares(
+            lambda p: bw_loop(x, p[0], p[1], p[2], p[3] - p[2], p[4])[first:] - f[first:],
+            p0,
+            bounds=([-np.inf, 0, 0, 1e-9, -np.inf], np.inf),
+            x_scale="jac",
+            method="trf",
+        )
 
     t_base, res = best_of(baseline, repeat=1)
-    print(f"   bouc_wen   lssa {t_ours:.3f} s, per-sample loop {t_base:.3f} s, ratio {t_ours / t_base:.3f} (target <= 1 s: "
-          f"{'OK' if t_ours <= 1.0 else 'ABOVE TARGET'}); k = {fit.parameters['k']:.4f} ± {fit.standard_errors['k']:.1g} (true 2)")
+    print(
+        f"   bouc_wen   lssa {t_ours:.3f} s, per-sample loop {t_base:.3f} s, ratio {t_ours / t_base:.3f} (target <= 1 s: "
+        f"{'OK' if t_ours <= 1.0 else 'ABOVE TARGET'}); k = {fit.parameters['k']:.4f} ± {fit.standard_errors['k']:.1g} (true 2)"
+    )
     t_pi, fpi = best_of(lambda: fit_hysteresis(x, f, model="prandtl_ishlinskii"), repeat=3)
     print(f"   prandtl_ishlinskii  {t_pi:.3f} s, RMS {fpi.rms:.3g} N")
     # Prony on data of its own kind: the same 100 cycles through Fe = 2 y + 0.5 with g = (0.3, 0.2),
@@ -196,8 +234,10 @@ def main() -> None:
     fv = prony(t, x, [2.0, 0.5], [0.3, 0.2], [0.05, 0.5])
     fv = fv + 0.01 * np.ptp(fv) * np.random.default_rng(1).standard_normal(len(fv))
     t_pr, fpr = best_of(lambda: fit_hysteresis(x, fv, model="prony", time=t), repeat=1)
-    print(f"   prony      {t_pr:.3f} s, RMS {fpr.rms:.3g} N, g = {np.round(fpr.parameters['g'], 3).tolist()}, "
-          f"tau = {np.round(fpr.parameters['tau'], 3).tolist()} s ({'converged' if fpr.success else 'NOT converged: ' + fpr.message})")
+    print(
+        f"   prony      {t_pr:.3f} s, RMS {fpr.rms:.3g} N, g = {np.round(fpr.parameters['g'], 3).tolist()}, "
+        f"tau = {np.round(fpr.parameters['tau'], 3).tolist()} s ({'converged' if fpr.success else 'NOT converged: ' + fpr.message})"
+    )
 
 
 if __name__ == "__main__":

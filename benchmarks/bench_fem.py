@@ -26,8 +26,8 @@ import numpy as np
 from lssa import load_actuator
 from lssa.fem import SectionSettings
 from lssa.fem.identify import fem_calibrate
-from lssa.fem.section import section_settings
 from lssa.fem.model import solve_case, solve_pressure_cases
+from lssa.fem.section import section_settings
 
 warnings.simplefilter("ignore")
 QUICK = "--quick" in sys.argv
@@ -58,7 +58,10 @@ if not QUICK:
         ("Q2 0.25 mm x4", SectionSettings(element_size=0.25, elements_through_wall=4, element_order=2)),
         ("Q2 0.25 mm x5", SectionSettings(element_size=0.25, elements_through_wall=5, element_order=2)),
         ("Q2 0.2 mm x6", SectionSettings(element_size=0.2, elements_through_wall=6, element_order=2)),
-        ("Q2 0.2 mm x7 (finest)", SectionSettings(element_size=0.2, elements_through_wall=7, element_order=2)),
+        (
+            "Q2 0.2 mm x7 (finest)",
+            SectionSettings(element_size=0.2, elements_through_wall=7, element_order=2),
+        ),
     ]
 rows = []
 head = f"{'mesh':27} {'dofs':>6} {'newton':>7} {'time [s]':>9} {'FK(15) [N]':>11} {'FK(40) [N]':>11} {'F(75 kPa) [N]':>14}  checks"
@@ -70,13 +73,17 @@ for name, s in meshes:
     ok = bool(st.trusted.all() and bl.trusted.all())
     rows.append((name, st, bl, fk15, fk40, bl.force[-1]))
     iters = st.newton_iterations + bl.newton_iterations
-    print(f"{name:27} {st.dofs:>6} {iters:>7} {st.wall_time + bl.wall_time:>9.2f} {fk15:>11.3f} {fk40:>11.2f} {bl.force[-1]:>14.2f}  "
-          f"{'all stable, no penetration' if ok else 'UNTRUSTED POINTS'}; {st.message}")
+    print(
+        f"{name:27} {st.dofs:>6} {iters:>7} {st.wall_time + bl.wall_time:>9.2f} {fk15:>11.3f} {fk40:>11.2f} {bl.force[-1]:>14.2f}  "
+        f"{'all stable, no penetration' if ok else 'UNTRUSTED POINTS'}; {st.message}"
+    )
 references = [("the finest mesh", rows[-1][3:])]
 if not QUICK:  # from f(m) = f_inf - C/m²: f_inf = f7 + (f7 - f6) 36/13
     f6, f7 = np.array(rows[-2][3:]), np.array(rows[-1][3:])
     limit = f7 + (f7 - f6) * 36.0 / (49.0 - 36.0)
-    print(f"\nextrapolated through the wall (Q2, m -> inf): FK(15) {limit[0]:.3f} N, FK(40) {limit[1]:.2f} N, F(75 kPa) {limit[2]:.2f} N")
+    print(
+        f"\nextrapolated through the wall (Q2, m -> inf): FK(15) {limit[0]:.3f} N, FK(40) {limit[1]:.2f} N, F(75 kPa) {limit[2]:.2f} N"
+    )
     references.insert(0, ("the extrapolated limit", tuple(limit)))
 for label, ref in references:
     print(f"\nagainst {label}:")
@@ -88,11 +95,15 @@ for label, ref in references:
 # all three cases at 125 kPa on the default mesh: the shipped paper design (its [fem] table: the wall
 # identified from Fig. 4, as `lssa fem paper` and the report solve it; the target is for this one),
 # and the default section's 0.5 mm wall (its snap at 125 kPa relaxes in another number of iterations)
-sections = [("the shipped paper design (wall 0.4834 mm, identified)", section_settings(actuator.fem)),
-            ("the default section (wall 0.5 mm)", SectionSettings())]
+sections = [
+    ("the shipped paper design (wall 0.4834 mm, identified)", section_settings(actuator.fem)),
+    ("the default section (wall 0.5 mm)", SectionSettings()),
+]
 times = {}
 for label, s in sections:
-    print(f"\nthe default mesh, {label}, all three cases at 125 kPa (blocked and extension from one pressure ramp):")
+    print(
+        f"\nthe default mesh, {label}, all three cases at 125 kPa (blocked and extension from one pressure ramp):"
+    )
     start = time.perf_counter()
     st = solve_case(actuator, "stiffness", extension=np.linspace(5.0, 40.0, 8), settings=s)
     t_st = time.perf_counter() - start
@@ -100,16 +111,23 @@ for label, s in sections:
     total = time.perf_counter() - start
     times[label] = (t_st, total, st, ex)
     for curve in (st, bl, ex):
-        print(f"  {curve.case}: {curve.message}; {curve.dofs} dofs, {curve.newton_iterations} Newton iterations (failed included)")
+        print(
+            f"  {curve.case}: {curve.message}; {curve.dofs} dofs, {curve.newton_iterations} Newton iterations (failed included)"
+        )
         for i in range(len(curve.extension)):
-            print(f"    y = {curve.extension[i]:5.1f} mm  P = {curve.pressure[i] * 1000:6.1f} kPa  F = {curve.force[i]:9.3f} N  "
-                  f"stable {str(bool(curve.stable[i])):5}  λmin = {curve.min_eigenvalue[i]:9.3g} N/mm  "
-                  f"penetration {curve.penetration[i]:.3g} mm  V = {curve.chamber_volume[i]:.0f} mm³  newton {curve.iterations[i]}")
+            print(
+                f"    y = {curve.extension[i]:5.1f} mm  P = {curve.pressure[i] * 1000:6.1f} kPa  F = {curve.force[i]:9.3f} N  "
+                f"stable {str(bool(curve.stable[i])):5}  λmin = {curve.min_eigenvalue[i]:9.3g} N/mm  "
+                f"penetration {curve.penetration[i]:.3g} mm  V = {curve.chamber_volume[i]:.0f} mm³  newton {curve.iterations[i]}"
+            )
 base = rows[0][1].wall_time
 print()
 for label, (t_st, total, _, _) in times.items():
-    print(f"{label}: stiffness 0-40 mm {t_st:.2f} s (target 3 s; {t_st / base:.2f} x the old default mesh's {base:.2f} s in this run), "
-          f"all three cases {total:.2f} s one after the other" + (" (target 10 s)" if label == sections[0][0] else ""))
+    print(
+        f"{label}: stiffness 0-40 mm {t_st:.2f} s (target 3 s; {t_st / base:.2f} x the old default mesh's {base:.2f} s in this run), "
+        f"all three cases {total:.2f} s one after the other"
+        + (" (target 10 s)" if label == sections[0][0] else "")
+    )
 label, s = sections[0]
 t_st, _, st, ex = times[label]
 
@@ -130,15 +148,19 @@ if os.cpu_count() and os.cpu_count() > 1 and "fork" in multiprocessing.get_all_s
         same = [j.result() for j in jobs]
     both = time.perf_counter() - start
     agree = same[0][1].force.tolist() == ex.force.tolist() and same[1].force.tolist() == st.force.tolist()
-    print(f"{label}, all three cases in two worker processes as the report solves them: {both:.2f} s "
-          f"(target 10 s; the same forces: {agree})")
+    print(
+        f"{label}, all three cases in two worker processes as the report solves them: {both:.2f} s "
+        f"(target 10 s; the same forces: {agree})"
+    )
 
 # the identification of item 5: the paper design's wall thickness from Eq. 10 at 0-40 mm (5 mm steps)
 y_id = np.arange(0.0, 40.01, 5.0)
 start = time.perf_counter()
 fit = fem_calibrate(actuator, y_id, actuator.stiffness.force(y_id), free=("wall_thickness",))
 t_id = time.perf_counter() - start
-print(f"FE identification of the wall from Eq. 10 (9 points): {t_id:.2f} s (target 60 s; {fit.evaluations} FE stiffness runs, "
-      f"{t_id / max(fit.evaluations, 1) / t_st:.2f} x this run's default-mesh stiffness case each): "
-      f"{fit.parameters['wall_thickness']:.4f} ± {fit.standard_errors['wall_thickness']:.4f} mm, RMS {fit.rmse:.1f} N")
+print(
+    f"FE identification of the wall from Eq. 10 (9 points): {t_id:.2f} s (target 60 s; {fit.evaluations} FE stiffness runs, "
+    f"{t_id / max(fit.evaluations, 1) / t_st:.2f} x this run's default-mesh stiffness case each): "
+    f"{fit.parameters['wall_thickness']:.4f} ± {fit.standard_errors['wall_thickness']:.4f} mm, RMS {fit.rmse:.1f} N"
+)
 print(f"end: {load()}")

@@ -26,9 +26,9 @@ import lssa
 def fused(p, y, g, c):
     # Eq. 14 written out by hand, with the same fold kinematics, as one numpy expression.
     theta = np.arcsin(np.sin(g.fold_angle) + y / (g.fold_walls * g.fold_length))
-    area = np.pi * (g.cap_outer_radius**2 - g.cap_inner_radius**2) + 2 * np.pi * g.fold_length * np.cos(theta) * (
-        g.outer_wall_radius - g.inner_wall_radius
-    )
+    area = np.pi * (g.cap_outer_radius**2 - g.cap_inner_radius**2) + 2 * np.pi * g.fold_length * np.cos(
+        theta
+    ) * (g.outer_wall_radius - g.inner_wall_radius)
     return p * area - (((c[0] * y + c[1]) * y + c[2]) * y + c[3])
 
 
@@ -55,7 +55,9 @@ def main() -> None:
     points = p.size * y.size
     print("force model, 1000 x 1000 (P, y) grid, best of 15")
     print(f"  lssa.net_force          {t_lssa * 1e3:8.2f} ms  {points / t_lssa / 1e6:8.1f} Mpoints/s")
-    print(f"  fused numpy Eq. 14      {t_fused * 1e3:8.2f} ms  {points / t_fused / 1e6:8.1f} Mpoints/s  (baseline)")
+    print(
+        f"  fused numpy Eq. 14      {t_fused * 1e3:8.2f} ms  {points / t_fused / 1e6:8.1f} Mpoints/s  (baseline)"
+    )
     print(f"  ratio lssa / baseline   {t_lssa / t_fused:8.2f}     (target <= 1.3)")
     print(f"  with all components as a DataFrame: {t_components * 1e3:.1f} ms")
 

@@ -25,15 +25,24 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "src"))
 
-from lssa.materials import fit, get_model, to_felupe  # noqa: E402
-from lssa.materials.models import _stack  # noqa: E402
-from lssa.materials.loadcases import principal_stretches  # noqa: E402
 from lssa.io.tensile import read_tensile_data  # noqa: E402
+from lssa.materials import fit, get_model, to_felupe  # noqa: E402
+from lssa.materials.loadcases import principal_stretches  # noqa: E402
+from lssa.materials.models import _stack  # noqa: E402
 
 TRELOAR = ROOT / "src" / "lssa" / "data" / "treloar1944.csv"  # Treloar (1944), shipped with lssa
 
-MODELS = ["neo_hookean", "mooney_rivlin_2", "mooney_rivlin_5", "mooney_rivlin_9", "yeoh_3",
-          "ogden_1", "ogden_3", "arruda_boyce", "gent"]
+MODELS = [
+    "neo_hookean",
+    "mooney_rivlin_2",
+    "mooney_rivlin_5",
+    "mooney_rivlin_9",
+    "yeoh_3",
+    "ogden_1",
+    "ogden_3",
+    "arruda_boyce",
+    "gent",
+]
 
 
 def median_time(fn, repeats):
@@ -47,7 +56,10 @@ def median_time(fn, repeats):
 
 def rms(model, params, data):
     m = get_model(model)
-    return {d.loadcase: float(np.sqrt(np.mean((m.stress(d.loadcase, d.stretch, **params) - d.stress) ** 2))) for d in data}
+    return {
+        d.loadcase: float(np.sqrt(np.mean((m.stress(d.loadcase, d.stretch, **params) - d.stress) ** 2)))
+        for d in data
+    }
 
 
 def first_start(model, data):
@@ -63,7 +75,9 @@ def felupe_fit(model, data, relative):
 
     umat = to_felupe(model, first_start(model, data))
     by = {d.loadcase: [d.stretch, d.stress] for d in data}
-    new, res = umat.optimize(ux=by.get("uniaxial"), bx=by.get("equibiaxial"), incompressible=True, relative=relative)
+    new, res = umat.optimize(
+        ux=by.get("uniaxial"), bx=by.get("equibiaxial"), incompressible=True, relative=relative
+    )
     params = {k: float(np.asarray(v).ravel()[0]) for k, v in new.kwargs.items()}
     return params, bool(res.success)
 
@@ -83,14 +97,20 @@ def main():
     except ImportError:  # pragma: no cover
         have_felupe, felupe_version = False, "not installed"
     print(f"Treloar 1944 ({TRELOAR.name}); lssa vs felupe {felupe_version} ConstitutiveMaterial.optimize")
-    head = f"{'model':<16} {'data':<33} {'lssa [ms]':>10} {'status':>10} {'RMS ux/bx/ps [MPa]':>24} " \
-           f"{'felupe [ms]':>12} {'conv':>5} {'RMS ux/bx/ps [MPa]':>24} {'ratio':>7}"
+    head = (
+        f"{'model':<16} {'data':<33} {'lssa [ms]':>10} {'status':>10} {'RMS ux/bx/ps [MPa]':>24} "
+        f"{'felupe [ms]':>12} {'conv':>5} {'RMS ux/bx/ps [MPa]':>24} {'ratio':>7}"
+    )
     print(head)
     print("-" * len(head))
     for name, (label, ds, error, compare) in ((m, c) for c in cases for m in MODELS):
         repeats = 50 if get_model(name).linear else 10
         t, result = median_time(lambda: fit(name, ds, error=error), repeats)
-        r = "/".join(f"{result.rms.get(lc, float('nan')):.4f}" for lc in ("uniaxial", "equibiaxial", "planar") if lc in result.rms)
+        r = "/".join(
+            f"{result.rms.get(lc, float('nan')):.4f}"
+            for lc in ("uniaxial", "equibiaxial", "planar")
+            if lc in result.rms
+        )
         line = f"{name:<16} {label:<33} {t * 1e3:10.3f} {result.status[:10]:>10} {r:>24}"
         if compare and have_felupe:
             tf, (params, ok) = median_time(lambda: felupe_fit(name, ds, error == "relative"), 3)
@@ -109,8 +129,10 @@ def main():
         b = None if bounds is None else {f"alpha{p}": (-bounds, bounds) for p in (1, 2, 3)}
         t, result = median_time(lambda: fit("ogden_3", ux, error="absolute", bounds=b), 10)
         rmsv = result.rms["uniaxial"]
-        print(f"  {label:<20} {t * 1e3:8.1f} ms  RMS {rmsv:.6f} MPa  {'meets' if rmsv <= 0.045 else 'misses'} 0.045  "
-              f"status {result.status}")
+        print(
+            f"  {label:<20} {t * 1e3:8.1f} ms  RMS {rmsv:.6f} MPa  {'meets' if rmsv <= 0.045 else 'misses'} 0.045  "
+            f"status {result.status}"
+        )
 
 
 if __name__ == "__main__":

@@ -19,9 +19,9 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "src"))
 sys.path.insert(0, str(ROOT / "tests" / "io"))
 
+import makers  # noqa: E402
 import pandas as pd  # noqa: E402
 
-import makers  # noqa: E402
 from lssa.io.reader import read_test  # noqa: E402
 
 
@@ -39,10 +39,16 @@ def main():
     log = makers.daq_log(folder / "log.tsv", rate=1000.0)
     export = ROOT / "tests" / "io" / "data" / "srmd" / "Ecoflex 00-10.csv"
     cases = [
-        ("log, 30001 rows", lambda: read_test(log, "prescribed_extension"),
-         lambda: pd.read_csv(log, sep="\t")),
-        ("tensile export, 751 rows", lambda: read_test(export),
-         lambda: pd.read_csv(export, sep=";", skiprows=17)),
+        (
+            "log, 30001 rows",
+            lambda: read_test(log, "prescribed_extension"),
+            lambda: pd.read_csv(log, sep="\t"),
+        ),
+        (
+            "tensile export, 751 rows",
+            lambda: read_test(export),
+            lambda: pd.read_csv(export, sep=";", skiprows=17),
+        ),
     ]
     print(f"{'file':<26} {'lssa.read_test [ms]':>20} {'pandas.read_csv [ms]':>21} {'ratio':>7}")
     for name, ours, baseline in cases:

@@ -31,7 +31,10 @@ def main() -> None:
 
     report, _ = clock("paper report built (no FE)", lambda: paper_report(fem=False))
     figures = [f for s in report.sections for f in s.figures]
-    _, serial = clock(f"{len(figures)} figures rendered one after the other (baseline)", lambda: [to_png(f.figure) for f in figures])
+    _, serial = clock(
+        f"{len(figures)} figures rendered one after the other (baseline)",
+        lambda: [to_png(f.figure) for f in figures],
+    )
     _, parallel = clock(f"{len(figures)} figures rendered in two workers", lambda: render_figures(figures))
     print(f"figures: parallel / serial = {parallel / serial:.2f}")
     with tempfile.TemporaryDirectory() as tmp:
@@ -44,10 +47,16 @@ def main() -> None:
 
     actuator = load_actuator("paper")
     _, jobs = _jobs(Context(actuator, [], paper=True))
-    _, one = clock("FE: three cases one after the other (baseline)", lambda: solve_cases(actuator, jobs, parallel=False))
+    _, one = clock(
+        "FE: three cases one after the other (baseline)", lambda: solve_cases(actuator, jobs, parallel=False)
+    )
     with tempfile.TemporaryDirectory() as cache:
-        _, many = clock("FE: three cases in parallel workers", lambda: solve_cases(actuator, jobs, cache=cache))
-        _, cached = clock("FE: the same, read from the cache", lambda: solve_cases(actuator, jobs, cache=cache))
+        _, many = clock(
+            "FE: three cases in parallel workers", lambda: solve_cases(actuator, jobs, cache=cache)
+        )
+        _, cached = clock(
+            "FE: the same, read from the cache", lambda: solve_cases(actuator, jobs, cache=cache)
+        )
     print(f"FE: parallel / one after the other = {many / one:.2f}; cached / fresh = {cached / many:.3f}")
 
 

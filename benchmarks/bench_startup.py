@@ -52,7 +52,9 @@ def once(command: list[str], cwd: str, env: dict | None = None) -> float:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=7, help="runs per command (median; at least 5)")
-    parser.add_argument("--before", default=None, help="a checkout of an earlier version to time beside this one")
+    parser.add_argument(
+        "--before", default=None, help="a checkout of an earlier version to time beside this one"
+    )
     options = parser.parse_args()
     repeat = max(5, options.repeat)
     baseline = [sys.executable, "-c", "import numpy"]

@@ -141,7 +141,11 @@ def api_groups():
             if inspect.isclass(value) and value.__bases__ != (object,):
                 subclasses.add(f"{package}.{name}")
             kinds.setdefault(_kind(value), []).append(entry)
-        groups[package] = [(kind, sorted(kinds[kind], key=lambda e: e.rsplit(".", 1)[-1].lower())) for kind in order if kind in kinds]
+        groups[package] = [
+            (kind, sorted(kinds[kind], key=lambda e: e.rsplit(".", 1)[-1].lower()))
+            for kind in order
+            if kind in kinds
+        ]
     return groups, aliases, documented, subclasses
 
 
@@ -211,7 +215,9 @@ def resolve_alias(app, env, node, contnode):
         name = documented_name(candidate)
         if name and name != target:
             domain = env.get_domain("py")
-            return domain.resolve_xref(env, node["refdoc"], app.builder, node["reftype"], name, node, contnode)
+            return domain.resolve_xref(
+                env, node["refdoc"], app.builder, node["reftype"], name, node, contnode
+            )
     return None
 
 
@@ -263,9 +269,14 @@ def write_cli_pages() -> None:
     wanted = {}
     for name, (target, _) in COMMANDS.items():
         wanted[f"{name}.rst"] = f".. _cli-{name}:\n\n.. click:: {target}\n   :prog: lssa {name}\n"
-    rows = "".join(f"   * - :ref:`lssa {name} <cli-{name}>`\n     - {_escape(summary)}\n" for name, (_, summary) in COMMANDS.items())
+    rows = "".join(
+        f"   * - :ref:`lssa {name} <cli-{name}>`\n     - {_escape(summary)}\n"
+        for name, (_, summary) in COMMANDS.items()
+    )
     wanted["summary.inc"] = (
-        ".. list-table::\n   :widths: 1 3\n\n" + rows + "\n.. toctree::\n   :hidden:\n\n"
+        ".. list-table::\n   :widths: 1 3\n\n"
+        + rows
+        + "\n.. toctree::\n   :hidden:\n\n"
         + "".join(f"   commands/{name}\n" for name in COMMANDS)
     )
     for path in CLI_PAGES.iterdir():
@@ -298,5 +309,9 @@ sphinx_gallery_conf = {
 
 def setup(app):
     app.connect("missing-reference", resolve_alias)
-    for event in ("sphinx-click-process-description", "sphinx-click-process-options", "sphinx-click-process-arguments"):
+    for event in (
+        "sphinx-click-process-description",
+        "sphinx-click-process-options",
+        "sphinx-click-process-arguments",
+    ):
         app.connect(event, plain_help)

@@ -29,8 +29,13 @@ def earlier_paper() -> lssa.Actuator:
     analytical equations hold for it, and it is a second geometry, independent of the shipped one,
     whose forces the tests work out by hand (test_force, test_solvers, test_static_load, test_compare).
     """
-    return lssa.load_actuator("paper").replace(cap_outer_radius=24.6, outer_wall_radius=25.0, fold_length=8.068,
-                                               fold_angle=math.radians(10.0), fold_walls=6)
+    return lssa.load_actuator("paper").replace(
+        cap_outer_radius=24.6,
+        outer_wall_radius=25.0,
+        fold_length=8.068,
+        fold_angle=math.radians(10.0),
+        fold_walls=6,
+    )
 
 
 @pytest.fixture

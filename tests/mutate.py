@@ -71,7 +71,9 @@ def _toml_value(value) -> str:
 
 def _equivalent() -> set[str]:
     """Mutant names listed as equivalent in docs/testing.md (lines starting with ``- `lssa.``)."""
-    text = (ROOT / "docs" / "testing.md").read_text("utf-8") if (ROOT / "docs" / "testing.md").exists() else ""
+    text = (
+        (ROOT / "docs" / "testing.md").read_text("utf-8") if (ROOT / "docs" / "testing.md").exists() else ""
+    )
     names = set()
     for line in text.splitlines():
         if line.startswith("- `lssa."):
@@ -124,7 +126,11 @@ def _restore(work: Path, previous: dict[str, int | None], rerun: set[str]) -> No
     for meta in (work / "mutants").rglob("*.py.meta"):
         data = json.loads(meta.read_text("utf-8"))
         codes = data["exit_code_by_key"]
-        back = {k: previous[k] for k, v in codes.items() if v is None and k not in rerun and previous.get(k) is not None}
+        back = {
+            k: previous[k]
+            for k, v in codes.items()
+            if v is None and k not in rerun and previous.get(k) is not None
+        }
         if back:
             codes.update(back)
             meta.write_text(json.dumps(data, indent=4), "utf-8")
@@ -156,8 +162,16 @@ def _import_time(survivors: list[str], spec: dict) -> list[str]:
     return [k for k in survivors if any(fnmatch.fnmatch(k, p) for p in patterns)]
 
 
-def run_module(name: str, spec: dict, base: dict, max_children: int, survivors_only: bool, summary_only: bool = False,
-               recheck: bool = False, only: list[str] | None = None) -> dict:
+def run_module(
+    name: str,
+    spec: dict,
+    base: dict,
+    max_children: int,
+    survivors_only: bool,
+    summary_only: bool = False,
+    recheck: bool = False,
+    only: list[str] | None = None,
+) -> dict:
     work = WORK / name
     start = time.monotonic()
     killed_fresh: set[str] = set()
@@ -215,7 +229,17 @@ def run_module(name: str, spec: dict, base: dict, max_children: int, survivors_o
     return row
 
 
-COLUMNS = ("module", "mutants", "killed", "timeout", "survived", "equivalent", "not reached", "score", "seconds")
+COLUMNS = (
+    "module",
+    "mutants",
+    "killed",
+    "timeout",
+    "survived",
+    "equivalent",
+    "not reached",
+    "score",
+    "seconds",
+)
 
 
 def _table(rows: list[dict]) -> str:
@@ -231,9 +255,17 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--survivors", action="store_true", help="rerun only the last run's survivors")
     parser.add_argument("--list", action="store_true", help="print the modules and their tests")
     parser.add_argument("--summary", action="store_true", help="only print the table of the last runs")
-    parser.add_argument("--recheck", action="store_true", help="with --summary: the fresh-process recheck of the last run's survivors")
-    parser.add_argument("--only", action="append", metavar="PATTERN",
-                        help="run (and count) only the mutants whose names match this fnmatch pattern (repeatable)")
+    parser.add_argument(
+        "--recheck",
+        action="store_true",
+        help="with --summary: the fresh-process recheck of the last run's survivors",
+    )
+    parser.add_argument(
+        "--only",
+        action="append",
+        metavar="PATTERN",
+        help="run (and count) only the mutants whose names match this fnmatch pattern (repeatable)",
+    )
     args = parser.parse_args(argv)
     base, modules = _config()
     if args.list:
@@ -247,7 +279,16 @@ def main(argv: list[str] | None = None) -> int:
     for name in args.modules or list(modules):
         if args.summary and not (WORK / name / "mutants").exists():
             continue
-        row = run_module(name, modules[name], base, args.max_children, args.survivors, args.summary, args.recheck, args.only)
+        row = run_module(
+            name,
+            modules[name],
+            base,
+            args.max_children,
+            args.survivors,
+            args.summary,
+            args.recheck,
+            args.only,
+        )
         rows.append(row)
         print(_table([row]))
         for key in row["survivors"]:

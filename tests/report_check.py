@@ -89,7 +89,9 @@ def check_report(directory: Path) -> tuple[_Page, dict]:
     # every figure embedded, and each referenced from the contents
     assert page.images and all(i["src"].startswith("data:image/png;base64,") for i in page.images)
     assert len(page.images) == len(page.figures) == len(list((directory / "figures").glob("*.png")))
-    assert all(f.startswith("fig-") and f in page.links for f in page.figures), set(page.figures) - set(page.links)
+    assert all(f.startswith("fig-") and f in page.links for f in page.figures), set(page.figures) - set(
+        page.links
+    )
     # every section is in the contents too, and every link lands
     assert set(page.links) <= page.ids
     text = " ".join(page.text)

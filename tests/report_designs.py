@@ -84,15 +84,19 @@ def write_data(folder: Path, name: str) -> list[Path]:
     for i, scale in enumerate((1.0, 1.05)):
         f = scale * a.stiffness.force(y) + _offset(y.size, 0.3)
         path = folder / f"{name}-stiffness-{i + 1}.csv"
-        path.write_text(f"# test: stiffness\n# specimen: {name} stiffness {i + 1}\nextension [mm],force [N]\n"
-                        + "".join(f"{u:g},{v:.4f}\n" for u, v in zip(y, f)))
+        path.write_text(
+            f"# test: stiffness\n# specimen: {name} stiffness {i + 1}\nextension [mm],force [N]\n"
+            + "".join(f"{u:g},{v:.4f}\n" for u, v in zip(y, f))
+        )
         files.append(path)
     pressures = (60.0, 90.0) if name == "short" else (70.0, 150.0)
     for i, kpa in enumerate(pressures):
         f = a.force(kpa / 1000.0, y).force * 0.95 + _offset(y.size, 1.0)
         path = folder / f"{name}-prescribed-{int(kpa)}kPa.csv"
-        path.write_text(f"# test: prescribed_extension\n# pressure: {kpa:g} kPa\n# specimen: {name} at {kpa:g} kPa\n"
-                        "extension [mm],force [N]\n" + "".join(f"{u:g},{v:.4f}\n" for u, v in zip(y, f)))
+        path.write_text(
+            f"# test: prescribed_extension\n# pressure: {kpa:g} kPa\n# specimen: {name} at {kpa:g} kPa\n"
+            "extension [mm],force [N]\n" + "".join(f"{u:g},{v:.4f}\n" for u, v in zip(y, f))
+        )
         files.append(path)
     masses = (0.5, 1.5) if name == "short" else (2.5, 4.0)
     top = max(pressures)
@@ -103,15 +107,19 @@ def write_data(folder: Path, name: str) -> list[Path]:
     for m in masses:
         f = static_load_force(p / 1000.0, m * STANDARD_GRAVITY, a) * 0.97 + np.abs(_offset(p.size, 0.5))
         path = folder / f"{name}-static-{m:g}kg.csv"
-        path.write_text(f"# test: static_load\n# load: {m:g} kg\n# specimen: {name} with {m:g} kg\npressure [kPa],force [N]\n"
-                        + "".join(f"{u:g},{v:.4f}\n" for u, v in zip(p, f)))
+        path.write_text(
+            f"# test: static_load\n# load: {m:g} kg\n# specimen: {name} with {m:g} kg\npressure [kPa],force [N]\n"
+            + "".join(f"{u:g},{v:.4f}\n" for u, v in zip(p, f))
+        )
         files.append(path)
     if name == "wide":
         for i, mu in enumerate((3.0, 3.3)):
             stretch = np.linspace(1.0, 3.0, 9)
             stress = mu * (stretch - stretch**-2)  # neo-Hookean uniaxial nominal stress
             path = folder / f"{name}-tensile-{i + 1}.csv"
-            path.write_text(f"# test: tensile\n# specimen: coupon {i + 1}\nstretch [-],nominal stress [MPa]\n"
-                            + "".join(f"{u:g},{v:.5f}\n" for u, v in zip(stretch, stress)))
+            path.write_text(
+                f"# test: tensile\n# specimen: coupon {i + 1}\nstretch [-],nominal stress [MPa]\n"
+                + "".join(f"{u:g},{v:.5f}\n" for u, v in zip(stretch, stress))
+            )
             files.append(path)
     return files

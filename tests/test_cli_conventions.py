@@ -12,9 +12,28 @@ from conftest import ROOT, TRELOAR, run_cli
 from lssa.cli import COMMANDS, cli
 
 #: Commands that print a table, hence take --format table|csv|json.
-TABLES = {"force", "pressure", "limits", "fit-stiffness", "fit-material", "compare", "calibrate", "fem", "reproduce", "report"}
+TABLES = {
+    "force",
+    "pressure",
+    "limits",
+    "fit-stiffness",
+    "fit-material",
+    "compare",
+    "calibrate",
+    "fem",
+    "reproduce",
+    "report",
+}
 #: One meaning per short option, everywhere.
-SHORT = {"-o": "--output", "-p": "--pressure", "-y": "--extension", "-L": "--load", "-F": "--target", "-d": "--degree", "-h": "--help"}
+SHORT = {
+    "-o": "--output",
+    "-p": "--pressure",
+    "-y": "--extension",
+    "-L": "--load",
+    "-F": "--target",
+    "-d": "--degree",
+    "-h": "--help",
+}
 #: Spellings that the conventions replaced.
 RETIRED = {"--force", "--out", "--kind", "--what", "--loadcase", "--test", "--data", "--export-format"}
 
@@ -66,11 +85,14 @@ def test_top_level_help_through_the_real_script():
     assert result.returncode == 0 and all(name in result.stdout for name in COMMANDS)
 
 
-@pytest.mark.parametrize("args", [
-    ["force", "paper", "-p", "125kPa", "--force"],
-    ["reproduce", "-o", "out/r", "--force"],
-    ["fit-material", str(TRELOAR), "--force"],
-])
+@pytest.mark.parametrize(
+    "args",
+    [
+        ["force", "paper", "-p", "125kPa", "--force"],
+        ["reproduce", "-o", "out/r", "--force"],
+        ["fit-material", str(TRELOAR), "--force"],
+    ],
+)
 def test_force_is_refused_with_one_line(args, tmp_path):
     result = CliRunner().invoke(cli, args)
     assert result.exit_code == 2
@@ -93,8 +115,10 @@ def test_bare_numbers_get_a_note_on_stderr_and_the_same_table():
 def test_a_misspelt_unit_gets_a_suggestion():
     result = CliRunner().invoke(cli, ["force", "paper", "-p", "125 kpa"])
     assert result.exit_code == 2
-    assert result.output.strip() == ("lssa: error: --pressure: cannot read '125 kpa' as a quantity "
-                                     "('kpa' is not defined in the unit registry; kpa: did you mean kPa?)")
+    assert result.output.strip() == (
+        "lssa: error: --pressure: cannot read '125 kpa' as a quantity "
+        "('kpa' is not defined in the unit registry; kpa: did you mean kPa?)"
+    )
 
 
 def test_load_beyond_the_blocked_force_is_a_warning_not_a_silent_zero():
@@ -102,7 +126,10 @@ def test_load_beyond_the_blocked_force_is_a_warning_not_a_silent_zero():
     heavy = run_cli("limits", "paper", "-p", "125kPa", "-L", "50kg")
     assert quiet.stderr == "" and heavy.returncode == 0
     # 50 kg x 9.80665 m/s² = 490.3 N > the 112 N blocked force at 125 kPa (Fig. 5)
-    assert "lssa: warning: at 125 kPa the load 490.3 N exceeds the blocked force 112 N: no equilibrium" in heavy.stderr
+    assert (
+        "lssa: warning: at 125 kPa the load 490.3 N exceeds the blocked force 112 N: no equilibrium"
+        in heavy.stderr
+    )
     row = heavy.stdout.splitlines()[1].split()
     assert row[:2] == ["125", "490.3"] and row[3] == "0"  # the table itself is unchanged by the warning
 
@@ -115,27 +142,38 @@ def test_answer_beyond_the_tested_pressures_is_a_warning():
     paper = lssa.load_actuator("paper")
     expected = (500.0 + float(paper.stiffness.force(30.0))) / float(paper.pressure_area(30.0)) * 1000.0
     assert expected > 200.0 and result.returncode == 0 and f"{expected:.4g}" in result.stdout
-    assert f"lssa: warning: the answer {expected:.4g} kPa is beyond the 0-200 kPa of the paper's tests" in result.stderr
+    assert (
+        f"lssa: warning: the answer {expected:.4g} kPa is beyond the 0-200 kPa of the paper's tests"
+        in result.stderr
+    )
     inside = run_cli("pressure", "paper", "--target", "50N", "-y", "10mm")
     assert inside.stderr == ""
 
 
 def test_several_loads_as_list_and_range():
-    result = CliRunner().invoke(cli, ["limits", "paper", "-p", "125kPa", "-L", "0,1 kg", "-L", "0:20:10 N", "--format", "json"])
+    result = CliRunner().invoke(
+        cli, ["limits", "paper", "-p", "125kPa", "-L", "0,1 kg", "-L", "0:20:10 N", "--format", "json"]
+    )
     loads = [row["load [N]"] for row in json.loads(result.stdout)]
     assert loads == pytest.approx([0.0, 9.80665, 0.0, 10.0, 20.0])  # 1 kg x g = 9.80665 N (CGPM 1901)
 
 
 def test_output_format_follows_the_suffix(tmp_path):
     out = tmp_path / "f.json"
-    assert CliRunner().invoke(cli, ["force", "paper", "-p", "125kPa", "-y", "0mm", "-o", str(out)]).exit_code == 0
+    assert (
+        CliRunner().invoke(cli, ["force", "paper", "-p", "125kPa", "-y", "0mm", "-o", str(out)]).exit_code
+        == 0
+    )
     assert json.loads(out.read_text())[0]["force [N]"] == pytest.approx(112.0, abs=0.05)
 
 
 def test_json_spells_out_nan_and_inf():
     from lssa.cli._common import to_json
 
-    assert json.loads(to_json({"a": float("nan"), "b": [float("inf"), -float("inf"), 1.5]})) == {"a": "NaN", "b": ["inf", "-inf", 1.5]}
+    assert json.loads(to_json({"a": float("nan"), "b": [float("inf"), -float("inf"), 1.5]})) == {
+        "a": "NaN",
+        "b": ["inf", "-inf", 1.5],
+    }
 
 
 def test_tables_are_the_library_frames():
@@ -145,7 +183,9 @@ def test_tables_are_the_library_frames():
     import lssa
     from lssa.cli.core import force_columns
 
-    result = lssa.load_actuator("paper").force(np.array([0.05, 0.125])[:, None], np.linspace(0, 40, 5)[None, :])
+    result = lssa.load_actuator("paper").force(
+        np.array([0.05, 0.125])[:, None], np.linspace(0, 40, 5)[None, :]
+    )
     frame, columns = result.to_frame(), force_columns(result)
     assert list(frame.columns) == list(columns)
     for name in columns:
@@ -154,51 +194,75 @@ def test_tables_are_the_library_frames():
 
 def test_a_file_that_is_not_utf8_is_read_with_a_warning(tmp_path):
     path = tmp_path / "latin.csv"
-    path.write_bytes("# test: prescribed_extension\n# pressure: 125 kPa\n# specimen: Probe \xe9\nextension [mm],force [N]\n0,112\n10,72\n"
-                     .encode("latin-1"))
+    path.write_bytes(
+        "# test: prescribed_extension\n# pressure: 125 kPa\n# specimen: Probe \xe9\nextension [mm],force [N]\n0,112\n10,72\n".encode(
+            "latin-1"
+        )
+    )
     result = run_cli("compare", "paper", str(path))
     assert result.returncode == 0 and "Probe é" in result.stdout
-    assert f"lssa: warning: {path}: line 3: byte 0xe9 is not UTF-8; the file is read as latin-1" in result.stderr
+    assert (
+        f"lssa: warning: {path}: line 3: byte 0xe9 is not UTF-8; the file is read as latin-1" in result.stderr
+    )
 
 
 def test_fit_material_and_fit_stiffness_take_several_files(tmp_path):
     result = CliRunner().invoke(cli, ["fit-material", str(TRELOAR), str(TRELOAR), "--model", "neo_hookean"])
     assert result.exit_code == 0, result.output
     lines = result.stdout.splitlines()
-    assert lines[0].split()[:3] == ["data", "rank", "model"] and len([x for x in lines[1:3] if "neo_hookean" in x]) == 2
-    many = json.loads(CliRunner().invoke(cli, ["fit-material", str(TRELOAR), str(TRELOAR), "--model", "neo_hookean",
-                                               "--format", "json"]).stdout)
+    assert (
+        lines[0].split()[:3] == ["data", "rank", "model"]
+        and len([x for x in lines[1:3] if "neo_hookean" in x]) == 2
+    )
+    many = json.loads(
+        CliRunner()
+        .invoke(
+            cli, ["fit-material", str(TRELOAR), str(TRELOAR), "--model", "neo_hookean", "--format", "json"]
+        )
+        .stdout
+    )
     assert list(many) == [str(TRELOAR)]  # the same path twice: one key (JSON keeps one entry per file name)
     stiffness = str(ROOT / "examples" / "stiffness.csv")
     result = CliRunner().invoke(cli, ["fit-stiffness", stiffness, stiffness, "--format", "csv"])
     assert result.exit_code == 0, result.output
     header, *rows = result.stdout.splitlines()
-    assert header.startswith("data,r2 [-],rms [N],points,power") and len(rows) == 8  # 2 files x 4 coefficients
+    assert (
+        header.startswith("data,r2 [-],rms [N],points,power") and len(rows) == 8
+    )  # 2 files x 4 coefficients
     refused = CliRunner().invoke(cli, ["fit-stiffness", stiffness, stiffness, "-o", str(tmp_path / "s.toml")])
     assert refused.exit_code == 2 and "give one DATA file, not 2" in refused.output
 
 
 def test_report_takes_data_files_positionally(tmp_path):
     out = tmp_path / "r"
-    result = CliRunner().invoke(cli, ["report", "paper", str(ROOT / "examples" / "fig5.csv"), "-o", str(out), "--no-fem"])
+    result = CliRunner().invoke(
+        cli, ["report", "paper", str(ROOT / "examples" / "fig5.csv"), "-o", str(out), "--no-fem"]
+    )
     assert result.exit_code == 0, result.output
     assert (out / "report.html").exists()
 
 
 def test_fem_without_output_prints_a_table(tmp_path):
     pytest.importorskip("felupe")
-    from lssa.data import __file__ as data
     from pathlib import Path
 
-    text = (Path(data).parent / "paper.toml").read_text(encoding="utf-8").replace('element_size = "0.25 mm"', 'element_size = "1 mm"').replace(
-        "elements_through_wall = 4", "elements_through_wall = 2")
+    from lssa.data import __file__ as data
+
+    text = (
+        (Path(data).parent / "paper.toml")
+        .read_text(encoding="utf-8")
+        .replace('element_size = "0.25 mm"', 'element_size = "1 mm"')
+        .replace("elements_through_wall = 4", "elements_through_wall = 2")
+    )
     design = tmp_path / "coarse.toml"
     design.write_text(text, encoding="utf-8")
     result = run_cli("fem", str(design), "--case", "blocked", "-p", "50kPa", cwd=tmp_path)
     assert result.returncode == 0, result.stderr
     header, *rows = result.stdout.splitlines()
     assert header.split()[:4] == ["extension", "[mm]", "pressure", "[kPa]"] and rows
-    assert float(rows[-1].split()[1]) == pytest.approx(50.0) and float(rows[-1].split()[2]) > 0  # ramp to 50 kPa
+    assert (
+        float(rows[-1].split()[1]) == pytest.approx(50.0) and float(rows[-1].split()[2]) > 0
+    )  # ramp to 50 kPa
     assert sorted(p.name for p in tmp_path.iterdir()) == ["coarse.toml"]  # nothing written
 
 
@@ -207,8 +271,9 @@ def test_json_of_an_unidentifiable_fit_says_nan(tmp_path):
     # standard errors are not finite (s² = RSS / (n - p) with n = p)
     path = tmp_path / "two.csv"
     path.write_text("stretch [-],nominal stress [MPa]\n1.5,0.3\n2.0,0.5\n")
-    result = CliRunner().invoke(cli, ["fit-material", str(path), "--case", "uniaxial", "--model", "mooney_rivlin",
-                                      "--format", "json"])
+    result = CliRunner().invoke(
+        cli, ["fit-material", str(path), "--case", "uniaxial", "--model", "mooney_rivlin", "--format", "json"]
+    )
     assert result.exit_code == 0, result.output
     record = json.loads(result.stdout)["mooney_rivlin_2"]
     assert record["status"] == "not identifiable"

@@ -25,12 +25,30 @@ def test_force_table_through_the_real_console_script():
 
 def test_force_csv_units_in_headers(tmp_path):
     out = tmp_path / "f.csv"
-    result = invoke("force", "paper", "-p", "1.25 bar", "-p", "18 psi", "-y", "0:1.5:0.5 in", "--format", "csv", "-o", str(out))
+    result = invoke(
+        "force",
+        "paper",
+        "-p",
+        "1.25 bar",
+        "-p",
+        "18 psi",
+        "-y",
+        "0:1.5:0.5 in",
+        "--format",
+        "csv",
+        "-o",
+        str(out),
+    )
     assert result.exit_code == 0, result.output
     header, *rows = out.read_text().splitlines()
     assert header.split(",")[:7] == [
-        "pressure [kPa]", "extension [mm]", "force [N]", "cap_force [N]",
-        "outer_wall_force [N]", "inner_wall_force [N]", "stiffness_force [N]",
+        "pressure [kPa]",
+        "extension [mm]",
+        "force [N]",
+        "cap_force [N]",
+        "outer_wall_force [N]",
+        "inner_wall_force [N]",
+        "stiffness_force [N]",
     ]
     assert len(rows) == 8  # 2 pressures × 4 extensions
     assert float(rows[1].split(",")[1]) == pytest.approx(12.7)  # 0.5 in
@@ -64,21 +82,42 @@ def test_fit_stiffness_writes_a_stiffness_table(tmp_path):
 
 
 BAD = [
-    (("force", "paper", "-p", "125 mm"), "--pressure: expected a pressure (like kPa), got '125 mm' (a length)"),
-    (("force", "paper", "-p", "125", "-y", "0:50:10"), "--extension: 50 mm is outside the geometric stroke 0 to 40 mm of design 'paper'"),
+    (
+        ("force", "paper", "-p", "125 mm"),
+        "--pressure: expected a pressure (like kPa), got '125 mm' (a length)",
+    ),
+    (
+        ("force", "paper", "-p", "125", "-y", "0:50:10"),
+        "--extension: 50 mm is outside the geometric stroke 0 to 40 mm of design 'paper'",
+    ),
     (("force", "paper", "-p", "125", "-y", "0:40:0"), "--extension: '0:40:0': STEP must be positive"),
-    (("force", "paper", "-p", "125", "-y", "0:40"), "--extension: '0:40': expected START:STOP:STEP, e.g. '0:40:5 mm'"),
-    (("force", "nonexistent.toml", "-p", "125"), "nonexistent.toml: no such design file, and no shipped design of that name (shipped: paper)"),
-    (("limits", "paper", "-p", "125", "--load", "3 m"), "--load: expected a force (like N), got '3 m' (a length)"),
+    (
+        ("force", "paper", "-p", "125", "-y", "0:40"),
+        "--extension: '0:40': expected START:STOP:STEP, e.g. '0:40:5 mm'",
+    ),
+    (
+        ("force", "nonexistent.toml", "-p", "125"),
+        "nonexistent.toml: no such design file, and no shipped design of that name (shipped: paper)",
+    ),
+    (
+        ("limits", "paper", "-p", "125", "--load", "3 m"),
+        "--load: expected a force (like N), got '3 m' (a length)",
+    ),
     (("force", "paper", "-p", "nan"), "--pressure: 'nan' is not a finite number"),
     (("force", "paper", "-p", "125", "-y", "1:inf:1"), "--extension: 'inf' is not a finite number"),
     (("limits", "paper", "-p", "125", "--load", "nan N"), "--load: 'nan N' is not a finite number"),
-    (("force", "paper", "-p", "-50"), "--pressure: '-50': a gauge pressure must not be negative (the model is for inflation)"),
+    (
+        ("force", "paper", "-p", "-50"),
+        "--pressure: '-50': a gauge pressure must not be negative (the model is for inflation)",
+    ),
     (("force", "paper", "-p", "50,,125"), "--pressure: '50,,125': an empty item in the list"),
     # click's own usage errors, in the same one-line form
     (("force", "paper"), "Missing option '-p' / '--pressure'. (see 'lssa force --help')"),
     (("bogus",), "No such command 'bogus'. (see 'lssa --help')"),
-    (("force", "paper", "-p", "1", "--format", "xml"), "Invalid value for '--format': 'xml' is not one of 'table', 'csv', 'json'. (see 'lssa force --help')"),
+    (
+        ("force", "paper", "-p", "1", "--format", "xml"),
+        "Invalid value for '--format': 'xml' is not one of 'table', 'csv', 'json'. (see 'lssa force --help')",
+    ),
 ]
 
 
@@ -96,7 +135,10 @@ def test_bad_arguments_one_line_exit_2(args, message):
     [
         ("extension [mm]\n0\n1\n", "missing column 'force'"),
         ("extension [mm],force [N]\n0,0\n1,abc\n", "line 3, column 'force [N]': 'abc' is not a number"),
-        ("extension [mm],force [N]\n0,0\n1,nan\n", "line 3, column 'force [N]': 'nan' is not a finite number"),
+        (
+            "extension [mm],force [N]\n0,0\n1,nan\n",
+            "line 3, column 'force [N]': 'nan' is not a finite number",
+        ),
         ("extension [mm],force [N]\n0,0\n1,1\n2,2\n", "3 points: a degree-3 polynomial needs at least 4"),
         ("extension [mm],force [N],pressure [kPa]\n0,0,0\n", "unexpected column 'pressure [kPa]'"),
         ("extension [kPa],force [N]\n0,0\n", "'kPa' is not a unit of length (e.g. mm)"),
@@ -116,7 +158,9 @@ def test_bad_stiffness_csv(tmp_path, content, message):
 
 def test_output_to_a_directory_or_a_bad_figure_suffix_writes_nothing(tmp_path):
     (tmp_path / "d").mkdir()
-    result = CliRunner().invoke(cli, ["force", "paper", "-p", "125", "-o", str(tmp_path / "d"), "--overwrite"])
+    result = CliRunner().invoke(
+        cli, ["force", "paper", "-p", "125", "-o", str(tmp_path / "d"), "--overwrite"]
+    )
     assert result.exit_code == 2 and "is a directory; give a file name" in result.output
     out, plot = tmp_path / "out.csv", tmp_path / "p.txt"
     result = CliRunner().invoke(cli, ["force", "paper", "-p", "125", "-o", str(out), "--plot", str(plot)])
@@ -146,7 +190,11 @@ def test_existing_output_needs_force(tmp_path):
     assert header.split(",")[:4] == ["pressure [kPa]", "extension [mm]", "force [N]", "cap_force [N]"]
     values = [float(v) for v in row.split(",")]
     # 125 kPa at rest; F1 = 0.125 MPa · π (25.35² - 20²) = 0.125 · 762.230 = 95.28 N (Eq. 3, by hand; paper.toml's R1o, R1i)
-    assert values[0] == 125 and values[1] == 0 and values[3] == pytest.approx(0.125 * 242.6225 * 3.141592653589793, abs=0.005)
+    assert (
+        values[0] == 125
+        and values[1] == 0
+        and values[3] == pytest.approx(0.125 * 242.6225 * 3.141592653589793, abs=0.005)
+    )
 
 
 def test_bad_input_through_real_script_has_no_traceback():
@@ -164,11 +212,22 @@ def test_help_lists_commands():
 
 
 def test_pressure_for_force_inverts_force():
-    rows = json.loads(invoke("pressure", "paper", "--target", "50 N", "-y", "0:30:10", "--format", "json").stdout)
+    rows = json.loads(
+        invoke("pressure", "paper", "--target", "50 N", "-y", "0:30:10", "--format", "json").stdout
+    )
     assert len(rows) == 4
     for row in rows:
         check = json.loads(
-            invoke("force", "paper", "-p", f"{row['pressure [kPa]']} kPa", "-y", str(row["extension [mm]"]), "--format", "json").stdout
+            invoke(
+                "force",
+                "paper",
+                "-p",
+                f"{row['pressure [kPa]']} kPa",
+                "-y",
+                str(row["extension [mm]"]),
+                "--format",
+                "json",
+            ).stdout
         )[0]
         assert check["force [N]"] == pytest.approx(50.0, rel=1e-9)
 
@@ -187,7 +246,9 @@ def test_default_extension_is_the_whole_stroke():
 
 def test_fit_stiffness_refuses_a_test_at_pressure(tmp_path):
     data = tmp_path / "fig5.csv"
-    data.write_text("# test: prescribed_extension\n# pressure: 125 kPa\nextension [mm],force [N]\n0,112\n10,72\n20,41\n30,19\n40,0\n")
+    data.write_text(
+        "# test: prescribed_extension\n# pressure: 125 kPa\nextension [mm],force [N]\n0,112\n10,72\n20,41\n30,19\n40,0\n"
+    )
     result = CliRunner().invoke(cli, ["fit-stiffness", str(data)])
     assert result.exit_code == 2 and "a stiffness polynomial is fitted to a stiffness test" in result.output
 
@@ -200,4 +261,7 @@ def test_fit_stiffness_json_and_csv_keep_the_summary_apart(tmp_path):
     assert [c["power"] for c in record["coefficients"]] == [3, 2, 1, 0]
     assert record["r2 [-]"] == pytest.approx(1.0) and record["points"] == 21
     lines = invoke("fit-stiffness", data, "--format", "csv").stdout.splitlines()
-    assert lines[0].startswith("# r2 [-]: ") and lines[3] == "power,coefficient,standard error,unit,identifiability"
+    assert (
+        lines[0].startswith("# r2 [-]: ")
+        and lines[3] == "power,coefficient,standard error,unit,identifiability"
+    )

@@ -20,7 +20,9 @@ def run(*args):
 @pytest.fixture
 def fig5(tmp_path):
     path = tmp_path / "fig5.csv"
-    path.write_text("# pressure: 125 kPa\n# specimen: LSSA-1\nDisplacement (mm),Load (N)\n0,112\n10,72\n20,41\n30,19\n40,0\n")
+    path.write_text(
+        "# pressure: 125 kPa\n# specimen: LSSA-1\nDisplacement (mm),Load (N)\n0,112\n10,72\n20,41\n30,19\n40,0\n"
+    )
     return path
 
 
@@ -28,14 +30,24 @@ def test_readme_main_job_as_a_subprocess(tmp_path):
     # the README's `lssa reproduce`, as CI runs it (make demo), in a real process
     env = {**os.environ, "PYTHONPATH": SRC + os.pathsep + os.environ.get("PYTHONPATH", "")}
     out = tmp_path / "report"
-    done = subprocess.run([sys.executable, "-m", "lssa.cli", "reproduce", "--output", str(out), "--overwrite", "--no-fem"],
-                          capture_output=True, text=True, env=env, timeout=120)
+    done = subprocess.run(
+        [sys.executable, "-m", "lssa.cli", "reproduce", "--output", str(out), "--overwrite", "--no-fem"],
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=120,
+    )
     assert done.returncode == 0, done.stderr
     assert "paper, Fig. 5 (§3.1): model RMSE" in done.stdout
     assert (out / "report.html").exists() and (out / "results.json").exists()
     # the second run without --overwrite: one line, exit code 2, no traceback, nothing changed
-    again = subprocess.run([sys.executable, "-m", "lssa.cli", "reproduce", "--output", str(out)],
-                           capture_output=True, text=True, env=env, timeout=120)
+    again = subprocess.run(
+        [sys.executable, "-m", "lssa.cli", "reproduce", "--output", str(out)],
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=120,
+    )
     assert again.returncode == 2
     assert again.stderr.strip().count("\n") == 0 and "Traceback" not in again.stderr
     assert "exists; pass --overwrite" in again.stderr
@@ -50,7 +62,9 @@ def test_compare(fig5, tmp_path):
 
     def fy(y):
         cos = math.sqrt(1 - (math.sin(math.radians(25)) + y / 69.28) ** 2)
-        return 0.125 * (math.pi * (25.35**2 - 400) + 2 * math.pi * 4.33 * cos * 5.35) - (4.1481e-4 * y**3 + 1.2865e-2 * y**2 + 2.0789 * y - 0.2246)
+        return 0.125 * (math.pi * (25.35**2 - 400) + 2 * math.pi * 4.33 * cos * 5.35) - (
+            4.1481e-4 * y**3 + 1.2865e-2 * y**2 + 2.0789 * y - 0.2246
+        )
 
     rmse = math.sqrt(sum((fy(y) - f) ** 2 for y, f in zip((0, 10, 20, 30, 40), (112, 72, 41, 19, 0))) / 5)
     assert "LSSA-1" in result.output and f"{rmse:.2f}" in result.output
@@ -66,8 +80,17 @@ def test_compare_flag_overrides_metadata(tmp_path):
 
 def test_calibrate_writes_a_design_with_standard_errors(fig5, tmp_path):
     out = tmp_path / "new.toml"
-    result = run("calibrate", "paper", fig5, "--free", "cap_outer_radius,stiffness_scale",
-                 "--bounds", "cap_outer_radius=21mm:30mm", "-o", out)
+    result = run(
+        "calibrate",
+        "paper",
+        fig5,
+        "--free",
+        "cap_outer_radius,stiffness_scale",
+        "--bounds",
+        "cap_outer_radius=21mm:30mm",
+        "-o",
+        out,
+    )
     assert result.exit_code == 0, result.output
     text = out.read_text()
     assert "(1 s.e.)" in text and "cap_outer_radius" in text
@@ -93,13 +116,45 @@ def test_plot(fig5, tmp_path, what):
 @pytest.mark.parametrize(
     "content, args, message",
     [
-        ("extension [mm],force [N]\n0,x\n", ["compare", "paper"], "line 2, column 'force [N]': 'x' is not a number"),
-        ("extension [mm],force [N],pressure [kPa]\n0,1,0\n", ["compare", "paper", "--case", "stiffness"], "unexpected column"),
-        ("extension [mm],force [N]\n0,1\n", ["compare", "paper", "--case", "prescribed_extension"], "no pressure"),
-        ("extension [mm],force [N]\n0,1\n", ["calibrate", "paper", "--free", "wrong", "-o", "{tmp}/o.toml"], "unknown parameter 'wrong'"),
-        ("extension [mm],force [N]\n0,1\n", ["calibrate", "paper", "--free", "fold_length", "--bounds", "fold_length=a:b",
-                                             "-o", "{tmp}/o.toml"], "--bounds fold_length"),
-        ("extension [bananas],force [N]\n0,1\n", ["compare", "paper", "--pressure", "1 kPa"], "column 'extension [bananas]'"),
+        (
+            "extension [mm],force [N]\n0,x\n",
+            ["compare", "paper"],
+            "line 2, column 'force [N]': 'x' is not a number",
+        ),
+        (
+            "extension [mm],force [N],pressure [kPa]\n0,1,0\n",
+            ["compare", "paper", "--case", "stiffness"],
+            "unexpected column",
+        ),
+        (
+            "extension [mm],force [N]\n0,1\n",
+            ["compare", "paper", "--case", "prescribed_extension"],
+            "no pressure",
+        ),
+        (
+            "extension [mm],force [N]\n0,1\n",
+            ["calibrate", "paper", "--free", "wrong", "-o", "{tmp}/o.toml"],
+            "unknown parameter 'wrong'",
+        ),
+        (
+            "extension [mm],force [N]\n0,1\n",
+            [
+                "calibrate",
+                "paper",
+                "--free",
+                "fold_length",
+                "--bounds",
+                "fold_length=a:b",
+                "-o",
+                "{tmp}/o.toml",
+            ],
+            "--bounds fold_length",
+        ),
+        (
+            "extension [bananas],force [N]\n0,1\n",
+            ["compare", "paper", "--pressure", "1 kPa"],
+            "column 'extension [bananas]'",
+        ),
         ("", ["compare", "paper", "--case", "stiffness"], "is empty"),
     ],
 )
@@ -125,13 +180,17 @@ def test_reproduce_refuses_a_file_as_output(tmp_path):
 def test_review_messages_name_the_right_place(tmp_path):
     # duplicated metadata, a negative hung load in metadata, a bad --meta value, a wrong header unit
     dup = tmp_path / "dup.csv"
-    dup.write_text("# test: prescribed_extension\n# pressure: 125 kPa\n# pressure: 200 kPa\nextension [mm],force [N]\n0,112\n")
+    dup.write_text(
+        "# test: prescribed_extension\n# pressure: 125 kPa\n# pressure: 200 kPa\nextension [mm],force [N]\n0,112\n"
+    )
     result = run("compare", "paper", dup)
     assert result.exit_code == 2 and "line 3: '# pressure:' is given twice" in result.output
     neg = tmp_path / "neg.csv"
     neg.write_text("# test: static_load\n# load: -3.5 kg\npressure [kPa],force [N]\n0,0\n200,130\n")
     result = run("compare", "paper", neg)
-    assert result.exit_code == 2 and f"{neg}: metadata 'load': '-3.5 kg': the load is negative" in result.output
+    assert (
+        result.exit_code == 2 and f"{neg}: metadata 'load': '-3.5 kg': the load is negative" in result.output
+    )
     from conftest import ROOT
 
     result = run("compare", "paper", ROOT / "examples" / "static-3.5kg.csv", "--meta", "load=abc")
@@ -139,7 +198,10 @@ def test_review_messages_name_the_right_place(tmp_path):
     unit = tmp_path / "unit.csv"
     unit.write_text("# test: prescribed_extension\n# pressure: 125 kPa\nextension [mm],force [kPa]\n0,112\n")
     result = run("compare", "paper", unit)
-    assert result.exit_code == 2 and "column 'force [kPa]': 'kPa' is not a unit of force (e.g. N)" in result.output
+    assert (
+        result.exit_code == 2
+        and "column 'force [kPa]': 'kPa' is not a unit of force (e.g. N)" in result.output
+    )
 
 
 def test_negative_load_on_the_command_line():

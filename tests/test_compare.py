@@ -70,12 +70,20 @@ def test_fig5_against_shipped_design_by_hand():
     assert c.rmse == pytest.approx(math.sqrt(np.mean(residuals**2)), rel=1e-12)
     assert c.mae == pytest.approx(np.mean(np.abs(residuals)), rel=1e-12)
     assert c.max_error == pytest.approx(np.max(np.abs(residuals)), rel=1e-12)
-    assert c.r2 == pytest.approx(1 - np.sum(residuals**2) / np.sum((np.array([112, 72, 41, 19, 0]) - 48.8) ** 2), rel=1e-12)
+    assert c.r2 == pytest.approx(
+        1 - np.sum(residuals**2) / np.sum((np.array([112, 72, 41, 19, 0]) - 48.8) ** 2), rel=1e-12
+    )
     assert c.nrmse == pytest.approx(c.rmse / 112.0, rel=1e-12)
     assert c.metrics["n"] == 5
     assert c.model == "paper"
     frame = c.to_frame()
-    assert list(frame.columns) == ["extension [mm]", "pressure [kPa]", "measured [N]", "predicted [N]", "residual [N]"]
+    assert list(frame.columns) == [
+        "extension [mm]",
+        "pressure [kPa]",
+        "measured [N]",
+        "predicted [N]",
+        "residual [N]",
+    ]
     np.testing.assert_allclose(frame["extension [mm]"], y)
     np.testing.assert_allclose(frame["pressure [kPa]"], 125.0)
     np.testing.assert_allclose(frame["measured [N]"], [112.0, 72.0, 41.0, 19.0, 0.0])
@@ -100,36 +108,64 @@ def test_static_load_predicts_the_cell_with_contact_extension():
     # at 0.1 MPa and W = 1 kg the cell reads 0.1 · 924.5143 - 41 - 9.80665 = 41.64478 N; at
     # 0.02 MPa, below the onset 0.05496 MPa, 0 N. With y_c = 0: 0.1 · 305 π - 1 - 9.80665 = 85.01193 N.
     actuator = Actuator(SleeveGeometry(25.0, 20.0, 25.0, 20.0, 8.0, 0.0, 5), StiffnessPolynomial((2.0, 1.0)))
-    data = Experiment("static_load", pd.DataFrame({"pressure": [0.02, 0.1], "force": [0.0, 40.0], "load": [G, G]}), label="bench")
+    data = Experiment(
+        "static_load",
+        pd.DataFrame({"pressure": [0.02, 0.1], "force": [0.0, 40.0], "load": [G, G]}),
+        label="bench",
+    )
     area = (225 + 40 * math.sqrt(3)) * math.pi
-    np.testing.assert_allclose(predict(data, actuator, contact_extension=20.0), [0.0, 0.1 * area - 41 - G], rtol=1e-12)
+    np.testing.assert_allclose(
+        predict(data, actuator, contact_extension=20.0), [0.0, 0.1 * area - 41 - G], rtol=1e-12
+    )
     c = compare(data, actuator, contact_extension=20.0, model="hand")
     np.testing.assert_allclose(c.predicted, [0.0, 41.64478], atol=1e-5)
     assert c.model == "hand"
     # y_c = 0: the onset is (1 + 9.80665) / 305 π = 0.0113 MPa, so 0.02 MPa reads 8.35706 N
-    np.testing.assert_allclose(compare(data, actuator).predicted, [0.02 * 305 * math.pi - 1 - G, 0.1 * 305 * math.pi - 1 - G], rtol=1e-12)
+    np.testing.assert_allclose(
+        compare(data, actuator).predicted,
+        [0.02 * 305 * math.pi - 1 - G, 0.1 * 305 * math.pi - 1 - G],
+        rtol=1e-12,
+    )
     assert compare(data, actuator).model == "model"  # an actuator without a name
     name, x = c.x
     assert name == "pressure [kPa]"
     np.testing.assert_allclose(x, [20.0, 100.0])
     frame = c.to_frame()
-    assert list(frame.columns) == ["pressure [kPa]", "load [N]", "measured [N]", "predicted [N]", "residual [N]"]
+    assert list(frame.columns) == [
+        "pressure [kPa]",
+        "load [N]",
+        "measured [N]",
+        "predicted [N]",
+        "residual [N]",
+    ]
     np.testing.assert_allclose(frame["load [N]"], [G, G])
     np.testing.assert_allclose(frame["pressure [kPa]"], [20.0, 100.0])
 
 
 def test_extension_beyond_stroke_names_the_row():
-    data = Experiment("prescribed_extension", pd.DataFrame({"extension": [0.0, 55.0], "pressure": 0.1, "force": 1.0}), source="f.csv")
+    data = Experiment(
+        "prescribed_extension",
+        pd.DataFrame({"extension": [0.0, 55.0], "pressure": 0.1, "force": 1.0}),
+        source="f.csv",
+    )
     with pytest.raises(InputError) as info:
         compare(data, PAPER)
-    assert str(info.value) == "f.csv, row 2, column 'extension': extension 55 mm is beyond the design's stroke (40 mm)"
+    assert (
+        str(info.value)
+        == "f.csv, row 2, column 'extension': extension 55 mm is beyond the design's stroke (40 mm)"
+    )
 
 
 def test_a_tensile_test_is_not_compared_with_an_actuator():
-    data = Experiment("tensile", pd.DataFrame({"stretch": [1.0, 2.0], "nominal stress": [0.0, 1.0]}), source="coupon.csv")
+    data = Experiment(
+        "tensile", pd.DataFrame({"stretch": [1.0, 2.0], "nominal stress": [0.0, 1.0]}), source="coupon.csv"
+    )
     with pytest.raises(InputError) as info:
         compare(data, PAPER)
-    assert str(info.value) == "coupon.csv: a tensile test is compared with a material model, not with an actuator (see lssa.materials)"
+    assert (
+        str(info.value)
+        == "coupon.csv: a tensile test is compared with a material model, not with an actuator (see lssa.materials)"
+    )
 
 
 def test_plot_draws_measured_predicted_and_residual_bars():
@@ -138,17 +174,27 @@ def test_plot_draws_measured_predicted_and_residual_bars():
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    data = Experiment("prescribed_extension", pd.DataFrame({"extension": [0.0, 10.0], "pressure": 0.125, "force": [110.0, 90.0]}), label="bench")
+    data = Experiment(
+        "prescribed_extension",
+        pd.DataFrame({"extension": [0.0, 10.0], "pressure": 0.125, "force": [110.0, 90.0]}),
+        label="bench",
+    )
     c = compare(data, PAPER)
     ax = c.plot()
     assert tuple(ax.figure.get_size_inches()) == (6.0, 4.0)
     measured, predicted = ax.get_lines()
-    assert measured.get_label() == "bench" and measured.get_marker() == "o" and measured.get_markeredgecolor() == "k"
+    assert (
+        measured.get_label() == "bench"
+        and measured.get_marker() == "o"
+        and measured.get_markeredgecolor() == "k"
+    )
     assert measured.get_linestyle() == "None"
     np.testing.assert_allclose(measured.get_xdata(), [0.0, 10.0])
     np.testing.assert_allclose(measured.get_ydata(), [110.0, 90.0])
     # RMSE by hand: residuals Fy(0) - 110 and Fy(10 mm) - 90 (Eq. 14 typed above)
-    rmse = math.sqrt(((_paper_force_by_hand(0.125, 0.0) - 110) ** 2 + (_paper_force_by_hand(0.125, 10.0) - 90) ** 2) / 2)
+    rmse = math.sqrt(
+        ((_paper_force_by_hand(0.125, 0.0) - 110) ** 2 + (_paper_force_by_hand(0.125, 10.0) - 90) ** 2) / 2
+    )
     assert predicted.get_label() == f"paper (RMSE {rmse:.1f} N)" and predicted.get_marker() == "s"
     assert predicted.get_markerfacecolor() == "none" and predicted.get_linestyle() == "None"
     np.testing.assert_allclose(predicted.get_ydata(), c.predicted)
@@ -172,7 +218,9 @@ def test_metrics_read_any_real_numbers_and_predict_defaults_to_contact_at_rest()
 
     m = metrics([Fraction(2), Fraction(5), Fraction(11)], [Fraction(3), Fraction(4), Fraction(14)])
     assert m["rmse"] == pytest.approx(math.sqrt(11 / 3), rel=1e-12)
-    assert metrics([2.0, 5.0, 11.0], [Fraction(3), Fraction(4), Fraction(14)])["nrmse"] == pytest.approx(math.sqrt(11 / 3) / 9, rel=1e-12)
+    assert metrics([2.0, 5.0, 11.0], [Fraction(3), Fraction(4), Fraction(14)])["nrmse"] == pytest.approx(
+        math.sqrt(11 / 3) / 9, rel=1e-12
+    )
     # predict's default y_c is 0 (the cap rests on the cell): 0.1 · 305 π - 1 - 9.80665 N
     actuator = Actuator(SleeveGeometry(25.0, 20.0, 25.0, 20.0, 8.0, 0.0, 5), StiffnessPolynomial((2.0, 1.0)))
     data = Experiment("static_load", pd.DataFrame({"pressure": [0.1], "force": [40.0], "load": [G]}))
@@ -185,7 +233,10 @@ def test_plot_puts_predictions_at_the_measured_extensions():
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    data = Experiment("prescribed_extension", pd.DataFrame({"extension": [10.0, 20.0], "pressure": 0.125, "force": [70.0, 40.0]}))
+    data = Experiment(
+        "prescribed_extension",
+        pd.DataFrame({"extension": [10.0, 20.0], "pressure": 0.125, "force": [70.0, 40.0]}),
+    )
     ax = compare(data, PAPER).plot()
     np.testing.assert_allclose(ax.get_lines()[1].get_xdata(), [10.0, 20.0])
     plt.close(ax.figure)

@@ -43,8 +43,10 @@ def test_units_are_converted(tmp_path):
 
 def test_stiffness_units_are_converted(tmp_path):
     # F = 1 lbf/in · y: the coefficient in N/mm is 4.4482216 / 25.4 = 0.17512683.
-    text = GOOD.replace('coefficients = [0.0, 2.0, 0.0]\nextension_unit = "mm"\nforce_unit = "N"',
-                        'coefficients = [1.0, 0.0]\nextension_unit = "in"\nforce_unit = "lbf"')
+    text = GOOD.replace(
+        'coefficients = [0.0, 2.0, 0.0]\nextension_unit = "mm"\nforce_unit = "N"',
+        'coefficients = [1.0, 0.0]\nextension_unit = "in"\nforce_unit = "lbf"',
+    )
     a = load_actuator(write(tmp_path, text))
     assert a.stiffness.coefficients[0] == pytest.approx(4.4482216152605 / 25.4, rel=1e-9)
 
@@ -71,19 +73,31 @@ def test_shipped_designs():
 @pytest.mark.parametrize(
     "old, new, message",
     [
-        ('fold_walls = 5\n', "", "[geometry]: missing key 'fold_walls'"),
-        ('fold_walls = 5\n', "fold_walls = 5\nwall_colour = 1\n", "[geometry]: unknown key 'wall_colour'"),
-        ('"25 mm"\ncap_inner', '"25 kPa"\ncap_inner', "[geometry] cap_outer_radius: expected a length (like mm), got '25 kPa' (a pressure)"),
+        ("fold_walls = 5\n", "", "[geometry]: missing key 'fold_walls'"),
+        ("fold_walls = 5\n", "fold_walls = 5\nwall_colour = 1\n", "[geometry]: unknown key 'wall_colour'"),
+        (
+            '"25 mm"\ncap_inner',
+            '"25 kPa"\ncap_inner',
+            "[geometry] cap_outer_radius: expected a length (like mm), got '25 kPa' (a pressure)",
+        ),
         ('"8 mm"', '"eight mm"', "[geometry] fold_length: cannot read 'eight mm' as a quantity"),
         ('"8 mm"', '"-8 mm"', "[geometry]: fold_length = -8 mm: must be positive"),
         ('"0.1745329 rad"', '"95 deg"', "[geometry]: fold_angle = 95 deg: must be in [0, 90) deg"),
-        ('"2 cm"', '"30 mm"', "[geometry]: cap_inner_radius = 30 mm: must be smaller than cap_outer_radius = 25 mm"),
+        (
+            '"2 cm"',
+            '"30 mm"',
+            "[geometry]: cap_inner_radius = 30 mm: must be smaller than cap_outer_radius = 25 mm",
+        ),
         ("fold_walls = 5", 'fold_walls = "five"', "[geometry]: fold_walls = 'five': must be a whole number"),
         ("[0.0, 2.0, 0.0]", '[0.0, "2", 0.0]', "[stiffness]: coefficients[1] = '2': must be a finite number"),
         ('extension_unit = "mm"', 'extension_unit = "kPa"', "[stiffness] extension_unit: expected a length"),
         ("[stiffness]", "[stifness]", "unknown table 'stifness'"),
         ("[metadata]", "[metadata\n", "not valid TOML"),
-        ('"25 mm"\ncap_inner', '25\ncap_inner', "[geometry] cap_outer_radius: 25 has no unit; give one, e.g. '25 mm'"),
+        (
+            '"25 mm"\ncap_inner',
+            "25\ncap_inner",
+            "[geometry] cap_outer_radius: 25 has no unit; give one, e.g. '25 mm'",
+        ),
     ],
 )
 def test_bad_design_files_name_file_key_and_value(tmp_path, old, new, message):
@@ -123,7 +137,11 @@ def test_material_constants_with_their_units(tmp_path):
     "old, new, message",
     [
         ('model = "ogden_1"', 'model = "moony"', "[material]: model: unknown model 'moony'"),
-        ("alpha1 = 1.3", "alpha1 = 1.3\nC10 = '1 MPa'", "[material]: unknown constant 'C10' for ogden_1 (expected mu1, alpha1)"),
+        (
+            "alpha1 = 1.3",
+            "alpha1 = 1.3\nC10 = '1 MPa'",
+            "[material]: unknown constant 'C10' for ogden_1 (expected mu1, alpha1)",
+        ),
         ("alpha1 = 1.3", "", "[material]: missing constant 'alpha1' of ogden_1"),
         ('"0.6 MPa"', '"0.6 mm"', "[material] mu1: expected a stress (like MPa), got '0.6 mm' (a length)"),
     ],

@@ -44,15 +44,28 @@ def test_force_over_designs_equals_loop_of_scalar_calls(fields, pressure):
     grid = lssa.net_force(pressure, y, designs, PAPER_EQ10)
     assert grid.shape == (len(fields["fold_walls"]), y.size)
     for i in range(grid.shape[0]):
-        np.testing.assert_allclose(grid[i], lssa.net_force(pressure, y, one(fields, i), PAPER_EQ10),
-                                   rtol=1e-12, atol=1e-9, equal_nan=True)
-        np.testing.assert_allclose(pressure_area(y, designs)[i], pressure_area(y, one(fields, i)), rtol=1e-12, equal_nan=True)
-        np.testing.assert_allclose(virtual_work_area(y, designs)[i], virtual_work_area(y, one(fields, i)), rtol=1e-12, equal_nan=True)
-        np.testing.assert_allclose(chamber_volume(y, designs)[i], chamber_volume(y, one(fields, i)), rtol=1e-12, equal_nan=True)
+        np.testing.assert_allclose(
+            grid[i],
+            lssa.net_force(pressure, y, one(fields, i), PAPER_EQ10),
+            rtol=1e-12,
+            atol=1e-9,
+            equal_nan=True,
+        )
+        np.testing.assert_allclose(
+            pressure_area(y, designs)[i], pressure_area(y, one(fields, i)), rtol=1e-12, equal_nan=True
+        )
+        np.testing.assert_allclose(
+            virtual_work_area(y, designs)[i], virtual_work_area(y, one(fields, i)), rtol=1e-12, equal_nan=True
+        )
+        np.testing.assert_allclose(
+            chamber_volume(y, designs)[i], chamber_volume(y, one(fields, i)), rtol=1e-12, equal_nan=True
+        )
 
 
 @settings(max_examples=25, deadline=None)
-@given(design_arrays(max_designs=4), st.lists(st.floats(0.0, 0.3), min_size=1, max_size=3), st.floats(0.0, 30.0))
+@given(
+    design_arrays(max_designs=4), st.lists(st.floats(0.0, 0.3), min_size=1, max_size=3), st.floats(0.0, 30.0)
+)
 def test_solvers_over_designs_equal_loop_of_scalar_calls(fields, pressures, load):
     p = np.array(pressures)
     stiffness = StiffnessPolynomial((2.0, 0.0))
@@ -68,8 +81,11 @@ def test_solvers_over_designs_equal_loop_of_scalar_calls(fields, pressures, load
         assert eq.limited_by[i].tolist() == e1.limited_by.tolist()
         assert eq.status[i].tolist() == e1.status.tolist()
         np.testing.assert_allclose(blocked.force[i], single.blocked_force(p).force, rtol=1e-12)
-        np.testing.assert_allclose(need.pressure[i], single.pressure_for_force(load, 0.5 * single.geometry.stroke).pressure,
-                                   rtol=1e-12)
+        np.testing.assert_allclose(
+            need.pressure[i],
+            single.pressure_for_force(load, 0.5 * single.geometry.stroke).pressure,
+            rtol=1e-12,
+        )
 
 
 def test_hand_computed_two_designs():
@@ -82,7 +98,9 @@ def test_hand_computed_two_designs():
 
 
 def test_design_arrays_validated_elementwise_naming_the_value():
-    with pytest.raises(lssa.InputError, match="cap_inner_radius = 26 mm: must be smaller than cap_outer_radius = 25 mm"):
+    with pytest.raises(
+        lssa.InputError, match="cap_inner_radius = 26 mm: must be smaller than cap_outer_radius = 25 mm"
+    ):
         SleeveGeometry(25.0, np.array([20.0, 26.0]), 25.0, 20.0, 8.0, 0.0, 5)
     with pytest.raises(lssa.InputError, match="fold_walls = 2.5: must be a whole number"):
         SleeveGeometry(25.0, 20.0, 25.0, 20.0, 8.0, 0.0, np.array([5, 2.5]))
@@ -130,7 +148,9 @@ def test_fold_cosine_is_cos_of_fold_angle(y, theta0, s, n):
 
     expected = np.cos(fold_angle_at(y, theta0, s, n))
     np.testing.assert_allclose(fold_cosine(y, theta0, s, n), expected, rtol=1e-9, atol=2e-6, equal_nan=True)
-    np.testing.assert_allclose(fold_cosine(np.array([y, y]), theta0, s, n), [expected] * 2, rtol=1e-9, atol=2e-6, equal_nan=True)
+    np.testing.assert_allclose(
+        fold_cosine(np.array([y, y]), theta0, s, n), [expected] * 2, rtol=1e-9, atol=2e-6, equal_nan=True
+    )
 
 
 def test_fold_cosine_at_the_stroke_itself():
@@ -146,7 +166,7 @@ def test_a_design_file_holds_one_design():
     many = Actuator(SleeveGeometry(25.0, 20.0, 25.0, 20.0, np.array([7.0, 8.0]), 0.0, 5), PAPER_EQ10)
     with pytest.raises(lssa.InputError, match="a design file holds one design, not an array of 2"):
         lssa.design_toml(many)
-    assert "fold_length = \"8 mm\"" in lssa.design_toml(many.replace(geometry=many.geometry[1]))
+    assert 'fold_length = "8 mm"' in lssa.design_toml(many.replace(geometry=many.geometry[1]))
 
 
 @settings(max_examples=10, deadline=None)
@@ -157,15 +177,25 @@ def test_large_grids_computed_in_blocks_equal_the_direct_expression(seed, pressu
     rng = np.random.default_rng(seed)
     d = 3000
     r1o, r2i = rng.uniform(22, 28, d), rng.uniform(24, 28, d)
-    g = SleeveGeometry(r1o[:, None], (r1o - rng.uniform(2, 6, d))[:, None], r2i[:, None],
-                       (r2i - rng.uniform(3, 7, d))[:, None], rng.uniform(6, 10, d)[:, None],
-                       rng.uniform(0, 0.3, d)[:, None], rng.integers(4, 7, d)[:, None])
+    g = SleeveGeometry(
+        r1o[:, None],
+        (r1o - rng.uniform(2, 6, d))[:, None],
+        r2i[:, None],
+        (r2i - rng.uniform(3, 7, d))[:, None],
+        rng.uniform(6, 10, d)[:, None],
+        rng.uniform(0, 0.3, d)[:, None],
+        rng.integers(4, 7, d)[:, None],
+    )
     y = rng.uniform(-1, 45, (d, 50)) if extension_2d else np.linspace(0, 45, 50)
     p = rng.uniform(0, 0.2, (d, 1)) if pressure_per_design else 0.125
     f = lssa.net_force(p, y, g, PAPER_EQ10)
     assert f.shape == (d, 50)
-    np.testing.assert_allclose(f, p * pressure_area(y, g) - PAPER_EQ10.force(y), rtol=1e-12, atol=1e-9, equal_nan=True)
+    np.testing.assert_allclose(
+        f, p * pressure_area(y, g) - PAPER_EQ10.force(y), rtol=1e-12, atol=1e-9, equal_nan=True
+    )
     for i in rng.integers(0, d, 5):
         yi = y[i] if extension_2d else y
         pi = p[i, 0] if pressure_per_design else p
-        np.testing.assert_allclose(f[i], lssa.net_force(pi, yi, g[i, 0], PAPER_EQ10), rtol=1e-12, atol=1e-9, equal_nan=True)
+        np.testing.assert_allclose(
+            f[i], lssa.net_force(pi, yi, g[i, 0], PAPER_EQ10), rtol=1e-12, atol=1e-9, equal_nan=True
+        )

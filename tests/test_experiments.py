@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 
 from lssa import InputError
-from lssa.io.paper import paper_experiments, paper_values
 from lssa.io.experiments import read_experiment
+from lssa.io.paper import paper_experiments, paper_values
 
 
 def write(tmp_path, text, name="data.csv"):
@@ -16,7 +16,10 @@ def write(tmp_path, text, name="data.csv"):
 
 def test_prescribed_extension_in_other_units_and_instrument_headers(tmp_path):
     # 0.5 in = 12.7 mm, 0.112 kN = 112 N, 18.13 psi = 0.125 MPa (to 4 digits)
-    path = write(tmp_path, "# pressure: 18.13 psi\n# temperature: 23 degC\nPosition (in),Load (kN)\n0,0.112\n0.5,0.060\n")
+    path = write(
+        tmp_path,
+        "# pressure: 18.13 psi\n# temperature: 23 degC\nPosition (in),Load (kN)\n0,0.112\n0.5,0.060\n",
+    )
     test = read_experiment(path)
     assert test.kind == "prescribed_extension"
     assert test.data["extension"].tolist() == pytest.approx([0.0, 12.7])
@@ -42,7 +45,9 @@ def test_static_load_mass_column_and_metadata_load(tmp_path):
     assert a.kind == "static_load"
     assert a.data["load"].iloc[0] == pytest.approx(3.5 * 9.80665)  # W = m g
     assert a.data["force"].iloc[0] == pytest.approx(29.2 * 4.4482216, rel=1e-6)
-    b = read_experiment(write(tmp_path, "# load: 1 kg\n# test: static load\nP (kPa),Load (N)\n200,155\n", "b.csv"))
+    b = read_experiment(
+        write(tmp_path, "# load: 1 kg\n# test: static load\nP (kPa),Load (N)\n200,155\n", "b.csv")
+    )
     assert b.kind == "static_load" and b.data["load"].iloc[0] == pytest.approx(9.80665)
 
 
@@ -52,8 +57,14 @@ def test_stiffness_and_tensile(tmp_path):
     t = read_experiment(write(tmp_path, "strain [%],stress [MPa]\n0,0\n100,5\n", "t.csv"))
     assert t.kind == "tensile" and t.data["stretch"].tolist() == pytest.approx([1.0, 2.0])
     # a coupon from force and extension: gauge length 25 mm, cross-section 4 mm x 6 mm
-    c = read_experiment(write(tmp_path, "# gauge_length: 25 mm\n# cross_section: 24 mm^2\n# test: tensile\n"
-                                        "extension [mm],force [N]\n0,0\n25,120\n", "c.csv"))
+    c = read_experiment(
+        write(
+            tmp_path,
+            "# gauge_length: 25 mm\n# cross_section: 24 mm^2\n# test: tensile\n"
+            "extension [mm],force [N]\n0,0\n25,120\n",
+            "c.csv",
+        )
+    )
     assert c.data["stretch"].tolist() == pytest.approx([1.0, 2.0])
     assert c.data["nominal stress"].tolist() == pytest.approx([0.0, 5.0])
 
@@ -63,7 +74,11 @@ def test_stiffness_and_tensile(tmp_path):
     [
         ("extension [mm],force [N],pressure [kPa]\n0,1,0\n", "stiffness", "unexpected column 'pressure"),
         ("extension [mm],force [N]\n-1,1\n", "stiffness", "line 2, column 'extension \\[mm\\]'.*negative"),
-        ("extension [mm],force [N]\n0,abc\n", "stiffness", "line 2, column 'force \\[N\\]': 'abc' is not a number"),
+        (
+            "extension [mm],force [N]\n0,abc\n",
+            "stiffness",
+            "line 2, column 'force \\[N\\]': 'abc' is not a number",
+        ),
         ("extension [mm],force [N]\n0,nan\n", "stiffness", "not a finite number"),
         ("extension [mm],force [N],force [kN]\n0,1,1\n", "stiffness", "duplicated column"),
         ("extension [furlong-ish],force [N]\n0,1\n", "stiffness", "column 'extension \\[furlong-ish\\]'"),
@@ -94,7 +109,9 @@ def test_paper_values_each_have_a_source():
     assert values["source"].str.len().min() > 5
     assert set(values["kind"]) == {"constant", "measurement", "qualitative"}
     # Table 1 (the five constants and D1) and Eq. 10 are all there
-    assert {"table1.C10", "table1.C01", "table1.C20", "table1.C11", "table1.C02", "eq10.a", "eq10.d"} <= set(values["id"])
+    assert {"table1.C10", "table1.C01", "table1.C20", "table1.C11", "table1.C02", "eq10.a", "eq10.d"} <= set(
+        values["id"]
+    )
 
 
 def test_paper_experiments_are_the_quoted_numbers():

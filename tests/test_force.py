@@ -38,7 +38,9 @@ def test_net_force_eq14_hand_computed(simple):
 
 
 def test_components_add_up_eq2(simple):
-    result = lssa.force_response(np.array([0.05, 0.125, 0.2])[:, None], np.linspace(0, 40, 9), simple, PAPER_EQ10)
+    result = lssa.force_response(
+        np.array([0.05, 0.125, 0.2])[:, None], np.linspace(0, 40, 9), simple, PAPER_EQ10
+    )
     total = result.cap_force + result.outer_wall_force - result.inner_wall_force - result.stiffness_force
     np.testing.assert_allclose(total, result.force, rtol=1e-12, atol=1e-12)
     assert result.force.shape == (3, 9)
@@ -98,16 +100,28 @@ def test_components_hand_computed(simple):
     c = 4 * math.sqrt(3)
     p = np.array([[0.1], [0.2]])
     np.testing.assert_allclose(result.cap_force, p * 225 * math.pi * np.ones(2), rtol=1e-12)
-    np.testing.assert_allclose(result.outer_wall_force[:, 1], p[:, 0] * math.pi * ((25 + c) ** 2 - 625), rtol=1e-12)
-    np.testing.assert_allclose(result.inner_wall_force[:, 1], p[:, 0] * math.pi * ((20 + c) ** 2 - 400), rtol=1e-12)
+    np.testing.assert_allclose(
+        result.outer_wall_force[:, 1], p[:, 0] * math.pi * ((25 + c) ** 2 - 625), rtol=1e-12
+    )
+    np.testing.assert_allclose(
+        result.inner_wall_force[:, 1], p[:, 0] * math.pi * ((20 + c) ** 2 - 400), rtol=1e-12
+    )
     # at y = 0 (θ = 0): F2 = P π (33² - 25²) = 464 π P, F3 = P π (28² - 20²) = 384 π P
     np.testing.assert_allclose(result.outer_wall_force[:, 0], p[:, 0] * 464 * math.pi, rtol=1e-12)
     np.testing.assert_allclose(result.inner_wall_force[:, 0], p[:, 0] * 384 * math.pi, rtol=1e-12)
     np.testing.assert_allclose(result.stiffness_force, [[-0.2246, 49.81788]] * 2, atol=1e-9)
     np.testing.assert_allclose(result.fold_angle, [0.0, math.pi / 6], atol=1e-12)
-    np.testing.assert_allclose(result.pressure_area, [225 * math.pi + 80 * math.pi, 225 * math.pi + 40 * math.sqrt(3) * math.pi], rtol=1e-12)
+    np.testing.assert_allclose(
+        result.pressure_area,
+        [225 * math.pi + 80 * math.pi, 225 * math.pi + 40 * math.sqrt(3) * math.pi],
+        rtol=1e-12,
+    )
     # dV/dy at θ = 30°: 225 π + π S gap cos 60° / cos 30° = 225 π + 40 π · 0.5 / (√3/2)
-    np.testing.assert_allclose(result.virtual_work_area, [265 * math.pi, 225 * math.pi + 40 * math.pi * 0.5 / (math.sqrt(3) / 2)], rtol=1e-12)
+    np.testing.assert_allclose(
+        result.virtual_work_area,
+        [265 * math.pi, 225 * math.pi + 40 * math.pi * 0.5 / (math.sqrt(3) / 2)],
+        rtol=1e-12,
+    )
 
 
 def test_force_grid_1000_by_1000(paper):
@@ -140,7 +154,9 @@ def test_virtual_work_area_matches_finite_difference_of_volume(paper):
     # dV/dy is derived analytically in the docstring; a central difference of V must agree.
     y = np.linspace(0.5, 38.0, 40)
     h = 1e-4
-    numeric = (lssa.chamber_volume(y + h, paper.geometry) - lssa.chamber_volume(y - h, paper.geometry)) / (2 * h)
+    numeric = (lssa.chamber_volume(y + h, paper.geometry) - lssa.chamber_volume(y - h, paper.geometry)) / (
+        2 * h
+    )
     np.testing.assert_allclose(lssa.virtual_work_area(y, paper.geometry), numeric, rtol=1e-7)
 
 
@@ -159,7 +175,9 @@ def test_wall_area_difference(r3, gap, s, theta):
     # A2 - A3 = 2π S cos θ (R2i - R3i) for R2i = R3i + gap (issue 2, property).
     r2 = r3 + gap
     difference = outer_wall_area(r2, s, theta) - inner_wall_area(r3, s, theta)
-    assert float(difference) == pytest.approx(2 * math.pi * s * math.cos(theta) * gap, rel=1e-9, abs=1e-9 * r2 * s)
+    assert float(difference) == pytest.approx(
+        2 * math.pi * s * math.cos(theta) * gap, rel=1e-9, abs=1e-9 * r2 * s
+    )
 
 
 @given(p=st.floats(0, 0.5), y=st.floats(0, 40))
@@ -169,11 +187,15 @@ def test_force_is_linear_in_pressure_with_the_hand_area_as_slope(p, y):
     g, k = EARLIER.geometry, EARLIER.stiffness
     expected = _paper_force_by_hand(p, y)
     assert float(net_force(p, y, g, k)) == pytest.approx(expected, rel=1e-9, abs=1e-9)
-    assert float(net_force(0.0, y, g, k)) == pytest.approx(-(4.1481e-4 * y**3 + 1.2865e-2 * y**2 + 2.0789 * y - 0.2246), rel=1e-9, abs=1e-12)
+    assert float(net_force(0.0, y, g, k)) == pytest.approx(
+        -(4.1481e-4 * y**3 + 1.2865e-2 * y**2 + 2.0789 * y - 0.2246), rel=1e-9, abs=1e-12
+    )
 
 
 geometries = st.builds(
-    lambda r3, gap, cap_gap, s, theta0, n: lssa.SleeveGeometry(r3 + gap + cap_gap, r3, r3 + gap, r3, s, theta0, n),
+    lambda r3, gap, cap_gap, s, theta0, n: lssa.SleeveGeometry(
+        r3 + gap + cap_gap, r3, r3 + gap, r3, s, theta0, n
+    ),
     r3=st.floats(0.5, 60),
     gap=st.floats(0.1, 20),
     cap_gap=st.floats(-0.05, 5),
@@ -203,14 +225,18 @@ def test_virtual_work_area_is_the_derivative_of_the_volume(g, u):
     # derivative; h = 1e-5 of the stroke keeps it and the rounding below 1e-5 of the area).
     y, h = u * g.stroke, 1e-5 * g.stroke
     numeric = (lssa.chamber_volume(y + h, g) - lssa.chamber_volume(y - h, g)) / (2 * h)
-    scale = math.pi * (g.outer_wall_radius**2 - g.inner_wall_radius**2) + math.pi * g.fold_length * (g.outer_wall_radius - g.inner_wall_radius)
+    scale = math.pi * (g.outer_wall_radius**2 - g.inner_wall_radius**2) + math.pi * g.fold_length * (
+        g.outer_wall_radius - g.inner_wall_radius
+    )
     assert float(lssa.virtual_work_area(y, g)) == pytest.approx(float(numeric), abs=1e-5 * scale)
 
 
 def test_chamber_volume_hand_computed(simple):
     # V = n S sin θ [π (R2i² - R3i²) + π S cos θ (R2i - R3i)]; y = 20 mm: sin θ = 1/2, cos θ = √3/2:
     # V = 5 · 8 · 0.5 · [225 π + π · 8 · (√3/2) · 5] = 20 π (225 + 20√3); at rest (θ = 0) V = 0.
-    assert float(lssa.chamber_volume(20.0, simple)) == pytest.approx(20 * math.pi * (225 + 20 * math.sqrt(3)), rel=1e-12)
+    assert float(lssa.chamber_volume(20.0, simple)) == pytest.approx(
+        20 * math.pi * (225 + 20 * math.sqrt(3)), rel=1e-12
+    )
     assert float(lssa.chamber_volume(0.0, simple)) == 0.0
     assert np.isnan(lssa.chamber_volume(40.5, simple))
 
@@ -276,8 +302,14 @@ def test_to_frame_area_columns_hand_computed(simple):
     # pressure_area at y = 0, 20 mm: 305 π and 225 π + 40√3 π; virtual work: 265 π and
     # 225 π + 40 π · cos 60° / cos 30° (see test_components_hand_computed).
     frame = lssa.force_response([0.1], [0.0, 20.0], simple, PAPER_EQ10).to_frame()
-    np.testing.assert_allclose(frame["pressure_area [mm^2]"], [305 * math.pi, (225 + 40 * math.sqrt(3)) * math.pi], rtol=1e-12)
-    np.testing.assert_allclose(frame["virtual_work_area [mm^2]"], [265 * math.pi, 225 * math.pi + 40 * math.pi / math.sqrt(3)], rtol=1e-12)
+    np.testing.assert_allclose(
+        frame["pressure_area [mm^2]"], [305 * math.pi, (225 + 40 * math.sqrt(3)) * math.pi], rtol=1e-12
+    )
+    np.testing.assert_allclose(
+        frame["virtual_work_area [mm^2]"],
+        [265 * math.pi, 225 * math.pi + 40 * math.pi / math.sqrt(3)],
+        rtol=1e-12,
+    )
     assert list(frame.columns[7:]) == ["pressure_area [mm^2]", "virtual_work_area [mm^2]"]
 
 
@@ -312,8 +344,15 @@ def _force_by_hand(p, y, r1o, r1i, r2i, r3i, s, theta0, n):
 def _designs(k, seed=1):
     rng = np.random.default_rng(seed)
     r1o, r2i = rng.uniform(22, 28, k), rng.uniform(24, 28, k)
-    return dict(r1o=r1o, r1i=r1o - rng.uniform(2, 6, k), r2i=r2i, r3i=r2i - rng.uniform(3, 7, k),
-                s=rng.uniform(6, 10, k), theta0=rng.uniform(0, 0.3, k), n=rng.integers(4, 7, k))
+    return dict(
+        r1o=r1o,
+        r1i=r1o - rng.uniform(2, 6, k),
+        r2i=r2i,
+        r3i=r2i - rng.uniform(3, 7, k),
+        s=rng.uniform(6, 10, k),
+        theta0=rng.uniform(0, 0.3, k),
+        n=rng.integers(4, 7, k),
+    )
 
 
 @pytest.mark.parametrize("extension_per_design", [False, True])
@@ -327,7 +366,9 @@ def test_large_grid_of_designs_by_hand(extension_per_design):
     rng = np.random.default_rng(2)
     y = rng.uniform(-1, 45, (k, 50)) if extension_per_design else np.linspace(0, 45, 50)  # 1-D: broadcast
     p = rng.uniform(0, 0.2, (k, 1))
-    expected = _force_by_hand(p, y, *(d[name][:, None] for name in ("r1o", "r1i", "r2i", "r3i", "s", "theta0", "n")))
+    expected = _force_by_hand(
+        p, y, *(d[name][:, None] for name in ("r1o", "r1i", "r2i", "r3i", "s", "theta0", "n"))
+    )
     f = net_force(p, y, g, PAPER_EQ10)
     assert f.shape == (k, 50) and f.dtype == float
     assert np.isnan(expected).any() and np.isfinite(expected).any()
@@ -349,7 +390,9 @@ def test_large_grid_shape_from_every_input_by_hand(p_shape, g_shape, y_size):
     d = {name: v.reshape(g_shape) for name, v in _designs(k, seed=3).items()}
     g = lssa.SleeveGeometry(*(d[name] for name in ("r1o", "r1i", "r2i", "r3i", "s", "theta0", "n")))
     p = np.linspace(0.05, 0.2, math.prod(p_shape)).reshape(p_shape)
-    y = np.linspace(0.0, 15.0, y_size)  # inside every stroke: n S (1 - sin θ0) >= 4 · 6 · (1 - sin 0.3) = 16.9 mm
+    y = np.linspace(
+        0.0, 15.0, y_size
+    )  # inside every stroke: n S (1 - sin θ0) >= 4 · 6 · (1 - sin 0.3) = 16.9 mm
     expected = _force_by_hand(p, y, *(d[name] for name in ("r1o", "r1i", "r2i", "r3i", "s", "theta0", "n")))
     f = net_force(p, y, g, PAPER_EQ10)
     assert f.shape == np.broadcast_shapes(p_shape, g_shape, (y_size,)) == expected.shape
@@ -364,7 +407,9 @@ def test_large_grid_of_two_rows_and_a_long_vector_by_hand(simple):
     p = np.array([[0.1], [0.2]])
     cos = np.sqrt(np.clip(1 - (y / 40) ** 2, 0, None))
     fk = 4.1481e-4 * y**3 + 1.2865e-2 * y**2 + 2.0789 * y - 0.2246
-    np.testing.assert_allclose(net_force(p, y, simple, PAPER_EQ10), p * math.pi * (225 + 80 * cos) - fk, rtol=1e-12, atol=1e-9)
+    np.testing.assert_allclose(
+        net_force(p, y, simple, PAPER_EQ10), p * math.pi * (225 + 80 * cos) - fk, rtol=1e-12, atol=1e-9
+    )
     y = np.linspace(0.0, 40.0, 70000)
     cos = np.sqrt(np.clip(1 - (y / 40) ** 2, 0, None))
     fk = 4.1481e-4 * y**3 + 1.2865e-2 * y**2 + 2.0789 * y - 0.2246
@@ -393,11 +438,21 @@ def test_frame_of_designs_has_their_fields_with_units(simple):
     # repeated along the extensions, θ0 in degrees, n without a unit.
     g = lssa.SleeveGeometry(25.0, 20.0, 25.0, 20.0, np.array([[7.0], [8.0]]), np.radians([[0.0], [10.0]]), 5)
     frame = lssa.force_response(0.1, [0.0, 5.0], g, PAPER_EQ10).to_frame()
-    assert list(frame.columns[9:]) == ["cap_outer_radius [mm]", "cap_inner_radius [mm]", "outer_wall_radius [mm]",
-                                       "inner_wall_radius [mm]", "fold_length [mm]", "fold_angle [deg]", "fold_walls [-]"]
+    assert list(frame.columns[9:]) == [
+        "cap_outer_radius [mm]",
+        "cap_inner_radius [mm]",
+        "outer_wall_radius [mm]",
+        "inner_wall_radius [mm]",
+        "fold_length [mm]",
+        "fold_angle [deg]",
+        "fold_walls [-]",
+    ]
     assert frame["fold_length [mm]"].tolist() == [7.0, 7.0, 8.0, 8.0]
     assert frame["fold_angle [deg]"].tolist() == pytest.approx([0.0, 0.0, 10.0, 10.0], abs=1e-12)
     assert frame["fold_walls [-]"].tolist() == [5] * 4
-    assert frame["cap_outer_radius [mm]"].tolist() == [25.0] * 4 and frame["inner_wall_radius [mm]"].tolist() == [20.0] * 4
+    assert (
+        frame["cap_outer_radius [mm]"].tolist() == [25.0] * 4
+        and frame["inner_wall_radius [mm]"].tolist() == [20.0] * 4
+    )
     # y = 0, S = 7, θ0 = 0: A = 225 π + 2π · 7 · 5 = 295 π
     assert frame["pressure_area [mm^2]"][0] == pytest.approx(295 * math.pi, rel=1e-12)

@@ -21,11 +21,25 @@ def test_stroke_hand_computed():
 def test_inner_fold_reach_hand_computed():
     # R3i + S cos θ0 with R3i = 12 mm, S = 10 mm, θ0 = 60°: 12 + 10 × 0.5 = 17 mm exactly; for an
     # array of designs, one reach each (θ0 = 0: the folds lie flat, 12 + 10 = 22 mm)
-    g = SleeveGeometry(cap_outer_radius=20.0, cap_inner_radius=12.0, outer_wall_radius=20.0, inner_wall_radius=12.0,
-                       fold_length=10.0, fold_angle=math.radians(60), fold_walls=4)
+    g = SleeveGeometry(
+        cap_outer_radius=20.0,
+        cap_inner_radius=12.0,
+        outer_wall_radius=20.0,
+        inner_wall_radius=12.0,
+        fold_length=10.0,
+        fold_angle=math.radians(60),
+        fold_walls=4,
+    )
     assert g.inner_fold_reach == pytest.approx(17.0, rel=1e-12)
-    both = SleeveGeometry(cap_outer_radius=25.0, cap_inner_radius=12.0, outer_wall_radius=25.0, inner_wall_radius=12.0,
-                          fold_length=10.0, fold_angle=np.radians([60.0, 0.0]), fold_walls=4)
+    both = SleeveGeometry(
+        cap_outer_radius=25.0,
+        cap_inner_radius=12.0,
+        outer_wall_radius=25.0,
+        inner_wall_radius=12.0,
+        fold_length=10.0,
+        fold_angle=np.radians([60.0, 0.0]),
+        fold_walls=4,
+    )
     assert np.allclose(both.inner_fold_reach, [17.0, 22.0], rtol=1e-12)
 
 
@@ -70,16 +84,24 @@ def test_kinematics_invert(y, theta0, length, walls):
     # y = n S (sin θ - sin θ0) must give back the extension, anywhere in the stroke.
     extension = y * float(stroke(theta0, length, walls))
     theta = float(fold_angle_at(extension, theta0, length, walls))
-    assert walls * length * (math.sin(theta) - math.sin(theta0)) == pytest.approx(extension, abs=1e-9 * length * walls)
+    assert walls * length * (math.sin(theta) - math.sin(theta0)) == pytest.approx(
+        extension, abs=1e-9 * length * walls
+    )
 
 
 @pytest.mark.parametrize(
     "change, message",
     [
-        ({"cap_inner_radius": 30.0}, "cap_inner_radius = 30 mm: must be smaller than cap_outer_radius = 25 mm"),
+        (
+            {"cap_inner_radius": 30.0},
+            "cap_inner_radius = 30 mm: must be smaller than cap_outer_radius = 25 mm",
+        ),
         ({"cap_outer_radius": -1.0}, "cap_outer_radius = -1 mm: must be positive"),
         ({"fold_length": 0.0}, "fold_length = 0 mm: must be positive"),
-        ({"inner_wall_radius": 26.0}, "inner_wall_radius = 26 mm: must be smaller than outer_wall_radius = 25 mm (the internal wall lies inside the external one)"),
+        (
+            {"inner_wall_radius": 26.0},
+            "inner_wall_radius = 26 mm: must be smaller than outer_wall_radius = 25 mm (the internal wall lies inside the external one)",
+        ),
         ({"fold_angle": math.radians(90)}, "fold_angle = 90 deg: must be in [0, 90) deg"),
         ({"fold_walls": 2.5}, "fold_walls = 2.5: must be a whole number >= 1"),
         ({"fold_walls": 0}, "fold_walls = 0: must be a whole number >= 1"),
@@ -105,8 +127,14 @@ def test_boundaries_that_are_valid_are_accepted():
 @pytest.mark.parametrize(
     "change, message",
     [
-        ({"cap_inner_radius": 25.0}, "cap_inner_radius = 25 mm: must be smaller than cap_outer_radius = 25 mm"),
-        ({"inner_wall_radius": 25.0}, "inner_wall_radius = 25 mm: must be smaller than outer_wall_radius = 25 mm (the internal wall lies inside the external one)"),
+        (
+            {"cap_inner_radius": 25.0},
+            "cap_inner_radius = 25 mm: must be smaller than cap_outer_radius = 25 mm",
+        ),
+        (
+            {"inner_wall_radius": 25.0},
+            "inner_wall_radius = 25 mm: must be smaller than outer_wall_radius = 25 mm (the internal wall lies inside the external one)",
+        ),
         ({"cap_inner_radius": -0.5}, "cap_inner_radius = -0.5 mm: must not be negative"),
         ({"outer_wall_radius": 0.0}, "outer_wall_radius = 0 mm: must be positive"),
         ({"inner_wall_radius": -2.0}, "inner_wall_radius = -2 mm: must be positive"),
@@ -125,11 +153,21 @@ def test_invalid_geometry_at_the_limits(simple, change, message):
 def test_fields_are_normalised_to_float_and_int():
     g = SleeveGeometry(25, 20, 25, 20, 8, 0, 5.0)
     assert type(g.fold_walls) is int and g.fold_walls == 5
-    for name in ("cap_outer_radius", "cap_inner_radius", "outer_wall_radius", "inner_wall_radius", "fold_length", "fold_angle"):
+    for name in (
+        "cap_outer_radius",
+        "cap_inner_radius",
+        "outer_wall_radius",
+        "inner_wall_radius",
+        "fold_length",
+        "fold_angle",
+    ):
         assert type(getattr(g, name)) is float, name
 
 
-@pytest.mark.parametrize("theta0_deg, walls, length", [(0.0, 6, 8.068), (10.0, 6, 8.068), (2.0, 3, 7.3), (2.5, 3, 3.3), (45.0, 1, 8.0)])
+@pytest.mark.parametrize(
+    "theta0_deg, walls, length",
+    [(0.0, 6, 8.068), (10.0, 6, 8.068), (2.0, 3, 7.3), (2.5, 3, 3.3), (45.0, 1, 8.0)],
+)
 def test_at_the_stroke_the_walls_are_vertical_despite_rounding(theta0_deg, walls, length):
     # sin θ0 + n S (1 - sin θ0) / (n S) rounds to 1 ± 1 ulp (2°, n = 3, S = 7.3 mm gives 1 + 2.2e-16):
     # θ must be π/2, not NaN and not the arcsin of a number above 1.

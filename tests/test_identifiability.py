@@ -14,9 +14,11 @@ import pytest
 from click.testing import CliRunner
 
 from lssa.cli import cli
-from lssa.identifiability import (CORRELATION_LIMIT, RELATIVE_LIMIT, SCALE_LIMIT, assess, uncertainty)
+from lssa.identifiability import CORRELATION_LIMIT, RELATIVE_LIMIT, SCALE_LIMIT, assess, uncertainty
 
-TRELOAR = __import__("pathlib").Path(__file__).resolve().parents[1] / "src" / "lssa" / "data" / "treloar1944.csv"
+TRELOAR = (
+    __import__("pathlib").Path(__file__).resolve().parents[1] / "src" / "lssa" / "data" / "treloar1944.csv"
+)
 
 
 def run(*args):
@@ -43,7 +45,11 @@ def test_a_huge_standard_error_is_not_identifiable():
     # cov = diag(1e4, 1e-4): se = 100 on a value 1 (100 x the value, 100 x the scale 1) and 0.01 on 2
     r = _from_covariance({"a": 1.0, "b": 2.0}, [[1e4, 0.0], [0.0, 1e-4]])
     assert r.verdicts == {"a": "not identifiable", "b": "identified"}
-    assert r["a"].large and r["a"].reason == "1 ± 100: the standard error is 100 times the value and 100 times the fit's scale (1)"
+    assert (
+        r["a"].large
+        and r["a"].reason
+        == "1 ± 100: the standard error is 100 times the value and 100 times the fit's scale (1)"
+    )
     assert not r.identifiable and r.not_identifiable == ("a",)
 
 
@@ -67,7 +73,9 @@ def test_a_standard_error_that_is_not_finite_is_not_identifiable():
 
 def test_a_correlation_above_099_is_not_identifiable():
     # cov = 0.01 [[1, 0.995], [0.995, 1]]: se 0.1 on values 5 and 3 (small: only (c) flags them)
-    r = _from_covariance({"a": 5.0, "b": 3.0, "c": 1.0}, [[0.01, 0.00995, 0.0], [0.00995, 0.01, 0.0], [0.0, 0.0, 0.01]])
+    r = _from_covariance(
+        {"a": 5.0, "b": 3.0, "c": 1.0}, [[0.01, 0.00995, 0.0], [0.00995, 0.01, 0.0], [0.0, 0.0, 0.01]]
+    )
     assert r.verdicts == {"a": "not identifiable", "b": "not identifiable", "c": "identified"}
     assert r["a"].correlated == (("b", pytest.approx(0.995)),)
     assert r.describe() == "correlated beyond 0.99: a and b (+0.9950): the data determine only a combination"
@@ -80,10 +88,18 @@ def test_a_correlation_above_099_is_not_identifiable():
 def test_a_small_insignificant_term_is_said_so_and_not_flagged():
     # Mooney-Rivlin 3's C01 on Treloar: -0.000846 ± 0.00506 MPa against an initial shear modulus of
     # 0.378 MPa: 6 x the value, 0.013 x the scale
-    r = assess({"C01": -0.000846}, {"C01": 0.00506}, scale=0.378, scale_text="the initial shear modulus", units={"C01": "MPa"})
+    r = assess(
+        {"C01": -0.000846},
+        {"C01": 0.00506},
+        scale=0.378,
+        scale_text="the initial shear modulus",
+        units={"C01": "MPa"},
+    )
     assert r.verdicts == {"C01": "not significant"} and r.identifiable and r.not_significant == ("C01",)
-    assert r["C01"].reason == ("-0.000846 ± 0.00506 MPa: the standard error exceeds the value (indistinguishable from zero), "
-                               "but only 0.013 times the initial shear modulus (0.378 MPa)")
+    assert r["C01"].reason == (
+        "-0.000846 ± 0.00506 MPa: the standard error exceeds the value (indistinguishable from zero), "
+        "but only 0.013 times the initial shear modulus (0.378 MPa)"
+    )
     assert r.summary() == "not significant (indistinguishable from zero): C01"
 
 
@@ -117,20 +133,43 @@ def test_uncertainty_by_hand_and_rank_deficient():
 def test_fit_material_flags_ogden_2_on_treloar_in_the_table_and_json():
     # Ogden-2 on Treloar's three load cases: mu2 = -76 ± 944 MPa on a rubber of 0.40 MPa
     # (½ Σ mu alpha), and mu2, alpha2 correlated at -1.0000
-    table = run("fit-material", TRELOAR, "--model", "ogden_2", "--model", "neo_hookean", "--model", "mooney_rivlin_2")
+    table = run(
+        "fit-material", TRELOAR, "--model", "ogden_2", "--model", "neo_hookean", "--model", "mooney_rivlin_2"
+    )
     assert table.exit_code == 0, table.output
     rows = {line.split()[1]: line.split()[2:4] for line in table.stdout.splitlines()[1:4]}
-    assert rows["ogden_2"] == ["not", "identifiable"] and rows["neo_hookean"][0] == "ok" and rows["mooney_rivlin_2"][0] == "ok"
+    assert (
+        rows["ogden_2"] == ["not", "identifiable"]
+        and rows["neo_hookean"][0] == "ok"
+        and rows["mooney_rivlin_2"][0] == "ok"
+    )
     mu2 = next(line for line in table.stdout.splitlines() if line.strip().startswith("mu2"))
     assert mu2.endswith("NOT IDENTIFIABLE") and "(standard error 944)" in mu2
-    assert "ogden_2: not identifiable from these data: " in table.stderr and "mu2 and alpha2 (-1.0000)" in table.stderr
-    js = json.loads(run("fit-material", TRELOAR, "--model", "ogden_2", "--model", "neo_hookean", "--model", "mooney_rivlin_2",
-                        "--format", "json").stdout)
+    assert (
+        "ogden_2: not identifiable from these data: " in table.stderr
+        and "mu2 and alpha2 (-1.0000)" in table.stderr
+    )
+    js = json.loads(
+        run(
+            "fit-material",
+            TRELOAR,
+            "--model",
+            "ogden_2",
+            "--model",
+            "neo_hookean",
+            "--model",
+            "mooney_rivlin_2",
+            "--format",
+            "json",
+        ).stdout
+    )
     assert js["ogden_2"]["status"] == "not identifiable" and js["ogden_2"]["identifiable"] is False
     assert js["ogden_2"]["identifiability"]["mu2"]["verdict"] == "not identifiable"
     assert js["ogden_2"]["identifiability"]["mu2"]["scale"] == pytest.approx(0.4028, abs=1e-4)
     for name in ("neo_hookean", "mooney_rivlin_2"):  # well identified: not flagged
-        assert js[name]["status"] == "ok" and {v["verdict"] for v in js[name]["identifiability"].values()} == {"identified"}
+        assert js[name]["status"] == "ok" and {
+            v["verdict"] for v in js[name]["identifiability"].values()
+        } == {"identified"}
     csv = run("fit-material", TRELOAR, "--model", "ogden_2", "--format", "csv").stdout.splitlines()
     assert csv[0].endswith(",identifiability") and all(line.endswith(",not identifiable") for line in csv[1:])
 
@@ -147,7 +186,9 @@ def test_the_ranking_never_calls_a_flagged_fit_ok():
     ok = [n for n in comparison.ranking() if comparison.fits[n].status == "ok"]
     flagged = [n for n in comparison.ranking() if comparison.fits[n].status == "not identifiable"]
     assert "ogden_2" in flagged and "neo_hookean" in ok and "mooney_rivlin_2" in ok
-    assert max(comparison.ranking().index(n) for n in ok) < min(comparison.ranking().index(n) for n in flagged)
+    assert max(comparison.ranking().index(n) for n in ok) < min(
+        comparison.ranking().index(n) for n in flagged
+    )
 
 
 # -- fit-stiffness --------------------------------------------------------------------------------
@@ -198,17 +239,41 @@ def _correlated_pair(tmp_path):
     y, p = np.meshgrid([0.0, 5, 10, 15, 20, 25, 30], [0.05, 0.1, 0.15, 0.2])
     force = truth.force(p, y).force.ravel() + np.random.default_rng(1).normal(0, 1, y.size)
     path = tmp_path / "pe.csv"
-    pd.DataFrame({"extension [mm]": y.ravel(), "pressure [kPa]": 1000 * p.ravel(), "force [N]": force}).to_csv(path, index=False)
+    pd.DataFrame(
+        {"extension [mm]": y.ravel(), "pressure [kPa]": 1000 * p.ravel(), "force [N]": force}
+    ).to_csv(path, index=False)
     return path
 
 
 def test_calibrate_flags_a_correlated_pair_in_the_table_and_json(tmp_path):
     data = _correlated_pair(tmp_path)
     free = "stiffness_scale,fold_length,cap_outer_radius"
-    refused = run("calibrate", "paper", data, "--case", "prescribed_extension", "--free", free, "-o", tmp_path / "a.toml")
-    assert refused.exit_code == 2 and "not identifiable" in refused.output and not (tmp_path / "a.toml").exists()
-    table = run("calibrate", "paper", data, "--case", "prescribed_extension", "--free", free, "-o", tmp_path / "b.toml",
-                "--accept-unconverged")
+    refused = run(
+        "calibrate",
+        "paper",
+        data,
+        "--case",
+        "prescribed_extension",
+        "--free",
+        free,
+        "-o",
+        tmp_path / "a.toml",
+    )
+    assert (
+        refused.exit_code == 2 and "not identifiable" in refused.output and not (tmp_path / "a.toml").exists()
+    )
+    table = run(
+        "calibrate",
+        "paper",
+        data,
+        "--case",
+        "prescribed_extension",
+        "--free",
+        free,
+        "-o",
+        tmp_path / "b.toml",
+        "--accept-unconverged",
+    )
     assert table.exit_code == 0, table.output
     lines = table.stdout.splitlines()
     assert lines[0].split()[-1] == "identifiability"
@@ -216,10 +281,28 @@ def test_calibrate_flags_a_correlated_pair_in_the_table_and_json(tmp_path):
     assert [line.split()[0] for line in lines[2:4]] == ["fold_length", "cap_outer_radius"]
     assert all(line.endswith("not identifiable") for line in lines[2:4])
     assert "NOT IDENTIFIABLE: fold_length, cap_outer_radius" in table.stdout
-    js = json.loads(run("calibrate", "paper", data, "--case", "prescribed_extension", "--free", free, "-o", tmp_path / "c.toml",
-                        "--accept-unconverged", "--format", "json").stdout)
+    js = json.loads(
+        run(
+            "calibrate",
+            "paper",
+            data,
+            "--case",
+            "prescribed_extension",
+            "--free",
+            free,
+            "-o",
+            tmp_path / "c.toml",
+            "--accept-unconverged",
+            "--format",
+            "json",
+        ).stdout
+    )
     assert js["identifiable"] is False and js["not identifiable"] == ["fold_length", "cap_outer_radius"]
-    assert [p["identifiability"] for p in js["parameters"]] == ["identified", "not identifiable", "not identifiable"]
+    assert [p["identifiability"] for p in js["parameters"]] == [
+        "identified",
+        "not identifiable",
+        "not identifiable",
+    ]
     text = (tmp_path / "c.toml").read_text(encoding="utf-8")
     assert "# NOT IDENTIFIABLE: calibrated" in text and 'calibration_status = "NOT IDENTIFIABLE"' in text
 
@@ -227,10 +310,24 @@ def test_calibrate_flags_a_correlated_pair_in_the_table_and_json(tmp_path):
 def test_calibrate_of_the_readme_example_is_identified(tmp_path):
     from conftest import ROOT
 
-    js = json.loads(run("calibrate", ROOT / "examples" / "my-sleeve.toml", ROOT / "examples" / "fig5.csv",
-                        ROOT / "examples" / "static-3.5kg.csv", "--free", "fold_length,stiffness_scale", "-o", tmp_path / "f.toml",
-                        "--format", "json").stdout)
-    assert js["identifiable"] is True and [p["identifiability"] for p in js["parameters"]] == ["identified", "identified"]
+    js = json.loads(
+        run(
+            "calibrate",
+            ROOT / "examples" / "my-sleeve.toml",
+            ROOT / "examples" / "fig5.csv",
+            ROOT / "examples" / "static-3.5kg.csv",
+            "--free",
+            "fold_length,stiffness_scale",
+            "-o",
+            tmp_path / "f.toml",
+            "--format",
+            "json",
+        ).stdout
+    )
+    assert js["identifiable"] is True and [p["identifiability"] for p in js["parameters"]] == [
+        "identified",
+        "identified",
+    ]
 
 
 # -- fem-calibrate (the FE replaced by a closed form: only the flagging is tested here) ---------------
@@ -244,7 +341,9 @@ class _Curve:
 def _fake_fe(monkeypatch, law):
     import lssa.fem.model
 
-    def solve_case(actuator, case, *, extension, settings, ties, **kwargs):  # the curve from rest, as the FE's
+    def solve_case(
+        actuator, case, *, extension, settings, ties, **kwargs
+    ):  # the curve from rest, as the FE's
         y = np.r_[0.0, np.asarray(extension, float)]
         return _Curve(y, -law(settings, y))
 
@@ -259,15 +358,21 @@ def test_fem_calibrate_flags_what_the_stiffness_cannot_separate(monkeypatch):
     # Jacobian has two equal columns: rank 1, no finite standard errors (b)
     _fake_fe(monkeypatch, lambda s, y: 10.0 * (s.wall_thickness + s.fold_fillet) * y)
     y = np.array([0.0, 5.0, 10.0, 20.0])
-    fit = fem_calibrate(load_actuator("paper"), y, 10.0 * 1.2 * y + np.array([0.0, 0.1, -0.1, 0.05]),
-                        free=("wall_thickness", "fold_fillet"))
+    fit = fem_calibrate(
+        load_actuator("paper"),
+        y,
+        10.0 * 1.2 * y + np.array([0.0, 0.1, -0.1, 0.05]),
+        free=("wall_thickness", "fold_fillet"),
+    )
     assert fit.identifiability.not_identifiable == ("wall_thickness", "fold_fillet")
     assert not fit.success and "NOT IDENTIFIABLE from these data" in fit.message
     assert fit.to_frame()["identifiability"].tolist() == ["not identifiable", "not identifiable", ""]
     assert "NOT IDENTIFIABLE, fitted by lssa fem-calibrate" in fit.design_toml()
     # FK = 20 t y: the thickness alone, identified
     _fake_fe(monkeypatch, lambda s, y: 20.0 * s.wall_thickness * y)
-    one = fem_calibrate(load_actuator("paper"), y, 20.0 * 0.6 * y + np.array([0.0, 0.1, -0.1, 0.05]), free=("wall_thickness",))
+    one = fem_calibrate(
+        load_actuator("paper"), y, 20.0 * 0.6 * y + np.array([0.0, 0.1, -0.1, 0.05]), free=("wall_thickness",)
+    )
     assert one.success and one.identifiability.verdicts == {"wall_thickness": "identified"}
     assert one.parameters["wall_thickness"] == pytest.approx(0.6, abs=0.01)
 
@@ -280,7 +385,9 @@ def test_fem_calibrate_cli_shows_the_flag(monkeypatch, tmp_path):
     result = run("fem-calibrate", "paper", data, "--free", "wall_thickness,fold_fillet")
     assert result.exit_code == 0, result.output
     lines = result.stdout.splitlines()
-    assert lines[0].split()[-1] == "identifiability" and all("not identifiable" in line for line in lines[1:3])
+    assert lines[0].split()[-1] == "identifiability" and all(
+        "not identifiable" in line for line in lines[1:3]
+    )
     assert "lssa: warning: " in result.stderr and "NOT IDENTIFIABLE from these data" in result.stderr
 
 
@@ -294,11 +401,25 @@ def test_the_report_says_not_identified_and_not_significant_apart(tmp_path):
 
     data = _correlated_pair(tmp_path)
     frame = pd.read_csv(data)
-    test = Experiment("prescribed_extension", pd.DataFrame({"extension": frame["extension [mm]"], "pressure": frame["pressure [kPa]"] / 1000,
-                                                             "force": frame["force [N]"]}), source=str(data))
+    test = Experiment(
+        "prescribed_extension",
+        pd.DataFrame(
+            {
+                "extension": frame["extension [mm]"],
+                "pressure": frame["pressure [kPa]"] / 1000,
+                "force": frame["force [N]"],
+            }
+        ),
+        source=str(data),
+    )
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        report = design_report(load_actuator("paper"), [test], free=["stiffness_scale", "fold_length", "cap_outer_radius"], fem=False)
+        report = design_report(
+            load_actuator("paper"),
+            [test],
+            free=["stiffness_scale", "fold_length", "cap_outer_radius"],
+            fem=False,
+        )
     record = report.results["calibration"]
     assert record["not identified"] == ["fold_length", "cap_outer_radius"] and record["not significant"] == []
     assert record["identifiability"]["stiffness_scale"]["verdict"] == "identified"

@@ -44,5 +44,9 @@ def test_imports_go_downward(layer):
     offenders = []
     for path in sorted((SRC / layer).rglob("*.py")):
         package = ".".join(("lssa", *path.relative_to(SRC).parent.parts))
-        offenders += [f"{path.relative_to(SRC)} imports lssa.{t}" for t in _imports(path, package) if t in FORBIDDEN[layer]]
+        offenders += [
+            f"{path.relative_to(SRC)} imports lssa.{t}"
+            for t in _imports(path, package)
+            if t in FORBIDDEN[layer]
+        ]
     assert not offenders

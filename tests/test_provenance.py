@@ -13,7 +13,14 @@ from click.testing import CliRunner
 import lssa
 from lssa import InputError, load_actuator
 from lssa.cli import cli
-from lssa.provenance import DEPENDENCIES, NO_DESIGN_FILE, NOT_INSTALLED, file_sha256, package_versions, provenance
+from lssa.provenance import (
+    DEPENDENCIES,
+    NO_DESIGN_FILE,
+    NOT_INSTALLED,
+    file_sha256,
+    package_versions,
+    provenance,
+)
 from lssa.report import build_report
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -111,9 +118,11 @@ def test_version_in_a_real_process_imports_nothing_heavy():
     import subprocess
     import sys
 
-    code = ("import sys; from lssa.cli import main\ntry:\n    main(['--version'])\nexcept SystemExit as e:\n    code = e.code\n"
-            "heavy = sorted(m for m in ('numpy', 'pandas', 'pint', 'matplotlib', 'scipy') if m in sys.modules)\n"
-            "print('heavy:', heavy, 'code:', code)")
+    code = (
+        "import sys; from lssa.cli import main\ntry:\n    main(['--version'])\nexcept SystemExit as e:\n    code = e.code\n"
+        "heavy = sorted(m for m in ('numpy', 'pandas', 'pint', 'matplotlib', 'scipy') if m in sys.modules)\n"
+        "print('heavy:', heavy, 'code:', code)"
+    )
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
     assert done.returncode == 0, done.stderr
     assert done.stdout.splitlines()[0] == f"lssa {lssa.__version__}"
@@ -131,14 +140,17 @@ def test_results_json_has_the_provenance_block(small_report):
     results = json.loads((small_report / "results.json").read_text(encoding="utf-8"))
     block = results["provenance"]
     assert block["design_sha256"] == sha256_of(PAPER_TOML)
-    assert block["versions"] == {"lssa": lssa.__version__, "python": platform.python_version(),
-                                 **{name: installed(name) for name in PACKAGES}}
+    assert block["versions"] == {
+        "lssa": lssa.__version__,
+        "python": platform.python_version(),
+        **{name: installed(name) for name in PACKAGES},
+    }
     assert results["lssa version"] == lssa.__version__  # kept: a report directory is recognised by it
 
 
 def test_the_pages_last_lines_show_the_versions_and_the_hash(small_report):
     page = (small_report / "report.html").read_text(encoding="utf-8")
-    footer = page[page.index('<footer id="provenance">'):]
+    footer = page[page.index('<footer id="provenance">') :]
     assert footer.endswith("</footer></body></html>")  # the page's last part
     assert f"lssa {lssa.__version__} with Python {platform.python_version()}" in footer
     for name in PACKAGES:

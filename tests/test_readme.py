@@ -41,8 +41,8 @@ def test_design_file_example_loads(tmp_path):
 
 def test_own_data_commands_run_as_written(tmp_path):
     # The README's commands on the files in examples/, from a copy of the repository's layout.
-    import shutil
     import shlex
+    import shutil
 
     from conftest import run_cli
 
@@ -55,11 +55,15 @@ def test_own_data_commands_run_as_written(tmp_path):
             continue
         assert words[0] == "lssa"
         for word in words:  # README commands write only under out/ (in .gitignore), never in the root
-            if word.endswith((".toml", ".png", ".csv", ".json")) and not word.startswith(("examples/", "src/")):
+            if word.endswith((".toml", ".png", ".csv", ".json")) and not word.startswith(
+                ("examples/", "src/")
+            ):
                 assert word.startswith("out/"), (line, word)
         result = run_cli(*words[1:], *(["--no-fem"] if words[1] == "report" else []), cwd=tmp_path)
         assert result.returncode == 0, (line, result.stderr)
-    assert (tmp_path / "out" / "fitted.toml").exists() and (tmp_path / "out" / "my-report" / "report.html").exists()
+    assert (tmp_path / "out" / "fitted.toml").exists() and (
+        tmp_path / "out" / "my-report" / "report.html"
+    ).exists()
     assert sorted(p.name for p in tmp_path.iterdir()) == ["examples", "out"]  # nothing left in the root
 
 
@@ -70,7 +74,11 @@ def test_readme_outputs_are_ignored_by_git():
         for line in block.strip().splitlines():
             words = line.split("#")[0].split()
             for i, word in enumerate(words):
-                if words[0] == "lssa" and i and words[i - 1] in ("-o", "--output", "--plot", "--residuals", "--export-file"):
+                if (
+                    words[0] == "lssa"
+                    and i
+                    and words[i - 1] in ("-o", "--output", "--plot", "--residuals", "--export-file")
+                ):
                     assert word.startswith("out/"), line
 
 
@@ -104,5 +112,7 @@ def test_dynamics_command_runs_as_written(tmp_path):
     result = run_cli(*shlex.split(line)[1:], cwd=tmp_path)
     assert result.returncode == 0, result.stderr
     comment, header = (tmp_path / "out" / "run.csv").read_text().splitlines()[:2]
-    assert comment.startswith("# lssa simulate paper: done") and header.startswith("time [s],pressure [kPa],extension [mm]")
+    assert comment.startswith("# lssa simulate paper: done") and header.startswith(
+        "time [s],pressure [kPa],extension [mm]"
+    )
     assert (tmp_path / "out" / "run.png").stat().st_size > 10_000

@@ -26,7 +26,11 @@ def test_paper_report_has_every_figure_and_the_values_table(paper, tmp_path):
     names = {f.name for s in paper.sections for f in s.figures}
     assert FIGURES <= names
     titles = [s.title for s in paper.sections]
-    assert titles[0] == "The design" and "Every paper value next to the model" in titles and titles[-1] == "Closing note"
+    assert (
+        titles[0] == "The design"
+        and "Every paper value next to the model" in titles
+        and titles[-1] == "Closing note"
+    )
     # the calibration is explained before any section that shows a calibrated value
     assert titles.index("Calibration") < titles.index("Force at prescribed extension (Fig. 5, §3.1)")
     out = paper.write(tmp_path / "report")
@@ -37,8 +41,13 @@ def test_paper_report_has_every_figure_and_the_values_table(paper, tmp_path):
     ids = {row["id"] for row in results["paper values"]}
     assert {"fig5.y0", "fig5.y40", "fig6.3.5kg.200kPa", "fig6.3.5kg.onset", "table1.C10", "eq10.a"} <= ids
     # the Fig. 5 finding (DESIGN.md: ≈ 894, 754, 727, 831, 1041 mm² and ≈ 14 N RMS), at 4 figures on the page
-    assert results["prescribed_extension"][0]["best non-increasing area RMS [N]"] == pytest.approx(13.75, abs=0.01)
-    assert "894.2 mm² at 0 mm, 754.1 mm² at 10 mm, 726.5 mm² at 20 mm, 831.4 mm² at 30 mm, 1041 mm² at 40 mm" in html
+    assert results["prescribed_extension"][0]["best non-increasing area RMS [N]"] == pytest.approx(
+        13.75, abs=0.01
+    )
+    assert (
+        "894.2 mm² at 0 mm, 754.1 mm² at 10 mm, 726.5 mm² at 20 mm, 831.4 mm² at 30 mm, 1041 mm² at 40 mm"
+        in html
+    )
     # one timing, the command's, on the terminal only: none on the page
     assert "took" not in html and "time to build" not in html
 
@@ -46,12 +55,18 @@ def test_paper_report_has_every_figure_and_the_values_table(paper, tmp_path):
 def test_results_hold_the_design_inputs_with_units(paper):
     inputs = {row["name"]: row for row in paper.results["inputs"] if row["group"] != "calibrated"}
     # paper.toml: R1o = 25.350 mm identified from the 112 N blocked force; θ0 = 25 deg assumed
-    assert inputs["cap_outer_radius"]["value"] == pytest.approx(25.35) and inputs["cap_outer_radius"]["unit"] == "mm"
+    assert (
+        inputs["cap_outer_radius"]["value"] == pytest.approx(25.35)
+        and inputs["cap_outer_radius"]["unit"] == "mm"
+    )
     assert inputs["cap_outer_radius"]["origin"].startswith("identified")
     assert inputs["fold_angle"]["value"] == pytest.approx(25.0) and inputs["fold_angle"]["unit"] == "deg"
     assert inputs["fold_angle"]["origin"].startswith("assumption")
     assert inputs["k3"]["value"] == pytest.approx(4.1481e-4) and inputs["k3"]["unit"] == "N/mm3"  # Eq. 10
-    assert inputs["C10"]["value"] == pytest.approx(-3.1992) and inputs["C10"]["origin"] == "paper value (Table 1)"
+    assert (
+        inputs["C10"]["value"] == pytest.approx(-3.1992)
+        and inputs["C10"]["origin"] == "paper value (Table 1)"
+    )
     # n S (1 - sin θ0) = 16 × 4.330 × (1 - sin 25°) = 40.00 mm (paper.toml)
     assert inputs["stroke"]["value"] == pytest.approx(40.0, abs=0.01)
     calibrated = [r for r in paper.results["inputs"] if r["group"] == "calibrated"]
@@ -64,7 +79,10 @@ def test_unidentified_calibration_is_marked(paper):
     assert any("calibrated†" in q for q in paper.summary["quantity"])
     html = paper.to_html()
     # the parameter by its symbol, y_c, typeset (no snake_case on the page)
-    assert "†: from a calibration whose parameter <math><msub><mi>y</mi><mi>c</mi></msub></math> the data do not identify" in html
+    assert (
+        "†: from a calibration whose parameter <math><msub><mi>y</mi><mi>c</mi></msub></math> the data do not identify"
+        in html
+    )
 
 
 def test_material_figure_is_labelled_regenerated(paper):
@@ -112,9 +130,16 @@ def test_report_never_replaces_the_working_directory(paper, tmp_path, monkeypatc
 def test_user_text_is_escaped():
     y = np.array([0.0, 10.0, 20.0])
     actuator = load_actuator("paper")
-    data = Experiment("prescribed_extension", pd.DataFrame({"extension": y, "pressure": 0.1, "force": actuator.force(0.1, y).force}),
-                      {"specimen": "<script>alert(1)</script>"}, "<b>file</b>.csv", "<script>x</script> $\\frac{$")
-    report = build_report(actuator.replace(name="<img src=x onerror=alert(1)>"), [data], sections=SECTIONS[:5])
+    data = Experiment(
+        "prescribed_extension",
+        pd.DataFrame({"extension": y, "pressure": 0.1, "force": actuator.force(0.1, y).force}),
+        {"specimen": "<script>alert(1)</script>"},
+        "<b>file</b>.csv",
+        "<script>x</script> $\\frac{$",
+    )
+    report = build_report(
+        actuator.replace(name="<img src=x onerror=alert(1)>"), [data], sections=SECTIONS[:5]
+    )
     html = render_html(report)
     assert "<script>" not in html and "<img src=x" not in html and "<b>file" not in html
     assert "&lt;script&gt;x&lt;/script&gt;" in html
@@ -141,7 +166,9 @@ def test_material_section_from_table_1():
     # ≈ 35.1 MPa at 660 % strain with Table 1 (DESIGN.md; tests/materials recompute it by hand)
     assert material["nominal stress at max strain [MPa]"] == pytest.approx(35.1, abs=0.05)
     # Table 1's MR5 is unstable in equibiaxial stretch above ≈ 1.275 (issue 5's known fact)
-    (equibiaxial,) = [r for r in material["Drucker-stable stretch ranges (0.1-10)"]["equibiaxial"] if r[0] < 1 < r[1]]
+    (equibiaxial,) = [
+        r for r in material["Drucker-stable stretch ranges (0.1-10)"]["equibiaxial"] if r[0] < 1 < r[1]
+    ]
     assert equibiaxial[1] == pytest.approx(1.275, abs=0.002)
 
 
@@ -151,10 +178,15 @@ def test_no_fem_section_unless_asked():
 
 
 def test_missing_felupe_is_said_in_the_report_and_for_the_terminal(monkeypatch):
-    monkeypatch.setattr("lssa.felupe_compat.felupe_version", lambda: None)  # as its metadata reads where it is not installed
+    monkeypatch.setattr(
+        "lssa.felupe_compat.felupe_version", lambda: None
+    )  # as its metadata reads where it is not installed
     report = build_report(load_actuator("paper"), [], fem=None)
     (section,) = [s for s in report.sections if s.title.startswith("Finite-element")]
-    assert "felupe is not installed" in section.paragraphs[0] and "pip install 'lssa[fem]'" in section.paragraphs[0]
+    assert (
+        "felupe is not installed" in section.paragraphs[0]
+        and "pip install 'lssa[fem]'" in section.paragraphs[0]
+    )
     assert report.notes and "pip install 'lssa[fem]'" in report.notes[0]
     with pytest.raises(InputError, match="needs felupe"):
         build_report(load_actuator("paper"), [], fem=True)
@@ -187,7 +219,9 @@ def test_identified_values_are_not_shown_as_agreement():
 
     def fy(y):
         cos = math.sqrt(max(0.0, 1 - (math.sin(math.radians(25)) + y / 69.28) ** 2))
-        return 0.125 * (math.pi * (25.35**2 - 400) + 2 * math.pi * 4.33 * cos * 5.35) - (4.1481e-4 * y**3 + 1.2865e-2 * y**2 + 2.0789 * y - 0.2246)
+        return 0.125 * (math.pi * (25.35**2 - 400) + 2 * math.pi * 4.33 * cos * 5.35) - (
+            4.1481e-4 * y**3 + 1.2865e-2 * y**2 + 2.0789 * y - 0.2246
+        )
 
     lo, hi = 0.0, 40.0
     for _ in range(60):
@@ -196,15 +230,29 @@ def test_identified_values_are_not_shown_as_agreement():
     assert 34.1 < lo < 34.3
 
 
-
 # -- how numbers, units and formulas read ---------------------------------------------------------
 
 
-@pytest.mark.parametrize("value, text", [
-    (111.992, "112"), (32.9409, "32.94"), (9.80665, "9.807"), (-0.0, "0"), (-1e-13, "0"), (0.0128651, "0.01287"),
-    (4.1481e-4, "4.148 × 10⁻⁴"), (-13099.4, "\u221213\u2009100"), (5000, "5000"), (6, "6"), (float("nan"), "–"),
-    (None, "–"), (math.inf, "–"), (0.125, "0.125"), (1041.0, "1041"),
-])
+@pytest.mark.parametrize(
+    "value, text",
+    [
+        (111.992, "112"),
+        (32.9409, "32.94"),
+        (9.80665, "9.807"),
+        (-0.0, "0"),
+        (-1e-13, "0"),
+        (0.0128651, "0.01287"),
+        (4.1481e-4, "4.148 × 10⁻⁴"),
+        (-13099.4, "\u221213\u2009100"),
+        (5000, "5000"),
+        (6, "6"),
+        (float("nan"), "–"),
+        (None, "–"),
+        (math.inf, "–"),
+        (0.125, "0.125"),
+        (1041.0, "1041"),
+    ],
+)
 def test_numbers_on_the_page(value, text):
     # the issue's examples: 111.992 N, 32.9409 mm, 9.80665, -0, 13 099 mm², NaN
     assert number(value) == text
@@ -243,9 +291,15 @@ def test_a_section_the_fe_cannot_build_is_said_not_solved():
     # within 0.22 mm, less than the 0.4834 mm wall: the walls would cross, and the FE refuses the
     # section before meshing (issue 8). The report still comes out, and its FE section says why.
     pytest.importorskip("felupe")
-    crossing = load_actuator("paper").replace(cap_outer_radius=30.0, cap_inner_radius=22.0, outer_wall_radius=30.0,
-                                              inner_wall_radius=22.0, fold_length=6.0, fold_angle=math.radians(8.0),
-                                              fold_walls=8)
+    crossing = load_actuator("paper").replace(
+        cap_outer_radius=30.0,
+        cap_inner_radius=22.0,
+        outer_wall_radius=30.0,
+        inner_wall_radius=22.0,
+        fold_length=6.0,
+        fold_angle=math.radians(8.0),
+        fold_walls=8,
+    )
     report = build_report(crossing, [], fem=True)
     (section,) = [s for s in report.sections if s.title.startswith("Finite-element")]
     assert section.paragraphs[0].startswith("Not solved: the FE model cannot take this design")
@@ -258,7 +312,9 @@ def test_the_identified_wall_thickness_is_not_called_an_assumption():
     from lssa.report.build import Context
     from lssa.report.sections import _fem_inputs
 
-    rows = {r["name"]: r["origin"] for r in _fem_inputs(Context(load_actuator("paper"), [], paper=True, fem=None))}
+    rows = {
+        r["name"]: r["origin"] for r in _fem_inputs(Context(load_actuator("paper"), [], paper=True, fem=None))
+    }
     assert rows["wall_thickness"] == "identified (from Eq. 10 by the FE stiffness case, lssa fem-calibrate)"
     assert rows["cap_thickness"] == "assumption (not in the paper)"
 
@@ -277,13 +333,23 @@ def test_stiffness_figure_shades_where_f_k_is_extrapolated_beyond_the_tests():
 
     def test_to(top):
         y = np.linspace(0.0, top, 5)
-        return Experiment("stiffness", pd.DataFrame({"extension": y, "force": paper.stiffness.force(y)}), {}, "t.csv", "test")
+        return Experiment(
+            "stiffness",
+            pd.DataFrame({"extension": y, "force": paper.stiffness.force(y)}),
+            {},
+            "t.csv",
+            "test",
+        )
 
     fig = stiffness_figure(paper, [test_to(20.0)])
     for ax in fig.axes[:2]:
         (span,) = ax.patches
-        assert span.get_x() == pytest.approx(20.0) and span.get_x() + span.get_width() == pytest.approx(paper.geometry.stroke)
-    assert "beyond the tests ($F_K$ extrapolated)" in [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
+        assert span.get_x() == pytest.approx(20.0) and span.get_x() + span.get_width() == pytest.approx(
+            paper.geometry.stroke
+        )
+    assert "beyond the tests ($F_K$ extrapolated)" in [
+        t.get_text() for t in fig.axes[0].get_legend().get_texts()
+    ]
     assert not stiffness_figure(paper, [test_to(paper.geometry.stroke)]).axes[0].patches
 
 
@@ -302,13 +368,32 @@ def test_a_blocked_ramp_that_ends_while_the_walls_balloon_says_so():
     def ramp(areas):
         p = np.linspace(0.0, 0.08, len(areas))
         n = len(p)
-        return FemCurve("blocked", np.zeros(n), p, p * np.asarray(areas), np.ones(n, int), np.zeros(n, int), np.ones(n, bool),
-                        np.full(n, 1e-3), np.zeros(n, int), np.zeros(n), np.full(n, 2e4), 4, False, "step 6 did not converge",
-                        1, 0.0, section, None)
+        return FemCurve(
+            "blocked",
+            np.zeros(n),
+            p,
+            p * np.asarray(areas),
+            np.ones(n, int),
+            np.zeros(n, int),
+            np.ones(n, bool),
+            np.full(n, 1e-3),
+            np.zeros(n, int),
+            np.zeros(n),
+            np.full(n, 2e4),
+            4,
+            False,
+            "step 6 did not converge",
+            1,
+            0.0,
+            section,
+            None,
+        )
 
     text = _ballooning(ramp([0.0, 900.0, 980.0, 1100.0, 1240.0]), paper)
     assert text.startswith("Likely reason: the walls balloon under pressure. At 80 kPa")
-    assert "1240 mm²" in text and "38.68 % above Eqs 6–8's 894.1 mm²" in text and "37.78 % above its own" in text
+    assert (
+        "1240 mm²" in text and "38.68 % above Eqs 6–8's 894.1 mm²" in text and "37.78 % above its own" in text
+    )
     assert _ballooning(ramp([0.0, 900.0, 905.0, 910.0, 915.0]), paper) == ""
 
 
@@ -346,6 +431,7 @@ def test_the_fe_cache_key_changes_with_felupe_numpy_and_scipy(monkeypatch):
     assert _key(paper, "stiffness", 0.0, [5.0, 10.0]) == key
     real = __import__("lssa.provenance", fromlist=["package_versions"]).package_versions
     for name in ("felupe", "numpy", "scipy"):
-        monkeypatch.setattr("lssa.provenance.package_versions",
-                            lambda names, name=name: {**real(names), name: "0.0.1"})
+        monkeypatch.setattr(
+            "lssa.provenance.package_versions", lambda names, name=name: {**real(names), name: "0.0.1"}
+        )
         assert _key(paper, "stiffness", 0.0, [5.0, 10.0]) != key, name

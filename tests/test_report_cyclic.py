@@ -27,8 +27,11 @@ def cyclic_file(tmp_path_factory):
     f = bouc_wen(x, **TRUE)
     f = f + 0.01 * np.ptp(f) * np.random.default_rng(0).standard_normal(len(f))
     path = tmp_path_factory.mktemp("cyclic") / "cyclic.csv"
-    path.write_text("# test: cyclic\n# specimen: sleeve C1\ntime [s],extension [mm],force [N]\n"
-                    + "".join(f"{a:.6g},{b:.8g},{c:.8g}\n" for a, b, c in zip(t, x, f)), encoding="utf-8")
+    path.write_text(
+        "# test: cyclic\n# specimen: sleeve C1\ntime [s],extension [mm],force [N]\n"
+        + "".join(f"{a:.6g},{b:.8g},{c:.8g}\n" for a, b, c in zip(t, x, f)),
+        encoding="utf-8",
+    )
     return path, x, f
 
 
@@ -42,7 +45,7 @@ def written(cyclic_file, tmp_path_factory):
 
 def _section(page_html: str) -> str:
     start = page_html.index('<section id="cyclic"')
-    return page_html[start:page_html.index("</section>", start)]
+    return page_html[start : page_html.index("</section>", start)]
 
 
 def test_a_cyclic_file_is_read_as_one(cyclic_file):
@@ -67,7 +70,9 @@ def test_the_report_has_the_section_its_figure_and_the_fit(written, cyclic_file)
     # the energy per cycle is the data's ∮ F dx, the RMS about the noise (1 % of the range)
     _, x, f = cyclic_file
     np.testing.assert_allclose(record["energy per cycle [N·mm]"], loop_energy(x, f, cycles(x)), rtol=1e-6)
-    assert record["model energy per cycle [N·mm]"][0] is None and all(e is not None for e in record["model energy per cycle [N·mm]"][1:])
+    assert record["model energy per cycle [N·mm]"][0] is None and all(
+        e is not None for e in record["model energy per cycle [N·mm]"][1:]
+    )
     assert 0.5 * 0.01 * np.ptp(f) < record["rms [N]"] < 2 * 0.01 * np.ptp(f)
 
 
@@ -88,8 +93,11 @@ def test_a_fit_that_did_not_converge_is_said_not_quoted(cyclic_file, monkeypatch
     from lssa.report import build_report
 
     real = hysteresis.fit_hysteresis
-    monkeypatch.setattr(hysteresis, "fit_hysteresis",
-                        lambda *a, **k: replace(real(*a, **k), success=False, message="the iteration limit was reached"))
+    monkeypatch.setattr(
+        hysteresis,
+        "fit_hysteresis",
+        lambda *a, **k: replace(real(*a, **k), success=False, message="the iteration limit was reached"),
+    )
     report = build_report(load_actuator("paper"), [read_experiment(cyclic_file[0])], fem=False)
     (record,) = report.results["cyclic"]
     assert record["success"] is False and record["parameters"] == {} and "rms [N]" not in record
@@ -102,8 +110,14 @@ def test_a_fit_that_did_not_converge_is_said_not_quoted(cyclic_file, monkeypatch
     json.loads((out / "results.json").read_text(encoding="utf-8"))
 
 
-@pytest.mark.parametrize("command", [["compare", "paper"], ["calibrate", "paper", "--free", "cap_outer_radius", "-o", "x.toml"],
-                                     ["plot", "paper", "-o", "x.png"]])
+@pytest.mark.parametrize(
+    "command",
+    [
+        ["compare", "paper"],
+        ["calibrate", "paper", "--free", "cap_outer_radius", "-o", "x.toml"],
+        ["plot", "paper", "-o", "x.png"],
+    ],
+)
 def test_compare_calibrate_and_plot_refuse_a_cyclic_test(cyclic_file, command, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     result = CliRunner().invoke(cli, [*command, str(cyclic_file[0])])

@@ -16,11 +16,28 @@ from report_designs import write_data
 
 pytest.importorskip("felupe")
 
-PAPER_TITLES = {"Material: TPU 85A (Table 1)", "Axial stiffness (Fig. 4, Eqs 9–12)", "Force at prescribed extension (Fig. 5, §3.1)",
-                "Force under a static load (Fig. 6, §3.2)", "Every paper value next to the model",
-                "Force and extension limit over 0–200 kPa × 0–40 mm"}
+PAPER_TITLES = {
+    "Material: TPU 85A (Table 1)",
+    "Axial stiffness (Fig. 4, Eqs 9–12)",
+    "Force at prescribed extension (Fig. 5, §3.1)",
+    "Force under a static load (Fig. 6, §3.2)",
+    "Every paper value next to the model",
+    "Force and extension limit over 0–200 kPa × 0–40 mm",
+}
 # the paper's own numbers and references (its pressure, range, masses, blocked force, Fig. 5 finding)
-PAPER_VALUES = ["125 kPa", "200 kPa", "3.5 kg", "112 N", "13.75", "24.16", "(Fig. 5", "(Fig. 6", "§3.1", "§3.2", "Eq. 10"]
+PAPER_VALUES = [
+    "125 kPa",
+    "200 kPa",
+    "3.5 kg",
+    "112 N",
+    "13.75",
+    "24.16",
+    "(Fig. 5",
+    "(Fig. 6",
+    "§3.1",
+    "§3.2",
+    "Eq. 10",
+]
 
 
 @pytest.fixture(scope="module", params=["short", "wide"])
@@ -28,8 +45,14 @@ def written(request, tmp_path_factory):
     folder = tmp_path_factory.mktemp(request.param)
     files = write_data(folder, request.param)
     cache = folder / "cache"
-    args = ["report", str(folder / f"{request.param}.toml"), *[str(f) for f in files],
-            "-o", str(folder / "out" / "report"), "--fem"]
+    args = [
+        "report",
+        str(folder / f"{request.param}.toml"),
+        *[str(f) for f in files],
+        "-o",
+        str(folder / "out" / "report"),
+        "--fem",
+    ]
     if request.param == "short":
         args += ["--free", "cap_outer_radius,stiffness_scale"]
     result = CliRunner(env={"XDG_CACHE_HOME": str(cache)}).invoke(cli, args)
@@ -73,7 +96,16 @@ def test_every_data_file_is_used_and_shown(written):
     assert len(results["prescribed_extension"]) == 2
     assert len(results["static_load"]["tests"]) == 2
     figures = {p.stem for p in (out / "figures").glob("*.png")}
-    expected = {"design", "stiffness", "prescribed_1", "prescribed_2", "static_load", "maps", "fem_blocked", "fem_shape"}
+    expected = {
+        "design",
+        "stiffness",
+        "prescribed_1",
+        "prescribed_2",
+        "static_load",
+        "maps",
+        "fem_blocked",
+        "fem_shape",
+    }
     # the FE forces against extension only where the extension case got beyond y = 0 (else a note says why)
     if max(results["fem"]["points"]["extension"]["extension [mm]"]) > 0:
         expected.add("fem_forces")
@@ -94,12 +126,19 @@ def test_the_fe_section_says_which_material_and_where_it_came_from(written):
     # on the 0.01 mm grid (fem_section._jobs)
     assert max(extensions) <= stroke and max(extensions) == pytest.approx(stroke, abs=2e-3)
     if name == "short":
-        assert fem["material"]["model"] == "neo_hookean" and fem["material"]["origin"] == "the design's [material]"
+        assert (
+            fem["material"]["model"] == "neo_hookean"
+            and fem["material"]["origin"] == "the design's [material]"
+        )
     else:  # no [material]: the FE falls back to Table 1's MR5, and says so
-        assert fem["material"]["model"] == "mooney_rivlin_5" and "has no [material]" in fem["material"]["origin"]
+        assert (
+            fem["material"]["model"] == "mooney_rivlin_5" and "has no [material]" in fem["material"]["origin"]
+        )
         assert "Table 1" in (out / "report.html").read_text()
     inputs = {r["name"]: r for r in results["inputs"] if r["group"] == "FE"}
-    assert inputs["wall_thickness"]["unit"] == "mm" and inputs["wall_thickness"]["origin"] == "design file [fem]"
+    assert (
+        inputs["wall_thickness"]["unit"] == "mm" and inputs["wall_thickness"]["origin"] == "design file [fem]"
+    )
     assert inputs["collar_height"]["origin"] == "lssa default (assumption)"
 
 

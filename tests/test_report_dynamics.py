@@ -46,7 +46,7 @@ def direct(design):
 
 def _section(page_html: str) -> str:
     start = page_html.index('<section id="dynamics"')
-    return page_html[start:page_html.index("</section>", start)]
+    return page_html[start : page_html.index("</section>", start)]
 
 
 def test_the_design_keeps_its_pneumatics_table_and_writes_it_back(design, tmp_path):
@@ -64,19 +64,30 @@ def test_build_report_has_the_section_with_the_summarys_numbers(design, direct, 
     titles = [s.title for s in report.sections]
     assert TITLE in titles
     # after the static sections (the force map), before the FE and closing sections
-    assert titles.index(TITLE) == titles.index(next(t for t in titles if t.startswith("Force and extension limit"))) + 1
+    assert (
+        titles.index(TITLE)
+        == titles.index(next(t for t in titles if t.startswith("Force and extension limit"))) + 1
+    )
     section = report.sections[titles.index(TITLE)]
     assert [f.name for f in section.figures] == ["dynamics_step"]
     values = report.results["dynamics"]["values"]
     assert values[RISE] == pytest.approx(direct.extension_metrics.rise_time * 1e3, rel=1e-9)
-    assert values["bandwidth (−3 dB of the extension swing) [Hz]"] == pytest.approx(direct.sweep.bandwidth, rel=1e-9)
-    assert values["air per fill-and-exhaust cycle (ANR, 0.5 Hz) [l]"] == pytest.approx(direct.air_per_cycle, rel=1e-9)
+    assert values["bandwidth (−3 dB of the extension swing) [Hz]"] == pytest.approx(
+        direct.sweep.bandwidth, rel=1e-9
+    )
+    assert values["air per fill-and-exhaust cycle (ANR, 0.5 Hz) [l]"] == pytest.approx(
+        direct.air_per_cycle, rel=1e-9
+    )
     assert report.results["dynamics"]["success"] is True
     out = report.write(tmp_path / "r")
     page, results = check_report(out)
     html = (out / "report.html").read_text(encoding="utf-8")
     part = _section(html)
-    assert "data:image/png;base64," in part and 'id="fig-dynamics_step"' in part and "fig-dynamics_step" in page.links
+    assert (
+        "data:image/png;base64," in part
+        and 'id="fig-dynamics_step"' in part
+        and "fig-dynamics_step" in page.links
+    )
     # the table quotes the rise time as the summary gives it, to the page's precision
     rise = number(direct.extension_metrics.rise_time * 1e3)
     assert f'<td class="num">{rise}</td>' in part
@@ -108,8 +119,13 @@ def test_a_design_without_pneumatics_has_no_dynamics_section(tmp_path):
 
 def test_a_run_that_did_not_finish_is_said_and_not_quoted(design, direct, monkeypatch, tmp_path):
     why = "the integrator stopped at t = 0.07 s (step size too small)"
-    failed = replace(direct, step=replace(direct.step, success=False, message=why), sweep=None, success=False,
-                     message=f"step: {why}")
+    failed = replace(
+        direct,
+        step=replace(direct.step, success=False, message=why),
+        sweep=None,
+        success=False,
+        message=f"step: {why}",
+    )
     monkeypatch.setattr(lssa.dynamics, "pneumatic_summary", lambda *args, **kwargs: failed)
     report = build_report(load_actuator(design), [], fem=False)
     record = report.results["dynamics"]

@@ -24,8 +24,18 @@ def test_the_paper_report_reads_right(written):
     assert "<math" in (written / "report.html").read_text()
 
 
-@pytest.mark.parametrize("text, figures", [("112", 3), ("32.94", 4), ("4.148 × 10⁻⁴", 4), ("13\u2009100", 3), ("0.01287", 4),
-                                           ("5000", 1), ("1041", 4)])
+@pytest.mark.parametrize(
+    "text, figures",
+    [
+        ("112", 3),
+        ("32.94", 4),
+        ("4.148 × 10⁻⁴", 4),
+        ("13\u2009100", 3),
+        ("0.01287", 4),
+        ("5000", 1),
+        ("1041", 4),
+    ],
+)
 def test_significant_figures_are_counted_right(text, figures):
     assert significant_figures(text) == figures
 
@@ -60,6 +70,8 @@ def test_the_full_fe_ramp_predicts_all_of_fig_6(tmp_path):
     assert static["analytical [N]"] == pytest.approx(summary["paper, Fig. 6 (§3.2): model RMSE"], rel=1e-9)
     # the summary quotes both blind predictions, Fig. 6's only because all of its points are predicted
     assert summary["paper, Fig. 6 (§3.2): FE blind prediction RMSE"] == pytest.approx(rms, rel=1e-9)
-    assert summary["paper, Fig. 5 (§3.1): FE blind prediction RMSE"] == pytest.approx(fem["fig5 rmse [N]"]["fe"], rel=1e-12)
+    assert summary["paper, Fig. 5 (§3.1): FE blind prediction RMSE"] == pytest.approx(
+        fem["fig5 rmse [N]"]["fe"], rel=1e-12
+    )
     assert (out / "figures" / "fem_static_load.png").is_file()
     assert "Blocked force over the pressure ramp to 200 kPa" in (out / "report.html").read_text()

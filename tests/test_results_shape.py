@@ -32,7 +32,9 @@ def _results():
         "BlockedForce": PAPER.blocked_force([0.1, 0.2]),
         "Equilibrium": PAPER.extension_limit([0.1, 0.2]),
         "PressureForForce": PAPER.pressure_for_force(50.0, [0.0, 10.0]),
-        "StiffnessFit": lssa.fit_stiffness(np.linspace(0, 40, 9), PAPER.stiffness.force(np.linspace(0, 40, 9))),
+        "StiffnessFit": lssa.fit_stiffness(
+            np.linspace(0, 40, 9), PAPER.stiffness.force(np.linspace(0, 40, 9))
+        ),
         "Calibration": cal,
         "AreaDiagnostic": area_diagnostic(fig5, PAPER),
         "MaterialFit": fit("mooney_rivlin_5", data),
@@ -53,7 +55,9 @@ def test_plot_returns_one_axes(name):
     plt.close("all")
 
 
-@pytest.mark.parametrize("name", ["BlockedForce", "Equilibrium", "PressureForForce", "StiffnessFit", "Calibration", "MaterialFit"])
+@pytest.mark.parametrize(
+    "name", ["BlockedForce", "Equilibrium", "PressureForForce", "StiffnessFit", "Calibration", "MaterialFit"]
+)
 def test_solver_and_fit_results_say_whether_they_succeeded(name):
     r = RESULTS[name]
     assert np.all(r.success) and isinstance(r.message, str) and r.message
@@ -68,4 +72,6 @@ def test_solver_results_have_frames_with_success():
 
 def test_outside_the_stroke_is_not_a_success():
     r = PAPER.pressure_for_force(50.0, [10.0, 45.0])  # the paper's stroke is 40 mm
-    assert r.success.tolist() == [True, False] and np.isnan(r.pressure[1]) and "outside the stroke" in r.message
+    assert (
+        r.success.tolist() == [True, False] and np.isnan(r.pressure[1]) and "outside the stroke" in r.message
+    )

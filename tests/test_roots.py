@@ -14,7 +14,9 @@ from lssa.model.roots import CONVERGED, MAX_ITERATIONS, SIGN_ERROR, VALUE_ERROR,
 
 def test_closed_form_roots():
     # x² = c has the root √c; cos x = x has the Dottie number 0.7390851332151607 (OEIS A003957)
-    r = find_root(lambda x, c: x * x - c, (np.zeros(4), np.full(4, 10.0)), args=(np.array([1.0, 2.0, 9.0, 150.0]),))
+    r = find_root(
+        lambda x, c: x * x - c, (np.zeros(4), np.full(4, 10.0)), args=(np.array([1.0, 2.0, 9.0, 150.0]),)
+    )
     assert r.x[:3] == pytest.approx([1.0, math.sqrt(2.0), 3.0], rel=4e-16, abs=0)
     assert r.status.tolist() == [0, 0, 0, SIGN_ERROR] and np.isnan(r.x[3])
     d = find_root(lambda x: np.cos(x) - x, (0.0, 1.0))
@@ -26,13 +28,21 @@ def test_exact_ends_nonfinite_and_max_iterations():
     assert r.x.tolist() == [1.0, 1.0] and r.status.tolist() == [CONVERGED, CONVERGED]
     nan = find_root(lambda x: np.where(x > 0.5, np.nan, x - 0.7), (0.0, 1.0))
     assert int(nan.status) == VALUE_ERROR and np.isnan(nan.x)
-    slow = find_root(lambda x: x - 0.3, (0.0, 1.0), maxiter=1, tolerances={"xatol": 1e-300, "xrtol": 0.0, "fatol": 0.0})
+    slow = find_root(
+        lambda x: x - 0.3, (0.0, 1.0), maxiter=1, tolerances={"xatol": 1e-300, "xrtol": 0.0, "fatol": 0.0}
+    )
     assert int(slow.status) == MAX_ITERATIONS and not bool(slow.success)
 
 
 @settings(max_examples=400, deadline=None)
-@given(coefficients=st.lists(st.floats(-10, 10).filter(lambda c: c == 0 or abs(c) >= 1e-3), min_size=2, max_size=5),
-       a=st.floats(-5, 0), width=st.floats(0.1, 10), shift=st.floats(-3, 3))
+@given(
+    coefficients=st.lists(
+        st.floats(-10, 10).filter(lambda c: c == 0 or abs(c) >= 1e-3), min_size=2, max_size=5
+    ),
+    a=st.floats(-5, 0),
+    width=st.floats(0.1, 10),
+    shift=st.floats(-3, 3),
+)
 def test_same_roots_as_scipy(coefficients, a, width, shift):
     # polynomials plus a sine, coefficients 0 or of magnitude 1e-3 to 10 (roots in denormals are
     # a different matter: both methods then creep, at different speeds)
@@ -55,16 +65,25 @@ def test_same_roots_as_scipy(coefficients, a, width, shift):
         scale = max(1.0, abs(float(theirs.x)))
         same = abs(float(ours.x) - float(theirs.x)) <= 1e-12 * scale
         assert same or abs(float(ours.f_x)) <= 1e-9 * max(1.0, np.abs(coefficients).max())
-        assert int(ours.nfev) <= 2 * int(theirs.nfev) + 20  # about as many evaluations as scipy (x³ at 0: 388 both)
+        assert (
+            int(ours.nfev) <= 2 * int(theirs.nfev) + 20
+        )  # about as many evaluations as scipy (x³ at 0: 388 both)
 
 
 def test_no_scipy_import():
     import subprocess
     import sys
 
-    code = ("import sys, numpy as np; from lssa.model.roots import find_root; find_root(lambda x: x - 1, (0.0, 2.0)); "
-            "print('scipy' in sys.modules)")
-    assert subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.strip() == "False"
+    code = (
+        "import sys, numpy as np; from lssa.model.roots import find_root; find_root(lambda x: x - 1, (0.0, 2.0)); "
+        "print('scipy' in sys.modules)"
+    )
+    assert (
+        subprocess.run(
+            [sys.executable, "-c", code], capture_output=True, text=True, check=True
+        ).stdout.strip()
+        == "False"
+    )
 
 
 # --- what the result says, by hand (issue 13) ---
@@ -206,7 +225,11 @@ def test_no_warning_from_degenerate_brackets_or_flat_steps():
         warnings.simplefilter("error")
         r = find_root(lambda x: x - 0.3, (np.array([1.0, 0.0]), np.array([1.0, 1.0])))
         assert r.status.tolist() == [SIGN_ERROR, CONVERGED]
-        r = find_root(lambda x: x - 0.3, (np.array([1.0, 0.0]), np.array([1.0, 1.0])), tolerances={"xatol": 0.0, "xrtol": 0.0})
+        r = find_root(
+            lambda x: x - 0.3,
+            (np.array([1.0, 0.0]), np.array([1.0, 1.0])),
+            tolerances={"xatol": 0.0, "xrtol": 0.0},
+        )
         assert r.status.tolist() == [SIGN_ERROR, CONVERGED]
         assert int(find_root(np.sign, (-4.0, 5.0)).status) == CONVERGED
 
@@ -214,13 +237,19 @@ def test_no_warning_from_degenerate_brackets_or_flat_steps():
 def test_a_bracket_exactly_twice_the_tolerance_is_not_yet_converged():
     # The test is tl = xtol / width > 1/2, strictly: with xatol = 2^-20 (xrtol 0) the step function
     # of above halves (1, 2) to 2^-19 after 19 steps, tl = 1/2 exactly, not done; done after 20.
-    r = find_root(lambda x: np.where(x > 1.7, 1.0, -1.0), (1.0, 2.0), tolerances={"xatol": 2.0**-20, "xrtol": 0.0})
+    r = find_root(
+        lambda x: np.where(x > 1.7, 1.0, -1.0), (1.0, 2.0), tolerances={"xatol": 2.0**-20, "xrtol": 0.0}
+    )
     assert int(r.nit) == 20 and float(r.bracket[1] - r.bracket[0]) == 2.0**-20
 
 
 @settings(max_examples=150, deadline=None)
-@given(coefficients=st.lists(st.floats(-5, 5), min_size=2, max_size=5), s=st.floats(-3, 3),
-       a=st.floats(-5, 0), width=st.floats(0.1, 10))
+@given(
+    coefficients=st.lists(st.floats(-5, 5), min_size=2, max_size=5),
+    s=st.floats(-3, 3),
+    a=st.floats(-5, 0),
+    width=st.floats(0.1, 10),
+)
 def test_no_evaluation_within_the_tolerance_of_an_earlier_one(coefficients, s, a, width):
     # Chandrupatla's step is clipped to [tl, 1 - tl] of the bracket, so a new point is never closer
     # than xtol (= xatol with xrtol = 0) to either end, and every earlier point lies at an end

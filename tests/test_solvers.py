@@ -10,8 +10,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import lssa
-from conftest import earlier_paper
 import lssa.model.solvers
+from conftest import earlier_paper
 from lssa import PAPER_EQ10, Actuator, StiffnessPolynomial
 
 PAPER = lssa.load_actuator("paper")
@@ -72,7 +72,9 @@ def test_pressure_for_force_by_hand(simple):
     from fractions import Fraction
 
     q = lssa.model.solvers.pressure_for_force(50.0, [Fraction(20)], actuator).pressure
-    assert q.dtype == float and float(q[0]) == pytest.approx(90 / ((225 + 40 * np.sqrt(3)) * np.pi), rel=1e-12)
+    assert q.dtype == float and float(q[0]) == pytest.approx(
+        90 / ((225 + 40 * np.sqrt(3)) * np.pi), rel=1e-12
+    )
     assert np.isnan(actuator.pressure_for_force(50.0, 41.0).pressure)
 
 
@@ -91,7 +93,11 @@ def test_blocked_force_linear_in_pressure_by_hand():
     # FK(0) = -0.2246 N (Eq. 10).
     area = np.pi * (24.6**2 - 20.0**2) + 2 * np.pi * 8.068 * np.cos(np.radians(10)) * 5.0
     assert area == pytest.approx(894.142, abs=1e-3)
-    np.testing.assert_allclose(earlier_paper().blocked_force([0.0, 0.1, 0.2]).force, np.array([0.0, 0.1, 0.2]) * area + 0.2246, rtol=1e-12)
+    np.testing.assert_allclose(
+        earlier_paper().blocked_force([0.0, 0.1, 0.2]).force,
+        np.array([0.0, 0.1, 0.2]) * area + 0.2246,
+        rtol=1e-12,
+    )
 
 
 def test_nan_pressure_or_load_is_an_error(paper):
@@ -204,13 +210,20 @@ def test_blocked_force_result_by_hand(simple):
     assert r.extension.tolist() == [0.0, 0.0, 0.0]
     np.testing.assert_allclose(r.force[:2], [30.5 * np.pi, 61 * np.pi], rtol=1e-12)
     assert r.success.tolist() == [True, True, False] and r.status.tolist() == [0, 0, -3]
-    assert r.message == "blocked force: 1 of 3 did not converge (1 a non-finite value was encountered); their values are NaN"
+    assert (
+        r.message
+        == "blocked force: 1 of 3 did not converge (1 a non-finite value was encountered); their values are NaN"
+    )
     assert not r.converged
     # pressure (2, 1) against two designs (S = 7, 8 mm: A(0) = 295 π, 305 π) gives a 2 x 2 grid
-    two = Actuator(dataclasses.replace(simple, fold_length=np.array([7.0, 8.0])), StiffnessPolynomial((2.0, 0.0)))
+    two = Actuator(
+        dataclasses.replace(simple, fold_length=np.array([7.0, 8.0])), StiffnessPolynomial((2.0, 0.0))
+    )
     grid = lssa.model.solvers.blocked_force(np.array([[0.1], [0.2]]), two)
     assert grid.pressure.tolist() == [[0.1, 0.1], [0.2, 0.2]] and grid.extension.shape == (2, 2)
-    np.testing.assert_allclose(grid.force, [[29.5 * np.pi, 30.5 * np.pi], [59 * np.pi, 61 * np.pi]], rtol=1e-12)
+    np.testing.assert_allclose(
+        grid.force, [[29.5 * np.pi, 30.5 * np.pi], [59 * np.pi, 61 * np.pi]], rtol=1e-12
+    )
     assert grid.message == "blocked force: all 4 converged" and grid.converged
     assert lssa.model.solvers.blocked_force(0.1, _linear(simple)).message == "blocked force: converged"
 
@@ -250,11 +263,15 @@ def test_pressure_for_force_result_by_hand(simple):
     r = lssa.model.solvers.pressure_for_force([Fraction(50)], np.array([0.0, 20.0, 41.0]), _linear(simple))
     assert r.force.dtype == float and r.force.tolist() == [50.0, 50.0, 50.0]
     assert r.extension.tolist() == [0.0, 20.0, 41.0]
-    np.testing.assert_allclose(r.pressure[:2], [50 / (305 * np.pi), 90 / ((225 + 40 * np.sqrt(3)) * np.pi)], rtol=1e-12)
+    np.testing.assert_allclose(
+        r.pressure[:2], [50 / (305 * np.pi), 90 / ((225 + 40 * np.sqrt(3)) * np.pi)], rtol=1e-12
+    )
     assert np.isnan(r.pressure[2])
     assert r.success.tolist() == [True, True, False] and r.status.tolist() == [0, 0, -3]
-    assert r.message == ("pressure for force: 1 of 3 did not converge (1 a non-finite value was encountered); their "
-                         "values are NaN (the extension lies outside the stroke)")
+    assert r.message == (
+        "pressure for force: 1 of 3 did not converge (1 a non-finite value was encountered); their "
+        "values are NaN (the extension lies outside the stroke)"
+    )
     ok = lssa.model.solvers.pressure_for_force(50.0, np.array([0.0, 20.0]), _linear(simple))
     assert ok.message == "pressure for force: all 2 converged" and ok.status.tolist() == [0, 0]
 
@@ -266,13 +283,17 @@ def test_pressure_for_force_frame_and_plot(simple):
     import matplotlib.pyplot as plt
 
     # forces (2, 1) against extensions (2,): 100 N and 50 N at y = 0 and 20 mm
-    r = lssa.model.solvers.pressure_for_force(np.array([[100.0], [50.0]]), np.array([0.0, 20.0]), _linear(simple))
+    r = lssa.model.solvers.pressure_for_force(
+        np.array([[100.0], [50.0]]), np.array([0.0, 20.0]), _linear(simple)
+    )
     need = lambda f, y: (f + 2 * y) / ((225 + 80 * np.sqrt(1 - (y / 40) ** 2)) * np.pi)  # noqa: E731  [MPa]
     frame = r.to_frame()
     assert list(frame.columns) == ["force [N]", "extension [mm]", "pressure [kPa]", "success"]
     assert frame["force [N]"].tolist() == [100.0, 100.0, 50.0, 50.0]
     assert frame["extension [mm]"].tolist() == [0.0, 20.0, 0.0, 20.0]
-    np.testing.assert_allclose(frame["pressure [kPa]"], [1000 * need(f, y) for f in (100, 50) for y in (0, 20)], rtol=1e-12)
+    np.testing.assert_allclose(
+        frame["pressure [kPa]"], [1000 * need(f, y) for f in (100, 50) for y in (0, 20)], rtol=1e-12
+    )
     assert frame["success"].tolist() == [True] * 4
     ax = r.plot()
     assert tuple(ax.figure.get_size_inches()) == (6.0, 4.0)
@@ -336,8 +357,16 @@ def test_a_failed_root_is_reported_nan_and_failed(simple, monkeypatch):
 
     def failing(f, init, **kw):
         r = real(f, init, **kw)
-        return roots.RootResult(r.x, r.f_x, np.zeros_like(r.success), np.full(r.status.shape, -2), r.nit, r.nfev,
-                                r.bracket, r.f_bracket)
+        return roots.RootResult(
+            r.x,
+            r.f_x,
+            np.zeros_like(r.success),
+            np.full(r.status.shape, -2),
+            r.nit,
+            r.nfev,
+            r.bracket,
+            r.f_bracket,
+        )
 
     monkeypatch.setattr(roots, "find_root", failing)
     p = 40 / (225 * np.pi + 40 * np.sqrt(3) * np.pi)
@@ -345,8 +374,10 @@ def test_a_failed_root_is_reported_nan_and_failed(simple, monkeypatch):
     assert eq.limited_by.tolist() == ["rest", "failed"]
     assert eq.extension[0] == 0.0 and np.isnan(eq.extension[1])
     assert eq.success.tolist() == [True, False] and eq.status.tolist() == [0, -2]
-    assert eq.message == ("equilibrium extension: 1 of 2 did not converge (1 the maximum number of iterations was "
-                          "reached); their values are NaN")
+    assert eq.message == (
+        "equilibrium extension: 1 of 2 did not converge (1 the maximum number of iterations was "
+        "reached); their values are NaN"
+    )
 
 
 def test_samples_must_be_a_whole_number_of_at_least_two(simple):
@@ -365,7 +396,9 @@ def test_extension_limit_of_two_designs_by_hand(simple):
     # A1' = 20 / P - 80 π √(15/16), R1o = √(400 + A1' / π). Fy falls with y in both, so each root is the only one.
     p = 40 / (225 * np.pi + 40 * np.sqrt(3) * np.pi)
     r1o = np.sqrt(400 + (20 / p - 80 * np.pi * np.sqrt(15 / 16)) / np.pi)
-    two = Actuator(dataclasses.replace(simple, cap_outer_radius=np.array([25.0, r1o])), StiffnessPolynomial((2.0, 0.0)))
+    two = Actuator(
+        dataclasses.replace(simple, cap_outer_radius=np.array([25.0, r1o])), StiffnessPolynomial((2.0, 0.0))
+    )
     limit = two.extension_limit(p)
     assert limit.extension.shape == (2,)
     np.testing.assert_allclose(limit.extension, [20.0, 10.0], atol=1e-9)
@@ -378,7 +411,12 @@ def test_results_as_arrays_and_by_index(simple):
     assert float(r[1]) == pytest.approx(61 * np.pi, rel=1e-12)
     one = r[1]
     assert type(one) is lssa.model.solvers.BlockedForce
-    assert float(one.pressure) == 0.2 and float(one.extension) == 0.0 and bool(one.success) and int(one.status) == 0
+    assert (
+        float(one.pressure) == 0.2
+        and float(one.extension) == 0.0
+        and bool(one.success)
+        and int(one.status) == 0
+    )
     assert one.message == r.message
     need = lssa.model.solvers.pressure_for_force(50.0, np.array([0.0, 41.0]), _linear(simple))
     assert float(need[0]) == pytest.approx(50 / (305 * np.pi), rel=1e-12)

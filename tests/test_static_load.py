@@ -1,11 +1,11 @@
 """The static-load scenario (§2.3, Fig. 2b; §3.2, Fig. 6)."""
 
+import math
+
 import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-
-import math
 
 import lssa
 from conftest import earlier_paper
@@ -69,7 +69,9 @@ def test_contact_extension_by_hand():
     # the cell reads 0.1 · 924.5143 - 41 - 9.80665 = 41.64478 N; blocked (y_c = 0): onset
     # (9.80665 + 1) / 305 π = 0.0112782 MPa.
     actuator = _simple((2.0, 1.0))
-    assert float(onset_pressure(G, actuator, contact_extension=20.0)) == pytest.approx((G + 41) / _area(20), rel=1e-12)
+    assert float(onset_pressure(G, actuator, contact_extension=20.0)) == pytest.approx(
+        (G + 41) / _area(20), rel=1e-12
+    )
     assert float(onset_pressure(G, actuator)) == pytest.approx((G + 1) / (305 * math.pi), rel=1e-12)
     f = static_load_force([0.05, 0.1], G, actuator, contact_extension=20.0)
     assert f[0] == 0.0
@@ -90,7 +92,9 @@ def test_onset_is_the_maximum_on_the_way_not_the_value_at_contact():
     onset = float(onset_pressure(0.0, actuator, contact_extension=30.0))
     assert onset == pytest.approx(max(needed), rel=1e-12)
     assert onset == pytest.approx(fine_max, rel=1e-4) and onset > 0.2
-    assert float(onset_pressure(0.0, actuator, contact_extension=30.0, samples=3)) == pytest.approx(187.5 / _area(15), rel=1e-12)
+    assert float(onset_pressure(0.0, actuator, contact_extension=30.0, samples=3)) == pytest.approx(
+        187.5 / _area(15), rel=1e-12
+    )
     # at exactly the onset the cap reaches the cell and reads Fy(P, 30) = P A(30) - 150 N > 0
     f = float(static_load_force(onset, 0.0, actuator, contact_extension=30.0))
     assert f == pytest.approx(onset * _area(30) - 150.0, rel=1e-12) and f > 30.0
@@ -110,7 +114,9 @@ def test_onset_is_zero_when_no_pressure_is_needed():
 
 def test_contact_extension_limits():
     stroke = PAPER.geometry.stroke
-    assert float(onset_pressure(0.0, _simple((2.0, 1.0)), contact_extension=40.0)) == pytest.approx(81 / (225 * math.pi), rel=1e-9)
+    assert float(onset_pressure(0.0, _simple((2.0, 1.0)), contact_extension=40.0)) == pytest.approx(
+        81 / (225 * math.pi), rel=1e-9
+    )
     for bad in (-1.0, 41.0):
         with pytest.raises(lssa.InputError) as info:
             onset_pressure(0.0, PAPER, contact_extension=bad)
@@ -135,8 +141,12 @@ def test_response_frame_and_mass():
     np.testing.assert_allclose(frame["force [N]"], np.ravel(expected), rtol=1e-12)
     delayed = static_load_response([0.2], [3.5], PAPER, contact_extension=10.0)
     assert delayed.contact_extension == 10.0
-    assert float(delayed.onset[0]) == pytest.approx(float(onset_pressure(3.5 * G, PAPER, contact_extension=10.0)), rel=1e-12)
-    assert float(delayed.force[0, 0]) == pytest.approx(float(static_load_force(0.2, 3.5 * G, PAPER, contact_extension=10.0)), rel=1e-12)
+    assert float(delayed.onset[0]) == pytest.approx(
+        float(onset_pressure(3.5 * G, PAPER, contact_extension=10.0)), rel=1e-12
+    )
+    assert float(delayed.force[0, 0]) == pytest.approx(
+        float(static_load_force(0.2, 3.5 * G, PAPER, contact_extension=10.0)), rel=1e-12
+    )
     assert float(delayed.force[0, 0]) < float(r.force[1, 1]) - 1.0  # FK(10) = 22 N more, area less
     assert PAPER_LOADS == (0.0, 1.0, 2.0, 3.5)  # §3.2: no load, 1, 2 and 3.5 kg
 
@@ -153,13 +163,20 @@ def test_plot_draws_model_and_data():
     r = static_load_response([0.0, 0.2], [0, 3.5], PAPER)
     data = Experiment(
         "static_load",
-        pd.DataFrame({"pressure": [0.1, 0.2, 0.2], "force": [50.0, 140.0, 170.0], "load": [3.5 * G, 3.5 * G, 0.0]}),
+        pd.DataFrame(
+            {"pressure": [0.1, 0.2, 0.2], "force": [50.0, 140.0, 170.0], "load": [3.5 * G, 3.5 * G, 0.0]}
+        ),
         label="bench",
     )
     ax = r.plot(data=data)
     assert tuple(ax.figure.get_size_inches()) == (6.0, 4.0)
     labels = [line.get_label() for line in ax.get_lines()]
-    assert labels == ["model, 0 kg (onset 0 kPa)", "model, 3.5 kg (onset 38 kPa)", "bench, 0 kg", "bench, 3.5 kg"]
+    assert labels == [
+        "model, 0 kg (onset 0 kPa)",
+        "model, 3.5 kg (onset 38 kPa)",
+        "bench, 0 kg",
+        "bench, 3.5 kg",
+    ]
     lines = ax.get_lines()
     np.testing.assert_allclose(lines[1].get_xdata(), [0.0, 200.0])
     np.testing.assert_allclose(lines[1].get_ydata(), r.force[1])
@@ -167,7 +184,11 @@ def test_plot_draws_model_and_data():
     np.testing.assert_allclose(lines[3].get_xdata(), [100.0, 200.0])
     np.testing.assert_allclose(lines[3].get_ydata(), [50.0, 140.0])
     np.testing.assert_allclose(lines[2].get_ydata(), [170.0])
-    assert lines[3].get_marker() == "o" and lines[3].get_color() == "C1" and lines[3].get_markeredgecolor() == "k"
+    assert (
+        lines[3].get_marker() == "o"
+        and lines[3].get_color() == "C1"
+        and lines[3].get_markeredgecolor() == "k"
+    )
     assert lines[2].get_color() == "C0"
     assert ax.get_xlabel() == "pressure P [kPa]" and ax.get_ylabel() == "load-cell force [N]"
     legend = ax.get_legend()
@@ -182,7 +203,9 @@ def test_a_short_contact_extension_is_a_path_not_a_point():
     # y_c = 0.5 mm (below 1 mm) with FK = 2 y + 1: the onset is at y_c, (W + 2) / A(0.5), not the
     # value at rest (W + 1) / A(0).
     actuator = _simple((2.0, 1.0))
-    assert float(onset_pressure(G, actuator, contact_extension=0.5)) == pytest.approx((G + 2.0) / _area(0.5), rel=1e-12)
+    assert float(onset_pressure(G, actuator, contact_extension=0.5)) == pytest.approx(
+        (G + 2.0) / _area(0.5), rel=1e-12
+    )
 
 
 def test_real_number_inputs_are_read_as_floats():

@@ -14,7 +14,9 @@ from lssa import PAPER_EQ10, StiffnessPolynomial, fit_stiffness
 def test_eq12_is_the_derivative_of_eq10():
     # Eq. 12 of the paper: K = 1.24443e-3 y² + 2.5730e-2 y + 2.0789 [N/mm]; the printed digits are
     # exactly 3 × 4.1481e-4 and 2 × 1.2865e-2, so the match is to rounding (1e-12).
-    np.testing.assert_allclose(PAPER_EQ10.derivative().coefficients, (1.24443e-3, 2.5730e-2, 2.0789), rtol=1e-12)
+    np.testing.assert_allclose(
+        PAPER_EQ10.derivative().coefficients, (1.24443e-3, 2.5730e-2, 2.0789), rtol=1e-12
+    )
 
 
 def test_eq10_hand_computed():
@@ -207,7 +209,9 @@ def test_fit_plot_draws_data_fit_and_stiffness():
     ax = fit.plot()
     assert tuple(ax.figure.get_size_inches()) == (6.0, 4.0)
     measured, fitted = ax.get_lines()
-    assert measured.get_label() == "measured" and measured.get_marker() == "o" and measured.get_markersize() == 4
+    assert (
+        measured.get_label() == "measured" and measured.get_marker() == "o" and measured.get_markersize() == 4
+    )
     assert measured.get_linestyle() == "None"
     np.testing.assert_array_equal(measured.get_xdata(), [1.0, 2.0, 3.0, 4.0])
     np.testing.assert_array_equal(measured.get_ydata(), [2.0, 3.0, 3.0, 6.0])
@@ -222,7 +226,11 @@ def test_fit_plot_draws_data_fit_and_stiffness():
     np.testing.assert_allclose(k.get_ydata(), 1.2)
     assert twin.get_ylabel() == "axial stiffness $K_{axial}$ [N/mm]"
     legend = ax.get_legend()
-    assert [t.get_text() for t in legend.get_texts()] == ["measured", "fit, degree 1 (R² = 0.8000)", "$K_{axial}$"]
+    assert [t.get_text() for t in legend.get_texts()] == [
+        "measured",
+        "fit, degree 1 (R² = 0.8000)",
+        "$K_{axial}$",
+    ]
     assert legend._loc == 2  # "upper left"
     plt.close(ax.figure)
     fig, given_ax = plt.subplots()
@@ -247,7 +255,9 @@ def test_three_point_fit_by_hand_one_degree_of_freedom_small_forces():
 def test_fit_reads_any_real_numbers():
     from fractions import Fraction
 
-    fit = fit_stiffness([Fraction(0), Fraction(1), Fraction(2), Fraction(3)], [Fraction(1), 2, 2, 5], degree=1)
+    fit = fit_stiffness(
+        [Fraction(0), Fraction(1), Fraction(2), Fraction(3)], [Fraction(1), 2, 2, 5], degree=1
+    )
     np.testing.assert_allclose(fit.coefficients, (1.2, 0.7), rtol=1e-12)
 
 

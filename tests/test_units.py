@@ -8,8 +8,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from lssa import InputError
-from lssa import units
+from lssa import InputError, units
 from lssa.units import FAST_UNITS, UNITS
 
 
@@ -41,8 +40,15 @@ kinds = st.sampled_from(sorted(k for k in FAST_UNITS if k != "mass"))
 
 
 @settings(max_examples=600, deadline=None)
-@given(x=numbers, style=st.integers(0, 4), kind=kinds, data=st.data(), space=st.sampled_from(["", " ", "  "]),
-       sign=st.sampled_from(["", "+"]), pad=st.sampled_from(["", " "]))
+@given(
+    x=numbers,
+    style=st.integers(0, 4),
+    kind=kinds,
+    data=st.data(),
+    space=st.sampled_from(["", " ", "  "]),
+    sign=st.sampled_from(["", "+"]),
+    pad=st.sampled_from(["", " "]),
+)
 def test_fast_path_equals_pint(x, style, kind, data, space, sign, pad):
     unit = data.draw(st.sampled_from(sorted(FAST_UNITS[kind])))
     number = _number_text(x, style)
@@ -59,17 +65,28 @@ def test_fast_path_equals_pint(x, style, kind, data, space, sign, pad):
 def test_bare_numbers_in_the_default_unit_equal_pint(x, style, kind, data):
     unit = data.draw(st.sampled_from(sorted(FAST_UNITS[kind])))
     text = _number_text(x, style)
-    assert units._fast(text, kind, unit) is not None or text.lstrip("-").startswith("0") and len(text.lstrip("-")) > 1
-    assert units.parse(text, kind, default_unit=unit) == units._parse_pint(text, kind, UNITS[kind], None, unit)
+    assert (
+        units._fast(text, kind, unit) is not None
+        or text.lstrip("-").startswith("0")
+        and len(text.lstrip("-")) > 1
+    )
+    assert units.parse(text, kind, default_unit=unit) == units._parse_pint(
+        text, kind, UNITS[kind], None, unit
+    )
 
 
 @settings(max_examples=200, deadline=None)
-@given(x=st.floats(min_value=0, max_value=1e6, allow_nan=False), unit=st.sampled_from(sorted(units._WEIGHT)),
-       space=st.sampled_from(["", " "]))
+@given(
+    x=st.floats(min_value=0, max_value=1e6, allow_nan=False),
+    unit=st.sampled_from(sorted(units._WEIGHT)),
+    space=st.sampled_from(["", " "]),
+)
 def test_hung_mass_fast_path_equals_pint(x, unit, space):
     text = f"{x!r}{space}{unit}"
     ureg = units.registry()
-    expected = float((ureg.Quantity(text) * ureg.Quantity(units.STANDARD_GRAVITY, "m/s**2")).to("N").magnitude)
+    expected = float(
+        (ureg.Quantity(text) * ureg.Quantity(units.STANDARD_GRAVITY, "m/s**2")).to("N").magnitude
+    )
     assert units.parse_load(text) == expected
 
 
@@ -134,14 +151,24 @@ def test_common_units_do_not_import_pint():
     import subprocess
     import sys
 
-    code = ("import sys, lssa.units as u; u.parse('125 kPa', 'pressure'); u.parse_load('3.5 kg'); "
-            "u.parse('0:40'.split(':')[1], 'length', default_unit='mm'); print('pint' in sys.modules)")
+    code = (
+        "import sys, lssa.units as u; u.parse('125 kPa', 'pressure'); u.parse_load('3.5 kg'); "
+        "u.parse('0:40'.split(':')[1], 'length', default_unit='mm'); print('pint' in sys.modules)"
+    )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.strip() == "False"
 
 
-@pytest.mark.parametrize("kind, unit, scale", [("pressure", "kPa", 1000.0), ("mass", "kg", 1000.0), ("time", "ms", 1000.0),
-                                               ("length", "m", 1e-3), ("mass", "g", 1e6)])
+@pytest.mark.parametrize(
+    "kind, unit, scale",
+    [
+        ("pressure", "kPa", 1000.0),
+        ("mass", "kg", 1000.0),
+        ("time", "ms", 1000.0),
+        ("length", "m", 1e-3),
+        ("mass", "g", 1e6),
+    ],
+)
 def test_convert_and_to_internal_are_the_exact_decimal_scalings(kind, unit, scale):
     # convert / to_internal give the same floats as the hand-written "* 1000" / "/ 1000" they replace.
     import numpy as np
@@ -159,7 +186,9 @@ def test_convert_does_not_import_pint():
     import subprocess
     import sys
 
-    code = ("import sys, lssa.units as u; u.convert(0.125, 'pressure', 'kPa'); u.to_internal(3.5, 'mass', 'kg'); "
-            "u.convert(1.0, 'time', 'ms'); print('pint' in sys.modules)")
+    code = (
+        "import sys, lssa.units as u; u.convert(0.125, 'pressure', 'kPa'); u.to_internal(3.5, 'mass', 'kg'); "
+        "u.convert(1.0, 'time', 'ms'); print('pint' in sys.modules)"
+    )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.strip() == "False"

@@ -41,8 +41,10 @@ measured_f = eq10.force(measured_y) + rng.normal(0.0, 1.5, measured_y.size)  # N
 cubic = lssa.fit_stiffness(measured_y, measured_f, degree=3)
 units = ["N", "N/mm", "N/mm²", "N/mm³"]
 for power, (value, error) in enumerate(zip(cubic.coefficients[::-1], cubic.standard_errors[::-1])):
-    print(f"coefficient of y^{power}: {value:+.4g} ± {error:.2g} {units[power]}"
-          f"   (Eq. 10: {eq10.coefficients[::-1][power]:+.4g})")
+    print(
+        f"coefficient of y^{power}: {value:+.4g} ± {error:.2g} {units[power]}"
+        f"   (Eq. 10: {eq10.coefficients[::-1][power]:+.4g})"
+    )
 print(f"R² = {cubic.r2:.5f}, RMS = {cubic.rms:.2f} N")
 ax = cubic.plot()
 ax.set_title("Cubic fit to a synthetic stiffness test")

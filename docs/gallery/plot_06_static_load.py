@@ -17,8 +17,11 @@ from lssa.model.static_load import onset_pressure, static_load_response
 
 paper = lssa.load_actuator("paper")
 fig6 = paper_experiments()["fig6"]  # the points §3.2 quotes
-print(fig6.data.assign(pressure=fig6.data["pressure"] * 1e3).rename(
-    columns={"pressure": "pressure [kPa]", "load": "load [N]", "force": "force [N]"}).to_string())
+print(
+    fig6.data.assign(pressure=fig6.data["pressure"] * 1e3)
+    .rename(columns={"pressure": "pressure [kPa]", "load": "load [N]", "force": "force [N]"})
+    .to_string()
+)
 
 pressure = np.linspace(0.0, 0.200, 201)  # MPa
 masses = [0.0, 1.0, 2.0, 3.5]  # kg, as hung in the paper

@@ -35,7 +35,9 @@ y = np.linspace(0.0, 40.0, 161)  # mm
 fig, ax = plt.subplots(figsize=(6, 4))
 ax.plot(y, lssa.PAPER_EQ10.force(y), "k", label="Eq. 10 (fit to the measured Fig. 4)")
 ax.plot(fine.extension, -fine.force, "o-", label="FE, design mesh (0.25 mm, 4 through the wall)")
-ax.plot(coarse.extension, -coarse.force, "s--", mfc="none", label="FE, coarse mesh (0.5 mm, 2 through the wall)")
+ax.plot(
+    coarse.extension, -coarse.force, "s--", mfc="none", label="FE, coarse mesh (0.5 mm, 2 through the wall)"
+)
 ax.set_xlabel("extension y [mm]")
 ax.set_ylabel("stiffness force $F_K$ [N]")
 ax.set_title("The unpressurised sleeve pulled (stiffness case)")

@@ -15,11 +15,11 @@ import importlib
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:  # what the names below are, for readers and type checkers
+    from .errors import InputError
+    from .io.design import design_toml, load_actuator, shipped_designs
+    from .io.reader import TestData, read_test
     from .materials.material import Material
     from .model.actuator import Actuator
-    from .io.design import design_toml, load_actuator, shipped_designs
-    from .errors import InputError
-    from .io.reader import TestData, read_test
     from .model.force import (
         ForceResult,
         cap_area,
@@ -82,7 +82,19 @@ _EXPORTS = {
     "fit_stiffness": ".model.stiffness",
 }
 #: Sub-packages reachable as attributes after a bare ``import lssa`` (``lssa.units.parse``).
-_SUBMODULES = {"cli", "data", "dynamics", "errors", "fem", "identify", "io", "materials", "model", "report", "units"}
+_SUBMODULES = {
+    "cli",
+    "data",
+    "dynamics",
+    "errors",
+    "fem",
+    "identify",
+    "io",
+    "materials",
+    "model",
+    "report",
+    "units",
+}
 
 
 def __getattr__(name: str):

@@ -26,8 +26,15 @@ from importlib import metadata
 from .errors import InputError
 
 __all__ = [
-    "SUPPORTED", "TENSORTRAX_HYPERELASTIC", "TENSORTRAX_MODELS", "check_felupe", "felupe_problem", "felupe_untested",
-    "felupe_version", "newton_options", "tensortrax_models_work",
+    "SUPPORTED",
+    "TENSORTRAX_HYPERELASTIC",
+    "TENSORTRAX_MODELS",
+    "check_felupe",
+    "felupe_problem",
+    "felupe_untested",
+    "felupe_version",
+    "newton_options",
+    "tensortrax_models_work",
 ]
 
 #: The lowest felupe the FE runs on (11.2 and before lack what it uses), and the first major it
@@ -72,8 +79,10 @@ def felupe_untested() -> str | None:
     (lo_major, lo_minor), (hi_major, _) = SUPPORTED
     if version is None or _release(version) < SUPPORTED[1]:
         return None
-    return (f"felupe {version} is newer than the versions lssa's FE is tested on ({lo_major}.{lo_minor} to "
-            f"{hi_major - 1}.x): check its results against a tested felupe")
+    return (
+        f"felupe {version} is newer than the versions lssa's FE is tested on ({lo_major}.{lo_minor} to "
+        f"{hi_major - 1}.x): check its results against a tested felupe"
+    )
 
 
 def check_felupe() -> str:

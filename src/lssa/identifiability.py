@@ -112,8 +112,13 @@ class Finding:
 
     def to_dict(self) -> dict:
         """Verdict, reason, and the numbers it rests on (NaN and inf kept as floats)."""
-        return {"verdict": self.verdict, "reason": self.reason, "value": self.value,
-                "standard error": self.standard_error, "scale": self.scale}
+        return {
+            "verdict": self.verdict,
+            "reason": self.reason,
+            "value": self.value,
+            "standard error": self.standard_error,
+            "scale": self.scale,
+        }
 
 
 @dataclass(frozen=True)
@@ -170,10 +175,21 @@ class Identifiability:
                 parts.append(f"{f.name}: no finite standard error")
             elif f.large:
                 parts.append(f"{f.name} = {f.reason.split('; correlated with ')[0]}")
-            pairs += [(f.name, other, r) for other, r in f.correlated if not any(p[:2] == (other, f.name) for p in pairs)]
+            pairs += [
+                (f.name, other, r)
+                for other, r in f.correlated
+                if not any(p[:2] == (other, f.name) for p in pairs)
+            ]
         if pairs:
-            parts.append(f"correlated beyond {CORRELATION_LIMIT:g}: " + ", ".join(f"{a} and {b} ({r:+.4f})" for a, b, r in pairs)
-                         + (": the data determine only a combination" if len(pairs) == 1 else ": the data determine only combinations"))
+            parts.append(
+                f"correlated beyond {CORRELATION_LIMIT:g}: "
+                + ", ".join(f"{a} and {b} ({r:+.4f})" for a, b, r in pairs)
+                + (
+                    ": the data determine only a combination"
+                    if len(pairs) == 1
+                    else ": the data determine only combinations"
+                )
+            )
         return "; ".join(parts)
 
     def summary(self) -> str:
@@ -240,7 +256,9 @@ def assess(
     """
     names = list(values)
     if list(standard_errors) != names:
-        raise ValueError(f"values ({', '.join(names)}) and standard errors ({', '.join(standard_errors)}) name different parameters")
+        raise ValueError(
+            f"values ({', '.join(names)}) and standard errors ({', '.join(standard_errors)}) name different parameters"
+        )
     units = dict(units or {})
     corr = None if correlation is None else np.asarray(correlation, dtype=float)
     if corr is not None and corr.shape != (len(names), len(names)):
@@ -260,7 +278,11 @@ def assess(
             if large:
                 reasons.append(
                     f"{value:.4g} ± {se:.3g}{unit}: the standard error is "
-                    + (f"{se / abs(value):.3g} times the value" if value != 0 else "not small beside a value of 0")
+                    + (
+                        f"{se / abs(value):.3g} times the value"
+                        if value != 0
+                        else "not small beside a value of 0"
+                    )
                     + (f" and {se / s:.3g} times {what} ({_number(s)}{unit})" if s_ok else "")
                 )
         if corr is not None:
@@ -268,13 +290,25 @@ def assess(
                 r = corr[i, j]
                 if j != i and math.isfinite(r) and abs(r) > CORRELATION_LIMIT:
                     correlated.append((other, float(r)))
-                    reasons.append(f"correlated with {other} at {r:+.4f}: the data determine only a combination")
+                    reasons.append(
+                        f"correlated with {other} at {r:+.4f}: the data determine only a combination"
+                    )
         if reasons:
-            findings.append(Finding(name, value, se, s, NOT_IDENTIFIABLE, "; ".join(reasons), large, tuple(correlated)))
+            findings.append(
+                Finding(name, value, se, s, NOT_IDENTIFIABLE, "; ".join(reasons), large, tuple(correlated))
+            )
         elif se > abs(value):
-            findings.append(Finding(name, value, se, s, NOT_SIGNIFICANT,
-                                    f"{value:.4g} ± {se:.3g}{unit}: the standard error exceeds the value (indistinguishable from zero)"
-                                    + (f", but only {se / s:.2g} times {what} ({_number(s)}{unit})" if s_ok else "")))
+            findings.append(
+                Finding(
+                    name,
+                    value,
+                    se,
+                    s,
+                    NOT_SIGNIFICANT,
+                    f"{value:.4g} ± {se:.3g}{unit}: the standard error exceeds the value (indistinguishable from zero)"
+                    + (f", but only {se / s:.2g} times {what} ({_number(s)}{unit})" if s_ok else ""),
+                )
+            )
         else:
             findings.append(Finding(name, value, se, s, IDENTIFIED))
     return Identifiability(tuple(findings))

@@ -31,8 +31,16 @@ from typing import Any
 from . import __version__
 from .errors import InputError
 
-__all__ = ["DEPENDENCIES", "NOT_INSTALLED", "NO_DESIGN_FILE", "Provenance", "package_versions", "file_sha256",
-           "shipped_design_file", "provenance"]
+__all__ = [
+    "DEPENDENCIES",
+    "NOT_INSTALLED",
+    "NO_DESIGN_FILE",
+    "Provenance",
+    "package_versions",
+    "file_sha256",
+    "shipped_design_file",
+    "provenance",
+]
 
 #: The packages whose versions a result records, in the order shown (felupe and matplotlib are
 #: optional extras: ``fem`` and ``report``).
@@ -97,7 +105,10 @@ def shipped_design_file(name: str) -> Traversable | None:
         The name :func:`lssa.load_actuator` takes for a shipped design.
     """
     wanted = f"{name}.toml"
-    return next((file for file in resources.files("lssa.data").iterdir() if file.name == wanted and file.is_file()), None)
+    return next(
+        (file for file in resources.files("lssa.data").iterdir() if file.name == wanted and file.is_file()),
+        None,
+    )
 
 
 @dataclass(frozen=True)

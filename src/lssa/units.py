@@ -34,7 +34,18 @@ from .errors import InputError
 if TYPE_CHECKING:  # pragma: no cover
     import pint
 
-__all__ = ["UNITS", "FAST_UNITS", "STANDARD_GRAVITY", "parse", "parse_load", "factor", "convert", "to_internal", "registry", "suggest_unit"]
+__all__ = [
+    "UNITS",
+    "FAST_UNITS",
+    "STANDARD_GRAVITY",
+    "parse",
+    "parse_load",
+    "factor",
+    "convert",
+    "to_internal",
+    "registry",
+    "suggest_unit",
+]
 
 #: Standard gravity [m/s²] (CGPM 1901), used to turn a hung mass into a load.
 STANDARD_GRAVITY = 9.80665
@@ -58,53 +69,119 @@ UNITS: dict[str, str] = {
 }
 
 _PRESSURE = {
-    "Pa": 1e-06, "hPa": 9.999999999999999e-05, "kPa": 0.001, "MPa": 1.0, "GPa": 1000.0,
-    "bar": 0.09999999999999999, "mbar": 9.999999999999999e-05, "psi": 0.0068947572931683625,
-    "ksi": 6.894757293168363, "atm": 0.101325, "pascal": 1e-06, "kilopascal": 0.001,
-    "megapascal": 1.0, "gigapascal": 1000.0,
+    "Pa": 1e-06,
+    "hPa": 9.999999999999999e-05,
+    "kPa": 0.001,
+    "MPa": 1.0,
+    "GPa": 1000.0,
+    "bar": 0.09999999999999999,
+    "mbar": 9.999999999999999e-05,
+    "psi": 0.0068947572931683625,
+    "ksi": 6.894757293168363,
+    "atm": 0.101325,
+    "pascal": 1e-06,
+    "kilopascal": 0.001,
+    "megapascal": 1.0,
+    "gigapascal": 1000.0,
 }
 
 #: Units read without pint: kind -> unit -> pint's factor to the internal unit of the kind
 #: (``pint.Quantity(1.0, unit).to(UNITS[kind]).magnitude``, pint 0.25; a test checks each).
 FAST_UNITS: dict[str, dict[str, float]] = {
     "length": {
-        "nm": 1.0000000000000002e-06, "um": 0.001, "µm": 0.001, "μm": 0.001, "mm": 1.0, "cm": 10.0,
-        "dm": 100.0, "m": 1000.0, "km": 1000000.0, "in": 25.4, "inch": 25.4, "ft": 304.79999999999995,
-        "foot": 304.79999999999995, "millimeter": 1.0, "millimetre": 1.0, "centimeter": 10.0,
-        "centimetre": 10.0, "meter": 1000.0, "metre": 1000.0, "micrometer": 0.001, "micron": 0.001,
+        "nm": 1.0000000000000002e-06,
+        "um": 0.001,
+        "µm": 0.001,
+        "μm": 0.001,
+        "mm": 1.0,
+        "cm": 10.0,
+        "dm": 100.0,
+        "m": 1000.0,
+        "km": 1000000.0,
+        "in": 25.4,
+        "inch": 25.4,
+        "ft": 304.79999999999995,
+        "foot": 304.79999999999995,
+        "millimeter": 1.0,
+        "millimetre": 1.0,
+        "centimeter": 10.0,
+        "centimetre": 10.0,
+        "meter": 1000.0,
+        "metre": 1000.0,
+        "micrometer": 0.001,
+        "micron": 0.001,
     },
     "pressure": _PRESSURE,
     "stress": _PRESSURE,
     "force": {
-        "mN": 0.001, "N": 1.0, "kN": 1000.0, "MN": 1000000.0, "lbf": 4.4482216152605005,
-        "kgf": 9.80665, "newton": 1.0, "kilonewton": 1000.0,
+        "mN": 0.001,
+        "N": 1.0,
+        "kN": 1000.0,
+        "MN": 1000000.0,
+        "lbf": 4.4482216152605005,
+        "kgf": 9.80665,
+        "newton": 1.0,
+        "kilonewton": 1000.0,
     },
     "angle": {
-        "rad": 1.0, "mrad": 0.001, "deg": 0.017453292519943295, "degree": 0.017453292519943295,
-        "degrees": 0.017453292519943295, "°": 0.017453292519943295, "radian": 1.0, "radians": 1.0,
+        "rad": 1.0,
+        "mrad": 0.001,
+        "deg": 0.017453292519943295,
+        "degree": 0.017453292519943295,
+        "degrees": 0.017453292519943295,
+        "°": 0.017453292519943295,
+        "radian": 1.0,
+        "radians": 1.0,
     },
     "time": {
-        "ms": 0.001, "s": 1.0, "sec": 1.0, "second": 1.0, "seconds": 1.0, "min": 60.0, "minute": 60.0,
-        "h": 3600.0, "hour": 3600.0,
+        "ms": 0.001,
+        "s": 1.0,
+        "sec": 1.0,
+        "second": 1.0,
+        "seconds": 1.0,
+        "min": 60.0,
+        "minute": 60.0,
+        "h": 3600.0,
+        "hour": 3600.0,
     },
     "mass": {
-        "mg": 1e-09, "g": 1e-06, "kg": 0.001, "t": 1.0, "tonne": 1.0, "lb": 0.00045359237000000004,
-        "gram": 1e-06, "kilogram": 0.001, "pound": 0.00045359237000000004,
+        "mg": 1e-09,
+        "g": 1e-06,
+        "kg": 0.001,
+        "t": 1.0,
+        "tonne": 1.0,
+        "lb": 0.00045359237000000004,
+        "gram": 1e-06,
+        "kilogram": 0.001,
+        "pound": 0.00045359237000000004,
     },
     "volume": {
-        "mm**3": 1.0, "cm**3": 1000.0, "ml": 1000.0000000000002, "l": 1000000.0000000001,
-        "liter": 1000000.0000000001, "litre": 1000000.0000000001,
+        "mm**3": 1.0,
+        "cm**3": 1000.0,
+        "ml": 1000.0000000000002,
+        "l": 1000000.0000000001,
+        "liter": 1000000.0000000001,
+        "litre": 1000000.0000000001,
     },
     "energy": {"mJ": 1.0, "J": 1000.0, "kJ": 1000000.0, "joule": 1000.0},
     "mass flow": {"g/s": 1e-06, "kg/s": 0.001},
 }
 #: A hung mass in these units weighs ``(m × g) × factor`` N (pint's factor of unit·m/s² to N).
 _WEIGHT = {
-    "mg": 1e-06, "g": 0.001, "kg": 1.0, "t": 1000.0, "tonne": 1000.0, "lb": 0.4535923700000001,
-    "gram": 0.001, "kilogram": 1.0, "pound": 0.4535923700000001,
+    "mg": 1e-06,
+    "g": 0.001,
+    "kg": 1.0,
+    "t": 1000.0,
+    "tonne": 1000.0,
+    "lb": 0.4535923700000001,
+    "gram": 0.001,
+    "kilogram": 1.0,
+    "pound": 0.4535923700000001,
 }
 # One plain decimal number (no leading zeros: pint reads '007' as 0), then a unit or nothing.
-_FAST = re.compile(r"\s*([+-]?(?:0|[1-9]\d*)(?:\.\d*)?(?:[eE][+-]?\d+)?|[+-]?\.\d+(?:[eE][+-]?\d+)?)\s*([^\W\d_]+|°)?\s*\Z")
+_FAST = re.compile(
+    r"\s*([+-]?(?:0|[1-9]\d*)(?:\.\d*)?(?:[eE][+-]?\d+)?|[+-]?\.\d+(?:[eE][+-]?\d+)?)\s*([^\W\d_]+|°)?\s*\Z"
+)
 
 
 @lru_cache(maxsize=1)
@@ -170,10 +247,20 @@ def _quantity(text: str | float | int, where: str | None, kind: str | None = Non
     try:
         quantity = ureg.Quantity(text.strip())
     except pint.errors.UndefinedUnitError as exc:
-        raise InputError(f"cannot read {text!r} as a quantity ({_reason(exc)}{_hint(exc, kind)})", where=where) from None
+        raise InputError(
+            f"cannot read {text!r} as a quantity ({_reason(exc)}{_hint(exc, kind)})", where=where
+        ) from None
     # What pint's expression parser raises for text that is not an expression ('1 +', '(', '1 / 0'):
     # the user's text cannot be read; anything else is a fault here and propagates.
-    except (pint.errors.PintError, tokenize.TokenError, SyntaxError, AssertionError, ArithmeticError, ValueError, TypeError) as exc:
+    except (
+        pint.errors.PintError,
+        tokenize.TokenError,
+        SyntaxError,
+        AssertionError,
+        ArithmeticError,
+        ValueError,
+        TypeError,
+    ) as exc:
         raise InputError(f"cannot read {text!r} as a quantity ({_reason(exc)})", where=where) from None
     if not isinstance(quantity, ureg.Quantity):  # a bare number
         quantity = ureg.Quantity(float(quantity), "dimensionless")
@@ -214,7 +301,9 @@ def _hint(exc, kind: str | None) -> str:
     return "; " + "; ".join(hints) if hints else ""
 
 
-def parse(text: str | float | int, kind: str, *, where: str | None = None, default_unit: str | None = None) -> float:
+def parse(
+    text: str | float | int, kind: str, *, where: str | None = None, default_unit: str | None = None
+) -> float:
     """Read a quantity and return its value in the unit system.
 
     Parameters
@@ -253,7 +342,9 @@ def _parse_pint(text, kind: str, target: str, where: str | None, default_unit: s
     ureg = registry()
     if quantity.dimensionless and quantity.units == ureg.dimensionless and kind != "dimensionless":
         if default_unit is None:
-            raise InputError(f"{text!r} has no unit; give one, e.g. '{text} {_example_unit(kind)}'", where=where)
+            raise InputError(
+                f"{text!r} has no unit; give one, e.g. '{text} {_example_unit(kind)}'", where=where
+            )
         quantity = ureg.Quantity(quantity.magnitude, default_unit)
     try:
         value = float(quantity.to(target).magnitude)
@@ -326,7 +417,9 @@ def to_internal(value, kind: str, unit: str):
 
 
 def _example_unit(kind: str) -> str:
-    return {"pressure": "kPa", "stress": "MPa", "length": "mm", "force": "N", "angle": "deg"}.get(kind, UNITS.get(kind, ""))
+    return {"pressure": "kPa", "stress": "MPa", "length": "mm", "force": "N", "angle": "deg"}.get(
+        kind, UNITS.get(kind, "")
+    )
 
 
 def _dimension_name(quantity) -> str:

@@ -9,7 +9,7 @@ import pytest
 from dyn_helpers import FixedVolume
 
 import lssa
-from lssa.dynamics import Mechanics, Pneumatics, Sine, Step, System, Valve, simulate
+from lssa.dynamics import Mechanics, Pneumatics, Step, System, Valve, simulate
 from lssa.dynamics.valve import ANR_DENSITY, ANR_TEMPERATURE, ATMOSPHERE, GAS_CONSTANT, HEAT_RATIO
 from lssa.errors import InputError
 
@@ -20,7 +20,9 @@ SUPPLY = 0.5  # gauge [MPa]
 
 
 def fill(index, duration=0.2, rtol=1e-8, **kw):
-    system = System(FixedVolume(V), Pneumatics(SUPPLY, Valve(C, B), polytropic_index=index, **kw), Mechanics(1e-3))
+    system = System(
+        FixedVolume(V), Pneumatics(SUPPLY, Valve(C, B), polytropic_index=index, **kw), Mechanics(1e-3)
+    )
     return simulate(system, Step(0.0), duration, output_rate=20000, rtol=rtol)
 
 
@@ -103,7 +105,9 @@ def test_sealed_adiabatic_actuator_conserves_energy(paper):
     # is exactly P dV/dy, so with no damping U + p_a V + ½ M v² + ∫FK dy stays constant
     # (U = p V / (γ - 1)). Checked to 1e-6 of the gas's internal energy change scale.
     system = System.from_actuator(
-        paper, Pneumatics(0.1, Valve(C, B), kind="5/3", polytropic_index=HEAT_RATIO, dead_volume=5000.0), Mechanics(1e-3),
+        paper,
+        Pneumatics(0.1, Valve(C, B), kind="5/3", polytropic_index=HEAT_RATIO, dead_volume=5000.0),
+        Mechanics(1e-3),
         area="virtual_work",
     )
     run = simulate(system, Step(0.0, 0.0), 0.3, initial_pressure=0.1, initial_extension=5.0, rtol=1e-10)

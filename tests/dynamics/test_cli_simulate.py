@@ -11,7 +11,6 @@ from pathlib import Path
 import click
 import pandas as pd
 import pytest
-
 from dyn_helpers import run_cli
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -29,15 +28,36 @@ def paper_toml() -> str:
 
 def test_simulate_writes_the_run_and_prints_the_figures(tmp_path):
     out, fig = tmp_path / "run.csv", tmp_path / "run.png"
-    r = run_cli("simulate", "paper", STEP, "--set", "mass=1kg", "--set", "command=step:0.1s", "-o", str(out), "--plot", str(fig),
-                "--linearize")
+    r = run_cli(
+        "simulate",
+        "paper",
+        STEP,
+        "--set",
+        "mass=1kg",
+        "--set",
+        "command=step:0.1s",
+        "-o",
+        str(out),
+        "--plot",
+        str(fig),
+        "--linearize",
+    )
     assert r.returncode == 0, r.stderr
     comment = out.read_text(encoding="utf-8").splitlines()[0]
     # the valve by its ISO 6358 names: "m" is the subsonic index, not a mass
-    assert comment == ("# lssa simulate paper: done; supply 125 kPa; valve: sonic conductance C = 1 dm3/(s*bar), "
-                       "critical pressure ratio b = 0.3, subsonic index m = 0.5")
+    assert comment == (
+        "# lssa simulate paper: done; supply 125 kPa; valve: sonic conductance C = 1 dm3/(s*bar), "
+        "critical pressure ratio b = 0.3, subsonic index m = 0.5"
+    )
     frame = pd.read_csv(out, comment="#")
-    for column in ("time [s]", "pressure [kPa]", "extension [mm]", "velocity [mm/s]", "force [N]", "mass flow [g/s]"):
+    for column in (
+        "time [s]",
+        "pressure [kPa]",
+        "extension [mm]",
+        "velocity [mm/s]",
+        "force [N]",
+        "mass flow [g/s]",
+    ):
         assert column in frame.columns
     assert len(frame) == 501  # 0.5 s at 1 kHz, both ends
     # the chamber settles at the supply: 125 kPa (0.5 kPa: the run is 0.4 s after the step)
@@ -49,8 +69,12 @@ def test_simulate_writes_the_run_and_prints_the_figures(tmp_path):
 
 def test_design_file_with_a_pneumatics_table(tmp_path):
     design = tmp_path / "sleeve.toml"
-    design.write_text(paper_toml() + '\n[pneumatics]\nsupply = "100 kPa"\nvalve = "C=1 dm3/(s*bar), b=0.3"\nmass = "0.5 kg"\n'
-                      'damping = "0.05 N*s/mm"\ncommand = "step:0.05s"\nduration = "0.3 s"\n', encoding="utf-8")
+    design.write_text(
+        paper_toml()
+        + '\n[pneumatics]\nsupply = "100 kPa"\nvalve = "C=1 dm3/(s*bar), b=0.3"\nmass = "0.5 kg"\n'
+        'damping = "0.05 N*s/mm"\ncommand = "step:0.05s"\nduration = "0.3 s"\n',
+        encoding="utf-8",
+    )
     r = run_cli("simulate", str(design), "--format", "json")
     assert r.returncode == 0, r.stderr
     summary = json.loads(r.stdout)
@@ -62,8 +86,11 @@ def test_design_table_then_scenario_file_then_set(tmp_path):
     # The same key in the three places: the last wins. The chamber settles at the supply pressure
     # (0.5 kPa after 0.5 s), so the final pressure says which supply ran.
     design = tmp_path / "sleeve.toml"
-    design.write_text(paper_toml() + '\n[pneumatics]\nsupply = "100 kPa"\nvalve = "C=1 dm3/(s*bar), b=0.3"\n'
-                      'damping = "0.05 N*s/mm"\nduration = "0.5 s"\n', encoding="utf-8")
+    design.write_text(
+        paper_toml() + '\n[pneumatics]\nsupply = "100 kPa"\nvalve = "C=1 dm3/(s*bar), b=0.3"\n'
+        'damping = "0.05 N*s/mm"\nduration = "0.5 s"\n',
+        encoding="utf-8",
+    )
     scenario = tmp_path / "run.toml"
     scenario.write_text('supply = "150 kPa"\n', encoding="utf-8")
 
@@ -80,21 +107,39 @@ def test_design_table_then_scenario_file_then_set(tmp_path):
 @pytest.mark.parametrize(
     "args, message",
     [
-        (["--set", "valve=C=1.5 dm3/(s*bar), b=1.2"], "--set valve: critical pressure ratio b = 1.2: must be in (0, 1)"),
-        (["--set", "valve=C=-1 dm3/(s*bar), b=0.3"], "--set valve: sonic conductance C = '-1 dm3/(s*bar)': must not be negative"),
-        (["--set", "valve=C=1.5 mm, b=0.3"], "--set valve: '1.5 mm' is not a sonic conductance (e.g. '1.5 dm3/(s*bar)')"),
+        (
+            ["--set", "valve=C=1.5 dm3/(s*bar), b=1.2"],
+            "--set valve: critical pressure ratio b = 1.2: must be in (0, 1)",
+        ),
+        (
+            ["--set", "valve=C=-1 dm3/(s*bar), b=0.3"],
+            "--set valve: sonic conductance C = '-1 dm3/(s*bar)': must not be negative",
+        ),
+        (
+            ["--set", "valve=C=1.5 mm, b=0.3"],
+            "--set valve: '1.5 mm' is not a sonic conductance (e.g. '1.5 dm3/(s*bar)')",
+        ),
         (["--set", "mass=-1kg"], "--set mass: moving mass -1 kg: must be positive"),
         (["--set", "supply=-10kPa"], "--set supply: supply pressure -10 kPa (gauge): must not be negative"),
         (["--set", "dead_volume=-2 cm^3"], "--set dead_volume: dead volume -2000 mm3: must not be negative"),
-        (["--set", "polytropic_index=1.8"], "--set polytropic_index: polytropic index 1.8: must be in [1, 1.67] (1 isothermal, 1.4 adiabatic air)"),
+        (
+            ["--set", "polytropic_index=1.8"],
+            "--set polytropic_index: polytropic index 1.8: must be in [1, 1.67] (1 isothermal, 1.4 adiabatic air)",
+        ),
         (["--set", "valve_kind=4/2"], "--set valve_kind: '4/2': expected one of 3/2, 5/3, proportional"),
         (["--set", "duration=0s"], "--set duration: 0 s: must be positive"),
-        (["--set", "duration=1s", "--set", "output_rate=10MHz"], "--set output_rate: 1 s at 1e+07 Hz: 1e+07 output samples, at most 5e+06"),
+        (
+            ["--set", "duration=1s", "--set", "output_rate=10MHz"],
+            "--set output_rate: 1 s at 1e+07 Hz: 1e+07 output samples, at most 5e+06",
+        ),
         (["--set", "command=pwm:5Hz,1.5"], "--set command: 'pwm:5Hz,1.5': pwm: duty 1.5 must be in [0, 1]"),
         (["--set", "suply=3bar"], "--set: unknown key 'suply' (did you mean supply?)"),
-        (["--set", "colour=red"], "--set: unknown key 'colour' (the keys are supply, valve, exhaust_valve, valve_kind, dead_volume, "
-                                  "polytropic_index, leakage, mass, damping, load, load_cell, area, hysteresis, command, duration, "
-                                  "output_rate, method)"),
+        (
+            ["--set", "colour=red"],
+            "--set: unknown key 'colour' (the keys are supply, valve, exhaust_valve, valve_kind, dead_volume, "
+            "polytropic_index, leakage, mass, damping, load, load_cell, area, hysteresis, command, duration, "
+            "output_rate, method)",
+        ),
         (["--set", "mass"], "--set: 'mass': expected KEY=VALUE, e.g. 'supply=125 kPa'"),
     ],
 )
@@ -108,11 +153,15 @@ def test_bad_input_is_one_line_and_writes_nothing(tmp_path, args, message):
 
 def test_a_misspelt_key_in_a_scenario_file_names_the_file_and_the_key(tmp_path):
     scenario = tmp_path / "run.toml"
-    scenario.write_text('supply = "125 kPa"\nvalve = "C=1 dm3/(s*bar), b=0.3"\ndampng = "0.05 N*s/mm"\n', encoding="utf-8")
+    scenario.write_text(
+        'supply = "125 kPa"\nvalve = "C=1 dm3/(s*bar), b=0.3"\ndampng = "0.05 N*s/mm"\n', encoding="utf-8"
+    )
     r = run_cli("simulate", "paper", str(scenario))
     assert r.returncode == 2
     assert r.stderr.strip() == f"lssa: error: {scenario}: unknown key 'dampng' (did you mean damping?)"
-    scenario.write_text('supply = "125 kPa"\nvalve = "C=1 dm3/(s*bar), b=0.3"\nmass = "-1 kg"\n', encoding="utf-8")
+    scenario.write_text(
+        'supply = "125 kPa"\nvalve = "C=1 dm3/(s*bar), b=0.3"\nmass = "-1 kg"\n', encoding="utf-8"
+    )
     r = run_cli("simulate", "paper", str(scenario))
     assert r.stderr.strip() == f"lssa: error: {scenario}: mass: moving mass -1 kg: must be positive"
 
@@ -127,16 +176,46 @@ def test_a_chamber_with_no_volume_is_one_line_naming_the_dead_volume(tmp_path):
     tail = "chamber volume 0 mm3 at y = 0 mm (sleeve 0 mm3 + dead volume 0 mm3): must be positive (give a dead volume: the tube and ports)"
     r = run_cli("simulate", str(design), *BASE, "--set", "load=1kg", "-o", str(out))
     assert (r.returncode, r.stderr.strip()) == (2, f"lssa: error: dead_volume (default 0 mm^3): {tail}")
-    r = run_cli("simulate", str(design), *BASE, "--set", "load=1kg", "--set", "dead_volume=0 mm^3", "-o", str(out))
+    r = run_cli(
+        "simulate", str(design), *BASE, "--set", "load=1kg", "--set", "dead_volume=0 mm^3", "-o", str(out)
+    )
     assert (r.returncode, r.stderr.strip()) == (2, f"lssa: error: --set dead_volume: {tail}")
     assert not out.exists()
 
 
 def test_bare_numbers_get_a_note_and_the_same_run():
-    with_units = run_cli("simulate", "paper", "--set", "supply=125kPa", "--set", "valve=C=1.0 dm3/(s*bar), b=0.3",
-                         "--set", "mass=0.1kg", "--set", "damping=0.05 N*s/mm", "--set", "command=pwm:20Hz,0.5", "--set", "duration=0.2s")
-    bare = run_cli("simulate", "paper", "--set", "supply=125", "--set", "valve=C=1.0, b=0.3",
-                   "--set", "mass=0.1", "--set", "damping=0.05", "--set", "command=pwm:20,0.5", "--set", "duration=0.2")
+    with_units = run_cli(
+        "simulate",
+        "paper",
+        "--set",
+        "supply=125kPa",
+        "--set",
+        "valve=C=1.0 dm3/(s*bar), b=0.3",
+        "--set",
+        "mass=0.1kg",
+        "--set",
+        "damping=0.05 N*s/mm",
+        "--set",
+        "command=pwm:20Hz,0.5",
+        "--set",
+        "duration=0.2s",
+    )
+    bare = run_cli(
+        "simulate",
+        "paper",
+        "--set",
+        "supply=125",
+        "--set",
+        "valve=C=1.0, b=0.3",
+        "--set",
+        "mass=0.1",
+        "--set",
+        "damping=0.05",
+        "--set",
+        "command=pwm:20,0.5",
+        "--set",
+        "duration=0.2",
+    )
     assert with_units.returncode == bare.returncode == 0, bare.stderr
     assert bare.stdout == with_units.stdout and with_units.stderr == ""
     assert bare.stderr.splitlines() == [
@@ -156,15 +235,39 @@ def test_options_of_earlier_releases_are_hidden_deprecated_sets():
 
     command = cli.get_command(click.Context(cli), "simulate")
     visible = [p for p in command.params if isinstance(p, click.Option) and not p.hidden]
-    assert [p.opts for p in visible] == [["--set"], ["--linearize"], ["--format"], ["-o", "--output"], ["--plot"], ["--overwrite"]]
+    assert [p.opts for p in visible] == [
+        ["--set"],
+        ["--linearize"],
+        ["--format"],
+        ["-o", "--output"],
+        ["--plot"],
+        ["--overwrite"],
+    ]
     assert all(key in KEYS for _, _, key in _ALIASES)
     helped = run_cli("simulate", "--help").stdout
     for names, _, _ in _ALIASES:
         assert not any(f"{n} " in helped for n in names)
     for name, key in KEYS.items():  # every key in the help, with its default
-        assert any(line.split()[:2] == [name, key.shown_default().split()[0]] for line in helped.splitlines() if line.strip()), name
+        assert any(
+            line.split()[:2] == [name, key.shown_default().split()[0]]
+            for line in helped.splitlines()
+            if line.strip()
+        ), name
     # the same run spelt both ways
-    old = run_cli("simulate", "paper", "--supply", "200kPa", "--valve", VALVE, "--mass", "1kg", "--duration", "0.1s", "--format", "json")
+    old = run_cli(
+        "simulate",
+        "paper",
+        "--supply",
+        "200kPa",
+        "--valve",
+        VALVE,
+        "--mass",
+        "1kg",
+        "--duration",
+        "0.1s",
+        "--format",
+        "json",
+    )
     new = run_cli("simulate", "paper", *BASE, "--format", "json")
     assert old.returncode == new.returncode == 0, old.stderr
     assert old.stdout == new.stdout
@@ -174,8 +277,13 @@ def test_options_of_earlier_releases_are_hidden_deprecated_sets():
         "lssa: note: --mass is deprecated: write --set mass=1kg (or the key in a scenario file)",
         "lssa: note: --duration is deprecated: write --set duration=0.1s (or the key in a scenario file)",
     ]
-    bad = run_cli("simulate", "paper", *BASE[:4], "--mass", "-1kg")  # (an alias is under --set: BASE's mass would win)
-    assert (bad.returncode, bad.stderr.strip()) == (2, "lssa: error: --mass: moving mass -1 kg: must be positive")
+    bad = run_cli(
+        "simulate", "paper", *BASE[:4], "--mass", "-1kg"
+    )  # (an alias is under --set: BASE's mass would win)
+    assert (bad.returncode, bad.stderr.strip()) == (
+        2,
+        "lssa: error: --mass: moving mass -1 kg: must be positive",
+    )
 
 
 def test_command_file_with_time_going_back(tmp_path):
@@ -184,7 +292,10 @@ def test_command_file_with_time_going_back(tmp_path):
     out = tmp_path / "run.csv"
     r = run_cli("simulate", "paper", *BASE, "--set", f"command=csv:{commands}", "-o", str(out))
     assert r.returncode == 2
-    assert r.stderr.strip() == f"lssa: error: {commands}: command table: time goes back or repeats at row 3: 0.1 s after 0.2 s"
+    assert (
+        r.stderr.strip()
+        == f"lssa: error: {commands}: command table: time goes back or repeats at row 3: 0.1 s after 0.2 s"
+    )
     assert not out.exists()
 
 
@@ -194,8 +305,11 @@ def test_a_command_file_named_in_a_scenario_file_is_read_from_its_folder(tmp_pat
     folder = tmp_path / "cases"
     folder.mkdir()
     (folder / "commands.csv").write_text("time [s],command [-]\n0,0\n0.02,1\n0.06,0\n", encoding="utf-8")
-    (folder / "run.toml").write_text('supply = "125 kPa"\nvalve = "C=1 dm3/(s*bar), b=0.3"\ncommand = "csv:commands.csv"\n'
-                                     'duration = "0.1 s"\n', encoding="utf-8")
+    (folder / "run.toml").write_text(
+        'supply = "125 kPa"\nvalve = "C=1 dm3/(s*bar), b=0.3"\ncommand = "csv:commands.csv"\n'
+        'duration = "0.1 s"\n',
+        encoding="utf-8",
+    )
     r = run_cli("simulate", "paper", str(folder / "run.toml"), "--format", "json")
     assert r.returncode == 0, r.stderr
     assert json.loads(r.stdout)["simulated time [s]"] == pytest.approx(0.1)

@@ -6,12 +6,20 @@ import math
 
 import numpy as np
 import pytest
+from dyn_helpers import run_cli
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.integrate import solve_ivp
 
-from dyn_helpers import run_cli
-from lssa.dynamics.hysteresis import PrandtlIshlinskii, bouc_wen, cycles, fit_hysteresis, loop_energy, play, prony
+from lssa.dynamics.hysteresis import (
+    PrandtlIshlinskii,
+    bouc_wen,
+    cycles,
+    fit_hysteresis,
+    loop_energy,
+    play,
+    prony,
+)
 from lssa.errors import InputError
 
 
@@ -109,7 +117,9 @@ def test_prony_fit_recovers_a_known_relaxation():
         got, se = fit.parameters[key], fit.standard_errors[key]
         order = np.argsort(fit.parameters["tau"])
         np.testing.assert_allclose(got[order], true, rtol=1e-2)
-        assert np.all(np.abs(got[order] - true) < 2 * se[order] + 1e-12) or np.allclose(got[order], true, rtol=2e-3)
+        assert np.all(np.abs(got[order] - true) < 2 * se[order] + 1e-12) or np.allclose(
+            got[order], true, rtol=2e-3
+        )
 
 
 def test_prony_step_response_by_hand():
@@ -117,7 +127,7 @@ def test_prony_step_response_by_hand():
     t = np.linspace(0, 3, 3001)
     x = np.where(t > 0, 1.0, 0.0)
     f = prony(t, x, [2.0, 0.0], [0.5], [1.0])
-    np.testing.assert_allclose(f[1:], 2 * (1 + 0.5 * np.exp(-(t[1:] - t[1]))) , rtol=2e-3)
+    np.testing.assert_allclose(f[1:], 2 * (1 + 0.5 * np.exp(-(t[1:] - t[1]))), rtol=2e-3)
 
 
 def test_loop_energy_of_a_circle():
@@ -154,7 +164,10 @@ def test_cli_fit_hysteresis(tmp_path):
     t, x = sine_path(4, 100)
     f = bouc_wen(x, 2.0, 3.0, 0.15, 0.05, 1.0)
     data = tmp_path / "cyclic.csv"
-    data.write_text("time [s],extension [mm],force [N]\n" + "".join(f"{a},{b},{c}\n" for a, b, c in zip(t, x, f)), encoding="utf-8")
+    data.write_text(
+        "time [s],extension [mm],force [N]\n" + "".join(f"{a},{b},{c}\n" for a, b, c in zip(t, x, f)),
+        encoding="utf-8",
+    )
     out, fig = tmp_path / "fit.toml", tmp_path / "loops.png"
     r = run_cli("fit-hysteresis", str(data), "--model", "bouc_wen", "-o", str(out), "--plot", str(fig))
     assert r.returncode == 0, r.stderr

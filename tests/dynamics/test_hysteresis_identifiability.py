@@ -35,7 +35,7 @@ def test_pi_record_is_reproduced_with_the_default_options():
     assert fit.success and fit.parameters["envelope"] == 0.0
     np.testing.assert_allclose(fit.parameters["weights"], W, atol=1e-9)
     assert fit.parameters["offset"] == pytest.approx(2.0, abs=1e-9)
-    np.testing.assert_allclose(fit.fitted[fit.first:], force[fit.first:], atol=1e-9)
+    np.testing.assert_allclose(fit.fitted[fit.first :], force[fit.first :], atol=1e-9)
     # the play states at the first fitted sample are what the first cycle left: r_i (hand value above)
     states = play(x, R)[fit.first]
     np.testing.assert_allclose(states, np.minimum(R, 15.0), atol=1e-12)
@@ -53,7 +53,7 @@ def test_generalized_pi_record_is_recovered_with_the_default_options():
     fit = fit_hysteresis(x, force, model="prandtl_ishlinskii")
     assert fit.cycles.skipped == 1 and fit.success
     assert fit.parameters["envelope"] == pytest.approx(a, rel=1e-3)
-    assert np.max(np.abs(fit.fitted[fit.first:] - force[fit.first:])) < 0.05
+    assert np.max(np.abs(fit.fitted[fit.first :] - force[fit.first :])) < 0.05
 
 
 # -- lssa.identifiability on the three models ---------------------------------------------------
@@ -75,7 +75,10 @@ def test_bouc_wen_that_cannot_pin_beta_says_so():
     assert ident["k"].verdict == "identified" and ident["offset"].verdict == "identified"
     # the slope is pinned to the noise: k = 2 N/mm within 1e-3 (se about 2e-4)
     assert fit.parameters["k"] == pytest.approx(2.0, abs=1e-3)
-    assert "NOT IDENTIFIABLE from these data: " in fit.message and "beta" in fit.message.split("NOT IDENTIFIABLE")[1]
+    assert (
+        "NOT IDENTIFIABLE from these data: " in fit.message
+        and "beta" in fit.message.split("NOT IDENTIFIABLE")[1]
+    )
     d = fit.to_dict()
     assert d["status"] == "not identifiable" and d["identifiable"] is False
     assert d["identifiability"]["beta"]["verdict"] == "not identifiable"
@@ -120,7 +123,10 @@ def test_cli_fit_hysteresis_shows_the_flag_in_the_table_and_json(tmp_path):
 
     t, x, f = _elastic()
     data = tmp_path / "elastic.csv"
-    data.write_text("time [s],extension [mm],force [N]\n" + "".join(f"{a},{b},{c}\n" for a, b, c in zip(t, x, f)), encoding="utf-8")
+    data.write_text(
+        "time [s],extension [mm],force [N]\n" + "".join(f"{a},{b},{c}\n" for a, b, c in zip(t, x, f)),
+        encoding="utf-8",
+    )
     table = run_cli("fit-hysteresis", str(data), "--model", "bouc_wen")
     assert table.returncode == 0, table.stderr
     status = next(line for line in table.stdout.splitlines() if line.startswith("status"))

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from lssa.dynamics import BoucWenForce, Mechanics, PronyForce, PWM, Pneumatics, Step, System, Valve, simulate
+from lssa.dynamics import PWM, BoucWenForce, Mechanics, Pneumatics, PronyForce, Step, System, Valve, simulate
 from lssa.dynamics.hysteresis import bouc_wen, fit_hysteresis, loop_energy, prony
 from lssa.dynamics.material import from_fit
 from lssa.errors import InputError
@@ -13,7 +13,9 @@ from lssa.errors import InputError
 
 def system(paper, term):
     return System.from_actuator(
-        paper, Pneumatics(0.125, Valve(1.0e7, 0.3), dead_volume=2000.0), Mechanics(1e-3, damping=0.05, material=(term,))
+        paper,
+        Pneumatics(0.125, Valve(1.0e7, 0.3), dead_volume=2000.0),
+        Mechanics(1e-3, damping=0.05, material=(term,)),
     )
 
 
@@ -24,7 +26,10 @@ def test_bouc_wen_term_follows_its_closed_form_along_the_path(paper):
     term = BoucWenForce(3.0, 0.15, 0.05)
     run = simulate(system(paper, term), PWM(2.0, 0.5), 1.5, output_rate=10000, rtol=1e-7)
     assert run.success
-    expected = bouc_wen(run.extension, 0.0, 3.0, 0.15, 0.05, z0=0.0) - bouc_wen(run.extension[:1], 0.0, 3.0, 0.15, 0.05)[0]
+    expected = (
+        bouc_wen(run.extension, 0.0, 3.0, 0.15, 0.05, z0=0.0)
+        - bouc_wen(run.extension[:1], 0.0, 3.0, 0.15, 0.05)[0]
+    )
     assert np.max(np.abs(run.material_force - expected)) < 5e-3 * 15.0
     # it dissipates: the loops of the material force (the strokes, and the small rebounds between
     # them) enclose positive work in all
@@ -61,14 +66,41 @@ def test_cli_simulate_with_a_fitted_hysteresis(tmp_path):
     x = 15 * (1 - np.cos(2 * np.pi * t))
     f = bouc_wen(x, 2.0, 3.0, 0.15, 0.05)
     data = tmp_path / "cyc.csv"
-    data.write_text("extension [mm],force [N]\n" + "".join(f"{a},{b}\n" for a, b in zip(x, f)), encoding="utf-8")
+    data.write_text(
+        "extension [mm],force [N]\n" + "".join(f"{a},{b}\n" for a, b in zip(x, f)), encoding="utf-8"
+    )
     fit = tmp_path / "fit.toml"
     assert run_cli("fit-hysteresis", str(data), "-o", str(fit)).returncode == 0
     out = tmp_path / "run.csv"
-    r = run_cli("simulate", "paper", "--supply", "125kPa", "--valve", "C=1 dm3/(s*bar), b=0.3", "--mass", "1kg",
-                "--damping", "0.05", "--hysteresis", str(fit), "--duration", "0.3s", "-o", str(out))
+    r = run_cli(
+        "simulate",
+        "paper",
+        "--supply",
+        "125kPa",
+        "--valve",
+        "C=1 dm3/(s*bar), b=0.3",
+        "--mass",
+        "1kg",
+        "--damping",
+        "0.05",
+        "--hysteresis",
+        str(fit),
+        "--duration",
+        "0.3s",
+        "-o",
+        str(out),
+    )
     assert r.returncode == 0, r.stderr
     bad = tmp_path / "bad.toml"
     bad.write_text("[x]\n", encoding="utf-8")
-    r = run_cli("simulate", "paper", "--supply", "125kPa", "--valve", "C=1 dm3/(s*bar), b=0.3", "--hysteresis", str(bad))
+    r = run_cli(
+        "simulate",
+        "paper",
+        "--supply",
+        "125kPa",
+        "--valve",
+        "C=1 dm3/(s*bar), b=0.3",
+        "--hysteresis",
+        str(bad),
+    )
     assert r.returncode == 2 and "not a hysteresis fit" in r.stderr

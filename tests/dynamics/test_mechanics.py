@@ -9,7 +9,18 @@ import pytest
 from scipy.optimize import brentq
 
 import lssa
-from lssa.dynamics import Load, LoadCell, Mechanics, Pneumatics, SleeveForce, Step, System, Valve, linearize, simulate
+from lssa.dynamics import (
+    Load,
+    LoadCell,
+    Mechanics,
+    Pneumatics,
+    SleeveForce,
+    Step,
+    System,
+    Valve,
+    linearize,
+    simulate,
+)
 from lssa.dynamics.valve import ATMOSPHERE, HEAT_RATIO
 from lssa.errors import InputError
 
@@ -21,17 +32,25 @@ def test_fast_sleeve_functions_match_the_model(paper):
     f = SleeveForce.from_actuator(paper)
     g = SleeveForce.from_actuator(paper, "virtual_work")
     for y in (0.0, 7.5, 20.0, 33.0, 39.0):
-        assert f.force(0.125, y) == pytest.approx(float(lssa.net_force(0.125, y, paper.geometry, paper.stiffness)), rel=1e-12)
+        assert f.force(0.125, y) == pytest.approx(
+            float(lssa.net_force(0.125, y, paper.geometry, paper.stiffness)), rel=1e-12
+        )
         assert f.volume(y) == pytest.approx(float(lssa.chamber_volume(y, paper.geometry)), rel=1e-12)
-        assert g.pressure_area(y) == pytest.approx(float(lssa.virtual_work_area(y, paper.geometry)), rel=1e-12)
+        assert g.pressure_area(y) == pytest.approx(
+            float(lssa.virtual_work_area(y, paper.geometry)), rel=1e-12
+        )
         assert f.stiffness(y) == pytest.approx(float(paper.stiffness.stiffness(y)), rel=1e-12)
         v, dv, area, fk = f.evaluate(y)
-        assert (v, area, fk) == pytest.approx((f.volume(y), f.pressure_area(y), f.stiffness_force(y)), rel=1e-12)
+        assert (v, area, fk) == pytest.approx(
+            (f.volume(y), f.pressure_area(y), f.stiffness_force(y)), rel=1e-12
+        )
 
 
 def sealed(paper, index):
     return System.from_actuator(
-        paper, Pneumatics(0.2, Valve(1e7, 0.3), kind="5/3", polytropic_index=index, dead_volume=DEAD), Mechanics(MASS)
+        paper,
+        Pneumatics(0.2, Valve(1e7, 0.3), kind="5/3", polytropic_index=index, dead_volume=DEAD),
+        Mechanics(MASS),
     )
 
 
@@ -55,7 +74,15 @@ def test_small_free_oscillation_frequency_and_linear_poles(paper, index):
     omega = math.sqrt(k_eff / MASS)
 
     system = sealed(paper, index)
-    run = simulate(system, Step(0.0, 0.0), 0.5, initial_pressure=P, initial_extension=y_e + 0.02, rtol=1e-10, output_rate=20000)
+    run = simulate(
+        system,
+        Step(0.0, 0.0),
+        0.5,
+        initial_pressure=P,
+        initial_extension=y_e + 0.02,
+        rtol=1e-10,
+        output_rate=20000,
+    )
     assert run.success
     # the sealed gas follows y, so the equilibrium stays y_e; period from the up-crossings
     s = run.extension - y_e
@@ -73,7 +100,9 @@ def test_small_free_oscillation_frequency_and_linear_poles(paper, index):
 
 def test_linear_model_of_a_proportional_valve_is_stable_and_damped(paper):
     system = System.from_actuator(
-        paper, Pneumatics(0.125, Valve(1.5e7, 0.3), kind="proportional", dead_volume=DEAD), Mechanics(MASS, damping=0.02)
+        paper,
+        Pneumatics(0.125, Valve(1.5e7, 0.3), kind="proportional", dead_volume=DEAD),
+        Mechanics(MASS, damping=0.02),
     )
     lin = linearize(system, opening=0.6)
     assert lin.stable
@@ -91,7 +120,9 @@ def test_cap_reaches_the_load_cell_and_the_cell_carries_the_force(paper):
     # §3.2 in time: a load cell 10 mm out; at 100 kPa the sleeve's Fy at 10 mm is 0.1 A(10) - FK(10);
     # at rest the cell reads that (contact stiffness 1e4 N/mm: the cap is within 0.01 mm of 10 mm).
     system = System.from_actuator(
-        paper, Pneumatics(0.1, Valve(1.5e7, 0.3), dead_volume=DEAD), Mechanics(MASS, damping=0.05, load_cell=LoadCell(10.0, 1e4))
+        paper,
+        Pneumatics(0.1, Valve(1.5e7, 0.3), dead_volume=DEAD),
+        Mechanics(MASS, damping=0.05, load_cell=LoadCell(10.0, 1e4)),
     )
     run = simulate(system, Step(0.01), 0.5)
     assert run.success

@@ -9,8 +9,21 @@ import pytest
 
 import lssa
 from lssa.dynamics import (
-    PWM, Command, ForceTable, Mechanics, Pneumatics, Ramp, SleeveForce, Step, System, Table, Valve, parse_command, pneumatic_summary,
-    simulate, step_metrics,
+    PWM,
+    Command,
+    ForceTable,
+    Mechanics,
+    Pneumatics,
+    Ramp,
+    SleeveForce,
+    Step,
+    System,
+    Table,
+    Valve,
+    parse_command,
+    pneumatic_summary,
+    simulate,
+    step_metrics,
 )
 from lssa.errors import InputError
 
@@ -18,7 +31,9 @@ VALVE = Valve(1.5e7, 0.3)
 
 
 def paper_system(paper, supply=0.125, **mech):
-    return System.from_actuator(paper, Pneumatics(supply, VALVE, dead_volume=2000.0), Mechanics(1e-3, **({"damping": 0.05} | mech)))
+    return System.from_actuator(
+        paper, Pneumatics(supply, VALVE, dead_volume=2000.0), Mechanics(1e-3, **({"damping": 0.05} | mech))
+    )
 
 
 def test_commands():
@@ -38,7 +53,14 @@ def test_commands():
 def test_result_frame_and_plot(paper):
     run = simulate(paper_system(paper), Step(0.01), 0.2)
     frame = run.to_frame()
-    assert list(frame.columns[:6]) == ["time [s]", "pressure [kPa]", "extension [mm]", "velocity [mm/s]", "force [N]", "mass flow [g/s]"]
+    assert list(frame.columns[:6]) == [
+        "time [s]",
+        "pressure [kPa]",
+        "extension [mm]",
+        "velocity [mm/s]",
+        "force [N]",
+        "mass flow [g/s]",
+    ]
     assert len(frame) == 201 and run.status == "done"
     # the mass balance: what came from the supply minus what went out is the air in the chamber
     import matplotlib
@@ -78,7 +100,11 @@ def test_force_table_gives_the_same_run_as_the_model(paper):
     grid = np.array([[sleeve.force(pi, yi) for yi in y] for pi in p])
     table = ForceTable(tuple(p), tuple(y), tuple(map(tuple, grid)), sleeve)
     a = simulate(paper_system(paper), Step(0.01), 0.8)
-    b = simulate(System(table, Pneumatics(0.125, VALVE, dead_volume=2000.0), Mechanics(1e-3, damping=0.05)), Step(0.01), 0.8)
+    b = simulate(
+        System(table, Pneumatics(0.125, VALVE, dead_volume=2000.0), Mechanics(1e-3, damping=0.05)),
+        Step(0.01),
+        0.8,
+    )
     assert b.success
     assert b.extension[-1] == pytest.approx(a.extension[-1], abs=0.05)
 
@@ -108,12 +134,21 @@ def test_step_metrics_of_a_second_order_system():
     z, w = 0.5, 1.0
     wd = w * math.sqrt(1 - z * z)
     x = 1 - np.exp(-z * w * t) * (np.cos(wd * t) + z / math.sqrt(1 - z * z) * np.sin(wd * t))
-    assert step_metrics(t, x).overshoot == pytest.approx(100 * math.exp(-math.pi * z / math.sqrt(1 - z * z)), rel=1e-4)
+    assert step_metrics(t, x).overshoot == pytest.approx(
+        100 * math.exp(-math.pi * z / math.sqrt(1 - z * z)), rel=1e-4
+    )
 
 
 def test_pneumatic_summary_for_the_report(paper):
-    table = {"supply": "125 kPa", "valve": "C=1.5 dm3/(s*bar), b=0.3", "mass": "1 kg", "damping": "0.05 N*s/mm",
-             "dead_volume": "2 cm^3", "command": "step:0.05s", "duration": "0.5 s"}
+    table = {
+        "supply": "125 kPa",
+        "valve": "C=1.5 dm3/(s*bar), b=0.3",
+        "mass": "1 kg",
+        "damping": "0.05 N*s/mm",
+        "dead_volume": "2 cm^3",
+        "command": "step:0.05s",
+        "duration": "0.5 s",
+    }
     s = pneumatic_summary(paper, table, sweep=False)
     assert s.success
     frame = s.to_frame()
@@ -134,7 +169,9 @@ def test_vectorised_outputs_match_the_scalar_path(paper):
         pass
 
     system = paper_system(paper)
-    plain = System(Plain(paper.geometry, tuple(paper.stiffness.coefficients)), system.pneumatics, system.mechanics)
+    plain = System(
+        Plain(paper.geometry, tuple(paper.stiffness.coefficients)), system.pneumatics, system.mechanics
+    )
     a = simulate(system, PWM(10.0, 0.5), 0.3)
     b = simulate(plain, PWM(10.0, 0.5), 0.3)
     for name in ("force", "temperature", "mass_flow", "supply_flow"):
@@ -151,7 +188,9 @@ def test_odeint_path_is_the_same_ode(paper):
     assert np.max(np.abs(a.extension - b.extension)) < 0.01
     assert b.air_used == pytest.approx(a.air_used, rel=1e-4)
     assert [what for _, what in b.events] == [what for _, what in a.events]
-    assert np.max(np.abs(np.array([t for t, _ in b.events]) - [t for t, _ in a.events])) <= 1e-3  # output resolution
+    assert (
+        np.max(np.abs(np.array([t for t, _ in b.events]) - [t for t, _ in a.events])) <= 1e-3
+    )  # output resolution
 
 
 def test_odeint_failure_says_when_and_why(paper):
@@ -161,7 +200,9 @@ def test_odeint_failure_says_when_and_why(paper):
 
         evaluate = None
 
-    system = System(Broken(paper.geometry, tuple(paper.stiffness.coefficients)), Pneumatics(0.125, VALVE), Mechanics(1e-3))
+    system = System(
+        Broken(paper.geometry, tuple(paper.stiffness.coefficients)), Pneumatics(0.125, VALVE), Mechanics(1e-3)
+    )
     run = simulate(system, Step(0.01), 0.5, initial_extension=0.5, method="odeint")
     assert not run.success and "not finite at t = 0.02" in run.message
 
@@ -186,8 +227,16 @@ def test_stepping_loop_is_solve_ivps(paper):
     for end in breaks[1:]:
         model.segment(t, end)
         while t < end - 1e-12:
-            sol = solve_ivp(model.rhs, (t, end), x, method="LSODA", dense_output=True, events=model.events(),
-                            rtol=1e-5, atol=1e-5 * scale)
+            sol = solve_ivp(
+                model.rhs,
+                (t, end),
+                x,
+                method="LSODA",
+                dense_output=True,
+                events=model.events(),
+                rtol=1e-5,
+                atol=1e-5 * scale,
+            )
             inside = grid[(grid >= t) & (grid <= sol.t[-1])]
             samples.append(np.c_[inside, sol.sol(inside)[2]])
             if sol.status == 1:

@@ -16,11 +16,16 @@ NO_FORCE_AT_REST = StiffnessPolynomial((4.1481e-4, 1.2865e-2, 2.0789, 0.0))
 
 def system(paper, kind="3/2"):
     sleeve = paper.replace(stiffness=NO_FORCE_AT_REST)
-    return System.from_actuator(sleeve, Pneumatics(0.125, Valve(1e7, 0.3), kind=kind, dead_volume=1885.0),
-                                Mechanics(1e-4, damping=0.05))
+    return System.from_actuator(
+        sleeve,
+        Pneumatics(0.125, Valve(1e7, 0.3), kind=kind, dead_volume=1885.0),
+        Mechanics(1e-4, damping=0.05),
+    )
 
 
-@pytest.mark.parametrize("kind, level", [("5/3", 0.0), ("3/2", 0.0)])  # 5/3 at 0: both sides shut; 3/2 at 0: exhausting
+@pytest.mark.parametrize(
+    "kind, level", [("5/3", 0.0), ("3/2", 0.0)]
+)  # 5/3 at 0: both sides shut; 3/2 at 0: exhausting
 @pytest.mark.parametrize("method", ["LSODA", "odeint"])
 def test_a_cap_at_rest_on_its_stop_stays_there_with_no_event(paper, kind, level, method):
     # Nothing moves: the valve passes no air (shut, or open to the atmosphere the chamber is at:

@@ -4,13 +4,12 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from lssa.dynamics import Valve, conductance, flow_function, mass_flow
-from lssa.dynamics.valve import ANR_DENSITY, KV_PER_CV, LAMINAR_RATIO, flow_scalar, _laminar_coefficients
+from lssa.dynamics.valve import ANR_DENSITY, KV_PER_CV, LAMINAR_RATIO, _laminar_coefficients, flow_scalar
 from lssa.errors import InputError
 
 
@@ -19,7 +18,9 @@ def test_choked_flow_by_hand():
     # 1.5 × 6 = 9 ANR litres/s × 1.185 g/l = 10.665 g/s. At T1 = 60 °C: × √(293.15/333.15).
     v = Valve(conductance("1.5 dm3/(s*bar)"), 0.3)
     assert v.mass_flow(0.6, 0.1) * 1e6 == pytest.approx(10.665, rel=1e-12)
-    assert v.mass_flow(0.6, 0.1, temperature=333.15) * 1e6 == pytest.approx(10.665 * math.sqrt(293.15 / 333.15), rel=1e-12)
+    assert v.mass_flow(0.6, 0.1, temperature=333.15) * 1e6 == pytest.approx(
+        10.665 * math.sqrt(293.15 / 333.15), rel=1e-12
+    )
 
 
 def test_subsonic_flow_by_hand():

@@ -25,8 +25,12 @@ def test_no_private_felupe_names_in_the_package():
     # felupe's private modules (felupe.tools._newton, felupe.mechanics._helpers) changed their
     # signatures from 11 to 12: lssa names none of them, nor anything with a leading underscore
     private = re.compile(r"felupe(\.\w+)*\._\w+|from felupe[\w.]* import [^\n]*\b_\w+")
-    offenders = [f"{p.relative_to(SRC)}:{n}" for p in SRC.rglob("*.py")
-                 for n, line in enumerate(p.read_text(encoding="utf-8").splitlines(), 1) if private.search(line)]
+    offenders = [
+        f"{p.relative_to(SRC)}:{n}"
+        for p in SRC.rglob("*.py")
+        for n, line in enumerate(p.read_text(encoding="utf-8").splitlines(), 1)
+        if private.search(line)
+    ]
     assert not offenders
 
 
@@ -35,26 +39,36 @@ def test_the_installed_felupe_is_supported():
     assert felupe_problem() is None and felupe_untested() is None
 
 
-@pytest.mark.parametrize(("version", "problem"), [
-    (None, "felupe is not installed"),
-    ("11.2.0", "felupe 11.2.0 is installed; the FE model supports felupe >= 11.3"),
-    ("9.5.0", "felupe 9.5.0 is installed; the FE model supports felupe >= 11.3"),
-    ("11.3.0", None), ("12.3.0", None), ("12.10.1", None), ("13.0.0", None),
-])
+@pytest.mark.parametrize(
+    ("version", "problem"),
+    [
+        (None, "felupe is not installed"),
+        ("11.2.0", "felupe 11.2.0 is installed; the FE model supports felupe >= 11.3"),
+        ("9.5.0", "felupe 9.5.0 is installed; the FE model supports felupe >= 11.3"),
+        ("11.3.0", None),
+        ("12.3.0", None),
+        ("12.10.1", None),
+        ("13.0.0", None),
+    ],
+)
 def test_versions_are_read_as_release_numbers(monkeypatch, version, problem):
     monkeypatch.setattr("lssa.felupe_compat.felupe_version", lambda: version)
     assert felupe_problem() == problem
     if problem is None:
         assert check_felupe() == version
     else:
-        with pytest.raises(InputError, match=re.escape(f"the FE model needs felupe ({problem}): pip install 'lssa[fem]'")):
+        with pytest.raises(
+            InputError, match=re.escape(f"the FE model needs felupe ({problem}): pip install 'lssa[fem]'")
+        ):
             check_felupe()
 
 
 def test_a_felupe_newer_than_tested_runs_with_a_warning(monkeypatch):
     monkeypatch.setattr("lssa.felupe_compat.felupe_version", lambda: "13.1.0")
-    assert felupe_untested() == ("felupe 13.1.0 is newer than the versions lssa's FE is tested on (11.3 to 12.x): "
-                                 "check its results against a tested felupe")
+    assert felupe_untested() == (
+        "felupe 13.1.0 is newer than the versions lssa's FE is tested on (11.3 to 12.x): "
+        "check its results against a tested felupe"
+    )
     monkeypatch.setattr("lssa.felupe_compat.felupe_version", lambda: "12.9.0")
     assert felupe_untested() is None
 
@@ -66,7 +80,8 @@ def test_lssa_fem_with_an_unsupported_felupe_is_one_line_and_exit_2(monkeypatch,
     assert result.exit_code == 2 and not out.exists()
     assert result.stderr.strip().splitlines() == [
         "lssa: error: the FE model needs felupe (felupe 11.2.0 is installed; the FE model supports felupe >= 11.3): "
-        "pip install 'lssa[fem]'"]
+        "pip install 'lssa[fem]'"
+    ]
 
 
 def test_relative_residual_is_the_free_residual_over_the_reactions():
@@ -76,7 +91,9 @@ def test_relative_residual_is_the_free_residual_over_the_reactions():
     f = np.array([3.0, 4.0, 0.0, 12.0])
     assert REACTION_FLOOR == 1e-3
     assert relative_residual(f, np.array([0, 1]), np.array([3])) == pytest.approx(5 / 12.001, rel=1e-15)
-    assert relative_residual(f, np.array([0, 1, 2]), None) == pytest.approx(5 / 1e-3, rel=1e-15)  # no reactions: the floor
+    assert relative_residual(f, np.array([0, 1, 2]), None) == pytest.approx(
+        5 / 1e-3, rel=1e-15
+    )  # no reactions: the floor
 
 
 def test_felupe_calls_lssas_newton_test_with_whatever_keywords_it_has():
@@ -89,8 +106,15 @@ def test_felupe_calls_lssas_newton_test_with_whatever_keywords_it_has():
     boundaries, loadcase = fem.dof.uniaxial(field, move=0.2, clamped=True, return_loadcase=True)
     solid = fem.SolidBody(umat=fem.NeoHooke(mu=1.0, bulk=5.0), field=field)
     convergence = _convergence()
-    res = fem.newtonraphson(items=[solid], **loadcase, tol=1e-10, verbose=0, check=convergence.check,
-                            plugins=[convergence], **newton_options())
+    res = fem.newtonraphson(
+        items=[solid],
+        **loadcase,
+        tol=1e-10,
+        verbose=0,
+        check=convergence.check,
+        plugins=[convergence],
+        **newton_options(),
+    )
     assert res.success and convergence.count == res.iterations
     assert relative_residual(res.fun, loadcase["dof1"], loadcase["dof0"]) < 1e-10
     assert newton_options() == ({"atol": 0.0} if int(fem.__version__.split(".")[0]) >= 12 else {})
@@ -103,10 +127,28 @@ def test_felupe_calls_lssas_newton_test_with_whatever_keywords_it_has():
 # 2.6e-9 relative (round-off within Newton's tolerance of 1e-6 of the reactions). A change of
 # the model moves them by far more: the 0.5 mm default wall instead of the identified 0.483 mm,
 # 5-10 %.
-STIFFNESS = [-5.06901004782, -11.1208347437, -18.672537348, -28.6136406591, -42.6099835098, -64.0737427418,
-             -100.320053731, -163.919700522]
-BLOCKED = [10.6686989296, 21.6923475474, 33.0788517036, 44.838843766, 56.9840958324, 69.5240578197, 82.4456949086,
-           95.142218319, 107.829656507, 122.363637841]
+STIFFNESS = [
+    -5.06901004782,
+    -11.1208347437,
+    -18.672537348,
+    -28.6136406591,
+    -42.6099835098,
+    -64.0737427418,
+    -100.320053731,
+    -163.919700522,
+]
+BLOCKED = [
+    10.6686989296,
+    21.6923475474,
+    33.0788517036,
+    44.838843766,
+    56.9840958324,
+    69.5240578197,
+    82.4456949086,
+    95.142218319,
+    107.829656507,
+    122.363637841,
+]
 EXTENSION = [122.363637841, 115.162491081, 95.2972173864, 43.0220664248, -99.2565897255]
 
 
@@ -118,6 +160,10 @@ def test_paper_sleeve_forces_are_the_same_on_every_supported_felupe():
     blocked, extension = solve_pressure_cases(paper, 0.125, np.array([0.0, 10.0, 20.0, 30.0, 40.0]))
     for curve, expected in ((stiffness, STIFFNESS), (blocked, BLOCKED), (extension, EXTENSION)):
         assert curve.complete and curve.stable.all()
-        got = curve.force[-len(expected):]
+        got = curve.force[-len(expected) :]
         np.testing.assert_allclose(got, expected, rtol=1e-8, atol=0)
-    assert (stiffness.newton_iterations, blocked.newton_iterations, extension.newton_iterations) == (30, 120, 38)
+    assert (stiffness.newton_iterations, blocked.newton_iterations, extension.newton_iterations) == (
+        30,
+        120,
+        38,
+    )

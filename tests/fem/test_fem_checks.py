@@ -19,7 +19,9 @@ def _chain(n):
     and its lowest eigenvalue 2 - 2 cos(π / (2n + 1)) (a textbook result)."""
     main = np.full(n, 2.0)
     main[-1] = 1.0
-    return sp.diags([main, -np.ones(n - 1), -np.ones(n - 1)], [0, -1, 1], format="csr"), 2 - 2 * math.cos(math.pi / (2 * n + 1))
+    return sp.diags([main, -np.ones(n - 1), -np.ones(n - 1)], [0, -1, 1], format="csr"), 2 - 2 * math.cos(
+        math.pi / (2 * n + 1)
+    )
 
 
 def test_stability_of_a_matrix_with_known_spectrum():
@@ -133,7 +135,10 @@ def test_eigen_searches_give_the_same_answer_on_every_run():
     assert np.all(first[1] > 0)
     assert first[0] == again[0] and np.array_equal(first[1], again[1])
     assert stability(K).min_eigenvalue == stability(K).min_eigenvalue
-    assert stability(K + 2e-4 * sp.identity(n)).min_eigenvalue == stability(K + 2e-4 * sp.identity(n)).min_eigenvalue
+    assert (
+        stability(K + 2e-4 * sp.identity(n)).min_eigenvalue
+        == stability(K + 2e-4 * sp.identity(n)).min_eigenvalue
+    )
 
 
 def test_penetration_depth_and_count_of_tilted_and_nested_meshes():
@@ -143,7 +148,9 @@ def test_penetration_depth_and_count_of_tilted_and_nested_meshes():
     c, s_ = math.cos(math.pi / 6), math.sin(math.pi / 6)
     turn = np.array([[c, -s_], [s_, c]])
     grid = np.array([[z, r] for r in range(4) for z in range(4)], float)  # id = 4 r + z
-    cells = [[4 * r + z, 4 * r + z + 1, 4 * (r + 1) + z + 1, 4 * (r + 1) + z] for r in range(3) for z in range(3)]
+    cells = [
+        [4 * r + z, 4 * r + z + 1, 4 * (r + 1) + z + 1, 4 * (r + 1) + z] for r in range(3) for z in range(3)
+    ]
     quad = np.array([[1.5, 0.6], [1.5, -1.0], [2.5, -1.0], [2.5, 0.6]])  # straddles the face r = 0
     pts = np.vstack([grid, quad]) @ turn.T
     cells = np.array(cells + [[16, 17, 18, 19]])
@@ -229,8 +236,9 @@ def test_tie_table_reading_and_errors():
 
 def test_paper_design_ships_ties_stated_as_assumption():
     assert PAPER.ties is not None and PAPER.ties["levels"] == "all"
-    from lssa.data import __file__ as data
     from pathlib import Path
+
+    from lssa.data import __file__ as data
 
     text = (Path(data).parent / "paper.toml").read_text(encoding="utf-8")
     assert "[ties]" in text and "ASSUMED" in text.split("[ties]")[1]
@@ -290,7 +298,9 @@ def test_quadratic_elements_load_the_mid_edge_nodes_of_the_faces():
     # nodes) k - 1; and a quadratic model solves (one coarse stiffness step)
     from lssa.fem.model import _quadratic
 
-    s = build_section(PAPER.geometry, SectionSettings(element_size=1.0, elements_through_wall=1, element_order=2))
+    s = build_section(
+        PAPER.geometry, SectionSettings(element_size=1.0, elements_through_wall=1, element_order=2)
+    )
     mesh = s.mesh()
     chamber = np.zeros(mesh.npoints, bool)
     chamber[s.chamber] = True
@@ -352,6 +362,7 @@ def test_lowest_mode_eigenvector_is_unit_whatever_the_solver_returns(monkeypatch
     # eigsh's vectors are unit already; lowest_mode normalises what it gets (a solver handing back
     # a vector of length 3 still gives a unit vector)
     import scipy.sparse.linalg as spla
+
     from lssa.fem.checks import lowest_mode
 
     def scaled(K, k, **kwargs):
@@ -391,7 +402,9 @@ def test_the_pivots_count_outranks_the_eigen_solver(monkeypatch):
     assert (s.stable, s.negative, s.min_eigenvalue) == (False, 0, -0.2)
 
 
-@pytest.mark.parametrize("found, expected", [(np.zeros(0), (False, 0, 0.0)), (np.array([0.9, 0.7]), (True, 0, 0.7))])
+@pytest.mark.parametrize(
+    "found, expected", [(np.zeros(0), (False, 0, 0.0)), (np.array([0.9, 0.7]), (True, 0, 0.7))]
+)
 def test_stability_when_arpack_hands_back_none_or_several(monkeypatch, found, expected):
     # ArpackNoConvergence carries the converged eigenvalues as an array: empty when none
     # converged (nothing found: 0, not stable) or several (the lowest of them). Before the fix,
@@ -433,7 +446,10 @@ def test_penetration_of_clockwise_cells_and_the_block_faces():
     c, s_ = math.cos(math.pi / 6), math.sin(math.pi / 6)
     turn = np.array([[c, -s_], [s_, c]])
     grid = np.array([[z, r] for r in range(4) for z in range(4)], float)
-    cells = np.array([[4 * r + z, 4 * r + z + 1, 4 * (r + 1) + z + 1, 4 * (r + 1) + z] for r in range(3) for z in range(3)] + [[16, 17, 18, 19]])
+    cells = np.array(
+        [[4 * r + z, 4 * r + z + 1, 4 * (r + 1) + z + 1, 4 * (r + 1) + z] for r in range(3) for z in range(3)]
+        + [[16, 17, 18, 19]]
+    )
     outer = np.array([0, 1, 2, 3, 7, 11, 15, 14, 13, 12, 8, 4])
     loops = [outer, np.array([16, 17, 18, 19])]
     quad_a = np.array([[0.3, 0.5], [0.3, 1.5], [-0.5, 1.5], [-0.5, 0.5]])
@@ -452,8 +468,23 @@ def test_penetration_depth_is_to_the_edge_segments_not_their_lines():
     # its nearest corners, but their segments end at (2, 0) and (3, 1): the corners (2.45, 0.55)
     # and (2.55, 0.45) lie √(0.45² + 0.55²) = √0.505 from them, the deepest. Both orientations
     # of the cells (projections past either end of an edge).
-    pts = np.array([[0, 0], [1, 0], [2, 0], [3, 0], [2, 1], [3, 1], [4, 1], [5, 1],
-                    [2.45, 0.45], [2.55, 0.45], [2.55, 0.55], [2.45, 0.55]], float)
+    pts = np.array(
+        [
+            [0, 0],
+            [1, 0],
+            [2, 0],
+            [3, 0],
+            [2, 1],
+            [3, 1],
+            [4, 1],
+            [5, 1],
+            [2.45, 0.45],
+            [2.55, 0.45],
+            [2.55, 0.55],
+            [2.45, 0.55],
+        ],
+        float,
+    )
     strip = np.array([[0, 1, 5, 4], [1, 2, 6, 5], [2, 3, 7, 6]])
     loops = [np.array([0, 1, 2, 3, 7, 6, 5, 4]), np.array([8, 9, 10, 11])]
     for cells in (strip, strip[:, ::-1]):
@@ -468,11 +499,13 @@ def test_penetration_of_nodes_on_interior_edges():
     # z = 0 or z = 3 lies 1 mm away. The depth is the larger: 1 mm, all four corners.
     grid = np.array([[z, r] for r in range(4) for z in range(4)], float)
     quad = np.array([[1.0, 1.5], [2.0, 1.5], [2.0, 1.6], [1.0, 1.6]])
-    cells = np.array([[4 * r + z, 4 * r + z + 1, 4 * (r + 1) + z + 1, 4 * (r + 1) + z] for r in range(3) for z in range(3)] + [[16, 17, 18, 19]])
+    cells = np.array(
+        [[4 * r + z, 4 * r + z + 1, 4 * (r + 1) + z + 1, 4 * (r + 1) + z] for r in range(3) for z in range(3)]
+        + [[16, 17, 18, 19]]
+    )
     loops = [np.array([0, 1, 2, 3, 7, 11, 15, 14, 13, 12, 8, 4]), np.array([16, 17, 18, 19])]
     depth, count = penetration(np.vstack([grid, quad]), cells, loops)
     assert depth == pytest.approx(1.0, abs=1e-12) and count == 4
-
 
 
 def test_the_lanczos_vectors_of_the_stability_check():

@@ -36,21 +36,31 @@ def test_comparison_frame_columns_and_analytical_values():
 def test_paper_fig5_values():
     # §3.1 of the paper: 112, 72, 41, 19 and ≈ 0 N at 0, 10, 20, 30, ≈ 40 mm, 125 kPa
     # (read from the package data of lssa.io.paper, not a copy)
-    np.testing.assert_array_equal(_paper_fig5(0.125, np.array([0.0, 10.0, 20.0, 30.0, 40.0])), [112.0, 72.0, 41.0, 19.0, 0.0])
-    assert np.isnan(_paper_fig5(0.125, np.array([5.0]))).all() and np.isnan(_paper_fig5(0.1, np.array([0.0]))).all()
+    np.testing.assert_array_equal(
+        _paper_fig5(0.125, np.array([0.0, 10.0, 20.0, 30.0, 40.0])), [112.0, 72.0, 41.0, 19.0, 0.0]
+    )
+    assert (
+        np.isnan(_paper_fig5(0.125, np.array([5.0]))).all()
+        and np.isnan(_paper_fig5(0.1, np.array([0.0]))).all()
+    )
 
 
 def test_tie_effect_with_and_without_ties():
     # Stiff ties (1000 N/mm a ring) across the chamber: at zero pressure the walls unfold in phase,
     # so the ties hardly change FK (< 2 %); under pressure they hold the walls together against
     # ballooning, so the blocked force changes. Coarse mesh, 50 kPa.
-    effect = tie_effect(PAPER, 0.05, [10.0, 20.0], settings=COARSE, ties=TieSettings(stiffness=1000.0), pressure_steps=2)
+    effect = tie_effect(
+        PAPER, 0.05, [10.0, 20.0], settings=COARSE, ties=TieSettings(stiffness=1000.0), pressure_steps=2
+    )
     w, wo = effect.with_ties, effect.without_ties
     fk_w, fk_wo = -w["stiffness"].force[1:], -wo["stiffness"].force[1:]
     assert np.allclose(fk_w, fk_wo, rtol=0.02) and (fk_w >= fk_wo - 1e-9).all()
     assert w["blocked"].force[-1] != wo["blocked"].force[-1]
     frame = effect.to_frame()
-    assert set(frame["model"]) == {"with ties", "without ties"} and set(frame["case"]) == {"stiffness", "blocked"}
+    assert set(frame["model"]) == {"with ties", "without ties"} and set(frame["case"]) == {
+        "stiffness",
+        "blocked",
+    }
     assert len(effect.plot()) == 2
 
 

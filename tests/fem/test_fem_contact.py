@@ -4,12 +4,19 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given, settings, strategies as st
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 fem = pytest.importorskip("felupe")
 
 from lssa.fem.contact import (  # noqa: E402
-    PenaltyContact, gap_hessian, material_on_right, project, segment_curves, signed_distance, tributary_area,
+    PenaltyContact,
+    gap_hessian,
+    material_on_right,
+    project,
+    segment_curves,
+    signed_distance,
+    tributary_area,
 )
 
 
@@ -35,8 +42,10 @@ def _stack(gap, mu=1.0, penalty=2000.0, n=(5, 5)):
     field = fem.FieldContainer([u])
     solid = fem.SolidBodyNearlyIncompressible(fem.NeoHooke(mu=mu), field, bulk=5000 * mu)
     k = lower.npoints
-    loops = [material_on_right(_loop(mesh.points, mesh.cells[: lower.ncells]), mesh.cells),
-             material_on_right(_loop(mesh.points, mesh.cells[lower.ncells :]), mesh.cells)]
+    loops = [
+        material_on_right(_loop(mesh.points, mesh.cells[: lower.ncells]), mesh.cells),
+        material_on_right(_loop(mesh.points, mesh.cells[lower.ncells :]), mesh.cells),
+    ]
     contact = PenaltyContact(field, loops, [(0, 1)], penalty=penalty * mu, depth=0.4)
     z = mesh.points[:, 0]
     bottom = np.zeros(mesh.npoints, bool)
@@ -120,7 +129,9 @@ def test_two_blocks_in_frictionless_contact_are_in_homogeneous_uniaxial_compress
     lam = (2.05 - d) / 2
     expected = 3 * math.pi * 1.0 * (lam**-2 - lam)
     r = solid.assemble.vector(field=field).toarray().ravel()
-    reaction = -float(r[boundaries["top"].dof].sum())  # axial dofs only (skip=(0, 1)): the force holding the top down
+    reaction = -float(
+        r[boundaries["top"].dof].sum()
+    )  # axial dofs only (skip=(0, 1)): the force holding the top down
     assert reaction == pytest.approx(expected, rel=2e-3)
     # the pressure is uniform over the interface: every one of its 2 x 5 nodes is in contact, each
     # side taking half of the nominal pressure F/A0 as ε |g| (ε = 2000 MPa/mm)
@@ -169,7 +180,9 @@ def _arc_and_square(n=10, r_in=4.0, r_out=5.0):
     ring = [c + r * np.stack([np.cos(phi), np.sin(phi)], axis=1) for r in (r_in, r_out)]
     square = np.array([[0, 0], [0.1, 0], [0.1, 0.1], [0, 0.1]]) + [0.0, 20.0]
     pts = np.concatenate(ring + [square])
-    cells = [[k + 1, k, n + 1 + k, n + 2 + k] for k in range(n)] + [[2 * n + 2, 2 * n + 3, 2 * n + 4, 2 * n + 5]]
+    cells = [[k + 1, k, n + 1 + k, n + 2 + k] for k in range(n)] + [
+        [2 * n + 2, 2 * n + 3, 2 * n + 4, 2 * n + 5]
+    ]
     cells = np.array(cells)
     mesh = fem.Mesh(pts, cells, "quad")
     field = fem.FieldContainer([fem.Field(fem.RegionQuad(mesh), dim=2)])
@@ -207,7 +220,9 @@ def test_the_gaps_gradient_and_hessian_are_its_derivatives():
     # entries (a missing curvature or sliding term is of order one).
     rng = np.random.default_rng(7)
     for _ in range(25):
-        pts = np.array([[-1, 0], [0, 0], [1, 0], [2, 0], [3, 0], [1, -3]], dtype=float) + rng.normal(0, 0.15, (6, 2))
+        pts = np.array([[-1, 0], [0, 0], [1, 0], [2, 0], [3, 0], [1, -3]], dtype=float) + rng.normal(
+            0, 0.15, (6, 2)
+        )
         pts[:5, 1] += 0.3 * rng.uniform(-1, 1) * pts[:5, 0] ** 2
         nodes, weights, window, _ = segment_curves(pts, np.arange(6))
         w = weights[1][None]
@@ -222,8 +237,12 @@ def test_the_gaps_gradient_and_hessian_are_its_derivatives():
         s, g, grad = gap_and_gradient(q)
         assert np.isfinite(s) and window[1, 0] <= s <= window[1, 1]
         h, eye = 1e-6, np.eye(10)
-        dg = np.array([(gap_and_gradient(q + h * e)[1] - gap_and_gradient(q - h * e)[1]) / (2 * h) for e in eye])
-        ddg = np.array([(gap_and_gradient(q + h * e)[2] - gap_and_gradient(q - h * e)[2]) / (2 * h) for e in eye])
+        dg = np.array(
+            [(gap_and_gradient(q + h * e)[1] - gap_and_gradient(q - h * e)[1]) / (2 * h) for e in eye]
+        )
+        ddg = np.array(
+            [(gap_and_gradient(q + h * e)[2] - gap_and_gradient(q - h * e)[2]) / (2 * h) for e in eye]
+        )
         hess = gap_hessian(q[None, :2], q[2:].reshape(1, 4, 2), w, np.array([s]))[0]
         assert np.abs(dg - grad).max() < 1e-8
         assert np.abs(ddg - hess).max() < 1e-7 * np.abs(hess).max()
@@ -234,7 +253,9 @@ def test_contact_off_keeps_round_off_as_the_penetration_tolerance():
     from lssa import load_actuator
     from lssa.fem import SectionSettings, solve_case
 
-    curve = solve_case(load_actuator("paper"), "stiffness", extension=[5.0], settings=SectionSettings(contact_penalty=0))
+    curve = solve_case(
+        load_actuator("paper"), "stiffness", extension=[5.0], settings=SectionSettings(contact_penalty=0)
+    )
     assert curve.penetration_tolerance == 1e-6
     with pytest.raises(Exception, match="contact_penalty = -1"):
         SectionSettings(contact_penalty=-1)
@@ -247,7 +268,10 @@ def _two_squares(shift=(0.0, 0.0)):
     cells = np.array([[0, 1, 2, 3], [4, 5, 6, 7]])
     mesh = fem.Mesh(pts, cells, "quad")
     field = fem.FieldContainer([fem.Field(fem.RegionQuad(mesh), dim=2)])
-    loops = [material_on_right(np.array([0, 1, 2, 3]), cells), material_on_right(np.array([4, 5, 6, 7]), cells)]
+    loops = [
+        material_on_right(np.array([0, 1, 2, 3]), cells),
+        material_on_right(np.array([4, 5, 6, 7]), cells),
+    ]
     return field, loops
 
 
@@ -308,9 +332,9 @@ def test_the_tangent_is_the_jacobian_of_the_contact_force_with_its_curvature_par
 @pytest.mark.parametrize(
     "move, found",
     [
-        ([-0.1, 0.0], True),    # 0.1 inside: contact
-        ([-0.5, 0.0], False),   # 0.5 inside: deeper than depth = 0.4, nearer the far face
-        ([0.05, 0.0], False),   # 0.05 outside: a gap
+        ([-0.1, 0.0], True),  # 0.1 inside: contact
+        ([-0.5, 0.0], False),  # 0.5 inside: deeper than depth = 0.4, nearer the far face
+        ([0.05, 0.0], False),  # 0.05 outside: a gap
         ([-0.1, 0.015], True),  # 1.5 % of the segment past its end (r = 2): still its rim
         ([-0.1, 0.05], False),  # 5 % past it: off the face
     ],
@@ -356,7 +380,9 @@ def test_a_loop_touching_itself():
     assert g[k] == pytest.approx(-0.1, abs=1e-12)
     assert n[k].tolist() == pytest.approx([1.0, 0.0])
     # on the lower arm's top face p(1, 1) → p(1, 2), straight over its outer corner p(1, 2)
-    assert master[k][np.abs(phi[k]) > 1e-12].tolist() == [p(1, 2)] and phi[k].max() == pytest.approx(1.0, abs=1e-12)
+    assert master[k][np.abs(phi[k]) > 1e-12].tolist() == [p(1, 2)] and phi[k].max() == pytest.approx(
+        1.0, abs=1e-12
+    )
 
 
 def test_no_pairs_no_contact_and_a_diverged_state_is_left_to_the_solver():
@@ -368,7 +394,9 @@ def test_no_pairs_no_contact_and_a_diverged_state_is_left_to_the_solver():
     contact = PenaltyContact(field, loops, [(0, 1)], penalty=100.0, depth=0.4)
     field[0].values[5] = [1e9, 0.0]  # a trial increment that blew up: no contact forces from it
     node, master, phi, g, n, w = contact.active()
-    assert node.shape == g.shape == w.shape == (0,) and master.shape == phi.shape == (0, 4) and n.shape == (0, 2)
+    assert (
+        node.shape == g.shape == w.shape == (0,) and master.shape == phi.shape == (0, 4) and n.shape == (0, 2)
+    )
     assert node.dtype.kind == master.dtype.kind == "i"
     assert contact.pressure() == 0.0
 
@@ -381,7 +409,10 @@ def test_long_segments_are_searched_over_their_whole_length():
     cells = np.array([[0, 1, 2, 3], [4, 5, 6, 7]])
     mesh = fem.Mesh(pts, cells, "quad")
     field = fem.FieldContainer([fem.Field(fem.RegionQuad(mesh), dim=2)])
-    loops = [material_on_right(np.array([0, 1, 2, 3]), cells), material_on_right(np.array([4, 5, 6, 7]), cells)]
+    loops = [
+        material_on_right(np.array([0, 1, 2, 3]), cells),
+        material_on_right(np.array([4, 5, 6, 7]), cells),
+    ]
     contact = PenaltyContact(field, loops, [(0, 1)], penalty=100.0, depth=0.4)
     field[0].values[[4, 7]] = [-0.1, 0.0]
     node, master, phi, g, n, w = contact.active()
@@ -416,7 +447,11 @@ def test_the_search_runs_once_a_state_and_again_when_the_state_moves():
 
 
 @settings(max_examples=40, deadline=None)
-@given(st.lists(st.tuples(st.integers(0, 2 ** 31 - 1), st.sampled_from([1e-4, 1e-2, 0.05, 0.3])), min_size=1, max_size=8))
+@given(
+    st.lists(
+        st.tuples(st.integers(0, 2**31 - 1), st.sampled_from([1e-4, 1e-2, 0.05, 0.3])), min_size=1, max_size=8
+    )
+)
 def test_the_kept_candidate_pairs_find_what_a_fresh_search_finds(moves):
     # The candidate pairs of a k-d tree search with a wider radius are kept while no node has
     # moved a third of the margin: after any sequence of small and large moves the active
@@ -426,7 +461,9 @@ def test_the_kept_candidate_pairs_find_what_a_fresh_search_finds(moves):
     base = field[0].values.copy()
     for seed, size in moves:
         field[0].values[:] = base + size * np.random.default_rng(seed).uniform(-1.0, 1.0, base.shape)
-        fresh = PenaltyContact(field, contact.loops, contact.pairs, penalty=contact.penalty, depth=contact.depth)
+        fresh = PenaltyContact(
+            field, contact.loops, contact.pairs, penalty=contact.penalty, depth=contact.depth
+        )
         kept, new = contact.active(), fresh.active()
         assert len(new[0]) > 0  # the blocks overlap: there is something to find
         for a, b in zip(kept, new):  # each search's contacts come in node order

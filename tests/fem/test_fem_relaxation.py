@@ -139,7 +139,9 @@ def test_a_failed_target_leaves_the_last_recorded_point_not_a_step_on_the_way(mo
 
     a = load_actuator("paper")
     _, material, ties = _inputs(a, None, None, None)
-    m = SleeveModel(build_section(a.geometry, SectionSettings(element_size=1.0, elements_through_wall=2)), material, ties)
+    m = SleeveModel(
+        build_section(a.geometry, SectionSettings(element_size=1.0, elements_through_wall=2)), material, ties
+    )
     points, complete, message = m.run([(np.zeros(2), np.array([0.0, 40.0]))], max_cutbacks=0)
     assert not complete and len(points) == 1
     assert "shorter extensions" in message
@@ -152,6 +154,7 @@ def test_a_failed_relaxation_counts_the_iterations_of_both_tries(monkeypatch):
     # iterations (those of the pulls alone from the same state), so that the point the curve
     # reaches next counts every iteration spent on the way.
     import felupe as fem
+
     import lssa.fem.model as fm
 
     monkeypatch.setattr(fm, "RELAXATION_STEPS", 1)
@@ -252,7 +255,9 @@ def test_the_step_after_a_snap_is_cut_back_like_any_other(monkeypatch):
             y = float(m.boundaries["move"].value)
             if kwargs.get("give_up") and y in tries:  # the load steps' attempts, not the relaxation's solves
                 tries[y] += 1
-                reached = getattr(m, "_converged", None) is not None and m._converged[3] == 5.0  # the new job's first substep
+                reached = (
+                    getattr(m, "_converged", None) is not None and m._converged[3] == 5.0
+                )  # the new job's first substep
                 if (y == 5.0 and not reached) or (y == 10.0 and tries[y] == 1):
                     raise fem.NewtonConvergenceError(f"made to fail at {y} mm")
             return before(context, state)

@@ -10,7 +10,8 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given, settings, strategies as st
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from lssa import InputError, SleeveGeometry, load_actuator
 from lssa.fem import SectionSettings, build_section, section_settings
@@ -45,14 +46,33 @@ def test_corners_of_a_two_fold_section_typed_by_hand():
     corners, radii, parts = sec._corners(g, s, 3.0)
     h = 4.0 * math.sin(math.radians(30))
     expected = [
-        (-1.5, 20.0), (-1.5, 25.0), (0.0, 25.0), (h, 28.0), (2 * h, 25.0),
-        (2 * h + 1.5, 25.0), (2 * h + 1.5, 20.0), (2 * h, 20.0), (h, 23.0), (0.0, 20.0),
+        (-1.5, 20.0),
+        (-1.5, 25.0),
+        (0.0, 25.0),
+        (h, 28.0),
+        (2 * h, 25.0),
+        (2 * h + 1.5, 25.0),
+        (2 * h + 1.5, 20.0),
+        (2 * h, 20.0),
+        (h, 23.0),
+        (0.0, 20.0),
     ]
     assert corners == pytest.approx(np.array(expected), abs=1e-12)
     # junction fillets where a collar meets a plate, fold fillets at the folds and the wall ends
     assert radii.tolist() == [0.9, 0.9, 0.45, 0.45, 0.45, 0.9, 0.9, 0.45, 0.45, 0.45]
     # the part of the segment after each corner
-    assert parts.tolist() == [BASE, COLLAR, OUTER_WALL, OUTER_WALL, COLLAR, CAP, COLLAR, INNER_WALL, INNER_WALL, COLLAR]
+    assert parts.tolist() == [
+        BASE,
+        COLLAR,
+        OUTER_WALL,
+        OUTER_WALL,
+        COLLAR,
+        CAP,
+        COLLAR,
+        INNER_WALL,
+        INNER_WALL,
+        COLLAR,
+    ]
 
 
 def test_corners_of_an_odd_fold_count_end_at_the_reach():
@@ -62,12 +82,33 @@ def test_corners_of_an_odd_fold_count_end_at_the_reach():
     corners, radii, parts = sec._corners(g, s, 2.5)
     h = 2.0
     expected = [
-        (-1.5, 20.0), (-1.5, 25.0), (0.0, 25.0), (h, 27.5), (2 * h, 25.0), (3 * h, 27.5),
-        (3 * h + 1.5, 27.5), (3 * h + 1.5, 22.5), (3 * h, 22.5), (2 * h, 20.0), (h, 22.5), (0.0, 20.0),
+        (-1.5, 20.0),
+        (-1.5, 25.0),
+        (0.0, 25.0),
+        (h, 27.5),
+        (2 * h, 25.0),
+        (3 * h, 27.5),
+        (3 * h + 1.5, 27.5),
+        (3 * h + 1.5, 22.5),
+        (3 * h, 22.5),
+        (2 * h, 20.0),
+        (h, 22.5),
+        (0.0, 20.0),
     ]
     assert corners == pytest.approx(np.array(expected), abs=1e-12)
     assert parts.tolist() == [
-        BASE, COLLAR, OUTER_WALL, OUTER_WALL, OUTER_WALL, COLLAR, CAP, COLLAR, INNER_WALL, INNER_WALL, INNER_WALL, COLLAR,
+        BASE,
+        COLLAR,
+        OUTER_WALL,
+        OUTER_WALL,
+        OUTER_WALL,
+        COLLAR,
+        CAP,
+        COLLAR,
+        INNER_WALL,
+        INNER_WALL,
+        INNER_WALL,
+        COLLAR,
     ]
     assert len(radii) == 2 * 3 + 6
 
@@ -104,7 +145,14 @@ def test_centre_line_of_a_filleted_square(ccw):
     assert d == pytest.approx(np.ones(24), abs=1e-12)
     straight = xs[~arc]
     # every straight sample on a side of the square, 1 mm at least from its corners
-    on_side = np.minimum.reduce([np.abs(straight[:, 0]), np.abs(straight[:, 0] - 5), np.abs(straight[:, 1]), np.abs(straight[:, 1] - 5)])
+    on_side = np.minimum.reduce(
+        [
+            np.abs(straight[:, 0]),
+            np.abs(straight[:, 0] - 5),
+            np.abs(straight[:, 1]),
+            np.abs(straight[:, 1] - 5),
+        ]
+    )
     assert on_side == pytest.approx(np.zeros(36), abs=1e-12)
     along = np.where(np.isclose(straight[:, 0] % 5, 0), straight[:, 1], straight[:, 0])
     assert (along >= 1 - 1e-12).all() and (along <= 4 + 1e-12).all()
@@ -147,10 +195,15 @@ def test_fillets_that_do_not_fit_a_segment_are_one_clear_error():
     # a 1 mm square side with two quarter-turn fillets of ρ needs 2 ρ tan(π/4) = 2ρ; ρ = 0.6 wants
     # 1.2 mm. The message names the part, where the segment starts, its length and the need.
     parts = np.array([CAP, COLLAR, BASE, COLLAR])
-    with pytest.raises(InputError, match=r"^the cap segment at z = 0 mm, r = 0 mm is 1 mm long, too short for its fillets \(they need 1\.2 mm\): reduce fold_fillet or junction_fillet$"):
+    with pytest.raises(
+        InputError,
+        match=r"^the cap segment at z = 0 mm, r = 0 mm is 1 mm long, too short for its fillets \(they need 1\.2 mm\): reduce fold_fillet or junction_fillet$",
+    ):
         sec._centre_line(_square(1.0), np.full(4, 0.6), parts, 0.1)
     # the second side (from corner (1, 0)) too short on its own: one fillet bigger at its end
-    with pytest.raises(InputError, match=r"the collar segment at z = 1 mm, r = 0 mm .* \(they need 1\.1 mm\)"):
+    with pytest.raises(
+        InputError, match=r"the collar segment at z = 1 mm, r = 0 mm .* \(they need 1\.1 mm\)"
+    ):
         sec._centre_line(_square(1.0), np.array([0.4, 0.5, 0.6, 0.4]), parts, 0.1)
     # exactly used up (ρ = 0.5: 2·0.5·tan(π/4) = 1, to rounding): no straight part left, refused
     with pytest.raises(InputError, match="too short for its fillets"):
@@ -254,7 +307,12 @@ def _reach_by_hand(g, rho):
     from scipy.optimize import brentq
 
     target = g.fold_walls * g.fold_length
-    return brentq(lambda w: _filleted_wall_length(w, g, rho) - target, 0.5 * g.fold_length, 3 * g.fold_length, xtol=1e-12)
+    return brentq(
+        lambda w: _filleted_wall_length(w, g, rho) - target,
+        0.5 * g.fold_length,
+        3 * g.fold_length,
+        xtol=1e-12,
+    )
 
 
 @pytest.mark.parametrize(
@@ -336,8 +394,12 @@ def test_segments_cross_only_properly():
     assert not sec._segments_cross(b0, b1, b0, b1).diagonal().any()
     # T-junctions from the other side: b (2, 0)-(1, 1) ends on a's middle, and a (0, 0)-(1, 1)
     # ends on b (0, 2)-(2, 0): touching, not crossing
-    assert sec._segments_cross(np.array([[0.0, 0.0]]), np.array([[2.0, 2.0]]), np.array([[2.0, 0.0]]), np.array([[1.0, 1.0]])).tolist() == [[False]]
-    assert sec._segments_cross(np.array([[0.0, 0.0]]), np.array([[1.0, 1.0]]), np.array([[0.0, 2.0]]), np.array([[2.0, 0.0]])).tolist() == [[False]]
+    assert sec._segments_cross(
+        np.array([[0.0, 0.0]]), np.array([[2.0, 2.0]]), np.array([[2.0, 0.0]]), np.array([[1.0, 1.0]])
+    ).tolist() == [[False]]
+    assert sec._segments_cross(
+        np.array([[0.0, 0.0]]), np.array([[1.0, 1.0]]), np.array([[0.0, 2.0]]), np.array([[2.0, 0.0]])
+    ).tolist() == [[False]]
 
 
 def test_segments_cross_far_from_the_origin_among_short_segments():
@@ -365,7 +427,9 @@ def test_point_segment_distance_by_hand():
     assert d[:, 0] == pytest.approx([3.0, 5.0, 5.0, 0.0], abs=1e-12)
     assert d[:, 1] == pytest.approx([math.hypot(1, 2), math.hypot(4, 3), math.hypot(6, 5), 1.0], abs=1e-12)
     # a short segment away from the origin, (3, 1)-(3, 1.5): a point beside it, one below its end
-    d = sec._point_segment_distance(np.array([[5.0, 1.2], [3.0, -2.0]]), np.array([[3.0, 1.0]]), np.array([[3.0, 1.5]]))
+    d = sec._point_segment_distance(
+        np.array([[5.0, 1.2], [3.0, -2.0]]), np.array([[3.0, 1.0]]), np.array([[3.0, 1.5]])
+    )
     assert d[:, 0] == pytest.approx([2.0, 3.0], abs=1e-12)
 
 
@@ -384,7 +448,10 @@ def test_point_segment_distance_by_hand():
         ({"contact_penalty": -1.0}, "contact_penalty = -1.0: must be positive and finite (0: no contact)"),
         ({"element_order": 3}, "element_order = 3: must be 1 or 2"),
         ({"elements_through_wall": 2.5}, "elements_through_wall = 2.5: must be a whole number >= 1"),
-        ({"bulk_ratio": 999.0}, "bulk_ratio = 999: must be at least 1000 (bulk modulus / μ0 of a nearly-incompressible TPU)"),
+        (
+            {"bulk_ratio": 999.0},
+            "bulk_ratio = 999: must be at least 1000 (bulk modulus / μ0 of a nearly-incompressible TPU)",
+        ),
     ],
 )
 def test_section_settings_refuse_bad_values_by_name(changes, message):
@@ -403,7 +470,15 @@ def test_section_settings_edges_and_whole_numbers():
 
 
 def test_fem_table_reading_and_its_errors():
-    s = section_settings({"wall_thickness": "0.06 cm", "elements_through_wall": 3, "element_order": 2, "bulk_ratio": 2000, "contact_penalty": 0})
+    s = section_settings(
+        {
+            "wall_thickness": "0.06 cm",
+            "elements_through_wall": 3,
+            "element_order": 2,
+            "bulk_ratio": 2000,
+            "contact_penalty": 0,
+        }
+    )
     assert s.wall_thickness == pytest.approx(0.6) and (s.elements_through_wall, s.element_order) == (3, 2)
     assert s.bulk_ratio == 2000.0 and s.contact_penalty == 0.0 and isinstance(s.contact_penalty, float)
     assert section_settings(None) == SectionSettings() and section_settings({}) == SectionSettings()
@@ -424,7 +499,9 @@ def test_fem_table_reading_and_its_errors():
         section_settings({"wall": "1 mm"})
     with pytest.raises(InputError) as err:
         section_settings({"wall": "1 mm"}, where="d.toml: [fem]")
-    assert str(err.value).startswith("d.toml: [fem]: unknown key 'wall' (expected one of base_thickness, bulk_ratio,")
+    assert str(err.value).startswith(
+        "d.toml: [fem]: unknown key 'wall' (expected one of base_thickness, bulk_ratio,"
+    )
     with pytest.raises(InputError, match=r"^d\.toml: \[fem\] collar_height: expected a length"):
         section_settings({"collar_height": "2 kPa"}, where="d.toml: [fem]")
 
@@ -435,8 +512,14 @@ def test_fem_table_reading_and_its_errors():
         # fold_fillet must exceed t/2 = 0.25, exactly 0.25 too
         ({"fold_fillet": 0.25}, "fold_fillet = 0.25 mm: must exceed half the wall thickness (0.25 mm)"),
         # the thicker plate counts: the cap's 1.2 (not the base's 1.0), 0.6 not above it
-        ({"cap_thickness": 1.2, "junction_fillet": 0.6}, "junction_fillet = 0.6 mm: must exceed half the cap and base thickness (0.6 mm)"),
-        ({"base_thickness": 1.4, "junction_fillet": 0.7}, "junction_fillet = 0.7 mm: must exceed half the cap and base thickness (0.7 mm)"),
+        (
+            {"cap_thickness": 1.2, "junction_fillet": 0.6},
+            "junction_fillet = 0.6 mm: must exceed half the cap and base thickness (0.6 mm)",
+        ),
+        (
+            {"base_thickness": 1.4, "junction_fillet": 0.7},
+            "junction_fillet = 0.7 mm: must exceed half the cap and base thickness (0.7 mm)",
+        ),
         (
             {"base_thickness": 1.6, "junction_fillet": 0.9, "collar_height": 0.8},
             "collar_height = 0.8 mm: must exceed half the cap and base thickness (0.8 mm), or the plates reach into the folds",
@@ -460,13 +543,25 @@ def test_layout_errors_name_the_sizes():
     # equal is refused too: a 0.5 mm wall in a 0.5 mm chamber (both exact in binary)
     g = SleeveGeometry(20.5, 20.0, 20.5, 20.0, 6.0, math.radians(60), 2)
     with pytest.raises(InputError) as err:
-        build_section(g, SectionSettings(wall_thickness=0.5, fold_fillet=0.3, cap_thickness=0.4, base_thickness=0.4, junction_fillet=0.21))
+        build_section(
+            g,
+            SectionSettings(
+                wall_thickness=0.5,
+                fold_fillet=0.3,
+                cap_thickness=0.4,
+                base_thickness=0.4,
+                junction_fillet=0.21,
+            ),
+        )
     assert str(err.value) == "wall_thickness = 0.5 mm: not less than the chamber width R2i - R3i = 0.5 mm"
     # an inner radius of 0.2 mm: the internal wall's surface (t/2 = 0.25 inside) passes the axis
     g = SleeveGeometry(10.0, 0.2, 10.0, 0.2, 4.33, math.radians(25), 4)
     with pytest.raises(InputError) as err:
         build_section(g, SectionSettings())
-    assert str(err.value) == "the section reaches the axis (r <= 0): the walls' radii are too small for their thickness"
+    assert (
+        str(err.value)
+        == "the section reaches the axis (r <= 0): the walls' radii are too small for their thickness"
+    )
 
 
 def test_a_section_close_to_the_axis_is_built():
@@ -532,16 +627,23 @@ def test_a_junction_fillet_past_half_the_collar_is_not_a_crossing():
     # walls would cross" (fixed). The walls are as far apart as with the default collars: their
     # least distance lies between the folds, which the collars do not change.
     g = PAPER.geometry
-    s = build_section(g, SectionSettings(base_thickness=1.9, collar_height=1.5, junction_fillet=1.0, fold_fillet=0.26))
+    s = build_section(
+        g, SectionSettings(base_thickness=1.9, collar_height=1.5, junction_fillet=1.0, fold_fillet=0.26)
+    )
     assert s.clearance > 1.0 and not s.nested
-    assert s.clearance == pytest.approx(build_section(g, SectionSettings(fold_fillet=0.26)).clearance, rel=1e-9)
+    assert s.clearance == pytest.approx(
+        build_section(g, SectionSettings(fold_fillet=0.26)).clearance, rel=1e-9
+    )
 
 
 def test_a_collar_too_short_for_its_fillets_says_so():
     # a 1 mm collar under a 0.8 mm junction fillet and the wall's 0.4 mm fold fillet (0.4 tan(α/2)
     # more): no reach of the folds changes that, so the error names the collar (it named the fold
     # pitch before)
-    with pytest.raises(InputError, match=r"^the collar segment at z = -1 mm, r = 25\.35 mm is 1 mm long, too short for its fillets"):
+    with pytest.raises(
+        InputError,
+        match=r"^the collar segment at z = -1 mm, r = 25\.35 mm is 1 mm long, too short for its fillets",
+    ):
         build_section(PAPER.geometry, SectionSettings(collar_height=1.0, junction_fillet=0.8))
 
 
@@ -569,16 +671,25 @@ def test_meshed_section_of_an_odd_fold_count():
     # through the thickness: m + 1 = 4 points evenly spaced, the centre line their middle, the
     # plates' and walls' thickness end to end
     m = s.through.shape[1] - 1
-    assert m == 3 and s.points.shape == (len(s.centre_line) * 4, 2) and s.cells.shape == (len(s.centre_line) * 3, 4)
+    assert (
+        m == 3
+        and s.points.shape == (len(s.centre_line) * 4, 2)
+        and s.cells.shape == (len(s.centre_line) * 3, 4)
+    )
     ends = s.points[s.through[:, -1]] - s.points[s.through[:, 0]]
     steps = np.diff(s.points[s.through], axis=1)
     assert steps == pytest.approx(np.broadcast_to(ends[:, None, :] / 3, steps.shape), abs=1e-12)
-    assert 0.5 * (s.points[s.through[:, 0]] + s.points[s.through[:, -1]]) == pytest.approx(s.centre_line, abs=1e-12)
+    assert 0.5 * (s.points[s.through[:, 0]] + s.points[s.through[:, -1]]) == pytest.approx(
+        s.centre_line, abs=1e-12
+    )
     t = np.linalg.norm(ends, axis=1)
-    assert t[s.part == sec.BASE] == pytest.approx(np.full(np.count_nonzero(s.part == sec.BASE), 0.8), abs=1e-12)
+    assert t[s.part == sec.BASE] == pytest.approx(
+        np.full(np.count_nonzero(s.part == sec.BASE), 0.8), abs=1e-12
+    )
     assert t[s.part == sec.CAP] == pytest.approx(np.full(np.count_nonzero(s.part == sec.CAP), 1.2), abs=1e-12)
     walls = (s.part == sec.OUTER_WALL) | (s.part == sec.INNER_WALL)
     assert t[walls] == pytest.approx(np.full(np.count_nonzero(walls), 0.5), abs=1e-12)
+
     # the chamber surface inside the centre line, the outer surface outside it: the enclosed
     # areas (shoelace) nest, and the cells tile the strip between them
     def enclosed(loop):
@@ -588,7 +699,9 @@ def test_meshed_section_of_an_odd_fold_count():
     a_in, a_mid, a_out = enclosed(s.points[s.chamber]), enclosed(s.centre_line), enclosed(s.points[s.surface])
     assert a_in < a_mid < a_out
     p = s.points[s.cells]
-    cell_area = 0.5 * np.sum(p[:, :, 0] * np.roll(p[:, :, 1], -1, 1) - np.roll(p[:, :, 0], -1, 1) * p[:, :, 1], axis=1)
+    cell_area = 0.5 * np.sum(
+        p[:, :, 0] * np.roll(p[:, :, 1], -1, 1) - np.roll(p[:, :, 0], -1, 1) * p[:, :, 1], axis=1
+    )
     assert (cell_area > 0).all() and cell_area.sum() == pytest.approx(a_out - a_in, rel=1e-9)
     assert s.chamber.tolist() == s.through[:, -1].tolist() and s.surface.tolist() == s.through[:, 0].tolist()
 
@@ -646,7 +759,9 @@ def test_part_names_mesh_and_plot():
     _, ax2 = plt.subplots()
     assert s.plot(ax2, points=s.points + [3.0, 0.0], facecolor="red") is ax2
     (moved,) = ax2.collections
-    assert moved.get_paths()[0].vertices[:4] == pytest.approx(s.points[s.cells[0]][:, ::-1] + [0.0, 3.0], abs=1e-12)
+    assert moved.get_paths()[0].vertices[:4] == pytest.approx(
+        s.points[s.cells[0]][:, ::-1] + [0.0, 3.0], abs=1e-12
+    )
     assert moved.get_facecolor()[0][:3] == pytest.approx((1.0, 0.0, 0.0))
     assert moved.get_linewidth()[0] == pytest.approx(0.3)
     plt.close("all")

@@ -37,7 +37,9 @@ def test_section_of_the_paper_design():
     assert np.allclose(s.points[s.base_bottom, 0], -c - t / 2)
     # counter-clockwise quads: positive areas
     p = s.points[s.cells]
-    area = 0.5 * np.sum(p[:, :, 0] * np.roll(p[:, :, 1], -1, 1) - np.roll(p[:, :, 0], -1, 1) * p[:, :, 1], axis=1)
+    area = 0.5 * np.sum(
+        p[:, :, 0] * np.roll(p[:, :, 1], -1, 1) - np.roll(p[:, :, 0], -1, 1) * p[:, :, 1], axis=1
+    )
     assert (area > 0).all()
 
 
@@ -136,10 +138,14 @@ def test_shipped_paper_design_has_a_valid_fem_table():
     # marked as such (the identification itself: test_fem_identify.py)
     s = section_settings(PAPER.fem)
     assert s.wall_thickness == pytest.approx(0.4834)
-    assert (s.element_size, s.elements_through_wall) == (SectionSettings().element_size, SectionSettings().elements_through_wall)
+    assert (s.element_size, s.elements_through_wall) == (
+        SectionSettings().element_size,
+        SectionSettings().elements_through_wall,
+    )
     build_section(PAPER.geometry, s)
-    from lssa.data import __file__ as data
     from pathlib import Path
+
+    from lssa.data import __file__ as data
 
     text = (Path(data).parent / "paper.toml").read_text(encoding="utf-8")
     fem_table = text.split("\n[fem]\n")[1].split("\n[ties]\n")[0]
@@ -177,7 +183,11 @@ def test_coarse_sleeve_runs_all_three_cases(coarse_curves):
     # at 75 kPa and over the stroke at zero pressure every point is stable and does not pass
     # through itself (issue 8: the shipped section does not nest); the chamber grows with y and P
     for curve in coarse_curves.values():
-        assert curve.trusted.all() and (curve.negative_eigenvalues == 0).all() and (curve.min_eigenvalue > 0).all()
+        assert (
+            curve.trusted.all()
+            and (curve.negative_eigenvalues == 0).all()
+            and (curve.min_eigenvalue > 0).all()
+        )
         assert (curve.penetration == 0).all()
     assert (np.diff(st.chamber_volume) > 0).all() and (np.diff(bl.chamber_volume) > 0).all()
 
@@ -189,8 +199,17 @@ def test_curve_frame_plot_and_shape(coarse_curves):
     curve = coarse_curves["stiffness"]
     frame = curve.to_frame()
     assert list(frame.columns) == [
-        "extension [mm]", "pressure [kPa]", "force [N]", "trusted", "stable", "min eigenvalue [N/mm]", "negative eigenvalues [-]",
-        "penetration [mm]", "chamber volume [mm^3]", "Newton iterations [-]", "Drucker-unstable points [-]",
+        "extension [mm]",
+        "pressure [kPa]",
+        "force [N]",
+        "trusted",
+        "stable",
+        "min eigenvalue [N/mm]",
+        "negative eigenvalues [-]",
+        "penetration [mm]",
+        "chamber volume [mm^3]",
+        "Newton iterations [-]",
+        "Drucker-unstable points [-]",
     ]
     assert frame["trusted"].tolist() == curve.trusted.tolist()
     assert curve.plot().get_xlabel() == "extension y [mm]"
@@ -216,7 +235,9 @@ def test_a_step_that_does_not_converge_ends_the_curve_and_says_so():
     # no cut-backs and one huge step: Newton cannot reach 40 mm at once from rest
     curve = solve_case(PAPER, "stiffness", extension=[40], settings=COARSE, max_cutbacks=0)
     assert not curve.complete
-    assert "did not converge" in curve.message and "y = 40 mm" in curve.message and "P = 0 kPa" in curve.message
+    assert (
+        "did not converge" in curve.message and "y = 40 mm" in curve.message and "P = 0 kPa" in curve.message
+    )
     assert curve.extension.tolist() == [0.0]  # only the converged rest point, nothing extrapolated
 
 
@@ -355,12 +376,16 @@ def test_newton_accepts_a_stalled_attempt_only_at_its_last_iteration_and_below_t
 
     assert MAXITER == 16 and RESIDUAL_FLOOR == 10.0
     free, fixed = np.array([0, 1]), np.array([2])
-    residual = lambda r: np.array([r * 0.6, r * 0.8, 1.0])  # |free| = r, |fixed| = 1
+
+    def residual(r):
+        return np.array([r * 0.6, r * 0.8, 1.0])  # |free| = r, |fixed| = 1
 
     def run(r):
         plugin = _convergence()
         plugin.before_newton(None, None)
-        return [plugin.check(np.zeros(3), None, residual(r), np.inf, 1e-6, free, fixed)[2] for _ in range(MAXITER)]
+        return [
+            plugin.check(np.zeros(3), None, residual(r), np.inf, 1e-6, free, fixed)[2] for _ in range(MAXITER)
+        ]
 
     stalled = run(3e-6)
     assert stalled == [False] * (MAXITER - 1) + [True]
@@ -394,7 +419,11 @@ def test_a_ramp_that_ends_where_the_extension_case_fails_is_complete(monkeypatch
 
     monkeypatch.setattr(model.SleeveModel, "run", run)
     bl, ex = solve_pressure_cases(PAPER, 0.075, [10, 20], settings=COARSE, pressure_steps=3)
-    assert bl.complete and bl.message == "converged" and bl.pressure.tolist() == pytest.approx([0, 0.025, 0.05, 0.075])
+    assert (
+        bl.complete
+        and bl.message == "converged"
+        and bl.pressure.tolist() == pytest.approx([0, 0.025, 0.05, 0.075])
+    )
     assert not ex.complete and "y = 10 mm" in ex.message and ex.extension.tolist() == [0.0]
 
 
@@ -405,7 +434,13 @@ def test_a_material_with_no_positive_shear_modulus_is_refused_before_solving():
     from lssa.materials import Material
 
     with pytest.raises(InputError, match=r"initial shear modulus -1 MPa"):
-        solve_case(PAPER, "stiffness", extension=[5.0], settings=COARSE, material=Material("neo_hookean", {"mu": -1.0}))
+        solve_case(
+            PAPER,
+            "stiffness",
+            extension=[5.0],
+            settings=COARSE,
+            material=Material("neo_hookean", {"mu": -1.0}),
+        )
 
 
 def test_principal_stretches_are_those_of_c_in_closed_form():

@@ -1,9 +1,8 @@
 """The five-component axisymmetric solid and pressure against felupe's own items."""
 
+import felupe as fem
 import numpy as np
 import pytest
-
-import felupe as fem
 
 from lssa.fem.pressure import AxisymmetricPressure
 from lssa.fem.solid import AxisymmetricSolid
@@ -91,8 +90,15 @@ def test_deformation_gradient_and_restore_are_felupes_to_the_bit(order):
     for restore in (solid.restore, lambda c: fem.SolidBodyNearlyIncompressible.restore(solid, c)):
         restore(saved)
         state = solid.results.state
-        after.append((state.F[0].copy(), state.J.copy(), state.p.copy(), solid.assemble.vector(field).toarray(),
-                      solid.assemble.matrix().toarray()))
+        after.append(
+            (
+                state.F[0].copy(),
+                state.J.copy(),
+                state.p.copy(),
+                solid.assemble.vector(field).toarray(),
+                solid.assemble.matrix().toarray(),
+            )
+        )
     for mine, felupes in zip(*after):
         np.testing.assert_array_equal(mine, felupes)
 
@@ -104,8 +110,17 @@ def test_the_material_state_kept_between_stress_and_tangent_is_never_stale():
     umat = TPU85A.to_felupe()
     shape = (5, 4, 6)
     fs = [np.eye(3).reshape(9, 1, 1)[[0, 1, 3, 4, 8]] + 0.1 * rng.standard_normal(shape) for _ in range(2)]
-    for f, tangent in ((fs[0], False), (fs[0], True), (fs[0], False), (fs[1], True), (fs[1], False), (fs[0], True)):
-        np.testing.assert_array_equal(umat.axisymmetric(f, tangent=tangent), TPU85A.to_felupe().axisymmetric(f, tangent=tangent))
+    for f, tangent in (
+        (fs[0], False),
+        (fs[0], True),
+        (fs[0], False),
+        (fs[1], True),
+        (fs[1], False),
+        (fs[0], True),
+    ):
+        np.testing.assert_array_equal(
+            umat.axisymmetric(f, tangent=tangent), TPU85A.to_felupe().axisymmetric(f, tangent=tangent)
+        )
 
 
 @pytest.mark.parametrize("order", [1, 2], ids=["Q1", "Q2"])
@@ -125,10 +140,18 @@ def test_same_follower_pressure_vector_and_matrix_as_felupe(order):
         item = make(field)
         item.update(0.3)
         field[0].values[:] = u
-        results.append((item.assemble.vector(field).toarray().ravel(), item.assemble.matrix().toarray(), item.assemble.multiplier))
+        results.append(
+            (
+                item.assemble.vector(field).toarray().ravel(),
+                item.assemble.matrix().toarray(),
+                item.assemble.multiplier,
+            )
+        )
     (r1, K1, m1), (r2, K2, m2) = results
     assert m1 == m2 == -1.0
-    assert np.count_nonzero(r1) > 2 * np.count_nonzero(np.isclose(mesh.points[:, 1], 5.0))  # the end face is loaded too
+    assert np.count_nonzero(r1) > 2 * np.count_nonzero(
+        np.isclose(mesh.points[:, 1], 5.0)
+    )  # the end face is loaded too
     assert np.abs(K1 - K1.T).max() > 1e-3 * np.abs(K1).max()  # a follower load: not symmetric here
     assert np.abs(r2 - r1).max() <= 1e-12 * np.abs(r1).max()
     assert np.abs(K2 - K1).max() <= 1e-12 * np.abs(K1).max()

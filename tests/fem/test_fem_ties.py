@@ -9,7 +9,6 @@ import pytest
 from lssa import InputError, SleeveGeometry
 from lssa.fem.ties import NO_TIES, TieSettings, TieSprings, tie_pairs, tie_settings
 
-
 # --- settings ----------------------------------------------------------------------------------
 
 
@@ -73,7 +72,15 @@ def test_ring_stiffness_is_e_t_w_count_over_length():
 def test_tie_table_reading():
     assert tie_settings(None) is NO_TIES
     assert tie_settings({}) == TieSettings()  # a table with no keys: the defaults, ties on
-    t = tie_settings({"levels": "inner", "thickness": "0.04 cm", "width": "1.5 mm", "count": 5, "representation": "springs"})
+    t = tie_settings(
+        {
+            "levels": "inner",
+            "thickness": "0.04 cm",
+            "width": "1.5 mm",
+            "count": 5,
+            "representation": "springs",
+        }
+    )
     assert (t.levels, t.thickness, t.width, t.count) == ("inner", pytest.approx(0.4), 1.5, 5)
     assert tie_settings({"stiffness": "4 kN/m"}).stiffness == pytest.approx(4.0)  # 4 N/mm
     s = tie_settings({"stiffness": 40}).stiffness
@@ -117,13 +124,28 @@ def _section(n=4, levels_reach=2.0):
     first cap sample. Chamber point ids are 100 + sample.
     """
     geometry = SleeveGeometry(15.0, 10.0, 15.0, 10.0, 2.0, math.radians(30), n)
-    xy = np.array([
-        (0, 15), (1, 17.1), (2, 15.2), (3, 16.8), (1, 12), (4, 15), (4, 10), (3, 12.1), (2, 9.8), (1, 17), (1, 11.9),
-    ], float)
+    xy = np.array(
+        [
+            (0, 15),
+            (1, 17.1),
+            (2, 15.2),
+            (3, 16.8),
+            (1, 12),
+            (4, 15),
+            (4, 10),
+            (3, 12.1),
+            (2, 9.8),
+            (1, 17),
+            (1, 11.9),
+        ],
+        float,
+    )
     points = np.zeros((111, 2))
     points[100:] = xy
     part = np.array([1, 2, 2, 2, 2, 3, 3, 4, 4, 4, 4])  # 3 = CAP from sample 5 on
-    return SimpleNamespace(geometry=geometry, fold_reach=levels_reach, chamber=np.arange(100, 111), points=points, part=part)
+    return SimpleNamespace(
+        geometry=geometry, fold_reach=levels_reach, chamber=np.arange(100, 111), points=points, part=part
+    )
 
 
 def test_tie_pairs_of_a_hand_drawn_section():
@@ -214,14 +236,18 @@ def test_tie_springs_in_compression_and_across():
     u.values[8] = [-0.5, -0.5]
     u.values[6] = [-0.1, -0.1]
     f = springs.forces()
-    assert f == pytest.approx([3 * (math.sqrt(0.5) - math.sqrt(2)), 5 * (math.sqrt(2 + 0.02) - math.sqrt(2))], rel=1e-12)
+    assert f == pytest.approx(
+        [3 * (math.sqrt(0.5) - math.sqrt(2)), 5 * (math.sqrt(2 + 0.02) - math.sqrt(2))], rel=1e-12
+    )
     # the gradient on b = 8 is f n, on a = 0 it is -f n, n = (b - a)/ℓ = (1, 1)/√2
     r = springs.assemble.vector(field).toarray().ravel()
     assert r[[16, 17]] == pytest.approx(f[0] * np.array([1, 1]) / math.sqrt(2), rel=1e-12)
     assert r[[0, 1]] == pytest.approx(-f[0] * np.array([1, 1]) / math.sqrt(2), rel=1e-12)
     # 2 -> 6: from (1, 1) to (-0.1, 1.9): n = (-1.1, 0.9)/√2.02
     n = np.array([-1.1, 0.9]) / math.sqrt(2.02)
-    assert r[[12, 13]] == pytest.approx(f[1] * n, rel=1e-12) and r[[4, 5]] == pytest.approx(-f[1] * n, rel=1e-12)
+    assert r[[12, 13]] == pytest.approx(f[1] * n, rel=1e-12) and r[[4, 5]] == pytest.approx(
+        -f[1] * n, rel=1e-12
+    )
     # the tangent is symmetric, its rows sum to zero (a rigid translation of a pair costs nothing)
     K = springs.assemble.matrix(field).toarray()
     assert np.allclose(K, K.T, atol=1e-12) and np.allclose(K.sum(axis=1), 0.0, atol=1e-12)
@@ -238,4 +264,6 @@ def test_tie_springs_follow_the_field_they_are_given():
     field2, w = _field()
     w.values[2] = [-0.5, 0.0]  # ℓ = 0.5: -2 N; the matrix as well takes the field given
     K = springs.assemble.matrix(field2).toarray()
-    assert K[4, 4] == pytest.approx(4.0, rel=1e-12) and K[5, 5] == pytest.approx(4.0 * (0.5 - 1) / 0.5, rel=1e-12)
+    assert K[4, 4] == pytest.approx(4.0, rel=1e-12) and K[5, 5] == pytest.approx(
+        4.0 * (0.5 - 1) / 0.5, rel=1e-12
+    )

@@ -2,16 +2,14 @@
 
 import math
 
+import felupe as fem
 import numpy as np
 import pytest
-
-import felupe as fem
 
 from lssa.fem.material import felupe_material
 from lssa.fem.pressure import AxisymmetricPressure
 from lssa.fem.solid import AxisymmetricSolid
-from lssa.materials import TPU85A_MR5
-from lssa.materials import Material
+from lssa.materials import TPU85A_MR5, Material
 
 
 def _tube(inner, outer, length, n_radial, umat, bulk, solid=fem.SolidBodyNearlyIncompressible):
@@ -22,8 +20,11 @@ def _tube(inner, outer, length, n_radial, umat, bulk, solid=fem.SolidBodyNearlyI
     return mesh, u, field, solid
 
 
-@pytest.mark.parametrize("solid, load", [(fem.SolidBodyNearlyIncompressible, fem.SolidBodyPressure),
-                                         (AxisymmetricSolid, AxisymmetricPressure)], ids=["felupe", "lssa five-component"])
+@pytest.mark.parametrize(
+    "solid, load",
+    [(fem.SolidBodyNearlyIncompressible, fem.SolidBodyPressure), (AxisymmetricSolid, AxisymmetricPressure)],
+    ids=["felupe", "lssa five-component"],
+)
 def test_thick_walled_tube_plane_strain_internal_pressure(solid, load):
     # Closed form for an incompressible neo-Hookean tube in plane strain (e.g. Ogden, Non-linear
     # Elastic Deformations, §5.3): p = (μ/2)[ln(λa²/λb²) + λb⁻² - λa⁻²],
@@ -35,7 +36,9 @@ def test_thick_walled_tube_plane_strain_internal_pressure(solid, load):
     boundaries = {"plane_strain": fem.Boundary(u, mask=np.ones(mesh.npoints, bool), skip=(0, 1))}
     inner = fem.RegionQuadBoundary(mesh, mask=np.isclose(mesh.points[:, 1], A), ensure_3d=True)
     pressure = load(fem.FieldContainer([fem.FieldAxisymmetric(inner, dim=2)]))
-    step = fem.Step([solid, pressure], ramp={pressure: fem.math.linsteps([0, p], num=8)}, boundaries=boundaries)
+    step = fem.Step(
+        [solid, pressure], ramp={pressure: fem.math.linsteps([0, p], num=8)}, boundaries=boundaries
+    )
     fem.Job([step], plugins=[fem.CutbackPlugin()]).evaluate(verbose=0)
     i = np.argmin(mesh.points[:, 1])
     la = (A + u.values[i, 1]) / A
@@ -57,7 +60,9 @@ def _uniaxial_closed_form(model, parameters, lam):
 
 
 @pytest.mark.parametrize(
-    "model, parameters", [("neo_hooke", {"mu": 1.5}), ("mooney_rivlin_5", TPU85A_MR5)], ids=["neo_hooke", "mooney_rivlin_5"]
+    "model, parameters",
+    [("neo_hooke", {"mu": 1.5}), ("mooney_rivlin_5", TPU85A_MR5)],
+    ids=["neo_hooke", "mooney_rivlin_5"],
 )
 def test_homogeneous_uniaxial_through_fe_and_full_ring_force(model, parameters):
     # A short tube (radii 2..3 mm, 1 mm long) stretched axially, free radially: homogeneous
@@ -67,14 +72,22 @@ def test_homogeneous_uniaxial_through_fe_and_full_ring_force(model, parameters):
     # Tolerance 0.2 %: compressibility (K = 5000 μ0) and the finite-difference MR5 tangent.
     A, B, L, lam = 2.0, 3.0, 1.0, 1.8
     umat = felupe_material(model, parameters)
-    mesh, u, field, solid = _tube(A, B, L, 2, umat, 5000 * Material(model, parameters).initial_shear_modulus())
+    mesh, u, field, solid = _tube(
+        A, B, L, 2, umat, 5000 * Material(model, parameters).initial_shear_modulus()
+    )
     x = mesh.points[:, 0]
     boundaries = {
         "fixed": fem.Boundary(u, mask=np.isclose(x, 0), skip=(0, 1)),
         "move": fem.Boundary(u, mask=np.isclose(x, L), skip=(0, 1)),
     }
-    step = fem.Step([solid], ramp={boundaries["move"]: fem.math.linsteps([0, (lam - 1) * L], num=6)}, boundaries=boundaries)
-    job = fem.CharacteristicCurve(steps=[step], boundary=boundaries["move"], plugins=[fem.CutbackPlugin()]).evaluate(verbose=0)
+    step = fem.Step(
+        [solid],
+        ramp={boundaries["move"]: fem.math.linsteps([0, (lam - 1) * L], num=6)},
+        boundaries=boundaries,
+    )
+    job = fem.CharacteristicCurve(
+        steps=[step], boundary=boundaries["move"], plugins=[fem.CutbackPlugin()]
+    ).evaluate(verbose=0)
     force = job.y[-1][0]
     expected = _uniaxial_closed_form(model, parameters, lam) * math.pi * (B**2 - A**2)
     assert force == pytest.approx(expected, rel=2e-3)
@@ -173,7 +186,9 @@ def test_thin_neo_hookean_balloon_limit_point_by_volume_control():
         pressures.append(point.pressure)
 
     lam = np.concatenate([np.linspace(1.05, 1.30, 6), np.linspace(1.32, 1.50, 10)])
-    points, complete, message = follow_volume(field, [solid], pressure, boundaries, volume, V0 * lam**3, record=record)
+    points, complete, message = follow_volume(
+        field, [solid], pressure, boundaries, volume, V0 * lam**3, record=record
+    )
     assert complete, message
     la = np.array(stretches)
     p = np.array(pressures)
@@ -192,7 +207,9 @@ def test_thin_neo_hookean_balloon_limit_point_by_volume_control():
     # locate it: the vertex of the parabola through the three points around the maximum
     c = np.polyfit(lm[k - 1 : k + 2], p[k - 1 : k + 2], 2)
     lm_max, p_max = -c[1] / (2 * c[0]), np.polyval(c, -c[1] / (2 * c[0]))
-    exact = minimize_scalar(lambda x: -thick(x), bounds=(1.2, 1.6), method="bounded", options={"xatol": 1e-10}).x
+    exact = minimize_scalar(
+        lambda x: -thick(x), bounds=(1.2, 1.6), method="bounded", options={"xatol": 1e-10}
+    ).x
     exact_m = (1 + (A / R) ** 3 * (exact**3 - 1)) ** (1 / 3)
     assert lm_max == pytest.approx(7 ** (1 / 6), rel=0.01)
     assert lm_max == pytest.approx(exact_m, rel=2e-3)
@@ -210,7 +227,9 @@ def test_failed_volume_step_leaves_the_last_converged_state():
     V0 = volume()
     u0 = field[0].values.copy()
     state0 = solid.checkpoint()
-    points, complete, message = follow_volume(field, [solid], pressure, boundaries, volume, [1.3**3 * V0], maxiter=2, max_cutbacks=0)
+    points, complete, message = follow_volume(
+        field, [solid], pressure, boundaries, volume, [1.3**3 * V0], maxiter=2, max_cutbacks=0
+    )
     assert not complete and points == [] and "did not converge" in message
     assert np.array_equal(field[0].values, u0)
     for key in ("results.state.p", "results.state.J", "results.state.u"):
@@ -248,7 +267,9 @@ def test_a_non_finite_tangent_fails_the_volume_step_before_superlu_sees_it(monke
     splu = scipy.sparse.linalg.splu
     monkeypatch.setattr(scipy.sparse.linalg, "splu", spy)
     solid.assemble.matrix = poisoned
-    points, complete, message = follow_volume(field, [solid], pressure, boundaries, volume, [1.1**3 * volume()], max_cutbacks=1)
+    points, complete, message = follow_volume(
+        field, [solid], pressure, boundaries, volume, [1.1**3 * volume()], max_cutbacks=1
+    )
     assert not complete and points == [] and "did not converge" in message
     assert factorized == []
 

@@ -7,7 +7,7 @@ import numpy as np
 
 def neo_hookean(mu, stretch):
     """Uniaxial nominal stress of an incompressible neo-Hookean solid, P = μ (λ - λ⁻²) [MPa]."""
-    return mu * (stretch - stretch ** -2)
+    return mu * (stretch - stretch**-2)
 
 
 #: Specimen of the Bluehill-style file: 6 mm x 3 mm (18 mm²), gauge length 33 mm.
@@ -19,8 +19,12 @@ def bluehill(path, mus=(0.10, 0.12), points=(40, 32), width=True, units_row="(s)
     lines = ['"Method","ASTM D412 die C"', '"Sample","Silicone A"']
     if width:
         lines += ['"Specimen width","6","mm"', '"Specimen thickness","3","mm"', '"Gauge length","33","mm"']
-    lines += ["", '"Specimen 1",,,"Specimen 2",,', "Time,Extension,Load,Time,Extension,Load",
-              ",".join([units_row] * 2)]
+    lines += [
+        "",
+        '"Specimen 1",,,"Specimen 2",,',
+        "Time,Extension,Load,Time,Extension,Load",
+        ",".join([units_row] * 2),
+    ]
     columns = []
     for mu, n in zip(mus, points):
         stretch = np.linspace(1.0, 4.0, n)
@@ -35,9 +39,17 @@ def bluehill(path, mus=(0.10, 0.12), points=(40, 32), width=True, units_row="(s)
     return path
 
 
-def testxpert(path, forces=((0.0, 1.5, 3.25), (0.0, 1.25, 3.0)), travels=((0.0, 5.5, 11.0), (0.0, 5.0, 10.5))):
+def testxpert(
+    path, forces=((0.0, 1.5, 3.25), (0.0, 1.25, 3.0)), travels=((0.0, 5.5, 11.0), (0.0, 5.0, 10.5))
+):
     """Specimens in blocks, semicolons and a decimal comma; 'Standard force' [N], 'Strain' in mm."""
-    lines = ["Prüfprotokoll;Silicone B", "Specimen width;6;mm", "Specimen thickness;2;mm", "Gauge length;25;mm", ""]
+    lines = [
+        "Prüfprotokoll;Silicone B",
+        "Specimen width;6;mm",
+        "Specimen thickness;2;mm",
+        "Gauge length;25;mm",
+        "",
+    ]
     for k, (force, travel) in enumerate(zip(forces, travels), start=1):
         lines += [f"Specimen {k}", "Standard force;Strain", "N;mm"]
         lines += [f"{f:.2f};{u:.2f}".replace(".", ",") for f, u in zip(force, travel)]

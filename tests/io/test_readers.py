@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 
+import makers
 import numpy as np
 import pytest
 from click.testing import CliRunner
@@ -14,8 +15,6 @@ from lssa.cli import cli
 from lssa.io.experiments import read_experiment
 from lssa.io.reader import read_test
 from lssa.io.sniff import sniff
-
-import makers
 
 
 def run(*args):
@@ -42,8 +41,10 @@ def test_delimiter_and_decimal_mark(text, delimiter, decimal):
 
 
 def test_metadata_block_keeps_units_and_values():
-    layout = sniff("Specimen Thickness (mm);3;;\nStandard;ASTM D412;;\nSpeed (mm/min);450;;\n;;;\n"
-                   "Time (s);Load (N)\n0;0\n1;2\n")
+    layout = sniff(
+        "Specimen Thickness (mm);3;;\nStandard;ASTM D412;;\nSpeed (mm/min);450;;\n;;;\n"
+        "Time (s);Load (N)\n0;0\n1;2\n"
+    )
     assert layout.metadata == {"specimen thickness": "3 mm", "standard": "ASTM D412", "speed": "450 mm/min"}
     assert layout.blocks[0].header_line == 5
 
@@ -60,7 +61,9 @@ def test_bluehill_two_specimens_give_nominal_stress_and_stretch_exactly(tmp_path
         stretch = np.linspace(1.0, 4.0, n)
         # λ = 1 + u / L0 and P = F / A0 undo how the file was made (u = (λ - 1) L0, F = P A0): to rounding
         assert frame["stretch"].to_numpy() == pytest.approx(stretch, rel=1e-14)
-        assert frame["nominal stress"].to_numpy() == pytest.approx(makers.neo_hookean(mu, stretch), rel=1e-13, abs=1e-15)
+        assert frame["nominal stress"].to_numpy() == pytest.approx(
+            makers.neo_hookean(mu, stretch), rel=1e-13, abs=1e-15
+        )
 
 
 def test_bluehill_fit_material_fits_each_specimen_and_the_mean(tmp_path):
@@ -96,20 +99,33 @@ def test_missing_specimen_size_names_the_option(tmp_path):
     assert result.exit_code == 2 and not out.exists()
     line = result.output.strip()
     assert "\n" not in line and line.startswith(f"lssa: error: {path}: ")
-    assert "gauge length and cross-section" in line and '--specimen "width=6 mm, thickness=3 mm, gauge=33 mm"' in line
+    assert (
+        "gauge length and cross-section" in line
+        and '--specimen "width=6 mm, thickness=3 mm, gauge=33 mm"' in line
+    )
     # and --specimen resolves it
-    ok = run("fit-material", path, "--model", "neo_hookean", "--specimen", "width=6 mm, thickness=3 mm, gauge=33 mm")
+    ok = run(
+        "fit-material",
+        path,
+        "--model",
+        "neo_hookean",
+        "--specimen",
+        "width=6 mm, thickness=3 mm, gauge=33 mm",
+    )
     assert ok.exit_code == 0, ok.output
 
 
 def test_units_row_that_disagrees_with_the_header(tmp_path):
     path = tmp_path / "units.csv"
-    path.write_text("Width (mm),6\nThickness (mm),3\nGauge length (mm),33\n\nTime,Extension,Load (N)\ns,mm,kN\n0,0,0\n1,1,1\n")
+    path.write_text(
+        "Width (mm),6\nThickness (mm),3\nGauge length (mm),33\n\nTime,Extension,Load (N)\ns,mm,kN\n0,0,0\n1,1,1\n"
+    )
     result = run("fit-material", path)
     assert result.exit_code == 2
     assert result.output.strip() == (
         f"lssa: error: {path}: line 6, column 'Load (N)': the units row says 'kN', the header (line 5) says 'N'; "
-        "correct the file, or take the column with --column and its unit in the header")
+        "correct the file, or take the column with --column and its unit in the header"
+    )
 
 
 # -- testXpert-style: blocks, semicolons, decimal comma, 'Strain' in mm --------------------------------
@@ -146,8 +162,12 @@ def test_xlsx_with_metadata_and_true_columns(tmp_path):
     pytest.importorskip("openpyxl")
     stretch = np.array([1.0, 1.25, 2.0, 4.0])
     nominal = np.array([0.0, 0.1, 0.3, 0.9])
-    rows = [["Material", "Silicone C", None], ["Specimen width (mm)", 6, None], [None, None, None],
-            ["Time (s)", "True Strain (%)", "True Stress (kPa)"]]
+    rows = [
+        ["Material", "Silicone C", None],
+        ["Specimen width (mm)", 6, None],
+        [None, None, None],
+        ["Time (s)", "True Strain (%)", "True Stress (kPa)"],
+    ]
     rows += [[float(i), 100 * math.log(l), 1000 * l * p] for i, (l, p) in enumerate(zip(stretch, nominal))]
     path = tmp_path / "sheet.xlsx"
     pd.DataFrame(rows).to_excel(path, header=False, index=False)
@@ -171,12 +191,15 @@ def test_srmd_through_the_cli_without_a_loadcase(tmp_path):
 
 def test_two_stress_columns_of_one_kind_and_the_override(tmp_path):
     path = tmp_path / "two.csv"
-    path.write_text("Strain (%);Engineering Stress (MPa);Tensile stress (kPa)\n0;0;0\n50;0,1;100\n100;0,2;200\n")
+    path.write_text(
+        "Strain (%);Engineering Stress (MPa);Tensile stress (kPa)\n0;0;0\n50;0,1;100\n100;0,2;200\n"
+    )
     result = run("fit-material", path)
     assert result.exit_code == 2
     assert result.output.strip() == (
         f"lssa: error: {path}: line 1: two nominal stress columns, 'Engineering Stress (MPa)' and "
-        "'Tensile stress (kPa)'; say which with --column stress=\"Engineering Stress (MPa)\"")
+        "'Tensile stress (kPa)'; say which with --column stress=\"Engineering Stress (MPa)\""
+    )
     ok = run("fit-material", path, "--model", "neo_hookean", "--column", "stress=Tensile stress (kPa)")
     assert ok.exit_code == 0, ok.output
 
@@ -223,7 +246,9 @@ def test_log_plateaus_within_the_noise(tmp_path):
     # the means of ~250 samples of noise 0.5 N: within the noise of the values used to make them
     error = np.abs(forces - np.array(makers.LOG_FORCES))
     assert error.max() < makers.LOG_NOISE["force"]
-    assert np.abs(test.data["extension"] - np.array(makers.LOG_EXTENSIONS)).max() < makers.LOG_NOISE["extension"]
+    assert (
+        np.abs(test.data["extension"] - np.array(makers.LOG_EXTENSIONS)).max() < makers.LOG_NOISE["extension"]
+    )
     assert np.abs(test.data["pressure"] * 1000 - makers.LOG_PRESSURE).max() < makers.LOG_NOISE["pressure"]
     # each point's std is the noise (sample std of ~250 normal values: within 15 %)
     assert test.data["force std"].to_numpy() == pytest.approx(makers.LOG_NOISE["force"], rel=0.15)
@@ -252,7 +277,11 @@ def test_log_without_plateau(tmp_path):
     result = run("extract", log, "--case", "prescribed_extension", "-o", out)
     assert result.exit_code == 2 and not out.exists()
     line = result.output.strip()
-    assert line.startswith(f"lssa: error: {log}: no plateau in the log") and "--tolerance" in line and "\n" not in line
+    assert (
+        line.startswith(f"lssa: error: {log}: no plateau in the log")
+        and "--tolerance" in line
+        and "\n" not in line
+    )
 
 
 def test_extract_refuses_what_is_not_a_log(tmp_path):
@@ -277,7 +306,9 @@ def test_static_load_log_with_a_hung_load(tmp_path):
     p = np.interp(t, [0, 1, 5, 6, 12], [0, 60, 60, 200, 200]) + rng.normal(0, 0.3, t.size)
     f = np.interp(t, [0, 1, 5, 6, 12], [0, 40, 40, 130, 130]) + rng.normal(0, 0.5, t.size)
     path = tmp_path / "static.tsv"
-    path.write_text("t [s]\tP [kPa]\tForce [N]\n" + "\n".join(f"{a:.2f}\t{b:.3f}\t{c:.3f}" for a, b, c in zip(t, p, f)))
+    path.write_text(
+        "t [s]\tP [kPa]\tForce [N]\n" + "\n".join(f"{a:.2f}\t{b:.3f}\t{c:.3f}" for a, b, c in zip(t, p, f))
+    )
     test = read_experiment(path, "static_load", load="3.5 kg")
     assert test.data["pressure"].to_numpy() * 1000 == pytest.approx([60, 200], abs=0.3)
     assert test.data["force"].to_numpy() == pytest.approx([40, 130], abs=0.5)
@@ -292,5 +323,7 @@ def test_xlsx_without_openpyxl_is_one_line(tmp_path, monkeypatch):
     monkeypatch.setitem(sys.modules, "openpyxl", None)  # import openpyxl raises ImportError
     result = run("fit-material", path)
     assert result.exit_code == 2
-    assert result.output.strip() == (f"lssa: error: {path}: reading .xlsx needs openpyxl: pip install 'lssa[xlsx]' "
-                                     "(or save the sheet as CSV)")
+    assert result.output.strip() == (
+        f"lssa: error: {path}: reading .xlsx needs openpyxl: pip install 'lssa[xlsx]' "
+        "(or save the sheet as CSV)"
+    )

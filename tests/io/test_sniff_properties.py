@@ -15,7 +15,9 @@ numbers = st.floats(min_value=-1e6, max_value=1e6, allow_nan=False, allow_infini
 
 @settings(max_examples=60, deadline=None)
 @given(
-    table=st.integers(2, 5).flatmap(lambda n: st.lists(st.lists(numbers, min_size=n, max_size=n), min_size=1, max_size=12)),
+    table=st.integers(2, 5).flatmap(
+        lambda n: st.lists(st.lists(numbers, min_size=n, max_size=n), min_size=1, max_size=12)
+    ),
     style=st.sampled_from([(",", "."), (";", "."), (";", ","), ("\t", "."), ("\t", ",")]),
     metadata=st.booleans(),
 )

@@ -17,8 +17,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from lssa.materials import fit
 from lssa.io.tensile import read_tensile_data
+from lssa.materials import fit
 
 felupe = pytest.importorskip("felupe")
 
@@ -88,7 +88,7 @@ def test_fit_at_least_as_good_as_felupe(name, model, relative):
     function, start = PEERS[model]
     umat = _felupe_material(model, function, start)
     _, result = umat.optimize(ux=[lam, P], incompressible=True, relative=relative)
-    theirs = float(np.sqrt(np.mean(result.fun ** 2)))
+    theirs = float(np.sqrt(np.mean(result.fun**2)))
     ours_fit = fit(model, [data], error="relative" if relative else "absolute")
     residual = ours_fit.stress("uniaxial", lam) - P
     ours = float(np.sqrt(np.mean((residual / P if relative else residual) ** 2)))

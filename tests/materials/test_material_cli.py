@@ -26,12 +26,17 @@ def test_table_with_export(tmp_path):
     assert result.exit_code == 0, result.output
     lines = result.stdout.splitlines()
     assert lines[0].split()[:3] == ["rank", "model", "status"]
-    assert lines[1].split()[1:3] in (["yeoh_3", "ok"], ["yeoh_3", "ok*"]) and lines[2].split()[1:3] == ["mooney_rivlin_5", "unstable"]
+    assert lines[1].split()[1:3] in (["yeoh_3", "ok"], ["yeoh_3", "ok*"]) and lines[2].split()[1:3] == [
+        "mooney_rivlin_5",
+        "unstable",
+    ]
     assert "TB,HYPER,1,1,5,MOONEY" in result.output and "TB,HYPER,1,1,3,YEOH" in result.output
 
 
 def test_json(tmp_path):
-    result = run(TRELOAR, "--model", "neo_hookean", "--case", "uniaxial", "--error", "absolute", "--format", "json")
+    result = run(
+        TRELOAR, "--model", "neo_hookean", "--case", "uniaxial", "--error", "absolute", "--format", "json"
+    )
     assert result.exit_code == 0, result.output
     data = json.loads(result.stdout)
     # issue 4: mu = 0.5706 MPa on this file (neo-Hookean, uniaxial, absolute)
@@ -42,8 +47,19 @@ def test_json(tmp_path):
 
 def test_all_models_plot_and_export_file(tmp_path):
     plot, exported = tmp_path / "fits.png", tmp_path / "abaqus.inp"
-    result = run(TRELOAR, "--model", "all", "--strain-range", "0:660%", "--export", "abaqus",
-                 "--export-file", exported, "--plot", plot)
+    result = run(
+        TRELOAR,
+        "--model",
+        "all",
+        "--strain-range",
+        "0:660%",
+        "--export",
+        "abaqus",
+        "--export-file",
+        exported,
+        "--plot",
+        plot,
+    )
     assert result.exit_code == 0, result.output
     assert plot.read_bytes()[:4] == b"\x89PNG"
     text = exported.read_text()
@@ -61,17 +77,36 @@ def _csv(tmp_path, body, header="stretch [-],nominal stress [MPa]"):
 GOOD = "1.0,0\n1.5,0.3\n2.0,0.5\n3.0,0.8\n4.0,1.2\n5.0,1.7\n"
 
 
-@pytest.mark.parametrize("body,args,message", [
-    ("1.0,0\n-1.5,0.3\n2.0,0.5\n", ["--case", "uniaxial"], "line 3: stretch must be > 0, got -1.5"),
-    ("1.0,0\n1.5,-0.3\n2.0,0.5\n", ["--case", "uniaxial"], "line 3: stress -0.3 MPa at stretch 1.5 has the wrong sign"),
-    ("1.0,0\n1.5,nan\n2.0,0.5\n", ["--case", "uniaxial"], "line 3, column 'nominal stress .MPa.': 'nan' is not a finite number"),
-    ("1.5,0.3\n2.0,0.5\n", ["--case", "uniaxial"], "2 data points to fit .* mooney_rivlin_5 has 5 parameters"),
-    (GOOD, ["--case", "uniaxial", "--model", "mooney"], "unknown model 'mooney'"),
-    (GOOD, ["--case", "torsion"], "unknown load case 'torsion'"),
-    (GOOD, [], "no 'loadcase' column; give the load case"),
-    (GOOD, ["--case", "uniaxial", "--model", "gent", "--export", "abaqus"], "Abaqus has no built-in gent model"),
-    (GOOD, ["--case", "uniaxial", "--strain-range", "3:1"], "LOW must be below HIGH"),
-])
+@pytest.mark.parametrize(
+    "body,args,message",
+    [
+        ("1.0,0\n-1.5,0.3\n2.0,0.5\n", ["--case", "uniaxial"], "line 3: stretch must be > 0, got -1.5"),
+        (
+            "1.0,0\n1.5,-0.3\n2.0,0.5\n",
+            ["--case", "uniaxial"],
+            "line 3: stress -0.3 MPa at stretch 1.5 has the wrong sign",
+        ),
+        (
+            "1.0,0\n1.5,nan\n2.0,0.5\n",
+            ["--case", "uniaxial"],
+            "line 3, column 'nominal stress .MPa.': 'nan' is not a finite number",
+        ),
+        (
+            "1.5,0.3\n2.0,0.5\n",
+            ["--case", "uniaxial"],
+            "2 data points to fit .* mooney_rivlin_5 has 5 parameters",
+        ),
+        (GOOD, ["--case", "uniaxial", "--model", "mooney"], "unknown model 'mooney'"),
+        (GOOD, ["--case", "torsion"], "unknown load case 'torsion'"),
+        (GOOD, [], "no 'loadcase' column; give the load case"),
+        (
+            GOOD,
+            ["--case", "uniaxial", "--model", "gent", "--export", "abaqus"],
+            "Abaqus has no built-in gent model",
+        ),
+        (GOOD, ["--case", "uniaxial", "--strain-range", "3:1"], "LOW must be below HIGH"),
+    ],
+)
 def test_bad_input(tmp_path, body, args, message):
     path = _csv(tmp_path, body)
     plot = tmp_path / "out.png"
@@ -89,33 +124,59 @@ def test_unit_that_is_not_a_stress(tmp_path):
     result = run(path, "--case", "uniaxial")
     assert result.exit_code == 2 and "'mm' is not a unit of stress (e.g. MPa)" in result.output
     # and a stress unit is converted: the same data in kPa give the same mu [MPa]
-    mpa = json.loads(run(_csv(tmp_path, GOOD), "--case", "uniaxial", "--model", "neo_hookean", "--format", "json").stdout)
-    path = _csv(tmp_path, "1.0,0\n1.5,300\n2.0,500\n3.0,800\n4.0,1200\n5.0,1700\n", header="stretch [-],nominal stress [kPa]")
+    mpa = json.loads(
+        run(_csv(tmp_path, GOOD), "--case", "uniaxial", "--model", "neo_hookean", "--format", "json").stdout
+    )
+    path = _csv(
+        tmp_path,
+        "1.0,0\n1.5,300\n2.0,500\n3.0,800\n4.0,1200\n5.0,1700\n",
+        header="stretch [-],nominal stress [kPa]",
+    )
     result = run(path, "--case", "uniaxial", "--model", "neo_hookean", "--format", "json")
     mu = json.loads(result.stdout)["neo_hookean"]["parameters"]["mu"]
     assert mu == pytest.approx(mpa["neo_hookean"]["parameters"]["mu"], rel=1e-12)
 
 
 def test_strain_and_coupon_columns(tmp_path):
-    path = _csv(tmp_path, "0,0\n50,0.3\n100,0.5\n200,0.8\n300,1.2\n400,1.7\n", header="strain [%],nominal stress [MPa]")
+    path = _csv(
+        tmp_path,
+        "0,0\n50,0.3\n100,0.5\n200,0.8\n300,1.2\n400,1.7\n",
+        header="strain [%],nominal stress [MPa]",
+    )
     a = json.loads(run(path, "--case", "uniaxial", "--model", "neo_hookean", "--format", "json").stdout)
     path2 = tmp_path / "coupon.csv"
     # ASTM D638 type IV (25 mm gauge, 6 x 3.2 mm): force = stress * 19.2 N, extension = strain * 25 mm
-    path2.write_text("# specimen: TPU 85A\nextension [mm],force [N]\n" + "".join(
-        f"{e * 25},{s * 19.2}\n" for e, s in ((0, 0), (0.5, 0.3), (1, 0.5), (2, 0.8), (3, 1.2), (4, 1.7))))
+    path2.write_text(
+        "# specimen: TPU 85A\nextension [mm],force [N]\n"
+        + "".join(
+            f"{e * 25},{s * 19.2}\n" for e, s in ((0, 0), (0.5, 0.3), (1, 0.5), (2, 0.8), (3, 1.2), (4, 1.7))
+        )
+    )
     b = json.loads(run(path2, "--case", "uniaxial", "--model", "neo_hookean", "--format", "json").stdout)
-    assert a["neo_hookean"]["parameters"]["mu"] == pytest.approx(b["neo_hookean"]["parameters"]["mu"], rel=1e-12)
+    assert a["neo_hookean"]["parameters"]["mu"] == pytest.approx(
+        b["neo_hookean"]["parameters"]["mu"], rel=1e-12
+    )
 
 
 def test_subprocess_exit_code_and_one_line(tmp_path):
     path = _csv(tmp_path, "1.0,0\n1.5,-0.3\n2.0,0.5\n")
     env = dict(os.environ, PYTHONPATH=str(ROOT / "src") + os.pathsep + os.environ.get("PYTHONPATH", ""))
-    proc = subprocess.run([sys.executable, "-m", "lssa.cli", "fit-material", str(path), "--case", "uniaxial"],
-                          capture_output=True, text=True, env=env, timeout=120)
+    proc = subprocess.run(
+        [sys.executable, "-m", "lssa.cli", "fit-material", str(path), "--case", "uniaxial"],
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=120,
+    )
     assert proc.returncode == 2 and proc.stdout == ""
     assert proc.stderr.count("\n") == 1 and "wrong sign for uniaxial tension" in proc.stderr
-    ok = subprocess.run([sys.executable, "-m", "lssa.cli", "fit-material", str(TRELOAR), "--model", "ogden_3"],
-                        capture_output=True, text=True, env=env, timeout=120)
+    ok = subprocess.run(
+        [sys.executable, "-m", "lssa.cli", "fit-material", str(TRELOAR), "--model", "ogden_3"],
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=120,
+    )
     assert ok.returncode == 0 and "ogden_3" in ok.stdout and "12 starts" in ok.stdout
 
 

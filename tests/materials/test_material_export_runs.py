@@ -5,6 +5,7 @@ whose tensortrax models do not import), and gives lssa's stress."""
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -14,9 +15,9 @@ from lssa.cli import cli
 from lssa.felupe_compat import felupe_version, tensortrax_models_work
 from lssa.materials import MODELS, get_model, principal_stretches
 
-from pathlib import Path
-
-TRELOAR = Path(__file__).resolve().parents[2] / "src" / "lssa" / "data" / "treloar1944.csv"  # Treloar (1944), shipped
+TRELOAR = (
+    Path(__file__).resolve().parents[2] / "src" / "lssa" / "data" / "treloar1944.csv"
+)  # Treloar (1944), shipped
 
 pytest.importorskip("felupe")
 
@@ -38,8 +39,23 @@ def _uniaxial_nominal(umat, lam):
 @pytest.mark.parametrize("name", sorted(MODELS))
 def test_exported_felupe_code_runs_and_gives_lssas_stress(tmp_path, name):
     out = tmp_path / f"{name}.py"
-    result = CliRunner().invoke(cli, ["fit-material", str(TRELOAR), "--case", "uniaxial", "--model", name, "--format", "json",
-                                      "--export", "felupe", "--export-file", str(out)])
+    result = CliRunner().invoke(
+        cli,
+        [
+            "fit-material",
+            str(TRELOAR),
+            "--case",
+            "uniaxial",
+            "--model",
+            name,
+            "--format",
+            "json",
+            "--export",
+            "felupe",
+            "--export-file",
+            str(out),
+        ],
+    )
     assert result.exit_code == 0, result.output
     name = get_model(name).name  # "yeoh" is yeoh_3
     parameters = json.loads(result.stdout)[name]["parameters"]
@@ -56,16 +72,23 @@ def test_exported_felupe_code_runs_and_gives_lssas_stress(tmp_path, name):
     # models differentiate through eigvalsh (Ogden), within 1e-7 of the stress there
     np.testing.assert_allclose(got, expected, rtol=1e-6 if uses_felupes_own else 1e-9, atol=1e-12)
     # the export's own first comment line (the command puts a WARNING above it for a fit it does not trust)
-    comments = [line for line in code.splitlines() if line.startswith("#") and not line.startswith("# WARNING: the ")]
+    comments = [
+        line for line in code.splitlines() if line.startswith("#") and not line.startswith("# WARNING: the ")
+    ]
     if name == "neo_hookean":
         assert "felupe.NeoHooke(" in code and "lssa" not in code.split("import felupe")[1]
     elif uses_felupes_own:
         assert "felupe.constitution.tensortrax.Hyperelastic(" in code and "from lssa" not in code
     elif name in TENSORTRAX:  # felupe's own is broken here: the first comment line says so
-        assert comments[0].startswith(f"# felupe {felupe_version()}'s own {name} (its tensortrax models) does not import here")
+        assert comments[0].startswith(
+            f"# felupe {felupe_version()}'s own {name} (its tensortrax models) does not import here"
+        )
         assert "from lssa.materials import to_felupe" in code
     else:
-        assert comments[0] == f"# felupe has no built-in {name} model: this code needs lssa (lssa.materials.to_felupe)"
+        assert (
+            comments[0]
+            == f"# felupe has no built-in {name} model: this code needs lssa (lssa.materials.to_felupe)"
+        )
 
 
 def test_tensortrax_models_work_says_whether_they_import():

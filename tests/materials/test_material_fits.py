@@ -6,16 +6,27 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from lssa.errors import InputError
-from lssa.materials import MODELS, TPU85A_MR5, LoadCaseData, fit, fit_models, get_model
 from lssa.io.tensile import read_tensile_data
+from lssa.materials import MODELS, TPU85A_MR5, LoadCaseData, fit, fit_models, get_model
 
-TRELOAR = Path(__file__).resolve().parents[2] / "src" / "lssa" / "data" / "treloar1944.csv"  # Treloar (1944), shipped
+TRELOAR = (
+    Path(__file__).resolve().parents[2] / "src" / "lssa" / "data" / "treloar1944.csv"
+)  # Treloar (1944), shipped
 #: Ogden (1972), Proc. R. Soc. A 326, 565, for Treloar's rubber: mu = 6.3, 0.012, -0.1 kgf/cm² with
 #: alpha = 1.3, 5.0, -2.0, converted with 1 kgf/cm² = 0.0980665 MPa as the data file is (not / 10).
 KGF_CM2 = 0.0980665
-OGDEN_1972 = {"mu1": 6.3 * KGF_CM2, "alpha1": 1.3, "mu2": 0.012 * KGF_CM2, "alpha2": 5.0, "mu3": -0.1 * KGF_CM2, "alpha3": -2.0}
+OGDEN_1972 = {
+    "mu1": 6.3 * KGF_CM2,
+    "alpha1": 1.3,
+    "mu2": 0.012 * KGF_CM2,
+    "alpha2": 5.0,
+    "mu3": -0.1 * KGF_CM2,
+    "alpha3": -2.0,
+}
 
 
 def _ogden_nominal_by_hand(loadcase, lam, p):
@@ -66,7 +77,9 @@ def test_treloar_neo_hookean_matches_felupe(treloar):
     d = treloar["uniaxial"]
     umat, res = to_felupe("neo_hookean", {"mu": 1.0}).optimize(ux=[d.stretch, d.stress], incompressible=True)
     assert res.success
-    assert fit("neo_hookean", d, error="absolute").parameters["mu"] == pytest.approx(float(umat.kwargs["mu"]), rel=1e-6)
+    assert fit("neo_hookean", d, error="absolute").parameters["mu"] == pytest.approx(
+        float(umat.kwargs["mu"]), rel=1e-6
+    )
 
 
 def _objective(params, data):
@@ -86,7 +99,12 @@ def test_treloar_ogden3_all_load_cases(treloar):
     # the model's Ogden-3 stress for Ogden's constants equals the closed form typed above
     m = get_model("ogden_3")
     for lc, d in treloar.items():
-        np.testing.assert_allclose(m.stress(lc, d.stretch, **OGDEN_1972), _ogden_nominal_by_hand(lc, d.stretch, OGDEN_1972), rtol=1e-12, atol=1e-15)
+        np.testing.assert_allclose(
+            m.stress(lc, d.stretch, **OGDEN_1972),
+            _ogden_nominal_by_hand(lc, d.stretch, OGDEN_1972),
+            rtol=1e-12,
+            atol=1e-15,
+        )
     # and fits the data to a few percent of its range (Ogden's published fit; uniaxial is the worst,
     # 0.34 MPa of 6.3 MPa, from the upturn past λ = 6): below 6 % of the range in every load case
     for lc, d in treloar.items():
@@ -118,7 +136,7 @@ def test_known_unstable_mooney_rivlin_2_is_flagged(treloar):
     result = fit("mooney_rivlin_2", treloar["uniaxial"], error="relative")
     assert result.parameters["C01"] < 0 < result.parameters["C10"]
     assert not result.stable_on_data and result.status == "unstable"
-    (lo, hi), = result.stability.ranges["uniaxial"]
+    ((lo, hi),) = result.stability.ranges["uniaxial"]
     assert 0.45 < lo < 0.55 and 1.8 < hi < 1.9  # stable only near the undeformed state
     absolute = fit("mooney_rivlin_2", treloar["uniaxial"], error="absolute")
     assert absolute.parameters["C10"] + absolute.parameters["C01"] < 0  # negative shear modulus
@@ -162,12 +180,17 @@ def test_standard_errors_from_known_noise():
 
 @pytest.mark.parametrize("name", ["arruda_boyce", "gent", "ogden_2", "yeoh_3"])
 def test_recovers_known_parameters(name):
-    truth = {"arruda_boyce": {"mu": 0.33, "lambda_m": 5.3}, "gent": {"mu": 0.34, "Jm": 90.0},
-             "ogden_2": {"mu1": 0.002, "alpha1": 5.0, "mu2": 0.6, "alpha2": 1.4},  # terms by falling alpha
-             "yeoh_3": {"C10": 0.19, "C20": -0.0017, "C30": 4.4e-5}}[name]
+    truth = {
+        "arruda_boyce": {"mu": 0.33, "lambda_m": 5.3},
+        "gent": {"mu": 0.34, "Jm": 90.0},
+        "ogden_2": {"mu1": 0.002, "alpha1": 5.0, "mu2": 0.6, "alpha2": 1.4},  # terms by falling alpha
+        "yeoh_3": {"C10": 0.19, "C20": -0.0017, "C30": 4.4e-5},
+    }[name]
     model = get_model(name)
-    data = [LoadCaseData(lc, lam, model.stress(lc, lam, **truth))
-            for lc, lam in (("uniaxial", np.linspace(1, 7, 20)), ("equibiaxial", np.linspace(1, 4, 12)))]
+    data = [
+        LoadCaseData(lc, lam, model.stress(lc, lam, **truth))
+        for lc, lam in (("uniaxial", np.linspace(1, 7, 20)), ("equibiaxial", np.linspace(1, 4, 12)))
+    ]
     result = fit(name, data)
     assert result.converged and result.rms["uniaxial"] < 1e-8
     for k, v in truth.items():
@@ -188,13 +211,19 @@ def test_weights_strain_range_and_bounds(treloar):
         fit("mooney_rivlin_2", data, bounds={"mu": (0, 1)})
 
 
-@pytest.mark.parametrize("kwargs,message", [
-    (dict(stretch=[1.0, -2.0], stress=[0.0, 1.0]), "stretch must be > 0, got -2"),
-    (dict(stretch=[1.0, 2.0], stress=[0.0, -1.0]), "stress -1 MPa at stretch 2 has the wrong sign for uniaxial tension"),
-    (dict(stretch=[0.5], stress=[0.3]), "wrong sign for uniaxial compression"),
-    (dict(stretch=[1.0, float("nan")], stress=[0.0, 1.0]), "stretch is nan"),
-    (dict(stretch=[1.0, 2.0], stress=[0.0]), "2 stretches but 1 stresses"),
-])
+@pytest.mark.parametrize(
+    "kwargs,message",
+    [
+        (dict(stretch=[1.0, -2.0], stress=[0.0, 1.0]), "stretch must be > 0, got -2"),
+        (
+            dict(stretch=[1.0, 2.0], stress=[0.0, -1.0]),
+            "stress -1 MPa at stretch 2 has the wrong sign for uniaxial tension",
+        ),
+        (dict(stretch=[0.5], stress=[0.3]), "wrong sign for uniaxial compression"),
+        (dict(stretch=[1.0, float("nan")], stress=[0.0, 1.0]), "stretch is nan"),
+        (dict(stretch=[1.0, 2.0], stress=[0.0]), "2 stretches but 1 stresses"),
+    ],
+)
 def test_bad_data(kwargs, message):
     with pytest.raises(InputError, match=message) as info:
         LoadCaseData("uniaxial", **kwargs)
@@ -238,19 +267,22 @@ def test_plot_dashed_where_unstable(treloar):
     plt.close("all")
 
 
-from hypothesis import given, settings
-from hypothesis import strategies as st
-
-
 @settings(max_examples=25, deadline=None)
-@given(c10=st.floats(0.05, 1.0), c01=st.floats(0.0, 0.5), top=st.floats(1.5, 6.0), case=st.sampled_from(["uniaxial", "equibiaxial", "planar"]))
+@given(
+    c10=st.floats(0.05, 1.0),
+    c01=st.floats(0.0, 0.5),
+    top=st.floats(1.5, 6.0),
+    case=st.sampled_from(["uniaxial", "equibiaxial", "planar"]),
+)
 def test_fit_recovers_known_parameters_and_ok_means_stable_on_the_data(c10, c01, top, case):
     # Synthetic data from Mooney-Rivlin 2 with known constants, P typed here: uniaxial
     # 2 (λ - λ⁻²)(C10 + C01/λ), equibiaxial 2 (λ - λ⁻⁵)(C10 + C01 λ²), planar 2 (λ - λ⁻³)(C10 + C01).
     lam = np.linspace(1.0, top, 15)
-    stress = {"uniaxial": 2 * (lam - lam**-2) * (c10 + c01 / lam),
-              "equibiaxial": 2 * (lam - lam**-5) * (c10 + c01 * lam**2),
-              "planar": 2 * (lam - lam**-3) * (c10 + c01)}[case]
+    stress = {
+        "uniaxial": 2 * (lam - lam**-2) * (c10 + c01 / lam),
+        "equibiaxial": 2 * (lam - lam**-5) * (c10 + c01 * lam**2),
+        "planar": 2 * (lam - lam**-3) * (c10 + c01),
+    }[case]
     result = fit("mooney_rivlin_2", LoadCaseData(case, lam, stress), error="absolute")
     assert result.converged
     if case == "planar":
@@ -274,6 +306,9 @@ def test_fit_recovers_known_parameters_and_ok_means_stable_on_the_data(c10, c01,
     assert result.correlation[0, 1] == pytest.approx(r, abs=1e-9)
     if abs(r) > 0.99:
         assert result.status == "not identifiable"
-        assert result.identifiability.not_identifiable == ("C10", "C01") and "correlated at" in result.unidentified
+        assert (
+            result.identifiability.not_identifiable == ("C10", "C01")
+            and "correlated at" in result.unidentified
+        )
     else:
         assert result.status == "ok"

@@ -22,8 +22,17 @@ PARAMS = {
     "mooney_rivlin_2": {"C10": 0.2, "C01": 0.05},
     "mooney_rivlin_3": {"C10": 0.2, "C01": 0.05, "C11": 0.01},
     "mooney_rivlin_5": TPU85A_MR5,
-    "mooney_rivlin_9": {"C10": 0.2, "C01": 0.05, "C20": 0.01, "C11": -0.004, "C02": 0.003,
-                        "C30": 1e-4, "C21": -2e-4, "C12": 3e-4, "C03": -1e-4},
+    "mooney_rivlin_9": {
+        "C10": 0.2,
+        "C01": 0.05,
+        "C20": 0.01,
+        "C11": -0.004,
+        "C02": 0.003,
+        "C30": 1e-4,
+        "C21": -2e-4,
+        "C12": 3e-4,
+        "C03": -1e-4,
+    },
     "yeoh_1": {"C10": 0.2},
     "yeoh_2": {"C10": 0.2, "C20": -0.002},
     "yeoh_3": {"C10": 0.19, "C20": -0.0017, "C30": 4.4e-5},
@@ -31,11 +40,27 @@ PARAMS = {
     "ogden_1": {"mu1": 0.4, "alpha1": 2.1},
     "ogden_2": {"mu1": 0.6, "alpha1": 1.3, "mu2": -0.01, "alpha2": -2.0},
     # Ogden (1972) for Treloar's rubber: mu = 6.3, 0.012, -0.1 kgf/cm² (1 kgf/cm² = 0.0980665 MPa)
-    "ogden_3": {"mu1": 6.3 * KGF_CM2, "alpha1": 1.3, "mu2": 0.012 * KGF_CM2, "alpha2": 5.0, "mu3": -0.1 * KGF_CM2, "alpha3": -2.0},
+    "ogden_3": {
+        "mu1": 6.3 * KGF_CM2,
+        "alpha1": 1.3,
+        "mu2": 0.012 * KGF_CM2,
+        "alpha2": 5.0,
+        "mu3": -0.1 * KGF_CM2,
+        "alpha3": -2.0,
+    },
     "arruda_boyce": {"mu": 0.33, "lambda_m": 5.3},
     "gent": {"mu": 0.34, "Jm": 300.0},
-    "polynomial_3": {"C10": 0.2, "C01": 0.05, "C20": 0.01, "C11": -0.004, "C02": 0.003,
-                     "C30": 1e-4, "C21": -2e-4, "C12": 3e-4, "C03": -1e-4},
+    "polynomial_3": {
+        "C10": 0.2,
+        "C01": 0.05,
+        "C20": 0.01,
+        "C11": -0.004,
+        "C02": 0.003,
+        "C30": 1e-4,
+        "C21": -2e-4,
+        "C12": 3e-4,
+        "C03": -1e-4,
+    },
     "reduced_polynomial_2": {"C10": 0.2, "C20": 0.003},
     "ogden_2_abaqus": {"mu1": 0.41, "alpha1": 1.3, "mu2": 0.01, "alpha2": -2.0},
 }
@@ -86,7 +111,9 @@ def test_log_strain_derivatives(name, l1, l2):
         d = np.zeros(3)
         d[a] = eps
         up, dn = lam * np.exp(d), lam * np.exp(-d)
-        assert (model._energy(up, pv) - model._energy(dn, pv)) / (2 * eps) == pytest.approx(g[a], rel=1e-6, abs=1e-8)
+        assert (model._energy(up, pv) - model._energy(dn, pv)) / (2 * eps) == pytest.approx(
+            g[a], rel=1e-6, abs=1e-8
+        )
         dg = (model._g(up, pv) - model._g(dn, pv)) / (2 * eps)
         np.testing.assert_allclose(hmat[a], dg, rtol=1e-5, atol=1e-7)
 
@@ -120,8 +147,12 @@ def test_invariant_derivatives(name, l1, l2):
     h = 1e-6 * I1
     W1, W2 = model.dW(I1, I2, **p)
     W11, W12, W22 = model.d2W(I1, I2, **p)
-    assert (model.W(I1 + h, I2, **p) - model.W(I1 - h, I2, **p)) / (2 * h) == pytest.approx(W1, rel=1e-6, abs=1e-9)
-    assert (model.W(I1, I2 + h, **p) - model.W(I1, I2 - h, **p)) / (2 * h) == pytest.approx(W2, rel=1e-6, abs=1e-9)
+    assert (model.W(I1 + h, I2, **p) - model.W(I1 - h, I2, **p)) / (2 * h) == pytest.approx(
+        W1, rel=1e-6, abs=1e-9
+    )
+    assert (model.W(I1, I2 + h, **p) - model.W(I1, I2 - h, **p)) / (2 * h) == pytest.approx(
+        W2, rel=1e-6, abs=1e-9
+    )
     up, dn = model.dW(I1 + h, I2, **p), model.dW(I1 - h, I2, **p)
     assert (up[0] - dn[0]) / (2 * h) == pytest.approx(W11, rel=1e-5, abs=1e-9)
     assert (up[1] - dn[1]) / (2 * h) == pytest.approx(W12, rel=1e-5, abs=1e-9)
@@ -129,11 +160,14 @@ def test_invariant_derivatives(name, l1, l2):
     assert (up[1] - dn[1]) / (2 * h) == pytest.approx(W22, rel=1e-5, abs=1e-9)
 
 
-@pytest.mark.parametrize("loadcase,formula", [
-    ("uniaxial", lambda l, W1, W2: 2 * (l - l**-2) * (W1 + W2 / l)),
-    ("equibiaxial", lambda l, W1, W2: 2 * (l - l**-5) * (W1 + l**2 * W2)),
-    ("planar", lambda l, W1, W2: 2 * (l - l**-3) * (W1 + W2)),
-])
+@pytest.mark.parametrize(
+    "loadcase,formula",
+    [
+        ("uniaxial", lambda l, W1, W2: 2 * (l - l**-2) * (W1 + W2 / l)),
+        ("equibiaxial", lambda l, W1, W2: 2 * (l - l**-5) * (W1 + l**2 * W2)),
+        ("planar", lambda l, W1, W2: 2 * (l - l**-3) * (W1 + W2)),
+    ],
+)
 def test_closed_form_load_cases(loadcase, formula):
     # the issue's closed forms for invariant models
     model = MODELS["mooney_rivlin_5"]
@@ -154,7 +188,9 @@ def test_table1_uniaxial_stress_at_660_percent():
     W2 = C01 + C11 * x + 2 * C02 * y
     expected = 2 * (lam - lam**-2) * (W1 + W2 / lam)
     assert expected == pytest.approx(35.1, abs=0.05)  # the published "about 35 MPa", to its 3 digits
-    assert MODELS["mooney_rivlin_5"].stress("uniaxial", lam, **TPU85A_MR5) == pytest.approx(expected, rel=1e-12)
+    assert MODELS["mooney_rivlin_5"].stress("uniaxial", lam, **TPU85A_MR5) == pytest.approx(
+        expected, rel=1e-12
+    )
 
 
 def test_misprinted_eq1_would_give_gigapascals():
@@ -172,8 +208,12 @@ def test_initial_shear_moduli():
     # mu0 = 2 (C10 + C01) for Mooney-Rivlin; 1/2 sum mu_p alpha_p for Ogden. Ogden 1972's Treloar
     # constants: 1/2 (6.3 · 1.3 + 0.012 · 5 + 0.1 · 2) = 4.225 kgf/cm² = 4.225 · 0.0980665 = 0.414331 MPa
     # (not 0.4225: 1 kgf/cm² is 0.0980665 MPa, not 0.1).
-    assert get_model("mooney_rivlin_5").initial_shear_modulus(**TPU85A_MR5) == pytest.approx(2 * (-3.1992 + 6.977), rel=1e-14)
-    assert get_model("ogden_3").initial_shear_modulus(**PARAMS["ogden_3"]) == pytest.approx(0.414331, abs=5e-7)
+    assert get_model("mooney_rivlin_5").initial_shear_modulus(**TPU85A_MR5) == pytest.approx(
+        2 * (-3.1992 + 6.977), rel=1e-14
+    )
+    assert get_model("ogden_3").initial_shear_modulus(**PARAMS["ogden_3"]) == pytest.approx(
+        0.414331, abs=5e-7
+    )
     ab = get_model("arruda_boyce")
     lm = 5.3
     series = 1 + 3 / (5 * lm**2) + 99 / (175 * lm**4) + 513 / (875 * lm**6) + 42039 / (67375 * lm**8)
@@ -194,7 +234,9 @@ def test_ogden_conventions_convert_and_agree():
     assert ogden_convert(q, source="abaqus", target="ogden") == pytest.approx(p)
     lam = np.linspace(0.5, 6, 7)
     for lc in LOADCASES:
-        np.testing.assert_allclose(get_model("ogden_3_abaqus").stress(lc, lam, **q), get_model("ogden_3").stress(lc, lam, **p))
+        np.testing.assert_allclose(
+            get_model("ogden_3_abaqus").stress(lc, lam, **q), get_model("ogden_3").stress(lc, lam, **p)
+        )
 
 
 def test_names_and_aliases():
@@ -246,13 +288,20 @@ def test_every_argument_is_documented(function):
     for name, parameter in inspect.signature(function).parameters.items():
         if parameter.kind in (parameter.VAR_POSITIONAL, parameter.VAR_KEYWORD):
             continue
-        assert f"{name} :" in doc or f", {name} :" in doc or f"{name}, " in doc, f"{function.__name__}: {name!r} undocumented"
+        assert f"{name} :" in doc or f", {name} :" in doc or f"{name}, " in doc, (
+            f"{function.__name__}: {name!r} undocumented"
+        )
 
 
 # -- W and P pinned by closed forms typed here, independently of lssa.materials ------------------
 
+
 def _principal(loadcase, lam):
-    return {"uniaxial": (lam, lam**-0.5, lam**-0.5), "equibiaxial": (lam, lam, lam**-2), "planar": (lam, 1.0, 1 / lam)}[loadcase]
+    return {
+        "uniaxial": (lam, lam**-0.5, lam**-0.5),
+        "equibiaxial": (lam, lam, lam**-2),
+        "planar": (lam, 1.0, 1 / lam),
+    }[loadcase]
 
 
 def _energy_by_hand(name, loadcase, lam, p):
@@ -269,8 +318,11 @@ def _energy_by_hand(name, loadcase, lam, p):
     if name.startswith("ogden"):
         n = len(p) // 2
         weight = (lambda mu, a: 2 * mu / a**2) if name.endswith("abaqus") else (lambda mu, a: mu / a)
-        return sum(weight(p[f"mu{k}"], p[f"alpha{k}"]) * (l1 ** p[f"alpha{k}"] + l2 ** p[f"alpha{k}"] + l3 ** p[f"alpha{k}"] - 3)
-                   for k in range(1, n + 1))
+        return sum(
+            weight(p[f"mu{k}"], p[f"alpha{k}"])
+            * (l1 ** p[f"alpha{k}"] + l2 ** p[f"alpha{k}"] + l3 ** p[f"alpha{k}"] - 3)
+            for k in range(1, n + 1)
+        )
     # polynomial family (Mooney-Rivlin, Yeoh, reduced and full polynomial): Σ Cij (I1-3)^i (I2-3)^j
     return sum(c * (I1 - 3) ** int(k[1]) * (I2 - 3) ** int(k[2]) for k, c in p.items())
 
@@ -286,7 +338,9 @@ def test_energy_and_stress_against_closed_forms(name, loadcase):
         w = _energy_by_hand(name, loadcase, lam, p)
         assert float(model.energy(loadcase, lam, **p)) == pytest.approx(w, rel=1e-10, abs=1e-13)
         h = 1e-5 * lam
-        slope = (_energy_by_hand(name, loadcase, lam + h, p) - _energy_by_hand(name, loadcase, lam - h, p)) / (2 * h)
+        slope = (
+            _energy_by_hand(name, loadcase, lam + h, p) - _energy_by_hand(name, loadcase, lam - h, p)
+        ) / (2 * h)
         assert float(model.stress(loadcase, lam, **p)) == pytest.approx(slope / factor, rel=1e-7, abs=1e-10)
 
 
@@ -319,7 +373,9 @@ def test_gent_at_and_beyond_its_limit():
     assert w[0, 0] == pytest.approx(-0.5 * 0.34 * 300 * np.log(0.5 / 300), rel=1e-12)
     assert w[1, 1] == pytest.approx(-0.5 * 0.34 * 300 * np.log(1 - 10 / 300), rel=1e-12)
     assert np.isnan(w[0, 1]) and np.isnan(w[1, 0])
-    assert dw1[0, 0] == pytest.approx(102.0, rel=1e-12) and dw1[1, 1] == pytest.approx(0.34 * 300 / (2 * 290), rel=1e-12)
+    assert dw1[0, 0] == pytest.approx(102.0, rel=1e-12) and dw1[1, 1] == pytest.approx(
+        0.34 * 300 / (2 * 290), rel=1e-12
+    )
     assert np.isnan(dw1[0, 1]) and np.isnan(dw1[1, 0])
     assert np.shape(dw2) == (2, 2) and not np.any(dw2)
     d11 = hessian[0]
@@ -342,7 +398,9 @@ def test_invariant_models_on_arrays_and_real_numbers():
     dw1, dw2 = ab.dW(I1, I1, **p)
     np.testing.assert_allclose(dw1, slope, rtol=1e-12)
     assert np.shape(dw2) == (2, 3) and not np.any(dw2)
-    curvature = p["mu"] * sum(k * (k - 1) * c[k - 1] / p["lambda_m"] ** (2 * k - 2) * I1 ** (k - 2) for k in range(2, 6))
+    curvature = p["mu"] * sum(
+        k * (k - 1) * c[k - 1] / p["lambda_m"] ** (2 * k - 2) * I1 ** (k - 2) for k in range(2, 6)
+    )
     hessian = ab.d2W(I1, I1, **p)
     np.testing.assert_allclose(hessian[0], curvature, rtol=1e-12)
     assert all(np.shape(h) == (2, 3) for h in hessian)
@@ -351,7 +409,11 @@ def test_invariant_models_on_arrays_and_real_numbers():
         exact = model.W(Fraction(5), Fraction(4), **PARAMS[name])
         assert np.asarray(exact).dtype == float
         assert float(exact) == pytest.approx(float(model.W(5.0, 4.0, **PARAMS[name])), rel=1e-15)
-        for f, g in zip(model.dW(Fraction(5), Fraction(4), **PARAMS[name]), model.dW(5.0, 4.0, **PARAMS[name])):
+        for f, g in zip(
+            model.dW(Fraction(5), Fraction(4), **PARAMS[name]), model.dW(5.0, 4.0, **PARAMS[name])
+        ):
             assert np.asarray(f).dtype == float and float(f) == pytest.approx(float(g), rel=1e-15)
-        for f, g in zip(model.d2W(Fraction(5), Fraction(4), **PARAMS[name]), model.d2W(5.0, 4.0, **PARAMS[name])):
+        for f, g in zip(
+            model.d2W(Fraction(5), Fraction(4), **PARAMS[name]), model.d2W(5.0, 4.0, **PARAMS[name])
+        ):
             assert np.asarray(f).dtype == float and float(f) == pytest.approx(float(g), rel=1e-15, abs=1e-300)

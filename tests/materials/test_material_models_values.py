@@ -31,7 +31,11 @@ _ABAQUS_W = "W = sum_p 2 mu_p / alpha_p^2 (l1^alpha_p + l2^alpha_p + l3^alpha_p 
 CATALOGUE = {
     "neo_hookean": (("mu",), "W = mu / 2 (I1 - 3)", "Treloar, Trans. Faraday Soc. 39 (1943) 241"),
     "mooney_rivlin_2": (("C10", "C01"), "W = C10 (I1 - 3) + C01 (I2 - 3)", _RS),
-    "mooney_rivlin_3": (("C10", "C01", "C11"), "W = C10 (I1 - 3) + C01 (I2 - 3) + C11 (I1 - 3) (I2 - 3)", _RS),
+    "mooney_rivlin_3": (
+        ("C10", "C01", "C11"),
+        "W = C10 (I1 - 3) + C01 (I2 - 3) + C11 (I1 - 3) (I2 - 3)",
+        _RS,
+    ),
     "mooney_rivlin_5": (
         ("C10", "C01", "C20", "C11", "C02"),
         "W = C10 (I1 - 3) + C01 (I2 - 3) + C20 (I1 - 3)^2 + C11 (I1 - 3) (I2 - 3) + C02 (I2 - 3)^2",
@@ -49,9 +53,16 @@ CATALOGUE = {
     "ogden_1": (("mu1", "alpha1"), _OGDEN_W, _OGDEN),
     "ogden_2": (("mu1", "alpha1", "mu2", "alpha2"), _OGDEN_W, _OGDEN),
     "ogden_3": (("mu1", "alpha1", "mu2", "alpha2", "mu3", "alpha3"), _OGDEN_W, _OGDEN),
-    "arruda_boyce": (("mu", "lambda_m"), "W = mu sum_k c_k lambda_m^(2-2k) (I1^k - 3^k), k = 1..5",
-                     "Arruda & Boyce, J. Mech. Phys. Solids 41 (1993) 389"),
-    "gent": (("mu", "Jm"), "W = -mu Jm / 2 ln(1 - (I1 - 3) / Jm)", "Gent, Rubber Chem. Technol. 69 (1996) 59"),
+    "arruda_boyce": (
+        ("mu", "lambda_m"),
+        "W = mu sum_k c_k lambda_m^(2-2k) (I1^k - 3^k), k = 1..5",
+        "Arruda & Boyce, J. Mech. Phys. Solids 41 (1993) 389",
+    ),
+    "gent": (
+        ("mu", "Jm"),
+        "W = -mu Jm / 2 ln(1 - (I1 - 3) / Jm)",
+        "Gent, Rubber Chem. Technol. 69 (1996) 59",
+    ),
 }
 
 
@@ -62,7 +73,12 @@ def test_catalogue_names_formulas_and_references():
     assert MODELS["yeoh"] is MODELS["yeoh_3"]
     for key, (names, formula, reference) in CATALOGUE.items():
         model = MODELS[key]
-        assert (model.name, model.parameter_names, model.formula, model.reference) == (key, names, formula, reference)
+        assert (model.name, model.parameter_names, model.formula, model.reference) == (
+            key,
+            names,
+            formula,
+            reference,
+        )
 
 
 def test_catalogue_polynomial_terms():
@@ -73,8 +89,13 @@ def test_catalogue_polynomial_terms():
 
     assert terms("neo_hookean") == [("mu", 1, 0, 0.5)]
     assert terms("mooney_rivlin_3") == [("C10", 1, 0, 1.0), ("C01", 0, 1, 1.0), ("C11", 1, 1, 1.0)]
-    assert terms("mooney_rivlin_5") == [("C10", 1, 0, 1.0), ("C01", 0, 1, 1.0), ("C20", 2, 0, 1.0), ("C11", 1, 1, 1.0),
-                                        ("C02", 0, 2, 1.0)]
+    assert terms("mooney_rivlin_5") == [
+        ("C10", 1, 0, 1.0),
+        ("C01", 0, 1, 1.0),
+        ("C20", 2, 0, 1.0),
+        ("C11", 1, 1, 1.0),
+        ("C02", 0, 2, 1.0),
+    ]
     assert terms("yeoh_3") == [("C10", 1, 0, 1.0), ("C20", 2, 0, 1.0), ("C30", 3, 0, 1.0)]
     assert terms("reduced_polynomial_2") == [("C10", 1, 0, 1.0), ("C20", 2, 0, 1.0)]
 
@@ -83,13 +104,26 @@ def test_catalogue_made_on_request():
     # polynomial_N is the full series of total degree N, reduced_polynomial_N the I1 part of it,
     # and any N from 1 to 9 is accepted (spelled with hyphens too)
     p1 = get_model("polynomial_1")
-    assert (p1.name, p1.parameter_names, p1.formula, p1.reference) == ("polynomial_1", ("C10", "C01"), CATALOGUE["mooney_rivlin_2"][1], _RS)
+    assert (p1.name, p1.parameter_names, p1.formula, p1.reference) == (
+        "polynomial_1",
+        ("C10", "C01"),
+        CATALOGUE["mooney_rivlin_2"][1],
+        _RS,
+    )
     r1 = get_model("reduced_polynomial_1")
-    assert (r1.name, r1.parameter_names, r1.formula, r1.reference) == ("reduced_polynomial_1", ("C10",), "W = C10 (I1 - 3)", _RS)
+    assert (r1.name, r1.parameter_names, r1.formula, r1.reference) == (
+        "reduced_polynomial_1",
+        ("C10",),
+        "W = C10 (I1 - 3)",
+        _RS,
+    )
     r3 = get_model("reduced_polynomial_3")
     assert r3.formula == CATALOGUE["yeoh_3"][1] and r3.reference == _RS
     assert get_model("polynomial_2").formula == CATALOGUE["mooney_rivlin_5"][1]
-    assert get_model("polynomial_9").parameter_names[-1] == "C09" and len(get_model("polynomial_9").parameter_names) == 54
+    assert (
+        get_model("polynomial_9").parameter_names[-1] == "C09"
+        and len(get_model("polynomial_9").parameter_names) == 54
+    )
     assert get_model("ogden_9").parameter_names[-2:] == ("mu9", "alpha9")
     assert get_model("ogden-1-abaqus").name == "ogden_1_abaqus"
     assert get_model(" Mooney-Rivlin-5 ") is MODELS["mooney_rivlin_5"]
@@ -142,10 +176,22 @@ def test_unknown_model_message_lists_every_choice():
 def test_parameter_messages_name_the_model_and_the_parameter():
     mr2, mr5 = get_model("mooney_rivlin_2"), get_model("mooney_rivlin_5")
     cases = [
-        (mr5, dict(C10=1, C01=1, C20=0, C11=0), "mooney_rivlin_5: parameters missing C02; expected C10, C01, C20, C11, C02"),
-        (mr5, dict(C10=1, C01=1, C20=0), "mooney_rivlin_5: parameters missing C11, C02; expected C10, C01, C20, C11, C02"),
+        (
+            mr5,
+            dict(C10=1, C01=1, C20=0, C11=0),
+            "mooney_rivlin_5: parameters missing C02; expected C10, C01, C20, C11, C02",
+        ),
+        (
+            mr5,
+            dict(C10=1, C01=1, C20=0),
+            "mooney_rivlin_5: parameters missing C11, C02; expected C10, C01, C20, C11, C02",
+        ),
         (mr2, dict(C10=1, C01=1, mu=2), "mooney_rivlin_2: parameters unknown mu; expected C10, C01"),
-        (mr2, dict(C10=1, mu=2, nu=3), "mooney_rivlin_2: parameters missing C01; unknown mu, nu; expected C10, C01"),
+        (
+            mr2,
+            dict(C10=1, mu=2, nu=3),
+            "mooney_rivlin_2: parameters missing C01; unknown mu, nu; expected C10, C01",
+        ),
         (mr2, dict(C10="abc", C01=1), "mooney_rivlin_2: parameter C10 must be a number, got 'abc'"),
         (mr2, dict(C10=1, C01=None), "mooney_rivlin_2: parameter C01 must be a number, got None"),
         (mr2, dict(C10=1, C01=math.inf), "mooney_rivlin_2: parameter C01 must be finite, got inf"),
@@ -157,24 +203,35 @@ def test_parameter_messages_name_the_model_and_the_parameter():
         assert info.value.where == model.name
     with pytest.raises(InputError) as info:
         mr2.vector({"C10": 1, "C01": "x"})
-    assert info.value.__cause__ is None and info.value.__suppress_context__  # one line, no chained float() error
+    assert (
+        info.value.__cause__ is None and info.value.__suppress_context__
+    )  # one line, no chained float() error
 
 
 def test_ogden_conventions_by_default_and_unknown():
     # ogden_convert defaults to Ogden's convention -> Abaqus': mu_abaqus = mu alpha / 2
     # (0.63 * 1.3 / 2 = 0.4095), exponents unchanged
-    assert ogden_convert({"mu1": 0.63, "alpha1": 1.3}) == pytest.approx({"mu1": 0.4095, "alpha1": 1.3}, rel=1e-14)
-    assert ogden_convert({"mu1": 0.4095, "alpha1": 1.3}, source="abaqus") == pytest.approx({"mu1": 0.4095, "alpha1": 1.3})
-    assert ogden_convert({"mu1": 0.4095, "alpha1": 1.3}, source="abaqus", target="ogden")["mu1"] == pytest.approx(0.63, rel=1e-14)
-    for call in (lambda: ogden_convert({"mu1": 1.0, "alpha1": 2.0}, source="ansys"),
-                 lambda: ogden_convert({"mu1": 1.0, "alpha1": 2.0}, target="ansys"),
-                 lambda: get_model("ogden_1").__class__(2, "ansys")):
+    assert ogden_convert({"mu1": 0.63, "alpha1": 1.3}) == pytest.approx(
+        {"mu1": 0.4095, "alpha1": 1.3}, rel=1e-14
+    )
+    assert ogden_convert({"mu1": 0.4095, "alpha1": 1.3}, source="abaqus") == pytest.approx(
+        {"mu1": 0.4095, "alpha1": 1.3}
+    )
+    assert ogden_convert({"mu1": 0.4095, "alpha1": 1.3}, source="abaqus", target="ogden")[
+        "mu1"
+    ] == pytest.approx(0.63, rel=1e-14)
+    for call in (
+        lambda: ogden_convert({"mu1": 1.0, "alpha1": 2.0}, source="ansys"),
+        lambda: ogden_convert({"mu1": 1.0, "alpha1": 2.0}, target="ansys"),
+        lambda: get_model("ogden_1").__class__(2, "ansys"),
+    ):
         with pytest.raises(InputError) as info:
             call()
         assert str(info.value) == "unknown Ogden convention 'ansys'; expected one of ogden, abaqus"
 
 
 # -- shapes and exact input -----------------------------------------------------------------------
+
 
 def test_invariant_functions_take_exact_arrays():
     # Fractions in arrays are read as floats (float results, not object arrays): W = C10 x + C01 y
@@ -218,8 +275,13 @@ def test_log_strain_derivatives_of_exact_stretches():
     np.testing.assert_allclose(h, np.diag([4.0, 0.25, 1.0]), rtol=1e-15, atol=1e-15)
 
 
-@pytest.mark.parametrize("name,parameters", [("mooney_rivlin_5", {"C10": 0.2, "C01": 0.05, "C20": 0.01, "C11": -0.004, "C02": 0.003}),
-                                             ("ogden_2", {"mu1": 0.6, "alpha1": 1.3, "mu2": -0.01, "alpha2": -2.0})])
+@pytest.mark.parametrize(
+    "name,parameters",
+    [
+        ("mooney_rivlin_5", {"C10": 0.2, "C01": 0.05, "C20": 0.01, "C11": -0.004, "C02": 0.003}),
+        ("ogden_2", {"mu1": 0.6, "alpha1": 1.3, "mu2": -0.01, "alpha2": -2.0}),
+    ],
+)
 @pytest.mark.parametrize("shape", [(4,), (3,), (2, 3)])
 def test_log_strain_derivatives_of_many_states(name, parameters, shape):
     # stretches of shape (3, ...) give g (3, ...) and h (3, 3, ...), each state as if alone
@@ -248,6 +310,7 @@ def test_gent_with_a_zero_limit_is_nowhere_defined_and_silent():
 
 # -- what the fits take from the models: starts, bounds, degenerate terms --------------------------
 
+
 def _uniaxial(lam):
     lam = np.asarray(lam, dtype=float)
     return np.stack([lam, lam**-0.5, lam**-0.5])
@@ -266,7 +329,9 @@ def test_neo_hookean_start_of_arruda_boyce_and_gent():
     np.testing.assert_allclose(ab, [[mu, 2.0], [mu, 4.0], [mu, 8.0]], rtol=1e-12)
     # Gent: Jm from 1.5, 4 and 20 times the largest I1 - 3 (λ = 4: 16 + 2/4 - 3 = 13.5), plus 1
     gent = get_model("gent").start(_uniaxial(LAM), STRESS)
-    np.testing.assert_allclose(gent, [[mu, 1.5 * 13.5 + 1], [mu, 4 * 13.5 + 1], [mu, 20 * 13.5 + 1]], rtol=1e-12)
+    np.testing.assert_allclose(
+        gent, [[mu, 1.5 * 13.5 + 1], [mu, 4 * 13.5 + 1], [mu, 20 * 13.5 + 1]], rtol=1e-12
+    )
 
 
 def test_neo_hookean_start_falls_back_to_one():
@@ -315,13 +380,20 @@ def test_ogden_first_starts_recover_exact_terms():
         return sum(m * (LAM ** (a - 1) - LAM ** (-a / 2 - 1)) for m, a in terms)
 
     two = [(0.4, 2.0), (-0.05, -2.0)]
-    np.testing.assert_allclose(get_model("ogden_2").start(_uniaxial(LAM), stress(two))[0], [0.4, 2.0, -0.05, -2.0], rtol=1e-9)
+    np.testing.assert_allclose(
+        get_model("ogden_2").start(_uniaxial(LAM), stress(two))[0], [0.4, 2.0, -0.05, -2.0], rtol=1e-9
+    )
     three = [(0.4, 2.0), (-0.05, -2.0), (1e-4, 5.0)]
-    np.testing.assert_allclose(get_model("ogden_3").start(_uniaxial(LAM), stress(three))[0],
-                               [0.4, 2.0, -0.05, -2.0, 1e-4, 5.0], rtol=1e-8, atol=1e-12)
+    np.testing.assert_allclose(
+        get_model("ogden_3").start(_uniaxial(LAM), stress(three))[0],
+        [0.4, 2.0, -0.05, -2.0, 1e-4, 5.0],
+        rtol=1e-8,
+        atol=1e-12,
+    )
     # in Abaqus' convention P = Σ 2 mu_p / alpha_p (...): the same data, moduli times alpha_p / 2
-    np.testing.assert_allclose(get_model("ogden_2_abaqus").start(_uniaxial(LAM), stress(two))[0],
-                               [0.4, 2.0, 0.05, -2.0], rtol=1e-9)
+    np.testing.assert_allclose(
+        get_model("ogden_2_abaqus").start(_uniaxial(LAM), stress(two))[0], [0.4, 2.0, 0.05, -2.0], rtol=1e-9
+    )
 
 
 @pytest.mark.parametrize("n", [1, 2, 3, 6, 9])
@@ -346,8 +418,22 @@ def test_ogden_canonical_order():
     # terms by falling exponent, the moduli travelling with their exponents; equal exponents keep
     # their order
     ogden = get_model("ogden_3")
-    assert ogden.canonical(np.array([1.0, 2.0, 3.0, 5.0, 4.0, -1.0])).tolist() == [3.0, 5.0, 1.0, 2.0, 4.0, -1.0]
-    assert ogden.canonical(np.array([1.0, 2.0, 3.0, 2.0, 4.0, 2.0])).tolist() == [1.0, 2.0, 3.0, 2.0, 4.0, 2.0]
+    assert ogden.canonical(np.array([1.0, 2.0, 3.0, 5.0, 4.0, -1.0])).tolist() == [
+        3.0,
+        5.0,
+        1.0,
+        2.0,
+        4.0,
+        -1.0,
+    ]
+    assert ogden.canonical(np.array([1.0, 2.0, 3.0, 2.0, 4.0, 2.0])).tolist() == [
+        1.0,
+        2.0,
+        3.0,
+        2.0,
+        4.0,
+        2.0,
+    ]
     assert get_model("mooney_rivlin_2").canonical(np.array([2.0, 1.0])).tolist() == [2.0, 1.0]
 
 
@@ -357,15 +443,19 @@ def test_ogden_degenerate_terms():
     o2, o2a = get_model("ogden_2"), get_model("ogden_2_abaqus")
     assert o2.degenerate_terms([0.5, 2.0, 0.25, -2.0]) == []
     assert o2.degenerate_terms([0.5, 2.0, 1e-9, -2.0]) == [
-        "term 2 has negligible mu*alpha (1e-09 * -2); its exponent is not determined by the data"]
+        "term 2 has negligible mu*alpha (1e-09 * -2); its exponent is not determined by the data"
+    ]
     assert o2.degenerate_terms([1e-9, 3.0, 0.5, 2.0]) == [
-        "term 1 has negligible mu*alpha (1e-09 * 3); its exponent is not determined by the data"]
+        "term 1 has negligible mu*alpha (1e-09 * 3); its exponent is not determined by the data"
+    ]
     # just above the threshold (|mu alpha| = 2e-6 of 1 + 2e-6): not degenerate
     assert o2.degenerate_terms([0.5, 2.0, 1e-6, -2.0]) == []
     assert o2a.degenerate_terms([0.5, 2.0, 1e-9, -2.0]) == [
-        "term 2 has negligible mu*alpha (-1e-09 * -2); its exponent is not determined by the data"]
+        "term 2 has negligible mu*alpha (-1e-09 * -2); its exponent is not determined by the data"
+    ]
     assert o2.degenerate_terms([0.5, 2.0, math.nan, -2.0]) == [
-        "term 2 has negligible mu*alpha (nan * -2); its exponent is not determined by the data"]
+        "term 2 has negligible mu*alpha (nan * -2); its exponent is not determined by the data"
+    ]
     assert get_model("gent").degenerate_terms([0.3, 10.0]) == []
 
 
@@ -410,5 +500,7 @@ def test_ogden_degenerate_terms_weigh_modulus_times_exponent():
     assert o2.degenerate_terms([0.5, 4.0, 1e-6, 0.5]) == [message.format("1e-06 * 0.5")]
     assert o2.degenerate_terms([1000.0, 2.0, 1e-3, 2.0]) == [message.format("0.001 * 2")]
     assert o2.degenerate_terms([0.0, 2.0, 0.0, -2.0]) == [
-        "term 1 has negligible mu*alpha (0 * 2); its exponent is not determined by the data", message.format("0 * -2")]
+        "term 1 has negligible mu*alpha (0 * 2); its exponent is not determined by the data",
+        message.format("0 * -2"),
+    ]
     assert o2.degenerate_terms([Fraction(1, 2), 2, Fraction(1, 10**9), -2]) == [message.format("1e-09 * -2")]

@@ -20,7 +20,9 @@ def test_stress_of_table1_at_660_percent():
 
 def test_methods_equal_the_function_style_api():
     lam = np.linspace(0.7, 3.0, 7)
-    np.testing.assert_array_equal(TPU85A.stress("planar", lam), get_model("mooney_rivlin_5").stress("planar", lam, **TPU85A_MR5))
+    np.testing.assert_array_equal(
+        TPU85A.stress("planar", lam), get_model("mooney_rivlin_5").stress("planar", lam, **TPU85A_MR5)
+    )
     assert TPU85A.stable_ranges("uniaxial") == stable_ranges("mooney_rivlin_5", TPU85A_MR5, "uniaxial")
     assert TPU85A.to_ansys() == to_ansys("mooney_rivlin_5", TPU85A_MR5)
     assert TPU85A.to_abaqus(name="TPU") == to_abaqus("mooney_rivlin_5", TPU85A_MR5, name="TPU")
@@ -50,7 +52,9 @@ def test_nonlinear_fit_starts_from_the_constants():
     # Ogden-1 data (μ = 0.5 MPa, α = 2.5), start near: recovered to 1e-6
     lam = np.linspace(1.05, 2.5, 25)
     truth = Material("ogden_1", mu1=0.5, alpha1=2.5)
-    fitted, result = Material("ogden_1", mu1=0.6, alpha1=2.0).fit({"uniaxial": (lam, truth.stress("uniaxial", lam))})
+    fitted, result = Material("ogden_1", mu1=0.6, alpha1=2.0).fit(
+        {"uniaxial": (lam, truth.stress("uniaxial", lam))}
+    )
     assert result.converged and result.starts == 1
     assert fitted.parameters["alpha1"] == pytest.approx(2.5, rel=1e-6)
 

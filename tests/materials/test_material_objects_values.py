@@ -18,12 +18,12 @@ from hypothesis import strategies as st
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from fit_stub import fit_stub as _fit  # noqa: E402
 
 from lssa.errors import InputError  # noqa: E402
 from lssa.materials import TPU85A, Material, get_model  # noqa: E402
 from lssa.materials.data import LoadCaseData, _fit_mask, as_data  # noqa: E402
 from lssa.materials.material import as_material  # noqa: E402
-from fit_stub import fit_stub as _fit  # noqa: E402
 from lssa.materials.results import ModelComparison, _json_float, _range_text  # noqa: E402
 
 
@@ -50,7 +50,9 @@ def test_data_are_read_only_float_arrays():
 def test_unknown_load_case_names_the_source_or_nothing():
     with _raises() as info:
         LoadCaseData("torsion", [1.1], [0.1], source="t.csv")
-    assert str(info.value) == "t.csv: unknown load case 'torsion'; expected one of uniaxial, equibiaxial, planar"
+    assert (
+        str(info.value) == "t.csv: unknown load case 'torsion'; expected one of uniaxial, equibiaxial, planar"
+    )
     assert info.value.where == "t.csv"
     with _raises() as info:
         LoadCaseData("torsion", [1.1], [0.1])
@@ -58,26 +60,57 @@ def test_unknown_load_case_names_the_source_or_nothing():
     assert info.value.where is None
 
 
-@pytest.mark.parametrize("kwargs, message", [
-    (dict(stretch=["a"], stress=[1.0]), "uniaxial data: stretch must be numbers"),
-    (dict(stretch=[1.5], stress=[None, {}]), "uniaxial data: stress must be numbers"),
-    (dict(stretch=[[1.5, 2.0]], stress=[0.1, 0.2]), "uniaxial data: stretch must be one-dimensional, got shape (1, 2)"),
-    (dict(stretch=[1.5, 2.0], stress=np.ones((2, 1))), "uniaxial data: stress must be one-dimensional, got shape (2, 1)"),
-    (dict(stretch=[1.5, 2.0], stress=[0.1, 0.2, 0.3]), "uniaxial data: 2 stretches but 3 stresses"),
-    (dict(stretch=[], stress=[]), "uniaxial data: no data points"),
-    (dict(stretch=[1.5], stress=[0.1], weight=0.0), "uniaxial data: weight must be a positive number, got 0.0"),
-    (dict(stretch=[1.5], stress=[0.1], weight=-2), "uniaxial data: weight must be a positive number, got -2"),
-    (dict(stretch=[1.5], stress=[0.1], weight=float("nan")), "uniaxial data: weight must be a positive number, got nan"),
-    (dict(stretch=[1.5], stress=[0.1], weight=float("inf")), "uniaxial data: weight must be a positive number, got inf"),
-    (dict(stretch=[1.5, float("nan")], stress=[0.1, 0.2]), "uniaxial data, point 2: stretch is nan (not a number)"),
-    (dict(stretch=[1.5, 2.0], stress=[0.1, float("inf")]), "uniaxial data, point 2: stress is inf (not a number)"),
-    (dict(stretch=[1.5, 0.0], stress=[0.1, 0.0]), "uniaxial data, point 2: stretch must be > 0, got 0"),
-    (dict(stretch=[-0.5], stress=[-0.1]), "uniaxial data, point 1: stretch must be > 0, got -0.5"),
-    (dict(stretch=[1.0, 1.5], stress=[0.0, -0.25]),
-     "uniaxial data, point 2: stress -0.25 MPa at stretch 1.5 has the wrong sign for uniaxial tension"),
-    (dict(stretch=[0.8], stress=[0.125]),
-     "uniaxial data, point 1: stress 0.125 MPa at stretch 0.8 has the wrong sign for uniaxial compression"),
-])
+@pytest.mark.parametrize(
+    "kwargs, message",
+    [
+        (dict(stretch=["a"], stress=[1.0]), "uniaxial data: stretch must be numbers"),
+        (dict(stretch=[1.5], stress=[None, {}]), "uniaxial data: stress must be numbers"),
+        (
+            dict(stretch=[[1.5, 2.0]], stress=[0.1, 0.2]),
+            "uniaxial data: stretch must be one-dimensional, got shape (1, 2)",
+        ),
+        (
+            dict(stretch=[1.5, 2.0], stress=np.ones((2, 1))),
+            "uniaxial data: stress must be one-dimensional, got shape (2, 1)",
+        ),
+        (dict(stretch=[1.5, 2.0], stress=[0.1, 0.2, 0.3]), "uniaxial data: 2 stretches but 3 stresses"),
+        (dict(stretch=[], stress=[]), "uniaxial data: no data points"),
+        (
+            dict(stretch=[1.5], stress=[0.1], weight=0.0),
+            "uniaxial data: weight must be a positive number, got 0.0",
+        ),
+        (
+            dict(stretch=[1.5], stress=[0.1], weight=-2),
+            "uniaxial data: weight must be a positive number, got -2",
+        ),
+        (
+            dict(stretch=[1.5], stress=[0.1], weight=float("nan")),
+            "uniaxial data: weight must be a positive number, got nan",
+        ),
+        (
+            dict(stretch=[1.5], stress=[0.1], weight=float("inf")),
+            "uniaxial data: weight must be a positive number, got inf",
+        ),
+        (
+            dict(stretch=[1.5, float("nan")], stress=[0.1, 0.2]),
+            "uniaxial data, point 2: stretch is nan (not a number)",
+        ),
+        (
+            dict(stretch=[1.5, 2.0], stress=[0.1, float("inf")]),
+            "uniaxial data, point 2: stress is inf (not a number)",
+        ),
+        (dict(stretch=[1.5, 0.0], stress=[0.1, 0.0]), "uniaxial data, point 2: stretch must be > 0, got 0"),
+        (dict(stretch=[-0.5], stress=[-0.1]), "uniaxial data, point 1: stretch must be > 0, got -0.5"),
+        (
+            dict(stretch=[1.0, 1.5], stress=[0.0, -0.25]),
+            "uniaxial data, point 2: stress -0.25 MPa at stretch 1.5 has the wrong sign for uniaxial tension",
+        ),
+        (
+            dict(stretch=[0.8], stress=[0.125]),
+            "uniaxial data, point 1: stress 0.125 MPa at stretch 0.8 has the wrong sign for uniaxial compression",
+        ),
+    ],
+)
 def test_bad_data_messages(kwargs, message):
     with _raises() as info:
         LoadCaseData("uniaxial", **kwargs)
@@ -104,7 +137,10 @@ def test_messages_name_the_file_line():
     assert str(info.value) == "planar data, line 9: stretch must be > 0, got 0"
     with _raises() as info:
         LoadCaseData("equibiaxial", [1.5], [-1.0], source="b.csv", lines=(4,))
-    assert str(info.value) == "b.csv, line 4: stress -1 MPa at stretch 1.5 has the wrong sign for equibiaxial tension"
+    assert (
+        str(info.value)
+        == "b.csv, line 4: stress -1 MPa at stretch 1.5 has the wrong sign for equibiaxial tension"
+    )
     with _raises() as info:
         LoadCaseData("equibiaxial", [1.5], [0.1], source="b.csv", weight=0)
     assert str(info.value) == "b.csv: weight must be a positive number, got 0"
@@ -118,17 +154,20 @@ def test_lines_become_ints_and_stress_zero_at_stretch_one_is_fine():
     LoadCaseData("uniaxial", [1.0], [5.0])  # (λ - 1) P = 0 at λ = 1
 
 
-@pytest.mark.parametrize("rng, message", [
-    ("ab", "strain range must be two numbers (low, high), got 'ab'"),
-    ((0.1, 0.2, 0.3), "strain range must be two numbers (low, high), got (0.1, 0.2, 0.3)"),
-    (5, "strain range must be two numbers (low, high), got 5"),
-    ((0.5, 0.2), "strain range must be low < high with low > -1, got 0.5:0.2"),
-    ((0.5, 0.5), "strain range must be low < high with low > -1, got 0.5:0.5"),
-    ((-1.0, 0.5), "strain range must be low < high with low > -1, got -1:0.5"),
-    ((float("nan"), 0.5), "strain range must be low < high with low > -1, got nan:0.5"),
-    ((0.0, float("inf")), "strain range must be low < high with low > -1, got 0:inf"),
-    ((float("-inf"), 0.5), "strain range must be low < high with low > -1, got -inf:0.5"),
-])
+@pytest.mark.parametrize(
+    "rng, message",
+    [
+        ("ab", "strain range must be two numbers (low, high), got 'ab'"),
+        ((0.1, 0.2, 0.3), "strain range must be two numbers (low, high), got (0.1, 0.2, 0.3)"),
+        (5, "strain range must be two numbers (low, high), got 5"),
+        ((0.5, 0.2), "strain range must be low < high with low > -1, got 0.5:0.2"),
+        ((0.5, 0.5), "strain range must be low < high with low > -1, got 0.5:0.5"),
+        ((-1.0, 0.5), "strain range must be low < high with low > -1, got -1:0.5"),
+        ((float("nan"), 0.5), "strain range must be low < high with low > -1, got nan:0.5"),
+        ((0.0, float("inf")), "strain range must be low < high with low > -1, got 0:inf"),
+        ((float("-inf"), 0.5), "strain range must be low < high with low > -1, got -inf:0.5"),
+    ],
+)
 def test_bad_strain_range_messages(rng, message):
     with _raises() as info:
         LoadCaseData("uniaxial", [1.5], [0.1], strain_range=rng, source="u.csv")
@@ -332,7 +371,9 @@ def test_fit_start_and_starts():
     assert several.starts == 3
     # `x0` given: that start
     fitted, result = Material("ogden_1", mu1=9.0, alpha1=-7.0).fit(data, x0={"mu1": 0.6, "alpha1": 2.0})
-    assert result.starts == 1 and result.converged and fitted.parameters["mu1"] == pytest.approx(0.5, rel=1e-6)
+    assert (
+        result.starts == 1 and result.converged and fitted.parameters["mu1"] == pytest.approx(0.5, rel=1e-6)
+    )
     # a linear model needs no start
     nh, r = Material("neo_hookean", mu=5.0).fit({"uniaxial": (lam, 0.8 * (lam - lam**-2))})
     assert nh.parameters["mu"] == pytest.approx(0.8, rel=1e-12) and r.material == nh
@@ -480,11 +521,16 @@ def test_unstable_warnings_of_table1():
     e0, e1 = r.ranges["equibiaxial"][0]
     (p0, p1), (p2, p3), (p4, _) = r.ranges["planar"]
     assert u0 == pytest.approx(0.615, abs=0.005) and e1 == pytest.approx(1.275, abs=0.005)
-    beyond = [f"uniaxial below {u0:.4g}", f"equibiaxial below {e0:.4g}, above {e1:.4g}",
-              f"planar {p1:.4g}-{p2:.4g}, {p3:.4g}-{p4:.4g}"]
+    beyond = [
+        f"uniaxial below {u0:.4g}",
+        f"equibiaxial below {e0:.4g}, above {e1:.4g}",
+        f"planar {p1:.4g}-{p2:.4g}, {p3:.4g}-{p4:.4g}",
+    ]
     assert f.unstable_beyond_data == beyond
-    assert f.warnings == ["mooney_rivlin_5: Drucker-unstable within the data",
-                          "mooney_rivlin_5: unstable beyond the data: " + "; ".join(beyond)]
+    assert f.warnings == [
+        "mooney_rivlin_5: Drucker-unstable within the data",
+        "mooney_rivlin_5: unstable beyond the data: " + "; ".join(beyond),
+    ]
     # not converged: its instability within the data is not a separate line
     g = _fit("mooney_rivlin_5", mr5, data=[_d("equibiaxial", [1.1, 1.4])], converged=False)
     assert g.warnings[0] == "mooney_rivlin_5: the fit did NOT converge (best point found is shown)"
@@ -503,9 +549,19 @@ def test_fit_result_material_stress_and_stability():
 
 
 def test_to_dict_by_hand():
-    f = _fit(parameters={"mu": 2.0}, standard_errors={"mu": float("inf")}, rms={"uniaxial": 0.25}, r2=0.75,
-             objective=1.5, identifiable=False, unidentified="rank 0 of 1", starts=3, starts_at_best=2,
-             message="m", data=[_d("uniaxial", [1.5, 2.0])])
+    f = _fit(
+        parameters={"mu": 2.0},
+        standard_errors={"mu": float("inf")},
+        rms={"uniaxial": 0.25},
+        r2=0.75,
+        objective=1.5,
+        identifiable=False,
+        unidentified="rank 0 of 1",
+        starts=3,
+        starts_at_best=2,
+        message="m",
+        data=[_d("uniaxial", [1.5, 2.0])],
+    )
     d = f.to_dict()
     assert d == {
         "parameters": {"mu": 2.0},
@@ -520,8 +576,15 @@ def test_to_dict_by_hand():
         "unidentified": "rank 0 of 1",
         # the one criterion (lssa.identifiability), case (b): no finite standard error; the scale
         # of a modulus is the initial shear modulus, μ for neo-Hookean
-        "identifiability": {"mu": {"verdict": "not identifiable", "reason": "no finite standard error: the data do not determine it",
-                                   "value": 2.0, "standard error": float("inf"), "scale": 2.0}},
+        "identifiability": {
+            "mu": {
+                "verdict": "not identifiable",
+                "reason": "no finite standard error: the data do not determine it",
+                "value": 2.0,
+                "standard error": float("inf"),
+                "scale": 2.0,
+            }
+        },
         "degenerate": [],
         "warnings": ["neo_hookean: not identifiable from these data: rank 0 of 1"],
         "message": "m",
@@ -539,8 +602,15 @@ def test_to_dict_by_hand():
 
 
 def test_to_frame_and_str_by_hand():
-    f = _fit("mooney_rivlin_2", {"C10": 0.5, "C01": -0.125}, standard_errors={"C10": 0.0123, "C01": 0.5},
-             rms={"uniaxial": 0.012345678, "planar": 2.0}, r2=0.99, objective=0.123456789, message="done")
+    f = _fit(
+        "mooney_rivlin_2",
+        {"C10": 0.5, "C01": -0.125},
+        standard_errors={"C10": 0.0123, "C01": 0.5},
+        rms={"uniaxial": 0.012345678, "planar": 2.0},
+        r2=0.99,
+        objective=0.123456789,
+        message="done",
+    )
     frame = f.to_frame()
     assert frame.index.name == "mooney_rivlin_2 [MPa]" and list(frame.index) == ["C10", "C01"]
     assert frame["value"].tolist() == [0.5, -0.125] and frame["standard error"].tolist() == [0.0123, 0.5]
@@ -586,8 +656,15 @@ def test_comparison_ranking_by_hand():
     frame = cmp.to_frame()
     assert list(frame.index) == ["b", "a", "f", "e", "d", "c", "g"]
     assert frame["rank"].tolist() == [1, 2, 3, 4, 5, 6, 7]
-    assert frame["status"].tolist() == ["ok", "ok", "unstable", "degenerate", "not identifiable",
-                                        "NOT CONVERGED", "NOT CONVERGED"]
+    assert frame["status"].tolist() == [
+        "ok",
+        "ok",
+        "unstable",
+        "degenerate",
+        "not identifiable",
+        "NOT CONVERGED",
+        "NOT CONVERGED",
+    ]
     assert frame["objective"].tolist() == [1.0, 5.0, 0.4, 0.3, 0.2, 0.1, 0.05]
     assert frame["r2"].tolist() == [0.99] * 7
     assert frame["rms uniaxial [MPa]"].tolist() == [0.01] * 7

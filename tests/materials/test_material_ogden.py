@@ -9,20 +9,25 @@ import pytest
 from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
+from lssa.io.tensile import read_tensile_data
 from lssa.materials import fit, get_model
 from lssa.materials.fitting import _linear_part, _projected
 from lssa.materials.loadcases import principal_stretches
 from lssa.materials.models import _stack
-from lssa.io.tensile import read_tensile_data
 
-TRELOAR = Path(__file__).resolve().parents[2] / "src" / "lssa" / "data" / "treloar1944.csv"  # Treloar (1944), shipped
+TRELOAR = (
+    Path(__file__).resolve().parents[2] / "src" / "lssa" / "data" / "treloar1944.csv"
+)  # Treloar (1944), shipped
 
 # felupe 11.3's Hyperelastic(ogden).optimize(ux=...) on Treloar's uniaxial data, absolute residuals,
 # in felupe's 2 mu / alpha^2 convention: RMS 0.0507 MPa
 FELUPE_MU = np.array([3.71254176e-01, 1.31739679e-02, 1.66388709e-13])
 FELUPE_ALPHA = np.array([1.14250094, 4.12195512, 16.83758914])
-FELUPE_POINT = {k: v for p in range(3) for k, v in
-                ((f"mu{p + 1}", 2 * FELUPE_MU[p] / FELUPE_ALPHA[p]), (f"alpha{p + 1}", FELUPE_ALPHA[p]))}
+FELUPE_POINT = {
+    k: v
+    for p in range(3)
+    for k, v in ((f"mu{p + 1}", 2 * FELUPE_MU[p] / FELUPE_ALPHA[p]), (f"alpha{p + 1}", FELUPE_ALPHA[p]))
+}
 
 
 @pytest.fixture(scope="module")
@@ -65,13 +70,19 @@ def test_projected_objective_at_felupes_point(treloar):
     m, jacobian, b, lin, nl, n = _problem("ogden_3", [treloar["uniaxial"]])
     fun, _, moduli = _projected(jacobian, b, lin, nl, n, paired=True)
     r = fun(FELUPE_ALPHA)
-    assert np.sqrt(np.mean(r**2)) <= np.sqrt(_objective("ogden_3", FELUPE_POINT, [treloar["uniaxial"]], "absolute") / 25)
+    assert np.sqrt(np.mean(r**2)) <= np.sqrt(
+        _objective("ogden_3", FELUPE_POINT, [treloar["uniaxial"]], "absolute") / 25
+    )
     assert np.sqrt(np.mean(r**2)) == pytest.approx(0.050692, abs=2e-6)
     # the moduli returned are those of the objective: the same residuals through the model
     p = np.zeros(n)
     p[nl], p[lin] = FELUPE_ALPHA, moduli(FELUPE_ALPHA)
-    np.testing.assert_allclose(m._stress_lam(_stack(principal_stretches("uniaxial", treloar["uniaxial"].stretch)), p)
-                               - b, r, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(
+        m._stress_lam(_stack(principal_stretches("uniaxial", treloar["uniaxial"].stretch)), p) - b,
+        r,
+        rtol=0,
+        atol=1e-9,
+    )
 
 
 @pytest.mark.parametrize("name", ["ogden_3", "ogden_3_abaqus", "ogden_2"])
@@ -84,16 +95,23 @@ def test_paired_linear_part_equals_general(treloar, name):
     np.testing.assert_allclose(D2, D1, rtol=1e-14, atol=0)
 
 
-@pytest.mark.parametrize("name, error, x", [
-    ("ogden_3", "absolute", FELUPE_ALPHA),
-    ("ogden_3", "absolute", [155.19, -4.36, -16.85]),  # near the unbounded optimum: column norms 1e136 : 1
-    ("ogden_3", "relative", [5.2, 1.3, -2.1]),
-    ("ogden_3", "relative", [2.0, 1.999, -3.0]),  # nearly collinear columns
-    ("ogden_3_abaqus", "absolute", [7.0, 1.1, -0.6]),
-    ("ogden_2", "relative", [-6.0, 3.0]),
-    ("arruda_boyce", "absolute", [2.9]),
-    ("gent", "relative", [90.0]),
-])
+@pytest.mark.parametrize(
+    "name, error, x",
+    [
+        ("ogden_3", "absolute", FELUPE_ALPHA),
+        (
+            "ogden_3",
+            "absolute",
+            [155.19, -4.36, -16.85],
+        ),  # near the unbounded optimum: column norms 1e136 : 1
+        ("ogden_3", "relative", [5.2, 1.3, -2.1]),
+        ("ogden_3", "relative", [2.0, 1.999, -3.0]),  # nearly collinear columns
+        ("ogden_3_abaqus", "absolute", [7.0, 1.1, -0.6]),
+        ("ogden_2", "relative", [-6.0, 3.0]),
+        ("arruda_boyce", "absolute", [2.9]),
+        ("gent", "relative", [90.0]),
+    ],
+)
 def test_projected_jacobian_matches_finite_differences(treloar, name, error, x):
     # Golub-Pereyra's exact Jacobian of the projected residuals against central differences
     data = [treloar["uniaxial"]] if error == "absolute" else list(treloar.values())
@@ -117,7 +135,9 @@ def test_fit_from_felupes_point_improves_it(treloar):
     start = _objective("ogden_3", FELUPE_POINT, [d], "absolute")
     result = fit("ogden_3", d, error="absolute", x0=FELUPE_POINT)
     assert result.objective <= start
-    assert result.objective == pytest.approx(_objective("ogden_3", result.parameters, [d], "absolute"), rel=1e-10)
+    assert result.objective == pytest.approx(
+        _objective("ogden_3", result.parameters, [d], "absolute"), rel=1e-10
+    )
     assert result.rms["uniaxial"] < 0.0507
 
 
@@ -132,8 +152,20 @@ def _best_moduli(alphas, data, error):
     for d in data:
         keep = d.stress != 0 if error == "relative" else np.ones(d.stress.size, bool)
         w = 1.0 / np.abs(d.stress[keep]) if error == "relative" else np.ones(keep.sum())
-        cols.append(np.column_stack([m.stress(d.loadcase, d.stretch[keep], **{f"mu{q + 1}": float(q == p) for q in range(3)},
-                                              **{f"alpha{q + 1}": alphas[q] for q in range(3)}) * w for p in range(3)]))
+        cols.append(
+            np.column_stack(
+                [
+                    m.stress(
+                        d.loadcase,
+                        d.stretch[keep],
+                        **{f"mu{q + 1}": float(q == p) for q in range(3)},
+                        **{f"alpha{q + 1}": alphas[q] for q in range(3)},
+                    )
+                    * w
+                    for p in range(3)
+                ]
+            )
+        )
         rhs.append(d.stress[keep] * w)
     A, b = np.concatenate(cols), np.concatenate(rhs)
     c = np.linalg.norm(A, axis=0)
@@ -141,20 +173,30 @@ def _best_moduli(alphas, data, error):
 
 
 @settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
-@given(alphas=st.tuples(_alpha, _alpha, _alpha), mus=st.tuples(_mu, _mu, _mu), best=st.booleans(),
-       case=st.sampled_from(["uniaxial absolute", "all relative"]))
+@given(
+    alphas=st.tuples(_alpha, _alpha, _alpha),
+    mus=st.tuples(_mu, _mu, _mu),
+    best=st.booleans(),
+    case=st.sampled_from(["uniaxial absolute", "all relative"]),
+)
 @example(alphas=tuple(FELUPE_ALPHA), mus=(0.0, 0.0, 0.0), best=True, case="uniaxial absolute")  # the defect
 def test_fit_never_ends_above_its_start(treloar, alphas, mus, best, case):
     # a fit started from a point never ends with a larger objective than at that point; the start's
     # moduli are random, or the best for its exponents (a good start, where the defect showed)
-    data, error = ([treloar["uniaxial"]], "absolute") if case == "uniaxial absolute" else (list(treloar.values()), "relative")
+    data, error = (
+        ([treloar["uniaxial"]], "absolute")
+        if case == "uniaxial absolute"
+        else (list(treloar.values()), "relative")
+    )
     if best:
         mus = _best_moduli(alphas, data, error)
     x0 = {k: v for p in range(3) for k, v in ((f"mu{p + 1}", mus[p]), (f"alpha{p + 1}", alphas[p]))}
     start = _objective("ogden_3", x0, data, error)
     result = fit("ogden_3", data, error=error, x0=x0)
     assert result.objective <= start * (1 + 1e-12) + 1e-300
-    assert result.objective == pytest.approx(_objective("ogden_3", result.parameters, data, error), rel=1e-9, abs=1e-15)
+    assert result.objective == pytest.approx(
+        _objective("ogden_3", result.parameters, data, error), rel=1e-9, abs=1e-15
+    )
 
 
 def test_treloar_uniaxial_absolute_is_a_degenerate_optimum_flagged_as_such(treloar):
@@ -168,7 +210,14 @@ def test_treloar_uniaxial_absolute_is_a_degenerate_optimum_flagged_as_such(trelo
     assert result.rms["uniaxial"] < 0.0507
     kgf = 0.0980665
     named = [
-        {"mu1": 6.3 * kgf, "alpha1": 1.3, "mu2": 0.012 * kgf, "alpha2": 5.0, "mu3": -0.1 * kgf, "alpha3": -2.0},
+        {
+            "mu1": 6.3 * kgf,
+            "alpha1": 1.3,
+            "mu2": 0.012 * kgf,
+            "alpha2": 5.0,
+            "mu3": -0.1 * kgf,
+            "alpha3": -2.0,
+        },
         {f"{k}{p + 1}": v for p in range(3) for k, v in (("mu", 0.1), ("alpha", FELUPE_ALPHA[p]))},
     ]
     for x0 in named:

@@ -11,8 +11,8 @@ import numpy as np
 import pytest
 
 from conftest import TRELOAR
-from lssa.materials import fit
 from lssa.io.tensile import read_tensile_data
+from lssa.materials import fit
 
 hyperelastic = pytest.importorskip("hyperelastic")
 
@@ -30,9 +30,15 @@ def peer_fit(labels, stretch, stress):
         model = hyperelastic.models.invariants.ThirdOrderDeformation(**kwargs)
         return hyperelastic.DeformationSpace(hyperelastic.InvariantsFramework(model))
 
-    experiment = lab.Experiment(label="Treloar", displacement=stretch - 1.0, force=stress, area=1.0, length=1.0)
-    simulation = lab.Simulation(loadcase=lab.Uniaxial(), stretch=experiment.stretch, material=material, labels=labels)
-    optimize = lab.Optimize(experiments=[experiment], simulations=[simulation], parameters=np.full(len(labels), 0.1))
+    experiment = lab.Experiment(
+        label="Treloar", displacement=stretch - 1.0, force=stress, area=1.0, length=1.0
+    )
+    simulation = lab.Simulation(
+        loadcase=lab.Uniaxial(), stretch=experiment.stretch, material=material, labels=labels
+    )
+    optimize = lab.Optimize(
+        experiments=[experiment], simulations=[simulation], parameters=np.full(len(labels), 0.1)
+    )
     parameters, _ = optimize.curve_fit(method="lm", xtol=1e-14, ftol=1e-14, gtol=1e-14)
     return dict(zip(labels, parameters))
 

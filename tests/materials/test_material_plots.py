@@ -15,12 +15,12 @@ import pytest
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from fit_stub import fit_stub as _fit  # noqa: E402
 
 from lssa.errors import InputError  # noqa: E402
 from lssa.materials import TPU85A  # noqa: E402
 from lssa.materials.data import LoadCaseData  # noqa: E402
 from lssa.materials.plots import axes_for, single_axes  # noqa: E402
-from fit_stub import fit_stub as _fit  # noqa: E402
 from lssa.materials.results import ModelComparison  # noqa: E402
 
 TAB20 = matplotlib.colormaps["tab20"].colors
@@ -102,8 +102,13 @@ def test_plot_fit_one_axes_markers_and_closed_form():
     lines = ax.get_lines()
     assert len(lines) == 6  # data and model for each load case; neo-Hookean is stable: no dashes
     assert [ln.get_label() for ln in lines] == [
-        "uniaxial data", "neo_hookean, uniaxial", "equibiaxial data", "neo_hookean, equibiaxial",
-        "planar data", "neo_hookean, planar"]
+        "uniaxial data",
+        "neo_hookean, uniaxial",
+        "equibiaxial data",
+        "neo_hookean, equibiaxial",
+        "planar data",
+        "neo_hookean, planar",
+    ]
     for i, (d, marker) in enumerate(zip(data, "os^")):
         pts, model = lines[2 * i], lines[2 * i + 1]
         np.testing.assert_array_equal(pts.get_xdata(), d.stretch)
@@ -119,7 +124,10 @@ def test_plot_fit_one_axes_markers_and_closed_form():
     assert (ax.get_xlabel(), ax.get_ylabel(), ax.get_title()) == (LAB, STRESS, "neo_hookean")
     legend = ax.get_legend()
     assert [t.get_text() for t in legend.get_texts()] == [ln.get_label() for ln in lines]
-    assert legend.get_texts()[0].get_fontsize() == matplotlib.font_manager.FontProperties(size="small").get_size()
+    assert (
+        legend.get_texts()[0].get_fontsize()
+        == matplotlib.font_manager.FontProperties(size="small").get_size()
+    )
 
 
 def test_plot_fit_strain_range_masks_data_and_model():
@@ -141,7 +149,12 @@ def test_plot_fit_options_colour_label_no_data():
     f = _fit(data=data)
     ax = f.plot(color="red", label="mine")
     lines = ax.get_lines()
-    assert [ln.get_label() for ln in lines] == ["uniaxial data", "mine, uniaxial", "planar data", "mine, planar"]
+    assert [ln.get_label() for ln in lines] == [
+        "uniaxial data",
+        "mine, uniaxial",
+        "planar data",
+        "mine, planar",
+    ]
     assert all(ln.get_color() == "red" for ln in lines)
     ax = f.plot(data=False)
     assert [ln.get_label() for ln in ax.get_lines()] == ["neo_hookean, uniaxial", "neo_hookean, planar"]
@@ -174,8 +187,12 @@ def test_plot_fit_loadcases_one_axes_each():
 
 
 def _mr5_fit(**kwargs):
-    return _fit("mooney_rivlin_5", dict(TPU85A.parameters),
-                data=[_d("equibiaxial", [1.1, 1.6], stress=[0.5, 1.0])], **kwargs)
+    return _fit(
+        "mooney_rivlin_5",
+        dict(TPU85A.parameters),
+        data=[_d("equibiaxial", [1.1, 1.6], stress=[0.5, 1.0])],
+        **kwargs,
+    )
 
 
 def test_plot_fit_dashed_where_unstable():
@@ -189,8 +206,10 @@ def test_plot_fit_dashed_where_unstable():
     dashed_mask[edge - 1] = True
     ax = _mr5_fit().plot()
     pts, solid, dashed = ax.get_lines()
-    assert [ln.get_label() for ln in (solid, dashed)] == ["mooney_rivlin_5, equibiaxial",
-                                                          "mooney_rivlin_5, equibiaxial (unstable)"]
+    assert [ln.get_label() for ln in (solid, dashed)] == [
+        "mooney_rivlin_5, equibiaxial",
+        "mooney_rivlin_5, equibiaxial (unstable)",
+    ]
     assert solid.get_linestyle() == "-" and dashed.get_linestyle() == "--"
     assert solid.get_color() == dashed.get_color() == pts.get_color() == "C0"
     np.testing.assert_array_equal(dashed.get_xdata(), lam)
@@ -221,8 +240,12 @@ def test_plot_fit_dashes_an_unstable_start_joined_on_its_right():
 # ModelComparison.plot / plot_loadcases ------------------------------------------------------------
 def _comparison(n, data):
     # fit i has μ = 1 + i/10 and objective i: ranked in the order of i
-    return ModelComparison({f"m{i:02d}": _fit(parameters={"mu": 1.0 + i / 10}, data=data, objective=float(i))
-                            for i in reversed(range(n))})
+    return ModelComparison(
+        {
+            f"m{i:02d}": _fit(parameters={"mu": 1.0 + i / 10}, data=data, objective=float(i))
+            for i in reversed(range(n))
+        }
+    )
 
 
 def test_plot_comparison_one_axes():
@@ -250,7 +273,10 @@ def test_plot_comparison_one_axes():
     assert [t.get_text() for t in legend.get_texts()] == ["uniaxial data", "m00", "planar data", "m01", "m02"]
     assert legend._loc == 2  # upper left, outside to the right of the axes
     assert legend.borderaxespad == 0.0
-    assert legend.get_texts()[0].get_fontsize() == matplotlib.font_manager.FontProperties(size="small").get_size()
+    assert (
+        legend.get_texts()[0].get_fontsize()
+        == matplotlib.font_manager.FontProperties(size="small").get_size()
+    )
     anchor = legend.get_bbox_to_anchor()
     np.testing.assert_allclose([anchor.x0, anchor.y0], ax.transAxes.transform((1.02, 1.0)))
 
@@ -335,8 +361,10 @@ def test_plot_fit_dashes_the_compressive_start_only():
 
 def test_plot_comparison_strain_range_and_legend_handles():
     data = [_d("uniaxial", [1.2, 1.5, 2.0, 3.0]), _d("planar", [1.2, 1.8])]
-    fits = {f"m{i}": _fit(parameters={"mu": 1.0 + i}, data=data, objective=float(i), strain_range=(0.0, 1.0))
-            for i in range(3)}
+    fits = {
+        f"m{i}": _fit(parameters={"mu": 1.0 + i}, data=data, objective=float(i), strain_range=(0.0, 1.0))
+        for i in range(3)
+    }
     ax = ModelComparison(fits).plot()
     lines = ax.get_lines()
     np.testing.assert_array_equal(lines[0].get_xdata(), [1.2, 1.5, 2.0])  # strains 0-1 only

@@ -24,7 +24,10 @@ def test_a_loop_is_refused_with_its_line(tmp_path):
     loop.write_text("stretch [-],nominal stress [MPa]\n1,0\n2,1\n1.5,0.7\n3,2\n")
     result = run(loop, "--case", "uniaxial", "--model", "neo_hookean")
     assert result.exit_code == 2
-    assert result.output.strip() == f"lssa: error: {loop}: line 4: stretch turns back (2 -> 1.5); give one loading branch, in order, not a loop"
+    assert (
+        result.output.strip()
+        == f"lssa: error: {loop}: line 4: stretch turns back (2 -> 1.5); give one loading branch, in order, not a loop"
+    )
 
 
 def test_compression_branch_is_fine(tmp_path):

@@ -7,20 +7,38 @@ uniaxial 2 (λ - λ⁻²)(C10 + C01/λ), equibiaxial 2 (λ - λ⁻⁵)(C10 + C01
 
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 import pytest
 
 from lssa.errors import InputError
+from lssa.materials import LoadCaseData, fit, fit_models, get_model
+from lssa.materials import fitting as fitting_module
 from lssa.materials import loadcases as lc
+from lssa.materials import stability as stab
+from lssa.materials.stability import StabilityReport
 
 
 # loadcases.py ---------------------------------------------------------------------------------
-@pytest.mark.parametrize("name, canonical", [
-    ("uniaxial", "uniaxial"), ("ux", "uniaxial"), ("  UniAxial ", "uniaxial"),
-    ("equibiaxial", "equibiaxial"), ("biaxial", "equibiaxial"), ("bx", "equibiaxial"), ("BX", "equibiaxial"),
-    ("planar", "planar"), ("pure_shear", "planar"), ("pure-shear", "planar"), ("pure shear", "planar"),
-    ("Pure-Shear", "planar"), ("ps", "planar"),
-])
+@pytest.mark.parametrize(
+    "name, canonical",
+    [
+        ("uniaxial", "uniaxial"),
+        ("ux", "uniaxial"),
+        ("  UniAxial ", "uniaxial"),
+        ("equibiaxial", "equibiaxial"),
+        ("biaxial", "equibiaxial"),
+        ("bx", "equibiaxial"),
+        ("BX", "equibiaxial"),
+        ("planar", "planar"),
+        ("pure_shear", "planar"),
+        ("pure-shear", "planar"),
+        ("pure shear", "planar"),
+        ("Pure-Shear", "planar"),
+        ("ps", "planar"),
+    ],
+)
 def test_load_case_aliases(name, canonical):
     assert lc.check_loadcase(name) == canonical
 
@@ -28,7 +46,10 @@ def test_load_case_aliases(name, canonical):
 def test_unknown_load_case_message_names_value_choices_and_where():
     with pytest.raises(InputError) as info:
         lc.check_loadcase("torsion", where="data.csv, line 3")
-    assert str(info.value) == "data.csv, line 3: unknown load case 'torsion'; expected one of uniaxial, equibiaxial, planar"
+    assert (
+        str(info.value)
+        == "data.csv, line 3: unknown load case 'torsion'; expected one of uniaxial, equibiaxial, planar"
+    )
     assert info.value.where == "data.csv, line 3"
     with pytest.raises(InputError) as info:
         lc.check_loadcase("shear")
@@ -42,14 +63,17 @@ def test_load_case_names_and_astm_specimen():
     assert lc.ASTM_D638_TYPE_IV == {"gauge_length": 25.0, "width": 6.0, "thickness": 3.2}
 
 
-@pytest.mark.parametrize("case, lam, expected", [
-    ("uniaxial", 4.0, (4.0, 0.5, 0.5)),          # 4^-1/2 = 0.5
-    ("uniaxial", 0.25, (0.25, 2.0, 2.0)),        # compression: 0.25^-1/2 = 2
-    ("equibiaxial", 2.0, (2.0, 2.0, 0.25)),      # 2^-2
-    ("equibiaxial", 0.5, (0.5, 0.5, 4.0)),
-    ("planar", 2.0, (2.0, 1.0, 0.5)),
-    ("pure shear", 0.8, (0.8, 1.0, 1.25)),
-])
+@pytest.mark.parametrize(
+    "case, lam, expected",
+    [
+        ("uniaxial", 4.0, (4.0, 0.5, 0.5)),  # 4^-1/2 = 0.5
+        ("uniaxial", 0.25, (0.25, 2.0, 2.0)),  # compression: 0.25^-1/2 = 2
+        ("equibiaxial", 2.0, (2.0, 2.0, 0.25)),  # 2^-2
+        ("equibiaxial", 0.5, (0.5, 0.5, 4.0)),
+        ("planar", 2.0, (2.0, 1.0, 0.5)),
+        ("pure shear", 0.8, (0.8, 1.0, 1.25)),
+    ],
+)
 def test_principal_stretches_by_hand(case, lam, expected):
     scalar = lc.principal_stretches(case, lam)
     assert all(type(x) is float for x in scalar)
@@ -99,17 +123,23 @@ def test_coupon_geometry_arguments():
     assert stretch.tolist() == [1 + 1 / 3] and stress.tolist() == [1 / 3]
 
 
-@pytest.mark.parametrize("kwargs, message", [
-    (dict(gauge_length=0.0), "coupon data: gauge_length must be a positive length in mm, got 0.0"),
-    (dict(gauge_length=-25.0), "coupon data: gauge_length must be a positive length in mm, got -25.0"),
-    (dict(gauge_length=float("inf")), "coupon data: gauge_length must be a positive length in mm, got inf"),
-    (dict(width=0.0), "coupon data: width must be a positive length in mm, got 0.0"),
-    (dict(width=float("nan")), "coupon data: width must be a positive length in mm, got nan"),
-    (dict(thickness=-3.2), "coupon data: thickness must be a positive length in mm, got -3.2"),
-    (dict(area=0.0), "coupon data: area must be a positive area in mm², got 0.0"),
-    (dict(area=-1.0), "coupon data: area must be a positive area in mm², got -1.0"),
-    (dict(area=float("inf")), "coupon data: area must be a positive area in mm², got inf"),
-])
+@pytest.mark.parametrize(
+    "kwargs, message",
+    [
+        (dict(gauge_length=0.0), "coupon data: gauge_length must be a positive length in mm, got 0.0"),
+        (dict(gauge_length=-25.0), "coupon data: gauge_length must be a positive length in mm, got -25.0"),
+        (
+            dict(gauge_length=float("inf")),
+            "coupon data: gauge_length must be a positive length in mm, got inf",
+        ),
+        (dict(width=0.0), "coupon data: width must be a positive length in mm, got 0.0"),
+        (dict(width=float("nan")), "coupon data: width must be a positive length in mm, got nan"),
+        (dict(thickness=-3.2), "coupon data: thickness must be a positive length in mm, got -3.2"),
+        (dict(area=0.0), "coupon data: area must be a positive area in mm², got 0.0"),
+        (dict(area=-1.0), "coupon data: area must be a positive area in mm², got -1.0"),
+        (dict(area=float("inf")), "coupon data: area must be a positive area in mm², got inf"),
+    ],
+)
 def test_coupon_bad_geometry_messages(kwargs, message):
     with pytest.raises(InputError) as info:
         lc.coupon_to_stretch_stress([0.0, 1.0], [0.0, 1.0], **kwargs)
@@ -133,13 +163,13 @@ def test_coupon_bad_data_messages():
 
 
 # stability.py ---------------------------------------------------------------------------------
-import warnings
 
-from lssa.materials import stability as stab
-from lssa.materials.stability import StabilityReport
 
-_CASES = {"uniaxial": lambda l: (l, l**-0.5, l**-0.5), "equibiaxial": lambda l: (l, l, l**-2.0),
-          "planar": lambda l: (l, np.ones_like(l), 1.0 / l)}
+_CASES = {
+    "uniaxial": lambda l: (l, l**-0.5, l**-0.5),
+    "equibiaxial": lambda l: (l, l, l**-2.0),
+    "planar": lambda l: (l, np.ones_like(l), 1.0 / l),
+}
 
 
 def _mr_tangent(C10, C01, l1, l2, l3):
@@ -175,10 +205,14 @@ def test_tangent_and_margin_equal_the_closed_form(case, C10, C01):
     for got, want in ((D[:, 0, 0], D11), (D[:, 0, 1], D12), (D[:, 1, 0], D12), (D[:, 1, 1], D22)):
         assert np.all(np.abs(got - want) <= tol)
     margin = stab.drucker_margin("mooney_rivlin_2", p, case, lam)
-    np.testing.assert_allclose(margin, _mr_min_eigenvalue(C10, C01, *_CASES[case](lam)), rtol=1e-10, atol=1e-12)
+    np.testing.assert_allclose(
+        margin, _mr_min_eigenvalue(C10, C01, *_CASES[case](lam)), rtol=1e-10, atol=1e-12
+    )
     assert stab.drucker_tangent("mooney_rivlin_2", p, case, 1.6).shape == (2, 2)
-    np.testing.assert_array_equal(stab.drucker_stable("mooney_rivlin_2", p, case, lam),
-                                  _mr_min_eigenvalue(C10, C01, *_CASES[case](lam)) > 0)
+    np.testing.assert_array_equal(
+        stab.drucker_stable("mooney_rivlin_2", p, case, lam),
+        _mr_min_eigenvalue(C10, C01, *_CASES[case](lam)) > 0,
+    )
 
 
 def test_neo_hookean_tangent_uniaxial_by_hand():
@@ -187,7 +221,8 @@ def test_neo_hookean_tangent_uniaxial_by_hand():
     np.testing.assert_allclose(D, [[16.25, 0.25], [0.25, 0.5]], rtol=1e-14)
     # margin: 0.5 (16.75) - sqrt(0.25 * 15.75² + 0.0625)
     assert stab.drucker_margin("neo_hookean", {"mu": 0.5}, "uniaxial", 4.0) == pytest.approx(
-        8.375 - np.sqrt(0.25 * 15.75**2 + 0.0625), rel=1e-13)
+        8.375 - np.sqrt(0.25 * 15.75**2 + 0.0625), rel=1e-13
+    )
 
 
 def test_zero_margin_is_not_stable():
@@ -252,8 +287,10 @@ def _edges(case, p, lo=0.1, hi=10.0):
     f = lambda x: float(_mr_min_eigenvalue(p["C10"], p["C01"], *_CASES[case](np.float64(x))))  # noqa: E731
     grid = np.exp(np.linspace(np.log(lo), np.log(hi), 20001))
     values = np.array([f(x) for x in grid])
-    roots = [brentq(f, grid[k], grid[k + 1], xtol=1e-14, rtol=1e-15)
-             for k in np.flatnonzero(np.sign(values[1:]) != np.sign(values[:-1]))]
+    roots = [
+        brentq(f, grid[k], grid[k + 1], xtol=1e-14, rtol=1e-15)
+        for k in np.flatnonzero(np.sign(values[1:]) != np.sign(values[:-1]))
+    ]
     return values[0] > 0, roots
 
 
@@ -275,10 +312,12 @@ def test_stable_ranges_of_a_given_range_and_sample_count():
     # equibiaxial with C10 = 0.3, C01 = -0.1: stable from 0.8 to an edge near 1.36 (hand edge)
     start_stable, roots = _edges("equibiaxial", MR, 0.8, 2.0)
     assert start_stable and len(roots) == 1
-    (a, b), = stab.stable_ranges("mooney_rivlin_2", MR, "bx", (0.8, 2.0), num=7)
+    ((a, b),) = stab.stable_ranges("mooney_rivlin_2", MR, "bx", (0.8, 2.0), num=7)
     assert a == 0.8 and b == pytest.approx(roots[0], rel=1e-10)
     # unstable at the start: the range starts at the edge and ends at the top of the range
-    (a, b), = stab.stable_ranges("mooney_rivlin_2", {"C10": -0.1, "C01": 0.3}, "uniaxial", (0.3, 1.5), num=3)
+    ((a, b),) = stab.stable_ranges(
+        "mooney_rivlin_2", {"C10": -0.1, "C01": 0.3}, "uniaxial", (0.3, 1.5), num=3
+    )
     start_stable, roots = _edges("uniaxial", {"C10": -0.1, "C01": 0.3}, 0.3, 1.5)
     assert not start_stable and len(roots) == 1
     assert a == pytest.approx(roots[0], rel=1e-10) and b == 1.5
@@ -292,7 +331,11 @@ def test_gent_domain_in_the_report():
     from scipy.optimize import brentq
 
     Jm = 20.0
-    I1 = {"uniaxial": lambda l: l**2 + 2 / l, "planar": lambda l: l**2 + 1 + l**-2, "equibiaxial": lambda l: 2 * l**2 + l**-4}
+    I1 = {
+        "uniaxial": lambda l: l**2 + 2 / l,
+        "planar": lambda l: l**2 + 1 + l**-2,
+        "equibiaxial": lambda l: 2 * l**2 + l**-4,
+    }
     report = stab.stability_report("gent", {"mu": 0.3, "Jm": Jm})
     assert report.model == "gent" and report.parameters == {"mu": 0.3, "Jm": 20.0}
     assert report.stretch_range == (0.1, 10.0)
@@ -300,11 +343,11 @@ def test_gent_domain_in_the_report():
         g = lambda l: f(l) - 3 - Jm  # noqa: E731
         top = brentq(g, 1.0, 10.0, xtol=1e-14)
         bottom = brentq(g, 0.1, 1.0, xtol=1e-14) if g(0.1) > 0 else None
-        (a, b), = report.domain[case]
+        ((a, b),) = report.domain[case]
         assert b == pytest.approx(top, rel=1e-10)
         assert a == (0.1 if bottom is None else pytest.approx(bottom, rel=1e-10))
         # Gent is Drucker-stable wherever it is defined: the stable range is the domain
-        (c, d), = report.ranges[case]
+        ((c, d),) = report.ranges[case]
         assert (c, d) == (pytest.approx(a, rel=1e-10), pytest.approx(b, rel=1e-10))
         assert report.unstable_ranges(case) == []
         out = report.outside_domain(case)
@@ -312,7 +355,10 @@ def test_gent_domain_in_the_report():
         assert report.domain_dict()[case] == [list(x) for x in out]
     # uniaxial compression λ² + 2/λ = 23 has a root below 1 too (λ = 0.0872 < 0.1: outside the range)
     assert report.outside_domain("uniaxial") == [(report.domain["uniaxial"][0][1], 10.0)]
-    assert report.summary("uniaxial") == f"0.1-{report.domain['uniaxial'][0][1]:.4g} (outside the domain beyond {report.domain['uniaxial'][0][1]:.4g})"
+    assert (
+        report.summary("uniaxial")
+        == f"0.1-{report.domain['uniaxial'][0][1]:.4g} (outside the domain beyond {report.domain['uniaxial'][0][1]:.4g})"
+    )
     assert not report.stable_everywhere
 
 
@@ -346,10 +392,12 @@ def test_report_queries_on_hand_made_ranges():
     assert r.summary("uniaxial") == "0.1-0.5, 0.8-10" and r.summary("planar") == "none"
     assert r.to_dict() == {"uniaxial": [[0.1, 0.5], [0.8, 10.0]], "equibiaxial": [[0.1, 10.0]], "planar": []}
     assert r.domain_dict() == {"uniaxial": [], "equibiaxial": [], "planar": []}
-    assert str(r) == ("Drucker stability of m, stretch 0.1 to 10:\n"
-                      "  uniaxial     stable 0.1-0.5, 0.8-10\n"
-                      "  equibiaxial  stable 0.1-10\n"
-                      "  planar       stable none")
+    assert str(r) == (
+        "Drucker stability of m, stretch 0.1 to 10:\n"
+        "  uniaxial     stable 0.1-0.5, 0.8-10\n"
+        "  equibiaxial  stable 0.1-10\n"
+        "  planar       stable none"
+    )
 
 
 def test_report_with_a_domain():
@@ -387,8 +435,6 @@ def test_stability_report_of_a_given_range():
 
 
 # fitting.py -----------------------------------------------------------------------------------
-from lssa.materials import LoadCaseData, fit, fit_models, get_model
-from lssa.materials import fitting as fitting_module
 
 # neo-Hookean: P = μ f(λ) with f = λ - λ⁻² (uniaxial), λ - λ⁻⁵ (equibiaxial), λ - λ⁻³ (planar)
 _F = {"uniaxial": lambda l: l - l**-2, "equibiaxial": lambda l: l - l**-5, "planar": lambda l: l - l**-3}
@@ -419,17 +465,23 @@ def test_weighted_neo_hookean_fit_equals_the_closed_form(error):
     # the weight of a load case (4, by an alias) times a data set's own weight (2.5 for the biaxial set)
     data = [LoadCaseData("uniaxial", *UX), LoadCaseData("equibiaxial", *BX, weight=2.5)]
     result = fit("neo_hookean", data, error=error, weights={"ux": 4})
-    mu, obj, den = _closed_form_neo_hooke([("uniaxial", *UX, 4.0), ("equibiaxial", *BX, 2.5)], error == "relative")
+    mu, obj, den = _closed_form_neo_hooke(
+        [("uniaxial", *UX, 4.0), ("equibiaxial", *BX, 2.5)], error == "relative"
+    )
     assert result.parameters == {"mu": pytest.approx(mu, rel=1e-12)}
     assert result.objective == pytest.approx(obj, rel=1e-10)
     assert result.error == error and result.model == "neo_hookean"
     # RMS and R² of the absolute stress error, unweighted, per load case (the zero point included)
     e_ux, e_bx = mu * _F["uniaxial"](UX[0]) - UX[1], mu * _F["equibiaxial"](BX[0]) - BX[1]
-    assert result.rms == {"uniaxial": pytest.approx(np.sqrt(np.mean(e_ux**2)), rel=1e-10),
-                          "equibiaxial": pytest.approx(np.sqrt(np.mean(e_bx**2)), rel=1e-10)}
+    assert result.rms == {
+        "uniaxial": pytest.approx(np.sqrt(np.mean(e_ux**2)), rel=1e-10),
+        "equibiaxial": pytest.approx(np.sqrt(np.mean(e_bx**2)), rel=1e-10),
+    }
     r2 = lambda e, P: 1 - (e @ e) / np.sum((P - P.mean()) ** 2)  # noqa: E731
-    assert result.r2_by_loadcase == {"uniaxial": pytest.approx(r2(e_ux, UX[1]), rel=1e-10),
-                                     "equibiaxial": pytest.approx(r2(e_bx, BX[1]), rel=1e-10)}
+    assert result.r2_by_loadcase == {
+        "uniaxial": pytest.approx(r2(e_ux, UX[1]), rel=1e-10),
+        "equibiaxial": pytest.approx(r2(e_bx, BX[1]), rel=1e-10),
+    }
     allP = np.concatenate([UX[1], BX[1]])
     assert result.r2 == pytest.approx(r2(np.concatenate([e_ux, e_bx]), allP), rel=1e-10)
     # one parameter: se² = s² / Σ (f s)², s² = objective / (m - 1), m the points fitted
@@ -497,14 +549,18 @@ def test_relative_error_drops_zero_stresses_from_the_count():
     data = {"uniaxial": ([1.0, 1.5, 2.0], [0.0, 0.5, 0.8])}
     with pytest.raises(InputError) as info:
         fit("mooney_rivlin_3", data)
-    assert str(info.value) == ("mooney_rivlin_3: 2 data points to fit in the data (relative error), but mooney_rivlin_3 "
-                               "has 3 parameters; give at least 3 points")
+    assert str(info.value) == (
+        "mooney_rivlin_3: 2 data points to fit in the data (relative error), but mooney_rivlin_3 "
+        "has 3 parameters; give at least 3 points"
+    )
     assert info.value.where == "mooney_rivlin_3"
     assert fit("mooney_rivlin_3", data, error="absolute").converged
     with pytest.raises(InputError) as info:
         fit("mooney_rivlin_3", data, strain_range=(0, 0.6), error="absolute")
-    assert str(info.value) == ("mooney_rivlin_3: 2 data points to fit within the strain range 0 to 0.6 (--strain-range) "
-                               "(absolute error), but mooney_rivlin_3 has 3 parameters; give at least 3 points")
+    assert str(info.value) == (
+        "mooney_rivlin_3: 2 data points to fit within the strain range 0 to 0.6 (--strain-range) "
+        "(absolute error), but mooney_rivlin_3 has 3 parameters; give at least 3 points"
+    )
     with pytest.raises(InputError) as info:
         fit("mooney_rivlin_3", data, strain_range={"uniaxial": (0, 0.6)}, error="absolute")
     assert "2 data points to fit within the strain ranges (absolute error)" in str(info.value)
@@ -517,7 +573,9 @@ def test_relative_error_drops_zero_stresses_from_the_count():
 def test_all_zero_stress_message():
     with pytest.raises(InputError) as info:
         fit("neo_hookean", {"uniaxial": ([1.0, 1.0, 1.0], [0.0, 0.0, 0.0])}, error="absolute")
-    assert str(info.value) == "neo_hookean: all 3 stresses fitted are zero: the data carry no stiffness to fit"
+    assert (
+        str(info.value) == "neo_hookean: all 3 stresses fitted are zero: the data carry no stiffness to fit"
+    )
 
 
 @pytest.mark.parametrize("weight", [0.0, -1.0, float("nan"), float("inf")])
@@ -568,8 +626,10 @@ def test_planar_mooney_rivlin_message_and_minimum_norm():
     lam = np.linspace(1.2, 3.0, 8)
     P = 2 * (lam - lam**-3) * 0.3
     r = fit("mooney_rivlin_2", {"planar": (lam, P)}, error="absolute")
-    assert r.message == ("linear least squares, exact solution; rank 1 < 2 parameters: not all parameters "
-                         "identifiable, minimum-norm solution")
+    assert r.message == (
+        "linear least squares, exact solution; rank 1 < 2 parameters: not all parameters "
+        "identifiable, minimum-norm solution"
+    )
     assert r.parameters == {"C10": pytest.approx(0.15, rel=1e-10), "C01": pytest.approx(0.15, rel=1e-10)}
     assert r.rank == 1 and not r.identifiable
     assert r.unidentified == "rank 1 of 2: the data determine C10 and C01 only as C10 + 1·C01"
@@ -641,7 +701,9 @@ def test_uncertainty_rank_and_undetermined_directions():
     v = null[0] / null[0, 0]
     np.testing.assert_allclose(v, [1.0, -0.1], rtol=1e-9)  # J v = a - a = 0
     # a non-finite Jacobian: nothing determined
-    se, corr, r, null = fitting_module._uncertainty(np.array([[1.0, np.nan], [0.0, 1.0], [1.0, 1.0]]), 1.0, 3, 2)
+    se, corr, r, null = fitting_module._uncertainty(
+        np.array([[1.0, np.nan], [0.0, 1.0], [1.0, 1.0]]), 1.0, 3, 2
+    )
     assert np.all(se == np.inf) and np.isnan(corr).all() and r == 0 and null.shape == (0, 2)
 
 
@@ -660,11 +722,14 @@ def test_describe_null_by_hand():
     assert d(names, np.array([[4.0, 8.0, 1e-5 * 8]]))[:4] == "C10,"
     # three involved: the direction, scaled to a largest component of 1
     assert d(names, np.array([[2.0, -1.0, 0.5]])) == (
-        "C10, C01, C11 only in combination (undetermined direction +1·C10, -0.5·C01, +0.25·C11)")
+        "C10, C01, C11 only in combination (undetermined direction +1·C10, -0.5·C01, +0.25·C11)"
+    )
     # a direction that is zero or not finite, then a good one: both reported, in order
     text = d(names, np.array([[0.0, 0.0, 0.0], [np.nan, 1.0, 0.0], [0.0, 0.0, 2.0]]))
-    assert text == ("parameters of very different magnitude only in combination; "
-                    "parameters of very different magnitude only in combination; C11 (no effect on the fitted stresses)")
+    assert text == (
+        "parameters of very different magnitude only in combination; "
+        "parameters of very different magnitude only in combination; C11 (no effect on the fitted stresses)"
+    )
 
 
 def _gent_data(noise=0.0):
@@ -728,9 +793,14 @@ def test_never_above_the_start_returns_the_start():
     assert r.parameters == {"mu": start["mu"], "Jm": 80.0}
     assert not r.converged
     inside = {"mu": _best_mu(data, 80.0 - 81e-6), "Jm": 80.0 - 81e-6}
-    above, at = _objective_of("gent", inside, data), _objective_of("gent", {"mu": start["mu"], "Jm": 80.0}, data)
+    above, at = (
+        _objective_of("gent", inside, data),
+        _objective_of("gent", {"mu": start["mu"], "Jm": 80.0}, data),
+    )
     assert above > at
-    assert r.message == f"the optimizer ended above its best start ({above:.6g} > {at:.6g}); returned the start"
+    assert (
+        r.message == f"the optimizer ended above its best start ({above:.6g} > {at:.6g}); returned the start"
+    )
     assert r.objective == pytest.approx(at, rel=1e-10)
 
 
@@ -754,7 +824,9 @@ def test_starts_and_their_count():
     for n, expected in ((0, 1), (1, 1), (2, 2), (5, 3)):
         r = fit("gent", data, starts=n)
         assert r.starts == expected and r.converged
-        assert r.message.endswith(f"; {expected} of {expected} starts reached the best objective") == (expected > 1)
+        assert r.message.endswith(f"; {expected} of {expected} starts reached the best objective") == (
+            expected > 1
+        )
     # a single start given: one start
     r = fit("gent", data, x0={"mu": 1.0, "Jm": 120.0})
     assert r.starts == 1 and r.starts_at_best == 1 and "starts reached" not in r.message
@@ -768,14 +840,26 @@ def test_the_moduli_of_a_start_do_not_matter():
     b = fit("gent", data, x0={"mu": 5.0, "Jm": 120.0})
     assert a.parameters == b.parameters and a.nfev == b.nfev
     m = get_model("arruda_boyce")
-    ab = [LoadCaseData(d.loadcase, d.stretch, m.stress(d.loadcase, d.stretch, mu=0.3, lambda_m=4.0) * (1 + 0.01 * np.sin(7 * d.stretch)))
-          for d in data]
+    ab = [
+        LoadCaseData(
+            d.loadcase,
+            d.stretch,
+            m.stress(d.loadcase, d.stretch, mu=0.3, lambda_m=4.0) * (1 + 0.01 * np.sin(7 * d.stretch)),
+        )
+        for d in data
+    ]
     a = fit("arruda_boyce", ab, x0={"mu": 0.01, "lambda_m": 3.0})
     b = fit("arruda_boyce", ab, x0={"mu": 2.0, "lambda_m": 3.0})
     assert a.parameters == b.parameters and a.nfev == b.nfev
     m = get_model("ogden_1")
-    og = [LoadCaseData(d.loadcase, d.stretch, m.stress(d.loadcase, d.stretch, mu1=0.6, alpha1=1.7) * (1 + 0.01 * np.sin(5 * d.stretch)))
-          for d in data]
+    og = [
+        LoadCaseData(
+            d.loadcase,
+            d.stretch,
+            m.stress(d.loadcase, d.stretch, mu1=0.6, alpha1=1.7) * (1 + 0.01 * np.sin(5 * d.stretch)),
+        )
+        for d in data
+    ]
     a = fit("ogden_1", og, x0={"mu1": 0.01, "alpha1": 3.0})
     b = fit("ogden_1", og, x0={"mu1": -2.0, "alpha1": 3.0})
     assert a.parameters == b.parameters and a.nfev == b.nfev
@@ -826,7 +910,7 @@ def test_stable_ranges_look_only_at_the_samples_asked_for():
     # MR2 (C10 = 0.3, C01 = -0.1) is stable in uniaxial only between about 0.54 and 1.73: with the
     # two ends of 0.5 to 3 as the only samples (both unstable) no change of stability is seen
     assert stab.stable_ranges("mooney_rivlin_2", MR, "uniaxial", (0.5, 3.0), num=2) == []
-    (a, b), = stab.stable_ranges("mooney_rivlin_2", MR, "uniaxial", (0.5, 3.0), num=5)
+    ((a, b),) = stab.stable_ranges("mooney_rivlin_2", MR, "uniaxial", (0.5, 3.0), num=5)
     _, roots = _edges("uniaxial", MR, 0.5, 3.0)
     assert (a, b) == (pytest.approx(roots[0], rel=1e-10), pytest.approx(roots[1], rel=1e-10))
 
@@ -885,7 +969,10 @@ def test_one_sided_bounds_raise_no_warnings():
         r = fit("gent", data, bounds={"Jm": (60.0, np.inf)})
         s = fit("gent", data, bounds={"Jm": (-np.inf, 200.0)})
     for x in (r, s):
-        assert x.converged and x.parameters == {"mu": pytest.approx(0.34, rel=1e-9), "Jm": pytest.approx(90.0, rel=1e-9)}
+        assert x.converged and x.parameters == {
+            "mu": pytest.approx(0.34, rel=1e-9),
+            "Jm": pytest.approx(90.0, rel=1e-9),
+        }
         assert not x.message.startswith("did not converge")
 
 
@@ -896,7 +983,9 @@ def test_starts_at_best_and_evaluations_count_every_start():
 
     data = _gent_data()
     model = get_model("ogden_3")
-    lam = np.concatenate([_stack(lc.principal_stretches(d.loadcase, d.stretch[d.stress != 0])) for d in data], axis=1)
+    lam = np.concatenate(
+        [_stack(lc.principal_stretches(d.loadcase, d.stretch[d.stress != 0])) for d in data], axis=1
+    )
     P = np.concatenate([d.stress[d.stress != 0] for d in data])
     starts = model.start(lam, P)
     assert len(starts) == 12
@@ -964,7 +1053,9 @@ def test_linear_part_of_a_model_with_more_moduli_than_exponents():
 
     def jacobian(p):
         mu1, mu2, a = p
-        return np.column_stack([x**a, x ** (2 * a), mu1 * np.log(x) * x**a + 2 * mu2 * np.log(x) * x ** (2 * a)])
+        return np.column_stack(
+            [x**a, x ** (2 * a), mu1 * np.log(x) * x**a + 2 * mu2 * np.log(x) * x ** (2 * a)]
+        )
 
     A, D = fitting_module._linear_part(jacobian, np.array([0, 1]), np.array([2]), 3, np.array([0.5]))
     np.testing.assert_allclose(A, np.column_stack([x**0.5, x]), rtol=1e-15)
@@ -980,7 +1071,9 @@ def test_uncertainty_more_cases_by_hand():
     assert rank == 2 and null.shape == (0, 2)
     np.testing.assert_allclose(se, [np.sqrt(0.7), np.sqrt(0.2) * 1e11], rtol=1e-8)
     # orthogonal unit columns: singular values exactly 1; se = sqrt(s²) with s² = 3 / (3 - 2)
-    se, corr, rank, null = fitting_module._uncertainty(np.array([[1.0, 0.0], [0.0, 1.0], [0.0, 0.0]]), 3.0, 3, 2)
+    se, corr, rank, null = fitting_module._uncertainty(
+        np.array([[1.0, 0.0], [0.0, 1.0], [0.0, 0.0]]), 3.0, 3, 2
+    )
     assert rank == 2
     np.testing.assert_allclose(se, [np.sqrt(3.0), np.sqrt(3.0)], rtol=1e-14)
     np.testing.assert_allclose(corr, np.eye(2), atol=1e-15)
@@ -1013,7 +1106,7 @@ def test_weights_below_one_and_bounds_that_hold():
 def test_stable_ranges_from_two_samples_and_a_zero_margin():
     # only the two ends sampled, a change between them: bisected to the hand edge
     _, roots = _edges("equibiaxial", MR, 0.8, 2.0)
-    (a, b), = stab.stable_ranges("mooney_rivlin_2", MR, "equibiaxial", (0.8, 2.0), num=2)
+    ((a, b),) = stab.stable_ranges("mooney_rivlin_2", MR, "equibiaxial", (0.8, 2.0), num=2)
     assert a == 0.8 and b == pytest.approx(roots[0], rel=1e-10)
     # C10 = -C01: D22 = 4 C10 (2/λ - 2λ) and D11 = 4 C10 (λ² + 1/λ - λ⁻² - λ) make the margin negative on
     # both sides of λ = 1 and exactly zero at 1, which is sampled (ln 0.5, 0, ln 2): stable nowhere
@@ -1029,8 +1122,8 @@ def test_small_stretch_edges_to_1e_10_of_the_stretch():
 
     edge = brentq(lambda l: 2 * l**2 + l**-4 - 3 - 5000.0, 0.1, 0.5, xtol=1e-16, rtol=1e-15)
     report = stab.stability_report("gent", {"mu": 1.0, "Jm": 5000.0})
-    (a, b), = report.domain["equibiaxial"]
-    (c, d), = report.ranges["equibiaxial"]
+    ((a, b),) = report.domain["equibiaxial"]
+    ((c, d),) = report.ranges["equibiaxial"]
     assert abs(a - edge) <= 5e-11 * edge and abs(c - edge) <= 5e-11 * edge
     assert b == 10.0 and d == 10.0
 
@@ -1083,14 +1176,18 @@ def test_projected_moduli_cut_off_as_numpy_lstsq():
 
 def test_models_without_moduli_or_exponents_fit_all_parameters():
     # a model that declares no moduli (linear_indices empty) is fitted on all its parameters at once
-    from lssa.materials.models import Gent
     import copy
+
+    from lssa.materials.models import Gent
 
     data = _gent_data()
     gent = Gent()
     gent.linear_indices = ()
     r = fit(gent, data)
-    assert r.converged and r.parameters == {"mu": pytest.approx(0.34, rel=1e-8), "Jm": pytest.approx(90.0, rel=1e-8)}
+    assert r.converged and r.parameters == {
+        "mu": pytest.approx(0.34, rel=1e-8),
+        "Jm": pytest.approx(90.0, rel=1e-8),
+    }
     # a model marked nonlinear whose only parameter is a modulus: least squares on it, the closed form
     nh = copy.copy(get_model("neo_hookean"))
     nh.linear, nh.linear_indices = False, (0,)
@@ -1123,7 +1220,9 @@ def test_bounded_modulus_fit_by_its_own_optimum():
             k = d.stress != 0
             lam, P = d.stretch[k], d.stress[k]
             r = (m.stress(d.loadcase, lam, mu=0.2, Jm=Jm) - P) / P**2
-            ds = (m.stress(d.loadcase, lam, mu=0.2, Jm=Jm + h) - m.stress(d.loadcase, lam, mu=0.2, Jm=Jm - h)) / (2 * h)
+            ds = (
+                m.stress(d.loadcase, lam, mu=0.2, Jm=Jm + h) - m.stress(d.loadcase, lam, mu=0.2, Jm=Jm - h)
+            ) / (2 * h)
             total += r @ ds
         return total
 
@@ -1141,14 +1240,17 @@ def test_bounded_modulus_fit_by_its_own_optimum():
 def test_starts_within_a_factor_two_are_not_at_the_best():
     # Treloar's equibiaxial data, Ogden 2: the starts end at several optima (some 18 % above the best);
     # recount by rerunning each start alone
+    from pathlib import Path
+
     from lssa.io.tensile import read_tensile_data
     from lssa.materials.models import _stack
-    from pathlib import Path
 
     path = Path(__file__).resolve().parents[2] / "src" / "lssa" / "data" / "treloar1944.csv"
     data = [d for d in read_tensile_data(path) if d.loadcase == "equibiaxial"]
     model = get_model("ogden_2")
-    lam = np.concatenate([_stack(lc.principal_stretches(d.loadcase, d.stretch[d.stress != 0])) for d in data], axis=1)
+    lam = np.concatenate(
+        [_stack(lc.principal_stretches(d.loadcase, d.stretch[d.stress != 0])) for d in data], axis=1
+    )
     P = np.concatenate([d.stress[d.stress != 0] for d in data])
     singles = [fit("ogden_2", data, x0=model.parameters(s)) for s in model.start(lam, P)]
     whole = fit("ogden_2", data)
@@ -1165,7 +1267,9 @@ def test_rms_and_r2_skip_an_empty_load_case_first_and_r2_is_scale_free():
     assert set(r.rms) == {"uniaxial"} and set(r.r2_by_loadcase) == {"uniaxial"}
     # R² does not depend on the unit of stress: the same data in kPa-sized numbers (x 0.01)
     big = fit("neo_hookean", {"uniaxial": UX, "bx": BX}, error="absolute")
-    small = fit("neo_hookean", {"uniaxial": (UX[0], 0.01 * UX[1]), "bx": (BX[0], 0.01 * BX[1])}, error="absolute")
+    small = fit(
+        "neo_hookean", {"uniaxial": (UX[0], 0.01 * UX[1]), "bx": (BX[0], 0.01 * BX[1])}, error="absolute"
+    )
     assert np.isfinite(small.r2) and small.r2 == pytest.approx(big.r2, rel=1e-12)
     assert small.r2_by_loadcase == {k: pytest.approx(v, rel=1e-12) for k, v in big.r2_by_loadcase.items()}
 
@@ -1187,7 +1291,9 @@ def test_drucker_stable_at_small_tangents_and_exact_numbers():
     lam = [[Fraction(3, 2), Fraction(3, 2), Fraction(4, 9)], [Fraction(2), Fraction(1), Fraction(1, 2)]]
     got = stab.drucker_stable_at("mooney_rivlin_2", MR, lam)
     assert got.dtype == bool
-    np.testing.assert_array_equal(got, stab.drucker_stable_at("mooney_rivlin_2", MR, np.array(lam, dtype=float)))
+    np.testing.assert_array_equal(
+        got, stab.drucker_stable_at("mooney_rivlin_2", MR, np.array(lam, dtype=float))
+    )
 
 
 def test_a_narrow_bound_fixes_a_parameter():

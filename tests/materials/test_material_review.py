@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 
 from lssa.errors import InputError
-from lssa.materials import fit, fit_models, get_model
 from lssa.io.tensile import read_tensile_data
+from lssa.materials import fit, fit_models, get_model
 
 
 @pytest.fixture(scope="module")
@@ -85,7 +85,11 @@ def test_ogden_on_all_three_load_cases(treloar):
     r = fit("ogden_3", list(treloar.values()))
     assert not r.degenerate and r.rank == 6 and r.status == "not identifiable"
     assert r.identifiability.not_identifiable == ("mu1", "alpha1", "mu3", "alpha3")
-    assert abs(r.correlation[0, 1]) > 0.99 and abs(r.correlation[4, 5]) > 0.99 and abs(r.correlation[2, 3]) < 0.99
+    assert (
+        abs(r.correlation[0, 1]) > 0.99
+        and abs(r.correlation[4, 5]) > 0.99
+        and abs(r.correlation[2, 3]) < 0.99
+    )
 
 
 # finding 6 -------------------------------------------------------------------------------------
@@ -114,7 +118,9 @@ def _cli(*args):
     return CliRunner().invoke(cli, ["fit-material", *map(str, args)])
 
 
-TRELOAR_CSV = __import__("pathlib").Path(__file__).resolve().parents[2] / "src" / "lssa" / "data" / "treloar1944.csv"
+TRELOAR_CSV = (
+    __import__("pathlib").Path(__file__).resolve().parents[2] / "src" / "lssa" / "data" / "treloar1944.csv"
+)
 
 
 def test_cli_planar_only_mr2_not_identifiable_and_export_warns(tmp_path):
@@ -152,8 +158,18 @@ def test_cli_degenerate_ogden_export_warns_and_bound_flag(tmp_path):
     assert d["rms [MPa]"]["uniaxial"] == pytest.approx(0.044608, abs=2e-6)
 
 
-@pytest.mark.parametrize("name, ok", [("TPU_85A", True), ("m-1", True), ("85A", False), ("a b", False),
-                                      ("x,y", False), ("", False), ("a" * 81, False)])
+@pytest.mark.parametrize(
+    "name, ok",
+    [
+        ("TPU_85A", True),
+        ("m-1", True),
+        ("85A", False),
+        ("a b", False),
+        ("x,y", False),
+        ("", False),
+        ("a" * 81, False),
+    ],
+)
 def test_material_name_rules(name, ok):
     from lssa.materials.exporters import check_material_name, to_abaqus
 
@@ -203,10 +219,12 @@ def test_felupe_source_is_felupe_only_and_matches(name):
     F = F.reshape(3, 3, 1, 1)
     P_felupe = ns["umat"].gradient([F, None])[0]
     P_lssa = to_felupe(name, FELUPE_CASES[name]).gradient([F, None])[0]
+
     # deviatoric parts agree (pressure is undetermined for an isochoric material: compare P F^T dev)
     def dev_tau(P):
         tau = np.einsum("iJ...,kJ...->ik...", P, F)
         return tau - np.trace(tau) / 3 * np.eye(3).reshape(3, 3, 1, 1)
+
     # tensortrax differentiates through eigvalsh (Ogden): agreement to ~1e-7 of the stress there
     ref = dev_tau(P_lssa)
     np.testing.assert_allclose(dev_tau(P_felupe), ref, rtol=0, atol=1e-6 * np.abs(ref).max())

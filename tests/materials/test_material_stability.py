@@ -31,9 +31,12 @@ def test_table1_equibiaxial_limit():
     # Independent: bisection of the smaller eigenvalue of a finite-difference Hessian of W.
     edge = brentq(lambda lam: _fd_min_eigenvalue(np.log(lam), np.log(lam)), 1.1, 1.5, xtol=1e-10)
     assert edge == pytest.approx(1.275, abs=5e-4)
-    (lo, hi), = stable_ranges("mooney_rivlin_5", TPU85A_MR5, "equibiaxial")
+    ((lo, hi),) = stable_ranges("mooney_rivlin_5", TPU85A_MR5, "equibiaxial")
     assert hi == pytest.approx(edge, abs=1e-5)  # FD Hessian error ~1e-7 relative, bisection 1e-10
-    assert drucker_stable("mooney_rivlin_5", TPU85A_MR5, "equibiaxial", [1.27, 1.28]).tolist() == [True, False]
+    assert drucker_stable("mooney_rivlin_5", TPU85A_MR5, "equibiaxial", [1.27, 1.28]).tolist() == [
+        True,
+        False,
+    ]
 
 
 def test_table1_uniaxial_compression_limit():
@@ -41,9 +44,11 @@ def test_table1_uniaxial_compression_limit():
     # 0.615^-1/2 = 1.275)
     edge = brentq(lambda lam: _fd_min_eigenvalue(np.log(lam), -0.5 * np.log(lam)), 0.5, 0.8, xtol=1e-10)
     assert edge == pytest.approx(0.615, abs=5e-4)
-    (lo, hi), = stable_ranges("mooney_rivlin_5", TPU85A_MR5, "uniaxial")
+    ((lo, hi),) = stable_ranges("mooney_rivlin_5", TPU85A_MR5, "uniaxial")
     assert lo == pytest.approx(edge, abs=1e-5) and hi == 10.0
-    assert lo == pytest.approx(stable_ranges("mooney_rivlin_5", TPU85A_MR5, "equibiaxial")[0][1] ** -2, rel=1e-8)
+    assert lo == pytest.approx(
+        stable_ranges("mooney_rivlin_5", TPU85A_MR5, "equibiaxial")[0][1] ** -2, rel=1e-8
+    )
 
 
 def test_tangent_matches_finite_differences():

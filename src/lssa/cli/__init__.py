@@ -15,21 +15,48 @@ import click
 
 # name -> (module:function, one-line help). The help is here so that `lssa --help` imports nothing.
 COMMANDS: dict[str, tuple[str, str]] = {
-    "reproduce": ("lssa.cli.experiments:reproduce", "Re-run the paper's analysis from its embedded data (the main job)."),
+    "reproduce": (
+        "lssa.cli.experiments:reproduce",
+        "Re-run the paper's analysis from its embedded data (the main job).",
+    ),
     "report": ("lssa.cli.experiments:report", "The same report for your design and test data."),
-    "compare": ("lssa.cli.experiments:compare", "Compare a design's model with test data (RMSE, MAE, R², ...)."),
-    "calibrate": ("lssa.cli.experiments:calibrate", "Identify design parameters from test data, with standard errors."),
+    "compare": (
+        "lssa.cli.experiments:compare",
+        "Compare a design's model with test data (RMSE, MAE, R², ...).",
+    ),
+    "calibrate": (
+        "lssa.cli.experiments:calibrate",
+        "Identify design parameters from test data, with standard errors.",
+    ),
     "plot": ("lssa.cli.experiments:plot", "A quick figure of a design's model and test data."),
     "force": ("lssa.cli.core:force", "Net force and its components over pressure x extension (Eq. 14)."),
     "pressure": ("lssa.cli.core:pressure", "Pressure needed for a net force at an extension (Eq. 14 for P)."),
     "limits": ("lssa.cli.core:limits", "Blocked force, extension limit and stroke at each pressure."),
-    "fit-stiffness": ("lssa.cli.core:fit_stiffness", "Fit the stiffness polynomial FK(y) to test data (Eq. 9)."),
-    "fem": ("lssa.cli.fem:fem", "Finite-element model of the sleeve (felupe): stiffness, blocked or prescribed_extension case."),
-    "fem-calibrate": ("lssa.cli.fem:fem_calibrate", "Identify FE section parameters from a measured stiffness curve."),
+    "fit-stiffness": (
+        "lssa.cli.core:fit_stiffness",
+        "Fit the stiffness polynomial FK(y) to test data (Eq. 9).",
+    ),
+    "fem": (
+        "lssa.cli.fem:fem",
+        "Finite-element model of the sleeve (felupe): stiffness, blocked or prescribed_extension case.",
+    ),
+    "fem-calibrate": (
+        "lssa.cli.fem:fem_calibrate",
+        "Identify FE section parameters from a measured stiffness curve.",
+    ),
     "fit-material": ("lssa.cli.materials:fit_material", "Fit hyperelastic models to tensile test data."),
-    "extract": ("lssa.cli.extract:extract", "Test points from an actuator log: its steady plateaus, averaged."),
-    "simulate": ("lssa.cli.dynamics:simulate", "The sleeve in time through a valve: pressure, extension, force, air use."),
-    "fit-hysteresis": ("lssa.cli.dynamics:fit_hysteresis", "Fit a hysteresis model (Bouc-Wen, Prandtl-Ishlinskii, Prony) to cyclic data."),
+    "extract": (
+        "lssa.cli.extract:extract",
+        "Test points from an actuator log: its steady plateaus, averaged.",
+    ),
+    "simulate": (
+        "lssa.cli.dynamics:simulate",
+        "The sleeve in time through a valve: pressure, extension, force, air use.",
+    ),
+    "fit-hysteresis": (
+        "lssa.cli.dynamics:fit_hysteresis",
+        "Fit a hysteresis model (Bouc-Wen, Prandtl-Ishlinskii, Prony) to cyclic data.",
+    ),
 }
 
 
@@ -86,12 +113,19 @@ class LazyGroup(click.Group):
             discard_notes()  # the one error line alone: notes on input that was not used are noise
             click.echo(f"lssa: error: {exc}", err=True)
             ctx.exit(2)
-        except ModuleNotFoundError as exc:  # an optional extra that is not installed: one line, not a traceback
-            extra = {"matplotlib": "report", "felupe": "fem", "tensortrax": "fem"}.get((exc.name or "").split(".")[0])
+        except (
+            ModuleNotFoundError
+        ) as exc:  # an optional extra that is not installed: one line, not a traceback
+            extra = {"matplotlib": "report", "felupe": "fem", "tensortrax": "fem"}.get(
+                (exc.name or "").split(".")[0]
+            )
             discard_notes()
             if extra is None:
                 raise
-            click.echo(f"lssa: error: this needs {exc.name.split('.')[0]}: pip install 'lssa[{extra}]' (or `make demo`)", err=True)
+            click.echo(
+                f"lssa: error: this needs {exc.name.split('.')[0]}: pip install 'lssa[{extra}]' (or `make demo`)",
+                err=True,
+            )
             ctx.exit(2)
         except BaseException:
             discard_notes()
@@ -111,8 +145,14 @@ def _print_versions(ctx: click.Context, param: click.Parameter, value: bool) -> 
 
 
 @click.group(cls=LazyGroup, context_settings={"help_option_names": ["-h", "--help"]})
-@click.option("--version", is_flag=True, expose_value=False, is_eager=True, callback=_print_versions,
-              help="Show the versions of lssa, Python and the packages it runs with, and exit.")
+@click.option(
+    "--version",
+    is_flag=True,
+    expose_value=False,
+    is_eager=True,
+    callback=_print_versions,
+    help="Show the versions of lssa, Python and the packages it runs with, and exit.",
+)
 def cli() -> None:
     """Force analysis of soft pneumatic actuators (units: mm, N, MPa, s inside; any unit at the edges)."""
 

@@ -19,8 +19,8 @@ Nothing here imports pandas, pint or matplotlib: a table is a mapping of column 
 
 from __future__ import annotations
 
-import json
 import contextlib
+import json
 import math
 import sys
 from collections.abc import Mapping, Sequence
@@ -31,9 +31,26 @@ from ..errors import InputError
 from ..units import convert
 
 __all__ = [
-    "FORMATS", "parse_values", "parse_range", "parse_ranges", "parse_loads", "check_stroke", "emit_table",
-    "format_table", "to_json", "note", "warn", "flush_notes", "output_option", "overwrite_option",
-    "format_option", "plot_option", "pressure_option", "extension_option", "load_option", "case_option",
+    "FORMATS",
+    "parse_values",
+    "parse_range",
+    "parse_ranges",
+    "parse_loads",
+    "check_stroke",
+    "emit_table",
+    "format_table",
+    "to_json",
+    "note",
+    "warn",
+    "flush_notes",
+    "output_option",
+    "overwrite_option",
+    "format_option",
+    "plot_option",
+    "pressure_option",
+    "extension_option",
+    "load_option",
+    "case_option",
     "TESTED_PRESSURE",
 ]
 
@@ -113,7 +130,9 @@ def warn_untested_pressure(values_mpa, what: str) -> None:
 
 def _force_renamed(ctx, param, value):
     if value:
-        raise click.UsageError("--force is now --overwrite: pass --overwrite to replace an existing output", ctx=ctx)
+        raise click.UsageError(
+            "--force is now --overwrite: pass --overwrite to replace an existing output", ctx=ctx
+        )
     return value
 
 
@@ -125,13 +144,18 @@ def output_option(help: str = "Write to PATH instead of the terminal.", **kwargs
 
 def overwrite_option(f):
     """``--overwrite``, and a hidden ``--force`` that says it is now ``--overwrite``."""
-    f = click.option("--force", is_flag=True, hidden=True, expose_value=False, callback=_force_renamed, is_eager=True)(f)
+    f = click.option(
+        "--force", is_flag=True, hidden=True, expose_value=False, callback=_force_renamed, is_eager=True
+    )(f)
     return click.option("--overwrite", "overwrite", is_flag=True, help="Replace existing output.")(f)
 
 
 def format_option(f):
     return click.option(
-        "--format", "fmt", type=click.Choice(FORMATS), default=None,
+        "--format",
+        "fmt",
+        type=click.Choice(FORMATS),
+        default=None,
         help="table, csv or json. Default: a table on the terminal; with -o, from its suffix (.csv, .json).",
     )(f)
 
@@ -141,8 +165,16 @@ def plot_option(f):
 
 
 def pressure_option(help: str, *, multiple: bool = True, required: bool = False, default=None):
-    return click.option("-p", "--pressure", "pressures" if multiple else "pressure", multiple=multiple,
-                        required=required, default=default, metavar="P", help=help)
+    return click.option(
+        "-p",
+        "--pressure",
+        "pressures" if multiple else "pressure",
+        multiple=multiple,
+        required=required,
+        default=default,
+        metavar="P",
+        help=help,
+    )
 
 
 def extension_option(help: str, *, default=None):
@@ -150,12 +182,20 @@ def extension_option(help: str, *, default=None):
 
 
 def load_option(help: str, *, multiple: bool = True):
-    return click.option("-L", "--load", "loads" if multiple else "load", multiple=multiple, metavar="W", help=help)
+    return click.option(
+        "-L", "--load", "loads" if multiple else "load", multiple=multiple, metavar="W", help=help
+    )
 
 
 def case_option(choices: Sequence[str], help: str, *, default=None):
-    return click.option("--case", "case", type=click.Choice(list(choices)), default=default,
-                        show_default=default is not None, help=help)
+    return click.option(
+        "--case",
+        "case",
+        type=click.Choice(list(choices)),
+        default=default,
+        show_default=default is not None,
+        help=help,
+    )
 
 
 # -- values with units ----------------------------------------------------------------------------
@@ -165,14 +205,18 @@ def _bare_note(text: str, kind: str, default_unit: str, option: str) -> None:
     note(f"{option}: read {text.strip()} as {text.strip()} {default_unit} (give a unit to say otherwise)")
 
 
-def parse_values(texts: tuple[str, ...] | list[str], kind: str, default_unit: str, option: str) -> list[float]:
+def parse_values(
+    texts: tuple[str, ...] | list[str], kind: str, default_unit: str, option: str
+) -> list[float]:
     """Values from one or more options, each a comma-separated list ("125 kPa", "50,100 kPa")."""
     from ..units import parse
 
     values: list[float] = []
     for text in texts:
         if ":" in text:
-            raise InputError(f"{text!r}: a single value or a comma-separated list here, not a range", where=option)
+            raise InputError(
+                f"{text!r}: a single value or a comma-separated list here, not a range", where=option
+            )
         parts = [p.strip() for p in text.split(",")]
         if not all(parts):
             raise InputError(f"{text!r}: an empty item in the list", where=option)
@@ -185,11 +229,15 @@ def parse_values(texts: tuple[str, ...] | list[str], kind: str, default_unit: st
     if not values:
         raise InputError("no value given", where=option)
     if kind in NON_NEGATIVE and min(values) < 0:
-        raise InputError(f"{texts[0] if len(texts) == 1 else ', '.join(texts)!r}: {NON_NEGATIVE[kind]}", where=option)
+        raise InputError(
+            f"{texts[0] if len(texts) == 1 else ', '.join(texts)!r}: {NON_NEGATIVE[kind]}", where=option
+        )
     return values
 
 
-def parse_ranges(texts: tuple[str, ...] | list[str], kind: str, default_unit: str, option: str) -> list[float]:
+def parse_ranges(
+    texts: tuple[str, ...] | list[str], kind: str, default_unit: str, option: str
+) -> list[float]:
     """:func:`parse_range` of each of several options, in order."""
     return [value for text in texts for value in parse_range(text, kind, default_unit, option)]
 
@@ -204,7 +252,15 @@ def parse_range(text: str, kind: str, default_unit: str, option: str) -> list[fl
     if len(parts) != 3 or not all(parts):
         raise InputError(f"{text!r}: expected START:STOP:STEP, e.g. '0:40:5 mm'", where=option)
     unit = _trailing_unit(parts[-1])
-    start, stop, step = (parse(p if _trailing_unit(p) or not unit else f"{p} {unit}", kind, where=option, default_unit=default_unit) for p in parts)
+    start, stop, step = (
+        parse(
+            p if _trailing_unit(p) or not unit else f"{p} {unit}",
+            kind,
+            where=option,
+            default_unit=default_unit,
+        )
+        for p in parts
+    )
     if not unit and not any(_trailing_unit(p) for p in parts):
         _bare_note(text, kind, default_unit, option)
     values = [start, stop]
@@ -213,7 +269,9 @@ def parse_range(text: str, kind: str, default_unit: str, option: str) -> list[fl
     return _expand(text, start, stop, step, option, 1_000_000, "points")
 
 
-def _expand(text: str, start: float, stop: float, step: float, option: str, most: int, what: str) -> list[float]:
+def _expand(
+    text: str, start: float, stop: float, step: float, option: str, most: int, what: str
+) -> list[float]:
     """START:STOP:STEP as its values (STOP included where it falls on a step), at most `most` of them."""
     if not step > 0:
         raise InputError(f"{text!r}: STEP must be positive", where=option)
@@ -299,7 +357,10 @@ def _columns(table) -> dict[str, list]:
 
     arrays = {k: np.ravel(np.asarray(v)) if not isinstance(v, list) else v for k, v in table.items()}
     n = max((len(v) for v in arrays.values()), default=0)
-    return {k: list(v.tolist() if hasattr(v, "tolist") else v) if len(v) == n else list(v) * n for k, v in arrays.items()}
+    return {
+        k: list(v.tolist() if hasattr(v, "tolist") else v) if len(v) == n else list(v) * n
+        for k, v in arrays.items()
+    }
 
 
 def _cell(value, floatfmt: str) -> str:
@@ -320,7 +381,9 @@ def format_table(table: Mapping[str, Sequence] | object, floatfmt: str = "{:.4g}
     names = list(columns)
     n = len(next(iter(columns.values()), []))
     cells = {k: [_cell(v, floatfmt) for v in columns[k]] for k in names}
-    numeric = {k: all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in columns[k]) for k in names}
+    numeric = {
+        k: all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in columns[k]) for k in names
+    }
     widths = {k: max([len(k), *map(len, cells[k])]) for k in names}
 
     def line(values) -> str:
@@ -333,7 +396,11 @@ def format_table(table: Mapping[str, Sequence] | object, floatfmt: str = "{:.4g}
 
 def _csv_cell(value) -> str:
     if isinstance(value, float):
-        return "" if math.isnan(value) else ("inf" if value == math.inf else "-inf" if value == -math.inf else f"{value:.10g}")
+        return (
+            ""
+            if math.isnan(value)
+            else ("inf" if value == math.inf else "-inf" if value == -math.inf else f"{value:.10g}")
+        )
     text = str(value)
     return f'"{text.replace(chr(34), chr(34) * 2)}"' if any(c in text for c in ',"\n') else text
 
@@ -402,7 +469,9 @@ def emit_text(text: str, output: str | None, overwrite: bool) -> None:
         sys.stdout.flush()
 
 
-def emit_table(table, fmt: str | None, output: str | None, overwrite: bool, *, floatfmt: str = "{:.4g}") -> None:
+def emit_table(
+    table, fmt: str | None, output: str | None, overwrite: bool, *, floatfmt: str = "{:.4g}"
+) -> None:
     """Print `table` (a mapping of columns, or a DataFrame) as a table, CSV or JSON, or write it to `output`."""
     if output:
         from ..io.files import check_writable

@@ -11,15 +11,37 @@ _DELIMITERS = {",": ",", "comma": ",", ";": ";", "semicolon": ";", "tab": "\t", 
 
 def reader_options(f):
     """--column, --specimen, --delimiter, --decimal, --sheet."""
-    f = click.option("--sheet", default=None, help="The sheet of an .xlsx workbook (name or 0-based number; default the first).")(f)
-    f = click.option("--decimal", default=None, type=click.Choice([".", ","]), help="Decimal mark of the file (default: detected).")(f)
-    f = click.option("--delimiter", default=None, metavar="comma|semicolon|tab",
-                     help="Column separator of the file (default: detected).")(f)
-    f = click.option("--specimen", default=None, metavar="SIZES",
-                     help="Tensile specimen for load/extension columns, e.g. 'width=6 mm, thickness=3 mm, gauge=33 mm' (or area=18 mm^2).")(f)
-    f = click.option("--column", "column", multiple=True, metavar='KEY="HEADER"',
-                     help='Which file column is which, e.g. stress="Engineering Stress (MPa)" (repeat). '
-                          "KEY: time, extension, force, pressure, strain, true_strain, stress, true_stress, stretch, mass, external_load.")(f)
+    f = click.option(
+        "--sheet",
+        default=None,
+        help="The sheet of an .xlsx workbook (name or 0-based number; default the first).",
+    )(f)
+    f = click.option(
+        "--decimal",
+        default=None,
+        type=click.Choice([".", ","]),
+        help="Decimal mark of the file (default: detected).",
+    )(f)
+    f = click.option(
+        "--delimiter",
+        default=None,
+        metavar="comma|semicolon|tab",
+        help="Column separator of the file (default: detected).",
+    )(f)
+    f = click.option(
+        "--specimen",
+        default=None,
+        metavar="SIZES",
+        help="Tensile specimen for load/extension columns, e.g. 'width=6 mm, thickness=3 mm, gauge=33 mm' (or area=18 mm^2).",
+    )(f)
+    f = click.option(
+        "--column",
+        "column",
+        multiple=True,
+        metavar='KEY="HEADER"',
+        help='Which file column is which, e.g. stress="Engineering Stress (MPa)" (repeat). '
+        "KEY: time, extension, force, pressure, strain, true_strain, stress, true_stress, stretch, mass, external_load.",
+    )(f)
     return f
 
 
@@ -47,10 +69,18 @@ def reader_kwargs(column, specimen, delimiter, decimal, sheet) -> dict:
 
 def log_options(f):
     """--tolerance, --min-duration: how a log's plateaus are found."""
-    f = click.option("--min-duration", default=None, metavar="TIME",
-                     help="A log's shortest plateau, e.g. '2 s' (bare numbers in s; default 1 s).")(f)
-    f = click.option("--tolerance", default=None, metavar="BANDS",
-                     help="A log's plateau bands, e.g. 'pressure=2 kPa, extension=0.2 mm' (default: 4 x the noise).")(f)
+    f = click.option(
+        "--min-duration",
+        default=None,
+        metavar="TIME",
+        help="A log's shortest plateau, e.g. '2 s' (bare numbers in s; default 1 s).",
+    )(f)
+    f = click.option(
+        "--tolerance",
+        default=None,
+        metavar="BANDS",
+        help="A log's plateau bands, e.g. 'pressure=2 kPa, extension=0.2 mm' (default: 4 x the noise).",
+    )(f)
     return f
 
 
@@ -88,23 +118,65 @@ def stored_reader_options(f=None, *, log: bool = True):
     if f is None:
         return lambda g: stored_reader_options(g, log=log)
     options = (
-        click.option("--min-duration", default=None, metavar="TIME", expose_value=False, callback=_store,
-                     help="A log's shortest plateau, e.g. '2 s' (bare numbers in s; default 1 s)."),
-        click.option("--tolerance", default=None, metavar="BANDS", expose_value=False, callback=_store,
-                     help="A log's plateau bands, e.g. 'pressure=2 kPa, extension=0.2 mm' (default: 4 x the noise)."),
-        click.option("--sheet", default=None, expose_value=False, callback=_store,
-                     help="The sheet of an .xlsx workbook (name or 0-based number; default the first)."),
-        click.option("--decimal", default=None, type=click.Choice([".", ","]), expose_value=False, callback=_store,
-                     help="Decimal mark of the data files (default: detected)."),
-        click.option("--delimiter", default=None, metavar="comma|semicolon|tab", expose_value=False, callback=_store,
-                     help="Column separator of the data files (default: detected)."),
-        click.option("--specimen", default=None, metavar="SIZES", expose_value=False, callback=_store,
-                     help="Tensile specimen for load/extension columns, e.g. 'width=6 mm, thickness=3 mm, gauge=33 mm'."),
-        click.option("--column", "column", multiple=True, metavar='KEY="HEADER"', expose_value=False, callback=_store,
-                     help='Which file column is which, e.g. force="Standard force (N)" (repeat). KEY: time, extension, '
-                          "force, pressure, strain, true_strain, stress, true_stress, stretch, mass, external_load."),
+        click.option(
+            "--min-duration",
+            default=None,
+            metavar="TIME",
+            expose_value=False,
+            callback=_store,
+            help="A log's shortest plateau, e.g. '2 s' (bare numbers in s; default 1 s).",
+        ),
+        click.option(
+            "--tolerance",
+            default=None,
+            metavar="BANDS",
+            expose_value=False,
+            callback=_store,
+            help="A log's plateau bands, e.g. 'pressure=2 kPa, extension=0.2 mm' (default: 4 x the noise).",
+        ),
+        click.option(
+            "--sheet",
+            default=None,
+            expose_value=False,
+            callback=_store,
+            help="The sheet of an .xlsx workbook (name or 0-based number; default the first).",
+        ),
+        click.option(
+            "--decimal",
+            default=None,
+            type=click.Choice([".", ","]),
+            expose_value=False,
+            callback=_store,
+            help="Decimal mark of the data files (default: detected).",
+        ),
+        click.option(
+            "--delimiter",
+            default=None,
+            metavar="comma|semicolon|tab",
+            expose_value=False,
+            callback=_store,
+            help="Column separator of the data files (default: detected).",
+        ),
+        click.option(
+            "--specimen",
+            default=None,
+            metavar="SIZES",
+            expose_value=False,
+            callback=_store,
+            help="Tensile specimen for load/extension columns, e.g. 'width=6 mm, thickness=3 mm, gauge=33 mm'.",
+        ),
+        click.option(
+            "--column",
+            "column",
+            multiple=True,
+            metavar='KEY="HEADER"',
+            expose_value=False,
+            callback=_store,
+            help='Which file column is which, e.g. force="Standard force (N)" (repeat). KEY: time, extension, '
+            "force, pressure, strain, true_strain, stress, true_stress, stretch, mass, external_load.",
+        ),
     )
-    for option in options[0 if log else 2:]:
+    for option in options[0 if log else 2 :]:
         f = option(f)
     return f
 
@@ -113,7 +185,12 @@ def stored_reader_kwargs() -> dict:
     """The options :func:`stored_reader_options` kept, as keyword arguments of the reader."""
     ctx = click.get_current_context(silent=True)
     values = ctx.meta.get(_KEY, {}) if ctx is not None else {}
-    out = reader_kwargs(values.get("column"), values.get("specimen"), values.get("delimiter"), values.get("decimal"),
-                        values.get("sheet"))
+    out = reader_kwargs(
+        values.get("column"),
+        values.get("specimen"),
+        values.get("delimiter"),
+        values.get("decimal"),
+        values.get("sheet"),
+    )
     out.update(log_kwargs(values.get("tolerance"), values.get("min_duration")))
     return out

@@ -8,7 +8,6 @@ from __future__ import annotations
 import click
 
 from ..units import convert
-from ._reader import stored_reader_options
 from ._common import (
     check_stroke,
     emit_table,
@@ -29,6 +28,7 @@ from ._common import (
     warn,
     warn_untested_pressure,
 )
+from ._reader import stored_reader_options
 
 _DESIGN = click.argument("design", metavar="DESIGN")
 _PRESSURES = pressure_option(
@@ -69,8 +69,15 @@ def force_columns(result) -> dict:
 @output_option("Write the table to PATH (format from --format or the suffix).")
 @plot_option
 @overwrite_option
-def force(design: str, pressures: tuple[str, ...], extension: str | None, fmt: str | None, output: str | None,
-          plot: str | None, overwrite: bool) -> None:
+def force(
+    design: str,
+    pressures: tuple[str, ...],
+    extension: str | None,
+    fmt: str | None,
+    output: str | None,
+    plot: str | None,
+    overwrite: bool,
+) -> None:
     """Net force and its components over pressure x extension (Eqs 2-8, 14).
 
     DESIGN is a design file (TOML) or the name of a shipped design, e.g. 'paper'.
@@ -91,7 +98,11 @@ def force(design: str, pressures: tuple[str, ...], extension: str | None, fmt: s
     actuator = load_actuator(design)
     p = np.array(parse_ranges(pressures, "pressure", "kPa", "--pressure"))
     stroke = actuator.geometry.stroke
-    y = np.array(parse_range(extension, "length", "mm", "--extension")) if extension else np.linspace(0, stroke, 9)
+    y = (
+        np.array(parse_range(extension, "length", "mm", "--extension"))
+        if extension
+        else np.linspace(0, stroke, 9)
+    )
     check_stroke(y, actuator)
     result = actuator.force(p[:, None], y[None, :])
     flush_notes()
@@ -108,13 +119,22 @@ def force(design: str, pressures: tuple[str, ...], extension: str | None, fmt: s
 
 @click.command("pressure")
 @_DESIGN
-@click.option("-F", "--target", "forces", multiple=True, required=True, metavar="F",
-              help="Net force(s) wanted: '50 N', '0.05 kN', a list '20,50 N'; bare numbers in N. Repeatable.")
+@click.option(
+    "-F",
+    "--target",
+    "forces",
+    multiple=True,
+    required=True,
+    metavar="F",
+    help="Net force(s) wanted: '50 N', '0.05 kN', a list '20,50 N'; bare numbers in N. Repeatable.",
+)
 @extension_option("Extension(s), as for 'lssa force'; bare numbers in mm.", default="0 mm")
 @format_option
 @output_option("Write the table to PATH (format from --format or the suffix).")
 @overwrite_option
-def pressure(design: str, forces: tuple[str, ...], extension: str, fmt: str | None, output: str | None, overwrite: bool) -> None:
+def pressure(
+    design: str, forces: tuple[str, ...], extension: str, fmt: str | None, output: str | None, overwrite: bool
+) -> None:
     """Pressure needed for a net force at an extension (Eq. 14 solved for P).
 
     \b
@@ -139,9 +159,16 @@ def pressure(design: str, forces: tuple[str, ...], extension: str, fmt: str | No
     flush_notes()
     success = np.broadcast_to(np.asarray(getattr(solved, "success", True)), p.shape)
     if not success.all():
-        warn(f"{int((~success).sum())} of {p.size} pressures could not be solved for ({getattr(solved, 'message', 'no solution')}): NaN")
+        warn(
+            f"{int((~success).sum())} of {p.size} pressures could not be solved for ({getattr(solved, 'message', 'no solution')}): NaN"
+        )
     warn_untested_pressure(p, "the answer")
-    emit_table({"force [N]": ff, "extension [mm]": yy, "pressure [kPa]": convert(p, "pressure", "kPa")}, fmt, output, overwrite)
+    emit_table(
+        {"force [N]": ff, "extension [mm]": yy, "pressure [kPa]": convert(p, "pressure", "kPa")},
+        fmt,
+        output,
+        overwrite,
+    )
     if np.any(p < 0):
         click.echo(
             "lssa: note: a negative pressure means the stiffness alone gives that force there; "
@@ -153,13 +180,21 @@ def pressure(design: str, forces: tuple[str, ...], extension: str, fmt: str | No
 @click.command("limits")
 @_DESIGN
 @_PRESSURES
-@load_option("External axial load opposing extension: '30 N', a hung mass '3.5 kg' (x g), a list '1,3.5 kg' or "
-             "a range '0:5:1 kg'; bare numbers in N. Repeatable.")
+@load_option(
+    "External axial load opposing extension: '30 N', a hung mass '3.5 kg' (x g), a list '1,3.5 kg' or "
+    "a range '0:5:1 kg'; bare numbers in N. Repeatable."
+)
 @format_option
 @output_option("Write the table to PATH (format from --format or the suffix).")
 @overwrite_option
-def limits(design: str, pressures: tuple[str, ...], loads: tuple[str, ...], fmt: str | None, output: str | None,
-           overwrite: bool) -> None:
+def limits(
+    design: str,
+    pressures: tuple[str, ...],
+    loads: tuple[str, ...],
+    fmt: str | None,
+    output: str | None,
+    overwrite: bool,
+) -> None:
     """Blocked force, extension limit and geometric stroke at each pressure.
 
     With --load, the equilibrium extension under that load (Fy = W) instead of the free limit.
@@ -181,7 +216,17 @@ def limits(design: str, pressures: tuple[str, ...], loads: tuple[str, ...], fmt:
     w = np.array(parse_loads(loads) or [0.0])
     blocked = actuator.blocked_force(p)
     blocked = np.asarray(getattr(blocked, "force", blocked), float)
-    columns: dict[str, list] = {k: [] for k in ("pressure [kPa]", "load [N]", "blocked_force [N]", "extension_limit [mm]", "limited_by", "stroke [mm]")}
+    columns: dict[str, list] = {
+        k: []
+        for k in (
+            "pressure [kPa]",
+            "load [N]",
+            "blocked_force [N]",
+            "extension_limit [mm]",
+            "limited_by",
+            "stroke [mm]",
+        )
+    }
     beyond, failed = [], []
     for load in w:
         eq = actuator.equilibrium_extension(p, load)
@@ -200,20 +245,33 @@ def limits(design: str, pressures: tuple[str, ...], loads: tuple[str, ...], fmt:
     warn_untested_pressure(p, "--pressure")
     emit_table(columns, fmt, output, overwrite)
     for pi, load in failed:
-        warn(f"at {convert(pi, 'pressure', 'kPa'):.4g} kPa under {load:.4g} N the root finder did not converge: the extension is NaN, not a result")
+        warn(
+            f"at {convert(pi, 'pressure', 'kPa'):.4g} kPa under {load:.4g} N the root finder did not converge: the extension is NaN, not a result"
+        )
     for pi, load, b in beyond:
-        warn(f"at {convert(pi, 'pressure', 'kPa'):.4g} kPa the load {load:.4g} N exceeds the blocked force {b:.4g} N: no equilibrium in the "
-             "stroke; extension 0 means the actuator stays at rest, held down by the load")
+        warn(
+            f"at {convert(pi, 'pressure', 'kPa'):.4g} kPa the load {load:.4g} N exceeds the blocked force {b:.4g} N: no equilibrium in the "
+            "stroke; extension 0 means the actuator stays at rest, held down by the load"
+        )
 
 
 @click.command("fit-stiffness")
 @stored_reader_options
 @click.argument("data", nargs=-1, required=True, metavar="DATA.csv...")
-@click.option("-d", "--degree", type=click.IntRange(0, 12), default=3, show_default=True, help="Degree of FK(y) (3 in the paper, Eq. 10).")
+@click.option(
+    "-d",
+    "--degree",
+    type=click.IntRange(0, 12),
+    default=3,
+    show_default=True,
+    help="Degree of FK(y) (3 in the paper, Eq. 10).",
+)
 @format_option
 @output_option("Write a [stiffness] table (TOML) for a design file (one DATA file).")
 @overwrite_option
-def fit_stiffness(data: tuple[str, ...], degree: int, fmt: str | None, output: str | None, overwrite: bool) -> None:
+def fit_stiffness(
+    data: tuple[str, ...], degree: int, fmt: str | None, output: str | None, overwrite: bool
+) -> None:
     """Fit the stiffness polynomial FK(y) (Eq. 9) to axial stiffness tests (Fig. 4), one fit per file.
 
     DATA.csv has an extension and a force column with units in the headers
@@ -225,7 +283,9 @@ def fit_stiffness(data: tuple[str, ...], degree: int, fmt: str | None, output: s
     from ..io.files import check_writable, write_atomic
 
     if output and len(data) > 1:
-        raise InputError(f"writes one [stiffness] table: give one DATA file, not {len(data)}", where="--output")
+        raise InputError(
+            f"writes one [stiffness] table: give one DATA file, not {len(data)}", where="--output"
+        )
     if output:
         check_writable(output, overwrite=overwrite)
     fits = [(path, _fit_stiffness_file(path, degree)) for path in data]
@@ -245,7 +305,9 @@ def fit_stiffness(data: tuple[str, ...], degree: int, fmt: str | None, output: s
             records = [dict(zip(frame, row)) for row in zip(*frame.values())]
             emit_text(to_json({"coefficients": jsonable(records), **summary}), None, False)
         else:
-            emit_text("".join(f"# {k}: {v:.10g}\n" for k, v in summary.items()) + render(frame, "csv"), None, False)
+            emit_text(
+                "".join(f"# {k}: {v:.10g}\n" for k, v in summary.items()) + render(frame, "csv"), None, False
+            )
         return
     if fmt == "table":
         for path, result in fits:
@@ -270,11 +332,10 @@ def fit_stiffness(data: tuple[str, ...], degree: int, fmt: str | None, output: s
 
 def _fit_stiffness_file(data: str, degree: int):
     from ..errors import InputError
-    from ..model.stiffness import fit_stiffness as fit
-    from ..io.tables import read_preamble, read_table
-    from ..units import parse
-
     from ..io.reader import is_plain
+    from ..io.tables import read_preamble, read_table
+    from ..model.stiffness import fit_stiffness as fit
+    from ..units import parse
     from ._reader import stored_reader_kwargs
 
     options = stored_reader_kwargs()
@@ -282,15 +343,27 @@ def _fit_stiffness_file(data: str, degree: int):
         from ..io.experiments import read_experiment
 
         test = read_experiment(data, "stiffness", **options)
-        return _fit_or_say_where(fit, test.data["extension"].to_numpy(), test.data["force"].to_numpy(), degree, data)
+        return _fit_or_say_where(
+            fit, test.data["extension"].to_numpy(), test.data["force"].to_numpy(), degree, data
+        )
     metadata, _ = read_preamble(data)
     declared = metadata.get("test", "stiffness").strip().lower().replace(" ", "_").replace("-", "_")
     if declared != "stiffness":
-        raise InputError(f"'# test: {metadata['test']}': a stiffness polynomial is fitted to a stiffness test (zero pressure)", where=data)
-    if "pressure" in metadata and parse(metadata["pressure"], "pressure", where=f"{data}: metadata 'pressure'") != 0:
-        raise InputError(f"'# pressure: {metadata['pressure']}': a stiffness test is at zero pressure", where=data)
+        raise InputError(
+            f"'# test: {metadata['test']}': a stiffness polynomial is fitted to a stiffness test (zero pressure)",
+            where=data,
+        )
+    if (
+        "pressure" in metadata
+        and parse(metadata["pressure"], "pressure", where=f"{data}: metadata 'pressure'") != 0
+    ):
+        raise InputError(
+            f"'# pressure: {metadata['pressure']}': a stiffness test is at zero pressure", where=data
+        )
     table = read_table(data, {"extension": "length", "force": "force"}, forbidden=("pressure",))
-    return _fit_or_say_where(fit, table.data["extension"].to_numpy(), table.data["force"].to_numpy(), degree, data)
+    return _fit_or_say_where(
+        fit, table.data["extension"].to_numpy(), table.data["force"].to_numpy(), degree, data
+    )
 
 
 def _fit_or_say_where(fit, extension, force, degree: int, data: str):

@@ -11,7 +11,6 @@ import numpy as np
 from ..units import convert
 from ._common import overwrite_option
 
-
 #: Options of earlier releases, each a --set KEY=VALUE in disguise: hidden, deprecated, kept for one
 #: release. (option names, metavar, scenario key)
 _ALIASES = (
@@ -37,15 +36,17 @@ _ALIASES = (
 
 def _aliases(f):
     for names, metavar, key in reversed(_ALIASES):
-        f = click.option(*names, f"alias_{key}", metavar=metavar, hidden=True, help=f"Deprecated: --set {key}=VALUE.")(f)
+        f = click.option(
+            *names, f"alias_{key}", metavar=metavar, hidden=True, help=f"Deprecated: --set {key}=VALUE."
+        )(f)
     return f
 
 
 def _keys_epilog() -> str:
     """The scenario's keys for --help: name, default (with its unit), meaning; from the one table."""
-    from ..dynamics.scenario import KEYS
-
     import textwrap
+
+    from ..dynamics.scenario import KEYS
 
     width = max(len(k) for k in KEYS)
     defaults = {k: key.shown_default() for k, key in KEYS.items()}
@@ -53,19 +54,48 @@ def _keys_epilog() -> str:
     indent = " " * (2 + width + 2 + dwidth + 2)
     lines = ["\b", "Keys and defaults (a bare number is read in the default's unit, with a note):"]
     for k, key in KEYS.items():
-        lines += textwrap.wrap(key.help, 78, initial_indent=f"  {k:<{width}}  {defaults[k]:<{dwidth}}  ", subsequent_indent=indent)
+        lines += textwrap.wrap(
+            key.help,
+            78,
+            initial_indent=f"  {k:<{width}}  {defaults[k]:<{dwidth}}  ",
+            subsequent_indent=indent,
+        )
     return "\n".join(lines)
 
 
 @click.command("simulate", epilog=_keys_epilog())
 @click.argument("design", metavar="DESIGN")
 @click.argument("scenario", metavar="[SCENARIO.toml]", required=False)
-@click.option("--set", "settings", multiple=True, metavar="KEY=VALUE",
-              help="Set one key (below), over the scenario file and the design's [pneumatics] table; repeat for several.")
-@click.option("--linearize", "linear", is_flag=True, help="Add the linear model's poles about the final command's steady state to the summary.")
-@click.option("--format", "fmt", type=click.Choice(["table", "csv", "json"]), default="table", show_default=True, help="Format of the summary on stdout.")
-@click.option("-o", "--output", metavar="FILE.csv", help="Write the run as CSV (time [s], pressure [kPa], extension [mm], velocity [mm/s], force [N], mass flow [g/s], ...).")
-@click.option("--plot", metavar="FILE.png", help="A figure of pressure, extension, force and mass flow against time.")
+@click.option(
+    "--set",
+    "settings",
+    multiple=True,
+    metavar="KEY=VALUE",
+    help="Set one key (below), over the scenario file and the design's [pneumatics] table; repeat for several.",
+)
+@click.option(
+    "--linearize",
+    "linear",
+    is_flag=True,
+    help="Add the linear model's poles about the final command's steady state to the summary.",
+)
+@click.option(
+    "--format",
+    "fmt",
+    type=click.Choice(["table", "csv", "json"]),
+    default="table",
+    show_default=True,
+    help="Format of the summary on stdout.",
+)
+@click.option(
+    "-o",
+    "--output",
+    metavar="FILE.csv",
+    help="Write the run as CSV (time [s], pressure [kPa], extension [mm], velocity [mm/s], force [N], mass flow [g/s], ...).",
+)
+@click.option(
+    "--plot", metavar="FILE.png", help="A figure of pressure, extension, force and mass flow against time."
+)
 @overwrite_option
 @_aliases
 def simulate(design, scenario, settings, linear, fmt, output, plot, overwrite, **aliases):
@@ -94,9 +124,15 @@ def simulate(design, scenario, settings, linear, fmt, output, plot, overwrite, *
     if plot:
         check_figure_path(plot, overwrite=overwrite)
     actuator = load_actuator(design)
-    given = [(key, aliases[f"alias_{key}"], names[-1]) for names, _, key in _ALIASES if aliases[f"alias_{key}"] is not None]
+    given = [
+        (key, aliases[f"alias_{key}"], names[-1])
+        for names, _, key in _ALIASES
+        if aliases[f"alias_{key}"] is not None
+    ]
     for key, value, option in given:
-        note(f"{option} is deprecated: write --set {shlex.quote(f'{key}={value}')} (or the key in a scenario file)")
+        note(
+            f"{option} is deprecated: write --set {shlex.quote(f'{key}={value}')} (or the key in a scenario file)"
+        )
     with relayed(UnitNote):
         layers = []
         if actuator.pneumatics is not None:
@@ -124,7 +160,10 @@ def simulate(design, scenario, settings, linear, fmt, output, plot, overwrite, *
     else:
         result = run.run(actuator)
     if not result.success:
-        click.echo(f"lssa: error: simulation of {actuator.name!r} did not finish: {result.message}; nothing written", err=True)
+        click.echo(
+            f"lssa: error: simulation of {actuator.name!r} did not finish: {result.message}; nothing written",
+            err=True,
+        )
         sys.exit(1)
 
     step_time = getattr(command, "time", 0.0) if type(command).__name__ == "Step" else 0.0
@@ -146,7 +185,11 @@ def simulate(design, scenario, settings, linear, fmt, output, plot, overwrite, *
     supply = f"supply {convert(run.supply, 'pressure', 'kPa'):g} kPa"
     if output:
         header = f"# lssa simulate {actuator.name}: {result.message}; {supply}; {run.valve}\n"
-        write_atomic(output, header + result.to_frame().to_csv(index=False, float_format="%.8g", lineterminator="\n"), overwrite=overwrite)
+        write_atomic(
+            output,
+            header + result.to_frame().to_csv(index=False, float_format="%.8g", lineterminator="\n"),
+            overwrite=overwrite,
+        )
         click.echo(f"wrote {output}", err=True)
     if plot:
         import matplotlib
@@ -215,17 +258,62 @@ def _summary(result, system, command, step_time: float) -> dict:
 
 @click.command("fit-hysteresis")
 @click.argument("data", metavar="DATA.csv")
-@click.option("--model", type=click.Choice(["bouc_wen", "prandtl_ishlinskii", "prony"]), default="bouc_wen", show_default=True, help="The hysteresis model.")
-@click.option("--input", "input_name", type=click.Choice(["extension", "pressure"]), default="extension", show_default=True, help="The loop's input column.")
-@click.option("--output-column", "output_name", type=click.Choice(["force", "extension"]), default="force", show_default=True, help="The loop's output column.")
-@click.option("--skip-cycles", type=int, default=None, help="First cycles left out of the fit (Mullins softening); default 1 with 3 or more cycles.")
-@click.option("--thresholds", type=click.IntRange(1, 100), default=8, show_default=True, help="Play operators (Prandtl-Ishlinskii).")
+@click.option(
+    "--model",
+    type=click.Choice(["bouc_wen", "prandtl_ishlinskii", "prony"]),
+    default="bouc_wen",
+    show_default=True,
+    help="The hysteresis model.",
+)
+@click.option(
+    "--input",
+    "input_name",
+    type=click.Choice(["extension", "pressure"]),
+    default="extension",
+    show_default=True,
+    help="The loop's input column.",
+)
+@click.option(
+    "--output-column",
+    "output_name",
+    type=click.Choice(["force", "extension"]),
+    default="force",
+    show_default=True,
+    help="The loop's output column.",
+)
+@click.option(
+    "--skip-cycles",
+    type=int,
+    default=None,
+    help="First cycles left out of the fit (Mullins softening); default 1 with 3 or more cycles.",
+)
+@click.option(
+    "--thresholds",
+    type=click.IntRange(1, 100),
+    default=8,
+    show_default=True,
+    help="Play operators (Prandtl-Ishlinskii).",
+)
 @click.option("--terms", type=click.IntRange(1, 6), default=2, show_default=True, help="Prony terms.")
-@click.option("--format", "fmt", type=click.Choice(["table", "csv", "json"]), default="table", show_default=True, help="Format of the summary on stdout.")
-@click.option("-o", "--output", metavar="FIT.toml", help="Write the fit (parameters, standard errors, loop energies) as TOML.")
+@click.option(
+    "--format",
+    "fmt",
+    type=click.Choice(["table", "csv", "json"]),
+    default="table",
+    show_default=True,
+    help="Format of the summary on stdout.",
+)
+@click.option(
+    "-o",
+    "--output",
+    metavar="FIT.toml",
+    help="Write the fit (parameters, standard errors, loop energies) as TOML.",
+)
 @click.option("--plot", metavar="FILE.png", help="A figure of the loops, data and model.")
 @overwrite_option
-def fit_hysteresis(data, model, input_name, output_name, skip_cycles, thresholds, terms, fmt, output, plot, overwrite):
+def fit_hysteresis(
+    data, model, input_name, output_name, skip_cycles, thresholds, terms, fmt, output, plot, overwrite
+):
     """Fit a hysteresis model to cyclic test data (loading and unloading, several cycles).
 
     DATA.csv has columns with units, e.g. 'time [s]', 'extension [mm]', 'force [N]' (or
@@ -255,13 +343,20 @@ def fit_hysteresis(data, model, input_name, output_name, skip_cycles, thresholds
         raise InputError("the Prony model needs a 'time [s]' column", where=data)
     try:
         result = fit(
-            frame[input_name].to_numpy(), frame[output_name].to_numpy(), model=model,
-            time=frame["time"].to_numpy() if "time" in frame else None, skip_cycles=skip_cycles, thresholds=thresholds, terms=terms,
+            frame[input_name].to_numpy(),
+            frame[output_name].to_numpy(),
+            model=model,
+            time=frame["time"].to_numpy() if "time" in frame else None,
+            skip_cycles=skip_cycles,
+            thresholds=thresholds,
+            terms=terms,
         )
     except InputError as exc:
         raise InputError(str(exc), where=data) from None
     if not result.success:
-        click.echo(f"lssa: error: the {model} fit did not converge: {result.message}; nothing written", err=True)
+        click.echo(
+            f"lssa: error: the {model} fit did not converge: {result.message}; nothing written", err=True
+        )
         sys.exit(1)
     if output:
         write_atomic(output, f"# lssa fit-hysteresis {data}\n" + result.toml(), overwrite=overwrite)
@@ -285,8 +380,12 @@ def fit_hysteresis(data, model, input_name, output_name, skip_cycles, thresholds
         "first-cycle softening [%]": c.softening,
         "RMS residual": result.rms,
         "R2": result.r2,
-        "energy per cycle, data, fitted cycles [N*mm]": float(np.mean(c.energy[c.skipped:])) if len(c.energy) > c.skipped else math.nan,
-        "energy per cycle, model [N*mm]": float(np.nanmean(c.model_energy)) if np.any(np.isfinite(c.model_energy)) else math.nan,
+        "energy per cycle, data, fitted cycles [N*mm]": float(np.mean(c.energy[c.skipped :]))
+        if len(c.energy) > c.skipped
+        else math.nan,
+        "energy per cycle, model [N*mm]": float(np.nanmean(c.model_energy))
+        if np.any(np.isfinite(c.model_energy))
+        else math.nan,
     }
     for key, value in result.parameters.items():
         se = result.standard_errors.get(key)

@@ -40,8 +40,11 @@ def _refuse_cyclic(tests, command: str):
 
     for test in tests:
         if test.kind == "cyclic":
-            raise InputError(f"a cyclic test: lssa {command} models the tensile, stiffness, prescribed_extension and "
-                             "static_load tests; fit it with lssa fit-hysteresis, or show it with lssa report", where=test.source)
+            raise InputError(
+                f"a cyclic test: lssa {command} models the tensile, stiffness, prescribed_extension and "
+                "static_load tests; fit it with lssa fit-hysteresis, or show it with lssa report",
+                where=test.source,
+            )
     return tests
 
 
@@ -92,16 +95,19 @@ def _contact_extension(text: str, actuator) -> float:
 
 
 _FEM = click.option(
-    "--fem/--no-fem", default=None,
+    "--fem/--no-fem",
+    default=None,
     help="Add the finite-element section (needs the 'fem' extra). Default: when felupe is installed; without it the report says how to get it.",
 )
 _FULL_RAMP = click.option(
-    "--fe-full-ramp", is_flag=True,
+    "--fe-full-ramp",
+    is_flag=True,
     help="Take the finite-element blocked ramp on past the reference pressure to the report's top pressure, so that every "
-         "static-load test is predicted (the paper's Fig. 6: to 200 kPa, about 20 s more).",
+    "static-load test is predicted (the paper's Fig. 6: to 200 kPa, about 20 s more).",
 )
 _NO_CACHE = click.option(
-    "--no-cache", is_flag=True,
+    "--no-cache",
+    is_flag=True,
     help="Solve the finite-element cases afresh (default: reuse results kept in ~/.cache/lssa/fem for the same design, mesh and lssa version).",
 )
 
@@ -110,22 +116,26 @@ def _announce_fem(fem: bool | None, full_ramp: bool = False) -> None:
     from ..report.build import fem_available
 
     if fem or (fem is None and fem_available()):
-        cases = "the stiffness, blocked and extension cases" + (" and the blocked ramp on to the top test pressure" if full_ramp else "")
+        cases = "the stiffness, blocked and extension cases" + (
+            " and the blocked ramp on to the top test pressure" if full_ramp else ""
+        )
         click.echo(f"finite-element section: solving {cases} with felupe (--no-fem skips it) ...", err=True)
 
 
 def _need_matplotlib() -> None:
     """One clean line, not a traceback, when a drawing command runs without matplotlib."""
-    from ..errors import InputError
-
     import importlib.util
+
+    from ..errors import InputError
 
     try:  # found, not imported: the report starts its FE workers before it imports matplotlib
         found = importlib.util.find_spec("matplotlib") is not None
     except ValueError:  # set to None in sys.modules: hidden
         found = False
     if not found:
-        raise InputError("this command draws figures and needs matplotlib: pip install 'lssa[report]' (or `make demo`)") from None
+        raise InputError(
+            "this command draws figures and needs matplotlib: pip install 'lssa[report]' (or `make demo`)"
+        ) from None
 
 
 def _cache(no_cache: bool):
@@ -141,21 +151,38 @@ def _finish(result, output: str, fmt: str | None, start: float) -> None:
     _summary(result, fmt)
     for text in result.notes:
         click.echo(f"lssa: note: {text}", err=True)
-    click.echo(f"wrote {Path(output) / 'report.html'} in {time.perf_counter() - start:.1f} s", err=fmt not in (None, "table"))
+    click.echo(
+        f"wrote {Path(output) / 'report.html'} in {time.perf_counter() - start:.1f} s",
+        err=fmt not in (None, "table"),
+    )
 
 
 def _data_options(f):
     from ._reader import stored_reader_options
 
     f = stored_reader_options(f)
-    f = click.option("--meta", multiple=True, metavar="KEY=VALUE", help="Metadata overriding the file's '# key: value' lines.")(f)
-    f = load_option("Hung load of a static-load test: '3.5 kg' (x g) or '34 N'; bare numbers in N.", multiple=False)(f)
-    f = pressure_option("Pressure of a prescribed-extension test, e.g. '125 kPa'; bare numbers in kPa.", multiple=False)(f)
-    f = case_option(CASES, "Kind of test of the DATA files (default: their '# test:' line, else guessed from the columns).")(f)
+    f = click.option(
+        "--meta",
+        multiple=True,
+        metavar="KEY=VALUE",
+        help="Metadata overriding the file's '# key: value' lines.",
+    )(f)
+    f = load_option(
+        "Hung load of a static-load test: '3.5 kg' (x g) or '34 N'; bare numbers in N.", multiple=False
+    )(f)
+    f = pressure_option(
+        "Pressure of a prescribed-extension test, e.g. '125 kPa'; bare numbers in kPa.", multiple=False
+    )(f)
+    f = case_option(
+        CASES,
+        "Kind of test of the DATA files (default: their '# test:' line, else guessed from the columns).",
+    )(f)
     return f
 
 
-_REPORT_DIR = output_option("Directory of the report (report.html, figures/, results.json).", default="report", show_default=True)
+_REPORT_DIR = output_option(
+    "Directory of the report (report.html, figures/, results.json).", default="report", show_default=True
+)
 
 
 def _summary(result, fmt: str | None) -> None:
@@ -176,7 +203,9 @@ def _summary(result, fmt: str | None) -> None:
 @_FEM
 @_FULL_RAMP
 @_NO_CACHE
-def reproduce(output: str, overwrite: bool, fmt: str | None, fem: bool | None, fe_full_ramp: bool, no_cache: bool) -> None:
+def reproduce(
+    output: str, overwrite: bool, fmt: str | None, fem: bool | None, fe_full_ramp: bool, no_cache: bool
+) -> None:
     """Re-run the paper's analysis from its embedded data: report.html, figures/, results.json.
 
     \b
@@ -218,7 +247,9 @@ def _free(text: str | None) -> list[str]:
 @_FEM
 @_FULL_RAMP
 @_NO_CACHE
-def report(design, data, case, pressure, load, meta, free, output, overwrite, fmt, fem, fe_full_ramp, no_cache) -> None:
+def report(
+    design, data, case, pressure, load, meta, free, output, overwrite, fmt, fem, fe_full_ramp, no_cache
+) -> None:
     """The report for DESIGN (a TOML file or a shipped name) and your test DATA files.
 
     \b
@@ -235,8 +266,15 @@ def report(design, data, case, pressure, load, meta, free, output, overwrite, fm
     experiments = _read(data, case, pressure, load, meta)
     flush_notes()
     _announce_fem(fem, fe_full_ramp)
-    result = design_report(actuator, experiments, free=_free(free), fem=fem, fem_cache=_cache(no_cache), fem_full_ramp=fe_full_ramp,
-                           design=design)
+    result = design_report(
+        actuator,
+        experiments,
+        free=_free(free),
+        fem=fem,
+        fem_cache=_cache(no_cache),
+        fem_full_ramp=fe_full_ramp,
+        design=design,
+    )
     result.write(output, overwrite=overwrite)
     _finish(result, output, fmt, start)
 
@@ -245,12 +283,25 @@ def report(design, data, case, pressure, load, meta, free, output, overwrite, fm
 @click.argument("design")
 @click.argument("data", nargs=-1, required=True, type=click.Path())
 @_data_options
-@click.option("--contact-extension", default="0 mm", show_default=True, metavar="Y", help="Static-load test: where the cap meets the cell.")
+@click.option(
+    "--contact-extension",
+    default="0 mm",
+    show_default=True,
+    metavar="Y",
+    help="Static-load test: where the cap meets the cell.",
+)
 @format_option
 @output_option("Write the table of metrics to PATH (format from --format or the suffix).")
-@click.option("--residuals", type=click.Path(dir_okay=False), metavar="PATH", help="Write every point and its residual to this CSV.")
+@click.option(
+    "--residuals",
+    type=click.Path(dir_okay=False),
+    metavar="PATH",
+    help="Write every point and its residual to this CSV.",
+)
 @overwrite_option
-def compare(design, data, case, pressure, load, meta, contact_extension, fmt, output, residuals, overwrite) -> None:
+def compare(
+    design, data, case, pressure, load, meta, contact_extension, fmt, output, residuals, overwrite
+) -> None:
     """Compare DESIGN's model with test DATA: RMSE, MAE, max error, R², NRMSE.
 
     \b
@@ -260,8 +311,8 @@ def compare(design, data, case, pressure, load, meta, contact_extension, fmt, ou
     """
     import pandas as pd
 
-    from ..io.design import load_actuator
     from ..identify.compare import compare as run
+    from ..io.design import load_actuator
     from ..io.files import check_writable, write_atomic
 
     for path in (residuals, output):
@@ -269,12 +320,16 @@ def compare(design, data, case, pressure, load, meta, contact_extension, fmt, ou
             check_writable(path, overwrite=overwrite)
     actuator = load_actuator(design)
     y_c = _contact_extension(contact_extension, actuator)
-    rows: dict[str, list] = {k: [] for k in ("data", "case", "n", "RMSE [N]", "MAE [N]", "max error [N]", "R2", "NRMSE")}
+    rows: dict[str, list] = {
+        k: [] for k in ("data", "case", "n", "RMSE [N]", "MAE [N]", "max error [N]", "R2", "NRMSE")
+    }
     frames = []
     for test in _refuse_cyclic(_read(data, case, pressure, load, meta), "compare"):
         c = run(test, actuator, contact_extension=y_c)
         m = c.metrics
-        for key, value in zip(rows, (test.label, test.kind, m["n"], m["rmse"], m["mae"], m["max_error"], m["r2"], m["nrmse"])):
+        for key, value in zip(
+            rows, (test.label, test.kind, m["n"], m["rmse"], m["mae"], m["max_error"], m["r2"], m["nrmse"])
+        ):
             rows[key].append(value)
         frames.append(c.to_frame().assign(data=test.label))
     if residuals:  # files first: a closed pipe on stdout must not lose them
@@ -284,8 +339,8 @@ def compare(design, data, case, pressure, load, meta, contact_extension, fmt, ou
 
 
 def _bounds(items, names) -> dict[str, tuple[float, float]]:
-    from ..identify.calibrate import _unit
     from ..errors import InputError
+    from ..identify.calibrate import _unit
     from ..units import parse
 
     kinds = {"mm": "length", "rad": "angle"}
@@ -308,12 +363,18 @@ def _bounds(items, names) -> dict[str, tuple[float, float]]:
                 try:
                     return float(text)
                 except ValueError:
-                    raise InputError(f"--bounds {item!r}: {text!r} is not a number (unit {_unit(name)})") from None
-            return parse(text, kind, where=f"--bounds {name}", default_unit="mm" if kind == "length" else "rad")
+                    raise InputError(
+                        f"--bounds {item!r}: {text!r} is not a number (unit {_unit(name)})"
+                    ) from None
+            return parse(
+                text, kind, where=f"--bounds {name}", default_unit="mm" if kind == "length" else "rad"
+            )
 
         low, high = value(lo, "low"), value(hi, "high")
         if not low < high:
-            raise InputError(f"--bounds {item!r}: the lower bound {low:g} {_unit(name)} must be below the upper {high:g} {_unit(name)}")
+            raise InputError(
+                f"--bounds {item!r}: the lower bound {low:g} {_unit(name)} must be below the upper {high:g} {_unit(name)}"
+            )
         out[name] = (low, high)
     return out
 
@@ -321,18 +382,49 @@ def _bounds(items, names) -> dict[str, tuple[float, float]]:
 @click.command()
 @click.argument("design")
 @click.argument("data", nargs=-1, required=True, type=click.Path())
-@click.option("--free", required=True, help="Parameters to identify, NAME,NAME (geometry fields, k0..kN, stiffness_scale, contact_extension).")
-@click.option("--bounds", multiple=True, metavar="NAME=LOW:HIGH", help="Bounds with units, e.g. fold_length=6mm:12mm (repeat).")
+@click.option(
+    "--free",
+    required=True,
+    help="Parameters to identify, NAME,NAME (geometry fields, k0..kN, stiffness_scale, contact_extension).",
+)
+@click.option(
+    "--bounds",
+    multiple=True,
+    metavar="NAME=LOW:HIGH",
+    help="Bounds with units, e.g. fold_length=6mm:12mm (repeat).",
+)
 @_data_options
-@click.option("--contact-extension", default="0 mm", show_default=True, metavar="Y", help="Static-load test's contact extension, when not free.")
+@click.option(
+    "--contact-extension",
+    default="0 mm",
+    show_default=True,
+    metavar="Y",
+    help="Static-load test's contact extension, when not free.",
+)
 @output_option("The calibrated design file to write (TOML).", required=True, type=click.Path(dir_okay=False))
 @overwrite_option
 @format_option
-@click.option("--accept-unconverged", is_flag=True,
-              help="Write the design file even from a fit that did not converge or cannot identify its parameters "
-              "(marked as such inside the file).")
-def calibrate(design, data, free, bounds, case, pressure, load, meta, contact_extension, output, overwrite, fmt,
-              accept_unconverged) -> None:
+@click.option(
+    "--accept-unconverged",
+    is_flag=True,
+    help="Write the design file even from a fit that did not converge or cannot identify its parameters "
+    "(marked as such inside the file).",
+)
+def calibrate(
+    design,
+    data,
+    free,
+    bounds,
+    case,
+    pressure,
+    load,
+    meta,
+    contact_extension,
+    output,
+    overwrite,
+    fmt,
+    accept_unconverged,
+) -> None:
     """Identify --free parameters of DESIGN from DATA; write a design file with standard errors.
 
     \b
@@ -342,9 +434,9 @@ def calibrate(design, data, free, bounds, case, pressure, load, meta, contact_ex
     """
     import warnings
 
-    from ..io.design import load_actuator
     from ..identify.calibrate import CalibrationWarning, _parse_free
     from ..identify.calibrate import calibrate as run
+    from ..io.design import load_actuator
     from ..io.files import check_writable, write_atomic
 
     check_writable(output, overwrite=overwrite)
@@ -356,24 +448,39 @@ def calibrate(design, data, free, bounds, case, pressure, load, meta, contact_ex
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", CalibrationWarning)  # printed below, from the result
         fit = run(actuator, experiments, names, bounds=limits, contact_extension=y_c)
-    write_atomic(output, fit.design_toml(accept_unconverged=accept_unconverged), overwrite=overwrite)  # files first: a closed pipe must not lose them
+    write_atomic(
+        output, fit.design_toml(accept_unconverged=accept_unconverged), overwrite=overwrite
+    )  # files first: a closed pipe must not lose them
     flush_notes()
     fmt = fmt or "table"
     if fmt == "json":
         correlation = fit.correlation_frame().reset_index(names="parameter")
         ident = fit.identifiability
-        click.echo(to_json({"parameters": _records(fit.to_frame()), "rmse [N]": fit.rmse,
-                            "points": fit.dof + len(fit.names), "correlation": _records(correlation),
-                            "converged": fit.converged, "identifiable": fit.identifiable,
-                            "not identifiable": list(ident.not_identifiable), "not significant": list(ident.not_significant),
-                            "warnings": list(fit.warnings)}), nl=False)
+        click.echo(
+            to_json(
+                {
+                    "parameters": _records(fit.to_frame()),
+                    "rmse [N]": fit.rmse,
+                    "points": fit.dof + len(fit.names),
+                    "correlation": _records(correlation),
+                    "converged": fit.converged,
+                    "identifiable": fit.identifiable,
+                    "not identifiable": list(ident.not_identifiable),
+                    "not significant": list(ident.not_significant),
+                    "warnings": list(fit.warnings),
+                }
+            ),
+            nl=False,
+        )
     elif fmt == "csv":
         click.echo(render(fit.to_frame(), "csv"), nl=False)
     else:
         click.echo(format_table(fit.to_frame()), nl=False)
         click.echo(f"RMSE {fit.rmse:.4g} N on {fit.dof + len(fit.names)} points")
         if fit.identifiability.summary():  # lssa.identifiability; the reasons are the warnings below
-            click.echo(fit.identifiability.summary() + " (see the warnings; docs/materials.md, 'Identifiability')")
+            click.echo(
+                fit.identifiability.summary() + " (see the warnings; docs/materials.md, 'Identifiability')"
+            )
         if len(fit.names) > 1:
             click.echo("correlation:")
             click.echo(format_table(fit.correlation_frame().reset_index(names="parameter")), nl=False)
@@ -393,11 +500,18 @@ _PLOT_CASES = ("prescribed_extension", "stiffness", "static_load", "maps")
 @click.command()
 @click.argument("design")
 @click.argument("data", nargs=-1, type=click.Path())
-@click.option("--meta", multiple=True, metavar="KEY=VALUE", help="Metadata overriding the file's '# key: value' lines.")
+@click.option(
+    "--meta", multiple=True, metavar="KEY=VALUE", help="Metadata overriding the file's '# key: value' lines."
+)
 @load_option("Hung load of a static-load test: '3.5 kg' (x g) or '34 N'; bare numbers in N.", multiple=False)
-@pressure_option("Pressure of a prescribed-extension test, e.g. '125 kPa'; bare numbers in kPa.", multiple=False)
-@case_option(_PLOT_CASES, "The figure: a test of this kind against the model (the DATA files are read as this kind), or "
-             "'maps' (force and extension-limit maps). Default: the kind of the first DATA file, else force curves.")
+@pressure_option(
+    "Pressure of a prescribed-extension test, e.g. '125 kPa'; bare numbers in kPa.", multiple=False
+)
+@case_option(
+    _PLOT_CASES,
+    "The figure: a test of this kind against the model (the DATA files are read as this kind), or "
+    "'maps' (force and extension-limit maps). Default: the kind of the first DATA file, else force curves.",
+)
 @output_option("Figure to write (.png, .pdf or .svg).", default="lssa-plot.png", show_default=True)
 @overwrite_option
 def plot(design, data, meta, load, pressure, case, output, overwrite) -> None:
@@ -411,7 +525,13 @@ def plot(design, data, meta, load, pressure, case, output, overwrite) -> None:
     _need_matplotlib()
     from ..io.design import load_actuator
     from ..io.files import check_figure_path, save_figure
-    from ..report.figures import experiments_figure, maps_figure, new_figure, static_load_figure, stiffness_figure
+    from ..report.figures import (
+        experiments_figure,
+        maps_figure,
+        new_figure,
+        static_load_figure,
+        stiffness_figure,
+    )
     from ..units import STANDARD_GRAVITY
 
     check_figure_path(output, overwrite=overwrite)
@@ -428,7 +548,9 @@ def plot(design, data, meta, load, pressure, case, output, overwrite) -> None:
         fig = maps_figure(actuator, max_pressure=top)
     elif case == "static_load":  # every static-load file, at its own masses and pressures
         static = [t for t in tests if t.kind == "static_load"]
-        masses = sorted({round(float(w) / STANDARD_GRAVITY, 6) for t in static for w in t.data["load"]}) or [0.0]
+        masses = sorted({round(float(w) / STANDARD_GRAVITY, 6) for t in static for w in t.data["load"]}) or [
+            0.0
+        ]
         top = max([float(t.data["pressure"].max()) for t in static] or [0.2])
         fig = static_load_figure(actuator, static, masses=masses, max_pressure=top)
     elif tests:  # every file given: one panel per kind of test
@@ -437,6 +559,8 @@ def plot(design, data, meta, load, pressure, case, output, overwrite) -> None:
         import numpy as np
 
         fig, (ax,) = new_figure()
-        actuator.force(np.array([0.05, 0.1, 0.125, 0.15, 0.2])[:, None], np.linspace(0, actuator.geometry.stroke, 101)).plot(ax)
+        actuator.force(
+            np.array([0.05, 0.1, 0.125, 0.15, 0.2])[:, None], np.linspace(0, actuator.geometry.stroke, 101)
+        ).plot(ax)
     save_figure(fig, output, overwrite=overwrite)
     click.echo(f"wrote {output}")

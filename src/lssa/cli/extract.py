@@ -35,17 +35,34 @@ def points_frame(test):
 
 @click.command()
 @click.argument("log", type=click.Path(dir_okay=False))
-@case_option(["prescribed_extension", "static_load"],
-             "The test the log is of (default: the file's 'test' metadata, else guessed from its columns).")
-@output_option("Write the points here (CSV with '# test:' lines, readable by every command).",
-               type=click.Path(dir_okay=False))
+@case_option(
+    ["prescribed_extension", "static_load"],
+    "The test the log is of (default: the file's 'test' metadata, else guessed from its columns).",
+)
+@output_option(
+    "Write the points here (CSV with '# test:' lines, readable by every command).",
+    type=click.Path(dir_okay=False),
+)
 @overwrite_option
 @format_option
 @plot_option
 @log_options
 @reader_options
-def extract(log, case, output, overwrite, fmt, plot, tolerance, min_duration, column, specimen, delimiter,
-            decimal, sheet):
+def extract(
+    log,
+    case,
+    output,
+    overwrite,
+    fmt,
+    plot,
+    tolerance,
+    min_duration,
+    column,
+    specimen,
+    delimiter,
+    decimal,
+    sheet,
+):
     """Find the steady plateaus of an actuator LOG and write one point per plateau.
 
     A plateau is where the pressure (and the extension) stay within their tolerance for at least
@@ -65,18 +82,27 @@ def extract(log, case, output, overwrite, fmt, plot, tolerance, min_duration, co
         check_writable(output, overwrite=overwrite)
     if plot:
         check_figure_path(plot, overwrite=overwrite)
-    options = {**reader_kwargs(column, specimen, delimiter, decimal, sheet), **log_kwargs(tolerance, min_duration)}
+    options = {
+        **reader_kwargs(column, specimen, delimiter, decimal, sheet),
+        **log_kwargs(tolerance, min_duration),
+    }
     test = read_test(log, case, **options)
     if test.series is None:
-        raise InputError("is not an actuator log: it needs a time and a pressure column (and force, extension); "
-                         "name them with --column time=\"...\" --column pressure=\"...\"", where=log)
+        raise InputError(
+            "is not an actuator log: it needs a time and a pressure column (and force, extension); "
+            'name them with --column time="..." --column pressure="..."',
+            where=log,
+        )
     for note in test.notes:
         click.echo(f"lssa: note: {log}: {note}", err=True)
     frame = points_frame(test)
     if output:
         head = f"# test: {test.kind}\n# source: {log} ({len(test.plateaus)} plateaus, lssa extract)\n"
-        write_atomic(output, head + frame.to_csv(index=False, float_format="%.10g", lineterminator="\n"),
-                     overwrite=overwrite)
+        write_atomic(
+            output,
+            head + frame.to_csv(index=False, float_format="%.10g", lineterminator="\n"),
+            overwrite=overwrite,
+        )
     if plot:
         axes = test.plot()
         save_figure(axes[0].figure, plot, overwrite=overwrite)

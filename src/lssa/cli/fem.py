@@ -37,27 +37,36 @@ def _need_felupe():
 @click.command("fem")
 @click.argument("design", metavar="DESIGN")
 @case_option(
-    list(CASES), default="stiffness",
+    list(CASES),
+    default="stiffness",
     help="stiffness: prescribed extension at zero pressure (Fig. 4); blocked: pressure ramp with the cap held "
     "(Fig. 6, no load); prescribed_extension: prescribed extension at a pressure (Fig. 5).",
 )
-@pressure_option("End pressure (blocked) or held pressure (prescribed_extension); bare numbers in kPa. Default 125 kPa.",
-                 multiple=False)
-@extension_option("Extensions: START:STOP:STEP or a,b,c, with a unit; bare numbers in mm. Default: the design's stroke "
-                  "in 8 steps. Not used by --case blocked.")
+@pressure_option(
+    "End pressure (blocked) or held pressure (prescribed_extension); bare numbers in kPa. Default 125 kPa.",
+    multiple=False,
+)
+@extension_option(
+    "Extensions: START:STOP:STEP or a,b,c, with a unit; bare numbers in mm. Default: the design's stroke "
+    "in 8 steps. Not used by --case blocked."
+)
 @click.option(
-    "--pressure-step", metavar="PRESSURE",
+    "--pressure-step",
+    metavar="PRESSURE",
     help="Step of the pressure ramp (blocked, prescribed_extension), e.g. '12.5 kPa'; bare numbers in kPa. Default: the "
     "end pressure in 10 steps. The paper's sleeve reaches 200 kPa in 12.5 kPa steps.",
 )
 @click.option(
-    "--follow", is_flag=True,
+    "--follow",
+    is_flag=True,
     help="Blocked case: where the pressure ramp stops at a limit point, go on under volume control (the chamber's "
     "volume prescribed, the pressure solved for) until the end pressure is reached again.",
 )
 @format_option
-@output_option("Write the curve to PATH (format from --format or the suffix); without it, a table on the terminal.",
-               type=click.Path(dir_okay=False))
+@output_option(
+    "Write the curve to PATH (format from --format or the suffix); without it, a table on the terminal.",
+    type=click.Path(dir_okay=False),
+)
 @plot_option
 @overwrite_option
 def fem(design, case, pressure, pressure_step, extension, follow, fmt, output, plot, overwrite):
@@ -81,24 +90,37 @@ def fem(design, case, pressure, pressure_step, extension, follow, fmt, output, p
     from ._common import check_stroke, parse_range, parse_values
 
     if follow and case != "blocked":
-        raise InputError("volume control follows the pressure ramp of the blocked case only", where="--follow")
+        raise InputError(
+            "volume control follows the pressure ramp of the blocked case only", where="--follow"
+        )
     actuator = load_actuator(design)
     solver_case = CASES[case]
     if pressure is None:
         pressure = "0 kPa" if case == "stiffness" else "125 kPa"
     elif case == "stiffness":
-        raise InputError("the stiffness case is solved at zero pressure; --pressure applies to blocked and prescribed_extension", where="--pressure")
+        raise InputError(
+            "the stiffness case is solved at zero pressure; --pressure applies to blocked and prescribed_extension",
+            where="--pressure",
+        )
     (p,) = parse_values((pressure,), "pressure", "kPa", "--pressure")
     if pressure_step is not None:
         if case == "stiffness":
-            raise InputError("the stiffness case is solved at zero pressure; --pressure-step applies to blocked and prescribed_extension",
-                             where="--pressure-step")
+            raise InputError(
+                "the stiffness case is solved at zero pressure; --pressure-step applies to blocked and prescribed_extension",
+                where="--pressure-step",
+            )
         (dp,) = parse_values((pressure_step,), "pressure", "kPa", "--pressure-step")
         if not 0 < dp <= p:
-            raise InputError(f"{pressure_step}: the step must be positive and at most the end pressure", where="--pressure-step")
+            raise InputError(
+                f"{pressure_step}: the step must be positive and at most the end pressure",
+                where="--pressure-step",
+            )
     if case == "blocked":
         if extension is not None:
-            raise InputError("the blocked case holds the cap at y = 0; --extension applies to stiffness and prescribed_extension", where="--extension")
+            raise InputError(
+                "the blocked case holds the cap at y = 0; --extension applies to stiffness and prescribed_extension",
+                where="--extension",
+            )
         y = None
     elif extension is None:
         from ..fem.model import default_extension
@@ -126,15 +148,32 @@ def fem(design, case, pressure, pressure_step, extension, follow, fmt, output, p
         raise InputError(str(exc), where=f"{design}: [fem]") from None
     g = actuator.geometry
     reach = g.inner_fold_reach
-    if reach > g.outer_wall_radius:  # allowed where the gap between them is more than a wall (docs/fem.md), but say so
-        click.echo(f"lssa: note: the walls nest: the internal wall's folds reach R3i + S cos θ0 = {reach:.4g} mm, past the "
-                   f"external wall at R2i = {g.outer_wall_radius:.4g} mm (watch the penetration column)", err=True)
+    if (
+        reach > g.outer_wall_radius
+    ):  # allowed where the gap between them is more than a wall (docs/fem.md), but say so
+        click.echo(
+            f"lssa: note: the walls nest: the internal wall's folds reach R3i + S cos θ0 = {reach:.4g} mm, past the "
+            f"external wall at R2i = {g.outer_wall_radius:.4g} mm (watch the penetration column)",
+            err=True,
+        )
     flush_notes()
     ramp = PRESSURE_STEPS if pressure_step is None else int(np.ceil(p / dp - 1e-9))
-    steps = {"stiffness": 0, "blocked": ramp + 1, "extension": ramp + 1}[solver_case] + (0 if y is None else len(y) + 1)
-    with click.progressbar(length=steps, label=f"FE {case} ({design})", file=sys.stderr, show_pos=True) as bar:
-        curve = solve_case(actuator, solver_case, pressure=p, extension=y, settings=settings, progress=bar.update, follow=follow,
-                           pressure_steps=ramp)
+    steps = {"stiffness": 0, "blocked": ramp + 1, "extension": ramp + 1}[solver_case] + (
+        0 if y is None else len(y) + 1
+    )
+    with click.progressbar(
+        length=steps, label=f"FE {case} ({design})", file=sys.stderr, show_pos=True
+    ) as bar:
+        curve = solve_case(
+            actuator,
+            solver_case,
+            pressure=p,
+            extension=y,
+            settings=settings,
+            progress=bar.update,
+            follow=follow,
+            pressure_steps=ramp,
+        )
     frame = curve.to_frame()
     bad = int(np.count_nonzero(~curve.trusted))
     flagged = f"; {bad} of {len(frame)} points not results (column trusted)" if bad else ""
@@ -159,12 +198,17 @@ def fem(design, case, pressure, pressure_step, extension, follow, fmt, output, p
         save_figure(fig, plot, overwrite=overwrite, dpi=120)
     if not curve.complete:
         hint = ""
-        on_ramp = not curve.pressure.size or curve.pressure[-1] < p * (1 - 1e-9)  # the pressure ramp stopped: its steps may be too long
+        on_ramp = not curve.pressure.size or curve.pressure[-1] < p * (
+            1 - 1e-9
+        )  # the pressure ramp stopped: its steps may be too long
         if solver_case != "stiffness" and on_ramp:
             hint = f" (smaller pressure steps may go further: --pressure-step, now {p / ramp * 1000:.4g} kPa)"
         click.echo(f"lssa: warning: {curve.message}{hint}", err=True)
     if bad:
-        click.echo(f"lssa: warning: {bad} point(s) unstable or self-penetrating (columns trusted, stable, penetration [mm]): not results", err=True)
+        click.echo(
+            f"lssa: warning: {bad} point(s) unstable or self-penetrating (columns trusted, stable, penetration [mm]): not results",
+            err=True,
+        )
     summary = f"{case}: {len(frame)} points, {curve.dofs} dofs, {curve.newton_iterations} Newton iterations (failed attempts included)"
     click.echo(f"{summary}; wrote {output}" if output else summary, err=True)
 
@@ -173,11 +217,17 @@ def fem(design, case, pressure, pressure_step, extension, follow, fmt, output, p
 @click.argument("design", metavar="DESIGN")
 @click.argument("stiffness_csv", metavar="STIFFNESS.csv")
 @click.option(
-    "--free", default="wall_thickness", show_default=True, metavar="NAMES",
+    "--free",
+    default="wall_thickness",
+    show_default=True,
+    metavar="NAMES",
     help="Comma-separated section parameters to fit: wall_thickness, fold_fillet, cap_thickness, base_thickness, "
     "tie_stiffness.",
 )
-@output_option("Write the design with the fitted values (marked as identified), a TOML file.", type=click.Path(dir_okay=False))
+@output_option(
+    "Write the design with the fitted values (marked as identified), a TOML file.",
+    type=click.Path(dir_okay=False),
+)
 @format_option
 @overwrite_option
 def fem_calibrate(design, stiffness_csv, free, output, fmt, overwrite):
@@ -202,19 +252,26 @@ def fem_calibrate(design, stiffness_csv, free, output, fmt, overwrite):
 
     unknown = [n for n in names if n not in FREE_PARAMETERS]
     if unknown or not names:
-        raise InputError(f"{unknown[0] if unknown else free!r}: not a section parameter (one of {', '.join(FREE_PARAMETERS)})", where="--free")
+        raise InputError(
+            f"{unknown[0] if unknown else free!r}: not a section parameter (one of {', '.join(FREE_PARAMETERS)})",
+            where="--free",
+        )
     y, force = read_stiffness_csv(stiffness_csv)
     _need_felupe()
     from ..fem.identify import fem_calibrate as fit
 
-    with click.progressbar(length=1000, label=f"FE identification ({', '.join(names)})", file=sys.stderr) as bar:
+    with click.progressbar(
+        length=1000, label=f"FE identification ({', '.join(names)})", file=sys.stderr
+    ) as bar:
         result = fit(actuator, y, force, free=names, progress=lambda: bar.update(1))
         bar.update(1000)
     flush_notes()
     sys.stdout.write(render(result.to_frame(), fmt or "table"))
     if not result.success:
         click.echo(f"lssa: warning: {result.message}", err=True)
-    click.echo(f"RMS residual {result.rmse:.4g} N over {len(y)} points; {result.evaluations} FE runs", err=True)
+    click.echo(
+        f"RMS residual {result.rmse:.4g} N over {len(y)} points; {result.evaluations} FE runs", err=True
+    )
     if output:
         write_atomic(output, result.design_toml(), overwrite=overwrite)
         click.echo(f"wrote {output}", err=True)

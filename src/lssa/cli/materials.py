@@ -7,7 +7,16 @@ import io
 import click
 
 from ..errors import InputError
-from ._common import emit_text, format_option, format_table, output_option, overwrite_option, render, resolve_format, to_json
+from ._common import (
+    emit_text,
+    format_option,
+    format_table,
+    output_option,
+    overwrite_option,
+    render,
+    resolve_format,
+    to_json,
+)
 from ._reader import stored_reader_kwargs, stored_reader_options
 
 
@@ -16,7 +25,9 @@ def _strain_range(text: str | None):
         return None
     parts = [p.strip() for p in text.split(":")]
     if len(parts) != 2 or not all(parts):
-        raise InputError(f"{text!r}: expected LOW:HIGH engineering strain, e.g. 0:6.6 or 0:660%", where="--strain-range")
+        raise InputError(
+            f"{text!r}: expected LOW:HIGH engineering strain, e.g. 0:6.6 or 0:660%", where="--strain-range"
+        )
     values = []
     for part in parts:
         try:
@@ -38,26 +49,42 @@ def _rank_rows(comparison):
     for rank, name in enumerate(comparison.ranking(), 1):
         f = fits[name]
         status = "ok*" if f.status == "ok" and f.unstable_beyond_data else f.status
-        rows.append({"rank": str(rank), "model": name, "status": status, "objective": f"{f.objective:.5g}",
-                     **{f"rms {lc} [MPa]": f"{f.rms[lc]:.4g}" if lc in f.rms else "-" for lc in cases},
-                     "r2": f"{f.r2:.5f}", **{f"stable {lc}": f.stability.summary(lc) for lc in LOADCASES}})
+        rows.append(
+            {
+                "rank": str(rank),
+                "model": name,
+                "status": status,
+                "objective": f"{f.objective:.5g}",
+                **{f"rms {lc} [MPa]": f"{f.rms[lc]:.4g}" if lc in f.rms else "-" for lc in cases},
+                "r2": f"{f.r2:.5f}",
+                **{f"stable {lc}": f.stability.summary(lc) for lc in LOADCASES},
+            }
+        )
     return rows
 
 
 def _table(results) -> str:
     """One ranking table for every file (a 'data' column when there are several), then each fit."""
     many = len(results) > 1
-    rows = [({"data": label} if many else {}) | row for label, comparison, _ in results for row in _rank_rows(comparison)]
+    rows = [
+        ({"data": label} if many else {}) | row
+        for label, comparison, _ in results
+        for row in _rank_rows(comparison)
+    ]
     head = list(dict.fromkeys(k for row in rows for k in row))
     out = io.StringIO()
-    out.write(format_table({h: [row.get(h, "-") for row in rows] for h in head}))  # cells are text: left-aligned
+    out.write(
+        format_table({h: [row.get(h, "-") for row in rows] for h in head})
+    )  # cells are text: left-aligned
     error = next(iter(results[0][1].fits.values())).error
-    out.write(f"\nranked: converged, identifiable, not degenerate, Drucker-stable over the data, then by objective "
-              f"({error} residuals); stable = Drucker-stable stretch ranges within 0.1-10; only status 'ok' is a "
-              "trustworthy fit; ok* = ok on the data, Drucker-unstable beyond it (see the warnings); a parameter is NOT "
-              "IDENTIFIABLE when its standard error exceeds 10 times its value and 10 times the initial shear modulus (1 for "
-              "an exponent), is not finite, or it is correlated beyond 0.99 with another (docs/materials.md), and not "
-              "significant when its standard error merely exceeds its value\n")
+    out.write(
+        f"\nranked: converged, identifiable, not degenerate, Drucker-stable over the data, then by objective "
+        f"({error} residuals); stable = Drucker-stable stretch ranges within 0.1-10; only status 'ok' is a "
+        "trustworthy fit; ok* = ok on the data, Drucker-unstable beyond it (see the warnings); a parameter is NOT "
+        "IDENTIFIABLE when its standard error exceeds 10 times its value and 10 times the initial shear modulus (1 for "
+        "an exponent), is not finite, or it is correlated beyond 0.99 with another (docs/materials.md), and not "
+        "significant when its standard error merely exceeds its value\n"
+    )
     for label, comparison, export_text in results:
         fits = comparison.fits
         for name in comparison.ranking():
@@ -68,7 +95,9 @@ def _table(results) -> str:
             verdicts = f.identifiability.verdicts
             for k, v in f.parameters.items():
                 unit = " MPa" if f.model_object.parameter_unit(k) == "MPa" else ""
-                flag = {"not identifiable": "  NOT IDENTIFIABLE", "not significant": "  not significant"}.get(verdicts[k], "")
+                flag = {"not identifiable": "  NOT IDENTIFIABLE", "not significant": "  not significant"}.get(
+                    verdicts[k], ""
+                )
                 out.write(f"  {k:<9} = {v: .8g}{unit}  (standard error {f.standard_errors[k]:.3g}){flag}\n")
             if name in export_text:
                 out.write(export_text[name] + "\n")
@@ -77,14 +106,30 @@ def _table(results) -> str:
 
 def _long_rows(results) -> dict[str, list]:
     """One row per (file, model, parameter): the CSV form."""
-    columns: dict[str, list] = {k: [] for k in ("data", "rank", "model", "status", "converged", "r2", "parameter", "value", "standard error",
-                                                "identifiability")}
+    columns: dict[str, list] = {
+        k: []
+        for k in (
+            "data",
+            "rank",
+            "model",
+            "status",
+            "converged",
+            "r2",
+            "parameter",
+            "value",
+            "standard error",
+            "identifiability",
+        )
+    }
     for label, comparison, _ in results:
         for rank, name in enumerate(comparison.ranking(), 1):
             f = comparison.fits[name]
             verdicts = f.identifiability.verdicts
             for k, v in f.parameters.items():
-                for key, value in zip(columns, (label, rank, name, f.status, f.converged, f.r2, k, v, f.standard_errors[k], verdicts[k])):
+                for key, value in zip(
+                    columns,
+                    (label, rank, name, f.status, f.converged, f.r2, k, v, f.standard_errors[k], verdicts[k]),
+                ):
                     columns[key].append(value)
     return columns
 
@@ -92,27 +137,83 @@ def _long_rows(results) -> dict[str, list]:
 @click.command("fit-material")
 @stored_reader_options(log=False)
 @click.argument("data", nargs=-1, required=True, type=click.Path(dir_okay=False), metavar="DATA.csv...")
-@click.option("--model", "models", multiple=True, default=("mooney_rivlin_5",), show_default=True,
-              help="Model name (repeatable), or 'all'. polynomial_N, reduced_polynomial_N, ogden_N too.")
-@click.option("--case", "loadcase", default=None, metavar="CASE",
-              help="Load case of a file without a loadcase column: uniaxial, equibiaxial or planar.")
-@click.option("--error", "error", type=click.Choice(["relative", "absolute"]), default="relative", show_default=True,
-              help="Residuals divided by the measured stress, or not.")
-@click.option("--strain-range", default=None, help="Engineering strain range fitted, LOW:HIGH (e.g. 0:6.6 or 0:660%).")
+@click.option(
+    "--model",
+    "models",
+    multiple=True,
+    default=("mooney_rivlin_5",),
+    show_default=True,
+    help="Model name (repeatable), or 'all'. polynomial_N, reduced_polynomial_N, ogden_N too.",
+)
+@click.option(
+    "--case",
+    "loadcase",
+    default=None,
+    metavar="CASE",
+    help="Load case of a file without a loadcase column: uniaxial, equibiaxial or planar.",
+)
+@click.option(
+    "--error",
+    "error",
+    type=click.Choice(["relative", "absolute"]),
+    default="relative",
+    show_default=True,
+    help="Residuals divided by the measured stress, or not.",
+)
+@click.option(
+    "--strain-range", default=None, help="Engineering strain range fitted, LOW:HIGH (e.g. 0:6.6 or 0:660%)."
+)
 @format_option
 @output_option("Write the results to PATH (format from --format or the suffix) instead of the terminal.")
-@click.option("--export", "solver", type=click.Choice(["ansys", "abaqus", "felupe"]), default=None,
-              help="Also write the constants for a solver (with the results, or to --export-file).")
-@click.option("--export-file", default=None, type=click.Path(dir_okay=False), metavar="PATH", help="Write the export here.")
-@click.option("--plot", "plot_file", default=None, type=click.Path(dir_okay=False), metavar="PATH",
-              help="Figure of data and fits per load case (png, pdf, svg); dashed where unstable. One DATA file.")
-@click.option("--material-name", default=None,
-              help="Material name in the export (Abaqus *MATERIAL, NAME=; ANSYS comment). Default: the data file's stem.")
-@click.option("--alpha-bound", type=float, default=None,
-              help="Bound Ogden exponents to |alpha| <= this (default: unbounded least-squares optimum).")
+@click.option(
+    "--export",
+    "solver",
+    type=click.Choice(["ansys", "abaqus", "felupe"]),
+    default=None,
+    help="Also write the constants for a solver (with the results, or to --export-file).",
+)
+@click.option(
+    "--export-file",
+    default=None,
+    type=click.Path(dir_okay=False),
+    metavar="PATH",
+    help="Write the export here.",
+)
+@click.option(
+    "--plot",
+    "plot_file",
+    default=None,
+    type=click.Path(dir_okay=False),
+    metavar="PATH",
+    help="Figure of data and fits per load case (png, pdf, svg); dashed where unstable. One DATA file.",
+)
+@click.option(
+    "--material-name",
+    default=None,
+    help="Material name in the export (Abaqus *MATERIAL, NAME=; ANSYS comment). Default: the data file's stem.",
+)
+@click.option(
+    "--alpha-bound",
+    type=float,
+    default=None,
+    help="Bound Ogden exponents to |alpha| <= this (default: unbounded least-squares optimum).",
+)
 @overwrite_option
-def fit_material(data, models, loadcase, error, strain_range, fmt, output, solver, export_file, plot_file, material_name,
-                 alpha_bound, overwrite):
+def fit_material(
+    data,
+    models,
+    loadcase,
+    error,
+    strain_range,
+    fmt,
+    output,
+    solver,
+    export_file,
+    plot_file,
+    material_name,
+    alpha_bound,
+    overwrite,
+):
     """Fit hyperelastic models to tensile test DATA (CSV: stretch, nominal stress [, loadcase]).
 
     Or a tensile machine's export as it is (semicolons, decimal comma, a metadata block, a units
@@ -128,17 +229,19 @@ def fit_material(data, models, loadcase, error, strain_range, fmt, output, solve
       lssa fit-material coupon.csv --case uniaxial --model mooney_rivlin_5 --export ansys
     """
     from ..io.files import check_writable, save_figure, write_atomic
+    from ..io.tensile import read_tensile_data
     from ..materials import MODELS, Ogden, export, fit, get_model
     from ..materials.exporters import check_material_name, material_name_from_path
     from ..materials.fitting import ModelComparison
-    from ..io.tensile import read_tensile_data
 
     many = len(data) > 1
     if many and plot_file:
         raise InputError(f"draws the fits of one DATA file, not {len(data)}", where="--plot")
     if many and material_name:
-        raise InputError(f"names one material: give one DATA file, not {len(data)} (the default names each by its file)",
-                         where="--material-name")
+        raise InputError(
+            f"names one material: give one DATA file, not {len(data)} (the default names each by its file)",
+            where="--material-name",
+        )
     if material_name is not None:
         material_name = check_material_name(material_name, "--material-name")
     if alpha_bound is not None and not (alpha_bound > 0 and alpha_bound < float("inf")):
@@ -185,7 +288,9 @@ def fit_material(data, models, loadcase, error, strain_range, fmt, output, solve
         with relayed(SpecimenDefaultsWarning, ReadingNote):  # per file, lssa's own warnings only
             if options or not is_plain(path):
                 specimens = read_tensile_specimens(path, loadcase, **options)
-                datasets = next(iter(specimens.values())) if len(specimens) == 1 else _mean_of(path, specimens)
+                datasets = (
+                    next(iter(specimens.values())) if len(specimens) == 1 else _mean_of(path, specimens)
+                )
             else:
                 datasets = read_tensile_data(path, loadcase)
         comparison = ModelComparison(fit_all(datasets))
@@ -204,8 +309,10 @@ def fit_material(data, models, loadcase, error, strain_range, fmt, output, solve
                 except InputError as exc:  # only with --model all: note it and go on
                     export_text[name] = f"{comment} {exc}"
                 if not f.trustworthy:
-                    export_text[name] = f"{comment} WARNING: the {name} fit is {f.status}, not a trustworthy fit\n" \
+                    export_text[name] = (
+                        f"{comment} WARNING: the {name} fit is {f.status}, not a trustworthy fit\n"
                         + export_text[name]
+                    )
         results.append((path, comparison, export_text))
 
     fmt = resolve_format(fmt, output)
@@ -216,7 +323,9 @@ def fit_material(data, models, loadcase, error, strain_range, fmt, output, solve
             for name in result:  # an unidentifiable parameter's standard error: "NaN"/"inf", never null
                 result[name]["standard errors"] = dict(comparison.fits[name].standard_errors)
             for name in result if path in each_of else ():
-                result[name]["specimens"] = {label: fits_[name].to_dict() for label, fits_ in each_of[path].items()}
+                result[name]["specimens"] = {
+                    label: fits_[name].to_dict() for label, fits_ in each_of[path].items()
+                }
             if solver and not export_file:
                 for name, text in export_text.items():
                     result[name]["export"] = {solver: text}
@@ -228,7 +337,9 @@ def fit_material(data, models, loadcase, error, strain_range, fmt, output, solve
         text = _table([(p, c, {} if export_file else e) for p, c, e in results])
         for path, each in each_of.items():  # the fits of a file of several specimens are of their mean curve
             head = f"the mean curve of {len(each)} specimens ({', '.join(each)})"
-            text = (f"{head}:\n" + text if not many else text + f"\n{path}: {head} is what the table fits\n") + _specimen_table(each)
+            text = (
+                f"{head}:\n" + text if not many else text + f"\n{path}: {head} is what the table fits\n"
+            ) + _specimen_table(each)
 
     if plot_file:
         import matplotlib
@@ -240,7 +351,9 @@ def fit_material(data, models, loadcase, error, strain_range, fmt, output, solve
             _plot_specimens(axes, data[0], specimens_of[data[0]])
         fig = axes[0].figure
         fig.tight_layout()
-        save_figure(fig, plot_file, overwrite=overwrite)  # bbox_inches="tight": the legend outside the axes is kept
+        save_figure(
+            fig, plot_file, overwrite=overwrite
+        )  # bbox_inches="tight": the legend outside the axes is kept
         click.echo(f"wrote {plot_file}", err=True)
     if export_file:
         cards = [t for _, _, e in results for t in e.values()]
@@ -255,8 +368,11 @@ def fit_material(data, models, loadcase, error, strain_range, fmt, output, solve
                     continue  # shown in the table; on stderr only when a card is written
                 click.echo(f"lssa: warning: {path + ': ' if many else ''}{w}", err=True)
             if solver and not f.trustworthy:
-                click.echo(f"lssa: warning: the {solver} export of {name} is of a fit that is {f.status}: "
-                           "check it before use", err=True)
+                click.echo(
+                    f"lssa: warning: the {solver} export of {name} is of a fit that is {f.status}: "
+                    "check it before use",
+                    err=True,
+                )
 
 
 def _specimen_table(each: dict) -> str:
@@ -264,8 +380,16 @@ def _specimen_table(each: dict) -> str:
     columns: dict[str, list[str]] = {"specimen": [], "model": [], "status": [], "rms": [], "constants": []}
     for label, fits in each.items():
         for name, f in fits.items():
-            for key, value in zip(columns, (label, name, f.status, ", ".join(f"{lc} {v:.4g} MPa" for lc, v in f.rms.items()),
-                                            ", ".join(f"{k} = {v:.6g}" for k, v in f.parameters.items()))):
+            for key, value in zip(
+                columns,
+                (
+                    label,
+                    name,
+                    f.status,
+                    ", ".join(f"{lc} {v:.4g} MPa" for lc, v in f.rms.items()),
+                    ", ".join(f"{k} = {v:.6g}" for k, v in f.parameters.items()),
+                ),
+            ):
                 columns[key].append(value)
     return "\neach specimen:\n" + "".join(f"  {line}\n" for line in format_table(columns).splitlines())
 
@@ -280,9 +404,23 @@ def _plot_specimens(axes, data, specimens) -> None:
     frames = []
     for k, (label, sets) in enumerate(specimens.items()):
         for d in sets:
-            ax.plot(d.stretch, d.stress, lw=0.8, color="0.55", ls="--" if k % 2 else "-", label=label if str(label).lower().startswith("specimen") else f"specimen {label}")
+            ax.plot(
+                d.stretch,
+                d.stress,
+                lw=0.8,
+                color="0.55",
+                ls="--" if k % 2 else "-",
+                label=label if str(label).lower().startswith("specimen") else f"specimen {label}",
+            )
             frames.append(pd.DataFrame({"stretch": d.stretch, "nominal stress": d.stress, "specimen": label}))
     mean = mean_curve(TestData("tensile", pd.concat(frames, ignore_index=True), path=str(data)))
-    ax.fill_between(mean["stretch"], mean["nominal stress"] - mean["std"], mean["nominal stress"] + mean["std"],
-                    color="0.8", alpha=0.6, lw=0, label="mean ± 1 std of the specimens")
+    ax.fill_between(
+        mean["stretch"],
+        mean["nominal stress"] - mean["std"],
+        mean["nominal stress"] + mean["std"],
+        color="0.8",
+        alpha=0.6,
+        lw=0,
+        label="mean ± 1 std of the specimens",
+    )
     ax.legend(fontsize="small", loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0)

@@ -80,30 +80,51 @@ class Pneumatics:
     atmosphere: float = ATMOSPHERE
 
     def __post_init__(self) -> None:
-        if not isinstance(self.valve, Valve) or (self.exhaust_valve is not None and not isinstance(self.exhaust_valve, Valve)):
+        if not isinstance(self.valve, Valve) or (
+            self.exhaust_valve is not None and not isinstance(self.exhaust_valve, Valve)
+        ):
             raise InputError("valve and exhaust_valve must be lssa.dynamics.Valve objects", where="valve")
         for key in ("supply_pressure", "dead_volume", "supply_temperature", "atmosphere"):
             value = getattr(self, key)
             if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
                 raise InputError(f"{key} = {value!r}: must be a finite number", where=key)
         if self.supply_pressure < 0:
-            raise InputError(f"supply pressure {convert(self.supply_pressure, 'pressure', 'kPa'):g} kPa (gauge): must not be negative", where="supply_pressure")
+            raise InputError(
+                f"supply pressure {convert(self.supply_pressure, 'pressure', 'kPa'):g} kPa (gauge): must not be negative",
+                where="supply_pressure",
+            )
         if self.dead_volume < 0:
-            raise InputError(f"dead volume {self.dead_volume:g} mm3: must not be negative", where="dead_volume")
+            raise InputError(
+                f"dead volume {self.dead_volume:g} mm3: must not be negative", where="dead_volume"
+            )
         if not self.supply_temperature > 0:
-            raise InputError(f"supply temperature {self.supply_temperature:g} K: must be positive", where="supply_temperature")
+            raise InputError(
+                f"supply temperature {self.supply_temperature:g} K: must be positive",
+                where="supply_temperature",
+            )
         if not self.atmosphere > 0:
             raise InputError(f"atmosphere {self.atmosphere:g} MPa: must be positive", where="atmosphere")
         if self.kind not in VALVE_KINDS:
-            raise InputError(f"valve kind {self.kind!r}: expected one of {', '.join(VALVE_KINDS)}", where="kind")
+            raise InputError(
+                f"valve kind {self.kind!r}: expected one of {', '.join(VALVE_KINDS)}", where="kind"
+            )
         index = self.polytropic_index
         pair = tuple(index) if isinstance(index, (tuple, list)) else (index, index)
         if len(pair) != 2:
-            raise InputError(f"polytropic index {index!r}: one value or (charging, discharging)", where="polytropic_index")
+            raise InputError(
+                f"polytropic index {index!r}: one value or (charging, discharging)", where="polytropic_index"
+            )
         for n in pair:
             if isinstance(n, bool) or not isinstance(n, (int, float)) or not 1.0 <= n <= 1.67:
-                raise InputError(f"polytropic index {n!r}: must be in [1, 1.67] (1 isothermal, 1.4 adiabatic air)", where="polytropic_index")
-        object.__setattr__(self, "polytropic_index", (float(pair[0]), float(pair[1])) if pair[0] != pair[1] else float(pair[0]))
+                raise InputError(
+                    f"polytropic index {n!r}: must be in [1, 1.67] (1 isothermal, 1.4 adiabatic air)",
+                    where="polytropic_index",
+                )
+        object.__setattr__(
+            self,
+            "polytropic_index",
+            (float(pair[0]), float(pair[1])) if pair[0] != pair[1] else float(pair[0]),
+        )
 
     @property
     def indices(self) -> tuple[float, float, float]:
@@ -168,4 +189,7 @@ def pressure_rate(
     0.0841
     """
     nc, nd, nv = indices
-    return (gas_constant * (nc * inflow_temperature * inflow - nd * temperature * outflow) - nv * pressure * volume_rate) / volume
+    return (
+        gas_constant * (nc * inflow_temperature * inflow - nd * temperature * outflow)
+        - nv * pressure * volume_rate
+    ) / volume

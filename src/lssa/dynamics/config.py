@@ -79,4 +79,11 @@ def read_pneumatics(table: Mapping[str, Any], *, where: str = "[pneumatics]") ->
         The file and table, for error messages ("sleeve.toml: [pneumatics]").
     """
     scenario = Scenario.read(Layer.from_table(table, where))
-    return PneumaticsConfig(scenario.pneumatics(), scenario.mechanics(), scenario.area, scenario.command, scenario.duration, scenario)
+    return PneumaticsConfig(
+        scenario.pneumatics(),
+        scenario.mechanics(),
+        scenario.area,
+        scenario.command,
+        scenario.duration,
+        scenario,
+    )

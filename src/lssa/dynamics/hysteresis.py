@@ -105,7 +105,11 @@ def cycles(x: ArrayLike) -> list[tuple[int, int]]:
     """
     x = np.asarray(x, dtype=float)
     b = branches(x)
-    minima = [int(i) for i in b if (i == 0 and len(x) > 1 and x[1] >= x[0]) or (0 < i < len(x) - 1 and x[i - 1] >= x[i] <= x[i + 1])]
+    minima = [
+        int(i)
+        for i in b
+        if (i == 0 and len(x) > 1 and x[1] >= x[0]) or (0 < i < len(x) - 1 and x[i - 1] >= x[i] <= x[i + 1])
+    ]
     if len(x) > 1 and x[-1] <= x[-2] and (not minima or minima[-1] != len(x) - 1):
         minima.append(len(x) - 1)
     return [(a, b_) for a, b_ in zip(minima[:-1], minima[1:]) if b_ > a]
@@ -124,7 +128,9 @@ def loop_energy(x: ArrayLike, force: ArrayLike, spans: list[tuple[int, int]] | N
     x = np.asarray(x, dtype=float)
     f = np.asarray(force, dtype=float)
     spans = cycles(x) if spans is None else spans
-    return np.array([float(np.sum(0.5 * (f[a + 1 : b + 1] + f[a:b]) * np.diff(x[a : b + 1]))) for a, b in spans])
+    return np.array(
+        [float(np.sum(0.5 * (f[a + 1 : b + 1] + f[a:b]) * np.diff(x[a : b + 1]))) for a, b in spans]
+    )
 
 
 # --------------------------------------------------------------------------------------------
@@ -150,7 +156,9 @@ def _bw_branch(xi: np.ndarray, u0: float, lam1: float, lam2: float) -> np.ndarra
     return np.where(xi < xi_star, neg, pos)
 
 
-def bouc_wen(x: ArrayLike, k: float, h: float, beta: float, gamma: float, offset: float = 0.0, *, z0: float = 0.0) -> np.ndarray:
+def bouc_wen(
+    x: ArrayLike, k: float, h: float, beta: float, gamma: float, offset: float = 0.0, *, z0: float = 0.0
+) -> np.ndarray:
     """Bouc–Wen (n = 1) output ``F = k x + h z + offset`` along the input path `x`. [N]
 
     Parameters
@@ -289,7 +297,9 @@ class PrandtlIshlinskii:
         w = np.asarray(self.weights)
         W = np.cumsum(w)
         if np.any(W <= 0):
-            raise InputError("Prandtl-Ishlinskii: a partial sum of the weights is not positive; the model has no inverse")
+            raise InputError(
+                "Prandtl-Ishlinskii: a partial sum of the weights is not positive; the model has no inverse"
+            )
         r_inv = np.array([np.sum(w[: j + 1] * (r[j] - r[: j + 1])) for j in range(len(r))])
         w_inv = np.empty_like(w)
         w_inv[0] = 1.0 / w[0]
@@ -304,7 +314,9 @@ class _InversePI:
     model: PrandtlIshlinskii
 
     def __call__(self, force: ArrayLike) -> np.ndarray:
-        return self.model.phi_inverse(play(np.asarray(force, dtype=float), self.thresholds) @ np.asarray(self.weights))
+        return self.model.phi_inverse(
+            play(np.asarray(force, dtype=float), self.thresholds) @ np.asarray(self.weights)
+        )
 
 
 # --------------------------------------------------------------------------------------------
@@ -447,23 +459,37 @@ class HysteresisFit:
     def to_dict(self) -> dict:
         """A JSON-ready summary: model, status, parameters with standard errors, each parameter's
         verdict, RMS, R² (NaN and inf as floats: the CLI's JSON spells them)."""
+
         def plain(v):
             return np.asarray(v, dtype=float).tolist() if np.ndim(v) else float(v)
 
         return {
-            "model": self.model, "success": bool(self.success), "status": self.status, "message": self.message,
+            "model": self.model,
+            "success": bool(self.success),
+            "status": self.status,
+            "message": self.message,
             "parameters": {k: plain(v) for k, v in self.parameters.items()},
             "standard errors": {k: plain(v) for k, v in self.standard_errors.items()},
             "identifiable": self.identifiability.identifiable if self.identifiability is not None else True,
             "identifiability": self.identifiability.to_dict() if self.identifiability is not None else {},
-            "rms": self.rms, "r2": self.r2, "cycles": len(self.cycles.energy), "left out": self.cycles.skipped,
+            "rms": self.rms,
+            "r2": self.r2,
+            "cycles": len(self.cycles.energy),
+            "left out": self.cycles.skipped,
         }
 
     def to_frame(self):
         """Data, model and residual per sample."""
         import pandas as pd
 
-        frame = pd.DataFrame({"input": self.x, "output": self.force, "model": self.fitted, "residual": self.force - self.fitted})
+        frame = pd.DataFrame(
+            {
+                "input": self.x,
+                "output": self.force,
+                "model": self.fitted,
+                "residual": self.force - self.fitted,
+            }
+        )
         frame["fitted"] = np.arange(len(self.x)) >= self.first
         if self.time is not None:
             frame.insert(0, "time [s]", self.time)
@@ -477,7 +503,13 @@ class HysteresisFit:
             _, ax = plt.subplots(figsize=(6, 4.5))
         k = self.first
         if k > 0:
-            ax.plot(self.x[: k + 1], self.force[: k + 1], color="0.7", lw=1, label=f"first {self.cycles.skipped} cycle(s), left out")
+            ax.plot(
+                self.x[: k + 1],
+                self.force[: k + 1],
+                color="0.7",
+                lw=1,
+                label=f"first {self.cycles.skipped} cycle(s), left out",
+            )
         ax.plot(self.x[k:], self.force[k:], ".", ms=2, color="C0", label="data")
         ax.plot(self.x[k:], self.fitted[k:], color="C3", lw=1, label=f"{self.model} fit (RMS {self.rms:.3g})")
         ax.set_xlabel("input")
@@ -489,6 +521,7 @@ class HysteresisFit:
 
     def toml(self) -> str:
         """The fit as TOML: parameters with standard errors, the figures of merit, the cycles."""
+
         def value(v):
             if isinstance(v, (list, tuple, np.ndarray)):
                 return "[" + ", ".join(f"{float(a):.10g}" for a in v) + "]"
@@ -497,17 +530,38 @@ class HysteresisFit:
         def text(t):
             return '"' + str(t).replace("\\", "\\\\").replace('"', '\\"') + '"'
 
-        lines = ["[hysteresis]", f'model = "{self.model}"', f"success = {'true' if self.success else 'false'}",
-                 f"status = {text(self.status)}", f"message = {text(self.message)}", f"rms = {value(self.rms)}",
-                 f"r2 = {value(self.r2)}", "", "[hysteresis.parameters]"]
+        lines = [
+            "[hysteresis]",
+            f'model = "{self.model}"',
+            f"success = {'true' if self.success else 'false'}",
+            f"status = {text(self.status)}",
+            f"message = {text(self.message)}",
+            f"rms = {value(self.rms)}",
+            f"r2 = {value(self.r2)}",
+            "",
+            "[hysteresis.parameters]",
+        ]
         lines += [f"{k} = {value(v)}" for k, v in self.parameters.items()]
-        lines += ["", "[hysteresis.standard_errors]"] + [f"{k} = {value(v)}" for k, v in self.standard_errors.items()]
-        if self.identifiability is not None:  # lssa.identifiability: identified, not significant, not identifiable
-            lines += ["", "[hysteresis.identifiability]"] + [f"{text(f.name)} = {text(f.verdict)}" for f in self.identifiability.findings]
+        lines += ["", "[hysteresis.standard_errors]"] + [
+            f"{k} = {value(v)}" for k, v in self.standard_errors.items()
+        ]
+        if (
+            self.identifiability is not None
+        ):  # lssa.identifiability: identified, not significant, not identifiable
+            lines += ["", "[hysteresis.identifiability]"] + [
+                f"{text(f.name)} = {text(f.verdict)}" for f in self.identifiability.findings
+            ]
         c = self.cycles
-        lines += ["", "[hysteresis.cycles]", f"count = {len(c.energy)}", f"left_out = {c.skipped}",
-                  f"energy_per_cycle = {value(c.energy)}  # N*mm (mJ), data", f"model_energy_per_cycle = {value(c.model_energy)}",
-                  f"peak = {value(c.peak)}", f"first_cycle_softening_percent = {value(c.softening)}"]
+        lines += [
+            "",
+            "[hysteresis.cycles]",
+            f"count = {len(c.energy)}",
+            f"left_out = {c.skipped}",
+            f"energy_per_cycle = {value(c.energy)}  # N*mm (mJ), data",
+            f"model_energy_per_cycle = {value(c.model_energy)}",
+            f"peak = {value(c.peak)}",
+            f"first_cycle_softening_percent = {value(c.softening)}",
+        ]
         return "\n".join(lines) + "\n"
 
 
@@ -528,11 +582,20 @@ def _covariance(jac: np.ndarray, residual: np.ndarray) -> tuple[np.ndarray, np.n
 def _verdict(names, values, cov, scales, texts) -> Identifiability:
     """The one criterion on parameters with covariance `cov` (in the order of `names`)."""
     cov = np.asarray(cov, dtype=float)
-    se = np.sqrt(np.clip(np.diag(cov), 0, None)) if np.all(np.isfinite(np.diag(cov))) else np.full(len(names), np.inf)
+    se = (
+        np.sqrt(np.clip(np.diag(cov), 0, None))
+        if np.all(np.isfinite(np.diag(cov)))
+        else np.full(len(names), np.inf)
+    )
     with np.errstate(invalid="ignore", divide="ignore"):
         corr = cov / np.outer(se, se)
-    return assess(dict(zip(names, map(float, values))), dict(zip(names, map(float, se))), scale=dict(zip(names, scales)),
-                  correlation=corr, scale_text=dict(zip(names, texts)))
+    return assess(
+        dict(zip(names, map(float, values))),
+        dict(zip(names, map(float, se))),
+        scale=dict(zip(names, scales)),
+        correlation=corr,
+        scale_text=dict(zip(names, texts)),
+    )
 
 
 def fit_hysteresis(
@@ -577,7 +640,9 @@ def fit_hysteresis(
     x = np.asarray(x, dtype=float)
     f = np.asarray(force, dtype=float)
     if x.shape != f.shape or x.ndim != 1 or len(x) < 10:
-        raise InputError(f"hysteresis fit: input and output must be equal-length series of at least 10 samples, got {x.shape} and {f.shape}")
+        raise InputError(
+            f"hysteresis fit: input and output must be equal-length series of at least 10 samples, got {x.shape} and {f.shape}"
+        )
     if not (np.all(np.isfinite(x)) and np.all(np.isfinite(f))):
         raise InputError("hysteresis fit: the data hold NaN or infinite values")
     if model not in MODELS:
@@ -616,7 +681,11 @@ def fit_hysteresis(
         # the model runs over the whole record from z = 0 (its state at the fitted cycles' start
         # is what the left-out cycles left), the residual counts on the fitted cycles only
         res = least_squares(
-            lambda p: model_f(p, x)[first:] - fs, p0, bounds=([-np.inf, 0, 0, 1e-9, -np.inf], np.inf), x_scale="jac", method="trf"
+            lambda p: model_f(p, x)[first:] - fs,
+            p0,
+            bounds=([-np.inf, 0, 0, 1e-9, -np.inf], np.inf),
+            x_scale="jac",
+            method="trf",
         )
         se, cov = _covariance(res.jac, res.fun)
         k, h, beta, lam1, off = res.x
@@ -628,8 +697,13 @@ def fit_hysteresis(
         params = {"k": k, "h": h, "beta": beta, "gamma": lam1 - beta, "offset": off}
         errors = dict(zip(params, se))
         slope, inverse = force_range / input_range, 1.0 / input_range
-        verdict = _verdict(list(params), list(params.values()), cov, [slope, slope, inverse, inverse, force_range],
-                           [_PER_INPUT] * 2 + [_INVERSE] * 2 + [_OUTPUT])
+        verdict = _verdict(
+            list(params),
+            list(params.values()),
+            cov,
+            [slope, slope, inverse, inverse, force_range],
+            [_PER_INPUT] * 2 + [_INVERSE] * 2 + [_OUTPUT],
+        )
         fitted = model_f(res.x, x)
         success, message = bool(res.success), res.message
     elif model == "prandtl_ishlinskii":
@@ -678,7 +752,9 @@ def fit_hysteresis(
 
         # the envelope a from a bounded 1-D search (a = 0 compared too)
         lo = math.log(1e-6 / span)
-        sol = minimize_scalar(cost, bounds=(lo, math.log(10.0 / span)), method="bounded", options={"xatol": 1e-3})
+        sol = minimize_scalar(
+            cost, bounds=(lo, math.log(10.0 / span)), method="bounded", options={"xatol": 1e-3}
+        )
         a = math.exp(sol.x) if sol.fun < cost(-31.0) else 0.0
         r_, w, P = solve(a)
         residual = P @ w - fs
@@ -690,17 +766,28 @@ def fit_hysteresis(
         dfda = (operators(hi_a)[1] @ w - operators(lo_a)[1] @ w) / (hi_a - lo_a)
         se_all, cov = _covariance(np.c_[P, dfda], residual)
         params = {"weights": w[:-1], "thresholds": r_, "envelope": a, "offset": w[-1], "input_origin": x0}
-        errors = {"weights": se_all[: len(r_)], "thresholds": np.zeros(len(r_)), "envelope": float(se_all[-1]),
-                  "offset": float(se_all[len(r_)]), "input_origin": 0.0}
+        errors = {
+            "weights": se_all[: len(r_)],
+            "thresholds": np.zeros(len(r_)),
+            "envelope": float(se_all[-1]),
+            "offset": float(se_all[len(r_)]),
+            "input_origin": 0.0,
+        }
         names = [f"weights[{i}]" for i in range(len(r_))] + ["offset", "envelope"]
         phi_range = max(float(np.ptp(base + a * base * np.abs(base))), 1e-300)
-        verdict = _verdict(names, [*w[:-1], w[-1], a], cov, [force_range / phi_range] * len(r_) + [force_range, 1.0 / input_range],
-                           ["the output range per range of φ"] * len(r_) + [_OUTPUT, _INVERSE])
+        verdict = _verdict(
+            names,
+            [*w[:-1], w[-1], a],
+            cov,
+            [force_range / phi_range] * len(r_) + [force_range, 1.0 / input_range],
+            ["the output range per range of φ"] * len(r_) + [_OUTPUT, _INVERSE],
+        )
         partial = np.cumsum(w[:-1])
         success = bool(np.all(partial > 0))
         message = (
             "least squares on the play operators with positive partial sums of the weights (invertible); envelope by a bounded search"
-            if success else "a partial sum of the weights is 0: the fitted model is not invertible"
+            if success
+            else "a partial sum of the weights is 0: the fitted model is not invertible"
         )
         pi = PrandtlIshlinskii(tuple(r_), tuple(w[:-1]), a) if success else None
         # the model over the whole record, from rest at the first sample
@@ -725,10 +812,23 @@ def fit_hysteresis(
         J = np.diag(np.r_[np.ones(deg + 1 + terms), tau])
         cov = J @ cov @ J.T
         params = {"coefficients": c, "g": g, "tau": tau}
-        errors = {"coefficients": se[: deg + 1], "g": se[deg + 1 : deg + 1 + terms], "tau": tau * se[deg + 1 + terms :]}
-        names = [f"coefficients[{i}]" for i in range(deg + 1)] + [f"g[{i}]" for i in range(terms)] + [f"tau[{i}]" for i in range(terms)]
-        scales = [force_range / input_range ** (deg - i) for i in range(deg + 1)] + [1.0] * terms + [dur] * terms
-        texts = [_PER_INPUT + ("" if deg - i == 1 else f"^{deg - i}") if deg - i else _OUTPUT for i in range(deg + 1)]
+        errors = {
+            "coefficients": se[: deg + 1],
+            "g": se[deg + 1 : deg + 1 + terms],
+            "tau": tau * se[deg + 1 + terms :],
+        }
+        names = (
+            [f"coefficients[{i}]" for i in range(deg + 1)]
+            + [f"g[{i}]" for i in range(terms)]
+            + [f"tau[{i}]" for i in range(terms)]
+        )
+        scales = (
+            [force_range / input_range ** (deg - i) for i in range(deg + 1)] + [1.0] * terms + [dur] * terms
+        )
+        texts = [
+            _PER_INPUT + ("" if deg - i == 1 else f"^{deg - i}") if deg - i else _OUTPUT
+            for i in range(deg + 1)
+        ]
         texts += ["the order of a relative modulus"] * terms + ["the fitted duration"] * terms
         verdict = _verdict(names, [*c, *g, *tau], cov, scales, texts)
         fitted = np.full(len(x), np.nan)
@@ -739,9 +839,15 @@ def fit_hysteresis(
     ss = float(np.sum((fs - fs.mean()) ** 2))
     r2 = 1.0 - float(r @ r) / ss if ss > 0 else math.nan
     energy = loop_energy(x, f, spans)
-    model_energy = np.array([np.nan if i < skip else e for i, e in enumerate(loop_energy(x, np.nan_to_num(fitted), spans))])
+    model_energy = np.array(
+        [np.nan if i < skip else e for i, e in enumerate(loop_energy(x, np.nan_to_num(fitted), spans))]
+    )
     peaks = np.array([float(np.max(f[a : b + 1])) for a, b in spans])
-    softening = float((peaks[0] - np.mean(peaks[skip:])) / peaks[0] * 100.0) if skip and len(peaks) > skip and peaks[0] != 0 else math.nan
+    softening = (
+        float((peaks[0] - np.mean(peaks[skip:])) / peaks[0] * 100.0)
+        if skip and len(peaks) > skip and peaks[0] != 0
+        else math.nan
+    )
     summary = CycleSummary(energy, model_energy, peaks, skip, softening)
     status = "failed" if not success else "not identifiable" if not verdict.identifiable else "converged"
     if verdict.not_identifiable:
@@ -749,7 +855,19 @@ def fit_hysteresis(
     if verdict.not_significant:
         message += f"; not significant (indistinguishable from zero): {', '.join(verdict.not_significant)}"
     return HysteresisFit(
-        model, {k: (np.asarray(v) if isinstance(v, np.ndarray) else float(v)) for k, v in params.items()},
+        model,
+        {k: (np.asarray(v) if isinstance(v, np.ndarray) else float(v)) for k, v in params.items()},
         {k: (np.asarray(v) if isinstance(v, np.ndarray) else float(v)) for k, v in errors.items()},
-        rms, r2, success, status, str(message), summary, x, f, fitted, t, first, verdict,
+        rms,
+        r2,
+        success,
+        status,
+        str(message),
+        summary,
+        x,
+        f,
+        fitted,
+        t,
+        first,
+        verdict,
     )

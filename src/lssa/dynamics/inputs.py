@@ -24,7 +24,19 @@ from numpy.typing import ArrayLike
 
 from ..errors import InputError
 
-__all__ = ["Command", "Step", "Ramp", "Sine", "Chirp", "PWM", "Table", "SPELLINGS", "parse_command", "read_commands", "spec"]
+__all__ = [
+    "Command",
+    "Step",
+    "Ramp",
+    "Sine",
+    "Chirp",
+    "PWM",
+    "Table",
+    "SPELLINGS",
+    "parse_command",
+    "read_commands",
+    "spec",
+]
 
 
 class Command:
@@ -113,7 +125,11 @@ class Sine(Command):
 
     def __call__(self, t):
         t = np.asarray(t, dtype=float)
-        return np.where(t >= self.start, self.offset + self.amplitude * np.sin(2 * np.pi * self.frequency * (t - self.start)), self.offset)
+        return np.where(
+            t >= self.start,
+            self.offset + self.amplitude * np.sin(2 * np.pi * self.frequency * (t - self.start)),
+            self.offset,
+        )
 
     def value(self, t: float) -> float:
         if t < self.start:
@@ -136,7 +152,9 @@ class Chirp(Command):
 
     def __post_init__(self):
         if not (self.f0 > 0 and self.f1 > 0 and self.duration > 0):
-            raise InputError(f"chirp: frequencies {self.f0:g}, {self.f1:g} Hz and duration {self.duration:g} s must be positive")
+            raise InputError(
+                f"chirp: frequencies {self.f0:g}, {self.f1:g} Hz and duration {self.duration:g} s must be positive"
+            )
 
     def phase(self, t):
         t = np.clip(np.asarray(t, dtype=float), 0.0, self.duration)
@@ -144,7 +162,10 @@ class Chirp(Command):
 
     def frequency_at(self, t):
         """Instantaneous frequency [Hz]."""
-        return self.f0 + (self.f1 - self.f0) * np.clip(np.asarray(t, dtype=float), 0, self.duration) / self.duration
+        return (
+            self.f0
+            + (self.f1 - self.f0) * np.clip(np.asarray(t, dtype=float), 0, self.duration) / self.duration
+        )
 
     def __call__(self, t):
         return self.offset + self.amplitude * np.sin(self.phase(t))
@@ -223,13 +244,17 @@ class Table(Command):
         t = np.asarray(self.time, dtype=float)
         u = np.asarray(self.command, dtype=float)
         if t.ndim != 1 or t.shape != u.shape or len(t) == 0:
-            raise InputError("command table: time and command must be equal-length lists of at least one value")
+            raise InputError(
+                "command table: time and command must be equal-length lists of at least one value"
+            )
         if not (np.all(np.isfinite(t)) and np.all(np.isfinite(u))):
             raise InputError("command table: times and commands must be finite numbers")
         bad = np.nonzero(np.diff(t) <= 0)[0]
         if len(bad):
             i = int(bad[0]) + 1
-            raise InputError(f"command table: time goes back or repeats at row {i + 1}: {t[i]:g} s after {t[i - 1]:g} s")
+            raise InputError(
+                f"command table: time goes back or repeats at row {i + 1}: {t[i]:g} s after {t[i - 1]:g} s"
+            )
         object.__setattr__(self, "time", tuple(t.tolist()))
         object.__setattr__(self, "command", tuple(u.tolist()))
 
@@ -267,7 +292,10 @@ def read_commands(path: str | os.PathLike) -> Table:
     tcol = next((columns[c] for c in columns if c.startswith("time")), None)
     ucol = next((columns[c] for c in columns if c.startswith("command") or c.startswith("opening")), None)
     if tcol is None or ucol is None:
-        raise InputError(f"expected columns 'time [s]' and 'command [-]', found {', '.join(map(str, frame.columns))}", where=where)
+        raise InputError(
+            f"expected columns 'time [s]' and 'command [-]', found {', '.join(map(str, frame.columns))}",
+            where=where,
+        )
     factor = {"[s]": 1.0, "[ms]": 1e-3}.get(tcol.strip()[4:].strip() or "[s]")
     if factor is None:
         raise InputError(f"column {tcol!r}: give the time in [s] or [ms]", where=where)
@@ -310,7 +338,9 @@ def spec(command: Command) -> str:
             n = len(values)
             while n > max(required, 1) and values[n - 1] == defaults[n - 1]:
                 n -= 1
-            return f"{name}:" + ",".join(f"{_shortest(v)}{' ' + u if u else ''}" for v, (_, u) in zip(values[:n], arguments))
+            return f"{name}:" + ",".join(
+                f"{_shortest(v)}{' ' + u if u else ''}" for v, (_, u) in zip(values[:n], arguments)
+            )
     return repr(command)
 
 

@@ -100,17 +100,31 @@ class LinearModel:
         try:
             import control
         except ImportError:
-            raise InputError("the python-control system needs the control package: pip install 'lssa[control]'") from None
-        return control.ss(self.A, self.B, self.C, self.D, inputs=["opening"], outputs=["extension", "pressure"],
-                          states=["pressure", "extension", "velocity"])
+            raise InputError(
+                "the python-control system needs the control package: pip install 'lssa[control]'"
+            ) from None
+        return control.ss(
+            self.A,
+            self.B,
+            self.C,
+            self.D,
+            inputs=["opening"],
+            outputs=["extension", "pressure"],
+            states=["pressure", "extension", "velocity"],
+        )
 
     def summary(self) -> str:
         """Poles, natural frequency and damping ratio, one line each."""
         f, z = self.oscillatory()
         lines = [
             f"operating point: {convert(self.pressure, 'pressure', 'kPa'):.4g} kPa, {self.extension:.4g} mm, opening {self.opening:.3g}",
-            "poles [1/s]: " + ", ".join(f"{p.real:.4g}{p.imag:+.4g}j" if abs(p.imag) > 0 else f"{p.real:.4g}" for p in self.poles),
-            f"natural frequency {f:.4g} Hz, damping ratio {z:.3g}" if math.isfinite(f) else "no oscillatory pole pair",
+            "poles [1/s]: "
+            + ", ".join(
+                f"{p.real:.4g}{p.imag:+.4g}j" if abs(p.imag) > 0 else f"{p.real:.4g}" for p in self.poles
+            ),
+            f"natural frequency {f:.4g} Hz, damping ratio {z:.3g}"
+            if math.isfinite(f)
+            else "no oscillatory pole pair",
             "stable" if self.stable else "NOT asymptotically stable (a pole at or right of 0)",
         ]
         return "\n".join(lines)
@@ -121,7 +135,12 @@ class LinearModel:
 
         p = self.poles
         return pd.DataFrame(
-            {"real [1/s]": p.real, "imag [1/s]": p.imag, "frequency [Hz]": self.natural_frequencies, "damping ratio [-]": self.damping_ratios}
+            {
+                "real [1/s]": p.real,
+                "imag [1/s]": p.imag,
+                "frequency [Hz]": self.natural_frequencies,
+                "damping ratio [-]": self.damping_ratios,
+            }
         )
 
     def plot(self, ax=None):
@@ -154,7 +173,9 @@ def _reduced_rhs(model: _Model, opening: float):
     return f
 
 
-def linearize(system: System, *, opening: float = 1.0, pressure: float | None = None, extension: float | None = None) -> LinearModel:
+def linearize(
+    system: System, *, opening: float = 1.0, pressure: float | None = None, extension: float | None = None
+) -> LinearModel:
     """The linear model of `system` about a steady operating point.
 
     Parameters
@@ -191,7 +212,9 @@ def linearize(system: System, *, opening: float = 1.0, pressure: float | None = 
 
     if pressure is None:
         if kind == "5/3" and -0.5 < opening < 0.5:
-            raise InputError("linearize: a sealed 5/3 valve has no steady pressure of its own; give pressure=")
+            raise InputError(
+                "linearize: a sealed 5/3 valve has no steady pressure of its own; give pressure="
+            )
         if abs(net_flow(pa)) == 0.0 and abs(net_flow(ps)) == 0.0:
             raise InputError("linearize: no flow at this opening; give pressure=")
         if net_flow(ps) >= 0:

@@ -42,7 +42,9 @@ class BoucWenForce:
 
     def __post_init__(self):
         if not self.beta + self.gamma > 0 or self.h < 0:
-            raise InputError(f"Bouc-Wen force: need h >= 0 and beta + gamma > 0, got h = {self.h:g}, beta = {self.beta:g}, gamma = {self.gamma:g}")
+            raise InputError(
+                f"Bouc-Wen force: need h >= 0 and beta + gamma > 0, got h = {self.h:g}, beta = {self.beta:g}, gamma = {self.gamma:g}"
+            )
 
     @property
     def size(self) -> int:
@@ -124,7 +126,9 @@ def from_toml(data: dict, *, where: str = "fit") -> BoucWenForce | PronyForce:
     """The force term of a fit written by ``lssa fit-hysteresis -o FIT.toml`` (parsed TOML)."""
     table = data.get("hysteresis") if isinstance(data, dict) else None
     if not isinstance(table, dict) or "model" not in table or "parameters" not in table:
-        raise InputError("not a hysteresis fit (no [hysteresis] table with model and parameters)", where=where)
+        raise InputError(
+            "not a hysteresis fit (no [hysteresis] table with model and parameters)", where=where
+        )
     if not table.get("success", False):
         raise InputError("the fit did not converge; not used in a simulation", where=where)
     p = table["parameters"]
@@ -135,4 +139,6 @@ def from_toml(data: dict, *, where: str = "fit") -> BoucWenForce | PronyForce:
             return PronyForce(tuple(p["g"]), tuple(p["tau"]))
     except KeyError as exc:
         raise InputError(f"missing parameter {exc.args[0]!r}", where=where) from None
-    raise InputError(f"a {table['model']} fit is not a force term for the simulation (use bouc_wen or prony)", where=where)
+    raise InputError(
+        f"a {table['model']} fit is not a force term for the simulation (use bouc_wen or prony)", where=where
+    )

@@ -66,7 +66,11 @@ class SleeveForce:
         gap = g.outer_wall_radius - g.inner_wall_radius
         core = math.pi * (g.outer_wall_radius**2 - g.inner_wall_radius**2)
         a1 = math.pi * (g.cap_outer_radius**2 - g.cap_inner_radius**2)
-        object.__setattr__(self, "_c", (math.sin(g.fold_angle), g.fold_walls * g.fold_length, g.fold_length, gap, core, a1, g.stroke))
+        object.__setattr__(
+            self,
+            "_c",
+            (math.sin(g.fold_angle), g.fold_walls * g.fold_length, g.fold_length, gap, core, a1, g.stroke),
+        )
 
     @classmethod
     def from_actuator(cls, actuator, area: str = "paper") -> "SleeveForce":
@@ -165,7 +169,9 @@ class ForceTable:
     def __post_init__(self):
         p, y, f = (np.asarray(a, dtype=float) for a in (self.pressure, self.extension, self.force_grid))
         if f.shape != (len(p), len(y)) or len(p) < 2 or len(y) < 2:
-            raise InputError(f"force table: force must have shape (pressures, extensions) = ({len(p)}, {len(y)}), got {f.shape}")
+            raise InputError(
+                f"force table: force must have shape (pressures, extensions) = ({len(p)}, {len(y)}), got {f.shape}"
+            )
         if np.any(np.diff(p) <= 0) or np.any(np.diff(y) <= 0):
             raise InputError("force table: pressures and extensions must increase")
         object.__setattr__(self, "pressure", tuple(p))
@@ -187,7 +193,9 @@ class ForceTable:
         j = min(max(bisect.bisect_right(e, yy) - 1, 0), len(e) - 2)
         s = (pp - p[i]) / (p[i + 1] - p[i])
         t = (yy - e[j]) / (e[j + 1] - e[j])
-        return (1 - s) * ((1 - t) * f[i][j] + t * f[i][j + 1]) + s * ((1 - t) * f[i + 1][j] + t * f[i + 1][j + 1])
+        return (1 - s) * ((1 - t) * f[i][j] + t * f[i][j + 1]) + s * (
+            (1 - t) * f[i + 1][j] + t * f[i + 1][j + 1]
+        )
 
     def stiffness(self, y: float) -> float:
         """-dFy/dy at zero pressure (central difference). [N/mm]"""
@@ -219,7 +227,9 @@ class Load:
             if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
                 raise InputError(f"load {key} = {v!r}: must be a finite number", where="load")
         if self.stiffness < 0:
-            raise InputError(f"load spring stiffness {self.stiffness:g} N/mm: must not be negative", where="load")
+            raise InputError(
+                f"load spring stiffness {self.stiffness:g} N/mm: must not be negative", where="load"
+            )
 
     def __call__(self, t: float, y: float) -> float:
         out = self.force + self.stiffness * y
@@ -237,7 +247,10 @@ class LoadCell:
 
     def __post_init__(self):
         if not self.position >= 0 or not self.stiffness > 0:
-            raise InputError(f"load cell position {self.position:g} mm must be >= 0 and stiffness {self.stiffness:g} N/mm positive", where="load_cell")
+            raise InputError(
+                f"load cell position {self.position:g} mm must be >= 0 and stiffness {self.stiffness:g} N/mm positive",
+                where="load_cell",
+            )
 
 
 @dataclass(frozen=True)
@@ -277,16 +290,36 @@ class Mechanics:
         terms = tuple(self.material) if isinstance(self.material, (tuple, list)) else (self.material,)
         for term in terms:
             if not all(hasattr(term, a) for a in ("size", "initial", "force", "rates")):
-                raise InputError(f"material term {term!r} is not a force term (see lssa.dynamics.material)", where="material")
+                raise InputError(
+                    f"material term {term!r} is not a force term (see lssa.dynamics.material)",
+                    where="material",
+                )
         object.__setattr__(self, "material", terms)
-        if isinstance(self.mass, bool) or not isinstance(self.mass, (int, float)) or not math.isfinite(self.mass) or not self.mass > 0:
-            shown = f"{convert(self.mass, 'mass', 'kg'):g} kg" if isinstance(self.mass, (int, float)) and not isinstance(self.mass, bool) else repr(self.mass)
+        if (
+            isinstance(self.mass, bool)
+            or not isinstance(self.mass, (int, float))
+            or not math.isfinite(self.mass)
+            or not self.mass > 0
+        ):
+            shown = (
+                f"{convert(self.mass, 'mass', 'kg'):g} kg"
+                if isinstance(self.mass, (int, float)) and not isinstance(self.mass, bool)
+                else repr(self.mass)
+            )
             raise InputError(f"moving mass {shown}: must be positive", where="mass")
         if not math.isfinite(self.damping) or self.damping < 0:
             raise InputError(f"damping {self.damping:g} N*s/mm: must not be negative", where="damping")
         if self.lower_stop < 0:
-            raise InputError(f"lower stop {self.lower_stop:g} mm: must not be negative (the folds cannot close beyond rest)", where="lower_stop")
+            raise InputError(
+                f"lower stop {self.lower_stop:g} mm: must not be negative (the folds cannot close beyond rest)",
+                where="lower_stop",
+            )
         if not self.stop_stiffness > 0:
-            raise InputError(f"stop stiffness {self.stop_stiffness:g} N/mm: must be positive", where="stop_stiffness")
+            raise InputError(
+                f"stop stiffness {self.stop_stiffness:g} N/mm: must be positive", where="stop_stiffness"
+            )
         if self.upper_stop is not None and not self.upper_stop > self.lower_stop:
-            raise InputError(f"upper stop {self.upper_stop:g} mm must be above the lower stop {self.lower_stop:g} mm", where="upper_stop")
+            raise InputError(
+                f"upper stop {self.upper_stop:g} mm must be above the lower stop {self.lower_stop:g} mm",
+                where="upper_stop",
+            )

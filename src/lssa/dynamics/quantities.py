@@ -26,7 +26,16 @@ from dataclasses import dataclass
 
 from ..errors import InputError
 
-__all__ = ["UnitNote", "note_bare", "is_bare", "Derived", "CONDUCTANCE", "DAMPING", "FREQUENCY", "parse_derived"]
+__all__ = [
+    "UnitNote",
+    "note_bare",
+    "is_bare",
+    "Derived",
+    "CONDUCTANCE",
+    "DAMPING",
+    "FREQUENCY",
+    "parse_derived",
+]
 
 
 class UnitNote(UserWarning):
@@ -120,8 +129,13 @@ def parse_derived(text, quantity: Derived, *, where: str | None = None, note: bo
     try:
         ratio = parse(f"({spelled}) / ({unit})", "dimensionless")
     except InputError:
-        hints = [f"{name}: did you mean {s}?" for name in re.findall(r"[^\W\d_]+", written)
-                 if (s := suggest_unit(name)) and s != name]
+        hints = [
+            f"{name}: did you mean {s}?"
+            for name in re.findall(r"[^\W\d_]+", written)
+            if (s := suggest_unit(name)) and s != name
+        ]
         hint = "; " + "; ".join(hints) if hints else ""
-        raise InputError(f"{written!r} is not a {quantity.name} (e.g. '{quantity.example}'{hint})", where=where) from None
+        raise InputError(
+            f"{written!r} is not a {quantity.name} (e.g. '{quantity.example}'{hint})", where=where
+        ) from None
     return ratio * quantity.scale

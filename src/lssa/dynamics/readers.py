@@ -73,14 +73,21 @@ def parse_valve(text: str | Mapping, *, where: str | None = "--valve", name: str
                 continue
             key, eq, value = part.partition("=")
             if not eq:
-                raise InputError(f"{part.strip()!r}: expected KEY=VALUE ({', '.join(k + '=' for k in VALVE_CONSTANTS)})", where=where)
+                raise InputError(
+                    f"{part.strip()!r}: expected KEY=VALUE ({', '.join(k + '=' for k in VALVE_CONSTANTS)})",
+                    where=where,
+                )
             items[key.strip()] = value.strip()
     for key in items:
         if key not in VALVE_CONSTANTS:
-            raise InputError(f"unknown valve constant {key!r} (expected {', '.join(VALVE_CONSTANTS)})", where=where)
+            raise InputError(
+                f"unknown valve constant {key!r} (expected {', '.join(VALVE_CONSTANTS)})", where=where
+            )
     kinds = [k for k in ("C", "Cv", "Kv", "d") if k in items]
     if len(kinds) != 1:
-        raise InputError(f"{text!r}: give exactly one of C=, Cv=, Kv= or d= (an orifice diameter)", where=where)
+        raise InputError(
+            f"{text!r}: give exactly one of C=, Cv=, Kv= or d= (an orifice diameter)", where=where
+        )
     m = _number(items["m"], "subsonic index m", where) if "m" in items else 0.5
     try:
         if kinds[0] == "d":
@@ -88,7 +95,11 @@ def parse_valve(text: str | Mapping, *, where: str | None = "--valve", name: str
             if is_bare(items["d"]):
                 note_bare(where, f"d={items['d']}", f"d={items['d']} mm")
             cd = _number(items.get("Cd", "0.8"), "discharge coefficient Cd", where)
-            b = _number(items["b"], "critical pressure ratio b", where) if "b" in items else NOZZLE_CRITICAL_RATIO
+            b = (
+                _number(items["b"], "critical pressure ratio b", where)
+                if "b" in items
+                else NOZZLE_CRITICAL_RATIO
+            )
             if d < 0:
                 raise InputError(f"orifice diameter d = {items['d']}: must not be negative")
             return Valve.from_orifice(d, cd, b, subsonic_index=m, name=name)
@@ -183,7 +194,12 @@ def _quantity(kind: str, unit: str, internal: str | None = None) -> Reader:
 
 
 def _derived(quantity, internal: str) -> Reader:
-    return Reader(lambda value, where, base: parse_derived(value, quantity, where=where), quantity.unit, quantity.scale, internal=internal)
+    return Reader(
+        lambda value, where, base: parse_derived(value, quantity, where=where),
+        quantity.unit,
+        quantity.scale,
+        internal=internal,
+    )
 
 
 def _load(value, where, base) -> float:
@@ -229,11 +245,15 @@ def _load_cell(value, where, base):
 
     parts = list(value) if isinstance(value, (list, tuple)) else [p.strip() for p in str(value).split(",")]
     if len(parts) not in (1, 2) or not all(str(p).strip() for p in parts):
-        raise InputError(f"{value!r}: expected 'Y[, K]', a position and a stiffness ('10 mm, 1e4 N/mm')", where=where)
+        raise InputError(
+            f"{value!r}: expected 'Y[, K]', a position and a stiffness ('10 mm, 1e4 N/mm')", where=where
+        )
     position = parse(parts[0], "length", where=where, default_unit="mm")
     default = next(f.default for f in fields(LoadCell) if f.name == "stiffness")
     stiffness = parse(parts[1], "stiffness", where=where, default_unit="N/mm") if len(parts) > 1 else default
-    written = [f"{parts[0]} mm" if is_bare(parts[0]) else str(parts[0])] + [f"{p} N/mm" if is_bare(p) else str(p) for p in parts[1:]]
+    written = [f"{parts[0]} mm" if is_bare(parts[0]) else str(parts[0])] + [
+        f"{p} N/mm" if is_bare(p) else str(p) for p in parts[1:]
+    ]
     if any(is_bare(p) for p in parts):
         note_bare(where, value, ", ".join(written))
     try:

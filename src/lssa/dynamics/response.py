@@ -49,7 +49,13 @@ class FrequencySweep:
         """Frequency, swing and gain in dB."""
         import pandas as pd
 
-        return pd.DataFrame({"frequency [Hz]": self.frequency, "swing [mm]": self.swing, "gain [dB]": 20 * np.log10(self.swing / self.swing[0])})
+        return pd.DataFrame(
+            {
+                "frequency [Hz]": self.frequency,
+                "swing [mm]": self.swing,
+                "gain [dB]": 20 * np.log10(self.swing / self.swing[0]),
+            }
+        )
 
     def plot(self, ax=None):
         """Gain [dB] against frequency, log axis. Returns the axes."""
@@ -66,7 +72,9 @@ class FrequencySweep:
         return ax
 
 
-def bandwidth(system: System, frequencies: Sequence[float] | None = None, *, periods: int = 6, amplitude: float = 0.5) -> FrequencySweep:
+def bandwidth(
+    system: System, frequencies: Sequence[float] | None = None, *, periods: int = 6, amplitude: float = 0.5
+) -> FrequencySweep:
     """The -3 dB bandwidth of the extension from a sine sweep (proportional) or a PWM sweep (on/off).
 
     Parameters
@@ -143,7 +151,11 @@ class PneumaticSummary:
             ("final pressure", float(convert(self.step.pressure[-1], "pressure", "kPa")), "kPa"),
             ("air per step (ANR)", self.step.air_used, "l"),
             ("air per fill-and-exhaust cycle (ANR)", self.air_per_cycle, "l"),
-            ("bandwidth (-3 dB of the extension swing)", self.sweep.bandwidth if self.sweep else math.nan, "Hz"),
+            (
+                "bandwidth (-3 dB of the extension swing)",
+                self.sweep.bandwidth if self.sweep else math.nan,
+                "Hz",
+            ),
         ]
 
     def to_frame(self):
@@ -171,7 +183,9 @@ class PneumaticSummary:
         return fig
 
 
-def pneumatic_summary(actuator, table: Mapping[str, Any], *, where: str = "[pneumatics]", sweep: bool = True) -> PneumaticSummary:
+def pneumatic_summary(
+    actuator, table: Mapping[str, Any], *, where: str = "[pneumatics]", sweep: bool = True
+) -> PneumaticSummary:
     """Run a design's ``[pneumatics]`` table: step response, bandwidth and air use.
 
     Parameters
@@ -203,6 +217,13 @@ def pneumatic_summary(actuator, table: Mapping[str, Any], *, where: str = "[pneu
     # one fill and one exhaust at the lowest sweep frequency
     cycle = simulate(system, PWM(0.5, 0.5), 6.0) if run.success else None
     air = cycle.air_per_cycle(2.0) if cycle is not None and cycle.success else math.nan
-    messages = [m for m in (None if run.success else f"step: {run.message}", None if swept is None or swept.success else f"sweep: {swept.message}") if m]
+    messages = [
+        m
+        for m in (
+            None if run.success else f"step: {run.message}",
+            None if swept is None or swept.success else f"sweep: {swept.message}",
+        )
+        if m
+    ]
     success = run.success and (swept is None or swept.success)
     return PneumaticSummary(run, em, pm, swept, air, success, "; ".join(messages) or "done", dict(table))

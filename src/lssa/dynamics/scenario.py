@@ -107,31 +107,92 @@ class Key:
 
 
 #: The one table of keys (name -> Key), in the order the help lists them.
-KEYS: Mapping[str, Key] = MappingProxyType({k.name: k for k in (
-    Key("supply", "pressure", REQUIRED, "supply gauge pressure (the regulator's setting)"),
-    Key("valve", "valve", REQUIRED, "supply-side valve: 'C=1.5 dm3/(s*bar), b=0.3[, m=0.5]' (ISO 6358: sonic conductance, "
-        "critical pressure ratio, subsonic index), 'Cv=0.35, b=0.3', 'Kv=0.3, b=0.3' or 'd=1.2 mm, Cd=0.8' (an orifice)"),
-    Key("exhaust_valve", "exhaust", _field_default(Pneumatics, "exhaust_valve"), "exhaust-side valve, as valve (none: the supply side's)"),
-    Key("valve_kind", "valve_kind", _field_default(Pneumatics, "kind"),
-        "3/2 on/off, 5/3 closed centre, or proportional 3/2 (the command is the opening 0-1)"),
-    Key("dead_volume", "volume", _field_default(Pneumatics, "dead_volume"), "tube and ports, beside the sleeve's chamber"),
-    Key("polytropic_index", "index", _field_default(Pneumatics, "polytropic_index"),
-        "1 isothermal ... 1.4 adiabatic, or 'NC, ND' (charging, discharging)"),
-    Key("leakage", "leak", _field_default(Pneumatics, "leakage"), "a leak to atmosphere, as valve"),
-    Key("mass", "mass", 1e-4, "moving mass: cap, fixture, payload"),  # 0.1 kg
-    Key("damping", "damping", _field_default(Mechanics, "damping"), "viscous damping of the cap"),
-    Key("load", "load", _field_default(Load, "force"), "constant load against extension: a force, or a hung mass weighed with g"),
-    Key("load_cell", "load_cell", _field_default(Mechanics, "load_cell"),
-        f"'Y[, K]': a load cell the cap meets at Y, of stiffness K ({_field_default(LoadCell, 'stiffness'):g} N/mm if not given)"),
-    Key("area", "area", _field_default(SleeveForce, "area"), "pressure area: paper (Eq. 14's A1 + A2 - A3) or virtual_work (dV/dy)"),
-    Key("hysteresis", "fit", None, "the material's hysteresis: a Bouc-Wen or Prony fit file (lssa fit-hysteresis -o)"),
-    Key("command", "command", Step(), "valve command: step:T[,LEVEL], ramp:T0,T1[,LEVEL], sine:F[,AMPLITUDE[,OFFSET]], "
-        "chirp:F0,F1,T, pwm:F,DUTY[,START] or csv:FILE (time [s], command [-])"),
-    Key("duration", "time", 1.0, "simulated time"),
-    Key("output_rate", "frequency", _argument_default(simulate, "output_rate"), "output samples per second"),
-    Key("method", "method", _argument_default(simulate, "method"),
-        "integrator: LSODA, BDF or Radau of solve_ivp (restarted at each contact), or odeint (the same ODE, faster for PWM)"),
-)})
+KEYS: Mapping[str, Key] = MappingProxyType(
+    {
+        k.name: k
+        for k in (
+            Key("supply", "pressure", REQUIRED, "supply gauge pressure (the regulator's setting)"),
+            Key(
+                "valve",
+                "valve",
+                REQUIRED,
+                "supply-side valve: 'C=1.5 dm3/(s*bar), b=0.3[, m=0.5]' (ISO 6358: sonic conductance, "
+                "critical pressure ratio, subsonic index), 'Cv=0.35, b=0.3', 'Kv=0.3, b=0.3' or 'd=1.2 mm, Cd=0.8' (an orifice)",
+            ),
+            Key(
+                "exhaust_valve",
+                "exhaust",
+                _field_default(Pneumatics, "exhaust_valve"),
+                "exhaust-side valve, as valve (none: the supply side's)",
+            ),
+            Key(
+                "valve_kind",
+                "valve_kind",
+                _field_default(Pneumatics, "kind"),
+                "3/2 on/off, 5/3 closed centre, or proportional 3/2 (the command is the opening 0-1)",
+            ),
+            Key(
+                "dead_volume",
+                "volume",
+                _field_default(Pneumatics, "dead_volume"),
+                "tube and ports, beside the sleeve's chamber",
+            ),
+            Key(
+                "polytropic_index",
+                "index",
+                _field_default(Pneumatics, "polytropic_index"),
+                "1 isothermal ... 1.4 adiabatic, or 'NC, ND' (charging, discharging)",
+            ),
+            Key("leakage", "leak", _field_default(Pneumatics, "leakage"), "a leak to atmosphere, as valve"),
+            Key("mass", "mass", 1e-4, "moving mass: cap, fixture, payload"),  # 0.1 kg
+            Key("damping", "damping", _field_default(Mechanics, "damping"), "viscous damping of the cap"),
+            Key(
+                "load",
+                "load",
+                _field_default(Load, "force"),
+                "constant load against extension: a force, or a hung mass weighed with g",
+            ),
+            Key(
+                "load_cell",
+                "load_cell",
+                _field_default(Mechanics, "load_cell"),
+                f"'Y[, K]': a load cell the cap meets at Y, of stiffness K ({_field_default(LoadCell, 'stiffness'):g} N/mm if not given)",
+            ),
+            Key(
+                "area",
+                "area",
+                _field_default(SleeveForce, "area"),
+                "pressure area: paper (Eq. 14's A1 + A2 - A3) or virtual_work (dV/dy)",
+            ),
+            Key(
+                "hysteresis",
+                "fit",
+                None,
+                "the material's hysteresis: a Bouc-Wen or Prony fit file (lssa fit-hysteresis -o)",
+            ),
+            Key(
+                "command",
+                "command",
+                Step(),
+                "valve command: step:T[,LEVEL], ramp:T0,T1[,LEVEL], sine:F[,AMPLITUDE[,OFFSET]], "
+                "chirp:F0,F1,T, pwm:F,DUTY[,START] or csv:FILE (time [s], command [-])",
+            ),
+            Key("duration", "time", 1.0, "simulated time"),
+            Key(
+                "output_rate",
+                "frequency",
+                _argument_default(simulate, "output_rate"),
+                "output samples per second",
+            ),
+            Key(
+                "method",
+                "method",
+                _argument_default(simulate, "method"),
+                "integrator: LSODA, BDF or Radau of solve_ivp (restarted at each contact), or odeint (the same ODE, faster for PWM)",
+            ),
+        )
+    }
+)
 
 #: Library fields whose scenario key has another name (an InputError's `where` -> the key).
 _FIELD_KEYS = {"supply_pressure": "supply", "kind": "valve_kind", "material": "hysteresis"}
@@ -170,12 +231,21 @@ class Layer:
             if name not in KEYS:
                 raise _unknown(name, self.origin)
         object.__setattr__(self, "values", MappingProxyType(dict(self.values)))
-        object.__setattr__(self, "where", MappingProxyType({k: self.where.get(k, f"{self.origin} {k}") for k in self.values}))
+        object.__setattr__(
+            self, "where", MappingProxyType({k: self.where.get(k, f"{self.origin} {k}") for k in self.values})
+        )
 
     @classmethod
-    def from_table(cls, table: Mapping[str, Any], origin: str, *, base: str | os.PathLike | None = None) -> "Layer":
+    def from_table(
+        cls, table: Mapping[str, Any], origin: str, *, base: str | os.PathLike | None = None
+    ) -> "Layer":
         """A design file's ``[pneumatics]`` table (parsed TOML); `origin` as ``"sleeve.toml: [pneumatics]"``."""
-        return cls(dict(table), {k: f"{origin} {k}" for k in table}, origin, None if base is None else os.fspath(base))
+        return cls(
+            dict(table),
+            {k: f"{origin} {k}" for k in table},
+            origin,
+            None if base is None else os.fspath(base),
+        )
 
     @classmethod
     def from_file(cls, path: str | os.PathLike) -> "Layer":
@@ -208,7 +278,9 @@ class Layer:
     @classmethod
     def from_options(cls, given: Sequence[tuple[str, Any, str]]) -> "Layer":
         """(key, value, option) triples: values given under options of their own (``--supply``)."""
-        return cls({k: v for k, v, _ in given}, {k: o for k, _, o in given}, ", ".join(o for _, _, o in given))
+        return cls(
+            {k: v for k, v, _ in given}, {k: o for k, _, o in given}, ", ".join(o for _, _, o in given)
+        )
 
 
 def _is_none(value) -> bool:
@@ -221,11 +293,15 @@ class _ScenarioMethods:
     def __post_init__(self) -> None:
         for key in KEYS.values():
             if key.default is REQUIRED and getattr(self, key.name) is None:
-                raise InputError(f"not set: give it in a scenario file, the design's [pneumatics] table or with --set {key.name}=VALUE",
-                                 where=key.name)
+                raise InputError(
+                    f"not set: give it in a scenario file, the design's [pneumatics] table or with --set {key.name}=VALUE",
+                    where=key.name,
+                )
         for name, choices in (("area", AREAS), ("method", METHODS)):
             if getattr(self, name) not in choices:
-                raise InputError(f"{getattr(self, name)!r}: expected one of {', '.join(choices)}", where=self.where(name))
+                raise InputError(
+                    f"{getattr(self, name)!r}: expected one of {', '.join(choices)}", where=self.where(name)
+                )
         self._checked(self.pneumatics)
         self._checked(self.mechanics)
         self._checked(check_run, self.duration, self.output_rate)
@@ -245,7 +321,9 @@ class _ScenarioMethods:
             if layer is None:
                 continue
             written, where = layer.values[name], layer.where[name]
-            values[name] = None if key.optional and _is_none(written) else key.reader.read(written, where, layer.base)
+            values[name] = (
+                None if key.optional and _is_none(written) else key.reader.read(written, where, layer.base)
+            )
             sources[name] = where
         return cls(**values, sources=sources)
 
@@ -269,13 +347,25 @@ class _ScenarioMethods:
 
     def pneumatics(self) -> Pneumatics:
         """Supply, valves, chamber and leak as a :class:`~lssa.dynamics.Pneumatics`."""
-        return Pneumatics(self.supply, self.valve, self.exhaust_valve, self.valve_kind, self.dead_volume, self.polytropic_index,
-                          leakage=self.leakage)
+        return Pneumatics(
+            self.supply,
+            self.valve,
+            self.exhaust_valve,
+            self.valve_kind,
+            self.dead_volume,
+            self.polytropic_index,
+            leakage=self.leakage,
+        )
 
     def mechanics(self) -> Mechanics:
         """Mass, damping, load, load cell and hysteresis as a :class:`~lssa.dynamics.Mechanics`."""
-        return Mechanics(self.mass, self.damping, Load(self.load), self.load_cell,
-                         material=(self.hysteresis,) if self.hysteresis is not None else ())
+        return Mechanics(
+            self.mass,
+            self.damping,
+            Load(self.load),
+            self.load_cell,
+            material=(self.hysteresis,) if self.hysteresis is not None else (),
+        )
 
     def system(self, actuator) -> System:
         """The :class:`~lssa.dynamics.System` of `actuator` (an :class:`lssa.Actuator`) in this scenario.
@@ -285,7 +375,9 @@ class _ScenarioMethods:
         InputError
             Where the chamber holds no air (no volume at a stop), naming where ``dead_volume`` was set.
         """
-        return self._checked(lambda: System.from_actuator(actuator, self.pneumatics(), self.mechanics(), area=self.area))
+        return self._checked(
+            lambda: System.from_actuator(actuator, self.pneumatics(), self.mechanics(), area=self.area)
+        )
 
     def run(self, actuator, *, progress=None):
         """Simulate `actuator` in this scenario (:func:`~lssa.dynamics.simulate`): its command, for its
@@ -301,8 +393,14 @@ class _ScenarioMethods:
         -------
         SimulationResult
         """
-        return simulate(self.system(actuator), self.command, self.duration, output_rate=self.output_rate, method=self.method,
-                        progress=progress)
+        return simulate(
+            self.system(actuator),
+            self.command,
+            self.duration,
+            output_rate=self.output_rate,
+            method=self.method,
+            progress=progress,
+        )
 
 
 def _docstring() -> str:
@@ -322,8 +420,9 @@ def _docstring() -> str:
         bare = f"; bare numbers in {reader.unit}" if reader.unit else ""
         default = "required" if key.default is REQUIRED else f"default {key.shown_default()}"
         kind = getattr(reader.type, "__name__", None) if not isinstance(reader.type, UnionType) else None
-        kind = kind or str(reader.type).replace("lssa.dynamics.valve.", "").replace("lssa.dynamics.mechanics.", "").replace(
-            "lssa.dynamics.material.", "")
+        kind = kind or str(reader.type).replace("lssa.dynamics.valve.", "").replace(
+            "lssa.dynamics.mechanics.", ""
+        ).replace("lssa.dynamics.material.", "")
         lines += [f"{key.name} : {kind}", f"    {key.help[0].upper()}{key.help[1:]}.{unit} ({default}{bare})"]
     lines += ["sources : mapping", "    Key -> where it was set.", ""]
     return "\n".join(lines)
@@ -331,7 +430,10 @@ def _docstring() -> str:
 
 Scenario = make_dataclass(
     "Scenario",
-    [(key.name, key.reader.type, field(default=None if key.default is REQUIRED else key.default)) for key in KEYS.values()]
+    [
+        (key.name, key.reader.type, field(default=None if key.default is REQUIRED else key.default))
+        for key in KEYS.values()
+    ]
     + [("sources", Mapping, field(default_factory=dict, compare=False, repr=False))],
     bases=(_ScenarioMethods,),
     frozen=True,

@@ -90,9 +90,13 @@ class System:
                 )
 
     @classmethod
-    def from_actuator(cls, actuator, pneumatics: Pneumatics, mechanics: Mechanics, *, area: str = "paper") -> "System":
+    def from_actuator(
+        cls, actuator, pneumatics: Pneumatics, mechanics: Mechanics, *, area: str = "paper"
+    ) -> "System":
         """From an :class:`lssa.Actuator` (the paper's or a calibrated design)."""
-        return cls(SleeveForce.from_actuator(actuator, area), pneumatics, mechanics, getattr(actuator, "name", ""))
+        return cls(
+            SleeveForce.from_actuator(actuator, area), pneumatics, mechanics, getattr(actuator, "name", "")
+        )
 
     @property
     def stops(self) -> tuple[float, float]:
@@ -233,7 +237,11 @@ class SimulationResult:
     @property
     def air_used(self) -> float:
         """Air taken from the supply over the run, as ANR volume (20 °C, 100 kPa). [dm³]"""
-        return float(convert(self.supplied_mass[-1] / ANR_DENSITY, "volume", "l")) if len(self.time) else math.nan
+        return (
+            float(convert(self.supplied_mass[-1] / ANR_DENSITY, "volume", "l"))
+            if len(self.time)
+            else math.nan
+        )
 
     @property
     def supply_energy(self) -> float:
@@ -241,7 +249,16 @@ class SimulationResult:
         if self.system is None or not len(self.time):
             return math.nan
         pn = self.system.pneumatics
-        return float(convert(self.supplied_mass[-1] * GAS_CONSTANT * pn.supply_temperature * math.log(pn.supply_absolute / pn.atmosphere), "energy", "J"))
+        return float(
+            convert(
+                self.supplied_mass[-1]
+                * GAS_CONSTANT
+                * pn.supply_temperature
+                * math.log(pn.supply_absolute / pn.atmosphere),
+                "energy",
+                "J",
+            )
+        )
 
     def step_metrics(self, quantity: str = "extension", step_time: float = 0.0) -> StepMetrics:
         """:func:`step_metrics` of ``"extension"``, ``"pressure"`` or ``"force"``."""
@@ -346,7 +363,10 @@ class _Model:
         self.mass, self.damping, self.load = me.mass, me.damping, me.load
         self.cell = me.load_cell
         self.lower, self.upper = system.stops
-        self.k_stop, self.c_stop = me.stop_stiffness, 2.0 * math.sqrt(me.stop_stiffness * me.mass)  # critically damped stops
+        self.k_stop, self.c_stop = (
+            me.stop_stiffness,
+            2.0 * math.sqrt(me.stop_stiffness * me.mass),
+        )  # critically damped stops
         self.mode = "free"  # kept for the output flags
         self.at_lower = self.at_upper = self.contact = False
         self.t_end = math.inf
@@ -405,13 +425,21 @@ class _Model:
         return 0.0
 
     def net_force(self, t, p, y, v):
-        return self.force(p - self.pa, min(max(y, self.lower), self.upper)) - self.damping * v - self.load(t, y) - self.contact_force(y) + self.stop_force(y, v)
+        return (
+            self.force(p - self.pa, min(max(y, self.lower), self.upper))
+            - self.damping * v
+            - self.load(t, y)
+            - self.contact_force(y)
+            + self.stop_force(y, v)
+        )
 
     def rhs(self, t, x):
         # as Python floats, whose arithmetic is faster than numpy scalars' (x is an array from the
         # integrators, a sequence from linearize)
         p, mair, y, v = x[:4].tolist() if type(x) is np.ndarray else map(float, x[:4])
-        yc = self.lower if y < self.lower else self.upper if y > self.upper else y  # the geometry ends at the stops
+        yc = (
+            self.lower if y < self.lower else self.upper if y > self.upper else y
+        )  # the geometry ends at the stops
         if self.fused is not None:
             vol, dvdy, area, fk = self.fused(yc)
             f_act = (p - self.pa) * area - fk
@@ -457,6 +485,7 @@ class _Model:
         upper.terminal, upper.direction = True, (-1 if self.at_upper else 1)
         out = [lower, upper]
         if self.cell is not None:
+
             def touch(t, x):
                 return x[2] - self.cell.position
 
@@ -488,7 +517,9 @@ def _initial_state(model: _Model, initial_pressure: float, initial_extension: fl
             y = brentq(f, lo, hi, xtol=1e-12)
     else:
         if not lo <= initial_extension <= hi:
-            raise InputError(f"initial extension {initial_extension:g} mm: outside the stops {lo:g} to {hi:g} mm")
+            raise InputError(
+                f"initial extension {initial_extension:g} mm: outside the stops {lo:g} to {hi:g} mm"
+            )
         y = initial_extension
     if model.cell is not None and y > model.cell.position:
         raise InputError(f"initial extension {y:g} mm is beyond the load cell at {model.cell.position:g} mm")
@@ -515,12 +546,23 @@ def check_run(duration: float, output_rate: float) -> None:
         Output samples per second. [Hz]
     """
     for name, value, unit in (("duration", duration, "s"), ("output_rate", output_rate, "Hz")):
-        if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) or not value > 0:
-            shown = f"{value:g}" if isinstance(value, (int, float)) and not isinstance(value, bool) else repr(value)
+        if (
+            isinstance(value, bool)
+            or not isinstance(value, (int, float))
+            or not math.isfinite(value)
+            or not value > 0
+        ):
+            shown = (
+                f"{value:g}"
+                if isinstance(value, (int, float)) and not isinstance(value, bool)
+                else repr(value)
+            )
             raise InputError(f"{shown} {unit}: must be positive", where=name)
     if duration * output_rate > MOST_SAMPLES:
-        raise InputError(f"{duration:g} s at {output_rate:g} Hz: {duration * output_rate:.3g} output samples, at most {MOST_SAMPLES:g}",
-                         where="output_rate")
+        raise InputError(
+            f"{duration:g} s at {output_rate:g} Hz: {duration * output_rate:.3g} output samples, at most {MOST_SAMPLES:g}",
+            where="output_rate",
+        )
 
 
 def simulate(
@@ -574,7 +616,9 @@ def simulate(
     """
     check_run(duration, output_rate)
     if initial_pressure < 0:
-        raise InputError(f"initial pressure {convert(initial_pressure, 'pressure', 'kPa'):g} kPa: must not be negative (gauge)")
+        raise InputError(
+            f"initial pressure {convert(initial_pressure, 'pressure', 'kPa'):g} kPa: must not be negative (gauge)"
+        )
     model = _Model(system, command)
     x = _initial_state(model, initial_pressure, initial_extension)
     n_out = int(math.floor(duration * output_rate + 1e-9)) + 1
@@ -610,17 +654,22 @@ def simulate(
         while t < seg_end - 1e-12:
             guard += 1
             if guard > 2000:
-                success, message = False, f"stopped at t = {t:.6g} s: more than 2000 stop/contact events in one command segment (chattering)"
+                success, message = (
+                    False,
+                    f"stopped at t = {t:.6g} s: more than 2000 stop/contact events in one command segment (chattering)",
+                )
                 break
             kw = {"jac_sparsity": sparsity} if method in ("BDF", "Radau") else {}
             try:
-                sol = _integrate(model, solver_class, t, seg_end, x, grid, k, rtol=rtol, atol=tol, max_step=max_step, **kw)
+                sol = _integrate(
+                    model, solver_class, t, seg_end, x, grid, k, rtol=rtol, atol=tol, max_step=max_step, **kw
+                )
             except (ValueError, ZeroDivisionError, OverflowError, FloatingPointError) as exc:
                 # the integrator raised inside this chunk: say where it was, and what
                 success, message = False, f"stopped after t = {t:.6g} s (start of the last chunk): {exc}"
                 break
             if sol.outputs:
-                t_eval = grid[k:sol.next_output]
+                t_eval = grid[k : sol.next_output]
                 times.append(t_eval)
                 states.append(np.concatenate(sol.outputs, axis=1))
                 modes.append(np.full(t_eval.size, model.flags()))
@@ -635,7 +684,10 @@ def simulate(
             else:
                 t = seg_end
             if not np.all(np.isfinite(x)) or x[0] <= 0 or x[1] <= 0:
-                success, message = False, f"stopped at t = {t:.6g} s: the chamber state became invalid (p = {x[0]:.4g} MPa, M = {x[1]:.4g} t)"
+                success, message = (
+                    False,
+                    f"stopped at t = {t:.6g} s: the chamber state became invalid (p = {x[0]:.4g} MPa, M = {x[1]:.4g} t)",
+                )
                 break
         if progress is not None:
             progress(min(seg_end / duration, 1.0))
@@ -700,7 +752,13 @@ def _integrate(model: _Model, solver_class, t0: float, t_bound: float, x0, grid,
                     dense = solver.dense_output()
                 # leaving from exactly on the level (a cap that rested on its stop), the crossing is
                 # the step's start (the interpolant there may differ from y_old by round-off)
-                root = solver.t_old if a == 0.0 else brentq(lambda s: float(dense(s)[2]) - level, solver.t_old, t_new, xtol=eps4, rtol=eps4)
+                root = (
+                    solver.t_old
+                    if a == 0.0
+                    else brentq(
+                        lambda s: float(dense(s)[2]) - level, solver.t_old, t_new, xtol=eps4, rtol=eps4
+                    )
+                )
                 if root < t_event:
                     event, t_event = which, root
         if event is not None:
@@ -717,6 +775,7 @@ def _integrate(model: _Model, solver_class, t0: float, t_bound: float, x0, grid,
         if solver.status == "finished":
             return _Chunk(solver.t, solver.y.copy(), 0, "", None, outputs, k)
         y_old = y_new
+
 
 def _simulate_odeint(model: _Model, x, grid, breaks, rtol, tol, duration, progress) -> SimulationResult:
     """The same ODE with scipy's odeint (LSODA looping in Fortran): no event restarts, the stop
@@ -736,7 +795,9 @@ def _simulate_odeint(model: _Model, x, grid, breaks, rtol, tol, duration, progre
         try:
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore")
-                sol, info = odeint(model.rhs, x, ts, rtol=rtol, atol=tol, mxstep=200000, full_output=True, tfirst=True)
+                sol, info = odeint(
+                    model.rhs, x, ts, rtol=rtol, atol=tol, mxstep=200000, full_output=True, tfirst=True
+                )
         except Exception as exc:  # an exception in the right-hand side, passed through odeint
             success, message = False, f"stopped after t = {a:.6g} s (start of the command segment): {exc}"
             break
@@ -754,7 +815,10 @@ def _simulate_odeint(model: _Model, x, grid, breaks, rtol, tol, duration, progre
             break
         x = sol[-1].copy()
         if not np.all(np.isfinite(x)) or x[0] <= 0 or x[1] <= 0:
-            success, message = False, f"stopped at t = {b:.6g} s: the chamber state became invalid (p = {x[0]:.4g} MPa, M = {x[1]:.4g} t)"
+            success, message = (
+                False,
+                f"stopped at t = {b:.6g} s: the chamber state became invalid (p = {x[0]:.4g} MPa, M = {x[1]:.4g} t)",
+            )
             break
         if progress is not None:
             progress(min(b / duration, 1.0))
@@ -836,8 +900,25 @@ def _result(model: _Model, t, X, modes, success, message, events) -> SimulationR
         in_contact = y > model.cell.position
         contact[in_contact] = model.cell.stiffness * (y[in_contact] - model.cell.position)
     return SimulationResult(
-        t, pressure, temperature, y, v, force, contact, mass_flow, supply_flow, X[4], X[5], X[6], command,
-        bool(success), "done" if success else "failed", message, tuple(events), system, material,
+        t,
+        pressure,
+        temperature,
+        y,
+        v,
+        force,
+        contact,
+        mass_flow,
+        supply_flow,
+        X[4],
+        X[5],
+        X[6],
+        command,
+        bool(success),
+        "done" if success else "failed",
+        message,
+        tuple(events),
+        system,
+        material,
     )
 
 
@@ -857,7 +938,9 @@ def _flows_vector(model: _Model, command: np.ndarray, p: np.ndarray, temp: np.nd
         eo = 1.0 - so
 
     def flow(valve, up, down, t_up):
-        return mass_flow(up, down, valve.conductance, valve.critical_ratio, valve.subsonic_index, t_up, valve.laminar_ratio)
+        return mass_flow(
+            up, down, valve.conductance, valve.critical_ratio, valve.subsonic_index, t_up, valve.laminar_ratio
+        )
 
     ts = model.ts
     q_s = so * flow(pn.valve, model.ps, p, np.where(model.ps >= p, ts, temp))

@@ -102,7 +102,10 @@ def _laminar_coefficients(b: float, m: float, laminar_ratio: float) -> tuple[flo
 
 
 def flow_function(
-    pressure_ratio: ArrayLike, critical_ratio: float, subsonic_index: float = 0.5, laminar_ratio: float = LAMINAR_RATIO
+    pressure_ratio: ArrayLike,
+    critical_ratio: float,
+    subsonic_index: float = 0.5,
+    laminar_ratio: float = LAMINAR_RATIO,
 ) -> np.ndarray:
     """ψ(r): the ISO 6358 flow relative to the choked flow, 0 <= ψ <= 1, for r = p2/p1 in [0, 1]. [-]
 
@@ -239,20 +242,30 @@ class Valve:
     def __post_init__(self) -> None:
         for key in ("conductance", "critical_ratio", "subsonic_index", "laminar_ratio"):
             value = getattr(self, key)
-            if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)) or not math.isfinite(value):
+            if (
+                isinstance(value, bool)
+                or not isinstance(value, (int, float, np.integer, np.floating))
+                or not math.isfinite(value)
+            ):
                 raise InputError(f"valve: {key} = {value!r}: must be a finite number")
             object.__setattr__(self, key, float(value))
         if self.conductance < 0:
-            raise InputError(f"valve: sonic conductance C = {self.conductance / 1e7:g} dm3/(s*bar): must not be negative")
+            raise InputError(
+                f"valve: sonic conductance C = {self.conductance / 1e7:g} dm3/(s*bar): must not be negative"
+            )
         if not 0.0 < self.critical_ratio < 1.0:
             raise InputError(f"valve: critical pressure ratio b = {self.critical_ratio:g}: must be in (0, 1)")
         if not 0.0 < self.subsonic_index <= 1.0:
             raise InputError(f"valve: subsonic index m = {self.subsonic_index:g}: must be in (0, 1]")
         if not self.critical_ratio < self.laminar_ratio < 1.0:
-            raise InputError(f"valve: laminar_ratio = {self.laminar_ratio:g}: must be between b = {self.critical_ratio:g} and 1")
+            raise InputError(
+                f"valve: laminar_ratio = {self.laminar_ratio:g}: must be between b = {self.critical_ratio:g} and 1"
+            )
 
     @classmethod
-    def from_cv(cls, cv: float, critical_ratio: float = 0.3, *, per_cv: float = CONDUCTANCE_PER_CV, **kw) -> "Valve":
+    def from_cv(
+        cls, cv: float, critical_ratio: float = 0.3, *, per_cv: float = CONDUCTANCE_PER_CV, **kw
+    ) -> "Valve":
         """From a catalogue Cv [US gal/min at 1 psi] with C = `per_cv` · Cv [dm³/(s·bar)] (≈ 4, see
         :data:`CONDUCTANCE_PER_CV`; an approximation, since Cv is measured with water)."""
         if cv < 0:
@@ -260,7 +273,9 @@ class Valve:
         return cls(per_cv * cv * 1e7, critical_ratio, **kw)
 
     @classmethod
-    def from_kv(cls, kv: float, critical_ratio: float = 0.3, *, per_cv: float = CONDUCTANCE_PER_CV, **kw) -> "Valve":
+    def from_kv(
+        cls, kv: float, critical_ratio: float = 0.3, *, per_cv: float = CONDUCTANCE_PER_CV, **kw
+    ) -> "Valve":
         """From a catalogue Kv [m³/h of water at 1 bar]: Cv = Kv / 0.865 (:data:`KV_PER_CV`), then :meth:`from_cv`."""
         if kv < 0:
             raise InputError(f"valve: Kv = {kv:g}: must not be negative")
@@ -268,7 +283,11 @@ class Valve:
 
     @classmethod
     def from_orifice(
-        cls, diameter: float, discharge_coefficient: float = 0.8, critical_ratio: float = NOZZLE_CRITICAL_RATIO, **kw
+        cls,
+        diameter: float,
+        discharge_coefficient: float = 0.8,
+        critical_ratio: float = NOZZLE_CRITICAL_RATIO,
+        **kw,
     ) -> "Valve":
         """A sharp orifice of `diameter` [mm] with a discharge coefficient Cd [-].
 
@@ -278,21 +297,37 @@ class Valve:
         the ideal nozzle's 0.528.
         """
         if diameter < 0 or not 0 < discharge_coefficient <= 1:
-            raise InputError(f"orifice: diameter {diameter:g} mm must not be negative and Cd {discharge_coefficient:g} must be in (0, 1]")
+            raise InputError(
+                f"orifice: diameter {diameter:g} mm must not be negative and Cd {discharge_coefficient:g} must be in (0, 1]"
+            )
         g = HEAT_RATIO
         psi = math.sqrt(g) * (2.0 / (g + 1.0)) ** ((g + 1.0) / (2.0 * (g - 1.0)))
         area = discharge_coefficient * math.pi * diameter**2 / 4.0
-        return cls(area * psi / (ANR_DENSITY * math.sqrt(GAS_CONSTANT * ANR_TEMPERATURE)), critical_ratio, **kw)
+        return cls(
+            area * psi / (ANR_DENSITY * math.sqrt(GAS_CONSTANT * ANR_TEMPERATURE)), critical_ratio, **kw
+        )
 
     @property
     def conductance_dm3_s_bar(self) -> float:
         """C in the catalogue unit. [dm³/(s·bar)]"""
         return self.conductance / 1e7
 
-    def mass_flow(self, upstream: ArrayLike, downstream: ArrayLike, temperature: ArrayLike = ANR_TEMPERATURE, opening: ArrayLike = 1.0):
+    def mass_flow(
+        self,
+        upstream: ArrayLike,
+        downstream: ArrayLike,
+        temperature: ArrayLike = ANR_TEMPERATURE,
+        opening: ArrayLike = 1.0,
+    ):
         """Mass flow from `upstream` to `downstream` [MPa abs] at `opening` (0-1: C scales with it). [t/s]"""
         out = mass_flow(
-            upstream, downstream, self.conductance, self.critical_ratio, self.subsonic_index, temperature, self.laminar_ratio
+            upstream,
+            downstream,
+            self.conductance,
+            self.critical_ratio,
+            self.subsonic_index,
+            temperature,
+            self.laminar_ratio,
         ) * np.asarray(opening, dtype=float)
         return float(out) if np.ndim(out) == 0 else out
 
@@ -300,11 +335,23 @@ class Valve:
         """The constants by their ISO 6358 names, e.g. ``sonic conductance C = 1 dm3/(s*bar), critical
         pressure ratio b = 0.3, subsonic index m = 0.5`` (after ``name: `` if it has a name)."""
         label = f"{self.name}: " if self.name else ""
-        return (f"{label}sonic conductance C = {self.conductance_dm3_s_bar:.4g} dm3/(s*bar), "
-                f"critical pressure ratio b = {self.critical_ratio:.3g}, subsonic index m = {self.subsonic_index:.3g}")
+        return (
+            f"{label}sonic conductance C = {self.conductance_dm3_s_bar:.4g} dm3/(s*bar), "
+            f"critical pressure ratio b = {self.critical_ratio:.3g}, subsonic index m = {self.subsonic_index:.3g}"
+        )
 
 
-def flow_scalar(p1: float, p2: float, c: float, b: float, m: float, t1: float, alpha: float, beta: float, laminar_ratio: float) -> float:
+def flow_scalar(
+    p1: float,
+    p2: float,
+    c: float,
+    b: float,
+    m: float,
+    t1: float,
+    alpha: float,
+    beta: float,
+    laminar_ratio: float,
+) -> float:
     """:func:`mass_flow` for scalars with :func:`_laminar_coefficients` precomputed (the ODE's fast path). [t/s]"""
     if p1 < p2:
         return -flow_scalar(p2, p1, c, b, m, t1, alpha, beta, laminar_ratio)

@@ -184,7 +184,9 @@ def stability(K, *, scale: float | None = None, lu=None) -> Stability:
     low = float(np.min(values))
     if not counted:  # no inertia from the pivots: the eigenvalues found decide the count
         negative = int(np.count_nonzero(values < 0))
-    return Stability(stable=bool(counted and negative == 0 and low > 0), negative=negative, min_eigenvalue=low)
+    return Stability(
+        stable=bool(counted and negative == 0 and low > 0), negative=negative, min_eigenvalue=low
+    )
 
 
 def lowest_mode(K) -> tuple[float, np.ndarray]:
@@ -221,7 +223,9 @@ def lowest_mode(K) -> tuple[float, np.ndarray]:
         # few nearest a small negative shift, which hold it for a tangent near stability (a shift
         # below the spectrum's lower end would need its bound).
         lu, negative = _factorized(K)
-        values, vectors = _near_zero(K, lu, negative, min(negative + 2, n - 2), below=min(4, n - 2), scale=scale, vectors=True)
+        values, vectors = _near_zero(
+            K, lu, negative, min(negative + 2, n - 2), below=min(4, n - 2), scale=scale, vectors=True
+        )
     i = int(np.argmin(values))
     vector = vectors[:, i] / np.linalg.norm(vectors[:, i])
     # an eigenvector's sign is arbitrary: its largest component positive, so that a push along it
@@ -293,7 +297,9 @@ def penetration(points: np.ndarray, cells: np.ndarray, loops: list[np.ndarray]) 
     if i.size:
         a = q[c]
         b = np.roll(a, -1, axis=1)
-        cross = (b[..., 0] - a[..., 0]) * (p[i, None, 1] - a[..., 1]) - (b[..., 1] - a[..., 1]) * (p[i, None, 0] - a[..., 0])
+        cross = (b[..., 0] - a[..., 0]) * (p[i, None, 1] - a[..., 1]) - (b[..., 1] - a[..., 1]) * (
+            p[i, None, 0] - a[..., 0]
+        )
         scale = tol * np.linalg.norm(b - a, axis=-1)
         inside = np.all(cross >= -scale, axis=1) | np.all(cross <= scale, axis=1)  # on an edge counts
         i, c = i[inside], c[inside]
@@ -305,7 +311,9 @@ def penetration(points: np.ndarray, cells: np.ndarray, loops: list[np.ndarray]) 
         nxt = np.roll(loop, -1)
         boundary.update(zip(np.minimum(loop, nxt).tolist(), np.maximum(loop, nxt).tolist()))
     ia, ib = cells[c], np.roll(cells[c], -1, axis=1)  # (k, 4) edges of each penetrated cell
-    is_boundary = np.array([[(min(x, y), max(x, y)) in boundary for x, y in zip(ra, rb)] for ra, rb in zip(ia, ib)])
+    is_boundary = np.array(
+        [[(min(x, y), max(x, y)) in boundary for x, y in zip(ra, rb)] for ra, rb in zip(ia, ib)]
+    )
     is_boundary[~is_boundary.any(axis=1)] = True  # no boundary edge: the nearest of the cell's edges
     a, b = points[ia], points[ib]
     x = p[i][:, None, :]

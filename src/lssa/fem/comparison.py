@@ -86,7 +86,11 @@ def static_load_force(blocked: FemCurve, pressure: ArrayLike, load: ArrayLike) -
 
 def _flags(curve: FemCurve, y: np.ndarray) -> dict:
     at = np.isin(curve.extension, y)
-    return {"stable": curve.stable[at], "trusted": curve.trusted[at], "penetration [mm]": curve.penetration[at]}
+    return {
+        "stable": curve.stable[at],
+        "trusted": curve.trusted[at],
+        "penetration [mm]": curve.penetration[at],
+    }
 
 
 @dataclass(frozen=True)
@@ -164,7 +168,11 @@ class FemComparison:
             d = frame[column].to_numpy()[ok] - paper
             return float(np.sqrt(np.mean(d**2))) if d.size else float("nan")
 
-        return {"points": int(ok.sum()), "fe [N]": rms("fe_force [N]"), "analytical [N]": rms("analytical_force [N]")}
+        return {
+            "points": int(ok.sum()),
+            "fe [N]": rms("fe_force [N]"),
+            "analytical [N]": rms("analytical_force [N]"),
+        }
 
     def plot(self, ax=None):
         """Two panels: forces (FE, Eq. 14, paper) and pressure areas. Returns the two axes.
@@ -181,11 +189,17 @@ class FemComparison:
         fe = frame["fe_force [N]"].where(ok)
         ax[0].plot(y, fe, "o-", label="FE")
         if (~ok).any():
-            ax[0].plot(y[~ok], frame["fe_force [N]"][~ok], "x", color="tab:red", label="FE: unstable or penetrating")
+            ax[0].plot(
+                y[~ok], frame["fe_force [N]"][~ok], "x", color="tab:red", label="FE: unstable or penetrating"
+            )
         ax[0].plot(y, frame["analytical_force [N]"], "s--", label="analytical (Eq. 14)")
         if frame["paper_force [N]"].notna().any():
             ax[0].plot(y, frame["paper_force [N]"], "k^", label="paper (§3.1)")
-        ax[0].set(xlabel="extension y [mm]", ylabel="net force $F_y$ [N]", title=f"{convert(self.pressure, 'pressure', 'kPa'):g} kPa")
+        ax[0].set(
+            xlabel="extension y [mm]",
+            ylabel="net force $F_y$ [N]",
+            title=f"{convert(self.pressure, 'pressure', 'kPa'):g} kPa",
+        )
         ax[0].legend()
         ax[1].plot(y, frame["fe_pressure_area [mm^2]"].where(ok), "o-", label="FE: (F(P) - F(0)) / P")
         ax[1].plot(y, frame["projected_area [mm^2]"], "s--", label="$A_1 + A_2 - A_3$")
@@ -229,10 +243,22 @@ def compare(
     if extension is None:
         extension = np.linspace(0.0, actuator.geometry.stroke, 5)[1:]
     stiffness = solve_case(
-        actuator, "stiffness", extension=extension, settings=settings, ties=ties, progress=progress, max_cutbacks=max_cutbacks
+        actuator,
+        "stiffness",
+        extension=extension,
+        settings=settings,
+        ties=ties,
+        progress=progress,
+        max_cutbacks=max_cutbacks,
     )
     blocked, curve = solve_pressure_cases(
-        actuator, pressure, extension, settings=settings, ties=ties, progress=progress, max_cutbacks=max_cutbacks
+        actuator,
+        pressure,
+        extension,
+        settings=settings,
+        ties=ties,
+        progress=progress,
+        max_cutbacks=max_cutbacks,
     )
     return FemComparison(actuator, pressure, stiffness, curve, paper, blocked)
 
@@ -261,9 +287,27 @@ class TieEffect:
         for label, curves in (("with ties", self.with_ties), ("without ties", self.without_ties)):
             st, bl = curves["stiffness"], curves["blocked"]
             for y, f, ok in zip(st.extension, -st.force, st.trusted):
-                rows.append({"model": label, "case": "stiffness", "extension [mm]": y, "pressure [kPa]": 0.0, "value [N]": f, "trusted": ok})
+                rows.append(
+                    {
+                        "model": label,
+                        "case": "stiffness",
+                        "extension [mm]": y,
+                        "pressure [kPa]": 0.0,
+                        "value [N]": f,
+                        "trusted": ok,
+                    }
+                )
             for p, f, ok in zip(bl.pressure, bl.force, bl.trusted):
-                rows.append({"model": label, "case": "blocked", "extension [mm]": 0.0, "pressure [kPa]": convert(p, "pressure", "kPa"), "value [N]": f, "trusted": ok})
+                rows.append(
+                    {
+                        "model": label,
+                        "case": "blocked",
+                        "extension [mm]": 0.0,
+                        "pressure [kPa]": convert(p, "pressure", "kPa"),
+                        "value [N]": f,
+                        "trusted": ok,
+                    }
+                )
         return pd.DataFrame(rows)
 
     def plot(self, ax=None):
@@ -272,10 +316,18 @@ class TieEffect:
 
         if ax is None:
             _, ax = plt.subplots(1, 2, figsize=(10, 4))
-        for label, curves, style in (("with ties", self.with_ties, "o-"), ("without ties", self.without_ties, "s--")):
+        for label, curves, style in (
+            ("with ties", self.with_ties, "o-"),
+            ("without ties", self.without_ties, "s--"),
+        ):
             st, bl = curves["stiffness"], curves["blocked"]
             ax[0].plot(st.extension, np.where(st.trusted, -st.force, np.nan), style, label=f"FE {label}")
-            ax[1].plot(convert(bl.pressure, 'pressure', 'kPa'), np.where(bl.trusted, bl.force, np.nan), style, label=f"FE {label}")
+            ax[1].plot(
+                convert(bl.pressure, "pressure", "kPa"),
+                np.where(bl.trusted, bl.force, np.nan),
+                style,
+                label=f"FE {label}",
+            )
         ax[0].set(xlabel="extension y [mm]", ylabel="stiffness force $F_K$ [N]")
         ax[1].set(xlabel="pressure P [kPa]", ylabel="blocked force [N]")
         ax[0].legend()
@@ -316,7 +368,14 @@ def tie_effect(
     for label, t in (("with", ties), ("without", NO_TIES)):
         out[label] = {
             "stiffness": solve_case(actuator, "stiffness", extension=extension, settings=settings, ties=t),
-            "blocked": solve_case(actuator, "blocked", pressure=pressure, settings=settings, ties=t, pressure_steps=pressure_steps),
+            "blocked": solve_case(
+                actuator,
+                "blocked",
+                pressure=pressure,
+                settings=settings,
+                ties=t,
+                pressure_steps=pressure_steps,
+            ),
         }
     return TieEffect(out["with"], out["without"], ties)
 
@@ -369,16 +428,31 @@ def report_section(
     comparison.plot(ax)
     against = "analytical vs paper" if paper else "analytical"
     out.append(
-        (f"FE vs {against}, prescribed extension at {convert(pressure, 'pressure', 'kPa'):g} kPa{_note(comparison.extension)}", fig, comparison.to_frame())
+        (
+            f"FE vs {against}, prescribed extension at {convert(pressure, 'pressure', 'kPa'):g} kPa{_note(comparison.extension)}",
+            fig,
+            comparison.to_frame(),
+        )
     )
 
     fig, ax = plt.subplots(figsize=(6, 4))
     st = comparison.stiffness
     ax.plot(st.extension, np.where(st.trusted, -st.force, np.nan), "o-", label="FE")
     if (~st.trusted).any():
-        ax.plot(st.extension[~st.trusted], -st.force[~st.trusted], "x", color="tab:red", label="FE: unstable or penetrating")
+        ax.plot(
+            st.extension[~st.trusted],
+            -st.force[~st.trusted],
+            "x",
+            color="tab:red",
+            label="FE: unstable or penetrating",
+        )
     ax.set(xlabel="extension y [mm]")
-    ax.plot(st.extension, actuator.stiffness.force(st.extension), "s--", label="Eq. 10 (measured)" if paper else "the design's FK")
+    ax.plot(
+        st.extension,
+        actuator.stiffness.force(st.extension),
+        "s--",
+        label="Eq. 10 (measured)" if paper else "the design's FK",
+    )
     ax.set(ylabel="stiffness force $F_K$ [N]")
     ax.legend()
     frame = st.to_frame()
@@ -391,19 +465,33 @@ def report_section(
     blocked = comparison.blocked
     fig, ax = plt.subplots(figsize=(6, 4))
     blocked.plot(ax)
-    ax.plot(convert(blocked.pressure, "pressure", "kPa"), actuator.blocked_force(blocked.pressure).force, "s--", label="analytical (Eq. 14, y = 0)")
+    ax.plot(
+        convert(blocked.pressure, "pressure", "kPa"),
+        actuator.blocked_force(blocked.pressure).force,
+        "s--",
+        label="analytical (Eq. 14, y = 0)",
+    )
     ax.legend()
     frame = blocked.to_frame()
     frame["analytical_force [N]"] = actuator.blocked_force(blocked.pressure).force
     frame["trusted"] = blocked.trusted
     section = blocked.section
-    frame.attrs["cap areas [mm^2]"] = {"FE": section.cap_area, "analytical A1": float(np.pi * (actuator.geometry.cap_outer_radius**2 - actuator.geometry.cap_inner_radius**2))}
+    frame.attrs["cap areas [mm^2]"] = {
+        "FE": section.cap_area,
+        "analytical A1": float(
+            np.pi * (actuator.geometry.cap_outer_radius**2 - actuator.geometry.cap_inner_radius**2)
+        ),
+    }
     out.append((f"FE blocked force vs pressure (Fig. 6, no load){_note(blocked)}", fig, frame))
 
     fig, ax = plt.subplots(figsize=(5, 6))
     curve = comparison.extension if comparison.extension.extension.size else blocked
     curve.plot_shape(ax)
-    where = f"y = {curve.extension[-1]:g} mm, {convert(curve.pressure[-1], 'pressure', 'kPa'):g} kPa" if curve.extension.size else "rest"
+    where = (
+        f"y = {curve.extension[-1]:g} mm, {convert(curve.pressure[-1], 'pressure', 'kPa'):g} kPa"
+        if curve.extension.size
+        else "rest"
+    )
     ax.set_title(f"deformed section at {where}")
     frame = curve.to_frame()
     frame["trusted"] = curve.trusted
@@ -414,5 +502,11 @@ def report_section(
         effect = tie_effect(actuator, p_ties, settings=settings, ties=ties, pressure_steps=4)
         fig, ax = plt.subplots(1, 2, figsize=(10, 4))
         effect.plot(ax)
-        out.append((f"FE with and without the tie-restraining layers: FK(y) and blocked force to {convert(p_ties, 'pressure', 'kPa'):g} kPa", fig, effect.to_frame()))
+        out.append(
+            (
+                f"FE with and without the tie-restraining layers: FK(y) and blocked force to {convert(p_ties, 'pressure', 'kPa'):g} kPa",
+                fig,
+                effect.to_frame(),
+            )
+        )
     return out

@@ -48,7 +48,15 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["PenaltyContact", "gap_hessian", "material_on_right", "project", "segment_curves", "signed_distance", "tributary_area"]
+__all__ = [
+    "PenaltyContact",
+    "gap_hessian",
+    "material_on_right",
+    "project",
+    "segment_curves",
+    "signed_distance",
+    "tributary_area",
+]
 
 #: The candidate search's radius exceeds the largest reach by this times the search depth, so
 #: that its pairs serve the next iterations until a node moves a third of that (√2 in a norm). [-]
@@ -64,7 +72,9 @@ SHARP_TURN = np.pi / 4
 OVERHANG = 0.02
 
 # Cubic Hermite bases in powers (1, s, s², s³): h00, h10, h01, h11
-_HERMITE = np.array([[1.0, 0.0, -3.0, 2.0], [0.0, 1.0, -2.0, 1.0], [0.0, 0.0, 3.0, -2.0], [0.0, 0.0, -1.0, 1.0]])
+_HERMITE = np.array(
+    [[1.0, 0.0, -3.0, 2.0], [0.0, 1.0, -2.0, 1.0], [0.0, 0.0, 3.0, -2.0], [0.0, 0.0, -1.0, 1.0]]
+)
 #: A candidate faces a segment where one of its segments' normals is more than 75° from the chord's
 #: normal (this cosine): the contact area asks for 120° from the curve's normal, which turns from
 #: the chord's by less than 45° (a sharper vertex keeps its corner). [-]
@@ -119,8 +129,16 @@ def signed_distance(x: np.ndarray, a: np.ndarray, b: np.ndarray) -> tuple[np.nda
 def _nothing():
     """No contact: empty arrays of :meth:`PenaltyContact._records` (nodes, curve nodes, weights,
     gaps, normals, areas, the curves' coefficients, the projections' s)."""
-    return (np.zeros(0, int), np.zeros((0, 4), int), np.zeros((0, 4)), np.zeros(0), np.zeros((0, 2)), np.zeros(0),
-            np.zeros((0, 4, 4)), np.zeros(0))
+    return (
+        np.zeros(0, int),
+        np.zeros((0, 4), int),
+        np.zeros((0, 4)),
+        np.zeros(0),
+        np.zeros((0, 2)),
+        np.zeros(0),
+        np.zeros((0, 4, 4)),
+        np.zeros(0),
+    )
 
 
 def _normals(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -162,8 +180,6 @@ def tributary_area(points: np.ndarray, loop: np.ndarray, *, halves: bool = False
     ahead = 2 * np.pi * (ell / 2) * (3 * r + r_next) / 4  # node i's half of segment (i, i+1)
     behind = np.roll(2 * np.pi * (ell / 2) * (3 * r_next + r) / 4, 1)  # node i's half of segment (i-1, i)
     return (ahead, behind) if halves else ahead + behind
-
-
 
 
 def segment_curves(points: np.ndarray, loop: np.ndarray):
@@ -213,7 +229,7 @@ def segment_curves(points: np.ndarray, loop: np.ndarray):
     d_in = np.roll(d, 1, axis=0)
     turn = np.arctan2(d_in[:, 0] * d[:, 1] - d_in[:, 1] * d[:, 0], np.sum(d_in * d, axis=1))  # at vertex j
     sharp = np.abs(turn) > SHARP_TURN
-    ns = len(loop)
+    len(loop)
     nodes = np.stack([np.roll(loop, 1), loop, np.roll(loop, -1), np.roll(loop, -2)], axis=1)
     # the tangents' coefficients over (v_{j-1}, v_j, v_{j+1}, v_{j+2})
     chord = np.array([0.0, -1.0, 1.0, 0.0])
@@ -229,7 +245,9 @@ def segment_curves(points: np.ndarray, loop: np.ndarray):
         + h10[None, :, None] * t0[:, None, :]
         + h11[None, :, None] * t1[:, None, :]
     )
-    window = np.stack([np.where(sharp, -OVERHANG, -_ENDS), np.where(sharp_end, 1.0 + OVERHANG, 1.0 + _ENDS)], axis=1)
+    window = np.stack(
+        [np.where(sharp, -OVERHANG, -_ENDS), np.where(sharp_end, 1.0 + OVERHANG, 1.0 + _ENDS)], axis=1
+    )
     stray = np.stack([t0 - chord, t1 - chord], axis=1)  # T0 - d and T1 - d over the four nodes
     return nodes, weights, window, stray
 
@@ -288,13 +306,17 @@ def _project(x, q):
         slope = np.where(slope < 0.0, slope, -speed)  # past the centre of curvature: a descent step
         step = np.sum(r * cs, axis=1) / slope
         s[todo] = np.clip(s[todo] - step, -1.0, 2.0)
-        todo = todo[(np.abs(step) > 1e-13) & (np.abs(s[todo] - 0.5) < 1.0)]  # moving, and not far off the segment
+        todo = todo[
+            (np.abs(step) > 1e-13) & (np.abs(s[todo] - 0.5) < 1.0)
+        ]  # moving, and not far off the segment
         if not todo.size:
             break
     r, cs, css = at(s)
     scale = np.sum(cs * cs, axis=1)
     nearest = np.sum(r * css, axis=1) < scale  # a minimum of the distance, not a maximum
-    converged = np.abs(np.sum(r * cs, axis=1)) <= 1e-10 * scale * (1.0 + np.sqrt(np.sum(r * r, axis=1) / scale))
+    converged = np.abs(np.sum(r * cs, axis=1)) <= 1e-10 * scale * (
+        1.0 + np.sqrt(np.sum(r * r, axis=1) / scale)
+    )
     s = np.where(nearest & converged, s, np.nan)
     t = cs / np.sqrt(scale)[:, None]
     n = np.stack([-t[:, 1], t[:, 0]], axis=1)
@@ -409,7 +431,9 @@ class PenaltyContact:
     def _records(self):
         """:meth:`active`'s arrays, and the curves' weights and the projections' s."""
         x = self._x()
-        if self._last is not None and np.array_equal(self._last[0], x):  # the residual's state, again for the tangent
+        if self._last is not None and np.array_equal(
+            self._last[0], x
+        ):  # the residual's state, again for the tangent
             return self._last[1]
         self._last = (x.copy(), self._active(x))
         return self._last[1]
@@ -473,7 +497,9 @@ class PenaltyContact:
         n_behind = np.roll(n_slave, 1, axis=0)  # the one before it (i - 1 → i)
         across, along = signed_distance(x[node], a[seg], b[seg])
         chord = _normals(a, b)[seg]
-        facing = (np.sum(n_slave[i] * chord, axis=1) < _FACING) | (np.sum(n_behind[i] * chord, axis=1) < _FACING)
+        facing = (np.sum(n_slave[i] * chord, axis=1) < _FACING) | (
+            np.sum(n_behind[i] * chord, axis=1) < _FACING
+        )
         keep = (np.abs(along - 0.5) <= 1.5) & (np.abs(across) <= self.depth + far[seg]) & facing
         keep &= (corners[seg, 1] != node) & (corners[seg, 2] != node)  # the node's own segments: no contact
         seg, i, node = seg[keep], i[keep], node[keep]
@@ -481,7 +507,9 @@ class PenaltyContact:
         # the node's area: the halves of its two segments that face the master surface (their
         # normals within 60° of opposite; a rim's side face is not its contact face)
         ahead, behind = self.halves[slave]
-        w = ahead[i] * (np.sum(n_slave[i] * n, axis=1) < -0.5) + behind[i] * (np.sum(n_behind[i] * n, axis=1) < -0.5)
+        w = ahead[i] * (np.sum(n_slave[i] * n, axis=1) < -0.5) + behind[i] * (
+            np.sum(n_behind[i] * n, axis=1) < -0.5
+        )
         lo, hi = window[seg].T
         ok = (s >= lo) & (s <= hi) & (np.abs(g) < self.depth) & (w > 0.0)  # s is NaN where no nearest point
         seg, node, s, g, n, w = seg[ok], node[ok], s[ok], g[ok], n[ok], w[ok]

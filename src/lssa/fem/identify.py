@@ -73,7 +73,10 @@ def read_stiffness_csv(path) -> tuple[np.ndarray, np.ndarray]:
         y = pd.to_numeric(frame[columns["extension [mm]"]]).to_numpy(float)
         f = pd.to_numeric(frame[columns["force [N]".lower()]]).to_numpy(float)
     except KeyError:
-        raise InputError(f"needs columns 'extension [mm]' and 'force [N]' (has {', '.join(frame.columns)})", where=str(path)) from None
+        raise InputError(
+            f"needs columns 'extension [mm]' and 'force [N]' (has {', '.join(frame.columns)})",
+            where=str(path),
+        ) from None
     except ValueError as exc:
         raise InputError(f"non-numeric value ({exc})", where=str(path)) from None
     if y.size < 2 or not (np.isfinite(y).all() and np.isfinite(f).all()) or (y < 0).any():
@@ -148,8 +151,18 @@ class FemCalibration:
             }
             for k, v in self.parameters.items()
         ]
-        rows.append({"parameter": "RMS residual", "value": self.rmse, "standard error": np.nan, "lower": np.nan, "upper": np.nan, "unit": "N",
-                     "on bound": False, "identifiability": ""})
+        rows.append(
+            {
+                "parameter": "RMS residual",
+                "value": self.rmse,
+                "standard error": np.nan,
+                "lower": np.nan,
+                "upper": np.nan,
+                "unit": "N",
+                "on bound": False,
+                "identifiability": "",
+            }
+        )
         return pd.DataFrame(rows)
 
     def plot(self, ax=None):
@@ -172,7 +185,10 @@ class FemCalibration:
         verdicts = self.identifiability.verdicts if self.identifiability is not None else {}
         for k, v in self.parameters.items():
             table, key = ("ties", "stiffness") if k == "tie_stiffness" else ("fem", k)
-            how = {"not identifiable": "NOT IDENTIFIABLE, fitted", "not significant": "not significant, fitted"}.get(verdicts.get(k), "identified")
+            how = {
+                "not identifiable": "NOT IDENTIFIABLE, fitted",
+                "not significant": "not significant, fitted",
+            }.get(verdicts.get(k), "identified")
             comments[f"{table}.{key}"] = (
                 f"{how} by lssa fem-calibrate: {v:.4g} ± {self.standard_errors[k]:.2g} {FREE_PARAMETERS[k][2]}, "
                 f"RMS residual {self.rmse:.3g} N over {len(self.extension)} points"
@@ -262,9 +278,13 @@ def fem_calibrate(
     y = np.asarray(extension, dtype=float)
     fk = np.asarray(force, dtype=float)
     if y.shape != fk.shape or y.ndim != 1 or y.size <= len(names):
-        raise InputError(f"{y.size} points for {len(names)} free parameters: need more points than parameters, of equal length")
+        raise InputError(
+            f"{y.size} points for {len(names)} free parameters: need more points than parameters, of equal length"
+        )
     if (y < 0).any() or (y > actuator.geometry.stroke * (1 + 1e-12)).any():
-        raise InputError(f"extensions {y.min():g}..{y.max():g} mm: must lie within the stroke 0..{actuator.geometry.stroke:.4g} mm")
+        raise InputError(
+            f"extensions {y.min():g}..{y.max():g} mm: must lie within the stroke 0..{actuator.geometry.stroke:.4g} mm"
+        )
     base = settings or section_settings(actuator.fem, where=f"{actuator.name or 'design'}: [fem]")
     ties = ties or tie_settings(getattr(actuator, "ties", None), where=f"{actuator.name or 'design'}: [ties]")
     bnd = {n: tuple(map(float, (bounds or {}).get(n, FREE_PARAMETERS[n][:2]))) for n in names}
@@ -313,8 +333,15 @@ def fem_calibrate(
     lo = np.array([bnd[n][0] for n in names])
     hi = np.array([bnd[n][1] for n in names])
     result = least_squares(
-        residual, np.array(start), bounds=(lo, hi), method="trf", diff_step=1e-3, x_scale=np.maximum(np.abs(start), 1e-3),
-        max_nfev=max_evaluations, xtol=1e-6, ftol=1e-8,
+        residual,
+        np.array(start),
+        bounds=(lo, hi),
+        method="trf",
+        diff_step=1e-3,
+        x_scale=np.maximum(np.abs(start), 1e-3),
+        max_nfev=max_evaluations,
+        xtol=1e-6,
+        ftol=1e-8,
     )
     r = result.fun
     m, k = r.size, len(names)
@@ -322,9 +349,19 @@ def fem_calibrate(
     se, corr, _, _ = uncertainty(result.jac, float(r @ r), m, k)
     values = {n: float(v) for n, v in zip(names, result.x)}
     errors = {n: float(e) for n, e in zip(names, se)}
-    verdict = assess(values, errors, scale={n: bnd[n][1] - bnd[n][0] for n in names}, correlation=corr,
-                     scale_text="the width of its bounds", units={n: FREE_PARAMETERS[n][2] for n in names})
-    on_bound = [n for n in names if np.isclose(values[n], bnd[n][0], rtol=1e-4) or np.isclose(values[n], bnd[n][1], rtol=1e-4)]
+    verdict = assess(
+        values,
+        errors,
+        scale={n: bnd[n][1] - bnd[n][0] for n in names},
+        correlation=corr,
+        scale_text="the width of its bounds",
+        units={n: FREE_PARAMETERS[n][2] for n in names},
+    )
+    on_bound = [
+        n
+        for n in names
+        if np.isclose(values[n], bnd[n][0], rtol=1e-4) or np.isclose(values[n], bnd[n][1], rtol=1e-4)
+    ]
     success = bool(result.success) and not on_bound and verdict.identifiable
     message = result.message if result.success else f"not converged: {result.message}"
     if on_bound:

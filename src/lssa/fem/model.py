@@ -28,9 +28,8 @@ References
 
 from __future__ import annotations
 
-import warnings
-
 import time
+import warnings
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field, replace
 
@@ -38,17 +37,25 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ..errors import InputError
+from ..felupe_compat import newton_options
 from ..materials import TPU85A, as_material
 from ..units import convert
 from .checks import penetration, revolved_volume, stability
-from ..felupe_compat import newton_options
 from .contact import PenaltyContact, material_on_right
 from .pressure import AxisymmetricPressure
 from .section import MeshedSection, SectionSettings, build_section, section_settings
 from .solid import AxisymmetricSolid
 from .ties import NO_TIES, TieSettings, TieSprings, tie_pairs, tie_settings
 
-__all__ = ["CASES", "FemCurve", "SleeveModel", "default_extension", "fem_material", "solve_case", "solve_pressure_cases"]
+__all__ = [
+    "CASES",
+    "FemCurve",
+    "SleeveModel",
+    "default_extension",
+    "fem_material",
+    "solve_case",
+    "solve_pressure_cases",
+]
 
 CASES = ("stiffness", "blocked", "extension")
 
@@ -229,7 +236,13 @@ class FemCurve:
         line = ax.plot(x, np.where(ok, self.force, np.nan), marker="o", **({"label": "FE"} | kwargs))[0]
         if (~ok).any():
             ax.plot(x, self.force, ":", color=line.get_color(), linewidth=0.8)
-            ax.plot(x[~ok], self.force[~ok], "x", color="tab:red", label="FE: unstable or penetrating (not a result)")
+            ax.plot(
+                x[~ok],
+                self.force[~ok],
+                "x",
+                color="tab:red",
+                label="FE: unstable or penetrating (not a result)",
+            )
         ax.set_xlabel("pressure P [kPa]" if self.case == "blocked" else "extension y [mm]")
         ax.set_ylabel("net force $F_y$ [N]")
         if not self.complete:
@@ -266,7 +279,9 @@ def _quadratic(mesh, section, masks):
     """
     import felupe as fem
 
-    points, cells, _ = fem.mesh.convert(mesh.points, mesh.cells, "quad", order=2, calc_points=True, calc_midfaces=True)
+    points, cells, _ = fem.mesh.convert(
+        mesh.points, mesh.cells, "quad", order=2, calc_points=True, calc_midfaces=True
+    )
     quadratic = fem.Mesh(points, cells, "quad9")
     n = len(mesh.points)
     edges = np.stack([mesh.cells, np.roll(mesh.cells, -1, axis=1)], axis=-1).reshape(-1, 2)  # corner pairs
@@ -376,7 +391,11 @@ def _factorization(K):
         return None
     A, lu = _FACTORED
     K = K.tocsc()
-    same = K.shape == A.shape and K.nnz == A.nnz and all(np.array_equal(getattr(K, k), getattr(A, k)) for k in ("indptr", "indices", "data"))
+    same = (
+        K.shape == A.shape
+        and K.nnz == A.nnz
+        and all(np.array_equal(getattr(K, k), getattr(A, k)) for k in ("indptr", "indices", "data"))
+    )
     return lu if same else None
 
 
@@ -476,10 +495,17 @@ class SleeveModel:
         self.contact = None
         if section.settings.contact_penalty > 0:
             t = section.settings.wall_thickness
-            loops = [material_on_right(section.surface, section.cells), material_on_right(section.chamber, section.cells)]
+            loops = [
+                material_on_right(section.surface, section.cells),
+                material_on_right(section.chamber, section.cells),
+            ]
             # each surface against itself: a fold's legs, or the two walls across the chamber
             self.contact = PenaltyContact(
-                self.field, loops, [(0, 0), (1, 1)], penalty=section.settings.contact_penalty * self.mu0 / t, depth=0.45 * t
+                self.field,
+                loops,
+                [(0, 0), (1, 1)],
+                penalty=section.settings.contact_penalty * self.mu0 / t,
+                depth=0.45 * t,
             )
             self.items.append(self.contact)
         self.items.append(self.solid)
@@ -513,7 +539,11 @@ class SleeveModel:
         and the in-plane 2×2 block of C gives the other two.
         """
         F = self.displacement.extract()  # (3, 3, nqp, ncells)
-        c00, c01, c11 = F[0, 0] ** 2 + F[1, 0] ** 2, F[0, 0] * F[0, 1] + F[1, 0] * F[1, 1], F[0, 1] ** 2 + F[1, 1] ** 2
+        c00, c01, c11 = (
+            F[0, 0] ** 2 + F[1, 0] ** 2,
+            F[0, 0] * F[0, 1] + F[1, 0] * F[1, 1],
+            F[0, 1] ** 2 + F[1, 1] ** 2,
+        )
         mean, d = 0.5 * (c00 + c11), np.hypot(0.5 * (c00 - c11), c01)
         c = np.stack([mean - d, mean + d, F[2, 2] ** 2], axis=-1).reshape(-1, 3)
         return np.sqrt(np.clip(np.sort(c, axis=1), 0.0, None))
@@ -534,7 +564,9 @@ class SleeveModel:
         """
         u = self.displacement.values
         if self._penetrated is None or not np.array_equal(self._penetrated[0], u):
-            depth = penetration(self.deformed, self.section.cells, [self.section.surface, self.section.chamber])[0]
+            depth = penetration(
+                self.deformed, self.section.cells, [self.section.surface, self.section.chamber]
+            )[0]
             self._penetrated = (u.copy(), depth)
         return self._penetrated[1]
 
@@ -573,7 +605,10 @@ class SleeveModel:
             """After the cut-back's checkpoint (the converged point): the secant predictor."""
 
             def before_substep(self, context, state):
-                model._predict(float(state.values.get(model.pressure, 0.0)), float(state.values[model.boundaries["move"]]))
+                model._predict(
+                    float(state.values.get(model.pressure, 0.0)),
+                    float(state.values[model.boundaries["move"]]),
+                )
 
         class Monitor(fem.Plugin):
             iterations = 0
@@ -621,17 +656,34 @@ class SleeveModel:
             items = self.items if loaded else [i for i in self.items if i is not self.pressure]
             ramp = {self.pressure: p, self.boundaries["move"]: y} if loaded else {self.boundaries["move"]: y}
             step = fem.Step(items=items, ramp=ramp, boundaries=self.boundaries)
-            convergence = _convergence(give_up=True, refuse=self._crossing if self.contact is not None else None)
-            job = fem.Job([step], plugins=[fem.CutbackPlugin(max_cutbacks=max_cutbacks), *([Predictor()] if predict else []),
-                                           Monitor(), convergence, record])
+            convergence = _convergence(
+                give_up=True, refuse=self._crossing if self.contact is not None else None
+            )
+            job = fem.Job(
+                [step],
+                plugins=[
+                    fem.CutbackPlugin(max_cutbacks=max_cutbacks),
+                    *([Predictor()] if predict else []),
+                    Monitor(),
+                    convergence,
+                    record,
+                ],
+            )
             try:
                 # A trial increment that overshoots (J <= 0, a singular tangent) warns before the
                 # cut-back retries it; the outcome is reported through `complete` and `message`.
                 with warnings.catch_warnings(), np.errstate(invalid="ignore", divide="ignore", over="ignore"):
                     warnings.simplefilter("ignore", RuntimeWarning)
                     warnings.filterwarnings("ignore", message="Matrix is exactly singular")
-                    job.evaluate(x0=self.field, verbose=0, tol=tol, solver=_linear_solve, check=convergence.check, maxiter=MAXITER,
-                                 **newton_options())
+                    job.evaluate(
+                        x0=self.field,
+                        verbose=0,
+                        tol=tol,
+                        solver=_linear_solve,
+                        check=convergence.check,
+                        maxiter=MAXITER,
+                        **newton_options(),
+                    )
                 break
             except (fem.NewtonConvergenceError, ArithmeticError, np.linalg.LinAlgError) as exc:
                 failed = exc
@@ -651,7 +703,12 @@ class SleeveModel:
                     fun, check, more = self._relaxed(RELAXATION_STIFFNESS, tol)
                     spent += more
                     break
-                except (fem.NewtonConvergenceError, ArithmeticError, np.linalg.LinAlgError, ValueError) as exc:
+                except (
+                    fem.NewtonConvergenceError,
+                    ArithmeticError,
+                    np.linalg.LinAlgError,
+                    ValueError,
+                ) as exc:
                     spent += getattr(exc, "iterations", 0)
                     self._back()
                     if toward != y_from and rungs < RELAXATION_RUNGS:
@@ -685,15 +742,27 @@ class SleeveModel:
             first = k + 1
         if snapped:
             snapped = sorted(set(snapped))
-            return points, True, f"converged (step{'s' if len(snapped) > 1 else ''} {', '.join(map(str, snapped))} by relaxation: the path snaps there)"
+            return (
+                points,
+                True,
+                f"converged (step{'s' if len(snapped) > 1 else ''} {', '.join(map(str, snapped))} by relaxation: the path snaps there)",
+            )
         return points, True, "converged"
 
     def _point(self, y, p, force, iterations, check, *, volume=None) -> tuple:
         """A recorded point: ``(extension, pressure, force, iterations, unstable, stable,
         min_eigenvalue, negative, penetration, volume)`` of the current state."""
         return (
-            float(y), float(p), force, iterations, self.unstable_points(), check.stable, check.min_eigenvalue,
-            check.negative, self.penetration(), self.chamber_volume() if volume is None else volume,
+            float(y),
+            float(p),
+            force,
+            iterations,
+            self.unstable_points(),
+            check.stable,
+            check.min_eigenvalue,
+            check.negative,
+            self.penetration(),
+            self.chamber_volume() if volume is None else volume,
         )
 
     def _keep(self, p: float, y: float, *, smooth: bool = True) -> None:
@@ -755,7 +824,9 @@ class SleeveModel:
             spent = exc.iterations
         self.displacement.values[:] = u0
         self.solid.restore(saved)
-        if self.contact is not None:  # the pulls' Newton solves with the contact's whole Jacobian (see _pulled)
+        if (
+            self.contact is not None
+        ):  # the pulls' Newton solves with the contact's whole Jacobian (see _pulled)
             self.contact.curvature = True
         try:
             fun, check, more = self._pulled(c, tol, push)
@@ -817,14 +888,18 @@ class SleeveModel:
                 if fnorm < tol:
                     for item in self.items:  # accept the items' trial state (as felupe's Newton does)
                         item.results.update_statevars()
-                    K = fem.tools.jac(self.items, self.field).tocsr()  # the model's own tangent, without the pull
+                    K = fem.tools.jac(
+                        self.items, self.field
+                    ).tocsr()  # the model's own tangent, without the pull
                     return fun, stability(K[dof1][:, dof1]), spent + 1
                 if spent == RELAXATION_STEPS:
                     break
                 try:
                     if not np.isfinite(fnorm):
                         raise fem.NewtonConvergenceError("the residual is not finite (an overshoot)")
-                    system = fem.solve.partition(self.field, fem.tools.jac(items, self.field), dof1, dof0, fun)
+                    system = fem.solve.partition(
+                        self.field, fem.tools.jac(items, self.field), dof1, dof0, fun
+                    )
                     du = fem.solve.solve(*system, ext0, solver=_linear_solve)
                     move = float(np.abs(du[dof1]).max())
                     if not move <= RELAXATION_REJECT * target:  # NaN included
@@ -878,9 +953,20 @@ class SleeveModel:
         def solve(items):
             nonlocal spent
             try:
-                res = fem.newtonraphson(items=items, x0=self.field, dof1=dof1, dof0=dof0, ext0=ext0, tol=tol, maxiter=MAXITER,
-                                        verbose=0, plugins=[Capture(), convergence], solver=_linear_solve,
-                                        check=convergence.check, **newton_options())
+                res = fem.newtonraphson(
+                    items=items,
+                    x0=self.field,
+                    dof1=dof1,
+                    dof0=dof0,
+                    ext0=ext0,
+                    tol=tol,
+                    maxiter=MAXITER,
+                    verbose=0,
+                    plugins=[Capture(), convergence],
+                    solver=_linear_solve,
+                    check=convergence.check,
+                    **newton_options(),
+                )
             except fem.NewtonConvergenceError as exc:
                 spent += convergence.count
                 exc.iterations = spent  # all of this relaxation's, for the point it leads to
@@ -901,13 +987,17 @@ class SleeveModel:
                 saved = self.solid.checkpoint()
                 try:
                     res = solve(self.items + [pull])
-                except fem.NewtonConvergenceError:  # too far for one pull: pull harder (4 x, at most 4 times in a row)
+                except (
+                    fem.NewtonConvergenceError
+                ):  # too far for one pull: pull harder (4 x, at most 4 times in a row)
                     stiffer += 1
                     if stiffer > 4:
                         raise
                     self.displacement.values[:] = pull.previous
                     self.solid.restore(saved)
-                    least = max(least, 2.0 * pull.c)  # easing does not go straight back to where a pull failed
+                    least = max(
+                        least, 2.0 * pull.c
+                    )  # easing does not go straight back to where a pull failed
                     pull.c *= 4.0
                     easy = 0
                     continue
@@ -1007,7 +1097,9 @@ class SleeveModel:
         def record(point, K, dof1):
             check = stability(K)
             force = model.cap_force(_residual(model))
-            points.append(model._point(y0, point.pressure, force, point.iterations, check, volume=point.volume))
+            points.append(
+                model._point(y0, point.pressure, force, point.iterations, check, volume=point.volume)
+            )
             state["p"] = point.pressure
             if progress is not None:
                 progress(1)
@@ -1016,16 +1108,31 @@ class SleeveModel:
         for _ in range(steps):
             v += step
             got, complete, message = follow_volume(
-                self.field, items, self.pressure, self.boundaries, self.chamber_volume, [v],
-                pressure0=state["p"], max_cutbacks=max_cutbacks, record=record,
+                self.field,
+                items,
+                self.pressure,
+                self.boundaries,
+                self.chamber_volume,
+                [v],
+                pressure0=state["p"],
+                max_cutbacks=max_cutbacks,
+                record=record,
             )
             if not complete:
                 return points, False, f"volume control: {message}"
             if state["p"] >= pressure:
-                return points, True, f"passed the limit point under volume control; P = {convert(state['p'], 'pressure', 'kPa'):.4g} kPa reached again"
-        return points, False, (
-            f"volume control: after {steps} volume steps of {step:.4g} mm³ the pressure is {convert(state['p'], 'pressure', 'kPa'):.4g} kPa, "
-            f"below {convert(pressure, 'pressure', 'kPa'):.4g} kPa"
+                return (
+                    points,
+                    True,
+                    f"passed the limit point under volume control; P = {convert(state['p'], 'pressure', 'kPa'):.4g} kPa reached again",
+                )
+        return (
+            points,
+            False,
+            (
+                f"volume control: after {steps} volume steps of {step:.4g} mm³ the pressure is {convert(state['p'], 'pressure', 'kPa'):.4g} kPa, "
+                f"below {convert(pressure, 'pressure', 'kPa'):.4g} kPa"
+            ),
         )
 
 
@@ -1035,7 +1142,9 @@ def _ramp(values: ArrayLike, name: str, kind: str, low: float = 0.0, high: float
         raise InputError(f"{name} = {values!r}: must be a non-empty 1-d sequence of finite numbers")
     if np.any(a < low) or (high is not None and np.any(a > high * (1 + 1e-12))):
         top = f" and {high:g}" if high is not None else ""
-        raise InputError(f"{name}: values {a.min():g}..{a.max():g} {kind} out of range (between {low:g}{top})")
+        raise InputError(
+            f"{name}: values {a.min():g}..{a.max():g} {kind} out of range (between {low:g}{top})"
+        )
     if np.any(np.diff(a) <= 0):
         raise InputError(f"{name}: values must increase")
     return np.concatenate([[0.0], a]) if a[0] > 0 else a  # start at rest, so a first step can be cut back
@@ -1072,20 +1181,29 @@ def fem_material(actuator, material=None):
         scale with it, and such a material is unstable at small strain).
     """
     given = material is not None or actuator.material is not None
-    material = as_material(material if material is not None else actuator.material if actuator.material is not None else TPU85A)
+    material = as_material(
+        material if material is not None else actuator.material if actuator.material is not None else TPU85A
+    )
     mu0 = material.initial_shear_modulus()
     if not (np.isfinite(mu0) and mu0 > 0):
         where = f"{actuator.name or 'design'}: [material]" if given else None
-        raise InputError(f"{material.model} with initial shear modulus {mu0:g} MPa: the FE model needs a positive one "
-                         "(a material stable at small strain)", where=where)
+        raise InputError(
+            f"{material.model} with initial shear modulus {mu0:g} MPa: the FE model needs a positive one "
+            "(a material stable at small strain)",
+            where=where,
+        )
     return material
 
 
 def _check_pressure(pressure: float, case: str) -> None:
     if not np.isfinite(pressure) or pressure < 0 or pressure > 1.0:
-        raise InputError(f"pressure = {convert(pressure, 'pressure', 'kPa'):g} kPa: must be between 0 and 1000 kPa")
+        raise InputError(
+            f"pressure = {convert(pressure, 'pressure', 'kPa'):g} kPa: must be between 0 and 1000 kPa"
+        )
     if case != "stiffness" and pressure <= 0:
-        raise InputError(f"pressure = {convert(pressure, 'pressure', 'kPa'):g} kPa: the {case} case needs a positive pressure")
+        raise InputError(
+            f"pressure = {convert(pressure, 'pressure', 'kPa'):g} kPa: the {case} case needs a positive pressure"
+        )
 
 
 def _curve(case, points, complete, message, model, section, start, ties) -> FemCurve:
@@ -1168,10 +1286,28 @@ def solve_pressure_cases(
 
     points, complete, message = model.run(ramps, max_cutbacks=max_cutbacks, progress=step)
     ramp_complete = complete or len(points) >= n
-    blocked = _curve("blocked", points[:n], ramp_complete, "converged" if ramp_complete else message, model, section, start, ties)
+    blocked = _curve(
+        "blocked",
+        points[:n],
+        ramp_complete,
+        "converged" if ramp_complete else message,
+        model,
+        section,
+        start,
+        ties,
+    )
     if ramp_complete and ramp_shape:
         blocked = replace(blocked, deformed=ramp_shape[0])
-    extension_curve = _curve("extension", points[n - 1 :] if len(points) >= n else [], complete, message, model, section, start, ties)
+    extension_curve = _curve(
+        "extension",
+        points[n - 1 :] if len(points) >= n else [],
+        complete,
+        message,
+        model,
+        section,
+        start,
+        ties,
+    )
     return blocked, extension_curve
 
 

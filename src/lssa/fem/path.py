@@ -90,7 +90,7 @@ class Relaxation:
 
         if field is not None:
             self.field = field
-        return (self.c * identity(self.field[0].values.size, format="csr"))
+        return self.c * identity(self.field[0].values.size, format="csr")
 
 
 def _assemble(items, field, shape):
@@ -252,11 +252,18 @@ def follow_volume(
                 item.restore(saved)
             cut += 1
             if cut > max_cutbacks:
-                return points, False, (
-                    f"the volume step to {target:.6g} mm³ did not converge after {max_cutbacks} cut-backs "
-                    f"(the model is left at {ok_v:.6g} mm³ and P = {convert(-sigma * ok_p, 'pressure', 'kPa'):.4g} kPa"
-                    + (", the last recorded point)" if ok_v == (points[-1].volume if points else v_now) else
-                       ", where a cut-back on the way to it converged: not a recorded point)")
+                return (
+                    points,
+                    False,
+                    (
+                        f"the volume step to {target:.6g} mm³ did not converge after {max_cutbacks} cut-backs "
+                        f"(the model is left at {ok_v:.6g} mm³ and P = {convert(-sigma * ok_p, 'pressure', 'kPa'):.4g} kPa"
+                        + (
+                            ", the last recorded point)"
+                            if ok_v == (points[-1].volume if points else v_now)
+                            else ", where a cut-back on the way to it converged: not a recorded point)"
+                        )
+                    ),
                 )
             step /= 2.0
         point = PathPoint(volume=ok_v, pressure=-sigma * p, iterations=spent)

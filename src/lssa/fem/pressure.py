@@ -35,8 +35,9 @@ def _pressure_class():
             super().__init__(field, pressure)
             # felupe's forms of the field, for their assembly of the integrated values
             self._linear = fem.IntegralForm(fun=[np.zeros((3, 1, 1))], v=field, dV=region.dV, grad_v=[False])
-            self._bilinear = fem.IntegralForm(fun=[np.zeros((3, 3, 3, 1, 1))], v=field, u=field, dV=region.dV,
-                                              grad_v=[False], grad_u=[True])
+            self._bilinear = fem.IntegralForm(
+                fun=[np.zeros((3, 3, 3, 1, 1))], v=field, u=field, dV=region.dV, grad_v=[False], grad_u=[True]
+            )
 
         def _state(self, field, pressure):
             """F's five components (5, q, c), the normal's two and -p times the weights, after an update."""
@@ -45,12 +46,19 @@ def _pressure_class():
             if pressure is not None:
                 self.results.pressure = pressure
             F = self.results.kinematics[0]
-            return F.reshape((9,) + F.shape[2:])[AXI], self._normals[0], self._normals[1], -self.results.pressure * self._w
+            return (
+                F.reshape((9,) + F.shape[2:])[AXI],
+                self._normals[0],
+                self._normals[1],
+                -self.results.pressure * self._w,
+            )
 
         def _vector(self, field=None, pressure=None, parallel=False, resize=None):
             (f00, f01, f10, f11, f22), n0, n1, scale = self._state(field, pressure)
             # J F⁻ᵀ N: the cofactor of F on N (its hoop component is zero: N has none)
-            a = np.stack([(f22 * (f11 * n0 - f10 * n1)) * scale, (f22 * (f00 * n1 - f01 * n0)) * scale])  # (i, q, c)
+            a = np.stack(
+                [(f22 * (f11 * n0 - f10 * n1)) * scale, (f22 * (f00 * n1 - f01 * n0)) * scale]
+            )  # (i, q, c)
             values = np.einsum("aqc,iqc->aic", self._h, a)
             self.results.force = self._linear.assemble(values=[values])
             if resize is not None:

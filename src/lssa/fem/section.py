@@ -116,12 +116,17 @@ class SectionSettings:
             if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
                 raise InputError(f"{f.name} = {value!r}: must be a number")
             if not math.isfinite(value) or value < 0 or (value == 0 and f.name != "contact_penalty"):
-                raise InputError(f"{f.name} = {value!r}: must be positive and finite" + (" (0: no contact)" if f.name == "contact_penalty" else ""))
+                raise InputError(
+                    f"{f.name} = {value!r}: must be positive and finite"
+                    + (" (0: no contact)" if f.name == "contact_penalty" else "")
+                )
         if self.element_order not in (1, 2):
             raise InputError(f"element_order = {self.element_order!r}: must be 1 or 2")
         object.__setattr__(self, "element_order", int(self.element_order))
         if self.elements_through_wall != int(self.elements_through_wall):
-            raise InputError(f"elements_through_wall = {self.elements_through_wall!r}: must be a whole number >= 1")
+            raise InputError(
+                f"elements_through_wall = {self.elements_through_wall!r}: must be a whole number >= 1"
+            )
         object.__setattr__(self, "elements_through_wall", int(self.elements_through_wall))
         if self.bulk_ratio < 1000:
             raise InputError(
@@ -135,7 +140,15 @@ class SectionSettings:
         return replace(self, **changes)
 
 
-_LENGTHS = ("wall_thickness", "cap_thickness", "base_thickness", "collar_height", "fold_fillet", "junction_fillet", "element_size")
+_LENGTHS = (
+    "wall_thickness",
+    "cap_thickness",
+    "base_thickness",
+    "collar_height",
+    "fold_fillet",
+    "junction_fillet",
+    "element_size",
+)
 
 
 def section_settings(table: Mapping[str, Any] | None = None, *, where: str = "[fem]") -> SectionSettings:
@@ -163,7 +176,9 @@ def section_settings(table: Mapping[str, Any] | None = None, *, where: str = "[f
     values: dict[str, Any] = {}
     for key, raw in table.items():
         if key not in allowed:
-            raise InputError(f"unknown key {key!r} (expected one of {', '.join(sorted(allowed))})", where=where)
+            raise InputError(
+                f"unknown key {key!r} (expected one of {', '.join(sorted(allowed))})", where=where
+            )
         if key in _LENGTHS:
             values[key] = parse(raw, "length", where=f"{where} {key}")
         elif key in ("elements_through_wall", "element_order"):
@@ -245,7 +260,9 @@ class MeshedSection:
         centre = 0.5 * (xy[self.through[:, 0]] + xy[self.through[:, -1]])
         cap_index = int(np.flatnonzero(self.part == CAP)[0])
         outer, inner = _wall_runs(centre, cap_index)
-        lift = 0.0 if points is None else float(np.mean(points[self.cap_top, 0] - self.points[self.cap_top, 0]))
+        lift = (
+            0.0 if points is None else float(np.mean(points[self.cap_top, 0] - self.points[self.cap_top, 0]))
+        )
         return clipped_length(outer, 0.0, self.top + lift), clipped_length(inner, 0.0, self.top + lift)
 
     @property
@@ -487,10 +504,16 @@ def _segments_cross(a0, a1, b0, b1) -> np.ndarray:
     from scipy.spatial import cKDTree
 
     def orient(p, q, r):
-        return (q[..., 0] - p[..., 0]) * (r[..., 1] - p[..., 1]) - (q[..., 1] - p[..., 1]) * (r[..., 0] - p[..., 0])
+        return (q[..., 0] - p[..., 0]) * (r[..., 1] - p[..., 1]) - (q[..., 1] - p[..., 1]) * (
+            r[..., 0] - p[..., 0]
+        )
 
-    reach = 0.5 * (np.linalg.norm(a1 - a0, axis=1).max(initial=0.0) + np.linalg.norm(b1 - b0, axis=1).max(initial=0.0))
-    near = cKDTree(0.5 * (a0 + a1)).sparse_distance_matrix(cKDTree(0.5 * (b0 + b1)), reach, output_type="ndarray")
+    reach = 0.5 * (
+        np.linalg.norm(a1 - a0, axis=1).max(initial=0.0) + np.linalg.norm(b1 - b0, axis=1).max(initial=0.0)
+    )
+    near = cKDTree(0.5 * (a0 + a1)).sparse_distance_matrix(
+        cKDTree(0.5 * (b0 + b1)), reach, output_type="ndarray"
+    )
     i, j = near["i"].astype(int), near["j"].astype(int)
     A0, A1, B0, B1 = a0[i], a1[i], b0[j], b1[j]
     hit = (orient(A0, A1, B0) * orient(A0, A1, B1) < 0) & (orient(B0, B1, A0) * orient(B0, B1, A1) < 0)
@@ -502,7 +525,9 @@ def _segments_cross(a0, a1, b0, b1) -> np.ndarray:
 def _point_segment_distance(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """(n, m) distances of points p (n, 2) to segments a-b (m, 2)."""
     ab = b - a
-    t = np.einsum("nmk,mk->nm", p[:, None, :] - a[None], ab) / np.maximum(np.einsum("mk,mk->m", ab, ab), 1e-300)
+    t = np.einsum("nmk,mk->nm", p[:, None, :] - a[None], ab) / np.maximum(
+        np.einsum("mk,mk->m", ab, ab), 1e-300
+    )
     t = np.clip(t, 0.0, 1.0)
     nearest = a[None] + t[..., None] * ab[None]
     return np.linalg.norm(p[:, None, :] - nearest, axis=-1)
@@ -512,7 +537,9 @@ def _check_plates(s: SectionSettings) -> None:
     """The named errors of fillets and plates, before anything is drawn."""
     t = s.wall_thickness
     if s.fold_fillet <= t / 2:
-        raise InputError(f"fold_fillet = {s.fold_fillet:.4g} mm: must exceed half the wall thickness ({t / 2:.4g} mm)")
+        raise InputError(
+            f"fold_fillet = {s.fold_fillet:.4g} mm: must exceed half the wall thickness ({t / 2:.4g} mm)"
+        )
     plate = max(s.cap_thickness, s.base_thickness)
     if s.junction_fillet <= plate / 2:
         raise InputError(
@@ -525,7 +552,9 @@ def _check_plates(s: SectionSettings) -> None:
         )
 
 
-def _check_layout(g: SleeveGeometry, s: SectionSettings, reach: float, xs: np.ndarray, ps: np.ndarray) -> float:
+def _check_layout(
+    g: SleeveGeometry, s: SectionSettings, reach: float, xs: np.ndarray, ps: np.ndarray
+) -> float:
     """The clear, named errors for sections that cannot exist; returns the walls' clearance. [mm]"""
     t = s.wall_thickness
     h = g.fold_length * math.sin(g.fold_angle)
@@ -538,7 +567,9 @@ def _check_layout(g: SleeveGeometry, s: SectionSettings, reach: float, xs: np.nd
         )
     chamber_width = g.outer_wall_radius - g.inner_wall_radius
     if t >= chamber_width:
-        raise InputError(f"wall_thickness = {t:.4g} mm: not less than the chamber width R2i - R3i = {chamber_width:.4g} mm")
+        raise InputError(
+            f"wall_thickness = {t:.4g} mm: not less than the chamber width R2i - R3i = {chamber_width:.4g} mm"
+        )
     # the two walls' centre lines must stay more than a wall thickness apart. The loop is split at
     # the middles of the base and of the cap (not at its first sample, which lies on the fillet
     # between the internal collar and the base, up to junction_fillet above the base's plane):
@@ -549,11 +580,18 @@ def _check_layout(g: SleeveGeometry, s: SectionSettings, reach: float, xs: np.nd
     loop = np.roll(xs, -start, axis=0)
     outer, inner = _wall_runs(loop, int(cap[len(cap) // 2]))
     top = g.fold_walls * h
-    band = lambda line: line[(line[:, 0] >= -s.collar_height / 2) & (line[:, 0] <= top + s.collar_height / 2)]
+
+    def band(line):
+        return line[(line[:, 0] >= -s.collar_height / 2) & (line[:, 0] <= top + s.collar_height / 2)]
+
     a, b = band(outer), band(inner)
     clearance = float(_point_segment_distance(b, a[:-1], a[1:]).min())
     if clearance <= t:
-        kind = " (nested walls: the internal wall's folds reach past R2i)" if g.inner_wall_radius + reach > g.outer_wall_radius else ""
+        kind = (
+            " (nested walls: the internal wall's folds reach past R2i)"
+            if g.inner_wall_radius + reach > g.outer_wall_radius
+            else ""
+        )
         raise InputError(
             f"wall_thickness = {t:.4g} mm is not less than the {clearance:.4g} mm between the two walls' centre lines{kind}: "
             "the internal and external walls would cross"
@@ -605,20 +643,29 @@ def build_section(geometry: SleeveGeometry, settings: SectionSettings | None = N
     m = s.elements_through_wall
     eta = np.linspace(-0.5, 0.5, m + 1)  # -0.5: outer surface, +0.5: chamber surface
     npts = len(xs)
-    points = (xs[:, None, :] + eta[None, :, None] * thickness[:, None, None] * inward[:, None, :]).reshape(-1, 2)
+    points = (xs[:, None, :] + eta[None, :, None] * thickness[:, None, None] * inward[:, None, :]).reshape(
+        -1, 2
+    )
     ids = np.arange(npts * (m + 1)).reshape(npts, m + 1)
     nxt = np.roll(ids, -1, axis=0)
     cells = np.stack([ids[:, :-1], nxt[:, :-1], nxt[:, 1:], ids[:, 1:]], axis=-1).reshape(-1, 4)
     # orient the quads counter-clockwise in (x = z, y = r)
     p = points[cells]
-    signed = 0.5 * np.sum(p[:, :, 0] * np.roll(p[:, :, 1], -1, axis=1) - np.roll(p[:, :, 0], -1, axis=1) * p[:, :, 1], axis=1)
+    signed = 0.5 * np.sum(
+        p[:, :, 0] * np.roll(p[:, :, 1], -1, axis=1) - np.roll(p[:, :, 0], -1, axis=1) * p[:, :, 1], axis=1
+    )
     if np.any(signed <= 0):
         cells = cells[:, ::-1]
         p = points[cells]
-        signed = 0.5 * np.sum(p[:, :, 0] * np.roll(p[:, :, 1], -1, axis=1) - np.roll(p[:, :, 0], -1, axis=1) * p[:, :, 1], axis=1)
+        signed = 0.5 * np.sum(
+            p[:, :, 0] * np.roll(p[:, :, 1], -1, axis=1) - np.roll(p[:, :, 0], -1, axis=1) * p[:, :, 1],
+            axis=1,
+        )
     if np.any(signed <= 0):
         bad = int(np.argmin(signed))
-        raise InputError(f"the mesh folds over itself near z = {p[bad, :, 0].mean():.4g} mm, r = {p[bad, :, 1].mean():.4g} mm")
+        raise InputError(
+            f"the mesh folds over itself near z = {p[bad, :, 0].mean():.4g} mm, r = {p[bad, :, 1].mean():.4g} mm"
+        )
     # self-intersection of the two surfaces (catch-all for any other impossible section)
     inner, outer = points[ids[:, -1]], points[ids[:, 0]]
     surface = np.concatenate([inner, outer])
@@ -632,7 +679,23 @@ def build_section(geometry: SleeveGeometry, settings: SectionSettings | None = N
             "thinner walls, smaller fillets or a wider chamber"
         )
     if points[:, 1].min() <= 0:
-        raise InputError("the section reaches the axis (r <= 0): the walls' radii are too small for their thickness")
+        raise InputError(
+            "the section reaches the axis (r <= 0): the walls' radii are too small for their thickness"
+        )
     cap_top = ids[ps == CAP, 0]
     base_bottom = ids[ps == BASE, 0]
-    return MeshedSection(g, s, points, cells, ids[:, -1].copy(), cap_top, base_bottom, xs, ps, ids[:, 0].copy(), ids, reach, clearance)
+    return MeshedSection(
+        g,
+        s,
+        points,
+        cells,
+        ids[:, -1].copy(),
+        cap_top,
+        base_bottom,
+        xs,
+        ps,
+        ids[:, 0].copy(),
+        ids,
+        reach,
+        clearance,
+    )

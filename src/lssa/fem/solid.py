@@ -67,7 +67,9 @@ def _fast_solid_class():
             super().__init__(umat, field, bulk)
             # felupe's forms of the field, for their assembly of the integrated values
             self._linear = fem.IntegralForm(fun=[np.zeros((3, 3, 1, 1))], v=field, dV=region.dV)
-            self._bilinear = fem.IntegralForm(fun=[np.zeros((3, 3, 3, 3, 1, 1))], v=field, u=field, dV=region.dV)
+            self._bilinear = fem.IntegralForm(
+                fun=[np.zeros((3, 3, 3, 3, 1, 1))], v=field, u=field, dV=region.dV
+            )
 
         # --- five-component kinematics and integrals -------------------------------------------
 

@@ -93,7 +93,12 @@ class TieSettings:
             raise InputError(f"representation = {self.representation!r}: only 'springs' is implemented")
         for name in ("thickness", "width"):
             value = getattr(self, name)
-            if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) or value <= 0:
+            if (
+                isinstance(value, bool)
+                or not isinstance(value, (int, float))
+                or not math.isfinite(value)
+                or value <= 0
+            ):
                 raise InputError(f"{name} = {value!r}: must be a positive length")
         if isinstance(self.count, bool) or not isinstance(self.count, (int, np.integer)) or self.count < 1:
             raise InputError(f"count = {self.count!r}: must be a whole number >= 1")
@@ -147,7 +152,9 @@ def tie_settings(table: Mapping[str, Any] | None = None, *, where: str = "[ties]
     values: dict[str, Any] = {}
     for key, raw in dict(table).items():
         if key not in allowed:
-            raise InputError(f"unknown key {key!r} (expected one of {', '.join(sorted(allowed))})", where=where)
+            raise InputError(
+                f"unknown key {key!r} (expected one of {', '.join(sorted(allowed))})", where=where
+            )
         if key in ("thickness", "width"):
             values[key] = parse(raw, "length", where=f"{where} {key}")
         elif key == "stiffness":
@@ -276,7 +283,9 @@ class TieSprings:
         k = self.stiffness
         nn = np.einsum("ki,kj->kij", n, n)
         block = k[:, None, None] * nn + (k * (length - self.rest) / length)[:, None, None] * (np.eye(2) - nn)
-        full = np.concatenate([np.concatenate([block, -block], axis=2), np.concatenate([-block, block], axis=2)], axis=1)
+        full = np.concatenate(
+            [np.concatenate([block, -block], axis=2), np.concatenate([-block, block], axis=2)], axis=1
+        )
         dofs = self._dofs()
         rows = np.repeat(dofs, 4, axis=1).ravel()
         cols = np.tile(dofs, (1, 4)).ravel()

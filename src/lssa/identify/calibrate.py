@@ -59,7 +59,11 @@ __all__ = [
 ]
 
 _GEOMETRY = tuple(f.name for f in fields(SleeveGeometry) if f.name != "fold_walls")
-_UNITS = {name: "mm" for name in _GEOMETRY} | {"fold_angle": "rad", "stiffness_scale": "-", "contact_extension": "mm"}
+_UNITS = {name: "mm" for name in _GEOMETRY} | {
+    "fold_angle": "rad",
+    "stiffness_scale": "-",
+    "contact_extension": "mm",
+}
 _CORRELATION_LIMIT = CORRELATION_LIMIT  # lssa.identifiability's (c)
 _CONDITION_LIMIT = 1e-8
 #: Default upper bound of a free length, in units of its starting value: the sleeve stays a sleeve.
@@ -77,7 +81,12 @@ def parameter_names(actuator: "Actuator") -> list[str]:
     >>> parameter_names(load_actuator("paper"))[-6:]
     ['k0', 'k1', 'k2', 'k3', 'stiffness_scale', 'contact_extension']
     """
-    return [*_GEOMETRY, *(f"k{k}" for k in range(actuator.stiffness.degree + 1)), "stiffness_scale", "contact_extension"]
+    return [
+        *_GEOMETRY,
+        *(f"k{k}" for k in range(actuator.stiffness.degree + 1)),
+        "stiffness_scale",
+        "contact_extension",
+    ]
 
 
 def _unit(name: str) -> str:
@@ -110,7 +119,9 @@ def _apply(actuator: "Actuator", values: Mapping[str, float]) -> tuple["Actuator
             source = f"{scale:.6g} x ({source or 'FK'}) (calibrated)"
         elif any(name[0] == "k" and name[1:].isdigit() for name in values):
             source = f"calibrated, starting from {source or 'the design'}"
-        changed = changed.replace(stiffness=StiffnessPolynomial(tuple(scale * c for c in coefficients), source=source))
+        changed = changed.replace(
+            stiffness=StiffnessPolynomial(tuple(scale * c for c in coefficients), source=source)
+        )
     return changed, float(values.get("contact_extension", 0.0))
 
 
@@ -198,7 +209,12 @@ class Calibration:
         from .compare import compare
 
         return [
-            compare(e, _for_test(self.actuator, self.initial, self.values, e.kind), contact_extension=self.contact_extension, model="calibrated")
+            compare(
+                e,
+                _for_test(self.actuator, self.initial, self.values, e.kind),
+                contact_extension=self.contact_extension,
+                model="calibrated",
+            )
             for e in self.experiments
         ]
 
@@ -257,25 +273,56 @@ class Calibration:
         comments = {}
         for name in self.names:
             se = self.standard_errors[name]
-            text = "n/a" if not math.isfinite(se) else f"{math.degrees(se):.3g} deg" if name == "fold_angle" else f"{se:.3g} {_unit(name)}"
+            text = (
+                "n/a"
+                if not math.isfinite(se)
+                else f"{math.degrees(se):.3g} deg"
+                if name == "fold_angle"
+                else f"{se:.3g} {_unit(name)}"
+            )
             note = f"calibrated, ± {text} (1 s.e.), RMSE {self.rmse:.3g} N on {self.dof + len(self.names)} points"
             if name in _GEOMETRY:
                 comments[f"geometry.{name}"] = note
             elif name == "contact_extension":
                 continue
             else:
-                comments["stiffness.coefficients"] = (comments.get("stiffness.coefficients", "calibrated:") + f" {name} ± {text};")
+                comments["stiffness.coefficients"] = (
+                    comments.get("stiffness.coefficients", "calibrated:") + f" {name} ± {text};"
+                )
         metadata = dict(self.actuator.metadata)
-        verdict = " and ".join(t for ok, t in ((self.converged, "NOT CONVERGED"), (self.identifiable, "NOT IDENTIFIABLE")) if not ok)
+        verdict = " and ".join(
+            t
+            for ok, t in ((self.converged, "NOT CONVERGED"), (self.identifiable, "NOT IDENTIFIABLE"))
+            if not ok
+        )
         metadata["calibration_status"] = verdict or "converged"
-        flagged = set(self.identifiability.not_identifiable) if self.identifiability is not None else set(self.names)
-        insignificant = set(self.identifiability.not_significant) if self.identifiability is not None else set()
+        flagged = (
+            set(self.identifiability.not_identifiable)
+            if self.identifiability is not None
+            else set(self.names)
+        )
+        insignificant = (
+            set(self.identifiability.not_significant) if self.identifiability is not None else set()
+        )
         marks: dict[str, list[str]] = {}
-        for name in self.names:  # each value says what it is not: not converged, not identifiable (lssa.identifiability)
-            key = f"geometry.{name}" if name in _GEOMETRY else "stiffness.coefficients" if name not in (
-                "contact_extension",) else None
-            own = [t for ok, t in ((self.converged, "NOT CONVERGED"), (self.identifiable or name not in flagged, "NOT IDENTIFIABLE"))
-                   if not ok] or (["not significant"] if name in insignificant else [])
+        for name in (
+            self.names
+        ):  # each value says what it is not: not converged, not identifiable (lssa.identifiability)
+            key = (
+                f"geometry.{name}"
+                if name in _GEOMETRY
+                else "stiffness.coefficients"
+                if name not in ("contact_extension",)
+                else None
+            )
+            own = [
+                t
+                for ok, t in (
+                    (self.converged, "NOT CONVERGED"),
+                    (self.identifiable or name not in flagged, "NOT IDENTIFIABLE"),
+                )
+                if not ok
+            ] or (["not significant"] if name in insignificant else [])
             if key and own:
                 marks.setdefault(key, [])
                 marks[key] += [t for t in own if t not in marks[key]]
@@ -283,7 +330,11 @@ class Calibration:
             comments[key] = f"{' and '.join(own)}: " + comments.get(key, "")
         metadata["calibration"] = (
             f"lssa calibrate: free {', '.join(self.names)}; RMSE {self.rmse:.4g} N"
-            + (f"; static-load contact_extension {self.contact_extension:.4g} mm" if "contact_extension" in self.names else "")
+            + (
+                f"; static-load contact_extension {self.contact_extension:.4g} mm"
+                if "contact_extension" in self.names
+                else ""
+            )
             + ("; WARNINGS: " + " | ".join(self.warnings) if self.warnings else "")
             + (f"; {verdict}: {self.message}" if verdict else "")
         )
@@ -298,7 +349,9 @@ class Calibration:
 
             _, ax = plt.subplots(figsize=(6, 4))
         y_c = self.initial_values.get("contact_extension", self.contact_extension)  # the start, or as given
-        before = np.concatenate([compare(e, self.initial, contact_extension=y_c).residuals for e in self.experiments])
+        before = np.concatenate(
+            [compare(e, self.initial, contact_extension=y_c).residuals for e in self.experiments]
+        )
         after = np.concatenate([c.residuals for c in self.comparisons()])
         index = np.arange(before.size)
         ax.bar(index - 0.2, before, 0.4, label="initial design")
@@ -373,7 +426,9 @@ def _jacobian(
         if e.kind == "static_load":
             p = d["pressure"].to_numpy(dtype=float)
             y = np.full(p.shape, y_c)
-            reads = static_load_force(p, d["load"].to_numpy(dtype=float), actuator, contact_extension=y_c) > 0.0
+            reads = (
+                static_load_force(p, d["load"].to_numpy(dtype=float), actuator, contact_extension=y_c) > 0.0
+            )
             sign = 1.0
         else:
             y = d["extension"].to_numpy(dtype=float)
@@ -389,7 +444,11 @@ def _jacobian(
             elif name == "stiffness_scale":
                 column = -np.polyval(unscaled, y) if e.kind != "stiffness" else np.zeros_like(y)
             elif name == "contact_extension":
-                column = (p * area["extension"] - actuator.stiffness.stiffness(y)) if e.kind == "static_load" else np.zeros_like(y)
+                column = (
+                    (p * area["extension"] - actuator.stiffness.stiffness(y))
+                    if e.kind == "static_load"
+                    else np.zeros_like(y)
+                )
             else:  # k_i, the coefficient of y**i, scaled by s
                 column = -s * y ** int(name[1:])
             columns.append(sign * np.where(reads, column, 0.0))
@@ -413,18 +472,28 @@ def _coefficients(actuator: "Actuator", values: Mapping[str, float]) -> list[flo
     return c
 
 
-def _default_bounds(name: str, actuator: "Actuator", experiments: Sequence["Experiment"], free: Sequence[str]) -> tuple[float, float]:
+def _default_bounds(
+    name: str, actuator: "Actuator", experiments: Sequence["Experiment"], free: Sequence[str]
+) -> tuple[float, float]:
     g = actuator.geometry
     if name == "fold_angle":
         return 0.0, math.radians(89.0)
     if name == "fold_length":
-        reach = max((float(e.data["extension"].max()) for e in experiments if "extension" in e.data), default=0.0)
+        reach = max(
+            (float(e.data["extension"].max()) for e in experiments if "extension" in e.data), default=0.0
+        )
         if "fold_angle" not in free and reach > 0:  # keep every measured extension inside the stroke
-            return reach / (g.fold_walls * (1.0 - math.sin(g.fold_angle))) * (1 + 1e-9), _GROWTH * g.fold_length
+            return reach / (g.fold_walls * (1.0 - math.sin(g.fold_angle))) * (
+                1 + 1e-9
+            ), _GROWTH * g.fold_length
         return 1e-6, _GROWTH * g.fold_length
     # the geometry's own order (SleeveGeometry): R1i < R1o, R3i < R2i, when the partner is fixed
-    partner = {"cap_outer_radius": ("cap_inner_radius", 1), "cap_inner_radius": ("cap_outer_radius", -1),
-               "outer_wall_radius": ("inner_wall_radius", 1), "inner_wall_radius": ("outer_wall_radius", -1)}
+    partner = {
+        "cap_outer_radius": ("cap_inner_radius", 1),
+        "cap_inner_radius": ("cap_outer_radius", -1),
+        "outer_wall_radius": ("inner_wall_radius", 1),
+        "inner_wall_radius": ("outer_wall_radius", -1),
+    }
     if name in partner:
         other, side = partner[name]
         lo = 0.0 if name == "cap_inner_radius" else 1e-6
@@ -508,21 +577,26 @@ def calibrate(
     """
     from scipy.optimize import least_squares
 
-    from .compare import predict
     from ..io.experiments import Experiment
+    from .compare import predict
 
     experiments = (experiments,) if isinstance(experiments, Experiment) else tuple(experiments)
     if not experiments:
         raise InputError("no test data to calibrate on")
     for e in experiments:
         if e.kind == "tensile":
-            raise InputError("a tensile test identifies material constants (lssa.materials), not the actuator", where=e.source)
+            raise InputError(
+                "a tensile test identifies material constants (lssa.materials), not the actuator",
+                where=e.source,
+            )
     names = _parse_free(free, actuator)
     bounds = dict(bounds or {})
     for name in bounds:
         if name not in names:
             raise InputError(f"bounds given for {name!r}, which is not free (free: {', '.join(names)})")
-    start = {n: _get(actuator, n, contact_extension) for n in names} | {k: float(v) for k, v in (initial or {}).items() if k in names}
+    start = {n: _get(actuator, n, contact_extension) for n in names} | {
+        k: float(v) for k, v in (initial or {}).items() if k in names
+    }
     lower, upper = {}, {}
     for n in names:
         lo, hi = bounds.get(n, _default_bounds(n, actuator, experiments, names))
@@ -535,7 +609,9 @@ def calibrate(
                 f"{n} = {start[n]:.6g} {_unit(n)} ({origin} starting value) is outside its bounds "
                 f"[{lo:.6g}, {hi:.6g}] {_unit(n)}; give a starting value inside them (initial=) or wider bounds"
             )
-    typical = np.array([abs(start[n]) or (upper[n] - lower[n] if math.isfinite(upper[n] - lower[n]) else 1.0) for n in names])
+    typical = np.array(
+        [abs(start[n]) or (upper[n] - lower[n] if math.isfinite(upper[n] - lower[n]) else 1.0) for n in names]
+    )
     typical = np.where(typical > 0, typical, 1.0)
     measured = np.concatenate([e.data["force"].to_numpy(dtype=float) for e in experiments])
 
@@ -548,7 +624,10 @@ def calibrate(
             if "contact_extension" not in names:
                 y_c = contact_extension
             predicted = np.concatenate(
-                [predict(e, _for_test(changed, actuator, values, e.kind), contact_extension=y_c) for e in experiments]
+                [
+                    predict(e, _for_test(changed, actuator, values, e.kind), contact_extension=y_c)
+                    for e in experiments
+                ]
             )
         except InputError:
             # A design the bounds allow but the geometry does not (R1i >= R1o with both free, a
@@ -563,7 +642,10 @@ def calibrate(
     lb = np.array([lower[n] for n in names]) / typical
     ub = np.array([upper[n] for n in names]) / typical
     if not np.all(np.isfinite(model(u0))):
-        raise InputError("the starting design cannot predict the data (an extension beyond its stroke, or an invalid geometry)")
+        raise InputError(
+            "the starting design cannot predict the data (an extension beyond its stroke, or an invalid geometry)"
+        )
+
     def jacobian(u: np.ndarray) -> np.ndarray:
         values = dict(zip(names, (u * typical).tolist()))
         changed, y_c = _apply(actuator, values)  # only at accepted points, which are valid designs
@@ -571,8 +653,18 @@ def calibrate(
             y_c = contact_extension
         return _jacobian(changed, actuator, names, values, experiments, y_c) * typical
 
-    result = least_squares(model, u0, jac=jacobian, bounds=(lb, ub), method="trf", x_scale=1.0, xtol=1e-12, ftol=1e-12, gtol=1e-12,
-                           max_nfev=max_nfev)
+    result = least_squares(
+        model,
+        u0,
+        jac=jacobian,
+        bounds=(lb, ub),
+        method="trf",
+        x_scale=1.0,
+        xtol=1e-12,
+        ftol=1e-12,
+        gtol=1e-12,
+        max_nfev=max_nfev,
+    )
     converged = bool(result.status > 0)
     u = result.x
     values = dict(zip(names, (u * typical).tolist()))
@@ -585,10 +677,14 @@ def calibrate(
     rmse = float(np.sqrt(np.mean(residual**2)))
     messages = []
     if not converged:
-        messages.append(f"NOT CONVERGED after {result.nfev} evaluations: {result.message}; the values are the last point reached, not a result")
+        messages.append(
+            f"NOT CONVERGED after {result.nfev} evaluations: {result.message}; the values are the last point reached, not a result"
+        )
     if invalid[0]:
-        messages.append(f"{invalid[0]} trial step(s) reached designs the geometry does not allow and were rejected; "
-                        "the optimum may lie on that edge (check the geometry's order of radii and the stroke)")
+        messages.append(
+            f"{invalid[0]} trial step(s) reached designs the geometry does not allow and were rejected; "
+            "the optimum may lie on that edge (check the geometry's order of radii and the stroke)"
+        )
 
     jac = np.asarray(result.jac) * 1.0
     # full_matrices: with fewer points than parameters, vt's last row must still span the null space
@@ -596,11 +692,19 @@ def calibrate(
     cov_u = np.full((p, p), np.nan)
     identifiable = dof > 0
     if dof <= 0:
-        messages.append(f"{n} data points for {p} free parameters: no degrees of freedom left, no standard errors")
+        messages.append(
+            f"{n} data points for {p} free parameters: no degrees of freedom left, no standard errors"
+        )
     if singular.size < p or singular[-1] <= _CONDITION_LIMIT * singular[0]:
         direction = vt[-1]
-        combo = " + ".join(f"{c:.2g}*{names[i]}" for i, c in sorted(enumerate(direction), key=lambda t: -abs(t[1])) if abs(c) > 0.1)
-        messages.append(f"not identifiable: the data do not change when moving {combo} (relative units); fix one of them")
+        combo = " + ".join(
+            f"{c:.2g}*{names[i]}"
+            for i, c in sorted(enumerate(direction), key=lambda t: -abs(t[1]))
+            if abs(c) > 0.1
+        )
+        messages.append(
+            f"not identifiable: the data do not change when moving {combo} (relative units); fix one of them"
+        )
         identifiable = False
     elif dof > 0:
         s2 = float(residual @ residual) / dof
@@ -612,7 +716,9 @@ def calibrate(
     for i in range(p):
         for j in range(i + 1, p):
             if abs(correlation[i, j]) > _CORRELATION_LIMIT:
-                messages.append(f"{names[i]} and {names[j]} are correlated at {correlation[i, j]:+.4f}: the data identify only a combination")
+                messages.append(
+                    f"{names[i]} and {names[j]} are correlated at {correlation[i, j]:+.4f}: the data identify only a combination"
+                )
     verdict = _identifiability(names, values, se, correlation, start, typical, experiments, actuator)
     for i, name in enumerate(names):
         finding = verdict[name]
@@ -621,7 +727,9 @@ def calibrate(
         elif finding.verdict == NOT_SIGNIFICANT:
             messages.append(f"not significant: {name} = {finding.reason}")
         if np.isclose(u[i], lb[i], rtol=1e-6, atol=1e-9) or np.isclose(u[i], ub[i], rtol=1e-6, atol=1e-9):
-            messages.append(f"{name} = {values[name]:.4g} {_unit(name)} is on its bound; its standard error is not meaningful")
+            messages.append(
+                f"{name} = {values[name]:.4g} {_unit(name)} is on its bound; its standard error is not meaningful"
+            )
         elif math.isfinite(se[i]) and min(values[name] - lower[name], upper[name] - values[name]) < se[i]:
             messages.append(
                 f"{name} = {values[name]:.4g} {_unit(name)} is within one standard error ({se[i]:.3g}) of its bound: "
@@ -654,11 +762,22 @@ def calibrate(
     )
 
 
-def _identifiability(names, values, se, correlation, start, typical, experiments, actuator) -> Identifiability:
+def _identifiability(
+    names, values, se, correlation, start, typical, experiments, actuator
+) -> Identifiability:
     """The one criterion (lssa.identifiability) with the scales of the module's notes."""
     forces = np.concatenate([e.data["force"].to_numpy(dtype=float) for e in experiments])
-    reach = max((float(np.max(np.abs(e.data["extension"].to_numpy(dtype=float)))) for e in experiments if "extension" in e.data),
-                default=0.0) or actuator.geometry.stroke
+    reach = (
+        max(
+            (
+                float(np.max(np.abs(e.data["extension"].to_numpy(dtype=float))))
+                for e in experiments
+                if "extension" in e.data
+            ),
+            default=0.0,
+        )
+        or actuator.geometry.stroke
+    )
     force_range = float(np.ptp(forces))
     scales, texts = {}, {}
     for name, t in zip(names, typical):
@@ -671,6 +790,16 @@ def _identifiability(names, values, se, correlation, start, typical, experiments
         else:  # k_i [N/mm^i]
             i = int(name[1:])
             scales[name] = force_range / reach**i
-            texts[name] = "the force range" if i == 0 else "the force range per extension reached" + (f"^{i}" if i > 1 else "")
-    return assess(dict(values), {n: float(s) for n, s in zip(names, se)}, scale=scales, correlation=correlation,
-                  scale_text=texts, units={n: _unit(n) for n in names})
+            texts[name] = (
+                "the force range"
+                if i == 0
+                else "the force range per extension reached" + (f"^{i}" if i > 1 else "")
+            )
+    return assess(
+        dict(values),
+        {n: float(s) for n, s in zip(names, se)},
+        scale=scales,
+        correlation=correlation,
+        scale_text=texts,
+        units={n: _unit(n) for n in names},
+    )

@@ -27,8 +27,8 @@ from ..errors import InputError
 from ..units import convert
 
 if TYPE_CHECKING:  # pragma: no cover
-    from ..model.actuator import Actuator
     from ..io.experiments import Experiment
+    from ..model.actuator import Actuator
 
 __all__ = ["metrics", "Comparison", "compare", "predict"]
 
@@ -104,9 +104,13 @@ def predict(experiment: "Experiment", actuator: "Actuator", *, contact_extension
             )
         return out
     if experiment.kind == "static_load":
-        return static_load_force(d["pressure"].to_numpy(), d["load"].to_numpy(), actuator, contact_extension=contact_extension)
-    raise InputError(f"a {experiment.kind} test is compared with a material model, not with an actuator (see lssa.materials)",
-                     where=experiment.source)
+        return static_load_force(
+            d["pressure"].to_numpy(), d["load"].to_numpy(), actuator, contact_extension=contact_extension
+        )
+    raise InputError(
+        f"a {experiment.kind} test is compared with a material model, not with an actuator (see lssa.materials)",
+        where=experiment.source,
+    )
 
 
 @dataclass(frozen=True)
@@ -188,7 +192,13 @@ class Comparison:
         return ax
 
 
-def compare(experiment: "Experiment", actuator: "Actuator", *, contact_extension: float = 0.0, model: str | None = None) -> Comparison:
+def compare(
+    experiment: "Experiment",
+    actuator: "Actuator",
+    *,
+    contact_extension: float = 0.0,
+    model: str | None = None,
+) -> Comparison:
     """Predict every point of `experiment` with `actuator` and compare (see :func:`predict`).
 
     Parameters

@@ -164,15 +164,23 @@ class AreaDiagnostic:
         ax.plot(y, self.model_area[order], "-", label="A1 + A2 - A3 (model, Eqs 6-8)")
         finite = np.isfinite(self.virtual_work_area[order]) & (self.virtual_work_area[order] > 0)
         ax.plot(y[finite], self.virtual_work_area[order][finite], "--", label="dV/dy (virtual work)")
-        ax.plot(y, self.monotone_area[order], "s-", color="C3", ms=4,  # one value per measured point
-                label=f"best non-increasing area ({self.monotone_rms:.2f} N RMS)")
+        ax.plot(
+            y,
+            self.monotone_area[order],
+            "s-",
+            color="C3",
+            ms=4,  # one value per measured point
+            label=f"best non-increasing area ({self.monotone_rms:.2f} N RMS)",
+        )
         ax.set_xlabel("extension y [mm]")
         ax.set_ylabel("net pressure area [mm²]")
         ax.legend(fontsize=7)
         return ax
 
 
-def area_diagnostic(experiment: "Experiment", actuator: "Actuator", *, tolerance: float = 0.5) -> AreaDiagnostic:
+def area_diagnostic(
+    experiment: "Experiment", actuator: "Actuator", *, tolerance: float = 0.5
+) -> AreaDiagnostic:
     """Model-free check of the pressure area: A_eff(y) = (F + FK(y)) / P from the data.
 
     Parameters
@@ -191,7 +199,10 @@ def area_diagnostic(experiment: "Experiment", actuator: "Actuator", *, tolerance
     AreaDiagnostic
     """
     if experiment.kind != "prescribed_extension":
-        raise InputError(f"the area diagnostic needs a prescribed-extension test, not {experiment.kind}", where=experiment.source)
+        raise InputError(
+            f"the area diagnostic needs a prescribed-extension test, not {experiment.kind}",
+            where=experiment.source,
+        )
     d = experiment.data
     keep = d["pressure"].to_numpy() > 0
     if not keep.any():
@@ -236,7 +247,12 @@ def area_diagnostic(experiment: "Experiment", actuator: "Actuator", *, tolerance
     )
 
 
-def hypotheses(experiment: "Experiment", actuator: "Actuator", *, geometry: Sequence[str] = ("cap_outer_radius", "outer_wall_radius", "fold_length")):
+def hypotheses(
+    experiment: "Experiment",
+    actuator: "Actuator",
+    *,
+    geometry: Sequence[str] = ("cap_outer_radius", "outer_wall_radius", "fold_length"),
+):
     """Which explanation of a prescribed-extension test holds, and by how much (a table).
 
     Rows: the design as it is; its `geometry` calibrated with its FK (a projected area that
@@ -263,17 +279,34 @@ def hypotheses(experiment: "Experiment", actuator: "Actuator", *, geometry: Sequ
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always", CalibrationWarning)
             fit = calibrate(actuator, experiment, free)
-        values = "; ".join(f"{n} = {fit.values[n]:.4g} ± {fit.standard_errors[n]:.2g} {_unit(n)}" for n in fit.names)
+        values = "; ".join(
+            f"{n} = {fit.values[n]:.4g} ± {fit.standard_errors[n]:.2g} {_unit(n)}" for n in fit.names
+        )
         if caught:
             values += " (warnings: " + " | ".join(str(w.message) for w in caught) + ")"
         c = fit.comparisons()[0]
         rows.append((title, ", ".join(free), c.rmse, c.max_error, values))
 
     fitted(list(geometry), "geometry calibrated, FK as measured at 0 kPa")
-    rows.append(("any area non-increasing with y, FK as measured (lower bound of the two above)", "A(y) at every y",
-                 diag.monotone_rms, float(np.max(np.abs(diag.pressure * (diag.monotone_area - diag.effective_area)))), ""))
+    rows.append(
+        (
+            "any area non-increasing with y, FK as measured (lower bound of the two above)",
+            "A(y) at every y",
+            diag.monotone_rms,
+            float(np.max(np.abs(diag.pressure * (diag.monotone_area - diag.effective_area)))),
+            "",
+        )
+    )
     fitted([*geometry, "stiffness_scale"], "geometry calibrated, stiffness under pressure = s × FK")
-    rows.append((f"any non-increasing area, stiffness under pressure <= {diag.max_consistent_scale:.3f} × FK", "A(y), s",
-                 float(np.interp(diag.max_consistent_scale, diag.scales, diag.scale_rms)), math.nan,
-                 f"s <= {diag.max_consistent_scale:.3f} (largest s fitting within {diag.tolerance:g} N RMS)"))
-    return pd.DataFrame(rows, columns=["hypothesis", "free parameters", "RMSE [N]", "max error [N]", "values"])
+    rows.append(
+        (
+            f"any non-increasing area, stiffness under pressure <= {diag.max_consistent_scale:.3f} × FK",
+            "A(y), s",
+            float(np.interp(diag.max_consistent_scale, diag.scales, diag.scale_rms)),
+            math.nan,
+            f"s <= {diag.max_consistent_scale:.3f} (largest s fitting within {diag.tolerance:g} N RMS)",
+        )
+    )
+    return pd.DataFrame(
+        rows, columns=["hypothesis", "free parameters", "RMSE [N]", "max error [N]", "values"]
+    )

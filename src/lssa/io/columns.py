@@ -26,26 +26,99 @@ import re
 from dataclasses import dataclass
 from functools import lru_cache
 
-__all__ = ["NAMES", "KEYS", "LSSA_NAMES", "OPTION_KEYS", "Header", "parse_header", "split_header", "recognise",
-           "normal", "is_unit", "STRAIN_UNITS"]
+__all__ = [
+    "NAMES",
+    "KEYS",
+    "LSSA_NAMES",
+    "OPTION_KEYS",
+    "Header",
+    "parse_header",
+    "split_header",
+    "recognise",
+    "normal",
+    "is_unit",
+    "STRAIN_UNITS",
+]
 
 #: Spellings (normalised: lower case, one space, no dots) of what each column measures.
 NAMES: dict[str, tuple[str, ...]] = {
     "time": ("time", "t", "test time", "elapsed time", "zeit", "running time", "timestamp", "prüfzeit"),
-    "extension": ("extension", "displacement", "elongation", "position", "deflection", "crosshead",
-                  "crosshead displacement", "crosshead extension", "crosshead travel", "standard travel", "travel",
-                  "y", "tensile extension", "deformation", "weg", "stroke", "grip separation change",
-                  "standardweg", "traversenweg", "verlängerung"),
-    "force": ("force", "load", "fy", "standard force", "tensile load", "tensile force", "force y", "kraft",
-              "standardkraft", "load cell", "actuator force", "blocked force", "prüfkraft"),
-    "pressure": ("pressure", "p", "supply pressure", "chamber pressure", "gauge pressure", "druck",
-                 "input pressure"),
-    "strain": ("strain", "engineering strain", "nominal strain", "tensile strain", "eng strain",
-               "strain engineering", "dehnung", "nominal tensile strain", "nominelle dehnung"),
-    "strain:true": ("true strain", "logarithmic strain", "log strain", "hencky strain", "true tensile strain",
-                    "wahre dehnung"),
-    "stress": ("stress", "engineering stress", "nominal stress", "tensile stress", "eng stress",
-               "stress engineering", "spannung", "nominal tensile stress", "first piola kirchhoff stress"),
+    "extension": (
+        "extension",
+        "displacement",
+        "elongation",
+        "position",
+        "deflection",
+        "crosshead",
+        "crosshead displacement",
+        "crosshead extension",
+        "crosshead travel",
+        "standard travel",
+        "travel",
+        "y",
+        "tensile extension",
+        "deformation",
+        "weg",
+        "stroke",
+        "grip separation change",
+        "standardweg",
+        "traversenweg",
+        "verlängerung",
+    ),
+    "force": (
+        "force",
+        "load",
+        "fy",
+        "standard force",
+        "tensile load",
+        "tensile force",
+        "force y",
+        "kraft",
+        "standardkraft",
+        "load cell",
+        "actuator force",
+        "blocked force",
+        "prüfkraft",
+    ),
+    "pressure": (
+        "pressure",
+        "p",
+        "supply pressure",
+        "chamber pressure",
+        "gauge pressure",
+        "druck",
+        "input pressure",
+    ),
+    "strain": (
+        "strain",
+        "engineering strain",
+        "nominal strain",
+        "tensile strain",
+        "eng strain",
+        "strain engineering",
+        "dehnung",
+        "nominal tensile strain",
+        "nominelle dehnung",
+    ),
+    "strain:true": (
+        "true strain",
+        "logarithmic strain",
+        "log strain",
+        "hencky strain",
+        "true tensile strain",
+        "wahre dehnung",
+    ),
+    "stress": (
+        "stress",
+        "engineering stress",
+        "nominal stress",
+        "tensile stress",
+        "eng stress",
+        "stress engineering",
+        "spannung",
+        "nominal tensile stress",
+        "first piola kirchhoff stress",
+    ),
     "stress:true": ("true stress", "cauchy stress", "true tensile stress", "wahre spannung"),
     "stretch": ("stretch", "lambda", "stretch ratio", "λ", "stretch [-]"),
     "mass": ("mass", "hung mass"),
@@ -55,13 +128,26 @@ NAMES: dict[str, tuple[str, ...]] = {
 
 #: The name of each quantity in lssa's tables and data frames (``lssa.io.tables``, ``Experiment.data``).
 LSSA_NAMES: dict[str, str] = {key: key for key in NAMES} | {
-    "stress": "nominal stress", "strain:true": "true strain", "stress:true": "true stress"}
+    "stress": "nominal stress",
+    "strain:true": "true strain",
+    "stress:true": "true stress",
+}
 
 #: The keys of ``--column KEY=HEADER`` and the quantity each names.
 OPTION_KEYS: dict[str, str] = {
-    "time": "time", "extension": "extension", "displacement": "extension", "force": "force", "load": "force",
-    "pressure": "pressure", "strain": "strain", "true_strain": "strain:true", "stress": "stress",
-    "true_stress": "stress:true", "stretch": "stretch", "mass": "mass", "external_load": "external load",
+    "time": "time",
+    "extension": "extension",
+    "displacement": "extension",
+    "force": "force",
+    "load": "force",
+    "pressure": "pressure",
+    "strain": "strain",
+    "true_strain": "strain:true",
+    "stress": "stress",
+    "true_stress": "stress:true",
+    "stretch": "stretch",
+    "mass": "mass",
+    "external_load": "external load",
     "loadcase": "loadcase",
 }
 
@@ -97,7 +183,9 @@ def is_unit(text: str) -> bool:
     from ..units import registry
 
     try:
-        registry().parse_units(text.replace("µ", "u").replace("μ", "u").replace("²", "**2").replace("³", "**3"))
+        registry().parse_units(
+            text.replace("µ", "u").replace("μ", "u").replace("²", "**2").replace("³", "**3")
+        )
     except Exception:  # noqa: BLE001 (pint raises several kinds)
         return False
     return True

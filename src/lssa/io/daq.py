@@ -146,7 +146,9 @@ def find_plateaus(
     for a, b in found:
         if merged and a == merged[-1][1] + 1:
             pa, pb = merged[-1]
-            if all(abs(signals[k][pa:pb + 1].mean() - signals[k][a:b + 1].mean()) <= tol[k] for k in signals):
+            if all(
+                abs(signals[k][pa : pb + 1].mean() - signals[k][a : b + 1].mean()) <= tol[k] for k in signals
+            ):
                 merged[-1] = (pa, b)
                 continue
         merged.append((a, b))
@@ -159,8 +161,8 @@ def find_plateaus(
                 float(t[b]),
                 a,
                 b,
-                {k: float(v[a:b + 1].mean()) for k, v in everything.items()},
-                {k: float(v[a:b + 1].std(ddof=1)) if b > a else 0.0 for k, v in everything.items()},
+                {k: float(v[a : b + 1].mean()) for k, v in everything.items()},
+                {k: float(v[a : b + 1].std(ddof=1)) if b > a else 0.0 for k, v in everything.items()},
             )
         )
     return out
@@ -172,5 +174,7 @@ def check_time(time: np.ndarray, where: str, lines=None) -> None:
     if bad.size:
         i = int(bad[0]) + 1
         at = f"line {lines[i]}" if lines is not None else f"sample {i + 1}"
-        raise InputError(f"{at}: time {time[i]:g} s does not follow {time[i - 1]:g} s; a log's time must increase",
-                         where=where)
+        raise InputError(
+            f"{at}: time {time[i]:g} s does not follow {time[i - 1]:g} s; a log's time must increase",
+            where=where,
+        )

@@ -35,7 +35,15 @@ from ..units import factor, parse
 __all__ = ["load_actuator", "shipped_designs", "design_toml"]
 
 _KINDS = {f.name: "length" for f in fields(SleeveGeometry)} | {"fold_angle": "angle", "fold_walls": "count"}
-_TABLES = ("metadata", "geometry", "stiffness", "material", "fem", "ties", "pneumatics")  # [pneumatics]: lssa.dynamics.config
+_TABLES = (
+    "metadata",
+    "geometry",
+    "stiffness",
+    "material",
+    "fem",
+    "ties",
+    "pneumatics",
+)  # [pneumatics]: lssa.dynamics.config
 
 
 def shipped_designs() -> list[str]:
@@ -58,7 +66,9 @@ def _resolve(design: str | os.PathLike) -> tuple[str, str]:
             raise InputError(f"cannot read design file ({exc})", where=str(path)) from None
     name = str(design)
     if name in shipped_designs():
-        return f"{name} (shipped)", resources.files("lssa.data").joinpath(f"{name}.toml").read_text(encoding="utf-8")
+        return f"{name} (shipped)", resources.files("lssa.data").joinpath(f"{name}.toml").read_text(
+            encoding="utf-8"
+        )
     raise InputError(
         f"no such design file, and no shipped design of that name (shipped: {', '.join(shipped_designs())})",
         where=name,
@@ -97,7 +107,13 @@ def load_actuator(design: str | os.PathLike) -> Actuator:
     ties = MappingProxyType(dict(data["ties"])) if "ties" in data else None
     pneumatics = MappingProxyType(dict(data["pneumatics"])) if "pneumatics" in data else None
     return Actuator(
-        geometry, stiffness, material, name, MappingProxyType(metadata), MappingProxyType(dict(data.get("fem", {}))), ties,
+        geometry,
+        stiffness,
+        material,
+        name,
+        MappingProxyType(metadata),
+        MappingProxyType(dict(data.get("fem", {}))),
+        ties,
         pneumatics,
     )
 
@@ -105,7 +121,9 @@ def load_actuator(design: str | os.PathLike) -> Actuator:
 def _check_keys(table: Mapping, allowed: set[str], where: str, what: str, *, required=()) -> None:
     for key in table:
         if key not in allowed:
-            raise InputError(f"unknown {what} {key!r} (expected one of {', '.join(sorted(allowed))})", where=where)
+            raise InputError(
+                f"unknown {what} {key!r} (expected one of {', '.join(sorted(allowed))})", where=where
+            )
     for key in required:
         if key not in table:
             raise InputError(f"missing {what} {key!r}", where=where)
@@ -131,7 +149,13 @@ def _read_geometry(table: Mapping, where: str) -> SleeveGeometry:
 
 def _read_stiffness(table: Mapping, where: str) -> StiffnessPolynomial:
     at = f"{where}: [stiffness]"
-    _check_keys(table, {"coefficients", "extension_unit", "force_unit", "source"}, at, "key", required=("coefficients",))
+    _check_keys(
+        table,
+        {"coefficients", "extension_unit", "force_unit", "source"},
+        at,
+        "key",
+        required=("coefficients",),
+    )
     raw = table["coefficients"]
     if not isinstance(raw, list) or not raw:
         raise InputError(f"coefficients = {raw!r}: must be a list of numbers, highest power first", where=at)
@@ -160,12 +184,18 @@ def _read_material(table: Mapping, where: str) -> Material:
     given = [key for key in table if key not in {"model", "source"}]
     for key in given:
         if key not in expected:
-            raise InputError(f"unknown constant {key!r} for {model.name} (expected {', '.join(expected)})", where=at)
+            raise InputError(
+                f"unknown constant {key!r} for {model.name} (expected {', '.join(expected)})", where=at
+            )
     missing = [key for key in expected if key not in given]
     if missing:
-        raise InputError(f"missing constant {missing[0]!r} of {model.name} (expected {', '.join(expected)})", where=at)
+        raise InputError(
+            f"missing constant {missing[0]!r} of {model.name} (expected {', '.join(expected)})", where=at
+        )
     kinds = {"MPa": "stress", "-": "dimensionless"}
-    parameters = {key: parse(table[key], kinds[model.parameter_unit(key)], where=f"{at} {key}") for key in expected}
+    parameters = {
+        key: parse(table[key], kinds[model.parameter_unit(key)], where=f"{at} {key}") for key in expected
+    }
     return Material(model, parameters, source=str(table.get("source", "")))
 
 
@@ -184,7 +214,9 @@ def design_toml(actuator: Actuator, *, comments: Mapping[str, str] | None = None
         For an actuator holding an array of designs (a design file holds one).
     """
     if actuator.geometry.shape:
-        raise InputError(f"a design file holds one design, not an array of {actuator.geometry.size}; index one first")
+        raise InputError(
+            f"a design file holds one design, not an array of {actuator.geometry.size}; index one first"
+        )
     comments = dict(comments or {})
 
     def line(table: str, key: str, value: str) -> str:
@@ -201,10 +233,22 @@ def design_toml(actuator: Actuator, *, comments: Mapping[str, str] | None = None
     for f in fields(SleeveGeometry):
         value = getattr(g, f.name)
         text = (
-            str(value) if f.name == "fold_walls" else f'"{math.degrees(value):.10g} deg"' if f.name == "fold_angle" else f'"{value:.10g} mm"'
+            str(value)
+            if f.name == "fold_walls"
+            else f'"{math.degrees(value):.10g} deg"'
+            if f.name == "fold_angle"
+            else f'"{value:.10g} mm"'
         )
         out.append(line("geometry", f.name, text))
-    out += ["", "[stiffness]", line("stiffness", "coefficients", "[" + ", ".join(f"{c:.10g}" for c in actuator.stiffness.coefficients) + "]")]
+    out += [
+        "",
+        "[stiffness]",
+        line(
+            "stiffness",
+            "coefficients",
+            "[" + ", ".join(f"{c:.10g}" for c in actuator.stiffness.coefficients) + "]",
+        ),
+    ]
     out += ['extension_unit = "mm"', 'force_unit = "N"']
     if actuator.stiffness.source:
         out.append(f"source = {_toml_value(actuator.stiffness.source)}")
@@ -222,7 +266,9 @@ def design_toml(actuator: Actuator, *, comments: Mapping[str, str] | None = None
     if actuator.ties is not None:
         out += ["", "[ties]"] + [line("ties", k, _toml_value(v)) for k, v in actuator.ties.items()]
     if actuator.pneumatics is not None:
-        out += ["", "[pneumatics]"] + [line("pneumatics", k, _toml_value(v)) for k, v in actuator.pneumatics.items()]
+        out += ["", "[pneumatics]"] + [
+            line("pneumatics", k, _toml_value(v)) for k, v in actuator.pneumatics.items()
+        ]
     return "\n".join(out) + "\n"
 
 

@@ -116,7 +116,10 @@ class Experiment:
 
     def __post_init__(self) -> None:
         if self.kind not in KINDS:
-            raise InputError(f"unknown kind of test {self.kind!r} (expected one of {', '.join(KINDS)})", where=self.source or None)
+            raise InputError(
+                f"unknown kind of test {self.kind!r} (expected one of {', '.join(KINDS)})",
+                where=self.source or None,
+            )
 
     def where(self, row: int, column: str | None = None) -> str:
         """'file, line N, column C' for row `row` (for messages)."""
@@ -128,11 +131,25 @@ class Experiment:
 
 
 _COLUMNS = {
-    "tensile": ({}, {"stretch": "dimensionless", "strain": "dimensionless", "nominal stress": "stress",
-                     "extension": "length", "force": "force", "loadcase": "text"}, ()),
+    "tensile": (
+        {},
+        {
+            "stretch": "dimensionless",
+            "strain": "dimensionless",
+            "nominal stress": "stress",
+            "extension": "length",
+            "force": "force",
+            "loadcase": "text",
+        },
+        (),
+    ),
     "stiffness": ({"extension": "length", "force": "force"}, {}, ("pressure",)),
     "prescribed_extension": ({"extension": "length", "force": "force"}, {"pressure": "pressure"}, ()),
-    "static_load": ({"pressure": "pressure", "force": "force"}, {"mass": "mass", "external load": "force"}, ()),
+    "static_load": (
+        {"pressure": "pressure", "force": "force"},
+        {"mass": "mass", "external load": "force"},
+        (),
+    ),
     "cyclic": ({"extension": "length", "force": "force"}, {"time": "time", "pressure": "pressure"}, ()),
 }
 
@@ -214,15 +231,35 @@ def read_experiment(
 
     path = Path(path)
     where = str(path)
-    options = {k: v for k, v in dict(columns=columns, specimen=specimen, delimiter=delimiter, decimal=decimal,
-                                     sheet=sheet, tolerance=tolerance, min_duration=min_duration).items()
-               if v not in (None, (), [], {})}
+    options = {
+        k: v
+        for k, v in dict(
+            columns=columns,
+            specimen=specimen,
+            delimiter=delimiter,
+            decimal=decimal,
+            sheet=sheet,
+            tolerance=tolerance,
+            min_duration=min_duration,
+        ).items()
+        if v not in (None, (), [], {})
+    }
     if kind is None and not options and is_plain(path):
         said = _file_metadata(path)
-        said = (metadata.get("test") or metadata.get("kind") or said.get("test") or said.get("kind") or "").strip().lower()
-        if said == "cyclic":  # a cyclic test is read only when its file (or the caller) says so, never guessed
+        said = (
+            (metadata.get("test") or metadata.get("kind") or said.get("test") or said.get("kind") or "")
+            .strip()
+            .lower()
+        )
+        if (
+            said == "cyclic"
+        ):  # a cyclic test is read only when its file (or the caller) says so, never guessed
             kind = "cyclic"
-    if options or not is_plain(path) or (kind in (None, "prescribed_extension", "static_load") and is_log(path)):
+    if (
+        options
+        or not is_plain(path)
+        or (kind in (None, "prescribed_extension", "static_load") and is_log(path))
+    ):
         return _read_instrument(path, kind, label, metadata, options)
     if kind is None:
         known = {**_file_metadata(path), **{k: v for k, v in metadata.items() if v is not None}}
@@ -239,12 +276,19 @@ def read_experiment(
     if kind not in KINDS:
         raise InputError(f"unknown kind of test {kind!r} (expected one of {', '.join(KINDS)})", where=where)
     required, optional, forbidden = _COLUMNS[kind]
-    table = read_table(path, required, optional=optional, forbidden=forbidden, default_units={"stretch": "-", "strain": "-"})
+    table = read_table(
+        path, required, optional=optional, forbidden=forbidden, default_units={"stretch": "-", "strain": "-"}
+    )
     meta = {**table.metadata, **{k.replace("-", "_"): str(v) for k, v in metadata.items() if v is not None}}
     meta = {k.replace(" ", "_"): v for k, v in meta.items()}
     data = table.data.copy()
-    reader = {"tensile": _tensile, "stiffness": _stiffness, "prescribed_extension": _prescribed, "static_load": _static,
-              "cyclic": _cyclic}[kind]
+    reader = {
+        "tensile": _tensile,
+        "stiffness": _stiffness,
+        "prescribed_extension": _prescribed,
+        "static_load": _static,
+        "cyclic": _cyclic,
+    }[kind]
     data = reader(data, meta, table)
     name = label or meta.get("specimen") or meta.get("label") or path.stem
     return Experiment(kind, data.reset_index(drop=True), meta, where, str(name), table.lines)
@@ -260,8 +304,11 @@ def _read_instrument(path: Path, kind, label, metadata, options) -> Experiment:
         kind = (given.get("test") or given.get("kind")).strip().lower().replace(" ", "_").replace("-", "_")
     test = read_test(path, kind, **options)
     if kind is None and not any(k in test.metadata for k in ("test", "kind")):
-        warnings.warn(f"{path}: read as a {test.kind} test from its columns (--kind to say otherwise)",
-                      GuessedKindWarning, stacklevel=3)
+        warnings.warn(
+            f"{path}: read as a {test.kind} test from its columns (--kind to say otherwise)",
+            GuessedKindWarning,
+            stacklevel=3,
+        )
     for note in test.notes:
         warnings.warn(f"{path}: {note}", ReadingNote, stacklevel=3)
     meta = {**test.metadata, **given}
@@ -270,12 +317,20 @@ def _read_instrument(path: Path, kind, label, metadata, options) -> Experiment:
     lines = test.lines
     if test.kind == "tensile" and "specimen" in data:
         mean = mean_curve(test)
-        warnings.warn(f"{path}: {len(test.specimens)} specimens: their mean curve is used ({len(mean)} points)",
-                      ReadingNote, stacklevel=3)
+        warnings.warn(
+            f"{path}: {len(test.specimens)} specimens: their mean curve is used ({len(mean)} points)",
+            ReadingNote,
+            stacklevel=3,
+        )
         data, lines = mean[["stretch", "nominal stress"]].copy(), ()
     units = {k: test.units.get(k, "") for k in data}
     table = Table(data, meta, where, units, tuple(lines))
-    reader = {"tensile": _tensile, "stiffness": _stiffness, "prescribed_extension": _prescribed, "static_load": _static}[test.kind]
+    reader = {
+        "tensile": _tensile,
+        "stiffness": _stiffness,
+        "prescribed_extension": _prescribed,
+        "static_load": _static,
+    }[test.kind]
     out = reader(data.copy(), meta, table)
     if test.series is not None:  # the points' uncertainty and where they came from
         for c in ("extension std", "pressure std", "force std", "start", "end", "samples"):
@@ -312,8 +367,10 @@ def _stiffness(data, meta, table):
 def _cyclic(data, meta, table):
     """A cyclic test as :command:`lssa fit-hysteresis` reads it: the samples in time order, as they are."""
     if len(data) < 10:
-        raise InputError(f"a cyclic test needs at least 10 samples (loading and unloading, several cycles), got {len(data)}",
-                         where=table.path)
+        raise InputError(
+            f"a cyclic test needs at least 10 samples (loading and unloading, several cycles), got {len(data)}",
+            where=table.path,
+        )
     return data[[c for c in ("time", "extension", "force", "pressure") if c in data]]
 
 
@@ -355,11 +412,16 @@ def _static(data, meta, table):
             )
         data["load"] = parse_load(meta[key], where=f"{table.path}: metadata {key!r}")
         if data["load"].iloc[0] < 0.0:
-            raise InputError(f"{meta[key]!r}: the load is negative; a hung load opposes extension, give its size",
-                             where=f"{table.path}: metadata {key!r}")
+            raise InputError(
+                f"{meta[key]!r}: the load is negative; a hung load opposes extension, give its size",
+                where=f"{table.path}: metadata {key!r}",
+            )
     bad = np.flatnonzero(data["load"].to_numpy() < 0.0)
     if bad.size:
-        raise InputError("the load is negative; a hung load opposes extension, give its size", where=table.where(int(bad[0])))
+        raise InputError(
+            "the load is negative; a hung load opposes extension, give its size",
+            where=table.where(int(bad[0])),
+        )
     return data[["pressure", "load", "force"]]
 
 
@@ -385,14 +447,19 @@ def _tensile(data, meta, table):
         data["stretch"] = 1.0 + data.pop("extension") / length
         data["nominal stress"] = data.pop("force") / area
     else:
-        raise InputError("missing columns: a tensile test needs 'stretch' (or 'strain') and 'stress', or 'extension' and 'force'", where=table.path)
+        raise InputError(
+            "missing columns: a tensile test needs 'stretch' (or 'strain') and 'stress', or 'extension' and 'force'",
+            where=table.path,
+        )
     if "loadcase" not in data:
         data["loadcase"] = meta.get("loadcase", "uniaxial").lower()
     stretch = data["stretch"].to_numpy()
     bad = np.flatnonzero(stretch <= 0.0)
     if bad.size:
-        raise InputError(f"stretch {stretch[bad[0]]:g} is not positive: a material cannot be compressed to nothing",
-                         where=table.where(int(bad[0]), "stretch"))
+        raise InputError(
+            f"stretch {stretch[bad[0]]:g} is not positive: a material cannot be compressed to nothing",
+            where=table.where(int(bad[0]), "stretch"),
+        )
     for case in dict.fromkeys(data["loadcase"]):
         rows = np.flatnonzero(data["loadcase"].to_numpy() == case)
         drop = np.flatnonzero(np.diff(stretch[rows]) < 0.0)

@@ -111,7 +111,9 @@ def check_output_directory(target: str | os.PathLike, *, overwrite: bool = False
         if not overwrite:
             raise InputError("exists; pass --overwrite to replace it", where=str(target))
         if not _is_report(target):
-            raise InputError("exists and is not an lssa report; lssa replaces only its own reports", where=str(target))
+            raise InputError(
+                "exists and is not an lssa report; lssa replaces only its own reports", where=str(target)
+            )
         other = sorted(p.name for p in target.iterdir() if p.name not in REPORT_ENTRIES)
         if other:
             raise InputError(
@@ -134,7 +136,9 @@ def _is_report(directory: Path) -> bool:
     return isinstance(marker, dict) and "lssa version" in marker and (directory / "report.html").is_file()
 
 
-def replace_directory(build: str | os.PathLike, target: str | os.PathLike, *, overwrite: bool = False) -> Path:
+def replace_directory(
+    build: str | os.PathLike, target: str | os.PathLike, *, overwrite: bool = False
+) -> Path:
     """Move a finished directory `build` to `target` (see :func:`check_output_directory`)."""
     build, target = Path(build), check_output_directory(target, overwrite=overwrite)
     if target.exists():

@@ -76,9 +76,13 @@ def paper_values() -> "pd.DataFrame":
                 "kind": record["kind"],
                 "approximate": bool(record.get("approximate", False)),
                 "test": record.get("test", ""),
-                "pressure [kPa]": convert(parse(record["pressure"], "pressure"), "pressure", "kPa") if "pressure" in record else math.nan,
+                "pressure [kPa]": convert(parse(record["pressure"], "pressure"), "pressure", "kPa")
+                if "pressure" in record
+                else math.nan,
                 "extension [mm]": parse(record["extension"], "length") if "extension" in record else math.nan,
-                "load [kg]": convert(parse(record["load"], "mass"), "mass", "kg") if "load" in record else math.nan,
+                "load [kg]": convert(parse(record["load"], "mass"), "mass", "kg")
+                if "load" in record
+                else math.nan,
                 "low": _magnitude(record.get("low"))[0],
                 "high": _magnitude(record.get("high"))[0],
                 "source": record["source"],
@@ -98,7 +102,11 @@ def paper_experiments() -> dict[str, Experiment]:
 
     values = paper_values()
     out = {}
-    fig5 = values[(values["test"] == "prescribed_extension") & (values["kind"] == "measurement") & (values["unit"] == "N")]
+    fig5 = values[
+        (values["test"] == "prescribed_extension")
+        & (values["kind"] == "measurement")
+        & (values["unit"] == "N")
+    ]
     out["fig5"] = Experiment(
         "prescribed_extension",
         pd.DataFrame(
@@ -151,4 +159,6 @@ def paper_material_curve(max_strain: float = 6.6, points: int = 67) -> Experimen
     stretch = np.linspace(1.0, 1.0 + max_strain, points)
     stress = np.asarray(model.stress("uniaxial", stretch, **materials.TPU85A_MR5), dtype=float)
     data = pd.DataFrame({"loadcase": "uniaxial", "stretch": stretch, "nominal stress": stress})
-    return Experiment("tensile", data, {"note": REGENERATED}, "Table 1 (Mooney-Rivlin 5)", f"Table 1, {REGENERATED}")
+    return Experiment(
+        "tensile", data, {"note": REGENERATED}, "Table 1 (Mooney-Rivlin 5)", f"Table 1, {REGENERATED}"
+    )

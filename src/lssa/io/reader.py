@@ -47,17 +47,39 @@ from .sniff import Layout, sniff
 if TYPE_CHECKING:  # pragma: no cover
     import pandas as pd
 
-__all__ = ["ReadingNote", "TestData", "read_test", "read_layout", "parse_specimen", "parse_columns", "FAILURE_DROP"]
+__all__ = [
+    "ReadingNote",
+    "TestData",
+    "read_test",
+    "read_layout",
+    "parse_specimen",
+    "parse_columns",
+    "FAILURE_DROP",
+]
 
 #: A pull-to-failure curve has failed where its stress falls below this fraction of its maximum. [-]
 FAILURE_DROP = 0.9
 
 _KIND_OF = {
-    "time": "time", "extension": "length", "force": "force", "pressure": "pressure", "strain": "dimensionless",
-    "strain:true": "dimensionless", "stress": "stress", "stress:true": "stress", "stretch": "dimensionless",
-    "mass": "mass", "external load": "force", "loadcase": "text",
+    "time": "time",
+    "extension": "length",
+    "force": "force",
+    "pressure": "pressure",
+    "strain": "dimensionless",
+    "strain:true": "dimensionless",
+    "stress": "stress",
+    "stress:true": "stress",
+    "stretch": "dimensionless",
+    "mass": "mass",
+    "external load": "force",
+    "loadcase": "text",
 }
-_LABEL = {"strain:true": "true strain", "stress:true": "true stress", "stress": "nominal stress", "strain": "strain"}
+_LABEL = {
+    "strain:true": "true strain",
+    "stress:true": "true stress",
+    "stress": "nominal stress",
+    "strain": "strain",
+}
 _KINDS = ("tensile", "stiffness", "prescribed_extension", "static_load")
 
 
@@ -116,7 +138,9 @@ class TestData:
             return plot_log(self, ax)
         if ax is None:
             _, ax = plt.subplots()
-        groups = self.data.groupby("specimen", sort=False) if "specimen" in self.data else [(self.path, self.data)]
+        groups = (
+            self.data.groupby("specimen", sort=False) if "specimen" in self.data else [(self.path, self.data)]
+        )
         for name, frame in groups:
             ax.plot(frame["stretch"], frame["nominal stress"], ".", ms=3, label=str(name))
         ax.set_xlabel("stretch λ [-]")
@@ -132,7 +156,9 @@ def plot_log(test: TestData, axes=None):
     series = test.series
     shown = [c for c in ("pressure", "extension", "force", "load") if c in series]
     if axes is None:
-        fig, axes = plt.subplots(len(shown), 1, sharex=True, figsize=(7, 1.9 * len(shown) + 0.6), squeeze=False)
+        fig, axes = plt.subplots(
+            len(shown), 1, sharex=True, figsize=(7, 1.9 * len(shown) + 0.6), squeeze=False
+        )
         axes = list(axes[:, 0])
     scale = {"pressure": 1000.0}
     unit = {"pressure": "kPa", "extension": "mm", "force": "N", "load": "N"}
@@ -142,12 +168,21 @@ def plot_log(test: TestData, axes=None):
             ax.axvspan(p.start, p.end, color="C1", alpha=0.18, lw=0)
             ax.hlines(p.mean[name] * scale.get(name, 1.0), p.start, p.end, color="C3", lw=1.6)
             if name == shown[0]:
-                ax.annotate(str(k + 1), ((p.start + p.end) / 2, 1.0), xycoords=("data", "axes fraction"),
-                            ha="center", va="bottom", fontsize="x-small")
+                ax.annotate(
+                    str(k + 1),
+                    ((p.start + p.end) / 2, 1.0),
+                    xycoords=("data", "axes fraction"),
+                    ha="center",
+                    va="bottom",
+                    fontsize="x-small",
+                )
         ax.set_ylabel(f"{name} [{unit[name]}]")
     axes[-1].set_xlabel("time [s]")
-    axes[0].set_title(f"{Path(test.path).name}: {len(test.plateaus)} plateaus (shaded, their means in red)",
-                      fontsize="small", pad=12)
+    axes[0].set_title(
+        f"{Path(test.path).name}: {len(test.plateaus)} plateaus (shaded, their means in red)",
+        fontsize="small",
+        pad=12,
+    )
     return axes
 
 
@@ -158,11 +193,24 @@ class ReadingNote(UserWarning):
 # -- options ---------------------------------------------------------------------------------------
 
 _SPECIMEN_KEYS = {
-    "width": "width", "w": "width", "b": "width",
-    "thickness": "thickness", "t": "thickness", "h": "thickness",
-    "gauge": "gauge_length", "gauge length": "gauge_length", "gauge_length": "gauge_length", "gage": "gauge_length",
-    "gage length": "gauge_length", "length": "gauge_length", "l0": "gauge_length",
-    "area": "area", "cross section": "area", "cross_section": "area", "cross-section": "area", "a0": "area",
+    "width": "width",
+    "w": "width",
+    "b": "width",
+    "thickness": "thickness",
+    "t": "thickness",
+    "h": "thickness",
+    "gauge": "gauge_length",
+    "gauge length": "gauge_length",
+    "gauge_length": "gauge_length",
+    "gage": "gauge_length",
+    "gage length": "gauge_length",
+    "length": "gauge_length",
+    "l0": "gauge_length",
+    "area": "area",
+    "cross section": "area",
+    "cross_section": "area",
+    "cross-section": "area",
+    "a0": "area",
 }
 
 
@@ -184,16 +232,22 @@ def parse_specimen(text: str | Mapping | None, where: str = "--specimen") -> dic
                 continue
             key, sep, value = part.partition("=")
             if not sep:
-                raise InputError(f"{part.strip()!r}: expected KEY=VALUE, e.g. 'width=6 mm, thickness=3 mm, gauge=33 mm'",
-                                 where=where)
+                raise InputError(
+                    f"{part.strip()!r}: expected KEY=VALUE, e.g. 'width=6 mm, thickness=3 mm, gauge=33 mm'",
+                    where=where,
+                )
             items.append((key, value))
     out = {}
     for key, value in items:
         name = _SPECIMEN_KEYS.get(" ".join(str(key).strip().lower().replace("_", " ").split()))
         if name is None:
             raise InputError(f"{str(key).strip()!r}: expected width, thickness, gauge or area", where=where)
-        number = parse(str(value).strip() if not isinstance(value, (int, float)) else value,
-                       "area" if name == "area" else "length", where=f"{where} {name}", default_unit=None)
+        number = parse(
+            str(value).strip() if not isinstance(value, (int, float)) else value,
+            "area" if name == "area" else "length",
+            where=f"{where} {name}",
+            default_unit=None,
+        )
         if not number > 0:
             raise InputError(f"{name} {value!r} must be positive", where=where)
         out[name] = number
@@ -211,7 +265,8 @@ def parse_columns(items) -> dict[str, str]:
         header = str(header).strip().strip('"').strip("'")
         if k not in OPTION_KEYS or not header:
             raise InputError(
-                f"{key}={header!r}: expected KEY=HEADER with KEY one of {', '.join(OPTION_KEYS)}", where="--column"
+                f"{key}={header!r}: expected KEY=HEADER with KEY one of {', '.join(OPTION_KEYS)}",
+                where="--column",
             )
         out[OPTION_KEYS[k]] = header
     return out
@@ -226,8 +281,13 @@ def _read_text(path: Path) -> str:
     return read(path)
 
 
-def read_layout(path: str | os.PathLike, *, delimiter: str | None = None, decimal: str | None = None,
-                sheet: str | int | None = None) -> Layout:
+def read_layout(
+    path: str | os.PathLike,
+    *,
+    delimiter: str | None = None,
+    decimal: str | None = None,
+    sheet: str | int | None = None,
+) -> Layout:
     """The :class:`~lssa.io.sniff.Layout` of a CSV/TSV/TXT file or an ``.xlsx`` sheet."""
     path = Path(path)
     if path.suffix.lower() in {".xlsx", ".xlsm"}:
@@ -241,8 +301,10 @@ def _xlsx_text(path: Path, sheet) -> str:
     try:
         import openpyxl  # noqa: F401
     except ImportError:
-        raise InputError("reading .xlsx needs openpyxl: pip install 'lssa[xlsx]' (or save the sheet as CSV)",
-                         where=str(path)) from None
+        raise InputError(
+            "reading .xlsx needs openpyxl: pip install 'lssa[xlsx]' (or save the sheet as CSV)",
+            where=str(path),
+        ) from None
     import pandas as pd
 
     if not path.exists():
@@ -250,7 +312,9 @@ def _xlsx_text(path: Path, sheet) -> str:
     try:
         frame = pd.read_excel(path, sheet_name=0 if sheet is None else sheet, header=None, dtype=object)
     except ValueError as exc:
-        raise InputError(f"cannot read the sheet ({str(exc).splitlines()[0]}; --sheet names another)", where=str(path)) from None
+        raise InputError(
+            f"cannot read the sheet ({str(exc).splitlines()[0]}; --sheet names another)", where=str(path)
+        ) from None
     except Exception as exc:  # zipfile.BadZipFile, openpyxl errors: not a workbook
         raise InputError(f"is not an .xlsx workbook ({type(exc).__name__})", where=str(path)) from None
     lines = []
@@ -317,12 +381,18 @@ def _raw_columns(layout: Layout, where: str, overrides: Mapping[str, str]) -> li
                 found.setdefault(key, []).append(i)
         # overrides: the named header takes that quantity
         for key, header in overrides.items():
-            matches = [i for i, c in enumerate(block.names)
-                       if c.strip().lower() == header.lower() or normal(parse_header(c).name) == normal(header)]
+            matches = [
+                i
+                for i, c in enumerate(block.names)
+                if c.strip().lower() == header.lower() or normal(parse_header(c).name) == normal(header)
+            ]
             if not matches:
                 have = ", ".join(repr(c) for c in block.names if c)
-                raise InputError(f"{_option_key(key)}={header!r}: no such column (the header, line "
-                                 f"{block.header_line}, has {have})", where=f"{where}: --column")
+                raise InputError(
+                    f"{_option_key(key)}={header!r}: no such column (the header, line "
+                    f"{block.header_line}, has {have})",
+                    where=f"{where}: --column",
+                )
             for other in found.values():
                 if matches[0] in other:
                     other.remove(matches[0])
@@ -332,7 +402,7 @@ def _raw_columns(layout: Layout, where: str, overrides: Mapping[str, str]) -> li
                 names = " and ".join(repr(block.names[i]) for i in idx[:2])
                 raise InputError(
                     f"line {block.header_line}: two {_LABEL.get(key, key)} columns, {names}; say which with "
-                    f"--column {_option_key(key)}=\"{block.names[idx[0]]}\"",
+                    f'--column {_option_key(key)}="{block.names[idx[0]]}"',
                     where=where,
                 )
         values, unit_of, headers = {}, {}, {}
@@ -363,15 +433,20 @@ def _raw_columns(layout: Layout, where: str, overrides: Mapping[str, str]) -> li
                     try:
                         scale = factor(unit, "dimensionless")
                     except InputError:
-                        raise InputError(f"line {block.header_line}, column {header!r}: {unit!r} is not a unit of "
-                                         "strain (%, mm/mm or -)", where=where) from None
+                        raise InputError(
+                            f"line {block.header_line}, column {header!r}: {unit!r} is not a unit of "
+                            "strain (%, mm/mm or -)",
+                            where=where,
+                        ) from None
             else:
                 try:
                     scale = factor(unit, kind)
                 except InputError:
                     raise InputError(
                         f"line {block.header_line}, column {header!r}: {unit!r} is not a unit of {kind} "
-                        f"(e.g. {UNITS[kind] if kind != 'stress' else 'MPa'})", where=where) from None
+                        f"(e.g. {UNITS[kind] if kind != 'stress' else 'MPa'})",
+                        where=where,
+                    ) from None
             try:  # the common case at numpy's speed; a cell that fails is found below, with its line
                 numbers = np.array(cells, dtype=float) if "" not in cells else None
             except ValueError:
@@ -389,9 +464,13 @@ def _raw_columns(layout: Layout, where: str, overrides: Mapping[str, str]) -> li
                 try:
                     numbers[r] = float(cell)
                 except ValueError:
-                    raise InputError(f"line {lines[r]}, column {header!r}: {cell!r} is not a number", where=where) from None
+                    raise InputError(
+                        f"line {lines[r]}, column {header!r}: {cell!r} is not a number", where=where
+                    ) from None
                 if not math.isfinite(numbers[r]):
-                    raise InputError(f"line {lines[r]}, column {header!r}: {cell!r} is not a finite number", where=where)
+                    raise InputError(
+                        f"line {lines[r]}, column {header!r}: {cell!r} is not a finite number", where=where
+                    )
             values[key] = numbers * scale
             unit_of[key] = unit
             headers[key] = header
@@ -405,11 +484,23 @@ def _raw_columns(layout: Layout, where: str, overrides: Mapping[str, str]) -> li
             if keep[first_gap:].any():  # a gap inside the data, not a shorter specimen
                 k = next(k for k in numeric if np.isnan(values[k][first_gap]))
                 raise InputError(f"line {lines[first_gap]}, column {headers[k]!r}: empty cell", where=where)
-            values = {k: (v[keep] if isinstance(v, np.ndarray) else [c for c, m in zip(v, keep) if m]) for k, v in values.items()}
+            values = {
+                k: (v[keep] if isinstance(v, np.ndarray) else [c for c, m in zip(v, keep) if m])
+                for k, v in values.items()
+            }
             lines = lines[keep]
         used = {headers[k] for k in headers}
-        out.append(_Raw(block.label, values, unit_of, headers, lines, dict(block.metadata),
-                        [c for c in block.names if c and c not in used]))
+        out.append(
+            _Raw(
+                block.label,
+                values,
+                unit_of,
+                headers,
+                lines,
+                dict(block.metadata),
+                [c for c in block.names if c and c not in used],
+            )
+        )
     return out
 
 
@@ -419,15 +510,27 @@ def _option_key(key: str) -> str:
 
 def _guess_kind(raws: list[_Raw], metadata: Mapping[str, str]) -> str:
     have = set().union(*(set(r.values) for r in raws)) if raws else set()
-    text = (metadata.get("test") or metadata.get("kind") or metadata.get("type of test") or "").strip().lower()
+    text = (
+        (metadata.get("test") or metadata.get("kind") or metadata.get("type of test") or "").strip().lower()
+    )
     kind = text.replace(" ", "_").replace("-", "_")
     if kind in _KINDS:
         return kind
-    if have & {"strain", "strain:true", "stress", "stress:true", "stretch"} or "pull" in text or "tensile" in text:
+    if (
+        have & {"strain", "strain:true", "stress", "stress:true", "stretch"}
+        or "pull" in text
+        or "tensile" in text
+    ):
         return "tensile"
     if "pressure" in have or "pressure" in metadata:
-        return "static_load" if "extension" not in have or "mass" in have or "external load" in have or any(
-            k in metadata for k in ("load", "mass", "weight")) else "prescribed_extension"
+        return (
+            "static_load"
+            if "extension" not in have
+            or "mass" in have
+            or "external load" in have
+            or any(k in metadata for k in ("load", "mass", "weight"))
+            else "prescribed_extension"
+        )
     if {"extension", "force"} <= have and _specimen_from(metadata, {}):
         return "tensile"
     if "extension" in have:
@@ -438,7 +541,9 @@ def _guess_kind(raws: list[_Raw], metadata: Mapping[str, str]) -> str:
     )
 
 
-def _specimen_from(metadata: Mapping[str, str], given: Mapping[str, float], where: str = "") -> dict[str, float]:
+def _specimen_from(
+    metadata: Mapping[str, str], given: Mapping[str, float], where: str = ""
+) -> dict[str, float]:
     from ..units import parse
 
     out = {}
@@ -449,15 +554,22 @@ def _specimen_from(metadata: Mapping[str, str], given: Mapping[str, float], wher
             name = "thickness"
         elif "width" in k:
             name = "width"
-        elif "cross section" in k or "cross-section" in k or k in {"area", "specimen area", "cross sectional area"}:
+        elif (
+            "cross section" in k
+            or "cross-section" in k
+            or k in {"area", "specimen area", "cross sectional area"}
+        ):
             name = "area"
-        elif any(w in k for w in ("gauge length", "gage length", "gauge", "initial length", "specimen length")) or k in {
-                "length", "l0", "lo"}:
+        elif any(
+            w in k for w in ("gauge length", "gage length", "gauge", "initial length", "specimen length")
+        ) or k in {"length", "l0", "lo"}:
             name = "gauge_length"
         if name is None or name in out:
             continue
         try:
-            out[name] = parse(value, "area" if name == "area" else "length", where=f"{where}: metadata {key!r}")
+            out[name] = parse(
+                value, "area" if name == "area" else "length", where=f"{where}: metadata {key!r}"
+            )
         except InputError:
             if where:
                 raise
@@ -537,19 +649,24 @@ def read_test(
     if kind == "tensile":
         return _tensile(raws, metadata, given, where, cut_failure)
     if len(raws) > 1:
-        raise InputError(f"holds {len(raws)} tables ({', '.join(r.label for r in raws)}); a {kind} test is one table",
-                         where=where)
+        raise InputError(
+            f"holds {len(raws)} tables ({', '.join(r.label for r in raws)}); a {kind} test is one table",
+            where=where,
+        )
     raw = raws[0]
     if "time" in raw.values and "pressure" in raw.values and kind in {"prescribed_extension", "static_load"}:
         return _log(raw, kind, metadata, where, tolerance, min_duration)
-    needed = {"stiffness": ("extension", "force"), "prescribed_extension": ("extension", "force"),
-              "static_load": ("pressure", "force")}[kind]
+    needed = {
+        "stiffness": ("extension", "force"),
+        "prescribed_extension": ("extension", "force"),
+        "static_load": ("pressure", "force"),
+    }[kind]
     missing = [k for k in needed if k not in raw.values]
     if missing:
         have = ", ".join(repr(c) for c in [*raw.headers.values(), *raw.unused])
         raise InputError(
             f"line {layout.blocks[0].header_line}: a {kind} test needs {' and '.join(repr(m) for m in missing)} "
-            f"columns (the columns are {have}); name them with --column {missing[0]}=\"...\", or give the right --kind",
+            f'columns (the columns are {have}); name them with --column {missing[0]}="...", or give the right --kind',
             where=where,
         )
     data = pd.DataFrame({k: v for k, v in raw.values.items()})
@@ -557,8 +674,17 @@ def read_test(
 
     units = {k: UNITS[_KIND_OF[k]] for k in raw.values if _KIND_OF[k] != "text"}
     notes = (f"columns taken: {_taken(raw)}",)
-    return TestData(kind, data, units, metadata, where, tuple(int(x) for x in raw.lines), dict(raw.headers), notes,
-                    (raw.label,))
+    return TestData(
+        kind,
+        data,
+        units,
+        metadata,
+        where,
+        tuple(int(x) for x in raw.lines),
+        dict(raw.headers),
+        notes,
+        (raw.label,),
+    )
 
 
 def _taken(raw: _Raw) -> str:
@@ -600,28 +726,35 @@ def _tensile(raws, metadata, given, where, cut_failure) -> TestData:
                 if "area" not in spec and not {"width", "thickness"} <= set(spec):
                     missing.append("area")
                 if missing:
-                    what = " and ".join({"gauge_length": "gauge length", "area": "cross-section"}[m] for m in missing)
+                    what = " and ".join(
+                        {"gauge_length": "gauge length", "area": "cross-section"}[m] for m in missing
+                    )
                     raise InputError(
                         f"load and extension columns ({h['force']!r}, {h['extension']!r}) need the specimen's {what} "
                         "to give stress and stretch, and the file's metadata has none; give --specimen "
-                        "\"width=6 mm, thickness=3 mm, gauge=33 mm\"",
+                        '"width=6 mm, thickness=3 mm, gauge=33 mm"',
                         where=where,
                     )
                 area = spec.get("area") or spec["width"] * spec["thickness"]
                 length = spec["gauge_length"]
                 stretch = 1.0 + v["extension"] / length
                 stress = v["force"] / area
-                taken.append(f"stretch = 1 + {h['extension']!r} / {length:g} mm, nominal stress = {h['force']!r} / "
-                             f"{area:g} mm²")
+                taken.append(
+                    f"stretch = 1 + {h['extension']!r} / {length:g} mm, nominal stress = {h['force']!r} / "
+                    f"{area:g} mm²"
+                )
             else:
                 have = ", ".join(repr(x) for x in [*h.values(), *raw.unused])
                 raise InputError(
                     "a tensile test needs strain (or stretch) and stress columns, or load and extension; the columns "
-                    f"are {have}; name them with --column strain=\"...\" --column stress=\"...\"",
+                    f'are {have}; name them with --column strain="..." --column stress="..."',
                     where=where,
                 )
-        skipped = [x for k, x in h.items() if k in {"strain:true", "stress:true", "extension", "force"}
-                   and x not in " ".join(taken)]
+        skipped = [
+            x
+            for k, x in h.items()
+            if k in {"strain:true", "stress:true", "extension", "force"} and x not in " ".join(taken)
+        ]
         if skipped and ("strain" in v or "stress" in v or "stretch" in v):
             taken.append(f"not used: {', '.join(repr(s) for s in skipped)} (nominal values preferred)")
         if note:
@@ -630,18 +763,22 @@ def _tensile(raws, metadata, given, where, cut_failure) -> TestData:
         keep = np.ones(stretch.size, bool)
         if cut_failure and stress.size > 3:
             peak = int(np.argmax(stress))
-            after = stress[peak + 1:]
+            after = stress[peak + 1 :]
             if after.size and stress[peak] > 0 and after.min() < FAILURE_DROP * stress[peak]:
-                keep[peak + 1:] = False
-                taken.append(f"failure: cut after line {rows[peak]} (stretch {stretch[peak]:.4g}, the maximum "
-                             f"stress {stress[peak]:.4g} MPa), {after.size} points dropped")
+                keep[peak + 1 :] = False
+                taken.append(
+                    f"failure: cut after line {rows[peak]} (stretch {stretch[peak]:.4g}, the maximum "
+                    f"stress {stress[peak]:.4g} MPa), {after.size} points dropped"
+                )
         toe = drop_toe(stretch[keep], stress[keep])
         if toe and toe < keep.sum():
             first = np.flatnonzero(keep)[:toe]
             keep[first] = False
-            taken.append(f"{toe} leading point{'s' if toe > 1 else ''} (line{'s' if toe > 1 else ''} {rows[first[0]]}"
-                         f"{f'-{rows[first[-1]]}' if toe > 1 else ''}) with stress of the wrong sign dropped "
-                         "(slack or a load-cell offset)")
+            taken.append(
+                f"{toe} leading point{'s' if toe > 1 else ''} (line{'s' if toe > 1 else ''} {rows[first[0]]}"
+                f"{f'-{rows[first[-1]]}' if toe > 1 else ''}) with stress of the wrong sign dropped "
+                "(slack or a load-cell offset)"
+            )
         label = raw.label
         notes.append(f"{label}: " + "; ".join(taken) if len(raws) > 1 else "; ".join(taken))
         frame = pd.DataFrame({"stretch": stretch[keep], "nominal stress": stress[keep]})
@@ -654,8 +791,17 @@ def _tensile(raws, metadata, given, where, cut_failure) -> TestData:
         used.update({f"{label}: {k}" if len(raws) > 1 else k: x for k, x in h.items()})
     data = pd.concat(frames, ignore_index=True)
     units = {"stretch": "-", "nominal stress": "MPa"}
-    return TestData("tensile", data, units, metadata, where, tuple(lines), used, tuple(notes),
-                    tuple(r.label for r in raws))
+    return TestData(
+        "tensile",
+        data,
+        units,
+        metadata,
+        where,
+        tuple(lines),
+        used,
+        tuple(notes),
+        tuple(r.label for r in raws),
+    )
 
 
 def _log(raw: _Raw, kind, metadata, where, tolerance, min_duration) -> TestData:
@@ -671,13 +817,22 @@ def _log(raw: _Raw, kind, metadata, where, tolerance, min_duration) -> TestData:
         held["extension"] = v["extension"]
     averaged = {k: v[k] for k in ("force", "external load", "mass") if k in v}
     if "force" not in v:
-        raise InputError("an actuator log needs a force column (e.g. 'force [N]'); name it with --column force=\"...\"",
-                         where=where)
+        raise InputError(
+            "an actuator log needs a force column (e.g. 'force [N]'); name it with --column force=\"...\"",
+            where=where,
+        )
     if kind == "prescribed_extension" and "extension" not in v:
-        raise InputError("a prescribed-extension log needs an extension column; name it with --column extension=\"...\"",
-                         where=where)
-    plateaus = find_plateaus(t, held, averaged=averaged, tolerance=tolerance,
-                             min_duration=1.0 if min_duration is None else min_duration)
+        raise InputError(
+            'a prescribed-extension log needs an extension column; name it with --column extension="..."',
+            where=where,
+        )
+    plateaus = find_plateaus(
+        t,
+        held,
+        averaged=averaged,
+        tolerance=tolerance,
+        min_duration=1.0 if min_duration is None else min_duration,
+    )
     if not plateaus:
         raise InputError(
             f"no plateau in the log: pressure{' and extension' if 'extension' in held else ''} never held within "
@@ -694,8 +849,10 @@ def _log(raw: _Raw, kind, metadata, where, tolerance, min_duration) -> TestData:
                 row[k] = p.mean[k]
         for k in ("extension", "pressure"):  # a hold at zero whose mean the noise made slightly negative
             if k in row and row[k] < 0 and -row[k] <= ((tolerance or {}).get(k) or _auto_tol(k, held[k])):
-                zeroed.append(f"{k} of plateau {n} ({row[k] * (1000 if k == 'pressure' else 1):.3g} "
-                              f"{'kPa' if k == 'pressure' else 'mm'}, within its tolerance of 0) read as 0")
+                zeroed.append(
+                    f"{k} of plateau {n} ({row[k] * (1000 if k == 'pressure' else 1):.3g} "
+                    f"{'kPa' if k == 'pressure' else 'mm'}, within its tolerance of 0) read as 0"
+                )
                 row[k] = 0.0
         for k in ("extension", "pressure", "force"):
             if k in p.std:
@@ -711,20 +868,39 @@ def _log(raw: _Raw, kind, metadata, where, tolerance, min_duration) -> TestData:
         if base in _KIND_OF:
             units[c] = UNITS[_KIND_OF[base]]
     units.update({"start": "s", "end": "s", "samples": "-"})
-    series = pd.DataFrame({("load" if k == "external load" else k): val for k, val in v.items() if k != "loadcase"})
+    series = pd.DataFrame(
+        {("load" if k == "external load" else k): val for k, val in v.items() if k != "loadcase"}
+    )
     if "mass" in series:
         from ..units import STANDARD_GRAVITY
 
-        series["load"] = series.pop("mass") * STANDARD_GRAVITY * convert(1.0, "mass", "kg")  # t × m/s² × 1000 kg/t = N
-    tol = ", ".join(f"{k} ±{_tolerance_text(k, p_tol if (p_tol := (tolerance or {}).get(k)) is not None else _auto_tol(k, held[k]))}"
-                    for k in held)
-    notes = (f"columns taken: {_taken(raw)}",
-             f"read as an actuator log: {len(plateaus)} plateaus ({tol}, at least "
-             f"{1.0 if min_duration is None else min_duration:g} s), each point their mean, the std its uncertainty",
-             *zeroed)
+        series["load"] = (
+            series.pop("mass") * STANDARD_GRAVITY * convert(1.0, "mass", "kg")
+        )  # t × m/s² × 1000 kg/t = N
+    tol = ", ".join(
+        f"{k} ±{_tolerance_text(k, p_tol if (p_tol := (tolerance or {}).get(k)) is not None else _auto_tol(k, held[k]))}"
+        for k in held
+    )
+    notes = (
+        f"columns taken: {_taken(raw)}",
+        f"read as an actuator log: {len(plateaus)} plateaus ({tol}, at least "
+        f"{1.0 if min_duration is None else min_duration:g} s), each point their mean, the std its uncertainty",
+        *zeroed,
+    )
     lines = tuple(int(raw.lines[p.first]) for p in plateaus)
-    return TestData(kind, data, units, metadata, where, lines, dict(raw.headers), notes, (raw.label,), series,
-                    tuple(plateaus))
+    return TestData(
+        kind,
+        data,
+        units,
+        metadata,
+        where,
+        lines,
+        dict(raw.headers),
+        notes,
+        (raw.label,),
+        series,
+        tuple(plateaus),
+    )
 
 
 def _tolerance_text(kind: str, value: float) -> str:
@@ -749,10 +925,15 @@ def parse_tolerance(text: str | None, where: str = "--tolerance") -> dict[str, f
         key, sep, value = part.partition("=")
         key = key.strip().lower()
         if not sep or key not in {"pressure", "extension"}:
-            raise InputError(f"{part.strip()!r}: expected pressure=VALUE or extension=VALUE, e.g. "
-                             "'pressure=2 kPa, extension=0.2 mm'", where=where)
+            raise InputError(
+                f"{part.strip()!r}: expected pressure=VALUE or extension=VALUE, e.g. "
+                "'pressure=2 kPa, extension=0.2 mm'",
+                where=where,
+            )
         kind = "pressure" if key == "pressure" else "length"
-        value = parse(value.strip(), kind, where=f"{where} {key}", default_unit="kPa" if kind == "pressure" else "mm")
+        value = parse(
+            value.strip(), kind, where=f"{where} {key}", default_unit="kPa" if kind == "pressure" else "mm"
+        )
         if not value > 0:
             raise InputError(f"{key} {value:g} must be positive", where=where)
         out[key] = value
@@ -826,7 +1007,9 @@ def mean_curve(test: TestData, points: int = 100) -> "pd.DataFrame":
     """
     import pandas as pd
 
-    groups = [g for _, g in test.data.groupby("specimen", sort=False)] if "specimen" in test.data else [test.data]
+    groups = (
+        [g for _, g in test.data.groupby("specimen", sort=False)] if "specimen" in test.data else [test.data]
+    )
     lo = max(float(g["stretch"].min()) for g in groups)
     hi = min(float(g["stretch"].max()) for g in groups)
     if not lo < hi:
@@ -838,8 +1021,15 @@ def mean_curve(test: TestData, points: int = 100) -> "pd.DataFrame":
         curves.append(np.interp(grid, g["stretch"].to_numpy()[order], g["nominal stress"].to_numpy()[order]))
     curves = np.array(curves)
     std = curves.std(axis=0, ddof=1) if len(curves) > 1 else np.zeros(points)
-    return pd.DataFrame({"stretch": grid, "nominal stress": curves.mean(axis=0), "std": std,
-                         "min": curves.min(axis=0), "max": curves.max(axis=0)})
+    return pd.DataFrame(
+        {
+            "stretch": grid,
+            "nominal stress": curves.mean(axis=0),
+            "std": std,
+            "min": curves.min(axis=0),
+            "max": curves.max(axis=0),
+        }
+    )
 
 
 def drop_toe(stretch: np.ndarray, stress: np.ndarray) -> int:

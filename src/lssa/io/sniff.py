@@ -35,8 +35,18 @@ _DOT = re.compile(r"^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$")
 _COMMA = re.compile(r"^[+-]?(\d+,?\d*|,\d+)([eE][+-]?\d+)?$")
 _NONFINITE = {"nan", "-nan", "inf", "-inf", "+inf", "infinity", "-infinity"}
 _HASH_META = re.compile(r"^#\s*(?P<key>[A-Za-z][A-Za-z0-9_ -]{0,40}?)\s*:\s*(?P<value>.*)$")
-_LABEL_KEYS = ("specimen", "specimen id", "specimen label", "specimen name", "specimen no", "sample", "sample id",
-               "probe", "test", "name")
+_LABEL_KEYS = (
+    "specimen",
+    "specimen id",
+    "specimen label",
+    "specimen name",
+    "specimen no",
+    "sample",
+    "sample id",
+    "probe",
+    "test",
+    "name",
+)
 
 
 def is_number(cell: str, decimal: str = ".") -> bool:
@@ -179,7 +189,9 @@ def _key_value(row: list[str], decimal: str) -> tuple[str, str] | None:
     return normal(name.rstrip(":")), value
 
 
-def sniff(text: str, *, where: str = "<data>", delimiter: str | None = None, decimal: str | None = None) -> Layout:
+def sniff(
+    text: str, *, where: str = "<data>", delimiter: str | None = None, decimal: str | None = None
+) -> Layout:
     """Find the layout of `text` (a file's contents).
 
     Parameters
@@ -202,7 +214,9 @@ def sniff(text: str, *, where: str = "<data>", delimiter: str | None = None, dec
     if decimal is not None and decimal not in {".", ","}:
         raise InputError(f"{decimal!r}: expected '.' or ','", where="--decimal")
     if delimiter == "," and decimal == ",":
-        raise InputError("a decimal comma needs another delimiter (--delimiter ';' or tab)", where="--decimal")
+        raise InputError(
+            "a decimal comma needs another delimiter (--delimiter ';' or tab)", where="--decimal"
+        )
     candidates = []
     lines = text.splitlines()
     head = "\n".join(lines[:4000])  # enough to tell how a file is written; all of it is read below
@@ -216,7 +230,11 @@ def sniff(text: str, *, where: str = "<data>", delimiter: str | None = None, dec
     score, _, _, d, m = best
     rows = _rows(text, d) if len(lines) > 4000 else _rows(head, d)
     if score == 0:
-        how = f"separated by {DELIMITERS[delimiter]}s" if delimiter else "separated by commas, semicolons or tabs"
+        how = (
+            f"separated by {DELIMITERS[delimiter]}s"
+            if delimiter
+            else "separated by commas, semicolons or tabs"
+        )
         raise InputError(
             f"is not a table of numbers: no line holds two or more numbers {how} "
             "(--delimiter and --decimal say how the file is written)",
@@ -233,13 +251,15 @@ def sniff(text: str, *, where: str = "<data>", delimiter: str | None = None, dec
             continue
         if k == "comment" and current:
             continue
-        same_width = current and k == "text" and any(is_number(c, m) for c in rows[i] if c) and \
-            sum(1 for c in rows[i] if c) == sum(1 for c in rows[current[-1]] if c)
+        same_width = (
+            current
+            and k == "text"
+            and any(is_number(c, m) for c in rows[i] if c)
+            and sum(1 for c in rows[i] if c) == sum(1 for c in rows[current[-1]] if c)
+        )
         if (k == "baddata" or same_width) and current:  # a data row with a cell that is not a number
             bad = next(j for j, c in enumerate(rows[i]) if c and not is_number(c, m))
-            raise InputError(
-                f"line {i + 1}, cell {bad + 1}: {rows[i][bad]!r} is not a number", where=where
-            )
+            raise InputError(f"line {i + 1}, cell {bad + 1}: {rows[i][bad]!r} is not a number", where=where)
         if current:
             runs.append(current)
             current = []
@@ -260,7 +280,11 @@ def sniff(text: str, *, where: str = "<data>", delimiter: str | None = None, dec
         if above:
             h = above[-1]
             cells = rows[h]
-            if len([c for c in cells if c]) >= width and all(_unit_like(c) for c in cells) and len(above) >= 2:
+            if (
+                len([c for c in cells if c]) >= width
+                and all(_unit_like(c) for c in cells)
+                and len(above) >= 2
+            ):
                 units, header = h, above[-2]
             elif len([c for c in cells if c]) >= width:
                 header = h
@@ -307,7 +331,9 @@ def sniff(text: str, *, where: str = "<data>", delimiter: str | None = None, dec
             used_text_lines = True
         for i in range(previous_end + 1, first):
             if kinds[i] == "comment" and not blocks:
-                match = _HASH_META.match(" ".join(c for c in rows[i] if c) if d != "," else text.splitlines()[i].strip())
+                match = _HASH_META.match(
+                    " ".join(c for c in rows[i] if c) if d != "," else text.splitlines()[i].strip()
+                )
                 if match:
                     key = normal(match["key"])
                     if key in metadata:
@@ -317,11 +343,18 @@ def sniff(text: str, *, where: str = "<data>", delimiter: str | None = None, dec
         above_header = meta_rows and meta_rows[-1] == header_line - 2 and header is not None
         own = block_meta if blocks else metadata
         base_label = next((own[k] for k in _LABEL_KEYS if k in own and k != "test"), None) or (
-            lone[-1] if lone and (blocks or above_header and len([c for c in rows[meta_rows[-1]] if c]) == 1) else None)
+            lone[-1]
+            if lone and (blocks or above_header and len([c for c in rows[meta_rows[-1]] if c]) == 1)
+            else None
+        )
         for g, (start, stop) in enumerate(groups):
             label = base_label if len(groups) == 1 else None
             if label_row is not None:
-                label = rows[label_row][start] if start < len(rows[label_row]) and rows[label_row][start] else None
+                label = (
+                    rows[label_row][start]
+                    if start < len(rows[label_row]) and rows[label_row][start]
+                    else None
+                )
             if label is None or label in {b.label for b in blocks}:
                 label = f"specimen {len(blocks) + 1}"
             sub_rows, sub_lines = [], []
@@ -345,7 +378,9 @@ def sniff(text: str, *, where: str = "<data>", delimiter: str | None = None, dec
             blocks.append(
                 Block(
                     tuple(names_cells[start:stop]),
-                    tuple(_unit_cell(c) for c in units_cells[start:stop]) if units_cells is not None else None,
+                    tuple(_unit_cell(c) for c in units_cells[start:stop])
+                    if units_cells is not None
+                    else None,
                     header_line,
                     units_line,
                     tuple(sub_rows),

@@ -44,7 +44,9 @@ __all__ = ["VARIABLE_MAP", "Table", "read_table", "read_preamble", "parse_header
 
 #: Names that instrument exports use, mapped to lssa's column names: derived from the one
 #: vocabulary, :data:`lssa.io.columns.NAMES` (kept for the callers of this name).
-VARIABLE_MAP: dict[str, str] = {spelling: LSSA_NAMES[key] for key, spellings in NAMES.items() for spelling in spellings}
+VARIABLE_MAP: dict[str, str] = {
+    spelling: LSSA_NAMES[key] for key, spellings in NAMES.items() for spelling in spellings
+}
 
 _METADATA = re.compile(r"^#\s*(?P<key>[A-Za-z][A-Za-z0-9_ -]{0,40}?)\s*:\s*(?P<value>.*)$")
 
@@ -233,11 +235,15 @@ def read_table(
 
     for name in forbidden:
         if name in found:
-            raise InputError(f"line {header_line}: unexpected column {found[name][2]!r} in this kind of test", where=where)
+            raise InputError(
+                f"line {header_line}: unexpected column {found[name][2]!r} in this kind of test", where=where
+            )
     missing = [name for name in columns if name not in found]
     if missing:
         have = ", ".join(repr(h.strip()) for h in header)
-        raise InputError(f"line {header_line}: missing column {missing[0]!r} (columns are {have})", where=where)
+        raise InputError(
+            f"line {header_line}: missing column {missing[0]!r} (columns are {have})", where=where
+        )
 
     wanted = {**columns, **{k: v for k, v in optional.items() if k in found}}
     body = []
@@ -264,23 +270,29 @@ def read_table(
             unit = default_units.get(name)
             if unit is None and kind != "dimensionless":
                 raise InputError(
-                    f"line {header_line}: column {raw!r} has no unit; write it as '{name} [unit]'", where=where
+                    f"line {header_line}: column {raw!r} has no unit; write it as '{name} [unit]'",
+                    where=where,
                 )
         unit = unit or "dimensionless"
         try:
             scale = 1.0 if unit in {"-", "1"} else factor(unit, kind)
         except InputError:
             raise InputError(
-                f"line {header_line}, column {raw!r}: {unit!r} is not a unit of {kind} (e.g. {UNITS[kind]})", where=where
+                f"line {header_line}, column {raw!r}: {unit!r} is not a unit of {kind} (e.g. {UNITS[kind]})",
+                where=where,
             ) from None
         values = []
         for cell, line_number in zip(cells, numbers):
             try:
                 value = float(cell)
             except ValueError:
-                raise InputError(f"line {line_number}, column {raw!r}: {cell!r} is not a number", where=where) from None
+                raise InputError(
+                    f"line {line_number}, column {raw!r}: {cell!r} is not a number", where=where
+                ) from None
             if not math.isfinite(value):
-                raise InputError(f"line {line_number}, column {raw!r}: {cell!r} is not a finite number", where=where)
+                raise InputError(
+                    f"line {line_number}, column {raw!r}: {cell!r} is not a finite number", where=where
+                )
             values.append(value * scale)
         data[name] = values
         units[name] = unit

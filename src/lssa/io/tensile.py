@@ -11,9 +11,8 @@ several load cases; without it the load case is given by the caller. Columns are
 
 from __future__ import annotations
 
-import warnings
-
 import os
+import warnings
 
 import numpy as np
 
@@ -24,7 +23,9 @@ from ..materials.loadcases import ASTM_D638_TYPE_IV, LOADCASES, check_loadcase, 
 __all__ = ["read_tensile_data", "read_tensile_specimens", "ReadingNote"]
 
 
-def read_tensile_data(path: str | os.PathLike, loadcase: str | None = None, **options) -> tuple[LoadCaseData, ...]:
+def read_tensile_data(
+    path: str | os.PathLike, loadcase: str | None = None, **options
+) -> tuple[LoadCaseData, ...]:
     """Read stretch–stress data, one :class:`LoadCaseData` per load case in the file.
 
     A file in lssa's own format is read as described above; any other (a tensile machine's
@@ -49,8 +50,8 @@ def read_tensile_data(path: str | os.PathLike, loadcase: str | None = None, **op
         Missing columns, a unit that is not a stress, an unknown load case, NaN, stretch <= 0,
         stress of the wrong sign (naming file and line).
     """
-    from .tables import read_table
     from ..units import parse
+    from .tables import read_table
 
     options = {k: v for k, v in options.items() if v not in (None, (), [], {})}
     from .reader import is_plain
@@ -81,9 +82,16 @@ def read_tensile_data(path: str | os.PathLike, loadcase: str | None = None, **op
         stretch = 1.0 + df["strain"].astype(float)
     elif "extension" in df and "force" in df:
         specimen = {}
-        for key, kind in (("gauge length", "length"), ("width", "length"), ("thickness", "length"), ("area", "area")):
+        for key, kind in (
+            ("gauge length", "length"),
+            ("width", "length"),
+            ("thickness", "length"),
+            ("area", "area"),
+        ):
             if key in table.metadata:
-                specimen[key.replace(" ", "_")] = parse(table.metadata[key], kind, where=f"{where}, '# {key}:'")
+                specimen[key.replace(" ", "_")] = parse(
+                    table.metadata[key], kind, where=f"{where}, '# {key}:'"
+                )
         needed = ["gauge_length"] + ([] if "area" in specimen else ["width", "thickness"])
         defaulted = [k for k in needed if k not in specimen]
         if defaulted:
@@ -120,10 +128,20 @@ def read_tensile_data(path: str | os.PathLike, loadcase: str | None = None, **op
         names = []
         for cell, line in zip(df["loadcase"], lines):
             names.append(check_loadcase(cell, where=f"{where}, line {line}, column 'loadcase'"))
-        return _by_loadcase(np.array(names), np.asarray(stretch), np.asarray(stress), np.asarray(lines), loadcase, where, where)
+        return _by_loadcase(
+            np.array(names),
+            np.asarray(stretch),
+            np.asarray(stress),
+            np.asarray(lines),
+            loadcase,
+            where,
+            where,
+        )
     if loadcase is None:
         raise InputError("has no 'loadcase' column; give the load case (--case uniaxial)", where=where)
-    data = LoadCaseData(check_loadcase(loadcase, where="--case"), stretch, stress, source=where, lines=tuple(lines))
+    data = LoadCaseData(
+        check_loadcase(loadcase, where="--case"), stretch, stress, source=where, lines=tuple(lines)
+    )
     _check_monotonic(stretch, lines, where)
     return (data,)
 
@@ -151,8 +169,9 @@ def _check_monotonic(stretch: np.ndarray, lines: np.ndarray, where: str) -> None
 from .reader import ReadingNote  # noqa: E402  (re-exported: the notes of read_tensile_specimens)
 
 
-def read_tensile_specimens(path: str | os.PathLike, loadcase: str | None = None,
-                           **options) -> dict[str, tuple[LoadCaseData, ...]]:
+def read_tensile_specimens(
+    path: str | os.PathLike, loadcase: str | None = None, **options
+) -> dict[str, tuple[LoadCaseData, ...]]:
     """Each specimen of a tensile export: label -> its :class:`LoadCaseData` (see :func:`read_tensile_data`)."""
     from .reader import read_test
 
@@ -164,32 +183,49 @@ def read_tensile_specimens(path: str | os.PathLike, loadcase: str | None = None,
     data = test.data
     lines = np.array(test.lines)
     out = {}
-    groups = data.groupby("specimen", sort=False).indices if "specimen" in data else {test.specimens[0]: np.arange(len(data))}
+    groups = (
+        data.groupby("specimen", sort=False).indices
+        if "specimen" in data
+        else {test.specimens[0]: np.arange(len(data))}
+    )
     if "loadcase" not in data and loadcase is None:
-        warnings.warn(f"{where}: no 'loadcase' column: read as uniaxial (--case to say otherwise)", ReadingNote,
-                      stacklevel=2)
+        warnings.warn(
+            f"{where}: no 'loadcase' column: read as uniaxial (--case to say otherwise)",
+            ReadingNote,
+            stacklevel=2,
+        )
     for label, rows in groups.items():
         rows = np.asarray(rows)
         stretch = data["stretch"].to_numpy(float)[rows]
         stress = data["nominal stress"].to_numpy(float)[rows]
         source = where if len(groups) == 1 else f"{where} ({label})"
         if "loadcase" in data:
-            names = np.array([check_loadcase(c, where=f"{where}, line {ln}, column 'loadcase'")
-                              for c, ln in zip(data["loadcase"].to_numpy()[rows], lines[rows])])
+            names = np.array(
+                [
+                    check_loadcase(c, where=f"{where}, line {ln}, column 'loadcase'")
+                    for c, ln in zip(data["loadcase"].to_numpy()[rows], lines[rows])
+                ]
+            )
         else:
             names = np.array([check_loadcase(loadcase or "uniaxial", where="--case")] * rows.size)
         out[str(label)] = _by_loadcase(names, stretch, stress, lines[rows], loadcase, where, source)
     return out
 
 
-def _by_loadcase(names, stretch, stress, lines, loadcase, where: str, source: str) -> tuple[LoadCaseData, ...]:
+def _by_loadcase(
+    names, stretch, stress, lines, loadcase, where: str, source: str
+) -> tuple[LoadCaseData, ...]:
     """The rows of each load case (only `loadcase` when given), each checked to load one way."""
-    wanted = [check_loadcase(loadcase, where="--case")] if loadcase else [lc for lc in LOADCASES if lc in names]
+    wanted = (
+        [check_loadcase(loadcase, where="--case")] if loadcase else [lc for lc in LOADCASES if lc in names]
+    )
     sets = []
     for lc in wanted:
         m = names == lc
         if not m.any():
-            raise InputError(f"no rows of load case {lc!r} (the file has {', '.join(sorted(set(names)))})", where=where)
+            raise InputError(
+                f"no rows of load case {lc!r} (the file has {', '.join(sorted(set(names)))})", where=where
+            )
         _check_monotonic(stretch[m], lines[m], where)
         sets.append(LoadCaseData(lc, stretch[m], stress[m], source=source, lines=tuple(lines[m])))
     return tuple(sets)
@@ -204,13 +240,26 @@ def _mean_of(path, specimens: dict) -> tuple[LoadCaseData, ...]:
     out = []
     cases = dict.fromkeys(d.loadcase for sets in specimens.values() for d in sets)
     for lc in cases:
-        frames = [pd.DataFrame({"stretch": d.stretch, "nominal stress": d.stress, "specimen": label})
-                  for label, sets in specimens.items() for d in sets if d.loadcase == lc]
+        frames = [
+            pd.DataFrame({"stretch": d.stretch, "nominal stress": d.stress, "specimen": label})
+            for label, sets in specimens.items()
+            for d in sets
+            if d.loadcase == lc
+        ]
         test = TestData("tensile", pd.concat(frames, ignore_index=True), path=str(path))
         mean = mean_curve(test)
-        warnings.warn(f"{path}: {len(frames)} specimens: their mean {lc} curve is fitted ({len(mean)} points, "
-                      f"stretch {mean['stretch'].iloc[0]:.4g}-{mean['stretch'].iloc[-1]:.4g}, the range every specimen reaches)",
-                      ReadingNote, stacklevel=3)
-        out.append(LoadCaseData(lc, mean["stretch"].to_numpy(), mean["nominal stress"].to_numpy(),
-                                source=f"{path} (mean of {len(frames)} specimens)"))
+        warnings.warn(
+            f"{path}: {len(frames)} specimens: their mean {lc} curve is fitted ({len(mean)} points, "
+            f"stretch {mean['stretch'].iloc[0]:.4g}-{mean['stretch'].iloc[-1]:.4g}, the range every specimen reaches)",
+            ReadingNote,
+            stacklevel=3,
+        )
+        out.append(
+            LoadCaseData(
+                lc,
+                mean["stretch"].to_numpy(),
+                mean["nominal stress"].to_numpy(),
+                source=f"{path} (mean of {len(frames)} specimens)",
+            )
+        )
     return tuple(out)

@@ -20,15 +20,51 @@ from importlib import import_module
 #: Where each public name lives; imported on first use, so that reading a design file (which
 #: needs only :class:`Material` and its model) does not import the fits and exports.
 _WHERE = {
-    **dict.fromkeys(("SOLVERS", "export", "felupe_source", "to_abaqus", "to_ansys", "to_felupe"), "exporters"),
-    **dict.fromkeys(("LoadCaseData", "MaterialFit", "ModelComparison", "as_data", "fit", "fit_models"), "fitting"),
-    **dict.fromkeys(("ASTM_D638_TYPE_IV", "LOADCASES", "check_loadcase", "coupon_to_stretch_stress",
-                     "principal_stretches", "stretch_from_strain"), "loadcases"),
-    **dict.fromkeys(("MODELS", "TPU85A_MR5", "ArrudaBoyce", "Gent", "HyperelasticModel", "InvariantModel", "Ogden",
-                     "PolynomialModel", "get_model", "ogden_convert"), "models"),
+    **dict.fromkeys(
+        ("SOLVERS", "export", "felupe_source", "to_abaqus", "to_ansys", "to_felupe"), "exporters"
+    ),
+    **dict.fromkeys(
+        ("LoadCaseData", "MaterialFit", "ModelComparison", "as_data", "fit", "fit_models"), "fitting"
+    ),
+    **dict.fromkeys(
+        (
+            "ASTM_D638_TYPE_IV",
+            "LOADCASES",
+            "check_loadcase",
+            "coupon_to_stretch_stress",
+            "principal_stretches",
+            "stretch_from_strain",
+        ),
+        "loadcases",
+    ),
+    **dict.fromkeys(
+        (
+            "MODELS",
+            "TPU85A_MR5",
+            "ArrudaBoyce",
+            "Gent",
+            "HyperelasticModel",
+            "InvariantModel",
+            "Ogden",
+            "PolynomialModel",
+            "get_model",
+            "ogden_convert",
+        ),
+        "models",
+    ),
     **dict.fromkeys(("Material", "as_material"), "material"),
-    **dict.fromkeys(("StabilityReport", "drucker_margin", "drucker_stable", "drucker_stable_at", "drucker_tangent",
-                     "stability_report", "stable_ranges"), "stability"),
+    **dict.fromkeys(
+        (
+            "StabilityReport",
+            "drucker_margin",
+            "drucker_stable",
+            "drucker_stable_at",
+            "drucker_tangent",
+            "stability_report",
+            "stable_ranges",
+        ),
+        "stability",
+    ),
 }
 
 __all__ = ["TPU85A", *_WHERE]
@@ -40,7 +76,9 @@ def __getattr__(name: str):
         from .material import Material
         from .models import TPU85A_MR5
 
-        value = Material("mooney_rivlin_5", TPU85A_MR5, source="Abboodi, Table 1 (TPU 85A, ANSYS Workbench fit)")
+        value = Material(
+            "mooney_rivlin_5", TPU85A_MR5, source="Abboodi, Table 1 (TPU 85A, ANSYS Workbench fit)"
+        )
     elif name in _WHERE:
         value = getattr(import_module(f"{__name__}.{_WHERE[name]}"), name)
     else:

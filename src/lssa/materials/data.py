@@ -54,7 +54,9 @@ class LoadCaseData:
             except (TypeError, ValueError):
                 raise InputError(f"{name} must be numbers", where=self._where()) from None
             if value.ndim != 1:
-                raise InputError(f"{name} must be one-dimensional, got shape {value.shape}", where=self._where())
+                raise InputError(
+                    f"{name} must be one-dimensional, got shape {value.shape}", where=self._where()
+                )
             value.setflags(write=False)
             set_(self, name, value)
         if self.stretch.size != self.stress.size:
@@ -70,7 +72,9 @@ class LoadCaseData:
         for name in ("stretch", "stress"):
             bad = np.flatnonzero(~np.isfinite(getattr(self, name)))
             if bad.size:
-                raise InputError(f"{name} is {getattr(self, name)[bad[0]]} (not a number)", where=self._where(bad[0]))
+                raise InputError(
+                    f"{name} is {getattr(self, name)[bad[0]]} (not a number)", where=self._where(bad[0])
+                )
         bad = np.flatnonzero(self.stretch <= 0)
         if bad.size:
             raise InputError(f"stretch must be > 0, got {self.stretch[bad[0]]:g}", where=self._where(bad[0]))

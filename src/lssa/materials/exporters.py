@@ -34,8 +34,16 @@ import numpy as np
 from ..errors import InputError
 from .models import HyperelasticModel, Ogden, PolynomialModel, get_model, ogden_convert
 
-__all__ = ["SOLVERS", "export", "to_ansys", "to_abaqus", "felupe_source", "to_felupe", "check_material_name",
-           "material_name_from_path"]
+__all__ = [
+    "SOLVERS",
+    "export",
+    "to_ansys",
+    "to_abaqus",
+    "felupe_source",
+    "to_felupe",
+    "check_material_name",
+    "material_name_from_path",
+]
 
 #: The solvers :func:`export` writes for.
 SOLVERS = ("ansys", "abaqus", "felupe")
@@ -143,7 +151,8 @@ def check_material_name(name: str, where: str = "material name") -> str:
     text = str(name)
     if not re.fullmatch(r"[A-Za-z][A-Za-z0-9_-]{0,79}", text):
         raise InputError(
-            f"material name {text!r} must be 1-80 characters, a letter first, then letters, digits, _ or -", where=where
+            f"material name {text!r} must be 1-80 characters, a letter first, then letters, digits, _ or -",
+            where=where,
         )
     return text
 
@@ -194,13 +203,17 @@ def to_abaqus(model, parameters: dict, *, name: str = "MATERIAL") -> str:
             opt, values = "MOONEY-RIVLIN", list(p) + [0.0]
         elif kind in ("full", "mr3"):
             if n > 6:
-                raise InputError(f"Abaqus's POLYNOMIAL model has N <= 6; {model.name} has N = {n}", where=where)
+                raise InputError(
+                    f"Abaqus's POLYNOMIAL model has N <= 6; {model.name} has N = {n}", where=where
+                )
             full = {f"C{i}{k - i}": 0.0 for k in range(1, n + 1) for i in range(k, -1, -1)}
             full.update(model.parameters(p))
             opt, values = f"POLYNOMIAL, N={n}", list(full.values()) + [0.0] * n
         else:
             if n > 6:
-                raise InputError(f"Abaqus's REDUCED POLYNOMIAL model has N <= 6; {model.name} has N = {n}", where=where)
+                raise InputError(
+                    f"Abaqus's REDUCED POLYNOMIAL model has N <= 6; {model.name} has N = {n}", where=where
+                )
             opt = "YEOH" if n == 3 else f"REDUCED POLYNOMIAL, N={n}"
             values = list(p) + [0.0] * n
     elif isinstance(model, Ogden):
@@ -211,9 +224,13 @@ def to_abaqus(model, parameters: dict, *, name: str = "MATERIAL") -> str:
     elif model.name == "arruda_boyce":
         opt, values = "ARRUDA-BOYCE", list(p) + [0.0]
     else:
-        raise InputError(f"Abaqus has no built-in {model.name} model (a UHYPER subroutine would be needed)", where=where)
-    out = [f"** lssa: {model.name} hyperelastic constants; {_UNITS}",
-           "** incompressible: D = 0 (Abaqus/Standard: use hybrid elements; Abaqus/Explicit needs a finite D)"]
+        raise InputError(
+            f"Abaqus has no built-in {model.name} model (a UHYPER subroutine would be needed)", where=where
+        )
+    out = [
+        f"** lssa: {model.name} hyperelastic constants; {_UNITS}",
+        "** incompressible: D = 0 (Abaqus/Standard: use hybrid elements; Abaqus/Explicit needs a finite D)",
+    ]
     out += [f"*MATERIAL, NAME={name}", f"*HYPERELASTIC, {opt}"]
     out += _lines(values, 8, _abq)
     return "\n".join(out)
@@ -266,21 +283,29 @@ def felupe_source(model, parameters: dict) -> str:
     """
     model = get_model(model)
     p = model.parameters(model.vector(parameters))
-    head = [f"# lssa: {model.name} hyperelastic constants; {_UNITS}",
-            "# isochoric part; add the volumetric part with felupe.SolidBodyNearlyIncompressible(umat, field, bulk=...)"]
+    head = [
+        f"# lssa: {model.name} hyperelastic constants; {_UNITS}",
+        "# isochoric part; add the volumetric part with felupe.SolidBodyNearlyIncompressible(umat, field, bulk=...)",
+    ]
     from ..felupe_compat import felupe_version, tensortrax_models_work
 
     builtin = _felupe_builtin(model, p)
     if builtin is None:
         why = f"# felupe has no built-in {model.name} model: this code needs lssa (lssa.materials.to_felupe)"
     elif "tensortrax" in builtin[1] and not tensortrax_models_work():
-        why = (f"# felupe {felupe_version() or '(not installed)'}'s own {model.name} (its tensortrax models) does not "
-               "import here: this code needs lssa (lssa.materials.to_felupe)")
+        why = (
+            f"# felupe {felupe_version() or '(not installed)'}'s own {model.name} (its tensortrax models) does not "
+            "import here: this code needs lssa (lssa.materials.to_felupe)"
+        )
     else:
         line, needs = builtin
         return "\n".join(head + [f"# felupe's built-in model; needs {needs}", "import felupe", line])
     args = ", ".join(f"{k}={_exact(v)}" for k, v in p.items())
-    return "\n".join([why] + head + ["from lssa.materials import to_felupe", f"umat = to_felupe({model.name!r}, dict({args}))"])
+    return "\n".join(
+        [why]
+        + head
+        + ["from lssa.materials import to_felupe", f"umat = to_felupe({model.name!r}, dict({args}))"]
+    )
 
 
 def export(model, parameters: dict, solver: str, **kwargs) -> str:
@@ -380,7 +405,11 @@ def _felupe_class():
             kept: an FE solid asks for the stress and then the tangent at the same f."""
             flat = np.reshape(f, (5, -1))
             last = self._last
-            state = last if last is not None and last.f.shape == flat.shape and np.array_equal(last.f, flat) else None
+            state = (
+                last
+                if last is not None and last.f.shape == flat.shape and np.array_equal(last.f, flat)
+                else None
+            )
             p = self._p()
             with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
                 if state is None:
@@ -432,14 +461,19 @@ def _second_piola(model: HyperelasticModel, p, F, tangent: bool):
         P = np.eye(3) - 1.0 / 3.0
         k = np.einsum("ac,ncd,bd->nab", P, h, P, optimize=True)
         w = tau / (2.0 * c)
-        wab = k / (4.0 * c[:, :, None] * c[:, None, :]) - np.einsum("ab,na->nab", np.eye(3), tau / (2.0 * c**2))
+        wab = k / (4.0 * c[:, :, None] * c[:, None, :]) - np.einsum(
+            "ab,na->nab", np.eye(3), tau / (2.0 * c**2)
+        )
         CC = np.einsum("nab,naIJ,nbKL->nIJKL", wab, M, M, optimize=True)
         for a, b in ((0, 1), (0, 2), (1, 2)):
             dc = c[:, a] - c[:, b]
             near = np.abs(dc) < 1e-6 * (c[:, a] + c[:, b])
             with np.errstate(divide="ignore", invalid="ignore"):
-                theta = np.where(near, 0.5 * (wab[:, a, a] - wab[:, a, b] + wab[:, b, b] - wab[:, b, a]),
-                                 (w[:, a] - w[:, b]) / np.where(near, 1.0, dc))
+                theta = np.where(
+                    near,
+                    0.5 * (wab[:, a, a] - wab[:, a, b] + wab[:, b, b] - wab[:, b, a]),
+                    (w[:, a] - w[:, b]) / np.where(near, 1.0, dc),
+                )
             Mab = np.einsum("nI,nJ->nIJ", N[:, :, a], N[:, :, b])
             G = Mab + np.swapaxes(Mab, 1, 2)
             CC += 0.5 * theta[:, None, None, None, None] * np.einsum("nIJ,nKL->nIJKL", G, G, optimize=True)
@@ -534,7 +568,9 @@ def _axisymmetric_flat(model: HyperelasticModel, p, f, tangent: bool, state: _Pr
 
     def push(m00, m01, m11):
         """F·M of a symmetric in-plane M: (iJ) = 00, 01, 10, 11, as (4, n)."""
-        return np.stack([f00 * m00 + f01 * m01, f00 * m01 + f01 * m11, f10 * m00 + f11 * m01, f10 * m01 + f11 * m11])
+        return np.stack(
+            [f00 * m00 + f01 * m01, f00 * m01 + f01 * m11, f10 * m00 + f11 * m01, f10 * m01 + f11 * m11]
+        )
 
     if not tangent:  # P = F S
         return np.concatenate([push(s00, s01, s11), (f22 * t[2])[None]])
@@ -546,8 +582,11 @@ def _axisymmetric_flat(model: HyperelasticModel, p, f, tangent: bool, state: _Pr
     wab = k / (4.0 * c[:, None] * c[None, :]) - np.eye(3)[:, :, None] * (tau / (2.0 * c**2))[None]
     # the in-plane pair's spin term (the pairs with the hoop direction act on zero entries only)
     near = np.abs(c[0] - c[1]) < 1e-6 * (c[0] + c[1])
-    theta = np.where(near, 0.5 * (wab[0, 0] - wab[0, 1] + wab[1, 1] - wab[1, 0]),
-                     (w[0] - w[1]) / np.where(near, 1.0, c[0] - c[1]))
+    theta = np.where(
+        near,
+        0.5 * (wab[0, 0] - wab[0, 1] + wab[1, 1] - wab[1, 0]),
+        (w[0] - w[1]) / np.where(near, 1.0, c[0] - c[1]),
+    )
     # The in-plane C = Σ_ab w_ab M_a ⊗ M_b + ½ θ G ⊗ G has rank 3 (M_0, M_1 and G = N_A N_Bᵀ +
     # N_B N_Aᵀ), so its push-forward A_iJkL = 4 F_iI C_IJKL F_kK is a sum of outer products of
     # F·M_0, F·M_1 and F·G; the hoop column is 4 F22 Σ_a w_aθ F·M_a; plus δ_ik S_JL.

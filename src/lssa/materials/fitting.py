@@ -140,14 +140,18 @@ def fit(
         )
     lam_all, P_all, s_all = np.concatenate(lams, axis=1), np.concatenate(stresses), np.concatenate(scales)
     if not np.any(P_all != 0):
-        raise InputError(f"all {npts} stresses fitted are zero: the data carry no stiffness to fit", where=model.name)
+        raise InputError(
+            f"all {npts} stresses fitted are zero: the data carry no stiffness to fit", where=model.name
+        )
     lower, upper = model.bounds(lam_all)
     if bounds:
         lower, upper = lower.copy(), upper.copy()
         for k, (lo, hi) in bounds.items():
             if k not in model.parameter_names:
-                raise InputError(f"bound on unknown parameter {k!r}; expected one of {', '.join(model.parameter_names)}",
-                                 where="bounds")
+                raise InputError(
+                    f"bound on unknown parameter {k!r}; expected one of {', '.join(model.parameter_names)}",
+                    where="bounds",
+                )
             i = model.parameter_names.index(k)
             lower[i], upper[i] = max(lower[i], float(lo)), min(upper[i], float(hi))
             if not lower[i] < upper[i]:
@@ -162,7 +166,9 @@ def fit(
 
     if model.linear:
         bounded = bool(np.isfinite(lower).any() or np.isfinite(upper).any())
-        p, converged, message, nfev, nstarts, at_best = _solve_linear(jacobian(np.ones(npar)), target, lower, upper, bounded)
+        p, converged, message, nfev, nstarts, at_best = _solve_linear(
+            jacobian(np.ones(npar)), target, lower, upper, bounded
+        )
     else:
         if x0 is not None:
             start_points = [model.vector(dict(x0))]
@@ -183,8 +189,11 @@ def fit(
     verdict = material_identifiability(model, model.parameters(p), model.parameters(se), corr)
     identifiable = structural and verdict.identifiable
     if not structural:
-        unidentified = (f"rank {rank} of {npar}: the data determine " + _describe_null(model.parameter_names, null)
-                        if rank < npar else _describe_null(model.parameter_names, null))
+        unidentified = (
+            f"rank {rank} of {npar}: the data determine " + _describe_null(model.parameter_names, null)
+            if rank < npar
+            else _describe_null(model.parameter_names, null)
+        )
     else:  # the one criterion (lssa.identifiability): what it flags, and why
         unidentified = verdict.describe()
     rms, r2_lc, ss_res, ss_all = {}, {}, 0.0, []
@@ -253,7 +262,9 @@ def _solve_nonlinear(model, residuals, jacobian, target, starts, lower, upper, m
     n = len(starts[0])
     lin = np.array(model.linear_indices, dtype=int)
     nl = np.array([i for i in range(n) if i not in set(lin)], dtype=int)
-    separable = lin.size > 0 and nl.size > 0 and not (np.isfinite(lower[lin]).any() or np.isfinite(upper[lin]).any())
+    separable = (
+        lin.size > 0 and nl.size > 0 and not (np.isfinite(lower[lin]).any() or np.isfinite(upper[lin]).any())
+    )
     if separable:
         fun, jac, moduli = _projected(jacobian, target, lin, nl, n, getattr(model, "paired_terms", False))
         lo, hi = lower[nl], upper[nl]
@@ -276,16 +287,26 @@ def _solve_nonlinear(model, residuals, jacobian, target, starts, lower, upper, m
             with np.errstate(invalid="ignore"):
                 quarter = 0.25 * (hi - lo)  # inf where a side is open
                 x0 = np.minimum(
-                    np.maximum(x0, np.where(np.isfinite(lo), lo + np.minimum(1e-6 * (1 + np.abs(lo)), quarter), x0)),
-                    np.where(np.isfinite(hi), hi - np.minimum(1e-6 * (1 + np.abs(hi)), quarter), x0))
+                    np.maximum(
+                        x0, np.where(np.isfinite(lo), lo + np.minimum(1e-6 * (1 + np.abs(lo)), quarter), x0)
+                    ),
+                    np.where(np.isfinite(hi), hi - np.minimum(1e-6 * (1 + np.abs(hi)), quarter), x0),
+                )
         with np.errstate(all="ignore"):
             f0 = fun(x0)
             if not np.all(np.isfinite(f0)) or np.max(np.abs(f0)) >= 1e100:
                 continue
             try:
                 res = least_squares(
-                    fun, x0, jac=jac, bounds=(lo, hi) if bounded else (-np.inf, np.inf),
-                    method="trf" if bounded else "lm", max_nfev=max_nfev, ftol=1e-10, xtol=1e-10, gtol=1e-10,
+                    fun,
+                    x0,
+                    jac=jac,
+                    bounds=(lo, hi) if bounded else (-np.inf, np.inf),
+                    method="trf" if bounded else "lm",
+                    max_nfev=max_nfev,
+                    ftol=1e-10,
+                    xtol=1e-10,
+                    gtol=1e-10,
                 )
             except (ValueError, np.linalg.LinAlgError):
                 continue

@@ -62,8 +62,15 @@ class Material:
 
     __slots__ = ("_model", "_constants", "_source")
 
-    def __init__(self, model: str | HyperelasticModel, parameters: Mapping[str, float] | None = None, /, *,
-                 source: str = "", **constants: float) -> None:
+    def __init__(
+        self,
+        model: str | HyperelasticModel,
+        parameters: Mapping[str, float] | None = None,
+        /,
+        *,
+        source: str = "",
+        **constants: float,
+    ) -> None:
         if isinstance(model, Material):
             raise InputError("Material(model, ...) takes a model name or model, not a Material")
         m = get_model(model)
@@ -113,8 +120,11 @@ class Material:
 
     def replace(self, *, source: str | None = None, **constants: float) -> "Material":
         """A copy with some constants (or the source) changed."""
-        return Material(self._model, {**dict(self._constants), **constants},
-                        source=self._source if source is None else source)
+        return Material(
+            self._model,
+            {**dict(self._constants), **constants},
+            source=self._source if source is None else source,
+        )
 
     def __eq__(self, other: object) -> bool:
         if not isinstance(other, Material):
@@ -229,7 +239,10 @@ class Material:
         import pandas as pd
 
         return pd.DataFrame(
-            {"value": [v for _, v in self._constants], "unit": [self.parameter_unit(k) for k, _ in self._constants]},
+            {
+                "value": [v for _, v in self._constants],
+                "unit": [self.parameter_unit(k) for k, _ in self._constants],
+            },
             index=pd.Index([k for k, _ in self._constants], name=self.model),
         )
 

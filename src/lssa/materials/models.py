@@ -422,7 +422,9 @@ class PolynomialModel(InvariantModel):
 
     def _d2W(self, I1, I2, p):
         x, y = I1 - 3.0, I2 - 3.0
-        return tuple(np.tensordot(p, self._basis(x, y, di, dj), axes=1) for di, dj in ((2, 0), (1, 1), (0, 2)))
+        return tuple(
+            np.tensordot(p, self._basis(x, y, di, dj), axes=1) for di, dj in ((2, 0), (1, 1), (0, 2))
+        )
 
 
 _AB_C = np.array([1 / 2, 1 / 20, 11 / 1050, 19 / 7000, 519 / 673750])
@@ -590,7 +592,9 @@ def ogden_convert(parameters: dict, *, source: str = "ogden", target: str = "aba
     """
     for c in (source, target):
         if c not in _OGDEN_CONVENTIONS:
-            raise InputError(f"unknown Ogden convention {c!r}; expected one of {', '.join(_OGDEN_CONVENTIONS)}")
+            raise InputError(
+                f"unknown Ogden convention {c!r}; expected one of {', '.join(_OGDEN_CONVENTIONS)}"
+            )
     out = {}
     for key, value in parameters.items():
         m = re.fullmatch(r"mu(\d+)", key)
@@ -629,7 +633,9 @@ class Ogden(HyperelasticModel):
 
     def __init__(self, n: int, convention: str = "ogden"):
         if convention not in _OGDEN_CONVENTIONS:
-            raise InputError(f"unknown Ogden convention {convention!r}; expected one of {', '.join(_OGDEN_CONVENTIONS)}")
+            raise InputError(
+                f"unknown Ogden convention {convention!r}; expected one of {', '.join(_OGDEN_CONVENTIONS)}"
+            )
         self.n = int(n)
         self.convention = convention
         self.name = f"ogden_{n}" + ("" if convention == "ogden" else "_abaqus")
@@ -723,8 +729,10 @@ class Ogden(HyperelasticModel):
         out = []
         for k in range(self.n):
             if not np.isfinite(share[k]) or share[k] <= 1e-6 * total:
-                out.append(f"term {k + 1} has negligible mu*alpha ({m[k]:.3g} * {alpha[k]:.4g}); "
-                           f"its exponent is not determined by the data")
+                out.append(
+                    f"term {k + 1} has negligible mu*alpha ({m[k]:.3g} * {alpha[k]:.4g}); "
+                    f"its exponent is not determined by the data"
+                )
         return out
 
     @property
@@ -762,16 +770,23 @@ def _polynomial(name: str, terms: list[_Term], reference: str = _POLY_REF) -> Po
 def _build() -> dict[str, HyperelasticModel]:
     models: dict[str, HyperelasticModel] = {}
     nh = PolynomialModel(
-        "neo_hookean", [_Term("mu", 1, 0, 0.5)], "W = mu / 2 (I1 - 3)", "Treloar, Trans. Faraday Soc. 39 (1943) 241"
+        "neo_hookean",
+        [_Term("mu", 1, 0, 0.5)],
+        "W = mu / 2 (I1 - 3)",
+        "Treloar, Trans. Faraday Soc. 39 (1943) 241",
     )
     models["neo_hookean"] = nh
     models["mooney_rivlin_2"] = _polynomial("mooney_rivlin_2", _poly_terms(1))
-    models["mooney_rivlin_3"] = _polynomial("mooney_rivlin_3", [_Term("C10", 1, 0), _Term("C01", 0, 1), _Term("C11", 1, 1)])
+    models["mooney_rivlin_3"] = _polynomial(
+        "mooney_rivlin_3", [_Term("C10", 1, 0), _Term("C01", 0, 1), _Term("C11", 1, 1)]
+    )
     models["mooney_rivlin_5"] = _polynomial("mooney_rivlin_5", _poly_terms(2))
     models["mooney_rivlin_9"] = _polynomial("mooney_rivlin_9", _poly_terms(3))
     for n in (1, 2, 3):
         models[f"yeoh_{n}"] = _polynomial(
-            f"yeoh_{n}", [_Term(f"C{i}0", i, 0) for i in range(1, n + 1)], "Yeoh, Rubber Chem. Technol. 66 (1993) 754"
+            f"yeoh_{n}",
+            [_Term(f"C{i}0", i, 0) for i in range(1, n + 1)],
+            "Yeoh, Rubber Chem. Technol. 66 (1993) 754",
         )
     models["yeoh"] = models["yeoh_3"]
     for n in (1, 2, 3):

@@ -61,8 +61,13 @@ def _plot_model(ax, result, loadcase, stretch, *, color=None, label=None, style=
     if not stable.all():
         # dashed where unstable, widened by one sample so the pieces join
         unstable = ~stable | np.r_[~stable[1:], False] | np.r_[False, ~stable[:-1]]
-        ax.plot(lam, np.where(unstable, P, np.nan), "--", color=line.get_color(),
-                label=f"{label} (unstable)" if label else "unstable")
+        ax.plot(
+            lam,
+            np.where(unstable, P, np.nan),
+            "--",
+            color=line.get_color(),
+            label=f"{label} (unstable)" if label else "unstable",
+        )
     return line
 
 
@@ -79,9 +84,18 @@ def plot_fit(result, axes, *, color=None, label=None, data=True, one=False):
         c = color if color is not None or not one else f"C{i}"
         name = label or result.model
         if data:
-            a.plot(d.stretch[m], d.stress[m], _MARKERS.get(d.loadcase, "o"), ms=4, mfc="none", color=c if one else "k",
-                   label=f"{d.loadcase} data")
-        _plot_model(a, result, d.loadcase, d.stretch[m], color=c, label=f"{name}, {d.loadcase}" if one else name)
+            a.plot(
+                d.stretch[m],
+                d.stress[m],
+                _MARKERS.get(d.loadcase, "o"),
+                ms=4,
+                mfc="none",
+                color=c if one else "k",
+                label=f"{d.loadcase} data",
+            )
+        _plot_model(
+            a, result, d.loadcase, d.stretch[m], color=c, label=f"{name}, {d.loadcase}" if one else name
+        )
     if one:
         _label_one(axes)
         axes.set_title(result.model)
@@ -103,8 +117,15 @@ def plot_comparison(comparison, axes, *, one=False):
             a = axes if one else axes[d.loadcase]
             m = _fit_mask(d, f.strain_range)
             if k == 0:
-                a.plot(d.stretch[m], d.stress[m], _MARKERS.get(d.loadcase, "o") if one else "o", ms=4, mfc="none",
-                       color="k", label=f"{d.loadcase} data" if one else "data")
+                a.plot(
+                    d.stretch[m],
+                    d.stress[m],
+                    _MARKERS.get(d.loadcase, "o") if one else "o",
+                    ms=4,
+                    mfc="none",
+                    color="k",
+                    label=f"{d.loadcase} data" if one else "data",
+                )
             style = styles[(k // 20) % len(styles)]  # one per model; load cases differ by their data markers
             _plot_model(a, f, d.loadcase, d.stretch[m], color=colour, label=name, style=style)
     unique = [axes] if one else list(dict.fromkeys(axes.values()))
@@ -112,8 +133,14 @@ def plot_comparison(comparison, axes, *, one=False):
     for a in unique:
         for h, lab in zip(*a.get_legend_handles_labels()):
             handles.setdefault(lab, h)
-    unique[-1].legend(list(handles.values()), list(handles), fontsize="small", loc="upper left",
-                      bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0)
+    unique[-1].legend(
+        list(handles.values()),
+        list(handles),
+        fontsize="small",
+        loc="upper left",
+        bbox_to_anchor=(1.02, 1.0),
+        borderaxespad=0.0,
+    )
     if one:
         _label_one(axes)
         return axes

@@ -20,7 +20,9 @@ from .stability import DEFAULT_RANGE, StabilityReport, stability_report
 __all__ = ["MaterialFit", "ModelComparison", "material_identifiability"]
 
 
-def material_identifiability(model, parameters: dict, standard_errors: dict, correlation=None) -> Identifiability:
+def material_identifiability(
+    model, parameters: dict, standard_errors: dict, correlation=None
+) -> Identifiability:
     """The one criterion (:mod:`lssa.identifiability`) on a material fit's parameters.
 
     The scale of a modulus [MPa] is the magnitude of the fit's initial shear modulus
@@ -36,9 +38,18 @@ def material_identifiability(model, parameters: dict, standard_errors: dict, cor
         except (ValueError, ArithmeticError):
             mu0 = float("nan")
     scales = {k: 1.0 if m.parameter_unit(k) == "-" else mu0 for k in parameters}
-    texts = {k: "the order of an exponent" if m.parameter_unit(k) == "-" else "the fit's initial shear modulus" for k in parameters}
-    return assess(dict(parameters), {k: standard_errors[k] for k in parameters}, scale=scales, correlation=correlation,
-                  scale_text=texts, units={k: m.parameter_unit(k) for k in parameters})
+    texts = {
+        k: "the order of an exponent" if m.parameter_unit(k) == "-" else "the fit's initial shear modulus"
+        for k in parameters
+    }
+    return assess(
+        dict(parameters),
+        {k: standard_errors[k] for k in parameters},
+        scale=scales,
+        correlation=correlation,
+        scale_text=texts,
+        units={k: m.parameter_unit(k) for k in parameters},
+    )
 
 
 @dataclass(frozen=True, eq=False)
@@ -155,7 +166,9 @@ class MaterialFit:
         for d in self.data:
             lam = d.stretch[_fit_mask(d, self.strain_range)]
             lo, hi = min(lam.min(), 1.0), max(lam.max(), 1.0)
-            if not self.stability.stable_between(d.loadcase, max(lo, DEFAULT_RANGE[0]), min(hi, DEFAULT_RANGE[1])):
+            if not self.stability.stable_between(
+                d.loadcase, max(lo, DEFAULT_RANGE[0]), min(hi, DEFAULT_RANGE[1])
+            ):
                 return False
         return True
 
@@ -173,7 +186,9 @@ class MaterialFit:
         for lc in LOADCASES:
             bad = [(a, b) for a, b in self.stability.unstable_ranges(lc)]
             if bad:
-                out.append(f"{lc} " + ", ".join(_range_text(a, b, self.stability.stretch_range) for a, b in bad))
+                out.append(
+                    f"{lc} " + ", ".join(_range_text(a, b, self.stability.stretch_range) for a, b in bad)
+                )
         return out
 
     @property
@@ -278,7 +293,9 @@ class MaterialFit:
         """As :meth:`plot`, one axes per load case of the data (new ones if omitted). Returns the list."""
         from .plots import axes_for, plot_fit
 
-        return plot_fit(self, axes_for(axes, [d.loadcase for d in self.data]), color=color, label=label, data=data)
+        return plot_fit(
+            self, axes_for(axes, [d.loadcase for d in self.data]), color=color, label=label, data=data
+        )
 
 
 def _range_text(a, b, rng):
@@ -309,9 +326,16 @@ class ModelComparison:
         """Model names, best first: converged before not converged, identifiable before not
         identifiable (:attr:`MaterialFit.status`), not degenerate before degenerate, stable over the data before unstable,
         then by the objective (the fits' common error measure)."""
-        return sorted(self.fits, key=lambda k: (not self.fits[k].converged, not self.fits[k]._identified(),
-                                               bool(self.fits[k].degenerate), not self.fits[k].stable_on_data,
-                                               self.fits[k].objective))
+        return sorted(
+            self.fits,
+            key=lambda k: (
+                not self.fits[k].converged,
+                not self.fits[k]._identified(),
+                bool(self.fits[k].degenerate),
+                not self.fits[k].stable_on_data,
+                self.fits[k].objective,
+            ),
+        )
 
     def by_error(self) -> list[str]:
         """Model names by objective only, best first."""

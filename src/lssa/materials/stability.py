@@ -35,7 +35,15 @@ from ..errors import InputError
 from .loadcases import LOADCASES, check_loadcase, principal_stretches
 from .models import HyperelasticModel, _stack, get_model
 
-__all__ = ["drucker_tangent", "drucker_margin", "drucker_stable", "drucker_stable_at", "stable_ranges", "stability_report", "StabilityReport"]
+__all__ = [
+    "drucker_tangent",
+    "drucker_margin",
+    "drucker_stable",
+    "drucker_stable_at",
+    "stable_ranges",
+    "stability_report",
+    "StabilityReport",
+]
 
 #: The stretch range checked by default [-], as Abaqus's material evaluation (0.1 to 10).
 DEFAULT_RANGE = (0.1, 10.0)
@@ -171,7 +179,12 @@ def drucker_stable_at(model, parameters: dict, stretches) -> np.ndarray:
 
 
 def stable_ranges(
-    model, parameters: dict, loadcase: str, stretch_range: tuple[float, float] = DEFAULT_RANGE, *, num: int = 2001
+    model,
+    parameters: dict,
+    loadcase: str,
+    stretch_range: tuple[float, float] = DEFAULT_RANGE,
+    *,
+    num: int = 2001,
 ) -> list[tuple[float, float]]:
     r"""The stretch intervals within `stretch_range` where the model is Drucker-stable.
 
@@ -261,7 +274,9 @@ class StabilityReport:
 
     def outside_domain(self, loadcase: str) -> list[tuple[float, float]]:
         """The stretch intervals of the checked range where the model is not defined."""
-        return _complement(self.domain.get(check_loadcase(loadcase), [self.stretch_range]), self.stretch_range)
+        return _complement(
+            self.domain.get(check_loadcase(loadcase), [self.stretch_range]), self.stretch_range
+        )
 
     @property
     def stable_everywhere(self) -> bool:
@@ -294,8 +309,14 @@ class StabilityReport:
         out = self.outside_domain(lc)
         if out:
             lo, hi = self.stretch_range
-            parts = [f"beyond {a:.4g}" if np.isclose(b, hi) else f"below {b:.4g}" if np.isclose(a, lo)
-                     else f"{a:.4g}-{b:.4g}" for a, b in out]
+            parts = [
+                f"beyond {a:.4g}"
+                if np.isclose(b, hi)
+                else f"below {b:.4g}"
+                if np.isclose(a, lo)
+                else f"{a:.4g}-{b:.4g}"
+                for a, b in out
+            ]
             text += f" (outside the domain {', '.join(parts)})"
         return text
 
@@ -308,12 +329,16 @@ class StabilityReport:
         return {lc: [[a, b] for a, b in self.outside_domain(lc)] for lc in self.ranges}
 
     def __str__(self) -> str:
-        lines = [f"Drucker stability of {self.model}, stretch {self.stretch_range[0]:g} to {self.stretch_range[1]:g}:"]
+        lines = [
+            f"Drucker stability of {self.model}, stretch {self.stretch_range[0]:g} to {self.stretch_range[1]:g}:"
+        ]
         lines += [f"  {lc:<12} stable {self.summary(lc)}" for lc in self.ranges]
         return "\n".join(lines)
 
 
-def stability_report(model, parameters: dict, stretch_range: tuple[float, float] = DEFAULT_RANGE) -> StabilityReport:
+def stability_report(
+    model, parameters: dict, stretch_range: tuple[float, float] = DEFAULT_RANGE
+) -> StabilityReport:
     """Stable ranges of `model` with `parameters` in uniaxial, equibiaxial and planar deformation.
 
     Parameters

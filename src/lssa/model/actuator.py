@@ -12,9 +12,9 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike
 
+from ..materials.material import Material, as_material
 from . import solvers
 from .force import ForceResult, pressure_area, virtual_work_area
-from ..materials.material import Material, as_material
 from .geometry import SleeveGeometry
 from .stiffness import StiffnessPolynomial
 

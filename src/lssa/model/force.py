@@ -63,7 +63,9 @@ def cap_area(cap_outer_radius: ArrayLike, cap_inner_radius: ArrayLike) -> np.nda
     return np.pi * (np.square(cap_outer_radius) - np.square(cap_inner_radius))
 
 
-def outer_wall_area(outer_wall_radius: ArrayLike, fold_length: ArrayLike, fold_angle: ArrayLike) -> np.ndarray:
+def outer_wall_area(
+    outer_wall_radius: ArrayLike, fold_length: ArrayLike, fold_angle: ArrayLike
+) -> np.ndarray:
     """Projected area of the external folded wall, A2 = π (R2i + S cos θ)² - π R2i² (Eq. 7). [mm²]
 
     Parameters
@@ -84,7 +86,9 @@ def outer_wall_area(outer_wall_radius: ArrayLike, fold_length: ArrayLike, fold_a
     return np.pi * (np.square(r + fold_length * np.cos(fold_angle)) - np.square(r))
 
 
-def inner_wall_area(inner_wall_radius: ArrayLike, fold_length: ArrayLike, fold_angle: ArrayLike) -> np.ndarray:
+def inner_wall_area(
+    inner_wall_radius: ArrayLike, fold_length: ArrayLike, fold_angle: ArrayLike
+) -> np.ndarray:
     """Projected area of the internal folded wall, A3 = π (R3i + S cos θ)² - π R3i² (Eq. 8). [mm²]
 
     Parameters
@@ -132,7 +136,11 @@ def pressure_area(extension: ArrayLike, geometry: SleeveGeometry) -> np.ndarray:
 
 def _inplace(a, ufunc, b):
     """``ufunc(a, b)``, into `a` when `a` is an array that already has the result's shape."""
-    if isinstance(a, np.ndarray) and a.shape == np.broadcast_shapes(a.shape, np.shape(b)) and a.dtype == float:
+    if (
+        isinstance(a, np.ndarray)
+        and a.shape == np.broadcast_shapes(a.shape, np.shape(b))
+        and a.dtype == float
+    ):
         return ufunc(a, b, out=a)
     return ufunc(a, b)
 
@@ -298,7 +306,9 @@ class ForceResult:
     def __post_init__(self) -> None:
         object.__setattr__(self, "pressure", np.asarray(self.pressure, dtype=float))
         object.__setattr__(self, "extension", np.asarray(self.extension, dtype=float))
-        object.__setattr__(self, "force", net_force(self.pressure, self.extension, self.geometry, self.stiffness))
+        object.__setattr__(
+            self, "force", net_force(self.pressure, self.extension, self.geometry, self.stiffness)
+        )
 
     @cached_property
     def fold_angle(self) -> np.ndarray:
@@ -309,7 +319,9 @@ class ForceResult:
     def cap_force(self) -> np.ndarray:
         """F1 = P A1 (Eq. 3), on the same grid as `force`. [N]"""
         g = self.geometry
-        area = cap_area(g.cap_outer_radius, g.cap_inner_radius) + 0.0 * self.fold_angle  # NaN outside the stroke
+        area = (
+            cap_area(g.cap_outer_radius, g.cap_inner_radius) + 0.0 * self.fold_angle
+        )  # NaN outside the stroke
         return np.broadcast_to(self.pressure * area, self.force.shape)
 
     @cached_property
@@ -317,7 +329,8 @@ class ForceResult:
         """F2y = P A2 (Eq. 4). [N]"""
         g = self.geometry
         return np.broadcast_to(
-            self.pressure * outer_wall_area(g.outer_wall_radius, g.fold_length, self.fold_angle), self.force.shape
+            self.pressure * outer_wall_area(g.outer_wall_radius, g.fold_length, self.fold_angle),
+            self.force.shape,
         )
 
     @cached_property
@@ -325,7 +338,8 @@ class ForceResult:
         """F3y = P A3 (Eq. 5); it acts against the extension. [N]"""
         g = self.geometry
         return np.broadcast_to(
-            self.pressure * inner_wall_area(g.inner_wall_radius, g.fold_length, self.fold_angle), self.force.shape
+            self.pressure * inner_wall_area(g.inner_wall_radius, g.fold_length, self.fold_angle),
+            self.force.shape,
         )
 
     @cached_property
@@ -369,7 +383,9 @@ class ForceResult:
             for f in fields(SleeveGeometry):
                 value = getattr(self.geometry, f.name)
                 unit = "deg" if f.name == "fold_angle" else "-" if f.name == "fold_walls" else "mm"
-                columns[f"{f.name} [{unit}]"] = np.broadcast_to(np.degrees(value) if unit == "deg" else value, shape)
+                columns[f"{f.name} [{unit}]"] = np.broadcast_to(
+                    np.degrees(value) if unit == "deg" else value, shape
+                )
         return pd.DataFrame({k: np.ravel(v) for k, v in columns.items()})
 
     def plot(self, ax=None):

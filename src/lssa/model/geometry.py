@@ -216,7 +216,11 @@ class SleeveGeometry:
         values = {}
         for name in _FIELDS:
             value = getattr(self, name)
-            values[name] = _scalar(name, value) if type(value) in _SCALARS else _numeric(name, value, whole=name == "fold_walls")
+            values[name] = (
+                _scalar(name, value)
+                if type(value) in _SCALARS
+                else _numeric(name, value, whole=name == "fold_walls")
+            )
         v = values
         if all(type(x) in (float, int) for x in v.values()):
             return self._check_scalar(v)
@@ -227,19 +231,42 @@ class SleeveGeometry:
             raise InputError(f"the geometry's arrays do not broadcast together: {shapes}") from None
         for name in ("cap_outer_radius", "outer_wall_radius", "inner_wall_radius", "fold_length"):
             _require(v, name, v[name] > 0, lambda x, n=name: f"{n} = {_mm(x)}: must be positive")
-        _require(v, "cap_inner_radius", v["cap_inner_radius"] >= 0,
-                 lambda x: f"cap_inner_radius = {_mm(x)}: must not be negative")
-        _require_pair(v, "cap_inner_radius", "cap_outer_radius", v["cap_inner_radius"] < v["cap_outer_radius"],
-                      lambda a, b: f"cap_inner_radius = {_mm(a)}: must be smaller than cap_outer_radius = {_mm(b)}")
+        _require(
+            v,
+            "cap_inner_radius",
+            v["cap_inner_radius"] >= 0,
+            lambda x: f"cap_inner_radius = {_mm(x)}: must not be negative",
+        )
         _require_pair(
-            v, "inner_wall_radius", "outer_wall_radius", v["inner_wall_radius"] < v["outer_wall_radius"],
-            lambda a, b: f"inner_wall_radius = {_mm(a)}: must be smaller than outer_wall_radius = {_mm(b)} "
-            "(the internal wall lies inside the external one)",
+            v,
+            "cap_inner_radius",
+            "cap_outer_radius",
+            v["cap_inner_radius"] < v["cap_outer_radius"],
+            lambda a, b: f"cap_inner_radius = {_mm(a)}: must be smaller than cap_outer_radius = {_mm(b)}",
+        )
+        _require_pair(
+            v,
+            "inner_wall_radius",
+            "outer_wall_radius",
+            v["inner_wall_radius"] < v["outer_wall_radius"],
+            lambda a, b: (
+                f"inner_wall_radius = {_mm(a)}: must be smaller than outer_wall_radius = {_mm(b)} "
+                "(the internal wall lies inside the external one)"
+            ),
         )
         theta = v["fold_angle"]
-        _require(v, "fold_angle", (theta >= 0.0) & (theta < math.pi / 2),
-                 lambda x: f"fold_angle = {math.degrees(x):.6g} deg: must be in [0, 90) deg")
-        _require(v, "fold_walls", v["fold_walls"] >= 1, lambda x: f"fold_walls = {x!r}: must be a whole number >= 1")
+        _require(
+            v,
+            "fold_angle",
+            (theta >= 0.0) & (theta < math.pi / 2),
+            lambda x: f"fold_angle = {math.degrees(x):.6g} deg: must be in [0, 90) deg",
+        )
+        _require(
+            v,
+            "fold_walls",
+            v["fold_walls"] >= 1,
+            lambda x: f"fold_walls = {x!r}: must be a whole number >= 1",
+        )
         for name, value in v.items():
             object.__setattr__(self, name, value)
 
@@ -251,11 +278,15 @@ class SleeveGeometry:
         if v["cap_inner_radius"] < 0:
             raise InputError(f"cap_inner_radius = {_mm(v['cap_inner_radius'])}: must not be negative")
         if not v["cap_inner_radius"] < v["cap_outer_radius"]:
-            raise InputError(f"cap_inner_radius = {_mm(v['cap_inner_radius'])}: must be smaller than "
-                             f"cap_outer_radius = {_mm(v['cap_outer_radius'])}")
+            raise InputError(
+                f"cap_inner_radius = {_mm(v['cap_inner_radius'])}: must be smaller than "
+                f"cap_outer_radius = {_mm(v['cap_outer_radius'])}"
+            )
         if not v["inner_wall_radius"] < v["outer_wall_radius"]:
-            raise InputError(f"inner_wall_radius = {_mm(v['inner_wall_radius'])}: must be smaller than "
-                             f"outer_wall_radius = {_mm(v['outer_wall_radius'])} (the internal wall lies inside the external one)")
+            raise InputError(
+                f"inner_wall_radius = {_mm(v['inner_wall_radius'])}: must be smaller than "
+                f"outer_wall_radius = {_mm(v['outer_wall_radius'])} (the internal wall lies inside the external one)"
+            )
         if not 0.0 <= v["fold_angle"] < math.pi / 2:
             raise InputError(f"fold_angle = {math.degrees(v['fold_angle']):.6g} deg: must be in [0, 90) deg")
         if v["fold_walls"] < 1:
@@ -280,7 +311,9 @@ class SleeveGeometry:
         shape = self.shape
         if not shape:
             raise TypeError("a single SleeveGeometry cannot be indexed")
-        return SleeveGeometry(**{f.name: _item(np.broadcast_to(getattr(self, f.name), shape)[index]) for f in fields(self)})
+        return SleeveGeometry(
+            **{f.name: _item(np.broadcast_to(getattr(self, f.name), shape)[index]) for f in fields(self)}
+        )
 
     def expand_dims(self, axis: int = -1) -> "SleeveGeometry":
         """The same designs with a new axis on every field (e.g. to broadcast against a grid)."""
@@ -305,7 +338,9 @@ class SleeveGeometry:
     def inner_fold_reach(self):
         """Radius the internal wall's folds reach at rest, ``R3i + S cos θ0``; past ``R2i`` the two
         walls nest. [mm] (a float for one design, else an array)"""
-        return _item(np.asarray(self.inner_wall_radius) + np.asarray(self.fold_length) * np.cos(self.fold_angle))
+        return _item(
+            np.asarray(self.inner_wall_radius) + np.asarray(self.fold_length) * np.cos(self.fold_angle)
+        )
 
     def fold_angle_at(self, extension: ArrayLike) -> np.ndarray:
         """Fold angle θ(y) at `extension` [mm], NaN outside the stroke. [rad]"""
@@ -338,13 +373,17 @@ def _numeric(name: str, value, *, whole: bool):
         array = np.array(value, dtype=float)
     except (TypeError, ValueError):
         raise InputError(f"{name} = {value!r}: must be a number") from None
-    if array.dtype == object or (np.ndim(value) == 0 and not isinstance(value, (int, float, np.integer, np.floating))):
+    if array.dtype == object or (
+        np.ndim(value) == 0 and not isinstance(value, (int, float, np.integer, np.floating))
+    ):
         raise InputError(f"{name} = {value!r}: must be a number")
     if np.asarray(value).dtype == bool:
         raise InputError(f"{name} = {value!r}: must be a number, not a boolean")
     bad = ~np.isfinite(array)
     if bad.any():
-        raise InputError(f"{name} = {_item(array[bad].flat[0]) if array.ndim else float(array)}: must be finite")
+        raise InputError(
+            f"{name} = {_item(array[bad].flat[0]) if array.ndim else float(array)}: must be finite"
+        )
     if whole:
         fractional = array != np.round(array)
         if fractional.any():

@@ -68,8 +68,13 @@ def find_root(f, init, *, args=(), tolerances=None, maxiter: int = 2500) -> Root
         ``status`` 0 where converged, -1 where the bracket has no sign change, -2 where
         `maxiter` was reached, -3 where f was not finite; ``x`` is NaN where not converged.
     """
-    tol = {"xatol": 4 * np.finfo(float).tiny, "xrtol": 4 * np.finfo(float).eps,
-           "fatol": np.finfo(float).tiny, "frtol": 0.0, **(tolerances or {})}
+    tol = {
+        "xatol": 4 * np.finfo(float).tiny,
+        "xrtol": 4 * np.finfo(float).eps,
+        "fatol": np.finfo(float).tiny,
+        "frtol": 0.0,
+        **(tolerances or {}),
+    }
     a, b, *rest = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (*init, *args)))
     shape = a.shape
     a, b = a.ravel().copy(), b.ravel().copy()
@@ -149,5 +154,13 @@ def find_root(f, init, *, args=(), tolerances=None, maxiter: int = 2500) -> Root
     def shaped(v):
         return v.reshape(shape)
 
-    return RootResult(shaped(x), shaped(fx), shaped(status == CONVERGED), shaped(status), shaped(nit), shaped(nfev),
-                      (shaped(lo), shaped(hi)), (shaped(flo), shaped(fhi)))
+    return RootResult(
+        shaped(x),
+        shaped(fx),
+        shaped(status == CONVERGED),
+        shaped(status),
+        shaped(nit),
+        shaped(nfev),
+        (shaped(lo), shaped(hi)),
+        (shaped(flo), shaped(fhi)),
+    )

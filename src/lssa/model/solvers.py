@@ -59,7 +59,10 @@ def _message(status: np.ndarray, what: str) -> str:
     bad = status != 0
     if not bad.any():
         return f"{what}: all {status.size} converged" if status.size != 1 else f"{what}: converged"
-    codes = ", ".join(f"{int((status == c).sum())} {_STATUS_TEXT.get(int(c), f'status {int(c)}')}" for c in np.unique(status[bad]))
+    codes = ", ".join(
+        f"{int((status == c).sum())} {_STATUS_TEXT.get(int(c), f'status {int(c)}')}"
+        for c in np.unique(status[bad])
+    )
     return f"{what}: {int(bad.sum())} of {status.size} did not converge ({codes}); their values are NaN"
 
 
@@ -104,7 +107,9 @@ class SolverResult:
         values = {}
         for f in fields(self):
             value = getattr(self, f.name)
-            values[f.name] = value if isinstance(value, str) or np.ndim(value) == 0 else np.asarray(value)[index]
+            values[f.name] = (
+                value if isinstance(value, str) or np.ndim(value) == 0 else np.asarray(value)[index]
+            )
         return type(self)(**values)
 
 
@@ -137,8 +142,12 @@ class BlockedForce(SolverResult):
 
         p, y, f, ok = np.broadcast_arrays(self.pressure, self.extension, self.force, self.success)
         return pd.DataFrame(
-            {"pressure [kPa]": convert(np.ravel(p), "pressure", "kPa"), "extension [mm]": np.ravel(y),
-             "force [N]": np.ravel(f), "success": np.ravel(ok)}
+            {
+                "pressure [kPa]": convert(np.ravel(p), "pressure", "kPa"),
+                "extension [mm]": np.ravel(y),
+                "force [N]": np.ravel(f),
+                "success": np.ravel(ok),
+            }
         )
 
     def plot(self, ax=None):
@@ -174,7 +183,9 @@ def blocked_force(pressure: ArrayLike, actuator: "Actuator") -> BlockedForce:
     p = np.broadcast_to(p, force.shape)
     ok = np.isfinite(force)
     status = np.where(ok, 0, -3)
-    return BlockedForce(p, np.zeros(force.shape), force, success=ok, status=status, message=_message(status, "blocked force"))
+    return BlockedForce(
+        p, np.zeros(force.shape), force, success=ok, status=status, message=_message(status, "blocked force")
+    )
 
 
 @dataclass(frozen=True)
@@ -209,7 +220,9 @@ class Equilibrium(SolverResult):
 
         from ..units import convert
 
-        p, w, y, why, ok = np.broadcast_arrays(self.pressure, self.load, self.extension, self.limited_by, self.success)
+        p, w, y, why, ok = np.broadcast_arrays(
+            self.pressure, self.load, self.extension, self.limited_by, self.success
+        )
         return pd.DataFrame(
             {
                 "pressure [kPa]": convert(np.ravel(p), "pressure", "kPa"),
@@ -279,15 +292,16 @@ def equilibrium_extension(
     >>> eq.limited_by.tolist(), eq.converged
     (['balance', 'balance'], True)
     """
-    from .roots import find_root  # scipy.optimize.elementwise.find_root's call and result, numpy alone
-
     from ..errors import InputError
+    from .roots import find_root  # scipy.optimize.elementwise.find_root's call and result, numpy alone
 
     g, k = actuator.geometry, actuator.stiffness
     p0, w0 = np.asarray(pressure, dtype=float), np.asarray(load, dtype=float)
     for name, values in (("pressure", p0), ("load", w0)):
         if not np.all(np.isfinite(values)):
-            raise InputError(f"{name} = {values[~np.isfinite(values)].flat[0] if values.ndim else values}: must be a finite number")
+            raise InputError(
+                f"{name} = {values[~np.isfinite(values)].flat[0] if values.ndim else values}: must be a finite number"
+            )
     if isinstance(samples, bool) or int(samples) != samples or samples < 2:
         raise InputError(f"samples = {samples!r}: must be a whole number >= 2")
     shape = np.broadcast_shapes(p0.shape, w0.shape, g.shape)
@@ -320,7 +334,9 @@ def equilibrium_extension(
             lo = y[rows, np.maximum(first[rows] - 1, 0)]
             hi = y[rows, first[rows]]
             args = (p[block][rows], w[block][rows], *(a[block][rows] for a in geo))
-            root = find_root(lambda x, p_, w_, *g_: _net_raw(x, p_, w_, coefficients, *g_), (lo, hi), args=args)
+            root = find_root(
+                lambda x, p_, w_, *g_: _net_raw(x, p_, w_, coefficients, *g_), (lo, hi), args=args
+            )
             root_status = np.asarray(root.status, dtype=np.int64)
             ext[rows] = np.where(root_status == 0, root.x, np.nan)
             st_[rows] = root_status
@@ -330,7 +346,13 @@ def equilibrium_extension(
     result = (p, w, extension, limited_by, status)
     p, w, extension, limited_by, status = (a.reshape(shape) for a in result)
     return Equilibrium(
-        p, w, extension, limited_by, success=status == 0, status=status, message=_message(status, "equilibrium extension")
+        p,
+        w,
+        extension,
+        limited_by,
+        success=status == 0,
+        status=status,
+        message=_message(status, "equilibrium extension"),
     )
 
 
@@ -395,8 +417,12 @@ class PressureForForce(SolverResult):
 
         f, y, p, ok = np.broadcast_arrays(self.force, self.extension, self.pressure, self.success)
         return pd.DataFrame(
-            {"force [N]": np.ravel(f), "extension [mm]": np.ravel(y), "pressure [kPa]": convert(np.ravel(p), "pressure", "kPa"),
-             "success": np.ravel(ok)}
+            {
+                "force [N]": np.ravel(f),
+                "extension [mm]": np.ravel(y),
+                "pressure [kPa]": convert(np.ravel(p), "pressure", "kPa"),
+                "success": np.ravel(ok),
+            }
         )
 
     def plot(self, ax=None):

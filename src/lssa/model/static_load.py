@@ -70,7 +70,9 @@ def _path(actuator: "Actuator", contact_extension: float, samples: int) -> np.nd
     return np.linspace(0.0, contact_extension, samples if contact_extension > 0 else 1)
 
 
-def onset_pressure(load: ArrayLike, actuator: "Actuator", *, contact_extension: float = 0.0, samples: int = 129) -> np.ndarray:
+def onset_pressure(
+    load: ArrayLike, actuator: "Actuator", *, contact_extension: float = 0.0, samples: int = 129
+) -> np.ndarray:
     """Lowest pressure at which the actuator reaches the load cell against a load. [MPa]
 
     ``max over 0 <= y <= y_c of (W + FK(y)) / (A1 + A2 - A3)(y)``; below it the cell reads zero.
@@ -97,7 +99,12 @@ def onset_pressure(load: ArrayLike, actuator: "Actuator", *, contact_extension: 
 
 
 def static_load_force(
-    pressure: ArrayLike, load: ArrayLike, actuator: "Actuator", *, contact_extension: float = 0.0, samples: int = 129
+    pressure: ArrayLike,
+    load: ArrayLike,
+    actuator: "Actuator",
+    *,
+    contact_extension: float = 0.0,
+    samples: int = 129,
 ) -> np.ndarray:
     """What the load cell reads in the static-load test (Fig. 2b): max(Fy(P, y_c) - W, 0). [N]
 
@@ -165,7 +172,12 @@ class StaticLoadResponse:
         m, p = np.meshgrid(self.mass, self.pressure, indexing="ij")
         w = np.broadcast_to(self.load[:, None], m.shape)
         return pd.DataFrame(
-            {"mass [kg]": m.ravel(), "load [N]": w.ravel(), "pressure [kPa]": convert(p.ravel(), "pressure", "kPa"), "force [N]": self.force.ravel()}
+            {
+                "mass [kg]": m.ravel(),
+                "load [N]": w.ravel(),
+                "pressure [kPa]": convert(p.ravel(), "pressure", "kPa"),
+                "force [N]": self.force.ravel(),
+            }
         )
 
     def plot(self, ax=None, *, data=None):
@@ -175,16 +187,26 @@ class StaticLoadResponse:
 
             _, ax = plt.subplots(figsize=(6, 4))
         for i, (m, curve) in enumerate(zip(self.mass, self.force)):
-            ax.plot(convert(self.pressure, "pressure", "kPa"), curve, color=f"C{i}",
-                    label=f"model, {m:g} kg (onset {convert(self.onset[i], 'pressure', 'kPa'):.0f} kPa)")
+            ax.plot(
+                convert(self.pressure, "pressure", "kPa"),
+                curve,
+                color=f"C{i}",
+                label=f"model, {m:g} kg (onset {convert(self.onset[i], 'pressure', 'kPa'):.0f} kPa)",
+            )
         if data is not None:
             from ..units import STANDARD_GRAVITY
 
             for i, m in enumerate(self.mass):
                 rows = np.isclose(data.data["load"].to_numpy() / STANDARD_GRAVITY, m)
                 if rows.any():
-                    ax.plot(convert(data.data["pressure"][rows].to_numpy(), "pressure", "kPa"), data.data["force"][rows], "o", color=f"C{i}",
-                            mec="k", label=f"{data.label}, {m:g} kg")
+                    ax.plot(
+                        convert(data.data["pressure"][rows].to_numpy(), "pressure", "kPa"),
+                        data.data["force"][rows],
+                        "o",
+                        color=f"C{i}",
+                        mec="k",
+                        label=f"{data.label}, {m:g} kg",
+                    )
         ax.set_xlabel("pressure P [kPa]")
         ax.set_ylabel("load-cell force [N]")
         ax.legend(fontsize=7)

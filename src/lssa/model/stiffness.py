@@ -139,12 +139,28 @@ class StiffnessFit:
         names = [f"k{k}" for k in range(n, -1, -1)]
         force_range = float(np.ptp(self.force)) if self.force.size else 0.0
         reach = float(np.max(np.abs(self.extension))) if self.extension.size else 0.0
-        scales = {name: force_range / reach**k if reach > 0 else force_range for name, k in zip(names, range(n, -1, -1))}
-        units = {name: "N" if k == 0 else "N/mm" if k == 1 else f"N/mm^{k}" for name, k in zip(names, range(n, -1, -1))}
-        texts = {name: "the force range" if k == 0 else "the force range per extension reached" + (f"^{k}" if k > 1 else "")
-                 for name, k in zip(names, range(n, -1, -1))}
-        return assess(dict(zip(names, self.coefficients)), dict(zip(names, self.standard_errors)), scale=scales,
-                      correlation=self.correlation, scale_text=texts, units=units)
+        scales = {
+            name: force_range / reach**k if reach > 0 else force_range
+            for name, k in zip(names, range(n, -1, -1))
+        }
+        units = {
+            name: "N" if k == 0 else "N/mm" if k == 1 else f"N/mm^{k}"
+            for name, k in zip(names, range(n, -1, -1))
+        }
+        texts = {
+            name: "the force range"
+            if k == 0
+            else "the force range per extension reached" + (f"^{k}" if k > 1 else "")
+            for name, k in zip(names, range(n, -1, -1))
+        }
+        return assess(
+            dict(zip(names, self.coefficients)),
+            dict(zip(names, self.standard_errors)),
+            scale=scales,
+            correlation=self.correlation,
+            scale_text=texts,
+            units=units,
+        )
 
     @property
     def success(self) -> bool:
@@ -161,11 +177,19 @@ class StiffnessFit:
     def message(self) -> str:
         """One line on how the fit was solved, and what :attr:`identifiability` found."""
         found = self.identifiability
-        flags = (f"; NOT IDENTIFIABLE from these data: {found.describe()}" if found.not_identifiable else "") + (
-            f"; not significant (indistinguishable from zero): {', '.join(found.not_significant)}" if found.not_significant else "")
+        flags = (
+            f"; NOT IDENTIFIABLE from these data: {found.describe()}" if found.not_identifiable else ""
+        ) + (
+            f"; not significant (indistinguishable from zero): {', '.join(found.not_significant)}"
+            if found.not_significant
+            else ""
+        )
         if self.success:
             return f"linear least squares (QR), exact; R² = {self.r2:.6g}, RMS {self.rms:.4g} N" + flags
-        return "linear least squares: a coefficient or standard error is not finite (too few distinct points?)" + flags
+        return (
+            "linear least squares: a coefficient or standard error is not finite (too few distinct points?)"
+            + flags
+        )
 
     @property
     def coefficients(self) -> tuple[float, ...]:
@@ -201,7 +225,12 @@ class StiffnessFit:
             _, ax = plt.subplots(figsize=(6, 4))
         y = np.linspace(min(0.0, self.extension.min()), self.extension.max(), 200)
         ax.plot(self.extension, self.force, "o", ms=4, label="measured")
-        ax.plot(y, self.polynomial.force(y), "-", label=f"fit, degree {self.polynomial.degree} (R² = {self.r2:.4f})")
+        ax.plot(
+            y,
+            self.polynomial.force(y),
+            "-",
+            label=f"fit, degree {self.polynomial.degree} (R² = {self.r2:.4f})",
+        )
         ax.set_xlabel("extension y [mm]")
         ax.set_ylabel("stiffness force $F_K$ [N]")
         twin = ax.twinx()
@@ -259,7 +288,9 @@ def fit_stiffness(extension: ArrayLike, force: ArrayLike, degree: int = 3) -> St
     if y.size < n_coef:
         raise InputError(f"{y.size} points: a degree-{degree} polynomial needs at least {n_coef}")
     if np.unique(y).size < n_coef:
-        raise InputError(f"{np.unique(y).size} distinct extensions: a degree-{degree} polynomial needs at least {n_coef}")
+        raise InputError(
+            f"{np.unique(y).size} distinct extensions: a degree-{degree} polynomial needs at least {n_coef}"
+        )
 
     # Scale y to [-1, 1]-ish columns so that the normal matrix stays well conditioned.
     scale = float(np.max(np.abs(y))) or 1.0

@@ -31,7 +31,20 @@ from .html import render_html
 from .sections import SECTIONS, paper_comparison_table
 
 __all__ = [
-    "ReportFigure", "ReportTable", "Bullets", "Formula", "Note", "Section", "Report", "Context", "SECTIONS",
-    "PAPER_CALIBRATION", "build_report", "paper_report", "design_report", "render_html", "paper_comparison_table",
+    "ReportFigure",
+    "ReportTable",
+    "Bullets",
+    "Formula",
+    "Note",
+    "Section",
+    "Report",
+    "Context",
+    "SECTIONS",
+    "PAPER_CALIBRATION",
+    "build_report",
+    "paper_report",
+    "design_report",
+    "render_html",
+    "paper_comparison_table",
     "fem_available",
 ]

@@ -36,12 +36,24 @@ if TYPE_CHECKING:  # pragma: no cover
     import pandas as pd
     from matplotlib.figure import Figure as MplFigure
 
-    from ..model.actuator import Actuator
     from ..io.experiments import Experiment
+    from ..model.actuator import Actuator
 
 __all__ = [
-    "ReportFigure", "ReportTable", "Bullets", "Formula", "Note", "Section", "Report", "Context",
-    "PAPER_CALIBRATION", "build_report", "paper_report", "design_report", "fem_available", "prepare_output",
+    "ReportFigure",
+    "ReportTable",
+    "Bullets",
+    "Formula",
+    "Note",
+    "Section",
+    "Report",
+    "Context",
+    "PAPER_CALIBRATION",
+    "build_report",
+    "paper_report",
+    "design_report",
+    "fem_available",
+    "prepare_output",
 ]
 
 #: What the paper's report calibrates on Figs 5 and 6 together: the cap (the blocked force), the
@@ -111,7 +123,9 @@ class Section:
 
     @property
     def paragraphs(self) -> list[str]:
-        return [b for b in self.blocks if isinstance(b, str)] + [b.text for b in self.blocks if isinstance(b, Note)]
+        return [b for b in self.blocks if isinstance(b, str)] + [
+            b.text for b in self.blocks if isinstance(b, Note)
+        ]
 
     @property
     def figures(self) -> list[ReportFigure]:
@@ -168,8 +182,13 @@ class Context:
     @property
     def test_pressures(self) -> np.ndarray:
         """Every positive pressure of the actuator tests, sorted, unique. [MPa]"""
-        values = [float(p) for t in self.experiments if t.kind in {"prescribed_extension", "static_load"}
-                  for p in t.data["pressure"] if p > 0]
+        values = [
+            float(p)
+            for t in self.experiments
+            if t.kind in {"prescribed_extension", "static_load"}
+            for p in t.data["pressure"]
+            if p > 0
+        ]
         return np.unique(np.round(values, 9)) if values else np.zeros(0)
 
     @property
@@ -177,7 +196,9 @@ class Context:
         """The pressure the summary quotes, and where it comes from. ([MPa], text)"""
         if self.paper:
             return 0.125, "the pressure of the paper's prescribed-extension test (Fig. 5, §3.1)"
-        prescribed = [float(p) for t in self.of_kind("prescribed_extension") for p in t.data["pressure"] if p > 0]
+        prescribed = [
+            float(p) for t in self.of_kind("prescribed_extension") for p in t.data["pressure"] if p > 0
+        ]
         if prescribed:
             return max(prescribed), "the highest pressure of the prescribed-extension tests"
         static = [float(p) for t in self.of_kind("static_load") for p in t.data["pressure"] if p > 0]
@@ -193,7 +214,10 @@ class Context:
         p = self.test_pressures
         if p.size:
             return float(p.max()), "the highest pressure of the tests"
-        return DEFAULT_MAX_PRESSURE, f"no test data: a default {convert(DEFAULT_MAX_PRESSURE, 'pressure', 'kPa'):g} kPa"
+        return (
+            DEFAULT_MAX_PRESSURE,
+            f"no test data: a default {convert(DEFAULT_MAX_PRESSURE, 'pressure', 'kPa'):g} kPa",
+        )
 
     @property
     def masses(self) -> np.ndarray:
@@ -221,7 +245,9 @@ class Context:
             fit = None
             if self.free and tests:
                 with warnings.catch_warnings():
-                    warnings.simplefilter("ignore", CalibrationWarning)  # kept in fit.warnings, shown in the report
+                    warnings.simplefilter(
+                        "ignore", CalibrationWarning
+                    )  # kept in fit.warnings, shown in the report
                     fit = calibrate(self.actuator, tests, self.free)
             self.cache["calibration"] = fit
         return self.cache["calibration"]
@@ -245,7 +271,9 @@ class Context:
     def calibrated_label(self) -> str:
         """'calibrated', marked † where the fit has unidentified parameters or did not converge."""
         fit = self.calibration()
-        doubtful = fit is not None and not (getattr(fit, "converged", True) and getattr(fit, "identifiable", True))
+        doubtful = fit is not None and not (
+            getattr(fit, "converged", True) and getattr(fit, "identifiable", True)
+        )
         return "calibrated†" if self.unidentified() or doubtful else "calibrated"
 
 
@@ -278,8 +306,12 @@ class Report:
     def tables(self) -> list[dict]:
         """Every table of the page at full precision (``results.json["tables"]``): its section,
         caption and one record per row, keyed by the column headers (with their units)."""
-        return [{"section": section.title, "caption": block.caption, "rows": block.frame.to_dict("records")}
-                for section in self.sections for block in section.blocks if isinstance(block, ReportTable)]
+        return [
+            {"section": section.title, "caption": block.caption, "rows": block.frame.to_dict("records")}
+            for section in self.sections
+            for block in section.blocks
+            if isinstance(block, ReportTable)
+        ]
 
     def write(self, out: str | os.PathLike, *, overwrite: bool = False) -> Path:
         """Write ``report.html``, ``figures/*.png``, ``results.json`` into `out` (atomically).
@@ -298,7 +330,12 @@ class Report:
             for name, png in pngs.items():
                 (build / "figures" / f"{name}.png").write_bytes(png)
             (build / "report.html").write_text(render_html(self, pngs), encoding="utf-8")
-            text = json.dumps(jsonable(self.results | {"tables": self.tables()}), indent=2, allow_nan=False, ensure_ascii=False)
+            text = json.dumps(
+                jsonable(self.results | {"tables": self.tables()}),
+                indent=2,
+                allow_nan=False,
+                ensure_ascii=False,
+            )
             (build / "results.json").write_text(text + "\n", encoding="utf-8")
             replace_directory(build, target, overwrite=overwrite)
         except BaseException:
@@ -341,7 +378,9 @@ def render_figures(figures: Sequence[ReportFigure]) -> dict[str, bytes]:
 
         _TO_RENDER[:] = todo
         try:
-            with ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("fork")) as pool:
+            with ProcessPoolExecutor(
+                max_workers=workers, mp_context=multiprocessing.get_context("fork")
+            ) as pool:
                 for f, png in zip(todo, pool.map(_render, range(len(todo)))):
                     f.png = png
         finally:
@@ -367,7 +406,9 @@ def prepare_output(out: str | os.PathLike, *, overwrite: bool = False, create: b
         if not ancestor.is_dir():
             raise InputError(f"{str(ancestor)!r} is not a directory", where=str(target))
         if not os.access(ancestor, os.W_OK | os.X_OK):
-            raise InputError(f"cannot create directories in {str(ancestor)!r} (permission denied)", where=str(target))
+            raise InputError(
+                f"cannot create directories in {str(ancestor)!r} (permission denied)", where=str(target)
+            )
         if not create:
             return target
         parent.mkdir(parents=True, exist_ok=True)
@@ -440,8 +481,15 @@ def build_report(
     from .sections import SECTIONS, design_inputs, summary_frame
 
     start = time.perf_counter()
-    ctx = Context(actuator, list(experiments), paper=paper, free=tuple(free), fem=fem, fem_cache=fem_cache,
-                  fem_full_ramp=fem_full_ramp)
+    ctx = Context(
+        actuator,
+        list(experiments),
+        paper=paper,
+        free=tuple(free),
+        fem=fem,
+        fem_cache=fem_cache,
+        fem_full_ramp=fem_full_ramp,
+    )
     if _started is not None:  # the FE cases the paper's report started before it read its data
         ctx.cache["fem_pending"] = _started
     builders = list(SECTIONS if sections is None else sections)
@@ -455,14 +503,23 @@ def build_report(
         if fem_section.fem_section in builders:
             from ..identify.compare import predict
 
-            for e in experiments:  # data the design cannot meet (an extension past its stroke) fail before the FE starts
+            for e in (
+                experiments
+            ):  # data the design cannot meet (an extension past its stroke) fail before the FE starts
                 if e.kind == "prescribed_extension":
                     predict(e, actuator)
             # first: the FE cases solve in worker processes while the inputs and the other sections are built
             fem_section.prepare(ctx)
         ctx.results["inputs"] = design_inputs(ctx)
         ctx.results["data"] = [
-            {"label": e.label, "kind": e.kind, "source": e.source, "points": len(e), "metadata": dict(e.metadata)} for e in experiments
+            {
+                "label": e.label,
+                "kind": e.kind,
+                "source": e.source,
+                "points": len(e),
+                "metadata": dict(e.metadata),
+            }
+            for e in experiments
         ]
         for builder in builders:
             section = builder(ctx)
@@ -475,11 +532,20 @@ def build_report(
     ctx.results["summary"] = summary.to_dict("records")
     seconds = time.perf_counter() - start
     name = actuator.name or "design"
-    return Report(title or f"Force analysis of the soft sleeve actuator “{name}”", built, ctx.results, summary, seconds,
-                  list(ctx.notes), ctx.cache.get("intro", []))
+    return Report(
+        title or f"Force analysis of the soft sleeve actuator “{name}”",
+        built,
+        ctx.results,
+        summary,
+        seconds,
+        list(ctx.notes),
+        ctx.cache.get("intro", []),
+    )
 
 
-def paper_report(*, fem: bool | None = None, fem_cache: str | os.PathLike | None = None, fem_full_ramp: bool = False) -> Report:
+def paper_report(
+    *, fem: bool | None = None, fem_cache: str | os.PathLike | None = None, fem_full_ramp: bool = False
+) -> Report:
     """The paper's analysis re-run from the embedded data (what ``lssa reproduce`` writes).
 
     Parameters
@@ -519,12 +585,25 @@ def paper_report(*, fem: bool | None = None, fem_cache: str | os.PathLike | None
 
 
 def design_report(
-    actuator: "Actuator", experiments: Sequence["Experiment"], *, free: Sequence[str] = (), fem: bool | None = None,
-    fem_cache: str | os.PathLike | None = None, fem_full_ramp: bool = False, design: str | os.PathLike | None = None,
+    actuator: "Actuator",
+    experiments: Sequence["Experiment"],
+    *,
+    free: Sequence[str] = (),
+    fem: bool | None = None,
+    fem_cache: str | os.PathLike | None = None,
+    fem_full_ramp: bool = False,
+    design: str | os.PathLike | None = None,
 ) -> Report:
     """The same report for your design and your data (what ``lssa report`` writes).
 
     Parameters are those of :func:`build_report` (`design`: the file `actuator` was read from).
     """
-    return build_report(actuator, experiments, free=free, fem=fem, fem_cache=fem_cache, fem_full_ramp=fem_full_ramp,
-                        design=design)
+    return build_report(
+        actuator,
+        experiments,
+        free=free,
+        fem=fem,
+        fem_cache=fem_cache,
+        fem_full_ramp=fem_full_ramp,
+        design=design,
+    )

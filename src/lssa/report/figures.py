@@ -16,19 +16,27 @@ import numpy as np
 
 from ..units import convert
 from .fmt import number
-from .style import PALETTE, mark_off_scale, new_figure, robust_limits, style, to_png
+from .style import PALETTE, new_figure, robust_limits, style, to_png
 
 if TYPE_CHECKING:  # pragma: no cover
     from matplotlib.figure import Figure
 
-    from ..model.actuator import Actuator
     from ..identify.calibrate import Calibration
     from ..identify.diagnostics import AreaDiagnostic
     from ..io.experiments import Experiment
+    from ..model.actuator import Actuator
 
 __all__ = [
-    "new_figure", "to_png", "material_figure", "stiffness_figure", "prescribed_extension_figure", "hypothesis_figure",
-    "static_load_figure", "maps_figure", "experiment_figure", "key_legend",
+    "new_figure",
+    "to_png",
+    "material_figure",
+    "stiffness_figure",
+    "prescribed_extension_figure",
+    "hypothesis_figure",
+    "static_load_figure",
+    "maps_figure",
+    "experiment_figure",
+    "key_legend",
 ]
 
 _DATA_MARKERS = "osD^vP*X"
@@ -39,7 +47,15 @@ def plain(text) -> str:
     return str(text).replace("$", r"\$")
 
 
-def key_legend(ax, colours: Sequence[tuple[str, str]], styles: Sequence[tuple[str, dict]], *, loc="best", ncols=1, below=False):
+def key_legend(
+    ax,
+    colours: Sequence[tuple[str, str]],
+    styles: Sequence[tuple[str, dict]],
+    *,
+    loc="best",
+    ncols=1,
+    below=False,
+):
     """One compact legend: a line per colour (what colour means) and per style (what style means).
 
     `below`: under the figure's axes (for panels whose corners hold notes), in one row."""
@@ -49,7 +65,9 @@ def key_legend(ax, colours: Sequence[tuple[str, str]], styles: Sequence[tuple[st
         handles.append(ax.plot([], [], **({"color": "0.3"} | kwargs))[0])
         labels.append(label)
     if below:
-        return ax.figure.legend(handles, labels, loc="outside lower center", ncols=len(handles), frameon=False)
+        return ax.figure.legend(
+            handles, labels, loc="outside lower center", ncols=len(handles), frameon=False
+        )
     return ax.legend(handles, labels, loc=loc, ncols=ncols)
 
 
@@ -60,12 +78,26 @@ def material_figure(curves: Sequence["Experiment"], measured: Sequence["Experime
         i = 0
         for test in curves:
             for case, group in test.data.groupby("loadcase", sort=False):
-                ax.plot((group["stretch"] - 1.0) * 100.0, group["nominal stress"], "-", color=PALETTE[i % 8], label=plain(f"{test.label}, {case}"))
+                ax.plot(
+                    (group["stretch"] - 1.0) * 100.0,
+                    group["nominal stress"],
+                    "-",
+                    color=PALETTE[i % 8],
+                    label=plain(f"{test.label}, {case}"),
+                )
                 i += 1
         for j, test in enumerate(measured):
             for case, group in test.data.groupby("loadcase", sort=False):
-                ax.plot((group["stretch"] - 1.0) * 100.0, group["nominal stress"], _DATA_MARKERS[j % 8], color=PALETTE[i % 8], ms=3.5,
-                        mec="0.2", mew=0.4, label=plain(f"{test.label}, {case} (measured)"))
+                ax.plot(
+                    (group["stretch"] - 1.0) * 100.0,
+                    group["nominal stress"],
+                    _DATA_MARKERS[j % 8],
+                    color=PALETTE[i % 8],
+                    ms=3.5,
+                    mec="0.2",
+                    mew=0.4,
+                    label=plain(f"{test.label}, {case} (measured)"),
+                )
                 i += 1
         ax.set_xlabel("engineering strain [%]")
         ax.set_ylabel("nominal stress [MPa]")
@@ -73,7 +105,9 @@ def material_figure(curves: Sequence["Experiment"], measured: Sequence["Experime
     return fig
 
 
-def stiffness_figure(actuator: "Actuator", data: Sequence["Experiment"] = (), *, reach: float | None = None) -> "Figure":
+def stiffness_figure(
+    actuator: "Actuator", data: Sequence["Experiment"] = (), *, reach: float | None = None
+) -> "Figure":
     """FK(y) (Eq. 9/10) and K_axial = dFK/dy over the stroke, with every stiffness test."""
     if data is not None and not isinstance(data, (list, tuple)):
         data = [data]
@@ -82,8 +116,16 @@ def stiffness_figure(actuator: "Actuator", data: Sequence["Experiment"] = (), *,
         y = np.linspace(0.0, reach or actuator.geometry.stroke, 201)
         left.plot(y, actuator.stiffness.force(y), color=PALETTE[0], label="$F_K(y)$ of the design")
         for j, test in enumerate(data or ()):
-            left.plot(test.data["extension"], test.data["force"], _DATA_MARKERS[j % 8], color=PALETTE[(j + 1) % 8], ms=4, mec="0.2",
-                      mew=0.4, label=plain(test.label))
+            left.plot(
+                test.data["extension"],
+                test.data["force"],
+                _DATA_MARKERS[j % 8],
+                color=PALETTE[(j + 1) % 8],
+                ms=4,
+                mec="0.2",
+                mew=0.4,
+                label=plain(test.label),
+            )
         if data:  # where F_K is extrapolated beyond every test: shaded, on both panels
             top = max(float(np.max(test.data["extension"])) for test in data)
             if top < y[-1] * (1 - 1e-9):
@@ -101,8 +143,12 @@ def stiffness_figure(actuator: "Actuator", data: Sequence["Experiment"] = (), *,
 
 
 def prescribed_extension_figure(
-    data: "Experiment", actuator: "Actuator", diagnostic: "AreaDiagnostic | None", calibrated: "Calibration | None" = None,
-    *, calibrated_label: str = "calibrated",
+    data: "Experiment",
+    actuator: "Actuator",
+    diagnostic: "AreaDiagnostic | None",
+    calibrated: "Calibration | None" = None,
+    *,
+    calibrated_label: str = "calibrated",
 ) -> "Figure":
     """Force against extension (left: data, model, calibrated model; colour = pressure) and the
     net pressure area the data imply beside the model's (right, clipped where dV/dy is singular)."""
@@ -121,7 +167,10 @@ def prescribed_extension_figure(
                 yc = np.linspace(0.0, calibrated.actuator.geometry.stroke, 201)
                 left.plot(yc, calibrated.actuator.force(p, yc).force, "--", color=c)
             colours.append((f"{number(convert(p, 'pressure', 'kPa'))} kPa", c))
-        styles = [(plain(data.label), {"marker": "o", "ls": "none", "mec": "0.2"}), ("model (Eq. 14)", {"ls": "-"})]
+        styles = [
+            (plain(data.label), {"marker": "o", "ls": "none", "mec": "0.2"}),
+            ("model (Eq. 14)", {"ls": "-"}),
+        ]
         if calibrated is not None:
             styles.append((f"{calibrated_label} model", {"ls": "--"}))
         left.axhline(0.0, color="0.6", lw=0.8)
@@ -141,7 +190,15 @@ def _area_panel(ax, diagnostic: "AreaDiagnostic", actuator: "Actuator") -> None:
     grid = np.linspace(0.0, actuator.geometry.stroke, 201)
     projected = actuator.pressure_area(grid)
     work = actuator.virtual_work_area(grid)
-    ax.plot(y, diagnostic.effective_area[order], "o-", color=PALETTE[1], mec="0.2", mew=0.4, label="$A_{eff} = (F + F_K)/P$ (data)")
+    ax.plot(
+        y,
+        diagnostic.effective_area[order],
+        "o-",
+        color=PALETTE[1],
+        mec="0.2",
+        mew=0.4,
+        label="$A_{eff} = (F + F_K)/P$ (data)",
+    )
     ax.plot(grid, projected, "-", color=PALETTE[0], label="$A_1 + A_2 - A_3$ (Eqs 6-8)")
     ax.plot(grid, work, "--", color=PALETTE[2], label="$dV/dy$ (virtual work)")
     ax.plot(y, diagnostic.monotone_area[order], "s", color=PALETTE[4], ms=4, label="best non-increasing area")
@@ -151,9 +208,16 @@ def _area_panel(ax, diagnostic: "AreaDiagnostic", actuator: "Actuator") -> None:
     if finite.any() and (np.nanmin(work) < lo or np.nanmax(work) > hi):
         off = np.flatnonzero(finite & ((work < lo) | (work > hi)))
         x0 = grid[off[0]]
-        ax.annotate(f"$dV/dy$ off scale beyond {number(x0)} mm\n(singular at the stroke)", (x0, lo if work[off[0]] < lo else hi),
-                    xytext=(-6, 14), textcoords="offset points", ha="right", fontsize=7, color="0.25",
-                    arrowprops=dict(arrowstyle="->", lw=0.6, color="0.4"))
+        ax.annotate(
+            f"$dV/dy$ off scale beyond {number(x0)} mm\n(singular at the stroke)",
+            (x0, lo if work[off[0]] < lo else hi),
+            xytext=(-6, 14),
+            textcoords="offset points",
+            ha="right",
+            fontsize=7,
+            color="0.25",
+            arrowprops=dict(arrowstyle="->", lw=0.6, color="0.4"),
+        )
     ax.set_xlabel("extension $y$ [mm]")
     ax.set_ylabel("net pressure area [mm²]")
     ax.legend(loc="best")
@@ -167,8 +231,12 @@ def hypothesis_figure(diagnostic: "AreaDiagnostic") -> "Figure":
         at_one = float(np.interp(1.0, diagnostic.scales, diagnostic.scale_rms))
         ax.axvline(1.0, color="0.5", ls=":", label=f"s = 1 ($F_K$ as measured): {number(at_one)} N")
         if np.isfinite(diagnostic.max_consistent_scale):
-            ax.axvline(diagnostic.max_consistent_scale, color=PALETTE[1], ls="--",
-                       label=f"largest s fitting within {number(diagnostic.tolerance)} N: {number(diagnostic.max_consistent_scale)}")
+            ax.axvline(
+                diagnostic.max_consistent_scale,
+                color=PALETTE[1],
+                ls="--",
+                label=f"largest s fitting within {number(diagnostic.tolerance)} N: {number(diagnostic.max_consistent_scale)}",
+            )
         ax.set_xlabel("stiffness under pressure / $F_K$ at 0 kPa, s [–]")
         ax.set_ylabel("RMS error [N]")
         ax.legend()
@@ -198,9 +266,13 @@ def static_load_figure(
         for i, (m, curve) in enumerate(zip(model.mass, model.force)):
             c = PALETTE[i % 8]
             ax.plot(convert(p, "pressure", "kPa"), curve, "-", color=c)
-            colours.append((f"{number(m)} kg (onset {number(convert(model.onset[i], 'pressure', 'kPa'))} kPa)", c))
+            colours.append(
+                (f"{number(m)} kg (onset {number(convert(model.onset[i], 'pressure', 'kPa'))} kPa)", c)
+            )
         if calibrated is not None:
-            fit = static_load_response(p, masses, calibrated.actuator, contact_extension=calibrated.contact_extension)
+            fit = static_load_response(
+                p, masses, calibrated.actuator, contact_extension=calibrated.contact_extension
+            )
             for i, curve in enumerate(fit.force):
                 ax.plot(convert(p, "pressure", "kPa"), curve, "--", color=PALETTE[i % 8], lw=1.2)
         styles = [("model", {"ls": "-"})]
@@ -211,8 +283,14 @@ def static_load_figure(
             for i, m in enumerate(model.mass):
                 rows = np.isclose(mass, m, atol=1e-6)
                 if rows.any():
-                    ax.plot(convert(test.data["pressure"][rows], "pressure", "kPa"), test.data["force"][rows], _DATA_MARKERS[j % 8], color=PALETTE[i % 8],
-                            mec="0.2", mew=0.4)
+                    ax.plot(
+                        convert(test.data["pressure"][rows], "pressure", "kPa"),
+                        test.data["force"][rows],
+                        _DATA_MARKERS[j % 8],
+                        color=PALETTE[i % 8],
+                        mec="0.2",
+                        mew=0.4,
+                    )
             styles.append((plain(test.label), {"marker": _DATA_MARKERS[j % 8], "ls": "none", "mec": "0.2"}))
         ax.set_xlabel("pressure $P$ [kPa]")
         ax.set_ylabel("load-cell force [N]")
@@ -235,8 +313,18 @@ def maps_figure(actuator: "Actuator", *, max_pressure: float = 0.2, reach: float
         left.set_title("white line: $F_y = 0$ (the extension limit)")
         left.grid(False)
         limit = actuator.extension_limit(p)
-        right.plot(convert(p, "pressure", "kPa"), limit.extension, color=PALETTE[0], label="extension limit $y^*$ ($F_y = 0$)")
-        right.axhline(actuator.geometry.stroke, color="0.5", ls=":", label=f"geometric stroke {number(actuator.geometry.stroke)} mm")
+        right.plot(
+            convert(p, "pressure", "kPa"),
+            limit.extension,
+            color=PALETTE[0],
+            label="extension limit $y^*$ ($F_y = 0$)",
+        )
+        right.axhline(
+            actuator.geometry.stroke,
+            color="0.5",
+            ls=":",
+            label=f"geometric stroke {number(actuator.geometry.stroke)} mm",
+        )
         right.set_xlabel("pressure $P$ [kPa]")
         right.set_ylabel("extension limit $y^*$ [mm]")
         right.set_ylim(0, actuator.geometry.stroke * 1.08)
@@ -244,12 +332,16 @@ def maps_figure(actuator: "Actuator", *, max_pressure: float = 0.2, reach: float
     return fig
 
 
-def experiment_figure(data: "Experiment", actuator: "Actuator | None" = None, *, contact_extension: float = 0.0) -> "Figure":
+def experiment_figure(
+    data: "Experiment", actuator: "Actuator | None" = None, *, contact_extension: float = 0.0
+) -> "Figure":
     """A quick figure of one test, with the model's prediction when an actuator is given."""
     return experiments_figure([data], actuator, contact_extension=contact_extension)
 
 
-def experiments_figure(tests: Sequence["Experiment"], actuator: "Actuator | None" = None, *, contact_extension: float = 0.0) -> "Figure":
+def experiments_figure(
+    tests: Sequence["Experiment"], actuator: "Actuator | None" = None, *, contact_extension: float = 0.0
+) -> "Figure":
     """Every test given, one panel per kind, each against the model when an actuator is given."""
     from ..units import STANDARD_GRAVITY
 
@@ -259,7 +351,9 @@ def experiments_figure(tests: Sequence["Experiment"], actuator: "Actuator | None
         same = [t for t in tests if t.kind == kind]
         if kind == "static_load":
             masses = sorted({round(float(w) / STANDARD_GRAVITY, 6) for t in same for w in t.data["load"]})
-            return static_load_figure(actuator, same, masses=masses, max_pressure=max(float(t.data["pressure"].max()) for t in same))
+            return static_load_figure(
+                actuator, same, masses=masses, max_pressure=max(float(t.data["pressure"].max()) for t in same)
+            )
         if kind == "stiffness":
             return stiffness_figure(actuator, same)
         if kind == "tensile":
@@ -272,7 +366,14 @@ def experiments_figure(tests: Sequence["Experiment"], actuator: "Actuator | None
                 c = PALETTE[j % 8]
                 d = test.data
                 if kind == "tensile":
-                    ax.plot((d["stretch"] - 1.0) * 100.0, d["nominal stress"], "o", ms=3, color=c, label=plain(test.label))
+                    ax.plot(
+                        (d["stretch"] - 1.0) * 100.0,
+                        d["nominal stress"],
+                        "o",
+                        ms=3,
+                        color=c,
+                        label=plain(test.label),
+                    )
                     ax.set(xlabel="engineering strain [%]", ylabel="nominal stress [MPa]")
                     continue
                 x = convert(d["pressure"], "pressure", "kPa") if kind == "static_load" else d["extension"]
@@ -282,7 +383,13 @@ def experiments_figure(tests: Sequence["Experiment"], actuator: "Actuator | None
 
                     c_ = compare(test, actuator, contact_extension=contact_extension)
                     order = np.argsort(np.asarray(x))
-                    ax.plot(np.asarray(x)[order], c_.predicted[order], "-", color=c, label=f"model (RMSE {number(c_.rmse)} N)")
+                    ax.plot(
+                        np.asarray(x)[order],
+                        c_.predicted[order],
+                        "-",
+                        color=c,
+                        label=f"model (RMSE {number(c_.rmse)} N)",
+                    )
                 ax.set_xlabel("pressure $P$ [kPa]" if kind == "static_load" else "extension $y$ [mm]")
                 ax.set_ylabel("force [N]")
             ax.set_title(kind.replace("_", " "))

@@ -34,7 +34,9 @@ _SUPERSCRIPT = str.maketrans("0123456789-", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻")
 
 def is_number(value: Any) -> bool:
     """A real number (not a bool)."""
-    return isinstance(value, (int, float, np.integer, np.floating)) and not isinstance(value, (bool, np.bool_))
+    return isinstance(value, (int, float, np.integer, np.floating)) and not isinstance(
+        value, (bool, np.bool_)
+    )
 
 
 def number(value: Any, significant: int = SIGNIFICANT, *, missing: str = MISSING) -> str:
@@ -59,7 +61,7 @@ def number(value: Any, significant: int = SIGNIFICANT, *, missing: str = MISSING
     sign = _MINUS if rounded < 0 else ""
     a = abs(rounded)
     if exponent < -3:
-        mantissa = f"{a / 10 ** exponent:.{significant - 1}f}".rstrip("0").rstrip(".")
+        mantissa = f"{a / 10**exponent:.{significant - 1}f}".rstrip("0").rstrip(".")
         return f"{sign}{mantissa} × 10{str(exponent).translate(_SUPERSCRIPT)}"
     if exponent >= 4:
         text = f"{round(a):,d}".replace(",", "\u2009")
@@ -80,5 +82,7 @@ def unit(text: str) -> str:
     """A unit written one way: ``mm^2``, ``mm**2`` and ``mm2`` all become ``mm²``; ``-`` stays."""
     if text in {"", "-", "1"}:
         return "–" if text == "-" else text
-    out = re.sub(r"([A-Za-zμ°])(?:\*\*|\^)?(-?\d)", lambda m: m.group(1) + m.group(2).translate(_SUPERSCRIPT), text)
+    out = re.sub(
+        r"([A-Za-zμ°])(?:\*\*|\^)?(-?\d)", lambda m: m.group(1) + m.group(2).translate(_SUPERSCRIPT), text
+    )
     return out.replace("*", "·")

@@ -68,7 +68,7 @@ def inline(text: str) -> str:
     """A paragraph: escaped text, ``$...$`` as inline MathML, ``**bold**`` as <b>."""
     out, last = [], 0
     for m in _INLINE.finditer(text):
-        out.append(_bold(html.escape(text[last:m.start()])))
+        out.append(_bold(html.escape(text[last : m.start()])))
         try:
             out.append(mathml(m.group(1)))
         except ValueError:  # not a formula (e.g. a '$' in a file name): shown as written
@@ -109,14 +109,20 @@ def _table(table: ReportTable, anchor: str) -> str:
         for value in row:
             text, kind = _cell(value)
             missing |= kind == "missing"
-            cells.append(f'<td class="text">{inline(text)}</td>' if kind == "text" else f'<td class="num">{e(text)}</td>')
+            cells.append(
+                f'<td class="text">{inline(text)}</td>'
+                if kind == "text"
+                else f'<td class="num">{e(text)}</td>'
+            )
         body.append("<tr>" + "".join(cells) + "</tr>")
     ident = f' id="{anchor}"' if anchor else ""
     if len(table.frame.columns) >= 7:
         ident += ' class="wide"'
     keep = " keep" if len(table.frame) <= 18 else ""
-    out = (f'<div class="tablewrap{keep}"><table{ident}><caption>{inline(table.caption)}</caption>'
-           f"<thead><tr>{head}</tr></thead><tbody>{''.join(body)}</tbody></table></div>")
+    out = (
+        f'<div class="tablewrap{keep}"><table{ident}><caption>{inline(table.caption)}</caption>'
+        f"<thead><tr>{head}</tr></thead><tbody>{''.join(body)}</tbody></table></div>"
+    )
     if missing:
         out += f'<p class="missing">{MISSING}: {inline(table.missing or "no value")}</p>'
     return out
@@ -128,9 +134,13 @@ def _figure(item: ReportFigure, number_: int, pngs: Mapping[str, bytes] | None) 
     png = (pngs or {}).get(item.name) or to_png(item.figure)
     data = base64.b64encode(png).decode("ascii")
     alt = html.escape(re.sub(r"\$|\*\*", "", item.title or _short(item.caption)))
-    width = item.figure.get_figwidth() * 96  # CSS px: the figure prints at its own size, fonts at their points
-    return (f'<figure id="fig-{html.escape(item.name)}"><img alt="{alt}" style="width:{width:.0f}px" src="data:image/png;base64,{data}">'
-            f"<figcaption><b>Figure {number_}.</b> {inline(item.caption)}</figcaption></figure>")
+    width = (
+        item.figure.get_figwidth() * 96
+    )  # CSS px: the figure prints at its own size, fonts at their points
+    return (
+        f'<figure id="fig-{html.escape(item.name)}"><img alt="{alt}" style="width:{width:.0f}px" src="data:image/png;base64,{data}">'
+        f"<figcaption><b>Figure {number_}.</b> {inline(item.caption)}</figcaption></figure>"
+    )
 
 
 def _block(block: Any, counters: dict[str, int], pngs, anchor: str) -> str:
@@ -173,9 +183,11 @@ def _anchor(section: Section, i: int) -> str:
 def render_html(report: Report, pngs: Mapping[str, bytes] | None = None) -> str:
     """The report as one HTML page: contents, summary, sections; figures embedded as base64 PNG."""
     e = html.escape
-    parts = [f'<!DOCTYPE html><html lang="en"><head><meta charset="utf-8"><title>{e(report.title)}</title>',
-             '<meta name="viewport" content="width=device-width, initial-scale=1">',
-             f"<style>{_STYLE}</style></head><body><h1>{e(report.title)}</h1>"]
+    parts = [
+        f'<!DOCTYPE html><html lang="en"><head><meta charset="utf-8"><title>{e(report.title)}</title>',
+        '<meta name="viewport" content="width=device-width, initial-scale=1">',
+        f"<style>{_STYLE}</style></head><body><h1>{e(report.title)}</h1>",
+    ]
     counters = {"figure": 0, "table": 0}
     anchors = [_anchor(s, i) for i, s in enumerate(report.sections, start=2)]
     toc = ['<nav class="toc"><b>Contents</b><ol><li><a href="#summary">Summary</a></li>']
@@ -186,29 +198,43 @@ def render_html(report: Report, pngs: Mapping[str, bytes] | None = None) -> str:
             items = []
             for f in section.figures:
                 figure_no += 1
-                items.append(f'<li><a href="#fig-{e(f.name)}">Figure {figure_no}</a>: {inline(f.title or _short(f.caption))}</li>')
+                items.append(
+                    f'<li><a href="#fig-{e(f.name)}">Figure {figure_no}</a>: {inline(f.title or _short(f.caption))}</li>'
+                )
             toc.append("<ol>" + "".join(items) + "</ol>")
         toc.append("</li>")
     toc.append("</ol></nav>")
     parts.extend(report.intro and [_block(b, counters, pngs, "intro") for b in report.intro] or [])
     parts.append("".join(toc))
     parts.append('<section id="summary"><h2>Summary</h2>')
-    parts.append(_table(ReportTable("The main numbers of this report (each explained in its section).", report.summary,
-                                    missing="not computed (see its section)"), "summary-table"))
+    parts.append(
+        _table(
+            ReportTable(
+                "The main numbers of this report (each explained in its section).",
+                report.summary,
+                missing="not computed (see its section)",
+            ),
+            "summary-table",
+        )
+    )
     dagger = report.results.get("calibration", {}).get("not identified")
     if dagger:
         from .sections import symbols
 
-        parts.append(f'<p class="missing">†: from a calibration whose parameter{"s" if len(dagger) > 1 else ""} '
-                     f'{inline(symbols(", ".join(dagger)))} the data do not identify (see Calibration).</p>')
+        parts.append(
+            f'<p class="missing">†: from a calibration whose parameter{"s" if len(dagger) > 1 else ""} '
+            f"{inline(symbols(', '.join(dagger)))} the data do not identify (see Calibration).</p>"
+        )
     parts.append("</section>")
     for section, anchor in zip(report.sections, anchors):
         parts.append(f'<section id="{anchor}"><h2>{inline(section.title)}</h2>')
         parts.extend(_block(b, counters, pngs, anchor) for b in section.blocks)
         parts.append("</section>")
-    parts.append(f'<footer id="provenance">{_provenance(report.results)}<p>The summary\'s and every table\'s numbers are in '
-                 "results.json at full precision (“summary”, “tables”; these lines in “provenance”); figures are also in "
-                 "figures/.</p></footer></body></html>")
+    parts.append(
+        f"<footer id=\"provenance\">{_provenance(report.results)}<p>The summary's and every table's numbers are in "
+        "results.json at full precision (“summary”, “tables”; these lines in “provenance”); figures are also in "
+        "figures/.</p></footer></body></html>"
+    )
     return "\n".join(parts)
 
 

@@ -21,12 +21,42 @@ import re
 __all__ = ["mathml"]
 
 _GREEK = {
-    "alpha": "α", "beta": "β", "gamma": "γ", "delta": "δ", "epsilon": "ε", "theta": "θ", "lambda": "λ",
-    "mu": "μ", "nu": "ν", "pi": "π", "rho": "ρ", "sigma": "σ", "tau": "τ", "phi": "φ", "psi": "ψ", "omega": "ω",
-    "Delta": "Δ", "Sigma": "Σ", "Omega": "Ω",
+    "alpha": "α",
+    "beta": "β",
+    "gamma": "γ",
+    "delta": "δ",
+    "epsilon": "ε",
+    "theta": "θ",
+    "lambda": "λ",
+    "mu": "μ",
+    "nu": "ν",
+    "pi": "π",
+    "rho": "ρ",
+    "sigma": "σ",
+    "tau": "τ",
+    "phi": "φ",
+    "psi": "ψ",
+    "omega": "ω",
+    "Delta": "Δ",
+    "Sigma": "Σ",
+    "Omega": "Ω",
 }
-_OPERATORS = {"le": "≤", "ge": "≥", "times": "×", "cdot": "·", "approx": "≈", "sum": "∑", "partial": "∂",
-              "to": "→", "quad": "\u2003", "qquad": "\u2003\u2003", "infty": "∞", "pm": "±", "lt": "<", "gt": ">"}
+_OPERATORS = {
+    "le": "≤",
+    "ge": "≥",
+    "times": "×",
+    "cdot": "·",
+    "approx": "≈",
+    "sum": "∑",
+    "partial": "∂",
+    "to": "→",
+    "quad": "\u2003",
+    "qquad": "\u2003\u2003",
+    "infty": "∞",
+    "pm": "±",
+    "lt": "<",
+    "gt": ">",
+}
 _OPS = set("+-=<>≤≥×·≈,()[]|/:;−∑→±*") | {"\u2003", "\u2003\u2003"}
 _FUNCTIONS = {"sin", "cos", "tan", "max", "min", "arcsin", "sqrt", "ln", "exp", "d"}
 
@@ -112,7 +142,7 @@ class _Parser:
             start = self.i
             while self.peek().isdigit() or self.peek() == ".":
                 self.i += 1
-            return f"<mn>{self.text[start:self.i]}</mn>"
+            return f"<mn>{self.text[start : self.i]}</mn>"
         if c.isalpha() or c in "°′":
             self.i += 1
             return f"<mi>{html.escape(c)}</mi>"
@@ -136,7 +166,7 @@ class _Parser:
                 self.skip()
                 if self.peek() == "_" and sub is None:
                     self.i += 1
-                    word = re.match(r"\{([A-Za-z]{2,})\}", self.text[self.i:])
+                    word = re.match(r"\{([A-Za-z]{2,})\}", self.text[self.i :])
                     if word:  # a word as an index (F_{cell}): upright, one identifier
                         self.i += word.end()
                         sub = f'<mi mathvariant="normal">{word.group(1)}</mi>'

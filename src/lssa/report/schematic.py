@@ -59,7 +59,12 @@ def _draw(ax, g, angle: float, ties: bool, labels: bool) -> None:
         return
     # the four radii: dotted guides, labelled below (walls) and above (cap); equal radii share a label
     groups: dict[float, list[str]] = {}
-    for name, r in (("R₃ᵢ", g.inner_wall_radius), ("R₂ᵢ", g.outer_wall_radius), ("R₁ᵢ", g.cap_inner_radius), ("R₁ₒ", g.cap_outer_radius)):
+    for name, r in (
+        ("R₃ᵢ", g.inner_wall_radius),
+        ("R₂ᵢ", g.outer_wall_radius),
+        ("R₁ᵢ", g.cap_inner_radius),
+        ("R₁ₒ", g.cap_outer_radius),
+    ):
         groups.setdefault(round(r, 9), []).append(name)
     order = sorted(groups)
     for i, r in enumerate(order):
@@ -67,20 +72,41 @@ def _draw(ax, g, angle: float, ties: bool, labels: bool) -> None:
         ax.axvline(r, color="0.45", lw=0.6, ls=":", zorder=0)
         above = i % 2 == 1
         y = top + cap * (2.6 + 2.6 * (i // 2)) if above else -cap * (1.8 + 2.6 * (i // 2))
-        ax.text(r, y, f"{' = '.join(names)} = {number(r)} mm", ha="center", va="bottom" if above else "top", fontsize=7,
-                bbox=dict(boxstyle="round,pad=0.15", fc="white", ec="none", alpha=0.9))
+        ax.text(
+            r,
+            y,
+            f"{' = '.join(names)} = {number(r)} mm",
+            ha="center",
+            va="bottom" if above else "top",
+            fontsize=7,
+            bbox=dict(boxstyle="round,pad=0.15", fc="white", ec="none", alpha=0.9),
+        )
     (r0, z0), (r1, z1) = outer[0], outer[1]
-    ax.annotate(f"S = {number(g.fold_length)} mm", ((r0 + r1) / 2, (z0 + z1) / 2), xytext=(14, -4),
-                textcoords="offset points", fontsize=7, va="top", arrowprops=dict(arrowstyle="-", lw=0.6, color="0.3"))
+    ax.annotate(
+        f"S = {number(g.fold_length)} mm",
+        ((r0 + r1) / 2, (z0 + z1) / 2),
+        xytext=(14, -4),
+        textcoords="offset points",
+        fontsize=7,
+        va="top",
+        arrowprops=dict(arrowstyle="-", lw=0.6, color="0.3"),
+    )
     if angle < math.pi / 2 - 1e-9:
         radius = 0.5 * g.fold_length
-        (q0, p0), (q1, p1) = inner[0], inner[1]
+        (q0, p0), (_q1, _p1) = inner[0], inner[1]
         arc = np.linspace(0.0, angle, 20)
         ax.plot(q0 + radius * np.cos(arc), p0 + radius * np.sin(arc), color="0.2", lw=0.8)
         ax.plot([q0, q0 + 1.15 * radius], [p0, p0], color="0.2", lw=0.6)
-        ax.annotate(f"θ₀ = {number(math.degrees(angle))}°", (q0 + radius * math.cos(angle / 2), p0 + radius * math.sin(angle / 2)),
-                    xytext=(-14, 12), textcoords="offset points", fontsize=7, ha="right", va="bottom",
-                    arrowprops=dict(arrowstyle="-", lw=0.5, color="0.3"))
+        ax.annotate(
+            f"θ₀ = {number(math.degrees(angle))}°",
+            (q0 + radius * math.cos(angle / 2), p0 + radius * math.sin(angle / 2)),
+            xytext=(-14, 12),
+            textcoords="offset points",
+            fontsize=7,
+            ha="right",
+            va="bottom",
+            arrowprops=dict(arrowstyle="-", lw=0.5, color="0.3"),
+        )
 
 
 def schematic_figure(actuator) -> "Figure":
@@ -113,17 +139,27 @@ def schematic_figure(actuator) -> "Figure":
             ax.set_xlabel("radius r [mm]")
             ax.grid(False)
         rest.set_ylabel("height z [mm]")
-        rest.set_title(f"at rest: θ₀ = {number(math.degrees(g.fold_angle))}°, n = {g.fold_walls} fold walls, "
-                       f"{number(rest_height)} mm tall")
+        rest.set_title(
+            f"at rest: θ₀ = {number(math.degrees(g.fold_angle))}°, n = {g.fold_walls} fold walls, "
+            f"{number(rest_height)} mm tall"
+        )
         full.set_title(f"full stroke y = {number(g.stroke)} mm")
-        full.annotate(f"n S =\n{number(height)} mm", (g.outer_wall_radius, height / 2), xytext=(6, 0),
-                      textcoords="offset points", fontsize=7, va="center")
+        full.annotate(
+            f"n S =\n{number(height)} mm",
+            (g.outer_wall_radius, height / 2),
+            xytext=(6, 0),
+            textcoords="offset points",
+            fontsize=7,
+            va="center",
+        )
         handles = [
             rest.plot([], [], "-", color=PALETTE[0], lw=2.0, label="internal wall (R₃ᵢ)")[0],
             rest.plot([], [], "-", color=PALETTE[1], lw=2.0, label="external wall (R₂ᵢ)")[0],
         ]
         if ties:
-            handles.append(rest.plot([], [], ":", color=PALETTE[2], lw=1.5, label="tie-restraining layers")[0])
+            handles.append(
+                rest.plot([], [], ":", color=PALETTE[2], lw=1.5, label="tie-restraining layers")[0]
+            )
         handles.append(rest.fill_between([], [], color="0.55", label="cap (R₁ᵢ to R₁ₒ)"))
         handles.append(rest.fill_between([], [], color="0.8", label="base"))
         fig.legend(handles=handles, loc="outside lower center", ncols=len(handles), frameon=False, fontsize=7)

@@ -104,7 +104,9 @@ def robust_limits(values: Iterable, *, include: Iterable[float] = (), pad: float
     return float(lo - pad * span), float(hi + pad * span)
 
 
-def mark_off_scale(ax: "Axes", x, y, *, color="0.2", label: str = "", unit: str = "", x_unit: str = "mm") -> int:
+def mark_off_scale(
+    ax: "Axes", x, y, *, color="0.2", label: str = "", unit: str = "", x_unit: str = "mm"
+) -> int:
     """Clip the points of (x, y) outside the axes' y range: a triangle at the edge for each, and one
     note per edge listing their values. Returns the number of points marked. Call after the y limits are set."""
     from .fmt import number
@@ -117,9 +119,29 @@ def mark_off_scale(ax: "Axes", x, y, *, color="0.2", label: str = "", unit: str 
         if not rows.any():
             continue
         edge = hi if top else lo
-        ax.plot(x[rows], np.full(rows.sum(), edge), ls="none", marker="^" if top else "v", color=color, ms=7, clip_on=False, zorder=5)
-        values = ", ".join(f"{number(v)}{(' ' + unit) if unit else ''} at {number(u)} {x_unit}" for u, v in zip(x[rows], y[rows]))
-        ax.text(0.98, 0.97 if top else 0.03, f"{label}off scale: {values}", transform=ax.transAxes, ha="right",
-                va="top" if top else "bottom", fontsize=7, color=color,
-                bbox=dict(boxstyle="round,pad=0.2", fc="white", ec="none", alpha=0.85))
+        ax.plot(
+            x[rows],
+            np.full(rows.sum(), edge),
+            ls="none",
+            marker="^" if top else "v",
+            color=color,
+            ms=7,
+            clip_on=False,
+            zorder=5,
+        )
+        values = ", ".join(
+            f"{number(v)}{(' ' + unit) if unit else ''} at {number(u)} {x_unit}"
+            for u, v in zip(x[rows], y[rows])
+        )
+        ax.text(
+            0.98,
+            0.97 if top else 0.03,
+            f"{label}off scale: {values}",
+            transform=ax.transAxes,
+            ha="right",
+            va="top" if top else "bottom",
+            fontsize=7,
+            color=color,
+            bbox=dict(boxstyle="round,pad=0.2", fc="white", ec="none", alpha=0.85),
+        )
     return int(outside.sum())
