@@ -42,8 +42,9 @@ def main() -> None:
     if "--fem" not in sys.argv:
         return
     from lssa import load_actuator
+    from lssa.fem.runner import solve_cases
     from lssa.report.build import Context
-    from lssa.report.fem_section import _jobs, solve_cases
+    from lssa.report.fem_section import _jobs
 
     actuator = load_actuator("paper")
     _, jobs = _jobs(Context(actuator, [], paper=True))

@@ -424,7 +424,7 @@ def test_the_full_fe_ramp_is_one_more_job_in_the_reference_ramps_steps():
 def test_the_fe_cache_key_changes_with_felupe_numpy_and_scipy(monkeypatch):
     # a result solved with another felupe (or numpy, scipy) is not taken from the cache: CI's two
     # environments (the lowest and the newest versions) share ~/.cache/lssa/fem
-    from lssa.report.fem_section import _key
+    from lssa.fem.runner import cache_key as _key
 
     paper = load_actuator("paper")
     key = _key(paper, "stiffness", 0.0, [5.0, 10.0])

@@ -141,7 +141,7 @@ def _need_matplotlib() -> None:
 def _cache(no_cache: bool):
     if no_cache:
         return None
-    from ..report.fem_section import default_cache_dir
+    from ..fem.runner import default_cache_dir
 
     return default_cache_dir()
 

@@ -369,9 +369,9 @@ def render_figures(figures: Sequence[ReportFigure]) -> dict[str, bytes]:
 
     todo = [f for f in figures if f.png is None]
     workers = min(2, os.cpu_count() or 1)
-    from .fem_section import _can_fork
+    from ..fem.runner import can_fork
 
-    if len(todo) < 2 or workers < 2 or not _can_fork():
+    if len(todo) < 2 or workers < 2 or not can_fork():
         prerender(todo)
     else:
         from concurrent.futures import ProcessPoolExecutor

@@ -6,19 +6,14 @@ It consumes :mod:`lssa.fem` through :func:`lssa.fem.model.solve_case` and
 at the report's reference pressure and at extensions from a quarter of the design's stroke to the
 stroke. Whatever per-point flags a :class:`~lssa.fem.model.FemCurve` frame carries (``stable``,
 ``penetration [mm]``, ``Drucker-unstable points [-]``) are shown; a flagged point is drawn hollow and never
-quoted as a result. The three cases run in parallel processes, and, with a cache directory, are
-kept on disk keyed by the design, the mesh, the material, the lssa version and lssa.fem's source (``--no-cache``
-solves afresh).
+quoted as a result. The cases are solved by :mod:`lssa.fem.runner`: in parallel processes, and,
+with a cache directory, kept on disk keyed by the design, the mesh, the material, the lssa version,
+lssa.fem's source and the numerical packages' versions (``--no-cache`` solves afresh).
 """
 
 from __future__ import annotations
 
-import hashlib
-import json
 import math
-import os
-import pickle
-from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -28,23 +23,9 @@ from .build import Bullets, Context, Note, ReportFigure, ReportTable, Section, f
 from .fmt import number
 from .sections_names import MODEL_NAMES as _MODEL_NAMES
 
-__all__ = [
-    "fem_section",
-    "solve_cases",
-    "start_cases",
-    "prepare",
-    "finish",
-    "default_cache_dir",
-    "HOW_TO_GET_FEM",
-]
+__all__ = ["fem_section", "prepare", "finish", "HOW_TO_GET_FEM"]
 
 HOW_TO_GET_FEM = "pip install 'lssa[fem]' (or `make demo`, which installs it)"
-
-
-def default_cache_dir() -> Path:
-    """Where ``lssa report``/``reproduce`` keep FE results: ``$XDG_CACHE_HOME/lssa/fem``."""
-    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
-    return Path(base) / "lssa" / "fem"
 
 
 def _material_of(actuator) -> tuple[tuple[str, dict], str]:
@@ -58,204 +39,6 @@ def _material_of(actuator) -> tuple[tuple[str, dict], str]:
         else "Table 1's five-parameter Mooney-Rivlin (TPU 85A of the paper): the design has no [material], so lssa.fem falls back to it"
     )
     return (material.model, dict(material.parameters)), origin
-
-
-def _fem_code() -> str:
-    """A digest of lssa.fem's own source and of its felupe adapter: a cached result is stale once the
-    FE code changes, whatever the version."""
-    from .. import felupe_compat, fem
-
-    digest = hashlib.sha256()
-    for path in [*sorted(Path(fem.__file__).parent.glob("*.py")), Path(felupe_compat.__file__)]:
-        digest.update(path.read_bytes())
-    return digest.hexdigest()[:16]
-
-
-def _key(actuator, case: str, pressure: float, extension) -> str:
-    from .. import __version__
-    from ..provenance import package_versions
-
-    g = actuator.geometry
-    material, _ = _material_of(actuator)
-    payload = {
-        "version": __version__,
-        "fem code": _fem_code(),
-        "case": case,
-        "pressure": round(float(pressure), 12),
-        # another felupe, numpy or scipy solves the same model to other round-off (or, untested, otherwise)
-        "numerics": package_versions(("felupe", "numpy", "scipy")),
-        "extension": [round(float(v), 9) for v in (extension if extension is not None else [])],
-        "geometry": [
-            round(float(getattr(g, f)), 12)
-            for f in (
-                "cap_outer_radius",
-                "cap_inner_radius",
-                "outer_wall_radius",
-                "inner_wall_radius",
-                "fold_length",
-                "fold_angle",
-                "fold_walls",
-            )
-        ],
-        "material": [material[0], sorted((k, round(v, 12)) for k, v in material[1].items())],
-        "fem": sorted((str(k), str(v)) for k, v in dict(actuator.fem).items()),
-        "ties": str(getattr(actuator, "ties", None)),
-    }
-    return hashlib.sha256(json.dumps(payload, sort_keys=True).encode()).hexdigest()[:32]
-
-
-def _can_fork() -> bool:
-    """Worker processes by fork: on Linux only (macOS's system libraries are not fork-safe; Windows has no fork)."""
-    import multiprocessing
-    import sys
-
-    return sys.platform.startswith("linux") and "fork" in multiprocessing.get_all_start_methods()
-
-
-_PENDING: dict[str, tuple] = {}  # the jobs a forked worker reads (an Actuator does not pickle)
-
-
-def _solve_pending(name: str):
-    return _solve(_PENDING[name])
-
-
-def _solve(args):
-    """One job: a load case's FemCurve, for ``"pressure"`` the (blocked, extension) pair of one ramp,
-    for ``"ramp"`` the blocked case to `pressure` in steps of ``extension[0]`` (those of the ramp
-    to the reference pressure, so that the two share their points)."""
-    actuator, case, pressure, extension = args
-    from ..fem.model import solve_case, solve_pressure_cases
-
-    if case == "pressure":
-        return solve_pressure_cases(actuator, pressure, extension)
-    if case == "ramp":
-        return solve_case(
-            actuator,
-            "blocked",
-            pressure=pressure,
-            pressure_steps=int(np.ceil(pressure / extension[0] - 1e-9)),
-        )
-    kwargs = {"pressure": pressure}
-    if extension is not None:
-        kwargs["extension"] = extension
-    return solve_case(actuator, case, **kwargs)
-
-
-class PendingCases:
-    """FE cases being solved in worker processes (or already read from the cache).
-
-    Made by :func:`start_cases`; :meth:`results` waits for them and writes new ones to the cache.
-    """
-
-    def __init__(self, actuator, jobs, cache, parallel: bool = True):
-        import multiprocessing
-
-        self.actuator, self.jobs = actuator, jobs
-        self.folder = Path(cache) if cache is not None else None
-        self.done: dict[str, Any] = {}
-        self.cached: dict[str, bool] = {}
-        self.todo: dict[str, tuple] = {}
-        self.futures: dict[str, Any] = {}
-        self.pool = None
-        for name, (case, pressure, extension) in jobs.items():
-            path = self._path(case, pressure, extension)
-            if path is not None and path.is_file():
-                try:
-                    self.done[name] = pickle.loads(path.read_bytes())  # noqa: S301 - lssa's own cache, written below
-                    self.cached[name] = True
-                    continue
-                except Exception:  # noqa: BLE001 - a stale or broken entry is solved again
-                    pass
-            self.todo[name] = (actuator, case, pressure, extension)
-        workers = min(len(self.todo), os.cpu_count() or 1)
-        if self.todo and parallel and workers > 1 and _can_fork():
-            from concurrent.futures import ProcessPoolExecutor
-
-            _PENDING.clear()
-            _PENDING.update(self.todo)
-            self.pool = ProcessPoolExecutor(
-                max_workers=workers, mp_context=multiprocessing.get_context("fork")
-            )
-            # the slowest first, so that the short stiffness case fills a free worker
-            for name in sorted(self.todo, key=lambda n: self.todo[n][1] == "stiffness"):
-                self.futures[name] = self.pool.submit(_solve_pending, name)
-
-    def waiting(self) -> bool:
-        """Whether some case is still being solved."""
-        return any(not future.done() for future in self.futures.values())
-
-    def _path(self, case, pressure, extension):
-        return (
-            self.folder / f"{_key(self.actuator, case, pressure, extension)}.pickle" if self.folder else None
-        )
-
-    def results(self) -> tuple[dict[str, Any], dict[str, bool]]:
-        """(dict name -> FemCurve, dict name -> whether it came from the cache), waiting if need be."""
-        try:
-            for name, args in self.todo.items():
-                if name in self.done:
-                    continue
-                self.done[name] = self.futures[name].result() if name in self.futures else _solve(args)
-                self.cached[name] = False
-                self._store(name)
-        finally:
-            self.close()
-        return dict(self.done), dict(self.cached)
-
-    def _store(self, name: str) -> None:
-        if self.folder is None:
-            return
-        try:
-            self.folder.mkdir(parents=True, exist_ok=True)
-            target = self._path(*self.jobs[name])
-            tmp = target.with_suffix(f".{os.getpid()}.tmp")
-            tmp.write_bytes(pickle.dumps(self.done[name]))
-            os.replace(tmp, target)
-        except OSError:
-            pass  # a cache that cannot be written is no cache
-
-    def close(self, *, terminate: bool = False) -> None:
-        """Stop the workers (cancels what has not started; `terminate`: also what is running)."""
-        if self.pool is not None:
-            if terminate:
-                for process in list(
-                    getattr(self.pool, "_processes", {}).values()
-                ):  # no public way before Python 3.14
-                    process.terminate()
-            self.pool.shutdown(wait=True, cancel_futures=True)
-            self.pool = None
-            _PENDING.clear()
-
-
-def start_cases(
-    actuator,
-    jobs: dict[str, tuple[str, float, Any]],
-    *,
-    cache: str | os.PathLike | None = None,
-    parallel: bool = True,
-) -> PendingCases:
-    """Start solving FE load cases in parallel processes (cached ones are read at once).
-
-    Parameters
-    ----------
-    jobs : dict
-        name -> (case, pressure [MPa], extensions [mm] or None); case ``"pressure"`` solves the
-        blocked and the extension case from one pressure ramp (:func:`lssa.fem.model.solve_pressure_cases`).
-    cache : path, optional
-        Cache directory (None: none).
-    """
-    return PendingCases(actuator, jobs, cache, parallel)
-
-
-def solve_cases(
-    actuator,
-    jobs: dict[str, tuple[str, float, Any]],
-    *,
-    cache: str | os.PathLike | None = None,
-    parallel: bool = True,
-) -> tuple[dict[str, Any], dict[str, bool]]:
-    """Solve FE load cases (see :func:`start_cases`) and wait for them. Returns (curves, cached)."""
-    return start_cases(actuator, jobs, cache=cache, parallel=parallel).results()
 
 
 def _jobs(ctx: Context):
@@ -297,6 +80,8 @@ def prepare(ctx: Context) -> None:
         _, jobs = _jobs(ctx)
     except Exception:  # noqa: BLE001 - the section itself reports a bad [fem] table or a section that cannot exist
         return
+    from ..fem.runner import start_cases
+
     ctx.cache["fem_pending"] = start_cases(ctx.actuator, jobs, cache=ctx.fem_cache)
 
 
@@ -563,6 +348,8 @@ def fem_section(ctx: Context) -> Section | None:
         )
     material, material_origin = _material_of(a)
     extension, jobs = _jobs(ctx)
+    from ..fem.runner import start_cases
+
     pending = ctx.cache.pop("fem_pending", None) or start_cases(a, jobs, cache=ctx.fem_cache)
     if pending.waiting():  # draw the figures of the sections built so far on the core the FE leaves idle
         from .build import prerender
