@@ -321,8 +321,10 @@ def test_user_bounds_and_start_values_are_used():
     assert [str(w.message) for w in caught] == [
         "fold_length = 8.3 mm is on its bound; its standard error is not meaningful"
     ]
+    assert fit.bounded == ("fold_length",)  # the same finding, structured (the report's † reads it)
     fit = calibrate(PAPER, data, ["fold_length"], initial={"fold_length": 9.5, "cap_inner_radius": 3.0})
     assert fit.initial_values == {"fold_length": 9.5}  # a start value of a parameter not free is ignored
+    assert fit.bounded == ()  # 8.6 mm from 9.5 mm, well inside the default bounds 6.05-32.3 mm
     # a start outside the bounds is refused, naming the value and the bounds
     with pytest.raises(InputError) as info:
         calibrate(PAPER, data, ["fold_length"], initial={"fold_length": 50.0})

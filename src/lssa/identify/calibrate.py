@@ -162,6 +162,9 @@ class Calibration:
         and `warnings`).
     identifiability : Identifiability
         Each free parameter's verdict: identified, not significant or not identifiable.
+    bounded : tuple of str
+        The parameters on their bound, or within one standard error of it (their symmetric
+        interval is not meaningful; also in `warnings`).
     status : int
         ``least_squares``'s status: -1 improper input, 0 the evaluation limit, 1-4 a tolerance met.
     message : str
@@ -193,6 +196,7 @@ class Calibration:
     status: int = 1
     message: str = ""
     identifiability: Identifiability | None = field(repr=False, default=None)
+    bounded: tuple[str, ...] = ()
 
     @property
     def success(self) -> bool:
@@ -720,6 +724,7 @@ def calibrate(
                     f"{names[i]} and {names[j]} are correlated at {correlation[i, j]:+.4f}: the data identify only a combination"
                 )
     verdict = _identifiability(names, values, se, correlation, start, typical, experiments, actuator)
+    bounded = []
     for i, name in enumerate(names):
         finding = verdict[name]
         if finding.verdict == NOT_IDENTIFIABLE and finding.large:  # (b) and (c) are said above
@@ -727,10 +732,12 @@ def calibrate(
         elif finding.verdict == NOT_SIGNIFICANT:
             messages.append(f"not significant: {name} = {finding.reason}")
         if np.isclose(u[i], lb[i], rtol=1e-6, atol=1e-9) or np.isclose(u[i], ub[i], rtol=1e-6, atol=1e-9):
+            bounded.append(name)
             messages.append(
                 f"{name} = {values[name]:.4g} {_unit(name)} is on its bound; its standard error is not meaningful"
             )
         elif math.isfinite(se[i]) and min(values[name] - lower[name], upper[name] - values[name]) < se[i]:
+            bounded.append(name)
             messages.append(
                 f"{name} = {values[name]:.4g} {_unit(name)} is within one standard error ({se[i]:.3g}) of its bound: "
                 "the symmetric interval is not meaningful there"
@@ -759,6 +766,7 @@ def calibrate(
         status=int(result.status),
         message=str(result.message) + ("" if identifiable else "; not identifiable from these data"),
         identifiability=verdict,
+        bounded=tuple(bounded),
     )
 
 
