@@ -15,6 +15,7 @@ FORBIDDEN = {
     "identify": ("report", "cli"),
     "fem": ("report", "cli"),
     "dynamics": ("io", "identify", "report", "cli", "fem"),
+    "design": ("report", "cli"),
     "report": ("cli",),
 }
 
