@@ -52,4 +52,4 @@ def test_stiffness_csv_reading_and_cli_errors(tmp_path):
     result = CliRunner().invoke(cli, ["fem-calibrate", "paper", str(good), "--free", "radius"])
     assert result.exit_code == 2 and "--free" in result.output and "not a section parameter" in result.output
     result = CliRunner().invoke(cli, ["fem-calibrate", "paper", str(bad)])
-    assert result.exit_code == 2 and "needs columns" in result.output
+    assert result.exit_code == 2 and "missing column 'force'" in result.output

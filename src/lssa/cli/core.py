@@ -331,38 +331,13 @@ def fit_stiffness(
 
 
 def _fit_stiffness_file(data: str, degree: int):
-    from ..errors import InputError
-    from ..io.reader import is_plain
-    from ..io.tables import read_preamble, read_table
+    from ..io.experiments import read_stiffness
     from ..model.stiffness import fit_stiffness as fit
-    from ..units import parse
     from ._reader import stored_reader_kwargs
 
-    options = stored_reader_kwargs()
-    if options or not is_plain(data):  # an instrument's export or a log: the one reader (lssa.read_test)
-        from ..io.experiments import read_experiment
-
-        test = read_experiment(data, "stiffness", **options)
-        return _fit_or_say_where(
-            fit, test.data["extension"].to_numpy(), test.data["force"].to_numpy(), degree, data
-        )
-    metadata, _ = read_preamble(data)
-    declared = metadata.get("test", "stiffness").strip().lower().replace(" ", "_").replace("-", "_")
-    if declared != "stiffness":
-        raise InputError(
-            f"'# test: {metadata['test']}': a stiffness polynomial is fitted to a stiffness test (zero pressure)",
-            where=data,
-        )
-    if (
-        "pressure" in metadata
-        and parse(metadata["pressure"], "pressure", where=f"{data}: metadata 'pressure'") != 0
-    ):
-        raise InputError(
-            f"'# pressure: {metadata['pressure']}': a stiffness test is at zero pressure", where=data
-        )
-    table = read_table(data, {"extension": "length", "force": "force"}, forbidden=("pressure",))
+    test = read_stiffness(data, **stored_reader_kwargs())  # the one reader, as fem-calibrate reads it
     return _fit_or_say_where(
-        fit, table.data["extension"].to_numpy(), table.data["force"].to_numpy(), degree, data
+        fit, test.data["extension"].to_numpy(), test.data["force"].to_numpy(), degree, data
     )
 
 

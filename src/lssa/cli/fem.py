@@ -19,6 +19,7 @@ from ._common import (
     pressure_option,
     render,
 )
+from ._reader import stored_reader_options
 
 #: --case: the FE load cases, named as the tests they model (lssa.io.experiments.KINDS) where there is one.
 CASES = {"stiffness": "stiffness", "blocked": "blocked", "prescribed_extension": "extension"}
@@ -213,7 +214,22 @@ def fem(design, case, pressure, pressure_step, extension, follow, fmt, output, p
     click.echo(f"{summary}; wrote {output}" if output else summary, err=True)
 
 
+def _read_stiffness(path):
+    """The stiffness test as lssa fit-stiffness reads it (lssa.io.experiments.read_stiffness), by extension."""
+    from ..errors import InputError
+    from ..io.experiments import read_stiffness
+    from ._reader import stored_reader_kwargs
+
+    test = read_stiffness(path, **stored_reader_kwargs())
+    y, force = test.data["extension"].to_numpy(float), test.data["force"].to_numpy(float)
+    if y.size < 2:
+        raise InputError(f"needs at least two rows, got {y.size}", where=str(path))
+    order = np.argsort(y, kind="stable")
+    return y[order], force[order]
+
+
 @click.command("fem-calibrate")
+@stored_reader_options
 @click.argument("design", metavar="DESIGN")
 @click.argument("stiffness_csv", metavar="STIFFNESS.csv")
 @click.option(
@@ -233,7 +249,8 @@ def fem(design, case, pressure, pressure_step, extension, follow, fmt, output, p
 def fem_calibrate(design, stiffness_csv, free, output, fmt, overwrite):
     """Fit FE section parameters of DESIGN so that its stiffness case reproduces STIFFNESS.csv.
 
-    STIFFNESS.csv has columns `extension [mm]` and `force [N]` (a stiffness test, Fig. 4). The
+    STIFFNESS.csv is a stiffness test (Fig. 4), read as lssa fit-stiffness reads it: 'extension [mm]'
+    and 'force [N]', or an instrument's export or a log as it is (docs/experiments.md). The
     table gives each fitted value with its standard error and the RMS residual.
 
     \b
@@ -248,7 +265,7 @@ def fem_calibrate(design, stiffness_csv, free, output, fmt, overwrite):
     names = tuple(n.strip() for n in free.split(",") if n.strip())
     if output:
         check_writable(output, overwrite=overwrite)
-    from ..fem.identify import FREE_PARAMETERS, read_stiffness_csv
+    from ..fem.identify import FREE_PARAMETERS
 
     unknown = [n for n in names if n not in FREE_PARAMETERS]
     if unknown or not names:
@@ -256,7 +273,7 @@ def fem_calibrate(design, stiffness_csv, free, output, fmt, overwrite):
             f"{unknown[0] if unknown else free!r}: not a section parameter (one of {', '.join(FREE_PARAMETERS)})",
             where="--free",
         )
-    y, force = read_stiffness_csv(stiffness_csv)
+    y, force = _read_stiffness(stiffness_csv)
     _need_felupe()
     from ..fem.identify import fem_calibrate as fit
 

@@ -67,6 +67,7 @@ __all__ = [
     "Experiment",
     "GuessedKindWarning",
     "read_experiment",
+    "read_stiffness",
     "REGENERATED",
 ]
 
@@ -292,6 +293,49 @@ def read_experiment(
     data = reader(data, meta, table)
     name = label or meta.get("specimen") or meta.get("label") or path.stem
     return Experiment(kind, data.reset_index(drop=True), meta, where, str(name), table.lines)
+
+
+def read_stiffness(path: str | os.PathLike, **options) -> Experiment:
+    """Read an axial stiffness test (Fig. 4) as every command that fits one does.
+
+    :command:`lssa fit-stiffness` and :command:`lssa fem-calibrate` read their file through this:
+    :func:`read_experiment` with ``kind="stiffness"``, after checking that a file in lssa's own
+    format does not say it is another test (``# test:``) or at a pressure other than zero
+    (``# pressure:``).
+
+    Parameters
+    ----------
+    path : path-like
+    **options
+        ``columns``, ``specimen``, ``delimiter``, ``decimal``, ``sheet``, ``tolerance``,
+        ``min_duration`` of :func:`read_experiment`.
+
+    Returns
+    -------
+    Experiment
+        ``extension`` [mm] and ``force`` [N].
+    """
+    from .reader import is_plain
+    from .tables import read_preamble
+
+    options = {k: v for k, v in options.items() if v not in (None, (), [], {})}
+    where = str(path)
+    if not options and is_plain(path):
+        said, _ = read_preamble(Path(path))
+        declared = said.get("test", "stiffness").strip().lower().replace(" ", "_").replace("-", "_")
+        if declared != "stiffness":
+            raise InputError(
+                f"'# test: {said['test']}': a stiffness polynomial is fitted to a stiffness test (zero pressure)",
+                where=where,
+            )
+        if (
+            "pressure" in said
+            and parse(said["pressure"], "pressure", where=f"{where}: metadata 'pressure'") != 0
+        ):
+            raise InputError(
+                f"'# pressure: {said['pressure']}': a stiffness test is at zero pressure", where=where
+            )
+    return read_experiment(path, "stiffness", **options)
 
 
 def _read_instrument(path: Path, kind, label, metadata, options) -> Experiment:
