@@ -109,6 +109,8 @@ def check_report(directory: Path) -> tuple[_Page, dict]:
     assert len(rows) == len(results["summary"])
     for row, record in zip(rows, results["summary"]):
         assert row[0] == record["quantity"]
-        assert row[1] == number(record["value"]), (row, record)
+        value = record["value"]
+        value = float(value) if value in ("NaN", "inf", "-inf") else value  # JSON spells them out
+        assert row[1] == number(value), (row, record)
         assert row[2] == record["unit"]
     return page, results

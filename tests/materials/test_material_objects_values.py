@@ -24,7 +24,7 @@ from lssa.errors import InputError  # noqa: E402
 from lssa.materials import TPU85A, Material, get_model  # noqa: E402
 from lssa.materials.data import LoadCaseData, _fit_mask, as_data  # noqa: E402
 from lssa.materials.material import as_material  # noqa: E402
-from lssa.materials.results import ModelComparison, _json_float, _range_text  # noqa: E402
+from lssa.materials.results import ModelComparison, _range_text  # noqa: E402
 
 
 def _raises(exc_type=InputError, **kwargs):
@@ -468,7 +468,8 @@ def test_range_text_by_hand():
     assert _range_text(3.57, 10.0, rng) == "above 3.57"
     assert _range_text(0.1, 0.6148, rng) == "below 0.6148"
     assert _range_text(1.23456, 6.54321, rng) == "1.235-6.543"
-    assert _json_float(1.5) == 1.5 and _json_float(float("inf")) is None and _json_float(float("nan")) is None
+    # to_dict keeps a non-finite standard error a float; the JSON writer spells it "inf" (lssa.json_format)
+    assert _fit(standard_errors={"mu": float("inf")}).to_dict()["standard errors"] == {"mu": float("inf")}
 
 
 def test_stable_on_data_tpu():
@@ -565,7 +566,7 @@ def test_to_dict_by_hand():
     d = f.to_dict()
     assert d == {
         "parameters": {"mu": 2.0},
-        "standard errors": {"mu": None},
+        "standard errors": {"mu": float("inf")},  # JSON writes "inf" (lssa.json_format)
         "rms [MPa]": {"uniaxial": 0.25},
         "r2": 0.75,
         "error": "relative",

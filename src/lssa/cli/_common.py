@@ -20,7 +20,6 @@ Nothing here imports pandas, pint or matplotlib: a table is a mapping of column 
 from __future__ import annotations
 
 import contextlib
-import json
 import math
 import sys
 from collections.abc import Mapping, Sequence
@@ -28,6 +27,7 @@ from collections.abc import Mapping, Sequence
 import click
 
 from ..errors import InputError
+from ..json_format import dumps
 from ..units import convert
 
 __all__ = [
@@ -414,21 +414,9 @@ def format_csv(table) -> str:
     return "\n".join(lines) + "\n"
 
 
-def jsonable(value):
-    """`value` for JSON: NaN and infinities spelt out as the strings "NaN", "inf", "-inf" (never null)."""
-    if isinstance(value, float) and not math.isfinite(value):
-        return "NaN" if math.isnan(value) else ("inf" if value > 0 else "-inf")
-    if isinstance(value, Mapping):
-        return {str(k): jsonable(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)):
-        return [jsonable(v) for v in value]
-    if hasattr(value, "tolist"):  # numpy scalars and arrays
-        return jsonable(value.tolist())
-    return value
-
-
 def to_json(value) -> str:
-    return json.dumps(jsonable(value), indent=2, allow_nan=False, ensure_ascii=False) + "\n"
+    """`value` as JSON text with a final newline, by lssa's one policy (:mod:`lssa.json_format`)."""
+    return dumps(value, indent=2) + "\n"
 
 
 def format_records(table) -> str:

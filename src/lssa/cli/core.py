@@ -300,7 +300,8 @@ def fit_stiffness(
         frame = _coefficients(result)
         summary = {"r2 [-]": result.r2, "rms [N]": result.rms, "points": len(result.extension)}
         if fmt == "json":
-            from ._common import jsonable, to_json
+            from ..json_format import jsonable
+            from ._common import to_json
 
             records = [dict(zip(frame, row)) for row in zip(*frame.values())]
             emit_text(to_json({"coefficients": jsonable(records), **summary}), None, False)

@@ -2,13 +2,12 @@
 
 from __future__ import annotations
 
-import json
 import sys
 
 import click
 
 from ..units import convert
-from ._common import case_option, format_option, output_option, overwrite_option, plot_option
+from ._common import case_option, format_option, output_option, overwrite_option, plot_option, to_json
 from ._reader import log_kwargs, log_options, reader_kwargs, reader_options
 
 __all__ = ["extract"]
@@ -115,6 +114,6 @@ def extract(
         if fmt == "csv":
             sys.stdout.write(frame.to_csv(index=False, float_format="%.10g", lineterminator="\n"))
         elif fmt == "json":
-            sys.stdout.write(json.dumps(frame.to_dict(orient="records"), indent=2) + "\n")
+            sys.stdout.write(to_json(frame.to_dict(orient="records")))
         else:
             sys.stdout.write(frame.to_string(index=False, float_format=lambda v: f"{v:.4g}") + "\n")

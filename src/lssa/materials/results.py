@@ -239,7 +239,7 @@ class MaterialFit:
         """A JSON-serializable summary (the CLI's JSON output for one model)."""
         return {
             "parameters": dict(self.parameters),
-            "standard errors": {k: _json_float(v) for k, v in self.standard_errors.items()},
+            "standard errors": {k: float(v) for k, v in self.standard_errors.items()},
             "rms [MPa]": dict(self.rms),
             "r2": self.r2,
             "error": self.error,
@@ -304,10 +304,6 @@ def _range_text(a, b, rng):
     if np.isclose(a, rng[0]):
         return f"below {b:.4g}"
     return f"{a:.4g}-{b:.4g}"
-
-
-def _json_float(x: float):
-    return x if np.isfinite(x) else None
 
 
 @dataclass(frozen=True, eq=False)

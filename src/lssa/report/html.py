@@ -17,6 +17,7 @@ from typing import Any
 
 import numpy as np
 
+from ..json_format import jsonable  # the one JSON policy (NaN/inf spelt out), re-exported for build
 from ..provenance import NO_DESIGN_FILE
 from .build import Bullets, Formula, Note, Report, ReportFigure, ReportTable, Section
 from .fmt import MISSING, is_number, number, unit
@@ -252,23 +253,3 @@ def _provenance(results: Mapping[str, Any]) -> str:
     else:
         design = f"<p>Design: {e(record['design'])}; SHA-256 <code>{e(record['design_sha256'])}</code>.</p>"
     return f"<p>Written by lssa {e(lssa)} with Python {e(python)}, {others}.</p>{design}"
-
-
-def jsonable(value: Any) -> Any:
-    """Plain JSON data: NaN and infinities become None, numpy scalars and arrays plain numbers."""
-    if isinstance(value, Mapping):
-        return {str(k): jsonable(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)):
-        return [jsonable(v) for v in value]
-    if isinstance(value, np.ndarray):
-        return jsonable(value.tolist())
-    if isinstance(value, (np.bool_, bool)):
-        return bool(value)
-    if isinstance(value, (np.floating, float)):
-        v = float(value)
-        return v if math.isfinite(v) else None
-    if isinstance(value, np.integer):
-        return int(value)
-    if value is None or isinstance(value, (int, str)):
-        return value
-    return str(value)
