@@ -123,3 +123,31 @@ def test_paper_experiments_are_the_quoted_numbers():
     fig6 = data["fig6"].data
     at200 = fig6[np.isclose(fig6["pressure"], 0.2)]
     assert sorted(at200["force"]) == [130, 155, 160]
+
+
+def test_one_record_for_every_reader(tmp_path):
+    # read_test (the file as measured) and read_experiment (ready for the models) return one class,
+    # with the units, the columns taken and the reader's notes; the paper's embedded data too
+    import lssa
+    from lssa.io.experiments import Experiment
+    from lssa.io.record import TestData
+
+    assert Experiment is TestData and lssa.TestData is TestData
+    path = write(tmp_path, "Machine;Instron\n\nDisplacement (cm);Load (kN)\n0;0,5\n1;1,5\n", name="fk.txt")
+    measured = lssa.read_test(path, "stiffness")
+    with pytest.warns(UserWarning, match="columns taken"):
+        ready = read_experiment(path, "stiffness")
+    assert type(measured) is type(ready) is TestData
+    for test in (measured, ready):
+        # 1 cm = 10 mm, 0.5 kN = 500 N (exact decimal conversions)
+        assert test.data["extension"].tolist() == [0.0, 10.0] and test.data["force"].tolist() == [
+            500.0,
+            1500.0,
+        ]
+        assert test.units == {"extension": "mm", "force": "N"} and test.lines == (4, 5)
+        assert test.columns == {"extension": "Displacement (cm)", "force": "Load (kN)"}
+        assert test.notes[0].startswith("columns taken") and test.path == str(path) and test.label == "fk"
+    plain = write(tmp_path, "extension [mm],force [N]\n0,1\n2,3\n", name="own.csv")
+    own = read_experiment(plain, "stiffness")
+    assert own.units == {"extension": "mm", "force": "N"} and own.columns["force"] == "force [N]"
+    assert all(type(t) is TestData for t in paper_experiments().values())

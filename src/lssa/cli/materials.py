@@ -413,7 +413,7 @@ def _plot_specimens(axes, data, specimens) -> None:
                 label=label if str(label).lower().startswith("specimen") else f"specimen {label}",
             )
             frames.append(pd.DataFrame({"stretch": d.stretch, "nominal stress": d.stress, "specimen": label}))
-    mean = mean_curve(TestData("tensile", pd.concat(frames, ignore_index=True), path=str(data)))
+    mean = mean_curve(TestData("tensile", pd.concat(frames, ignore_index=True), source=str(data)))
     ax.fill_between(
         mean["stretch"],
         mean["nominal stress"] - mean["std"],

@@ -7,7 +7,8 @@ paper's published values, package data) and :mod:`~lssa.io.files` (atomic writes
 unless asked).
 
 Test data as instruments write them: :func:`lssa.io.reader.read_test` is the one reader behind
-every command (tensile exports, lssa's own CSV, actuator logs, ``.xlsx``); :mod:`~lssa.io.sniff`
+every command (tensile exports, lssa's own CSV, actuator logs, ``.xlsx``), and every reader returns
+the one record, :class:`~lssa.io.record.TestData` (``Experiment`` is the same class); :mod:`~lssa.io.sniff`
 finds a file's layout, :mod:`~lssa.io.columns` recognises its columns and :mod:`~lssa.io.daq`
 turns an actuator log into test points.
 """

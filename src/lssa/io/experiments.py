@@ -49,7 +49,6 @@ from __future__ import annotations
 import os
 import warnings
 from collections.abc import Mapping
-from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -57,78 +56,27 @@ import numpy as np
 
 from ..errors import InputError
 from ..units import STANDARD_GRAVITY, convert, parse, parse_load
+from .record import KINDS, Experiment, TestData
 from .tables import Table, read_table
 
 if TYPE_CHECKING:  # pragma: no cover
-    import pandas as pd
+    pass
 
 __all__ = [
     "KINDS",
     "Experiment",
+    "TestData",
     "GuessedKindWarning",
     "read_experiment",
     "read_stiffness",
     "REGENERATED",
 ]
 
-#: The kinds of test, and what each measures.
-KINDS: dict[str, str] = {
-    "tensile": "tensile coupon: stretch and nominal stress (§2.1, Fig. 1)",
-    "stiffness": "axial stiffness: force at zero pressure against extension (Fig. 4, Eq. 10)",
-    "prescribed_extension": "force at prescribed extensions and a pressure (§3.1, Fig. 5)",
-    "static_load": "force against pressure under a hung load (§3.2, Fig. 6)",
-    "cyclic": "force against extension over several loading-unloading cycles (hysteresis, §4-5 future work)",
-}
-
 #: Label of a curve computed from published constants: it is not a measurement.
 REGENERATED = "regenerated from published constants (Table 1), not a measurement"
 
 #: Weight of one tonne, the unit system's mass, under standard gravity: 1000 kg × g. [N/t]
 _WEIGHT_PER_TONNE = STANDARD_GRAVITY * convert(1.0, "mass", "kg")
-
-
-@dataclass(frozen=True)
-class Experiment:
-    """One test's data in the unit system.
-
-    Attributes
-    ----------
-    kind : str
-        A key of :data:`KINDS`.
-    data : pandas.DataFrame
-        Columns by kind: ``extension`` [mm], ``force`` [N], ``pressure`` [MPa], ``load`` (the
-        external load W opposing extension) [N], ``stretch`` [-], ``nominal stress`` [MPa].
-    metadata : dict
-        ``# key: value`` lines and keyword overrides (strings as given).
-    source : str
-        The file, or the paper's section for embedded data.
-    label : str
-        A short name for legends.
-    lines : tuple of int
-        The file's line of each row (empty for embedded data).
-    """
-
-    kind: str
-    data: "pd.DataFrame" = field(repr=False)
-    metadata: Mapping[str, str] = field(default_factory=dict)
-    source: str = ""
-    label: str = ""
-    lines: tuple[int, ...] = field(default=(), repr=False)
-
-    def __post_init__(self) -> None:
-        if self.kind not in KINDS:
-            raise InputError(
-                f"unknown kind of test {self.kind!r} (expected one of {', '.join(KINDS)})",
-                where=self.source or None,
-            )
-
-    def where(self, row: int, column: str | None = None) -> str:
-        """'file, line N, column C' for row `row` (for messages)."""
-        text = f"{self.source}, line {self.lines[row]}" if self.lines else f"{self.source}, row {row + 1}"
-        return f"{text}, column {column!r}" if column else text
-
-    def __len__(self) -> int:
-        return len(self.data)
 
 
 _COLUMNS = {
@@ -292,7 +240,39 @@ def read_experiment(
     }[kind]
     data = reader(data, meta, table)
     name = label or meta.get("specimen") or meta.get("label") or path.stem
-    return Experiment(kind, data.reset_index(drop=True), meta, where, str(name), table.lines)
+    data = data.reset_index(drop=True)
+    return Experiment(
+        kind,
+        data,
+        meta,
+        where,
+        str(name),
+        table.lines,
+        units=_units(data),
+        columns={k: _raw(table, k) for k in data if k in table.units},
+    )
+
+
+#: The unit of each column of an experiment's data (the unit system).
+_UNITS = {
+    "extension": "mm",
+    "force": "N",
+    "pressure": "MPa",
+    "load": "N",
+    "time": "s",
+    "stretch": "-",
+    "nominal stress": "MPa",
+    "extension std": "mm",
+    "pressure std": "MPa",
+    "force std": "N",
+    "start": "s",
+    "end": "s",
+    "samples": "-",
+}
+
+
+def _units(data) -> dict[str, str]:
+    return {c: _UNITS[c] for c in data if c in _UNITS}
 
 
 def read_stiffness(path: str | os.PathLike, **options) -> Experiment:
@@ -381,7 +361,21 @@ def _read_instrument(path: Path, kind, label, metadata, options) -> Experiment:
             if c in data:
                 out[c] = data[c].to_numpy()
     name = label or meta.get("specimen") or meta.get("label") or path.stem
-    return Experiment(test.kind, out.reset_index(drop=True), meta, where, str(name), tuple(lines))
+    out = out.reset_index(drop=True)
+    return Experiment(
+        test.kind,
+        out,
+        meta,
+        where,
+        str(name),
+        tuple(lines),
+        units=_units(out),
+        columns=dict(test.columns),
+        notes=test.notes,
+        specimens=test.specimens,
+        series=test.series,
+        plateaus=test.plateaus,
+    )
 
 
 def _meta_quantity(meta: Mapping[str, str], key: str, kind: str, table: Table) -> float:

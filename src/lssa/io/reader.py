@@ -33,7 +33,7 @@ from __future__ import annotations
 import math
 import os
 from collections.abc import Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -42,6 +42,7 @@ import numpy as np
 from ..errors import InputError
 from ..units import convert
 from .columns import OPTION_KEYS, STRAIN_UNITS, normal, parse_header, recognise
+from .record import TestData
 from .sniff import Layout, sniff
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -81,109 +82,6 @@ _LABEL = {
     "strain": "strain",
 }
 _KINDS = ("tensile", "stiffness", "prescribed_extension", "static_load")
-
-
-@dataclass(frozen=True)
-class TestData:
-    """A test file read into the unit system (mm, N, MPa, s).
-
-    Attributes
-    ----------
-    kind : str
-        ``tensile``, ``stiffness``, ``prescribed_extension`` or ``static_load``.
-    data : pandas.DataFrame
-        Tensile: ``stretch`` [-], ``nominal stress`` [MPa] (and ``specimen`` when the file has
-        several). Actuator tests: ``extension`` [mm], ``force`` [N], ``pressure`` [MPa], ``mass``
-        [t] or ``external load`` [N] as the file has them; from a log, one row per plateau with
-        ``<signal> std`` columns, ``start`` and ``end`` [s] and ``samples``.
-    units : dict
-        The unit of each column of `data`.
-    metadata : dict
-        The file's metadata block (keys in lower case, units joined to their values).
-    path : str
-    lines : tuple of int
-        The file's line of each row of `data` (from a log: the plateau's first line).
-    columns : dict
-        Which file column each quantity was taken from.
-    notes : tuple of str
-        What was assumed or done (columns taken, conversions, a failure cut, plateaus found).
-    specimens : tuple of str
-        The specimens' labels, in the file's order.
-    series : pandas.DataFrame or None
-        A log's time series (unit system), when the data are its plateaus.
-    plateaus : tuple of Plateau
-    """
-
-    kind: str
-    data: "pd.DataFrame" = field(repr=False)
-    units: dict = field(default_factory=dict)
-    metadata: dict = field(default_factory=dict)
-    path: str = ""
-    lines: tuple[int, ...] = field(default=(), repr=False)
-    columns: dict = field(default_factory=dict)
-    notes: tuple[str, ...] = ()
-    specimens: tuple[str, ...] = ()
-    series: "pd.DataFrame | None" = field(default=None, repr=False)
-    plateaus: tuple = field(default=(), repr=False)
-
-    def to_frame(self) -> "pd.DataFrame":
-        """`data` with the units in the headers (``'force [N]'``)."""
-        return self.data.rename(columns={c: f"{c} [{u}]" for c, u in self.units.items() if c in self.data})
-
-    def plot(self, ax=None):
-        """A log with its plateaus shaded (or the tensile curves); returns the Axes (a list for a log)."""
-        import matplotlib.pyplot as plt
-
-        if self.series is not None:
-            return plot_log(self, ax)
-        if ax is None:
-            _, ax = plt.subplots()
-        groups = (
-            self.data.groupby("specimen", sort=False) if "specimen" in self.data else [(self.path, self.data)]
-        )
-        for name, frame in groups:
-            ax.plot(frame["stretch"], frame["nominal stress"], ".", ms=3, label=str(name))
-        ax.set_xlabel("stretch λ [-]")
-        ax.set_ylabel("nominal stress P [MPa]")
-        ax.legend(fontsize="small")
-        return ax
-
-
-def plot_log(test: TestData, axes=None):
-    """The log's signals against time, each plateau shaded and its mean drawn; list of Axes."""
-    import matplotlib.pyplot as plt
-
-    series = test.series
-    shown = [c for c in ("pressure", "extension", "force", "load") if c in series]
-    if axes is None:
-        fig, axes = plt.subplots(
-            len(shown), 1, sharex=True, figsize=(7, 1.9 * len(shown) + 0.6), squeeze=False
-        )
-        axes = list(axes[:, 0])
-    scale = {"pressure": 1000.0}
-    unit = {"pressure": "kPa", "extension": "mm", "force": "N", "load": "N"}
-    for ax, name in zip(axes, shown):
-        ax.plot(series["time"], series[name] * scale.get(name, 1.0), lw=0.7, color="0.35")
-        for k, p in enumerate(test.plateaus):
-            ax.axvspan(p.start, p.end, color="C1", alpha=0.18, lw=0)
-            ax.hlines(p.mean[name] * scale.get(name, 1.0), p.start, p.end, color="C3", lw=1.6)
-            if name == shown[0]:
-                ax.annotate(
-                    str(k + 1),
-                    ((p.start + p.end) / 2, 1.0),
-                    xycoords=("data", "axes fraction"),
-                    ha="center",
-                    va="bottom",
-                    fontsize="x-small",
-                )
-        ax.set_ylabel(f"{name} [{unit[name]}]")
-    axes[-1].set_xlabel("time [s]")
-    axes[0].set_title(
-        f"{Path(test.path).name}: {len(test.plateaus)} plateaus (shaded, their means in red)",
-        fontsize="small",
-        pad=12,
-    )
-    return axes
 
 
 class ReadingNote(UserWarning):
@@ -677,14 +575,20 @@ def read_test(
     return TestData(
         kind,
         data,
-        units,
         metadata,
         where,
+        _label(metadata, where),
         tuple(int(x) for x in raw.lines),
-        dict(raw.headers),
-        notes,
-        (raw.label,),
+        units=units,
+        columns=dict(raw.headers),
+        notes=notes,
+        specimens=(raw.label,),
     )
+
+
+def _label(metadata: Mapping[str, str], where: str) -> str:
+    """A test's name for legends: its metadata's specimen (or label), else the file's name."""
+    return str(metadata.get("specimen") or metadata.get("label") or Path(where).stem)
 
 
 def _taken(raw: _Raw) -> str:
@@ -794,13 +698,14 @@ def _tensile(raws, metadata, given, where, cut_failure) -> TestData:
     return TestData(
         "tensile",
         data,
-        units,
         metadata,
         where,
+        _label(metadata, where),
         tuple(lines),
-        used,
-        tuple(notes),
-        tuple(r.label for r in raws),
+        units=units,
+        columns=used,
+        notes=tuple(notes),
+        specimens=tuple(r.label for r in raws),
     )
 
 
@@ -891,15 +796,16 @@ def _log(raw: _Raw, kind, metadata, where, tolerance, min_duration) -> TestData:
     return TestData(
         kind,
         data,
-        units,
         metadata,
         where,
+        _label(metadata, where),
         lines,
-        dict(raw.headers),
-        notes,
-        (raw.label,),
-        series,
-        tuple(plateaus),
+        units=units,
+        columns=dict(raw.headers),
+        notes=notes,
+        specimens=(raw.label,),
+        series=series,
+        plateaus=tuple(plateaus),
     )
 
 

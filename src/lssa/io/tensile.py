@@ -246,7 +246,7 @@ def _mean_of(path, specimens: dict) -> tuple[LoadCaseData, ...]:
             for d in sets
             if d.loadcase == lc
         ]
-        test = TestData("tensile", pd.concat(frames, ignore_index=True), path=str(path))
+        test = TestData("tensile", pd.concat(frames, ignore_index=True), source=str(path))
         mean = mean_curve(test)
         warnings.warn(
             f"{path}: {len(frames)} specimens: their mean {lc} curve is fitted ({len(mean)} points, "
