@@ -1,0 +1,194 @@
+"""The 3D sector model (lssa.fem.sector) on a small four-fold sleeve: mesh, ties, symmetry, and its
+agreement with the axisymmetric model where the state is axisymmetric (ties as a ring)."""
+
+import math
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from lssa import InputError, load_actuator
+from lssa.fem import SectionSettings, solve_case
+from lssa.fem.sector import (
+    SectorSettings,
+    _hat_integrals,
+    _setup,
+    sector_mesh,
+    solve_sector_case,
+    tie_springs,
+)
+from lssa.fem.ties import NO_TIES, TieSettings, tie_pairs
+
+PAPER = load_actuator("paper")
+# four of the paper design's sixteen fold walls (the same S, θ0, radii): a quarter of its mesh,
+# stroke 4 S (1 - sin 25°) = 10.0 mm
+SMALL = replace(PAPER, geometry=replace(PAPER.geometry, fold_walls=4))
+COARSE = SectionSettings(wall_thickness=0.5, element_size=1.0, elements_through_wall=2, contact_penalty=0.0)
+RING = TieSettings(levels="all", count=8)
+
+
+def test_hat_integrals_by_hand():
+    # hats on 0, 1, 2: over [0, 2] the trapezoid weights 1/2, 1, 1/2; over [0, 0.5] the first hat
+    # gives ∫(1 - φ) = 0.5 - 0.125 = 0.375 and the second ∫φ = 0.125
+    assert _hat_integrals(np.array([0.0, 1.0, 2.0]), 2.0) == pytest.approx([0.5, 1.0, 0.5], abs=1e-15)
+    assert _hat_integrals(np.array([0.0, 1.0, 2.0]), 0.5) == pytest.approx([0.375, 0.125, 0.0], abs=1e-15)
+
+
+def test_sector_spans_half_a_tie_period_plane_by_plane():
+    mesh = sector_mesh(SMALL, COARSE, SectorSettings(3))
+    n2 = len(mesh.section.points)
+    assert mesh.angle == pytest.approx(math.pi / 8)  # 8 strips (the paper's [ties] count): 22.5°
+    assert mesh.planes == 4 and len(mesh.points) == 4 * n2
+    assert mesh.weights.sum() == pytest.approx(mesh.angle, rel=1e-14)
+    for j, phi in enumerate(mesh.angles):
+        x = mesh.points[j * n2 : (j + 1) * n2]
+        assert np.arctan2(x[:, 2], x[:, 1]) == pytest.approx(np.full(n2, phi), abs=1e-12)
+        # each plane is the section itself in (z, r)
+        assert mesh.meridian(mesh.points, j) == pytest.approx(mesh.section.points, abs=1e-12)
+    graded = sector_mesh(SMALL, COARSE, SectorSettings(3, grading=4.0))
+    steps = np.diff(graded.angles)
+    assert steps[-1] / steps[0] == pytest.approx(4.0) and graded.angles[-1] == pytest.approx(math.pi / 8)
+
+
+@pytest.mark.parametrize("layout", ["ring", "discrete"])
+def test_each_tie_level_carries_its_share_of_the_ring(layout):
+    # the axisymmetric ring stiffness k of a level over the 2 count half periods of the ring: the
+    # sector holds k / (2 count), whichever the layout
+    mesh = sector_mesh(SMALL, COARSE, SectorSettings(6))
+    mu0 = PAPER.material.initial_shear_modulus()
+    pairs2d, levels = tie_pairs(mesh.section, RING)
+    X = mesh.section.points
+    ring = RING.ring_stiffness(np.linalg.norm(X[pairs2d[:, 1]] - X[pairs2d[:, 0]], axis=1), mu0)
+    pairs, k = tie_springs(mesh, RING, layout, mu0)
+    n2 = len(X)
+    for (a, b), k_ring in zip(pairs2d, ring):
+        mine = (pairs[:, 0] % n2 == a) & (pairs[:, 1] % n2 == b)
+        assert k[mine].sum() == pytest.approx(k_ring / 16, rel=1e-12)
+        planes = pairs[mine, 0] // n2
+        assert (pairs[mine, 1] // n2 == planes).all()  # a spring stays in its meridian plane
+        if layout == "discrete":  # a 2 mm strip's half at r ≈ 22 mm: 2.6°, within the first 2 planes
+            assert planes.max() <= 2
+        else:
+            assert len(planes) == mesh.planes
+    assert len(levels) == 3
+
+
+def test_strips_wider_than_the_period_are_refused():
+    mesh = sector_mesh(SMALL, COARSE, SectorSettings(2))
+    with pytest.raises(InputError, match="do not fit round"):
+        tie_springs(mesh, RING.replace(width=20.0), "discrete", 1.0)
+
+
+def test_cut_faces_move_in_their_own_planes():
+    model, _, _ = _setup(SMALL, COARSE, None, RING, SectorSettings(2, tie_layout="ring"))
+    u = np.zeros(model.dofs)
+    u[model.dof1] = model.T @ np.random.default_rng(1).normal(size=model.T.shape[1])
+    u = u.reshape(-1, 3)
+    n2 = len(model.section.points)
+    last = model.mesh.angle
+    normal = np.array([0.0, -math.sin(last), math.cos(last)])
+    assert np.abs(u[:n2, 2]).max() < 1e-14  # φ = 0: no z (normal) component
+    assert np.abs(u[-n2:] @ normal).max() < 1e-14  # φ = Δφ
+    assert np.abs(u[n2:-n2]).max() > 0.1  # interior planes free
+    # each free node of a face keeps two of its three DOFs (base and cap nodes are prescribed)
+    held = len(np.unique(np.concatenate([model.section.base_bottom, model.section.cap_top])))
+    assert model.T.shape[1] == len(model.dof1) - 2 * (n2 - held)
+
+
+def test_bad_sector_settings_are_one_clear_error():
+    with pytest.raises(InputError, match="elements_around = 0"):
+        SectorSettings(elements_around=0)
+    with pytest.raises(InputError, match="tie_layout = 'web'"):
+        SectorSettings(tie_layout="web")
+    with pytest.raises(InputError, match="grading"):
+        SectorSettings(grading=-1.0)
+    with pytest.raises(InputError, match="linear hexahedra only"):
+        sector_mesh(SMALL, COARSE.replace(element_order=2))
+    with pytest.raises(InputError, match="case 'bulge'"):
+        solve_sector_case(SMALL, "bulge")
+    with pytest.raises(InputError, match="out of range"):
+        solve_sector_case(SMALL, "stiffness", extension=[50.0], settings=COARSE)
+
+
+@pytest.fixture(scope="module")
+def stiffness_runs():
+    """FK at 4 mm: the axisymmetric model and sectors with 1, 2 and 4 hexahedra round 22.5°."""
+    y = [4.0]
+    axi = solve_case(SMALL, "stiffness", extension=y, settings=COARSE, ties=RING)
+    sectors = {
+        n: solve_sector_case(
+            SMALL,
+            "stiffness",
+            extension=y,
+            settings=COARSE,
+            ties=RING,
+            sector=SectorSettings(n, tie_layout="ring"),
+        )
+        for n in (1, 2, 4)
+    }
+    return axi, sectors
+
+
+def test_ring_sector_converges_to_the_axisymmetric_model(stiffness_runs):
+    # with the ties as a ring the exact solution is the axisymmetric one; the hexahedra's error
+    # over the hoop falls as (element angle)² (measured on the paper design: +32 %, +8 %, +2 % at 1,
+    # 2, 4 elements), so that halving the angle divides it by about 4 (3-5 allowed, a rate not a value)
+    axi, sectors = stiffness_runs
+    fk = -axi.force[-1]
+    err = {n: -c.force[-1] / fk - 1 for n, c in sectors.items()}
+    assert all(c.complete and c.trusted.all() for c in sectors.values())
+    assert err[1] > err[2] > err[4] > 0
+    assert 3.0 < err[1] / err[2] < 5.0 and 3.0 < err[2] / err[4] < 5.0
+    assert err[4] < 0.03
+    # the same columns as the axisymmetric model's
+    assert list(sectors[4].to_frame().columns) == list(axi.to_frame().columns)
+    # the chamber grows with y in both, and agrees to the order of the force's error
+    assert sectors[4].chamber_volume[-1] == pytest.approx(axi.chamber_volume[-1], rel=0.01)
+
+
+def test_an_axisymmetric_state_is_periodic_with_any_sector():
+    # with the ties as a ring the sector's angle is arbitrary: 4 strips (45°, 4 elements) and 8
+    # strips (22.5°, 2 elements) have the same element angle, so the same full-ring force to
+    # round-off; the factor 2π/Δφ and the second face's orientation both enter
+    y = [2.0]
+    ties = RING.replace(stiffness=40.0)  # given as a ring stiffness: the same ring for any count
+    common = dict(extension=y, settings=COARSE)
+    a = solve_sector_case(
+        SMALL, "stiffness", ties=ties.replace(count=4), sector=SectorSettings(4, tie_layout="ring"), **common
+    )
+    b = solve_sector_case(
+        SMALL, "stiffness", ties=ties, sector=SectorSettings(2, tie_layout="ring"), **common
+    )
+    assert a.force[-1] == pytest.approx(b.force[-1], rel=1e-6)
+    assert a.chamber_volume[-1] == pytest.approx(b.chamber_volume[-1], rel=1e-9)
+
+
+def test_blocked_force_ring_agrees_and_discrete_ties_let_the_walls_bulge():
+    p = 0.03  # 30 kPa, far below the folds' closing: a smooth ramp
+    ties = RING.replace(stiffness=40.0)
+    axi = solve_case(SMALL, "blocked", pressure=p, settings=COARSE, ties=ties, pressure_steps=2)
+    kwargs = dict(pressure=p, settings=COARSE, ties=ties, pressure_steps=2)
+    ring = solve_sector_case(SMALL, "blocked", sector=SectorSettings(4, tie_layout="ring"), **kwargs)
+    discrete = solve_sector_case(SMALL, "blocked", sector=SectorSettings(4), **kwargs)
+    assert ring.complete and discrete.complete
+    # ring: the axisymmetric blocked force within the hoop discretisation's few per cent
+    assert ring.force[-1] == pytest.approx(axi.force[-1], rel=0.03)
+    assert ring.pressure[-1] == pytest.approx(p) and ring.extension.tolist() == [0, 0, 0]
+    # discrete strips hold the walls only near φ = 0: the chamber swells more than with the ring
+    assert discrete.chamber_volume[-1] > ring.chamber_volume[-1]
+
+
+def test_ring_state_stays_axisymmetric_discrete_does_not():
+    ties = RING.replace(stiffness=40.0)
+    for layout, axisymmetric in (("ring", True), ("discrete", False)):
+        model, _, _ = _setup(
+            SMALL, COARSE, None, ties, SectorSettings(3, tie_layout=layout, check_stability=False)
+        )
+        points, complete, _ = model.run([(0.0, 0.0), (0.03, 0.0)])
+        assert complete
+        hoop = model.hoop_displacement()
+        if axisymmetric:
+            assert hoop < 1e-8
+        else:
+            assert hoop > 1e-4
+    assert NO_TIES.enabled is False
