@@ -308,7 +308,7 @@ def test_fit_recovers_known_parameters_and_ok_means_stable_on_the_data(c10, c01,
         assert result.status == "not identifiable"
         assert (
             result.identifiability.not_identifiable == ("C10", "C01")
-            and "correlated at" in result.unidentified
+            and "correlated beyond 0.99: C10 and C01 (" in result.unidentified
         )
     else:
         assert result.status == "ok"

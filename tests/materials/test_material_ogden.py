@@ -230,7 +230,10 @@ def test_treloar_uniaxial_absolute_is_a_degenerate_optimum_flagged_as_such(trelo
     # degenerate, and before that (the status says the first that applies) not identifiable: the
     # spike's mu and alpha are correlated beyond 0.99 (lssa.identifiability, (c))
     assert result.degenerate and result.status == "not identifiable"
-    assert f"mu{spike} and alpha{spike} correlated at" in result.unidentified
+    assert (
+        f"mu{spike} and alpha{spike} (" in result.unidentified
+        and "correlated beyond 0.99" in result.unidentified
+    )
 
 
 def test_treloar_uniaxial_bounded_exponents(treloar):

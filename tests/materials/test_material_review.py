@@ -57,7 +57,7 @@ def test_mr9_standard_errors_finite_when_well_identified():
     # finite, and honest: nine terms on one uniaxial curve are determined only in combinations
     # (correlations above 0.99, lssa.identifiability (c)), so the fit is not identifiable
     corr = np.abs(r.correlation - np.eye(9)).max()
-    assert corr > 0.99 and r.status == "not identifiable" and "correlated at" in r.unidentified
+    assert corr > 0.99 and r.status == "not identifiable" and "correlated beyond 0.99" in r.unidentified
     # the SVD route equals (J^T J)^-1 s^2 where the latter is accurate (a small model)
     nh = fit("mooney_rivlin_2", {"uniaxial": (lam, P)})
     J = get_model("mooney_rivlin_2").stress_jacobian("uniaxial", lam, **nh.parameters) / np.abs(P)[:, None]
