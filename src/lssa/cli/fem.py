@@ -63,6 +63,16 @@ def _need_felupe():
     help="Blocked case: where the pressure ramp stops at a limit point, go on under volume control (the chamber's "
     "volume prescribed, the pressure solved for) until the end pressure is reached again.",
 )
+@click.option(
+    "--model",
+    "fe_model",
+    type=click.Choice(["axisymmetric", "sector"]),
+    default="axisymmetric",
+    show_default=True,
+    help="axisymmetric: the section with its ties as rings and self-contact (lssa.fem.model). sector: EXPERIMENTAL "
+    "3D sector over half a tie period, the [ties] as discrete strips, no contact (a point where the section "
+    "passes through itself is not trusted), no relaxation past snaps (lssa.fem.sector); far slower.",
+)
 @format_option
 @output_option(
     "Write the curve to PATH (format from --format or the suffix); without it, a table on the terminal.",
@@ -70,7 +80,7 @@ def _need_felupe():
 )
 @plot_option
 @overwrite_option
-def fem(design, case, pressure, pressure_step, extension, follow, fmt, output, plot, overwrite):
+def fem(design, case, pressure, pressure_step, extension, follow, fe_model, fmt, output, plot, overwrite):
     """Solve one FE load case of DESIGN (a design file or a shipped name) with felupe.
 
     Every point carries its checks: `trusted` (a result: stable and not passing through
@@ -90,6 +100,10 @@ def fem(design, case, pressure, pressure_step, extension, follow, fmt, output, p
     from ..io.files import check_figure_path, check_writable, save_figure, write_atomic
     from ._common import check_stroke, parse_range, parse_values
 
+    if follow and fe_model == "sector":
+        raise InputError(
+            "volume control is the axisymmetric model's only (--model axisymmetric)", where="--follow"
+        )
     if follow and case != "blocked":
         raise InputError(
             "volume control follows the pressure ramp of the blocked case only", where="--follow"
@@ -147,6 +161,11 @@ def fem(design, case, pressure, pressure_step, extension, follow, fmt, output, p
         build_section(actuator.geometry, settings)
     except InputError as exc:
         raise InputError(str(exc), where=f"{design}: [fem]") from None
+    if fe_model == "sector" and settings.element_order != 1:
+        raise InputError(
+            f"element_order = {settings.element_order}: the sector model meshes linear hexahedra only",
+            where=f"{design}: [fem]",
+        )
     g = actuator.geometry
     reach = g.inner_fold_reach
     if (
@@ -165,20 +184,33 @@ def fem(design, case, pressure, pressure_step, extension, follow, fmt, output, p
     with click.progressbar(
         length=steps, label=f"FE {case} ({design})", file=sys.stderr, show_pos=True
     ) as bar:
-        curve = solve_case(
-            actuator,
-            solver_case,
-            pressure=p,
-            extension=y,
-            settings=settings,
-            progress=bar.update,
-            follow=follow,
-            pressure_steps=ramp,
-        )
+        if fe_model == "sector":
+            from ..fem.sector import solve_sector_case
+
+            curve = solve_sector_case(
+                actuator,
+                solver_case,
+                pressure=p,
+                extension=y,
+                settings=settings,
+                progress=bar.update,
+                pressure_steps=ramp,
+            )
+        else:
+            curve = solve_case(
+                actuator,
+                solver_case,
+                pressure=p,
+                extension=y,
+                settings=settings,
+                progress=bar.update,
+                follow=follow,
+                pressure_steps=ramp,
+            )
     frame = curve.to_frame()
     bad = int(np.count_nonzero(~curve.trusted))
     flagged = f"; {bad} of {len(frame)} points not results (column trusted)" if bad else ""
-    header = f"lssa fem {case}: {curve.message}{flagged}; {curve.dofs} dofs, {curve.newton_iterations} Newton iterations"
+    header = f"lssa fem {case}{' (sector, experimental)' if fe_model == 'sector' else ''}: {curve.message}{flagged}; {curve.dofs} dofs, {curve.newton_iterations} Newton iterations"
     if fmt is None:  # a CSV file unless the suffix says JSON; a table on the terminal
         fmt = "json" if output and output.lower().endswith(".json") else "csv" if output else "table"
     if output:

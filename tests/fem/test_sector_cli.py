@@ -1,0 +1,64 @@
+"""`lssa fem DESIGN --model sector`: the axisymmetric model's columns from the 3D sector."""
+
+from pathlib import Path
+
+import pandas as pd
+import pytest
+from click.testing import CliRunner
+
+from lssa.cli import cli
+
+
+@pytest.fixture()
+def small_design(tmp_path):
+    """The paper design with 4 fold walls (stroke 10 mm) on a coarse section: seconds a point."""
+    from lssa.data import __file__ as data
+
+    text = (Path(data).parent / "paper.toml").read_text(encoding="utf-8")
+    changes = {
+        "fold_walls = 16": "fold_walls = 4",
+        'element_size = "0.25 mm"': 'element_size = "1 mm"',
+        "elements_through_wall = 4": "elements_through_wall = 2",
+    }
+    for old, new in changes.items():
+        assert text.count(old) == 1, old  # the design really is changed
+        text = text.replace(old, new)
+    path = tmp_path / "small.toml"
+    path.write_text(text, encoding="utf-8")
+    return path
+
+
+def test_sector_stiffness_has_the_axisymmetric_columns(tmp_path, small_design):
+    out = {}
+    for model in ("axisymmetric", "sector"):
+        out[model] = tmp_path / f"{model}.csv"
+        args = [
+            "fem",
+            str(small_design),
+            "--model",
+            model,
+            "--case",
+            "stiffness",
+            "-y",
+            "2mm",
+            "-o",
+            str(out[model]),
+        ]
+        result = CliRunner().invoke(cli, args)
+        assert result.exit_code == 0, result.output
+    axi, sector = (pd.read_csv(out[m], comment="#") for m in ("axisymmetric", "sector"))
+    assert list(sector.columns) == list(axi.columns)
+    assert sector["extension [mm]"].tolist() == [0.0, 2.0]
+    # the sector's FK within its hoop discretisation (8 hexahedra round 22.5°: < 1 %) and the
+    # axisymmetric model's contact (inactive at 2 mm, the folds open) of the axisymmetric FK
+    assert sector["force [N]"].iloc[1] == pytest.approx(axi["force [N]"].iloc[1], rel=0.02)
+    assert "(sector, experimental)" in out["sector"].read_text(encoding="utf-8").splitlines()[0]
+
+
+def test_sector_refuses_volume_control(small_design):
+    result = CliRunner().invoke(
+        cli, ["fem", str(small_design), "--model", "sector", "--case", "blocked", "--follow"]
+    )
+    assert result.exit_code == 2
+    assert "--follow" in result.output and "axisymmetric model's only" in result.output
+    assert "Traceback" not in result.output
