@@ -192,3 +192,74 @@ def test_convert_does_not_import_pint():
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.strip() == "False"
+
+
+# -- the helpers that other modules used to write for themselves ------------------------------------
+
+
+def test_is_bare_by_hand():
+    # a number alone, as float() reads it; a bool is not a number here; a unit makes it not bare
+    assert units.is_bare(1.5) and units.is_bare(3) and units.is_bare(" 125 ") and units.is_bare("1e3")
+    assert not units.is_bare(True) and not units.is_bare("125 kPa") and not units.is_bare("kPa")
+
+
+def test_split_number_by_hand():
+    assert units.split_number("125 kPa") == ("125", "kPa")
+    assert units.split_number(" -1.5e-3mm ") == ("-1.5e-3", "mm")
+    assert units.split_number("40") == ("40", "")
+    assert units.split_number("3.5 kg") == ("3.5", "kg")
+
+
+def test_in_unit_by_hand():
+    # 1 l = 1 dm³ exactly; 20 N·s/m = 0.02 N·s/mm; 1 kHz = 1000 Hz. "dm3" is read as dm³ (catalogues)
+    assert units.in_unit("1.5 dm3/(s*bar)", "dm3/(s*bar)") == 1.5
+    assert units.in_unit("1.5 l/(s*bar)", "dm3/(s*bar)") == pytest.approx(1.5, rel=1e-15)
+    assert units.in_unit("20 N*s/m", "N*s/mm") == pytest.approx(0.02, rel=1e-15)
+    assert units.in_unit("1 kHz", "Hz") == 1000.0
+    # 1 dm³/(s·bar) in mm³/(s·MPa): 1e6 mm³ per 0.1 MPa = 1e7
+    assert units.in_unit("1 dm3/(s*bar)", "mm3/(s*MPa)") == pytest.approx(1e7, rel=1e-15)
+    with pytest.raises(InputError, match=r"'5 mm' is not in Hz"):
+        units.in_unit("5 mm", "Hz", where="x")
+    with pytest.raises(InputError, match="Bar: did you mean bar"):
+        units.in_unit("1.5 dm3/(s*Bar)", "dm3/(s*bar)")
+
+
+def test_is_unit_and_same_unit_by_hand():
+    assert units.is_unit("kPa") and units.is_unit("N/mm²") and units.is_unit("µm") and units.is_unit("mm/mm")
+    assert not units.is_unit("Load") and not units.is_unit("") and not units.is_unit("1 +")
+    assert units.same_unit("kPa", "kilopascal") and units.same_unit("N/mm**2", "MPa")
+    assert not units.same_unit("N", "kN") and not units.same_unit("mm", "banana")
+    assert units.misspellings("12 kpa") == "; kpa: did you mean kPa?" and units.misspellings("12 kPa") == ""
+
+
+# Files that still reach pint themselves, each waiting for the io reader's unification (issue 26,
+# item 2) to call lssa.units.is_unit / same_unit (columns.is_unit, reader._units_agree) or to say
+# "a unit lssa.units reads" in its docstring; cli/__init__.py names pint in its docstring (being edited by
+# another change at the time of writing). The list may only shrink (the test below says when).
+KNOWN_PINT = {"io/tables.py", "io/columns.py", "io/experiments.py", "io/reader.py", "cli/__init__.py"}
+
+
+def _pint_users():
+    import re
+    from pathlib import Path
+
+    src = Path(units.__file__).parent
+    found = set()
+    for path in src.rglob("*.py"):
+        name = path.relative_to(src).as_posix()
+        text = path.read_text(encoding="utf-8")
+        if name != "units.py" and (re.search(r"\bpint\b", text) or re.search(r"\bregistry\(\)", text)):
+            found.add(name)
+    return found
+
+
+def test_units_are_parsed_only_in_units_py():
+    """pint (named, imported or its registry called) appears in units.py only (units.py: "here, and
+    nowhere else")."""
+    assert _pint_users() <= KNOWN_PINT, _pint_users() - KNOWN_PINT
+
+
+def test_the_known_exceptions_are_still_exceptions():
+    assert KNOWN_PINT <= _pint_users(), (
+        f"no longer reach pint, remove from KNOWN_PINT: {KNOWN_PINT - _pint_users()}"
+    )

@@ -30,6 +30,7 @@ from typing import Any
 
 from . import __version__
 from .errors import InputError
+from .units import PARSER as UNIT_PARSER
 
 __all__ = [
     "DEPENDENCIES",
@@ -44,7 +45,7 @@ __all__ = [
 
 #: The packages whose versions a result records, in the order shown (felupe and matplotlib are
 #: optional extras: ``fem`` and ``report``).
-DEPENDENCIES: tuple[str, ...] = ("numpy", "scipy", "pandas", "pint", "felupe", "matplotlib")
+DEPENDENCIES: tuple[str, ...] = ("numpy", "scipy", "pandas", UNIT_PARSER, "felupe", "matplotlib")
 #: The version recorded for a package that is not installed.
 NOT_INSTALLED = "not installed"
 #: ``design`` and ``design_sha256`` of a result whose design was not given as a file (an

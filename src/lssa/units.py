@@ -36,6 +36,7 @@ if TYPE_CHECKING:  # pragma: no cover
 
 __all__ = [
     "UNITS",
+    "PARSER",
     "FAST_UNITS",
     "STANDARD_GRAVITY",
     "parse",
@@ -45,7 +46,16 @@ __all__ = [
     "to_internal",
     "registry",
     "suggest_unit",
+    "misspellings",
+    "is_bare",
+    "split_number",
+    "in_unit",
+    "is_unit",
+    "same_unit",
 ]
+
+#: The distribution that parses units beyond :data:`FAST_UNITS` (its version is recorded with results).
+PARSER = "pint"
 
 #: Standard gravity [m/s²] (CGPM 1901), used to turn a hung mass into a load.
 STANDARD_GRAVITY = 9.80665
@@ -294,6 +304,20 @@ def suggest_unit(name: str, kind: str | None = None) -> str | None:
     return None
 
 
+def misspellings(text: str, kind: str | None = None) -> str:
+    """Suggestions for the misspelt unit names in `text` ("; Bar: did you mean bar?"), or "".
+
+    >>> misspellings("1.5 dm3/(s*Bar)")
+    '; Bar: did you mean bar?'
+    """
+    hints = [
+        f"{name}: did you mean {s}?"
+        for name in re.findall(r"[^\W\d_]+", str(text))
+        if (s := suggest_unit(name, kind)) and s != name
+    ]
+    return "; " + "; ".join(hints) if hints else ""
+
+
 def _hint(exc, kind: str | None) -> str:
     names = getattr(exc, "unit_names", ())
     names = [names] if isinstance(names, str) else list(names)
@@ -369,6 +393,97 @@ def parse_load(text: str | float, *, where: str | None = None) -> float:
     if quantity.check("[mass]"):
         return float((quantity * ureg.Quantity(STANDARD_GRAVITY, "m/s**2")).to("N").magnitude)
     return parse(text, "force", where=where)
+
+
+def is_bare(text) -> bool:
+    """True for a number without a unit: an int or float, or a string that is only a number.
+
+    >>> is_bare(1.5), is_bare(" 125 "), is_bare("125 kPa"), is_bare(True)
+    (True, True, False, False)
+    """
+    if isinstance(text, bool):
+        return False
+    if isinstance(text, (int, float)):
+        return True
+    try:
+        float(str(text))
+    except ValueError:
+        return False
+    return True
+
+
+def split_number(text: str) -> tuple[str, str]:
+    """`text` as its leading number and the unit after it ("" for a bare number).
+
+    >>> split_number(" 125kPa"), split_number("1e3 mm"), split_number("40")
+    (('125', 'kPa'), ('1e3', 'mm'), ('40', ''))
+    """
+    stripped = text.strip()
+    i = 0
+    while i < len(stripped) and (stripped[i].isdigit() or stripped[i] in "+-.eE"):
+        i += 1
+    return stripped[:i].strip(), stripped[i:].strip()
+
+
+# "dm3" as catalogues write it is "dm**3" to pint: a power after a unit's letters (not after a
+# number's exponent, "1e3")
+_POWER = re.compile(r"(?<![\d.])([A-Za-z]+)([23])\b")
+
+
+def in_unit(text: str | float, unit: str, *, where: str | None = None) -> float:
+    """The number `text` is in `unit`, for a unit :data:`UNITS` has no kind for ("dm3/(s*bar)", "N*s/mm").
+
+    Catalogue spellings of powers ("dm3" for dm³) are read as powers; `text` must have the
+    dimension of `unit`.
+
+    >>> in_unit("1.5 l/(s*bar)", "dm3/(s*bar)"), in_unit("20 N*s/m", "N*s/mm")
+    (1.5, 0.02)
+
+    Raises
+    ------
+    InputError
+        If `text` is not a quantity of the dimension of `unit` (misspelt units get a suggestion).
+    """
+    spelled = _POWER.sub(r"\1**\2", str(text).strip())
+    target = _POWER.sub(r"\1**\2", unit)
+    try:
+        return parse(f"({spelled}) / ({target})", "dimensionless", where=where)
+    except InputError:
+        raise InputError(
+            f"{text!r} is not in {unit} or a unit like it{misspellings(str(text))}", where=where
+        ) from None
+
+
+@lru_cache(maxsize=512)
+def is_unit(text: str) -> bool:
+    """Whether `text` is the name of a unit pint knows ("kPa", "N/mm²", "µm"); False for anything else.
+
+    >>> is_unit("kPa"), is_unit("N/mm²"), is_unit("µm"), is_unit("Load")
+    (True, True, True, False)
+    """
+    written = text.strip().replace("µ", "u").replace("μ", "u").replace("²", "**2").replace("³", "**3")
+    if not written:
+        return False
+    try:
+        registry().parse_units(written)
+    except Exception:  # noqa: BLE001 (pint and its expression parser raise several kinds)
+        return False
+    return True
+
+
+def same_unit(a: str, b: str) -> bool:
+    """Whether units `a` and `b` are the same unit ("kPa" and "kilopascal"); False if either is not one.
+
+    >>> same_unit("kPa", "kilopascal"), same_unit("N", "kN"), same_unit("mm", "banana")
+    (True, False, False)
+    """
+    if a.strip() == b.strip():
+        return True
+    try:
+        ureg = registry()
+        return abs(float(ureg.Quantity(1.0, a).to(b).magnitude) - 1.0) < 1e-9
+    except Exception:  # noqa: BLE001 (pint raises several kinds for a text that is not a unit)
+        return False
 
 
 def factor(unit: str, kind: str, *, where: str | None = None) -> float:

@@ -14,7 +14,7 @@
   go to stderr and never change stdout; bad input is one line ``lssa: error: <where>: <what>``,
   exit code 2, nothing written.
 
-Nothing here imports pandas, pint or matplotlib: a table is a mapping of column name to values.
+Nothing here imports pandas, the unit registry (:mod:`lssa.units`) or matplotlib: a table is a mapping of column name to values.
 """
 
 from __future__ import annotations
@@ -339,11 +339,9 @@ def check_stroke(y, actuator, option: str = "--extension") -> None:
 
 def _trailing_unit(text: str) -> str:
     """The unit after the number in `text` ('' for a bare number)."""
-    stripped = text.strip()
-    i = 0
-    while i < len(stripped) and (stripped[i].isdigit() or stripped[i] in "+-.eE"):
-        i += 1
-    return stripped[i:].strip()
+    from ..units import split_number
+
+    return split_number(text)[1]
 
 
 # -- tables ----------------------------------------------------------------------------------------

@@ -1,6 +1,6 @@
 """``lssa force``, ``pressure``, ``limits``, ``fit-stiffness``: the analytical force model (Eqs 2-14).
 
-These start fast: no pandas, no pint for the common units, tables printed by :mod:`._common`.
+These start fast: no pandas, no unit registry for the common units (:mod:`lssa.units`), tables printed by :mod:`._common`.
 """
 
 from __future__ import annotations

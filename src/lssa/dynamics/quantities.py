@@ -20,11 +20,11 @@ a bare pressure).
 from __future__ import annotations
 
 import math
-import re
 import warnings
 from dataclasses import dataclass
 
 from ..errors import InputError
+from ..units import is_bare  # re-exported: the readers of dynamics ask it here
 
 __all__ = [
     "UnitNote",
@@ -46,19 +46,6 @@ def note_bare(where: str | None, text, assumed: str) -> None:
     """Warn (:class:`UnitNote`) that `text` at `where` was read as `assumed`."""
     place = f"{where}: " if where else ""
     warnings.warn(UnitNote(f"{place}read {text} as {assumed} (give a unit to say otherwise)"), stacklevel=3)
-
-
-def is_bare(text) -> bool:
-    """True for a number without a unit: an int or float, or a string that is only a number."""
-    if isinstance(text, bool):
-        return False
-    if isinstance(text, (int, float)):
-        return True
-    try:
-        float(str(text))
-    except ValueError:
-        return False
-    return True
 
 
 @dataclass(frozen=True)
@@ -90,10 +77,6 @@ DAMPING = Derived("damping coefficient", "N*s/mm", 1.0, "0.02 N*s/mm")
 #: Frequency [Hz] (1/s).
 FREQUENCY = Derived("frequency", "Hz", 1.0, "5 Hz")
 
-# "dm3" as catalogues write it is "dm**3" to pint: a power after a unit's letters (not after a
-# number's exponent, "1e3")
-_POWER = re.compile(r"(?<![\d.])([A-Za-z]+)([23])\b")
-
 
 def parse_derived(text, quantity: Derived, *, where: str | None = None, note: bool = True) -> float:
     """`text` ("1.5 dm3/(s*bar)", "20 N*s/m", or a bare number in ``quantity.unit``) in the unit system.
@@ -114,7 +97,7 @@ def parse_derived(text, quantity: Derived, *, where: str | None = None, note: bo
     float
         The value in the unit system ([mm³/(s·MPa)], [N·s/mm], [Hz]).
     """
-    from ..units import parse, suggest_unit
+    from ..units import in_unit, misspellings
 
     if is_bare(text):
         number = float(text)
@@ -124,18 +107,11 @@ def parse_derived(text, quantity: Derived, *, where: str | None = None, note: bo
             note_bare(where, str(text).strip(), f"{str(text).strip()} {quantity.unit}")
         return number * quantity.scale
     written = str(text).strip()
-    spelled = _POWER.sub(r"\1**\2", written)
-    unit = _POWER.sub(r"\1**\2", quantity.unit)
     try:
-        ratio = parse(f"({spelled}) / ({unit})", "dimensionless")
+        ratio = in_unit(written, quantity.unit)
     except InputError:
-        hints = [
-            f"{name}: did you mean {s}?"
-            for name in re.findall(r"[^\W\d_]+", written)
-            if (s := suggest_unit(name)) and s != name
-        ]
-        hint = "; " + "; ".join(hints) if hints else ""
         raise InputError(
-            f"{written!r} is not a {quantity.name} (e.g. '{quantity.example}'{hint})", where=where
+            f"{written!r} is not a {quantity.name} (e.g. '{quantity.example}'{misspellings(written)})",
+            where=where,
         ) from None
     return ratio * quantity.scale
