@@ -57,6 +57,7 @@ COMMANDS: dict[str, tuple[str, str]] = {
         "lssa.cli.dynamics:fit_hysteresis",
         "Fit a hysteresis model (Bouc-Wen, Prandtl-Ishlinskii, Prony) to cyclic data.",
     ),
+    "sweep": ("lssa.cli.design:sweep", "Sweep a design space (TOML spec): each design's outputs, to Parquet."),
 }
 
 
