@@ -14,6 +14,7 @@ import pytest
 from click.testing import CliRunner
 
 from lssa.cli import cli
+from lssa.errors import InputError
 from lssa.identifiability import CORRELATION_LIMIT, RELATIVE_LIMIT, SCALE_LIMIT, assess, uncertainty
 
 TRELOAR = (
@@ -367,7 +368,10 @@ def test_fem_calibrate_flags_what_the_stiffness_cannot_separate(monkeypatch):
     assert fit.identifiability.not_identifiable == ("wall_thickness", "fold_fillet")
     assert not fit.success and "NOT IDENTIFIABLE from these data" in fit.message
     assert fit.to_frame()["identifiability"].tolist() == ["not identifiable", "not identifiable", ""]
-    assert "NOT IDENTIFIABLE, fitted by lssa fem-calibrate" in fit.design_toml()
+    # issue 25: an unsuccessful FE fit writes no design file unless accepted, then marked
+    with pytest.raises(InputError, match="no design file written"):
+        fit.design_toml()
+    assert "NOT IDENTIFIABLE, fitted by lssa fem-calibrate" in fit.design_toml(accept_unconverged=True)
     # FK = 20 t y: the thickness alone, identified
     _fake_fe(monkeypatch, lambda s, y: 20.0 * s.wall_thickness * y)
     one = fem_calibrate(

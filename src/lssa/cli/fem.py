@@ -269,8 +269,15 @@ def _read_stiffness(path):
     default="wall_thickness",
     show_default=True,
     metavar="NAMES",
-    help="Comma-separated section parameters to fit: wall_thickness, fold_fillet, cap_thickness, base_thickness, "
-    "tie_stiffness.",
+    help="Comma-separated section parameters to fit: fold_walls (profiled over whole numbers of the design's "
+    "parity), fold_length, fold_angle, wall_thickness (the fold fillet follows it), fold_fillet, cap_thickness, "
+    "base_thickness, tie_stiffness.",
+)
+@click.option(
+    "--accept-unconverged",
+    is_flag=True,
+    help="Write the design file even from a fit that did not converge, ends on a bound or cannot identify its "
+    "parameters (marked as such inside the file).",
 )
 @output_option(
     "Write the design with the fitted values (marked as identified), a TOML file.",
@@ -278,16 +285,19 @@ def _read_stiffness(path):
 )
 @format_option
 @overwrite_option
-def fem_calibrate(design, stiffness_csv, free, output, fmt, overwrite):
+def fem_calibrate(design, stiffness_csv, free, accept_unconverged, output, fmt, overwrite):
     """Fit FE section parameters of DESIGN so that its stiffness case reproduces STIFFNESS.csv.
 
     STIFFNESS.csv is a stiffness test (Fig. 4), read as lssa fit-stiffness reads it: 'extension [mm]'
     and 'force [N]', or an instrument's export or a log as it is (docs/experiments.md). The
-    table gives each fitted value with its standard error and the RMS residual.
+    table gives each fitted value with its standard error, its identifiability (lssa.identifiability)
+    and the RMS residual; stderr the correlations and, with fold_walls free, the profile over n. A fit
+    that is not identifiable (or not converged, or on a bound) writes no design file unless
+    --accept-unconverged.
 
     \b
     Example:
-      lssa fem-calibrate paper fk.csv --free wall_thickness,tie_stiffness -o out/fitted.toml
+      lssa fem-calibrate paper fk.csv --free fold_walls,wall_thickness -o out/fitted.toml
     """
     from ..errors import InputError
     from ..io.design import load_actuator
@@ -314,13 +324,28 @@ def fem_calibrate(design, stiffness_csv, free, output, fmt, overwrite):
     ) as bar:
         result = fit(actuator, y, force, free=names, progress=lambda: bar.update(1))
         bar.update(1000)
+    refused = None
+    if output:
+        try:  # an unsuccessful fit writes no file unless accepted; its table is still shown
+            text = result.design_toml(accept_unconverged=accept_unconverged)
+        except InputError as exc:
+            refused = exc
+        else:
+            write_atomic(output, text, overwrite=overwrite)
     flush_notes()
     sys.stdout.write(render(result.to_frame(), fmt or "table"))
+    if len(names) > 1:
+        click.echo("correlations:\n" + render(result.correlation_frame().round(4), "table"), err=True)
+    if result.profile:
+        click.echo("profile over fold_walls:\n" + render(result.profile_frame(), "table"), err=True)
     if not result.success:
         click.echo(f"lssa: warning: {result.message}", err=True)
     click.echo(
-        f"RMS residual {result.rmse:.4g} N over {len(y)} points; {result.evaluations} FE runs", err=True
+        f"RMS residual {result.rmse:.4g} N over {len(y)} points; {result.evaluations} FE runs, "
+        f"{result.wall_time:.3g} s",
+        err=True,
     )
+    if refused is not None:
+        raise refused
     if output:
-        write_atomic(output, result.design_toml(), overwrite=overwrite)
         click.echo(f"wrote {output}", err=True)

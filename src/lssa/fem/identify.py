@@ -5,15 +5,31 @@ a measured stiffness force FK(y) at zero pressure (Fig. 4 / Eq. 10, or a user's 
 :func:`fem_calibrate` fits the chosen section parameters, within bounds, so that the FE stiffness
 case reproduces it: bounded nonlinear least squares (:func:`scipy.optimize.least_squares`,
 trust-region reflective) on the residuals ``FK_FE(y_i) - FK_i`` [N], with a forward-difference
-Jacobian (each column one FE run), standard errors from ``s² (JᵀJ)⁻¹`` with
-``s² = Σ r² / (m - k)``, and the RMS residual. Each parameter is judged by the one criterion of
-:mod:`lssa.identifiability`, the scale of a parameter being the width of its bounds (what the fit
-may choose from). The identified model is then used, with no further fitting, for predictions (the
-blind prediction of Figs 5 and 6).
+Jacobian (each column one FE run). Standard errors and correlations come from the column-scaled
+SVD of :func:`lssa.identifiability.uncertainty` (``s² (JᵀJ)⁻¹``, ``s² = Σ r² / (m - k)``), and each
+parameter is judged by the one criterion of :mod:`lssa.identifiability`, the scale of a parameter
+being the width of its bounds (what the fit may choose from). The identified model is then used,
+with no further fitting, for predictions (the blind prediction of Figs 5 and 6).
 
-Parameters that can be freed (:data:`FREE_PARAMETERS`): ``wall_thickness``, ``fold_fillet``,
-``cap_thickness``, ``base_thickness`` (the ``[fem]`` table) and ``tie_stiffness`` (the ring
-stiffness of the ``[ties]``, N/mm).
+Parameters that can be freed (:data:`FREE_PARAMETERS`): the fold geometry ``fold_walls`` (n, a
+whole number), ``fold_length`` (S) and ``fold_angle`` (θ0) of the design's ``[geometry]``;
+``wall_thickness``, ``fold_fillet``, ``cap_thickness``, ``base_thickness`` (the ``[fem]`` table);
+and ``tie_stiffness`` (the ring stiffness of the ``[ties]``, N/mm).
+
+**The fillet follows the wall.** With ``wall_thickness`` free and ``fold_fillet`` not, the fold
+fillet is scaled with the wall, ``ρ = ρ0 t / t0`` (ρ0, t0 the design's), so that the rule
+``ρ > t/2`` (:class:`~lssa.fem.section.SectionSettings`) never caps the thickness the fit may take.
+
+**The fold count is profiled.** n is discrete: for each n tried the continuous parameters are
+fitted (least squares, started from the neighbour's optimum), and the n with the least residual
+wins. Only n of the design's parity is tried (steps of 2): the FE cap lies where the walls end,
+on R3i .. R2i for an even n and out at the folds' reach for an odd one, so a change of parity
+moves the cap, not only the folds. The search walks from the start n downhill until the residual
+rises, and always evaluates both neighbours of the best; the profile (n, the continuous optimum,
+RMS) is returned (:meth:`FemCalibration.profile_frame`). For the standard errors and correlations
+n is treated as continuous at the optimum: its Jacobian column is the central difference of the
+FE between n - 2 and n + 2 at the optimum's continuous values, per unit of n. A best n on the
+search's bounds makes the fit unsuccessful (the profile did not turn).
 
 References
 ----------
@@ -35,16 +51,26 @@ from ..identifiability import Identifiability, assess, uncertainty
 from .section import SectionSettings, section_settings
 from .ties import TieSettings, tie_settings
 
-__all__ = ["FREE_PARAMETERS", "FemCalibration", "fem_calibrate", "read_stiffness_csv"]
+__all__ = ["FREE_PARAMETERS", "GEOMETRY_PARAMETERS", "FemCalibration", "fem_calibrate", "read_stiffness_csv"]
 
 #: Section parameters that can be identified, with default bounds and units.
 FREE_PARAMETERS: dict[str, tuple[float, float, str]] = {
+    "fold_walls": (4, 40, "-"),
+    "fold_length": (2.0, 10.0, "mm"),
+    "fold_angle": (math.radians(10.0), math.radians(45.0), "rad"),
     "wall_thickness": (0.3, 1.0, "mm"),
     "fold_fillet": (0.26, 1.0, "mm"),
     "cap_thickness": (0.5, 3.0, "mm"),
     "base_thickness": (0.5, 3.0, "mm"),
     "tie_stiffness": (0.0, 2000.0, "N/mm"),
 }
+
+#: The free parameters that are the design's ``[geometry]`` (the others are ``[fem]`` or ``[ties]``).
+GEOMETRY_PARAMETERS = ("fold_walls", "fold_length", "fold_angle")
+
+#: Relative step tolerance of the least-squares fits (1e-4 of a 0.8 mm wall is 0.08 µm, far below
+#: the standard errors the stiffness test gives; a tighter one costs FE runs, not accuracy).
+XTOL = 1e-4
 
 
 def read_stiffness_csv(path) -> tuple[np.ndarray, np.ndarray]:
@@ -107,10 +133,18 @@ class FemCalibration:
     wall_time : float
         [s]
     actuator : Actuator
-        The design with the fitted ``[fem]`` and ``[ties]`` values.
+        The design with the fitted ``[geometry]``, ``[fem]`` and ``[ties]`` values.
     identifiability : Identifiability or None
         Each parameter's verdict (:mod:`lssa.identifiability`): identified, not significant or
         not identifiable.
+    correlation : numpy.ndarray or None
+        Correlations of the parameters, in the order of ``parameters``. [-]
+    profile : tuple of dict
+        With ``fold_walls`` free: one row per n tried, ``{"fold_walls": n, <continuous>: value,
+        "rms [N]": ...}``; empty otherwise.
+    fillet_ratio : float or None
+        ρ / t kept while the wall thickness was fitted (the fillet followed the wall); None if
+        the fillet was not scaled. [-]
     """
 
     parameters: dict
@@ -126,6 +160,9 @@ class FemCalibration:
     wall_time: float
     actuator: object = field(repr=False)
     identifiability: Identifiability | None = field(default=None, repr=False)
+    correlation: np.ndarray | None = field(default=None, repr=False)
+    profile: tuple = field(default=(), repr=False)
+    fillet_ratio: float | None = None
 
     @property
     def residual(self) -> np.ndarray:
@@ -165,6 +202,20 @@ class FemCalibration:
         )
         return pd.DataFrame(rows)
 
+    def correlation_frame(self):
+        """The parameters' correlation matrix as a frame (rows and columns: the parameters)."""
+        import pandas as pd
+
+        names = list(self.parameters)
+        corr = self.correlation if self.correlation is not None else np.full((len(names),) * 2, np.nan)
+        return pd.DataFrame(corr, index=names, columns=names)
+
+    def profile_frame(self):
+        """The fold-count profile: one row per n tried (empty without ``fold_walls`` free)."""
+        import pandas as pd
+
+        return pd.DataFrame(list(self.profile))
+
     def plot(self, ax=None):
         """Measured and identified FE stiffness force against extension. Returns the axes."""
         import matplotlib.pyplot as plt
@@ -177,41 +228,83 @@ class FemCalibration:
         ax.legend()
         return ax
 
-    def design_toml(self) -> str:
-        """The design file text with the identified values, each marked as identified."""
+    def design_toml(self, *, accept_unconverged: bool = False) -> str:
+        """The design file text with the identified values, each marked as identified.
+
+        Parameters
+        ----------
+        accept_unconverged : bool
+            Write it even from a fit that is not successful (not converged, on a bound, or not
+            identifiable); the values are then marked as such in their comments.
+
+        Raises
+        ------
+        InputError
+            For an unsuccessful fit, unless `accept_unconverged`.
+        """
         from ..io.design import design_toml
 
+        if not self.success and not accept_unconverged:
+            raise InputError(
+                f"the FE identification is not successful ({self.message}); no design file written "
+                "(accept_unconverged=True, or --accept-unconverged, writes it marked as such)",
+                where="fem-calibrate",
+            )
         comments = {}
         verdicts = self.identifiability.verdicts if self.identifiability is not None else {}
         for k, v in self.parameters.items():
-            table, key = ("ties", "stiffness") if k == "tie_stiffness" else ("fem", k)
+            table, key = (
+                ("ties", "stiffness")
+                if k == "tie_stiffness"
+                else ("geometry", k)
+                if k in GEOMETRY_PARAMETERS
+                else ("fem", k)
+            )
             how = {
                 "not identifiable": "NOT IDENTIFIABLE, fitted",
                 "not significant": "not significant, fitted",
             }.get(verdicts.get(k), "identified")
+            value, se, unit = v, self.standard_errors[k], FREE_PARAMETERS[k][2]
+            if k == "fold_angle":
+                value, se, unit = math.degrees(v), math.degrees(se), "deg"
             comments[f"{table}.{key}"] = (
-                f"{how} by lssa fem-calibrate: {v:.4g} ± {self.standard_errors[k]:.2g} {FREE_PARAMETERS[k][2]}, "
+                f"{how} by lssa fem-calibrate: {value:.4g} ± {se:.2g} {unit}, "
                 f"RMS residual {self.rmse:.3g} N over {len(self.extension)} points"
+            )
+        if self.fillet_ratio is not None:
+            comments["fem.fold_fillet"] = (
+                f"scaled with the identified wall: {self.fillet_ratio:.4g} × wall_thickness (the design's ratio)"
             )
         return design_toml(self.actuator, comments=comments)
 
 
-def _apply(actuator, base: SectionSettings, ties: TieSettings, names, x):
-    changes = {n: float(v) for n, v in zip(names, x) if n != "tie_stiffness"}
+def _apply(actuator, base: SectionSettings, ties: TieSettings, names, x, ratio):
+    """The actuator, section settings and ties at parameter values `x` (in the order of `names`)."""
+    from dataclasses import replace
+
+    values = {n: float(v) for n, v in zip(names, x)}
+    changes = {n: v for n, v in values.items() if n not in GEOMETRY_PARAMETERS and n != "tie_stiffness"}
+    if ratio is not None:
+        changes["fold_fillet"] = ratio * changes["wall_thickness"]
     settings = base.replace(**changes) if changes else base
-    if "tie_stiffness" in names:
-        ties = ties.replace(stiffness=float(x[list(names).index("tie_stiffness")]))
+    if "tie_stiffness" in values:
+        ties = ties.replace(stiffness=values["tie_stiffness"])
         if ties.levels == "none":
             ties = ties.replace(levels="all")
-    return settings, ties
+    geometry = {n: values[n] for n in GEOMETRY_PARAMETERS if n in values}
+    if "fold_walls" in geometry:
+        geometry["fold_walls"] = int(round(geometry["fold_walls"]))
+    if geometry:
+        actuator = replace(actuator, geometry=replace(actuator.geometry, **geometry))
+    return actuator, settings, ties
 
 
-def _fitted_actuator(actuator, settings: SectionSettings, ties: TieSettings, names):
+def _fitted_actuator(actuator, settings: SectionSettings, ties: TieSettings, names, ratio):
     from dataclasses import replace
 
     fem = dict(actuator.fem)
-    for n in names:
-        if n != "tie_stiffness":
+    for n in list(names) + (["fold_fillet"] if ratio is not None else []):
+        if n != "tie_stiffness" and n not in GEOMETRY_PARAMETERS:
             fem[n] = f"{getattr(settings, n):.6g} mm"
     tie_table = dict(actuator.ties) if actuator.ties is not None else None
     if "tie_stiffness" in names:
@@ -232,6 +325,7 @@ def fem_calibrate(
     settings: SectionSettings | None = None,
     ties: TieSettings | None = None,
     max_evaluations: int = 40,
+    scale_fillet: bool = True,
     progress: Callable[[], None] | None = None,
 ) -> FemCalibration:
     """Fit section parameters so that the FE stiffness case reproduces a measured FK(y).
@@ -242,7 +336,8 @@ def fem_calibrate(
     extension, force : sequence of float
         The measured stiffness curve: y [mm] (within the stroke) and FK [N].
     free : sequence of str
-        Names from :data:`FREE_PARAMETERS`.
+        Names from :data:`FREE_PARAMETERS`; with ``fold_walls`` the fold count is profiled
+        (module docstring).
     bounds : mapping, optional
         ``name -> (low, high)``; default the bounds of :data:`FREE_PARAMETERS`.
     x0 : mapping, optional
@@ -250,15 +345,19 @@ def fem_calibrate(
     settings, ties : optional
         Override the design's ``[fem]`` / ``[ties]`` tables.
     max_evaluations : int
-        FE runs at most (the Jacobian's included). [-]
+        FE runs at most of each least-squares fit (the Jacobian's included; one fit per n
+        tried). [-]
+    scale_fillet : bool
+        With ``wall_thickness`` free and ``fold_fillet`` not, scale the fold fillet with the
+        wall (ρ / t kept at the design's). [-]
     progress : callable, optional
         Called after each FE run.
 
     Returns
     -------
     FemCalibration
-        ``success`` False (with the reason) if the fit did not converge or a parameter is on a
-        bound (then its standard error is not meaningful).
+        ``success`` False (with the reason) if a fit did not converge, a parameter is on a bound
+        (then its standard error is not meaningful), or a parameter is not identifiable.
 
     Raises
     ------
@@ -267,7 +366,7 @@ def fem_calibrate(
     """
     from scipy.optimize import least_squares
 
-    from .model import solve_case
+    from . import model as fe_model
 
     names = tuple(free)
     for n in names:
@@ -281,73 +380,156 @@ def fem_calibrate(
         raise InputError(
             f"{y.size} points for {len(names)} free parameters: need more points than parameters, of equal length"
         )
-    if (y < 0).any() or (y > actuator.geometry.stroke * (1 + 1e-12)).any():
+    if not set(names) & {"fold_walls", "fold_length", "fold_angle"} and (
+        (y < 0).any() or (y > actuator.geometry.stroke * (1 + 1e-12)).any()
+    ):
         raise InputError(
             f"extensions {y.min():g}..{y.max():g} mm: must lie within the stroke 0..{actuator.geometry.stroke:.4g} mm"
         )
+    if (y < 0).any():
+        raise InputError(f"extensions {y.min():g}..{y.max():g} mm: must not be negative")
     base = settings or section_settings(actuator.fem, where=f"{actuator.name or 'design'}: [fem]")
     ties = ties or tie_settings(getattr(actuator, "ties", None), where=f"{actuator.name or 'design'}: [ties]")
     bnd = {n: tuple(map(float, (bounds or {}).get(n, FREE_PARAMETERS[n][:2]))) for n in names}
     for n, (lo, hi) in bnd.items():
         if not lo < hi:
             raise InputError(f"bounds of {n}: {lo:g} .. {hi:g} must increase")
-    start = []
+    ratio = (
+        base.fold_fillet / base.wall_thickness
+        if scale_fillet and "wall_thickness" in names and "fold_fillet" not in names
+        else None
+    )
+    g = actuator.geometry
+
+    def design_value(n):
+        if n == "tie_stiffness":
+            return ties.stiffness if ties.stiffness is not None else 50.0
+        if n in GEOMETRY_PARAMETERS:
+            return float(getattr(g, n))
+        return float(getattr(base, n))
+
+    start = {}
     for n in names:
-        if x0 is not None and n in x0:
-            v = float(x0[n])
-        elif n == "tie_stiffness":
-            v = ties.stiffness if ties.stiffness is not None else 50.0
-        else:
-            v = float(getattr(base, n))
+        v = float(x0[n]) if x0 is not None and n in x0 else design_value(n)
         lo, hi = bnd[n]
-        start.append(min(max(v, lo + 1e-3 * (hi - lo)), hi - 1e-3 * (hi - lo)))
+        start[n] = min(max(v, lo + 1e-3 * (hi - lo)), hi - 1e-3 * (hi - lo))
     target = np.unique(y[y > 0])
     count = [0]
     cache: dict[tuple, np.ndarray] = {}
+    profiled = "fold_walls" in names
+    cont = tuple(n for n in names if n != "fold_walls")
 
-    def fe_fk(x):
-        key = tuple(np.round(x, 12))
+    def fe_fk(values: dict) -> np.ndarray:
+        key = tuple(round(values[n], 12) for n in names)
         if key in cache:
             return cache[key]
-        s, t = _apply(actuator, base, ties, names, x)
-        values = np.full(y.shape, 1e6)  # a section that cannot exist, or a step that failed: far off
+        a, s, t = _apply(actuator, base, ties, names, [values[n] for n in names], ratio)
+        out = np.full(y.shape, 1e6)  # a section that cannot exist, or a step that failed: far off
         try:
-            curve = solve_case(actuator, "stiffness", extension=target, settings=s, ties=t)
+            curve = fe_model.solve_case(a, "stiffness", extension=target, settings=s, ties=t)
         except InputError:
             pass
         else:
             for i, v in enumerate(y):
                 hit = np.flatnonzero(np.isclose(curve.extension, v))
                 if hit.size:
-                    values[i] = -curve.force[hit[0]]
+                    out[i] = -curve.force[hit[0]]
         count[0] += 1
         if progress is not None:
             progress()
-        cache[key] = values
-        return values
+        cache[key] = out
+        return out
 
-    def residual(x):
-        return fe_fk(x) - fk
+    def fit_continuous(fixed: dict, x_start: dict):
+        """Least squares over the continuous parameters with `fixed` held. -> (values, result or None)"""
+        if not cont:
+            return dict(fixed), None
+        lo = np.array([bnd[n][0] for n in cont])
+        hi = np.array([bnd[n][1] for n in cont])
+        x_init = np.clip([x_start[n] for n in cont], lo + 1e-3 * (hi - lo), hi - 1e-3 * (hi - lo))
+
+        def residual(x):
+            return fe_fk({**fixed, **dict(zip(cont, x))}) - fk
+
+        result = least_squares(
+            residual,
+            x_init,
+            bounds=(lo, hi),
+            method="trf",
+            diff_step=1e-3,
+            x_scale=np.maximum(np.abs(x_init), 1e-3),
+            max_nfev=max_evaluations,
+            xtol=XTOL,
+            ftol=1e-8,
+        )
+        return {**fixed, **dict(zip(cont, map(float, result.x)))}, result
+
+    def rss(values: dict) -> float:
+        r = fe_fk(values) - fk
+        return float(r @ r)
 
     started = time.perf_counter()
-    lo = np.array([bnd[n][0] for n in names])
-    hi = np.array([bnd[n][1] for n in names])
-    result = least_squares(
-        residual,
-        np.array(start),
-        bounds=(lo, hi),
-        method="trf",
-        diff_step=1e-3,
-        x_scale=np.maximum(np.abs(start), 1e-3),
-        max_nfev=max_evaluations,
-        xtol=1e-6,
-        ftol=1e-8,
-    )
-    r = result.fun
+    profile: list[dict] = []
+    results: dict[int, tuple] = {}
+    if profiled:
+        lo_n, hi_n = int(math.ceil(bnd["fold_walls"][0])), int(math.floor(bnd["fold_walls"][1]))
+        n0 = int(round(start["fold_walls"]))
+        parity = g.fold_walls % 2
+        if n0 % 2 != parity:
+            n0 += 1
+        n0 = min(max(n0, lo_n + (lo_n % 2 != parity)), hi_n - (hi_n % 2 != parity))
+
+        def at(n: int, x_start: dict):
+            if n not in results:
+                values, result = fit_continuous({"fold_walls": float(n)}, x_start)
+                results[n] = (values, result, rss(values))
+            return results[n]
+
+        best = n0
+        at(n0, start)
+        for direction in (2, -2):  # walk downhill from n0 in each direction until the residual rises
+            n = best
+            while lo_n <= n + direction <= hi_n:
+                at(n + direction, results[n][0])
+                if results[n + direction][2] < results[best][2]:
+                    best = n + direction
+                    n = best
+                else:
+                    break
+        for n in (best - 2, best + 2):  # both neighbours of the best
+            if lo_n <= n <= hi_n:
+                at(n, results[best][0])
+        for n in sorted(results):
+            values, _, r2 = results[n]
+            profile.append(
+                {"fold_walls": n, **{c: values[c] for c in cont}, "rms [N]": math.sqrt(r2 / y.size)}
+            )
+        values, result, _ = results[best]
+        on_profile_bound = best - 2 < lo_n or best + 2 > hi_n
+    else:
+        values, result = fit_continuous({}, start)
+        on_profile_bound = False
+    r = fe_fk(values) - fk
+    # the Jacobian at the optimum: the continuous columns from the last least-squares step, the
+    # fold count's by a central difference over n - 2 .. n + 2 at the optimum (per unit n)
+    columns = []
+    for n in names:
+        if n == "fold_walls":
+            up = min(values[n] + 2, bnd[n][1])
+            down = max(values[n] - 2, bnd[n][0])
+            if up - down < 1:
+                columns.append(np.zeros_like(r))
+            else:
+                columns.append(
+                    (fe_fk({**values, n: float(int(up))}) - fe_fk({**values, n: float(int(down))}))
+                    / (int(up) - int(down))
+                )
+        else:
+            columns.append(np.asarray(result.jac)[:, cont.index(n)])
+    jac = np.column_stack(columns) if columns else np.zeros((r.size, 0))
     m, k = r.size, len(names)
     # the column-scaled SVD of lssa.identifiability (inf where the Jacobian is rank-deficient)
-    se, corr, _, _ = uncertainty(result.jac, float(r @ r), m, k)
-    values = {n: float(v) for n, v in zip(names, result.x)}
+    se, corr, _, _ = uncertainty(jac, float(r @ r), m, k)
     errors = {n: float(e) for n, e in zip(names, se)}
     verdict = assess(
         values,
@@ -359,30 +541,44 @@ def fem_calibrate(
     )
     on_bound = [
         n
-        for n in names
+        for n in cont
         if np.isclose(values[n], bnd[n][0], rtol=1e-4) or np.isclose(values[n], bnd[n][1], rtol=1e-4)
     ]
-    success = bool(result.success) and not on_bound and verdict.identifiable
-    message = result.message if result.success else f"not converged: {result.message}"
+    if on_profile_bound:
+        on_bound.insert(0, "fold_walls")
+    converged = result is None or bool(result.success)
+    success = converged and not on_bound and verdict.identifiable
+    message = (
+        "converged"
+        if result is None
+        else result.message
+        if result.success
+        else f"not converged: {result.message}"
+    )
     if on_bound:
         message += f"; {', '.join(on_bound)} on its bound (its standard error is not meaningful)"
     if verdict.not_identifiable:
         message += f"; NOT IDENTIFIABLE from these data: {verdict.describe()}"
     if verdict.not_significant:
         message += f"; not significant (indistinguishable from zero): {', '.join(verdict.not_significant)}"
-    s, t = _apply(actuator, base, ties, names, result.x)
+    a, s, t = _apply(actuator, base, ties, names, [values[n] for n in names], ratio)
+    if profiled:
+        values["fold_walls"] = float(int(round(values["fold_walls"])))
     return FemCalibration(
         parameters=values,
         standard_errors=errors,
         bounds=bnd,
         extension=y,
         measured=fk,
-        fitted=fe_fk(result.x),
+        fitted=fe_fk(values),
         rmse=float(math.sqrt(np.mean(r**2))),
         success=success,
         message=message,
         evaluations=count[0],
         wall_time=time.perf_counter() - started,
-        actuator=_fitted_actuator(actuator, s, t, names),
+        actuator=_fitted_actuator(a, s, t, names, ratio),
         identifiability=verdict,
+        correlation=corr,
+        profile=tuple(profile),
+        fillet_ratio=ratio,
     )
