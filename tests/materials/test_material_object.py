@@ -44,7 +44,7 @@ def test_fit_returns_a_fitted_copy_and_the_result():
     start = Material("neo_hookean", mu=2.0)
     fitted, result = start.fit({"uniaxial": (lam, truth.stress("uniaxial", lam))})
     assert result.success and result.converged and result.status == "ok"
-    assert fitted is not start and start.parameters["mu"] == 2.0 and fitted == result.material
+    assert fitted is not start and start.parameters["mu"] == 2.0 and fitted == Material.from_fit(result)
     assert fitted.parameters["mu"] == pytest.approx(0.8, rel=1e-12)
 
 

@@ -376,7 +376,7 @@ def test_fit_start_and_starts():
     )
     # a linear model needs no start
     nh, r = Material("neo_hookean", mu=5.0).fit({"uniaxial": (lam, 0.8 * (lam - lam**-2))})
-    assert nh.parameters["mu"] == pytest.approx(0.8, rel=1e-12) and r.material == nh
+    assert nh.parameters["mu"] == pytest.approx(0.8, rel=1e-12) and Material.from_fit(r) == nh
 
 
 def test_exports_equal_the_function_style_api():
@@ -542,9 +542,9 @@ def test_fit_result_material_stress_and_stability():
     f = _fit(parameters={"mu": 2.0})
     assert f.model_object is get_model("neo_hookean")
     assert float(f.stress("uniaxial", 2.0)) == pytest.approx(3.5, rel=1e-14)  # 2 (2 - 1/4)
-    m = f.material
+    m = Material.from_fit(f)
     assert m == Material("neo_hookean", mu=2.0) and m.source == "fit (ok)"
-    assert _fit(converged=False).material.source == "fit (NOT CONVERGED)"
+    assert Material.from_fit(_fit(converged=False)).source == "fit (NOT CONVERGED)"
     assert f.stability.model == "neo_hookean" and f.stability.stretch_range == (0.1, 10.0)
     assert f.stability is f.stability  # computed once
 

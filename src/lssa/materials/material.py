@@ -206,7 +206,18 @@ class Material:
         if not self._model.linear and "x0" not in kwargs and "starts" not in kwargs:
             kwargs["x0"] = dict(self._constants)
         result = fit(self._model, data, **kwargs)
-        return result.material, result
+        return Material.from_fit(result), result
+
+    @classmethod
+    def from_fit(cls, fit) -> "Material":
+        """The constants of a :class:`~lssa.materials.MaterialFit` as a material (source: the fit's status).
+
+        Parameters
+        ----------
+        fit : MaterialFit
+            A fit's result (:func:`lssa.materials.fit`); check its ``success`` and ``status`` first.
+        """
+        return cls(fit.model, fit.parameters, source=f"fit ({fit.status})")
 
     # -- export -------------------------------------------------------------------------------
     def to_felupe(self):

@@ -141,13 +141,6 @@ class MaterialFit:
         return bool(self.converged)
 
     @property
-    def material(self):
-        """The fitted constants as a :class:`lssa.materials.Material`."""
-        from .material import Material
-
-        return Material(self.model, self.parameters, source=f"fit ({self.status})")
-
-    @property
     def model_object(self) -> HyperelasticModel:
         return get_model(self.model)
 
