@@ -1,0 +1,118 @@
+"""``lssa sweep`` and ``lssa tolerance``: design spaces (docs/design.md)."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import click
+
+from ..errors import InputError
+from ._common import output_option, overwrite_option, warn
+
+
+def _progress_bar(total: int, label: str):
+    """A click progress bar on stderr (drawn only on a terminal), and its update function."""
+    bar = click.progressbar(length=total, label=label, file=sys.stderr)
+    return bar, bar.update
+
+
+@click.command("sweep")
+@click.argument("spec", type=click.Path(dir_okay=False))
+@output_option("The dataset to write: a directory of Parquet parts (default: SPEC's name with .parquet).")
+@overwrite_option
+@click.option("--samples", "samples", type=int, default=None, help="Designs (default: the spec's samples).")
+@click.option(
+    "--chunk",
+    "chunk",
+    type=int,
+    default=None,
+    help="Designs a chunk (one Parquet part, one task). Default 65536.",
+)
+@click.option(
+    "--plot",
+    "plot",
+    nargs=2,
+    metavar="X Y",
+    default=None,
+    help="Also draw Y against X, two columns of the result (their names with or without the unit).",
+)
+@click.option(
+    "--figure",
+    "figure",
+    metavar="PATH",
+    default=None,
+    help="Where --plot draws (.png, .pdf, .svg; default: the output's name with -X-Y.png).",
+)
+def sweep(spec, output, overwrite, samples, chunk, plot, figure) -> None:
+    """Sweep the design space of SPEC (TOML): each design's outputs at the operating point, to Parquet.
+
+    Outputs per design: blocked force, extension limit and stroke at the operating pressure, the
+    force at the required extension and the pressure for the required force there, the work
+    from rest to the extension limit, chamber volumes and free air per stroke, and the
+    constraints' values (docs/design.md). An interrupted sweep resumes where it stopped when run
+    again with the same spec and output.
+    """
+    from ..design.spec import read_spec
+    from ..design.sweep import CHUNK, read_sweep, run_sweep
+
+    space = read_spec(spec)
+    out = Path(output) if output else Path(Path(spec).stem + ".parquet")
+    if plot is not None and figure is not None and Path(figure).exists() and not overwrite:
+        raise InputError("exists; give --overwrite to replace it", where=figure)
+    total = space.grid_size if space.method == "grid" else (samples or space.samples)
+    if samples is not None and space.method == "grid":
+        raise InputError(f"--samples {samples}: a grid sweep has the grid's {space.grid_size} designs")
+    bar, update = _progress_bar(total, "designs")
+    with bar:
+        result = run_sweep(
+            space, out, samples=samples, chunk=chunk or CHUNK, overwrite=overwrite, progress=update
+        )
+    warn(result.stiffness)
+    frame = read_sweep(out, columns=["valid", "feasible"])
+    click.echo(result.message)
+    click.echo(
+        f"{int(frame['feasible'].sum())} feasible, {int((~frame['valid']).sum())} without a valid geometry"
+    )
+    click.echo(f"stiffness: {result.stiffness}")
+    if plot is not None:
+        from ..design.sweep import column_name
+
+        x, y = (column_name(out, name) for name in plot)
+        target = (
+            Path(figure) if figure else out.with_name(f"{out.stem}-{_slug(plot[0])}-{_slug(plot[1])}.png")
+        )
+        if target.exists() and not overwrite:
+            raise InputError("exists; give --overwrite to replace it", where=str(target))
+        _scatter(read_sweep(out, columns=[x, y, "feasible"]), x, y, target, result.stiffness)
+        click.echo(f"figure: {target}")
+
+
+def _slug(name: str) -> str:
+    return "".join(ch if ch.isalnum() else "_" for ch in name.split(" [", 1)[0]).strip("_")
+
+
+def _scatter(frame, x: str, y: str, path: Path, note: str) -> None:
+    """Y against X of the feasible designs (a hexbin past 20,000 points), the others in grey."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    good = frame["feasible"].to_numpy(dtype=bool)
+    if len(frame) > 20_000:
+        hb = ax.hexbin(frame[x][good], frame[y][good], gridsize=80, bins="log", mincnt=1, cmap="viridis")
+        fig.colorbar(hb, ax=ax, label="feasible designs")
+    else:
+        ax.plot(frame[x][~good], frame[y][~good], ".", color="0.75", ms=3, label="infeasible")
+        ax.plot(frame[x][good], frame[y][good], ".", ms=3, label="feasible")
+        ax.legend()
+    ax.set_xlabel(x)
+    ax.set_ylabel(y)
+    ax.set_title("FK(y) held fixed (the base design's)" if "held fixed" in note else "", fontsize=9)
+    fig.tight_layout()
+    tmp = path.with_name(f".{path.name}.tmp{path.suffix}")
+    fig.savefig(tmp)
+    plt.close(fig)
+    tmp.replace(path)
