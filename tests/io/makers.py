@@ -94,3 +94,78 @@ def daq_log(path, rate=50.0, hold=5.0, ramp=1.0, seed=1, plateau=True):
     lines += [f"{a:.3f}\t{b:.4f}\t{c:.4f}\t{d:.4f}" for a, b, c, d in zip(time, p, y, f)]
     path.write_text("\n".join(lines) + "\n")
     return path
+
+
+def grouped(path, mu=5.0, width=20.0, thickness=4.0, gauge=50.0, points=41, delimiter=",", decimal="."):
+    """Numbers with thousands separators, as Bluehill and Excel write them: ``"1,013.441"`` (quoted where
+    the delimiter is a comma) or ``1.013,441`` with a decimal comma. A slow pull of a neo-Hookean coupon:
+    time [s] and force [N] pass 1000; width x thickness = 80 mm², gauge length 50 mm; six decimals."""
+    thousands = "," if decimal == "." else "."
+    quote = '"' if delimiter == "," else ""
+
+    def cell(x):
+        text = f"{x:,.6f}"  # 1,013.441000
+        if decimal == ",":
+            text = text.replace(",", "\0").replace(".", ",").replace("\0", thousands)
+        return f"{quote}{text}{quote}"
+
+    stretch = np.linspace(1.0, 4.0, points)
+    force = neo_hookean(mu, stretch) * width * thickness
+    lines = [
+        delimiter.join([f"{quote}Specimen width (mm){quote}", cell(width)]),
+        delimiter.join([f"{quote}Specimen thickness (mm){quote}", cell(thickness)]),
+        delimiter.join([f"{quote}Gauge length (mm){quote}", cell(gauge)]),
+        "",
+        delimiter.join(f"{quote}{n}{quote}" for n in ("Time (s)", "Extension (mm)", "Load (N)")),
+    ]
+    for t, u, f in zip(np.linspace(0.0, 1500.0, points), (stretch - 1.0) * gauge, force):
+        lines.append(delimiter.join(cell(x) for x in (t, u, f)))
+    path.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    return path, stretch, neo_hookean(mu, stretch)
+
+
+def testxpert_german(path, mu=0.4, points=21, sizes=("b0", "a0", "S0", "L0")):
+    """A testXpert II export in German: semicolons, decimal commas, latin-1, the specimen in its header
+    (``Probenbreite b0;4,00;mm``, ``Probendicke a0``, ``Anfangsquerschnitt S0`` [mm²], ``Anfangsmesslänge
+    L0``; `sizes` says which are written), then ``Prüfzeit;Dehnung;Standardkraft`` over ``s;%;N``: the
+    nominal strain in % and the force of a neo-Hookean coupon, b0 x a0 = 4 mm x 2 mm = 8 mm²."""
+    header = {
+        "b0": "Probenbreite b0;4,00;mm",
+        "a0": "Probendicke a0;2,00;mm",
+        "S0": "Anfangsquerschnitt S0;8,00;mm²",
+        "L0": "Anfangsmesslänge L0;20,00;mm",
+    }
+    stretch = np.linspace(1.0, 3.0, points)
+    force = neo_hookean(mu, stretch) * 8.0
+    lines = ["Prüfvorschrift;DIN 53504 S2", "Prüfer;Muster", "Werkstoff;Silikon D"]
+    lines += [header[k] for k in sizes]
+    lines += ["Prüfgeschwindigkeit;200;mm/min", "", "Prüfzeit;Dehnung;Standardkraft", "s;%;N"]
+    for t, e, f in zip(np.arange(points) * 0.5, (stretch - 1.0) * 100.0, force):
+        lines.append(";".join(repr(float(x)).replace(".", ",") for x in (t, e, f)))
+    path.write_text("\n".join(lines) + "\n", encoding="latin-1")
+    return path, stretch, neo_hookean(mu, stretch)
+
+
+def bluehill_raw(path, mu=0.2, points=31, both_extensions=True):
+    """A Bluehill raw export: names over a units row in parentheses, the strain named with its channel
+    (``Tensile strain (Extension)``); with `both_extensions`, the crosshead's ``Extension`` beside the
+    ``Tensile extension`` too (two extension columns). Strain [%] and stress [MPa] are neo-Hookean; the
+    load and extensions are of a 6 mm x 3 mm, 33 mm specimen, with an offset the strain and stress do
+    not have (so a reader that took them would give other numbers)."""
+    stretch = np.linspace(1.0, 4.0, points)
+    stress = neo_hookean(mu, stretch)
+    names = ["Time", "Extension", "Load", "Tensile strain (Extension)", "Tensile stress"]
+    units = ["(s)", "(mm)", "(N)", "(%)", "(MPa)"]
+    if both_extensions:
+        names = ["Time", "Extension", "Load", "Tensile extension", "Tensile strain", "Tensile stress"]
+        units = ["(s)", "(mm)", "(N)", "(mm)", "(%)", "(MPa)"]
+    lines = ['"Sample","Silicone E"', '"Specimen label","E-1"', ""]
+    lines += [",".join(f'"{n}"' for n in names), ",".join(f'"{u}"' for u in units)]
+    for i, (l, p) in enumerate(zip(stretch, stress)):
+        u = (l - 1.0) * GAUGE + 1.5
+        row = [i * 0.1, u, p * WIDTH * THICKNESS + 0.7]
+        row += [u + 0.3] if both_extensions else []
+        row += [(l - 1.0) * 100.0, p]
+        lines.append(",".join(repr(float(x)) for x in row))
+    path.write_text("\n".join(lines) + "\n")
+    return path, stretch, stress

@@ -10,6 +10,7 @@ import numpy as np
 
 from ..units import convert
 from ._common import overwrite_option
+from ._reader import stored_reader_options
 
 #: Options of earlier releases, each a --set KEY=VALUE in disguise: hidden, deprecated, kept for one
 #: release. (option names, metavar, scenario key)
@@ -257,6 +258,7 @@ def _summary(result, system, command, step_time: float) -> dict:
 
 
 @click.command("fit-hysteresis")
+@stored_reader_options(log=False)
 @click.argument("data", metavar="DATA.csv")
 @click.option(
     "--model",
@@ -325,8 +327,11 @@ def fit_hysteresis(
     """
     from ..dynamics.hysteresis import fit_hysteresis as fit
     from ..errors import InputError
+    from ..io.experiments import read_cyclic
     from ..io.files import check_figure_path, check_writable, save_figure, write_atomic
-    from ..io.tables import read_table
+    from ..io.reader import ReadingNote
+    from ._common import relayed
+    from ._reader import stored_reader_kwargs
 
     if output:
         check_writable(output, overwrite=overwrite)
@@ -334,11 +339,8 @@ def fit_hysteresis(
         check_figure_path(plot, overwrite=overwrite)
     if input_name == output_name:
         raise InputError(f"--input and --output-column are both {input_name!r}", where="--output-column")
-    kinds = {"extension": "length", "force": "force", "pressure": "pressure"}
-    columns = {input_name: kinds[input_name], output_name: kinds[output_name]}
-    optional = {"time": "time"}
-    table = read_table(data, columns, optional=optional)
-    frame = table.data
+    with relayed(ReadingNote):  # the one reader, as every command reads a test (its notes as warnings)
+        frame = read_cyclic(data, (input_name, output_name), **stored_reader_kwargs()).data
     if model == "prony" and "time" not in frame:
         raise InputError("the Prony model needs a 'time [s]' column", where=data)
     try:

@@ -69,6 +69,7 @@ __all__ = [
     "GuessedKindWarning",
     "read_experiment",
     "read_stiffness",
+    "read_cyclic",
     "REGENERATED",
 ]
 
@@ -318,6 +319,57 @@ def read_stiffness(path: str | os.PathLike, **options) -> Experiment:
     return read_experiment(path, "stiffness", **options)
 
 
+def read_cyclic(
+    path: str | os.PathLike, needs: tuple[str, ...] = ("extension", "force"), **options
+) -> Experiment:
+    """Read a cyclic test (loading and unloading, several cycles) as :command:`lssa fit-hysteresis` does.
+
+    Parameters
+    ----------
+    path : path-like
+    needs : tuple of str
+        The columns the caller uses, of ``time``, ``extension``, ``force``, ``pressure``: each
+        must be in the file.
+    **options
+        ``columns``, ``delimiter``, ``decimal``, ``sheet`` of :func:`read_experiment`.
+
+    Returns
+    -------
+    Experiment
+        ``time`` [s], ``extension`` [mm], ``force`` [N], ``pressure`` [MPa] as the file has them,
+        the samples in the file's order.
+    """
+    kinds = {"time": "time", "extension": "length", "force": "force", "pressure": "pressure"}
+    options = {k: v for k, v in options.items() if v not in (None, (), [], {})}
+    from .reader import is_plain
+
+    if options or not is_plain(path):
+        test = read_experiment(path, "cyclic", **options)
+        missing = [n for n in needs if n not in test.data]
+        if missing:
+            have = ", ".join(repr(c) for c in test.columns.values())
+            raise InputError(
+                f'missing column {missing[0]!r} (columns taken: {have}); name it with --column {missing[0]}="..."',
+                where=str(path),
+            )
+        return test
+    table = read_table(
+        path, {n: kinds[n] for n in needs}, optional={n: k for n, k in kinds.items() if n not in needs}
+    )
+    data = table.data[[c for c in kinds if c in table.data]].reset_index(drop=True)
+    meta = {k.replace(" ", "_"): v for k, v in table.metadata.items()}
+    return Experiment(
+        "cyclic",
+        data,
+        meta,
+        str(path),
+        str(meta.get("specimen") or meta.get("label") or Path(path).stem),
+        table.lines,
+        units=_units(data),
+        columns={k: _raw(table, k) for k in data if k in table.units},
+    )
+
+
 def _read_instrument(path: Path, kind, label, metadata, options) -> Experiment:
     """A file as an instrument wrote it, through :func:`lssa.io.reader.read_test`; its notes as warnings."""
     from .reader import ReadingNote, mean_curve, read_test
@@ -354,6 +406,7 @@ def _read_instrument(path: Path, kind, label, metadata, options) -> Experiment:
         "stiffness": _stiffness,
         "prescribed_extension": _prescribed,
         "static_load": _static,
+        "cyclic": _cyclic,
     }[test.kind]
     out = reader(data.copy(), meta, table)
     if test.series is not None:  # the points' uncertainty and where they came from

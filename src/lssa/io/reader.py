@@ -33,7 +33,7 @@ from __future__ import annotations
 import math
 import os
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -81,7 +81,7 @@ _LABEL = {
     "stress": "nominal stress",
     "strain": "strain",
 }
-_KINDS = ("tensile", "stiffness", "prescribed_extension", "static_load")
+_KINDS = ("tensile", "stiffness", "prescribed_extension", "static_load", "cyclic")
 
 
 class ReadingNote(UserWarning):
@@ -240,6 +240,14 @@ class _Raw:
     lines: np.ndarray
     metadata: dict
     unused: list
+    ambiguous: dict = field(default_factory=dict)  # quantity -> the message naming its two columns
+
+    def need(self, *keys: str) -> None:
+        """Refuse a quantity that two columns give, where it is used."""
+        for key in keys:
+            if key in self.ambiguous:
+                message, where, _ = self.ambiguous[key]
+                raise InputError(message, where=where)
 
 
 def _units_agree(a: str, b: str) -> bool:
@@ -295,14 +303,17 @@ def _raw_columns(layout: Layout, where: str, overrides: Mapping[str, str]) -> li
                 if matches[0] in other:
                     other.remove(matches[0])
             found[key] = [matches[0]]
-        for key, idx in found.items():
+        ambiguous = {}  # two columns of a quantity: refused only where the quantity is used (need)
+        for key, idx in list(found.items()):
             if len(idx) > 1 and key != "time":
                 names = " and ".join(repr(block.names[i]) for i in idx[:2])
-                raise InputError(
+                ambiguous[key] = (
                     f"line {block.header_line}: two {_LABEL.get(key, key)} columns, {names}; say which with "
                     f'--column {_option_key(key)}="{block.names[idx[0]]}"',
-                    where=where,
+                    where,
+                    [block.names[i] for i in idx],
                 )
+                del found[key]
         values, unit_of, headers = {}, {}, {}
         lines = np.array(block.lines)
         for key, (i, *_) in found.items():
@@ -397,6 +408,7 @@ def _raw_columns(layout: Layout, where: str, overrides: Mapping[str, str]) -> li
                 lines,
                 dict(block.metadata),
                 [c for c in block.names if c and c not in used],
+                ambiguous,
             )
         )
     return out
@@ -407,7 +419,7 @@ def _option_key(key: str) -> str:
 
 
 def _guess_kind(raws: list[_Raw], metadata: Mapping[str, str]) -> str:
-    have = set().union(*(set(r.values) for r in raws)) if raws else set()
+    have = set().union(*(set(r.values) | set(r.ambiguous) for r in raws)) if raws else set()
     text = (
         (metadata.get("test") or metadata.get("kind") or metadata.get("type of test") or "").strip().lower()
     )
@@ -439,6 +451,50 @@ def _guess_kind(raws: list[_Raw], metadata: Mapping[str, str]) -> str:
     )
 
 
+#: Symbols of a specimen's size as testXpert and ISO 6892 / ISO 527 write them (a0 thickness, b0 width,
+#: S0 cross-section, L0 gauge length), each a word of a header key ('Probenbreite b0').
+_SPECIMEN_SYMBOLS = {
+    "a0": "thickness",
+    "b0": "width",
+    "s0": "area",
+    "l0": "gauge_length",
+    "lo": "gauge_length",
+}
+#: German words of a specimen's size (testXpert II 'Probenbreite', 'Probendicke', 'Anfangsquerschnitt',
+#: 'Anfangsmesslänge'), as parts of a key.
+_SPECIMEN_GERMAN = (
+    ("dicke", "thickness"),
+    ("breite", "width"),
+    ("querschnitt", "area"),
+    ("messlänge", "gauge_length"),
+)
+
+
+def _specimen_key(k: str) -> str | None:
+    """What a metadata key gives of the specimen's size (width, thickness, area, gauge_length), or None."""
+    if "thickness" in k:
+        return "thickness"
+    if "width" in k:
+        return "width"
+    if "cross section" in k or "cross-section" in k or k in {"area", "specimen area", "cross sectional area"}:
+        return "area"
+    if any(
+        w in k for w in ("gauge length", "gage length", "gauge", "initial length", "specimen length")
+    ) or k in {
+        "length",
+        "l0",
+        "lo",
+    }:
+        return "gauge_length"
+    for word, name in _SPECIMEN_GERMAN:
+        if word in k:
+            return name
+    for word in k.split():
+        if word in _SPECIMEN_SYMBOLS:
+            return _SPECIMEN_SYMBOLS[word]
+    return None
+
+
 def _specimen_from(
     metadata: Mapping[str, str], given: Mapping[str, float], where: str = ""
 ) -> dict[str, float]:
@@ -447,21 +503,7 @@ def _specimen_from(
     out = {}
     for key, value in metadata.items():
         k = key.replace("_", " ")
-        name = None
-        if "thickness" in k:
-            name = "thickness"
-        elif "width" in k:
-            name = "width"
-        elif (
-            "cross section" in k
-            or "cross-section" in k
-            or k in {"area", "specimen area", "cross sectional area"}
-        ):
-            name = "area"
-        elif any(
-            w in k for w in ("gauge length", "gage length", "gauge", "initial length", "specimen length")
-        ) or k in {"length", "l0", "lo"}:
-            name = "gauge_length"
+        name = _specimen_key(k)
         if name is None or name in out:
             continue
         try:
@@ -496,8 +538,9 @@ def read_test(
     path : path-like
         CSV, TSV or TXT file, or an ``.xlsx`` workbook (needs openpyxl: ``lssa[xlsx]``).
     kind : str, optional
-        ``tensile``, ``stiffness``, ``prescribed_extension`` or ``static_load``; default: the
-        metadata's ``test`` (or ``type of test``), else guessed from the columns.
+        ``tensile``, ``stiffness``, ``prescribed_extension``, ``static_load`` or ``cyclic`` (its
+        samples as they are, never guessed); default: the metadata's ``test`` (or ``type of
+        test``), else guessed from the columns.
     columns : mapping or list of "KEY=HEADER", optional
         Which column is which, where the names cannot tell: ``{"stress": "Engineering Stress (MPa)"}``
         (keys: ``time, extension, force, pressure, strain, true_strain, stress, true_stress,
@@ -544,20 +587,27 @@ def read_test(
     if kind not in _KINDS:
         raise InputError(f"unknown kind of test {kind!r} (expected one of {', '.join(_KINDS)})", where=where)
     given = parse_specimen(specimen)
+    said = ()
+    if layout.thousands is not None:
+        said = (
+            f"numbers with thousands separators ({layout.thousands!r}) read, the decimal mark {layout.decimal!r}",
+        )
     if kind == "tensile":
-        return _tensile(raws, metadata, given, where, cut_failure)
+        return _said(_tensile(raws, metadata, given, where, cut_failure), said)
     if len(raws) > 1:
         raise InputError(
             f"holds {len(raws)} tables ({', '.join(r.label for r in raws)}); a {kind} test is one table",
             where=where,
         )
     raw = raws[0]
+    raw.need("time", "extension", "force", "pressure", "mass", "external load")  # what these kinds use
     if "time" in raw.values and "pressure" in raw.values and kind in {"prescribed_extension", "static_load"}:
-        return _log(raw, kind, metadata, where, tolerance, min_duration)
+        return _said(_log(raw, kind, metadata, where, tolerance, min_duration), said)
     needed = {
         "stiffness": ("extension", "force"),
         "prescribed_extension": ("extension", "force"),
         "static_load": ("pressure", "force"),
+        "cyclic": (),  # the columns a hysteresis fit takes are its choice (lssa.io.experiments.read_cyclic)
     }[kind]
     missing = [k for k in needed if k not in raw.values]
     if missing:
@@ -571,7 +621,7 @@ def read_test(
     from ..units import UNITS
 
     units = {k: UNITS[_KIND_OF[k]] for k in raw.values if _KIND_OF[k] != "text"}
-    notes = (f"columns taken: {_taken(raw)}",)
+    notes = (f"columns taken: {_taken(raw)}", *said)
     return TestData(
         kind,
         data,
@@ -584,6 +634,13 @@ def read_test(
         notes=notes,
         specimens=(raw.label,),
     )
+
+
+def _said(test: TestData, notes: tuple[str, ...]) -> TestData:
+    """`test` with `notes` added to its own."""
+    from dataclasses import replace
+
+    return replace(test, notes=test.notes + notes) if notes else test
 
 
 def _label(metadata: Mapping[str, str], where: str) -> str:
@@ -602,64 +659,91 @@ def _tensile(raws, metadata, given, where, cut_failure) -> TestData:
     for raw in raws:
         v, h = raw.values, raw.headers
         meta = {**metadata, **raw.metadata}
-        taken, note = [], ""
-        if "stretch" in v:
+        taken, note, took = [], "", set()
+
+        def first(*keys):
+            for key in keys:
+                raw.need(key)  # two columns of the quantity taken: say which
+                if key in v:
+                    took.add(key)
+                    return key
+            return None
+
+        stretch = stress = None
+        key = first("stretch", "strain", "strain:true")
+        if key == "stretch":
             stretch = v["stretch"]
             taken.append(f"stretch from {h['stretch']!r}")
-        elif "strain" in v:
+        elif key == "strain":
             stretch = 1.0 + v["strain"]
             taken.append(f"stretch = 1 + strain from {h['strain']!r}")
-        elif "strain:true" in v:
+        elif key == "strain:true":
             stretch = np.exp(v["strain:true"])
             taken.append(f"stretch = exp(true strain) from {h['strain:true']!r}")
-        else:
-            stretch = None
-        if "stress" in v:
+        key = first("stress") or (first("stress:true") if stretch is not None else None)
+        if key == "stress":
             stress = v["stress"]
             taken.append(f"nominal stress from {h['stress']!r}")
-        elif "stress:true" in v and stretch is not None:
+        elif key == "stress:true":
             stress = v["stress:true"] / stretch
             taken.append(f"nominal stress = true stress / stretch from {h['stress:true']!r}")
             note = "true stress converted as incompressible: P = σ_true / λ"
-        else:
-            stress = None
         if stretch is None or stress is None:
-            if {"extension", "force"} <= set(v):
-                spec = _specimen_from(meta, given, where)
-                missing = [k for k in ("gauge_length",) if k not in spec]
-                if "area" not in spec and not {"width", "thickness"} <= set(spec):
-                    missing.append("area")
-                if missing:
-                    what = " and ".join(
-                        {"gauge_length": "gauge length", "area": "cross-section"}[m] for m in missing
-                    )
-                    raise InputError(
-                        f"load and extension columns ({h['force']!r}, {h['extension']!r}) need the specimen's {what} "
-                        "to give stress and stretch, and the file's metadata has none; give --specimen "
-                        '"width=6 mm, thickness=3 mm, gauge=33 mm"',
-                        where=where,
-                    )
-                area = spec.get("area") or spec["width"] * spec["thickness"]
-                length = spec["gauge_length"]
-                stretch = 1.0 + v["extension"] / length
-                stress = v["force"] / area
-                taken.append(
-                    f"stretch = 1 + {h['extension']!r} / {length:g} mm, nominal stress = {h['force']!r} / "
-                    f"{area:g} mm²"
-                )
-            else:
+            # from load and extension: the specimen's size (the file's header, or --specimen)
+            if stretch is None and stress is None:
+                raw.need("extension", "force")
+                use = [k for k in ("extension", "force") if k in v]
+            elif stretch is None:  # a stress and an extension: the gauge length
+                raw.need("extension")
+                use = ["extension"] if "extension" in v else []
+            else:  # a strain and a force (testXpert's 'Dehnung' and 'Standardkraft'): the cross-section
+                raw.need("force")
+                use = ["force"] if "force" in v else []
+            if not use or (stretch is None and stress is None and len(use) < 2):
                 have = ", ".join(repr(x) for x in [*h.values(), *raw.unused])
                 raise InputError(
                     "a tensile test needs strain (or stretch) and stress columns, or load and extension; the columns "
                     f'are {have}; name them with --column strain="..." --column stress="..."',
                     where=where,
                 )
+            spec = _specimen_from(meta, given, where)
+            missing = [k for k in ("gauge_length",) if k not in spec and "extension" in use]
+            if "force" in use and "area" not in spec and not {"width", "thickness"} <= set(spec):
+                missing.append("area")
+            if missing:
+                what = " and ".join(
+                    {"gauge_length": "gauge length", "area": "cross-section"}[m] for m in missing
+                )
+                if len(use) == 2:
+                    what_for = f"load and extension columns ({h['force']!r}, {h['extension']!r})"
+                    goal = "stress and stretch"
+                else:
+                    what_for = f"the {use[0]} column {h[use[0]]!r}"
+                    goal = "stretch" if use == ["extension"] else "stress"
+                raise InputError(
+                    f"{what_for} need{'s' if len(use) == 1 else ''} the specimen's {what} to give {goal}, and the "
+                    "file's metadata has none; give --specimen "
+                    '"width=6 mm, thickness=3 mm, gauge=33 mm"',
+                    where=where,
+                )
+            took.update(use)
+            parts = []
+            if "extension" in use:
+                length = spec["gauge_length"]
+                stretch = 1.0 + v["extension"] / length
+                parts.append(f"stretch = 1 + {h['extension']!r} / {length:g} mm")
+            if "force" in use:
+                area = spec.get("area") or spec["width"] * spec["thickness"]
+                stress = v["force"] / area
+                parts.append(f"nominal stress = {h['force']!r} / {area:g} mm²")
+            taken.append(", ".join(parts))
         skipped = [
             x
             for k, x in h.items()
-            if k in {"strain:true", "stress:true", "extension", "force"} and x not in " ".join(taken)
+            if k in {"strain:true", "stress:true", "extension", "force"} and k not in took
         ]
-        if skipped and ("strain" in v or "stress" in v or "stretch" in v):
+        skipped += [name for message, _, names in raw.ambiguous.values() for name in names]
+        if skipped and took & {"strain", "stress", "stretch"}:
             taken.append(f"not used: {', '.join(repr(s) for s in skipped)} (nominal values preferred)")
         if note:
             taken.append(note)

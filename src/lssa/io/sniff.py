@@ -104,6 +104,8 @@ class Layout:
     metadata_lines: dict = field(default_factory=dict, repr=False)
     plain: bool = False
     """lssa's own format: commas, decimal points, ``# key: value`` lines, one header, no units row."""
+    thousands: str | None = None
+    """The thousands separator taken out of the numbers (``','`` in ``1,013.441``), or None."""
 
 
 def _rows(text: str, delimiter: str) -> list[list[str]]:
@@ -119,6 +121,37 @@ def _rows(text: str, delimiter: str) -> list[list[str]]:
             row = line.split(delimiter)
         out.append([c.strip() for c in row])
     return out
+
+
+#: A number with thousands separators and a decimal part: '1,013.441' (decimal point), '1.013,441' (comma).
+_GROUPED = {
+    ",": re.compile(r"^[+-]?\d{1,3}(?:,\d{3})+\.\d*(?:[eE][+-]?\d+)?$"),
+    ".": re.compile(r"^[+-]?\d{1,3}(?:\.\d{3})+,\d*(?:[eE][+-]?\d+)?$"),
+}
+#: Any number grouped by that separator, with or without a decimal part ('1,013' in a file of '1,013.441').
+_LOOSE = {
+    ",": re.compile(r"^[+-]?\d{1,3}(?:,\d{3})+(?:\.\d*)?(?:[eE][+-]?\d+)?$"),
+    ".": re.compile(r"^[+-]?\d{1,3}(?:\.\d{3})+(?:,\d*)?(?:[eE][+-]?\d+)?$"),
+}
+
+
+def _thousands(rows: list[list[str]]) -> str | None:
+    """The thousands separator of a file whose numbers have one ('1,013.441': ','), else None."""
+    for row in rows:
+        for cell in row:
+            if "," in cell and "." in cell:
+                for separator, pattern in _GROUPED.items():
+                    if pattern.match(cell):
+                        return separator
+    return None
+
+
+def _ungroup(rows: list[list[str]], separator: str) -> list[list[str]]:
+    """The rows with the thousands separators taken out of their numbers."""
+    pattern = _LOOSE[separator]
+    return [
+        [c.replace(separator, "") if separator in c and pattern.match(c) else c for c in row] for row in rows
+    ]
 
 
 _CELL = {".": r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?", ",": r"[+-]?(?:\d+,?\d*|,\d+)(?:[eE][+-]?\d+)?"}
@@ -220,15 +253,24 @@ def sniff(
     candidates = []
     lines = text.splitlines()
     head = "\n".join(lines[:4000])  # enough to tell how a file is written; all of it is read below
+    grouping = {}  # delimiter -> the thousands separator its cells show
     for d in [delimiter] if delimiter else list(DELIMITERS):
         rows = _rows(head, d)
-        for m in [decimal] if decimal else ([".", ","] if d != "," else ["."]):
+        marks = [decimal] if decimal else ([".", ","] if d != "," else ["."])
+        if "," in head and "." in head and (separator := _thousands(rows)) is not None:
+            mark = "." if separator == "," else ","
+            if mark in marks:  # '1,013.441': the decimal mark is the point, the comma groups thousands
+                grouping[d], marks, rows = separator, [mark], _ungroup(rows, separator)
+        for m in marks:
             if d == "," and m == ",":
                 continue
             candidates.append((_score(rows, m), m == ".", d == ",", d, m))
     best = max(candidates, key=lambda c: c[:3])
     score, _, _, d, m = best
     rows = _rows(text, d) if len(lines) > 4000 else _rows(head, d)
+    thousands = grouping.get(d)
+    if thousands is not None:
+        rows = _ungroup(rows, thousands)
     if score == 0:
         how = (
             f"separated by {DELIMITERS[delimiter]}s"
@@ -399,7 +441,7 @@ def sniff(
         and not used_text_lines
         and all(kinds[i] in {"blank", "comment"} for i in range(first_header - 1))
     )
-    return Layout(d, m, metadata, tuple(blocks), metadata_lines, plain)
+    return Layout(d, m, metadata, tuple(blocks), metadata_lines, plain and thousands is None, thousands)
 
 
 def _groups(names: list[str]) -> list[tuple[int, int]]:

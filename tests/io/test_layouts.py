@@ -1,0 +1,162 @@
+"""Tensile exports as instruments really write them (issue 26), each made here in its layout with known
+answers: numbers with thousands separators, testXpert II in German, Bluehill's channels and raw exports."""
+
+from __future__ import annotations
+
+import json
+
+import makers
+import numpy as np
+import pytest
+from click.testing import CliRunner
+
+import lssa
+from lssa import InputError
+from lssa.cli import cli
+from lssa.errors import InputWarning
+
+
+def run(*args):
+    return CliRunner().invoke(cli, [str(a) for a in args])
+
+
+# -- thousands separators -----------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    "delimiter, decimal", [(",", "."), (";", "."), ("\t", "."), (";", ",")], ids=["csv", "semi", "tab", "de"]
+)
+def test_thousands_separators(tmp_path, delimiter, decimal):
+    path, stretch, stress = makers.grouped(tmp_path / "grouped.csv", delimiter=delimiter, decimal=decimal)
+    text = path.read_text()
+    assert ("1,500.000000" if decimal == "." else "1.500,000000") in text  # the layout is the one meant
+    test = lssa.read_test(path, "tensile")
+    assert test.metadata["specimen width"] == "20.000000 mm"
+    # λ = 1 + u / 50 mm, P = F / 80 mm²; u and F are written to 1e-6 (half a unit: 5e-7), so λ to 1e-8
+    # and P to 6.25e-9 MPa, far below what a misread '1,013.441' (1.013 or 1013441) would give
+    assert test.data["stretch"].to_numpy() == pytest.approx(stretch, abs=1e-8)
+    assert test.data["nominal stress"].to_numpy() == pytest.approx(stress, abs=1e-8)
+    assert any("thousands separators" in n for n in test.notes)
+
+
+def test_thousands_through_the_cli(tmp_path):
+    path, _, _ = makers.grouped(tmp_path / "grouped.csv")
+    result = run("fit-material", path, "--model", "neo_hookean", "--format", "json")
+    assert result.exit_code == 0, result.output
+    # the coupon is neo-Hookean with μ = 5 MPa; the data are rounded to 1e-6, so μ to ~1e-7 relative
+    assert json.loads(result.stdout)["neo_hookean"]["parameters"]["mu"] == pytest.approx(5.0, rel=1e-6)
+
+
+def test_a_decimal_comma_without_grouping_stays_a_decimal_comma(tmp_path):
+    # '0,125' looks like a grouped 125 to a naive reader; with no '1,013.441'-like cell it is 0.125
+    path = tmp_path / "comma.csv"
+    path.write_text("Strain (%);Stress (MPa)\n0;0\n12,5;0,125\n25,0;0,250\n")
+    test = lssa.read_test(path)
+    assert test.data["nominal stress"].tolist() == [0.0, 0.125, 0.25]
+
+
+# -- testXpert II, German ------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("sizes", [("b0", "a0", "S0", "L0"), ("S0", "L0"), ("b0", "a0", "L0")])
+def test_testxpert_german_strain_and_force_with_the_size_in_the_header(tmp_path, sizes):
+    path, stretch, stress = makers.testxpert_german(tmp_path / "zwick.txt", sizes=sizes)
+    with pytest.warns(InputWarning, match="latin-1"):
+        test = lssa.read_test(path)
+    assert test.kind == "tensile"  # guessed: a strain column
+    # λ = 1 + e / 100 from 'Dehnung' [%]; P = F / S0 with S0 = 8 mm² from the header (b0 a0 = 4 x 2 mm,
+    # or 'Anfangsquerschnitt S0'): the maker's own λ and P back, to rounding
+    assert test.data["stretch"].to_numpy() == pytest.approx(stretch, rel=1e-14)
+    assert test.data["nominal stress"].to_numpy() == pytest.approx(stress, rel=1e-13, abs=1e-15)
+    assert "nominal stress = 'Standardkraft' / 8 mm²" in test.notes[0]
+    assert "stretch = 1 + strain from 'Dehnung'" in test.notes[0]
+
+
+def test_testxpert_german_without_a_cross_section_names_the_option(tmp_path):
+    path, _, _ = makers.testxpert_german(tmp_path / "zwick.txt", sizes=("L0",))
+    result = run("fit-material", path)
+    assert result.exit_code == 2
+    line = result.output.strip()
+    assert "\n" not in line and line.startswith(
+        f"lssa: error: {path}: the force column 'Standardkraft' needs"
+    )
+    assert "cross-section" in line and "--specimen" in line
+    ok = run("fit-material", path, "--model", "neo_hookean", "--specimen", "area=8 mm^2", "--format", "json")
+    assert ok.exit_code == 0, ok.output
+    # neo-Hookean μ = 0.4 MPa, exact data: recovered to the optimiser's precision
+    assert json.loads(ok.stdout)["neo_hookean"]["parameters"]["mu"] == pytest.approx(0.4, rel=1e-9)
+
+
+# -- Bluehill: channels in parentheses over a units row; a raw export with two extensions ------------------
+
+
+@pytest.mark.parametrize("both", [False, True], ids=["channel", "raw"])
+def test_bluehill_strain_and_stress_are_taken(tmp_path, both):
+    path, stretch, stress = makers.bluehill_raw(tmp_path / "bluehill.csv", both_extensions=both)
+    test = lssa.read_test(path)
+    # the strain [%] and stress [MPa] the file has, not the offset load and extensions: exact to rounding
+    assert test.data["stretch"].to_numpy() == pytest.approx(stretch, rel=1e-15)
+    assert test.data["nominal stress"].to_numpy() == pytest.approx(stress, rel=1e-14, abs=1e-15)
+    note = test.notes[0]
+    if both:
+        assert "not used: 'Load', 'Extension', 'Tensile extension' (nominal values preferred)" in note
+    else:
+        assert "stretch = 1 + strain from 'Tensile strain (Extension)'" in note
+        assert "not used: 'Extension', 'Load'" in note
+
+
+def test_two_extensions_are_refused_only_where_an_extension_is_used(tmp_path):
+    path = tmp_path / "two.csv"
+    path.write_text("Extension (mm),Tensile extension (mm),Load (N)\n0,0,0\n1,1.1,2\n")
+    with pytest.raises(
+        InputError, match=r"two extension columns, 'Extension \(mm\)' and 'Tensile extension \(mm\)'"
+    ):
+        lssa.read_test(path, "stiffness")
+    test = lssa.read_test(path, "stiffness", columns={"extension": "Tensile extension"})
+    assert test.data["extension"].tolist() == [0.0, 1.1]
+
+
+# -- a cyclic test as an instrument writes it: fit-hysteresis reads it through the one reader -------------
+
+
+def test_fit_hysteresis_reads_an_export_as_it_reads_its_own_csv(tmp_path):
+    # a Bouc-Wen loop (k = 2, h = 3, beta = 0.15, gamma = 0.05, offset 1: in the model class), written as
+    # lssa's CSV and as a semicolon export with decimal commas and the extension in cm: both fits give the
+    # loop's energy and parameters back (exact data: to the optimiser's precision, 1e-9)
+    from lssa.dynamics.hysteresis import bouc_wen
+
+    t = np.linspace(0.0, 8.0, 401)
+    x = 15.0 * (1.0 - np.cos(np.pi * t))
+    f = bouc_wen(x, 2.0, 3.0, 0.15, 0.05, 1.0)
+    rows = list(zip(t.tolist(), x.tolist(), f.tolist()))
+    own = tmp_path / "own.csv"
+    own.write_text(
+        "time [s],extension [mm],force [N]\n" + "".join(f"{a!r},{b!r},{c!r}\n" for a, b, c in rows)
+    )
+    export = tmp_path / "export.txt"
+    export.write_text(
+        "Maschine;Zwick Z005\n\nZeit (s);Weg (cm);Kraft (N)\n"
+        + "".join(f"{a!r};{b / 10!r};{c!r}\n".replace(".", ",") for a, b, c in rows)
+    )
+    fits = []
+    for path in (own, export):
+        result = run("fit-hysteresis", path, "--format", "json")
+        assert result.exit_code == 0, result.output
+        fits.append(json.loads(result.stdout))
+    for fit in fits:
+        values = {k: float(fit[k].split(" ± ")[0]) for k in ("k", "h", "beta", "gamma", "offset")}
+        assert values == pytest.approx(
+            {"k": 2.0, "h": 3.0, "beta": 0.15, "gamma": 0.05, "offset": 1.0}, rel=1e-9
+        )
+    energy = "energy per cycle, data, fitted cycles [N*mm]"
+    assert fits[0][energy] == pytest.approx(fits[1][energy], rel=1e-12)  # the same samples, to rounding
+    missing = tmp_path / "noforce.txt"
+    missing.write_text(
+        "Zeit (s);Weg (mm)\n" + "".join(f"{a!r};{b!r}\n".replace(".", ",") for a, b, _ in rows)
+    )
+    result = run("fit-hysteresis", missing)
+    assert (
+        result.exit_code == 2
+        and "missing column 'force'" in result.output
+        and "--column force=" in result.output
+    )
