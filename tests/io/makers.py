@@ -169,3 +169,38 @@ def bluehill_raw(path, mu=0.2, points=31, both_extensions=True):
         lines.append(",".join(repr(float(x)) for x in row))
     path.write_text("\n".join(lines) + "\n")
     return path, stretch, stress
+
+
+#: The Trapezium-style file's batches: (shear modulus [MPa], thickness, width [mm]); gauge length 25 mm.
+TRAPEZIUM = {"Batch1": (0.30, 2.0, 6.0), "Batch2": (0.35, 2.1, 6.0), "Batch3": (0.25, 1.9, 6.2)}
+
+
+def trapezium(path, points=21):
+    """A Shimadzu Trapezium-style export: a header, the test-piece table (each batch's thickness, width
+    and gauge length over a units row), a results table naming the batches again, then each batch's
+    raw data under its name: 'Time', 'Force', 'Stroke' over 'sec', 'N', 'mm' (neo-Hookean coupons)."""
+    lines = [
+        '"Test name","Tensile ISO 37"',
+        '"Date","2026/12/01"',
+        '"Operator","K. Sato"',
+        "",
+        '"Test piece"',
+    ]
+    lines += ['"Name","Thickness","Width","Gauge length"', '"","mm","mm","mm"']
+    lines += [f'"{name}",{t!r},{w!r},25' for name, (_, t, w) in TRAPEZIUM.items()]
+    lines += ["", '"Results"', '"Name","Max_Force","Break_Stroke"', '"","N","mm"']
+    curves = {}
+    for name, (mu, t, w) in TRAPEZIUM.items():
+        stretch = np.linspace(1.0, 4.0, points)
+        curves[name] = (stretch, neo_hookean(mu, stretch), neo_hookean(mu, stretch) * t * w)
+        lines.append(f'"{name}",{float(curves[name][2].max())!r},75')
+    lines.append("")
+    for name, (stretch, _, force) in curves.items():
+        lines += [f'"{name}"', '"Time","Force","Stroke"', '"sec","N","mm"']
+        lines += [
+            f"{i * 0.5!r},{float(f)!r},{float((l - 1.0) * 25.0)!r}"
+            for i, (l, f) in enumerate(zip(stretch, force))
+        ]
+        lines.append("")
+    path.write_text("\n".join(lines) + "\n")
+    return path, {name: c[:2] for name, c in curves.items()}

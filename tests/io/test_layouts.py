@@ -160,3 +160,34 @@ def test_fit_hysteresis_reads_an_export_as_it_reads_its_own_csv(tmp_path):
         and "missing column 'force'" in result.output
         and "--column force=" in result.output
     )
+
+
+# -- Shimadzu Trapezium: batches, a test-piece table and results before the data -----------------------------
+
+
+def test_trapezium_batches_each_with_its_own_test_piece(tmp_path):
+    path, curves = makers.trapezium(tmp_path / "trapezium.csv")
+    test = lssa.read_test(path)  # was: "'batch1' is given twice in the metadata"
+    assert test.kind == "tensile" and test.specimens == ("Batch1", "Batch2", "Batch3")
+    assert test.metadata["test name"] == "Tensile ISO 37"
+    for name, frame in test.data.groupby("specimen", sort=False):
+        stretch, stress = curves[name]
+        # λ = 1 + stroke / 25 mm, P = F / (thickness x width) with this batch's row of the test-piece
+        # table (12, 12.6, 11.78 mm²): the maker's λ and P back to rounding
+        assert frame["stretch"].to_numpy() == pytest.approx(stretch, rel=1e-15)
+        assert frame["nominal stress"].to_numpy() == pytest.approx(stress, rel=1e-14, abs=1e-15)
+    _, thickness, width = makers.TRAPEZIUM["Batch3"]
+    assert (
+        f"Batch3: stretch = 1 + 'Stroke' / 25 mm, nominal stress = 'Force' / {thickness * width:g} mm²"
+        in test.notes
+    )
+
+
+def test_trapezium_through_fit_material(tmp_path):
+    path, _ = makers.trapezium(tmp_path / "trapezium.csv")
+    result = run("fit-material", path, "--model", "neo_hookean", "--format", "json")
+    assert result.exit_code == 0, result.output
+    specimens = json.loads(result.stdout)["neo_hookean"]["specimens"]
+    # each batch is exactly neo-Hookean: its μ back to the optimiser's precision
+    for name, (mu, _, _) in makers.TRAPEZIUM.items():
+        assert specimens[name]["parameters"]["mu"] == pytest.approx(mu, rel=1e-9)

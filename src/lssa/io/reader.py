@@ -406,7 +406,7 @@ def _raw_columns(layout: Layout, where: str, overrides: Mapping[str, str]) -> li
                 unit_of,
                 headers,
                 lines,
-                dict(block.metadata),
+                {**block.metadata, **layout.metadata_of(block.label)},
                 [c for c in block.names if c and c not in used],
                 ambiguous,
             )
@@ -441,7 +441,7 @@ def _guess_kind(raws: list[_Raw], metadata: Mapping[str, str]) -> str:
             or any(k in metadata for k in ("load", "mass", "weight"))
             else "prescribed_extension"
         )
-    if {"extension", "force"} <= have and _specimen_from(metadata, {}):
+    if {"extension", "force"} <= have and any(_specimen_from({**metadata, **r.metadata}, {}) for r in raws):
         return "tensile"
     if "extension" in have:
         return "stiffness"

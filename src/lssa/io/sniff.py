@@ -106,6 +106,13 @@ class Layout:
     """lssa's own format: commas, decimal points, ``# key: value`` lines, one header, no units row."""
     thousands: str | None = None
     """The thousands separator taken out of the numbers (``','`` in ``1,013.441``), or None."""
+    tables: dict = field(default_factory=dict, repr=False)
+    """Tables of named rows above the data (Shimadzu Trapezium's test pieces and results): each row's
+    name (normalised, ``'batch1'``) -> {column name: value with its unit}, that specimen's metadata."""
+
+    def metadata_of(self, label: str) -> dict:
+        """The metadata of the specimen `label`: its row of the tables above the data, if it has one."""
+        return dict(self.tables.get(normal(label), {}))
 
 
 def _rows(text: str, delimiter: str) -> list[list[str]]:
@@ -310,6 +317,7 @@ def sniff(
 
     metadata: dict[str, str] = {}
     metadata_lines: dict[str, int] = {}
+    tables: dict[str, dict[str, str]] = {}
     blocks: list[Block] = []
     previous_end = -1
     last_header = None
@@ -357,7 +365,12 @@ def sniff(
             meta_rows = meta_rows[:-1]
         block_meta: dict[str, str] = {}
         lone = []
+        consumed = _row_tables(rows, meta_rows, m, tables)
+        if consumed:
+            used_text_lines = True
         for i in meta_rows:
+            if i in consumed:  # a row of a table of specimens (Trapezium's test pieces), read above
+                continue
             kv = _key_value(rows[i], m)
             if kv is None:
                 cells = [c for c in rows[i] if c]
@@ -441,7 +454,62 @@ def sniff(
         and not used_text_lines
         and all(kinds[i] in {"blank", "comment"} for i in range(first_header - 1))
     )
-    return Layout(d, m, metadata, tuple(blocks), metadata_lines, plain and thousands is None, thousands)
+    return Layout(
+        d, m, metadata, tuple(blocks), metadata_lines, plain and thousands is None, thousands, tables
+    )
+
+
+def _row_tables(rows, meta_rows, decimal, tables) -> set[int]:
+    """Find tables of named rows among the lines above a header; fill `tables`, return their lines.
+
+    A table is a header of at least three names (none a number), an optional units row, then rows
+    whose first cell is a name and whose other cells are numbers: Shimadzu Trapezium's test-piece table
+    (``Name, Thickness, Width, Gauge length`` over ``, mm, mm, mm``, then ``Batch1, 2, 6, 25``) and its
+    results table. Each row becomes the metadata of the specimen it names.
+    """
+    meta = set(meta_rows)
+    consumed: set[int] = set()
+    for i in meta_rows:
+        if i in consumed:
+            continue
+        head = rows[i]
+        names = [c for c in head if c]
+        if len(names) < 3 or not head[0] or any(is_number(c, decimal) for c in names):
+            continue
+        units, j = None, i + 1
+        if j in meta and any(rows[j]) and all(_unit_like(c) for c in rows[j]) and len(rows[j]) <= len(head):
+            units, j = rows[j], j + 1
+        body = []
+        while j in meta and _named_row(rows[j], decimal, len(head)):
+            body.append(j)
+            j += 1
+        if not body:
+            continue
+        consumed.update({i, *body} | ({i + 1} if units is not None else set()))
+        for r in body:
+            entry = {}
+            for col in range(1, len(head)):
+                value = rows[r][col] if col < len(rows[r]) else ""
+                if not head[col] or not value:
+                    continue
+                name, unit = split_header(head[col])
+                unit = unit or (_unit_cell(units[col]) if units is not None and col < len(units) else None)
+                value = value.replace(",", ".") if decimal == "," else value
+                entry[normal(name)] = f"{value} {unit}" if unit else value
+            tables.setdefault(normal(rows[r][0]), {}).update(entry)
+    return consumed
+
+
+def _named_row(row: list[str], decimal: str, width: int) -> bool:
+    """A row of a table of named rows: a name, then numbers (or empty cells), at most `width` cells."""
+    cells = [c for c in row[1:] if c]
+    return (
+        bool(row and row[0])
+        and not is_number(row[0], decimal)
+        and len(row) <= width
+        and len(cells) >= 2
+        and all(is_number(c, decimal) for c in cells)
+    )
 
 
 def _groups(names: list[str]) -> list[tuple[int, int]]:
