@@ -254,7 +254,7 @@ def report(
 
     \b
     Example:
-      lssa report my-sleeve.toml fig5.csv static.csv --free stiffness_scale -o out/my-report
+      lssa report examples/my-sleeve.toml examples/fig5.csv examples/static-3.5kg.csv --free stiffness_scale -o out/my-report
     """
     start = time.perf_counter()
     _need_matplotlib()
@@ -306,7 +306,7 @@ def compare(
 
     \b
     Example:
-      lssa compare paper fig5.csv                       # '# test:' and '# pressure:' lines in the file
+      lssa compare paper examples/fig5.csv                # '# test:' and '# pressure:' lines in the file
       lssa compare paper points.csv --case prescribed_extension -p 125kPa --residuals out/residuals.csv
     """
     import pandas as pd
@@ -429,8 +429,8 @@ def calibrate(
 
     \b
     Example:
-      lssa calibrate paper fig5.csv static.csv --free cap_outer_radius,stiffness_scale -o out/fitted.toml
-      lssa calibrate paper fig5.csv --free fold_length --bounds fold_length=6mm:12mm -o out/fitted.toml
+      lssa calibrate paper examples/fig5.csv examples/static-3.5kg.csv --free cap_outer_radius,stiffness_scale -o out/fitted.toml
+      lssa calibrate paper examples/fig5.csv --free fold_length --bounds fold_length=6mm:12mm -o out/fitted.toml
     """
     import warnings
 
@@ -519,7 +519,7 @@ def plot(design, data, meta, load, pressure, case, output, overwrite) -> None:
 
     \b
     Example:
-      lssa plot paper fig5.csv -p 125kPa -o out/fig5.png
+      lssa plot paper examples/fig5.csv -p 125kPa -o out/fig5.png
       lssa plot paper --case maps -o out/maps.pdf
     """
     _need_matplotlib()
