@@ -204,3 +204,21 @@ def trapezium(path, points=21):
         lines.append("")
     path.write_text("\n".join(lines) + "\n")
     return path, {name: c[:2] for name, c in curves.items()}
+
+
+def workbook(path, first="Summary"):
+    """A workbook whose data are on its second sheet ('Raw data'): the first sheet (`first`) holds only
+    text, the third ('Notes') too. The data: 'Strain (%)' and 'Stress (MPa)' of a neo-Hookean coupon
+    (μ = 0.2 MPa). Needs pandas and openpyxl."""
+    import pandas as pd
+
+    stretch = np.linspace(1.0, 3.0, 11)
+    stress = neo_hookean(0.2, stretch)
+    raw = [["Strain (%)", "Stress (MPa)"], *[[100.0 * (l - 1.0), p] for l, p in zip(stretch, stress)]]
+    with pd.ExcelWriter(path) as writer:
+        pd.DataFrame([["Report", "Silicone F"], ["Operator", "A. N. Other"]]).to_excel(
+            writer, sheet_name=first, header=False, index=False
+        )
+        pd.DataFrame(raw).to_excel(writer, sheet_name="Raw data", header=False, index=False)
+        pd.DataFrame([["see the lab book"]]).to_excel(writer, sheet_name="Notes", header=False, index=False)
+    return path, stretch, stress

@@ -191,3 +191,30 @@ def test_trapezium_through_fit_material(tmp_path):
     # each batch is exactly neo-Hookean: its μ back to the optimiser's precision
     for name, (mu, _, _) in makers.TRAPEZIUM.items():
         assert specimens[name]["parameters"]["mu"] == pytest.approx(mu, rel=1e-9)
+
+
+# -- a workbook whose data are not on its first sheet ------------------------------------------------------
+
+
+def test_workbook_error_names_the_sheets_and_the_option(tmp_path):
+    pytest.importorskip("openpyxl")
+    path, stretch, stress = makers.workbook(tmp_path / "book.xlsx")
+    result = run("fit-material", path)
+    assert result.exit_code == 2
+    assert result.output.strip() == (
+        f"lssa: error: {path}: the first sheet, 'Summary', is not a table of numbers; the workbook's sheets: "
+        "'Summary', 'Raw data', 'Notes'; a table of numbers is on 'Raw data': give --sheet 'Raw data'"
+    )
+    for sheet in ("Raw data", 1):  # by name, or 0-based number
+        test = lssa.read_test(path, sheet=sheet)
+        # 'Strain (%)' / 100 + 1 and the stress as written: the maker's values back to rounding
+        assert test.data["stretch"].to_numpy() == pytest.approx(stretch, rel=1e-15)
+        assert test.data["nominal stress"].to_numpy() == pytest.approx(stress, rel=1e-15)
+    ok = run("fit-material", path, "--sheet", "Raw data", "--model", "neo_hookean", "--format", "json")
+    assert ok.exit_code == 0, ok.output
+    assert json.loads(ok.stdout)["neo_hookean"]["parameters"]["mu"] == pytest.approx(0.2, rel=1e-9)
+    wrong = run("fit-material", path, "--sheet", "Rohdaten")
+    assert wrong.exit_code == 2 and wrong.output.strip() == (
+        f"lssa: error: {path}: --sheet 'Rohdaten': no such sheet (the workbook's sheets: 'Summary', 'Raw data', "
+        "'Notes'; a number counts from 0)"
+    )

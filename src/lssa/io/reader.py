@@ -189,13 +189,31 @@ def read_layout(
     """The :class:`~lssa.io.sniff.Layout` of a CSV/TSV/TXT file or an ``.xlsx`` sheet."""
     path = Path(path)
     if path.suffix.lower() in {".xlsx", ".xlsm"}:
-        return sniff(_xlsx_text(path, sheet), where=str(path), delimiter="\t", decimal=".")
+        names, text = _xlsx_text(path, sheet)
+        try:
+            return sniff(text, where=str(path), delimiter="\t", decimal=".")
+        except InputError as exc:
+            if not str(exc).startswith(f"{path}: is not a table of numbers"):
+                raise
+            raise InputError(_no_table_on_sheet(path, names, sheet), where=str(path)) from None
     if path.suffix.lower() == ".xls":
         raise InputError("old .xls workbooks are not read; save the sheet as .xlsx or CSV", where=str(path))
     return sniff(_read_text(path), where=str(path), delimiter=delimiter, decimal=decimal)
 
 
-def _xlsx_text(path: Path, sheet) -> str:
+def _sheet_name(names: list[str], sheet) -> str:
+    """The name of `sheet` (a name, a 0-based number, None: the first) among the workbook's `names`."""
+    return names[0 if sheet is None else sheet] if not isinstance(sheet, str) else sheet
+
+
+def _sheet_frame(path: Path, sheet):
+    import pandas as pd
+
+    return pd.read_excel(path, sheet_name=sheet, header=None, dtype=object)
+
+
+def _xlsx_text(path: Path, sheet) -> tuple[list[str], str]:
+    """The workbook's sheet names, and the sheet `sheet` (default: the first) as tab-separated text."""
     try:
         import openpyxl  # noqa: F401
     except ImportError:
@@ -208,13 +226,30 @@ def _xlsx_text(path: Path, sheet) -> str:
     if not path.exists():
         raise InputError("no such file", where=str(path))
     try:
-        frame = pd.read_excel(path, sheet_name=0 if sheet is None else sheet, header=None, dtype=object)
-    except ValueError as exc:
-        raise InputError(
-            f"cannot read the sheet ({str(exc).splitlines()[0]}; --sheet names another)", where=str(path)
-        ) from None
+        with pd.ExcelFile(path) as book:
+            names = [str(n) for n in book.sheet_names]
     except Exception as exc:  # zipfile.BadZipFile, openpyxl errors: not a workbook
         raise InputError(f"is not an .xlsx workbook ({type(exc).__name__})", where=str(path)) from None
+    listed = ", ".join(repr(n) for n in names)
+    if (isinstance(sheet, str) and sheet not in names) or (
+        isinstance(sheet, int) and not 0 <= sheet < len(names)
+    ):
+        raise InputError(
+            f"--sheet {sheet!r}: no such sheet (the workbook's sheets: {listed}; a number counts from 0)",
+            where=str(path),
+        )
+    try:
+        frame = _sheet_frame(path, 0 if sheet is None else sheet)
+    except Exception as exc:  # noqa: BLE001 (openpyxl raises several kinds)
+        raise InputError(
+            f"cannot read the sheet {_sheet_name(names, sheet)!r} ({str(exc).splitlines()[0]}); the workbook's "
+            f"sheets: {listed}; --sheet names another",
+            where=str(path),
+        ) from None
+    return names, _frame_text(frame)
+
+
+def _frame_text(frame) -> str:
     lines = []
     for row in frame.itertuples(index=False):
         cells = []
@@ -227,6 +262,35 @@ def _xlsx_text(path: Path, sheet) -> str:
                 cells.append(str(v).replace("\t", " ").replace("\n", " "))
         lines.append("\t".join(cells))
     return "\n".join(lines) + "\n"
+
+
+def _no_table_on_sheet(path: Path, names: list[str], sheet) -> str:
+    """The message for a sheet without numbers: the workbook's sheets, and those that hold a table."""
+    name = _sheet_name(names, sheet)
+    tables = []
+    for other in names:
+        if other == name:
+            continue
+        try:
+            sniff(_frame_text(_sheet_frame(path, other)), where=str(path), delimiter="\t", decimal=".")
+        except Exception:  # noqa: BLE001 (not a table, or unreadable: not offered)
+            continue
+        tables.append(other)
+    which = "the first sheet" if sheet is None else "the sheet"
+    text = f"{which}, {name!r}, is not a table of numbers; the workbook's sheets: " + ", ".join(
+        repr(n) for n in names
+    )
+    if tables:
+        return (
+            text
+            + f"; a table of numbers is on {tables[0]!r}: give --sheet {tables[0]!r}"
+            + (
+                f" (tables of numbers also on {', '.join(repr(t) for t in tables[1:])})"
+                if len(tables) > 1
+                else ""
+            )
+        )
+    return text + "; none holds a table of numbers (give --sheet NAME for the sheet of the data)"
 
 
 @dataclass
