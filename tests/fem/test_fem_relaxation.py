@@ -39,7 +39,7 @@ def test_relaxed_solve_ends_on_the_plain_equilibrium():
     relaxed.pressure.update(0.01)
     fun, check, spent = relaxed._relaxed(0.1, 1e-8)
     assert check.stable and spent > 2
-    assert relaxed.cap_force(fun) == pytest.approx(points[-1][2], rel=1e-6)
+    assert relaxed.cap_force(fun) == pytest.approx(points[-1].force, rel=1e-6)
     assert np.abs(relaxed.deformed - plain.deformed).max() < 1e-5
 
 
@@ -67,7 +67,7 @@ def test_pseudo_time_ends_on_the_plain_equilibrium_and_every_iteration_moves():
     fun, check, spent = fast._pseudo_time(0.1, 1e-8)
     _, _, pulled = sure._pulled(0.1, 1e-8)
     assert check.stable and 2 < spent < pulled
-    assert fast.cap_force(fun) == pytest.approx(points[-1][2], rel=1e-6)
+    assert fast.cap_force(fun) == pytest.approx(points[-1].force, rel=1e-6)
     assert np.abs(fast.deformed - plain.deformed).max() < 1e-5
 
 
@@ -87,7 +87,7 @@ def test_pseudo_time_leaves_a_new_extension_to_the_converged_pulls():
         m._pseudo_time(0.1, 1e-6)
     assert info.value.iterations == 0
     fun, check, spent = m._relaxed(0.1, 1e-6)
-    assert m.cap_force(fun) == pytest.approx(points[-1][2], rel=1e-6)
+    assert m.cap_force(fun) == pytest.approx(points[-1].force, rel=1e-6)
     assert spent > 0
 
 
@@ -269,8 +269,8 @@ def test_the_step_after_a_snap_is_cut_back_like_any_other(monkeypatch):
     points, complete, message = m.run(ramp)
     assert complete and "step 2 by relaxation" in message, message
     assert tries[10.0] >= 2  # cut back, then 10 mm again
-    assert [p[0] for p in points] == [0.0, 5.0, 10.0]
-    assert points[2][2] == pytest.approx(plain[2][2], rel=1e-6)
+    assert [p.extension for p in points] == [0.0, 5.0, 10.0]
+    assert points[2].force == pytest.approx(plain[2].force, rel=1e-6)
 
 
 def test_a_step_that_converges_through_a_wall_is_refused_and_cut_back(monkeypatch):

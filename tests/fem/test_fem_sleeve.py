@@ -330,9 +330,9 @@ def test_secant_predictor_saves_newton_iterations_and_changes_no_point():
         model = SleeveModel(build_section(PAPER.geometry, settings), material, ties)
         points, complete, _ = model.run([(np.zeros_like(y), y)], predict=predict)
         assert complete
-        runs[predict] = np.array(points)
-    np.testing.assert_allclose(runs[True][:, 2], runs[False][:, 2], rtol=1e-6, atol=1e-6)
-    assert runs[True][:, 3].sum() < runs[False][:, 3].sum()
+        runs[predict] = np.array([(q.force, q.iterations) for q in points])
+    np.testing.assert_allclose(runs[True][:, 0], runs[False][:, 0], rtol=1e-6, atol=1e-6)
+    assert runs[True][:, 1].sum() < runs[False][:, 1].sum()
 
 
 def test_linear_solve_pivots_on_the_diagonal_and_refines():
@@ -411,10 +411,12 @@ def test_a_ramp_that_ends_where_the_extension_case_fails_is_complete(monkeypatch
     # case is complete, the extension case ends early with the failure's message (before, the
     # blocked curve got the extension's message)
     import lssa.fem.model as model
+    from lssa.fem.plugins import FemPoint
 
-    def run(self, ramps, **kwargs):
-        p = ramps[0][0]
-        points = [(0.0, float(q), 100 * float(q), 3, 0, True, 1e-3, 0, 0.0, 1.0) for q in p]
+    def run(self, ramps, **kwargs):  # every target at y = 0 converges, the first at y > 0 fails
+        p, y = (np.concatenate([r[i] for r in ramps]) for i in (0, 1))
+        p = p[: int(np.argmax(y > 0))]
+        points = [FemPoint(0.0, float(q), 100 * float(q), 3, 0, True, 1e-3, 0, 0.0, 1.0) for q in p]
         return points, False, "step 5 of 6, to y = 10 mm at P = 75 kPa, did not converge"
 
     monkeypatch.setattr(model.SleeveModel, "run", run)

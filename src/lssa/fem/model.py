@@ -42,6 +42,19 @@ from ..materials import TPU85A, as_material
 from ..units import convert
 from .checks import penetration, revolved_volume, stability
 from .contact import PenaltyContact, material_on_right
+from .plugins import (
+    DIVERGED_RESIDUAL,
+    MAXITER,
+    REACTION_FLOOR,
+    RESIDUAL_FLOOR,
+    Convergence,
+    FemPoint,
+    LastTangent,
+    Monitor,
+    Recorder,
+    SecantPredictor,
+    relative_residual,
+)
 from .pressure import AxisymmetricPressure
 from .section import MeshedSection, SectionSettings, build_section, section_settings
 from .solid import AxisymmetricSolid
@@ -49,11 +62,17 @@ from .ties import NO_TIES, TieSettings, TieSprings, tie_pairs, tie_settings
 
 __all__ = [
     "CASES",
+    "DIVERGED_RESIDUAL",
+    "MAXITER",
+    "REACTION_FLOOR",
+    "RESIDUAL_FLOOR",
     "FemCurve",
+    "FemPoint",
     "SleeveModel",
     "default_extension",
     "fem_material",
     "solve_case",
+    "relative_residual",
     "solve_pressure_cases",
 ]
 
@@ -296,17 +315,6 @@ def _quadratic(mesh, section, masks):
     return quadratic, out
 
 
-#: Newton iterations of one attempt (felupe's default). [-]
-MAXITER = 16
-
-#: An attempt that ends its :data:`MAXITER` iterations with the residual below this many times the
-#: tolerance is accepted: where folds press on each other the contact's kinks stall Newton's
-#: convergence near 1e-6 of the reactions (measured on the paper design at 162.5-175 kPa:
-#: 1.3e-6 after 16 iterations, where the attempt used to fail and be relaxed for hundreds of
-#: iterations). Every other point converges to the tolerance itself. [-]
-RESIDUAL_FLOOR = 10.0
-
-
 def _gave_up(message: str, iterations: int):
     """felupe's NewtonConvergenceError for a relaxation that gave up, with the iterations it ran."""
     import felupe as fem
@@ -316,70 +324,10 @@ def _gave_up(message: str, iterations: int):
     return exc
 
 
-#: An attempt of a load step whose residual (over the reactions) passes this has diverged: it
-#: ends at once, as if at :data:`MAXITER` (the paper sleeve's first try of 100 kPa: 5e5, 4e8,
-#: ... NaN over 10 iterations; a converging attempt's largest is 3e4). [-]
-DIVERGED_RESIDUAL = 1e6
-
-
-#: Added to the norm of the reactions in :func:`relative_residual`, so that a state without
-#: reactions (nothing loaded yet) does not divide by zero: felupe 11's constant. [N]
-REACTION_FLOOR = 1e-3
-
-
-def relative_residual(f: np.ndarray, dof1=None, dof0=None) -> float:
-    """Newton's convergence measure: the norm of the residual on the free DOFs over that of the
-    reactions on the prescribed ones, ``|f1| / (REACTION_FLOOR + |f0|)``. [-]
-
-    lssa's own test, the same on every felupe version: it is felupe 11's, and felupe 12's default
-    test (an absolute tolerance from an estimate of round-off, and a reference norm of the forces
-    between the items) would change where the sleeve's steps stop iterating.
-    """
-    f1 = f if dof1 is None else f[dof1]
-    f0 = f[:0] if dof0 is None else f[dof0]
-    return float(np.linalg.norm(f1) / (REACTION_FLOOR + np.linalg.norm(f0)))
-
-
-def _convergence(give_up: bool = False, refuse: Callable[[], bool] | None = None):
-    """A felupe plugin whose :meth:`check` is Newton's convergence test: felupe's (the norm of
-    the residual on the free DOFs over that of the reactions, below the tolerance), or below
-    :data:`RESIDUAL_FLOOR` times it at the attempt's last iteration. `give_up`: an attempt that
-    diverges (:data:`DIVERGED_RESIDUAL`) fails at once, so that the cut-backs and the relaxation
-    get to it sooner (for the load steps of :meth:`SleeveModel.run`; a relaxation's own solves
-    run their course). `refuse`: a converged state for which it returns True fails the attempt
-    at once (a load step whose Newton iterates carried a node through a wall, deeper than the
-    contact reaches, converges to a state that passes through itself: cut back, the smaller
-    step keeps the contact; measured on an eight-fold outside design's 45 → 60 kPa step).
-
-    An attempt that stalls far from equilibrium is left to run: the paper sleeve's extension
-    at 125 kPa has attempts that converge after the residual has not halved for 4 iterations in
-    a row (a fold flipping between contact states), and ending those earlier sent the case into
-    relaxations three times as long."""
-    import felupe as fem
-
-    class Convergence(fem.Plugin):
-        count = 0  # Newton iterations of the current attempt (one check each)
-        refused = False
-
-        def before_newton(self, context, state):
-            self.count, self.refused = 0, False
-
-        def check(self, dx, x, f, xtol, ftol, dof1=None, dof0=None, items=None, **later):
-            # later: felupe 12's atol and reference, which lssa's test does not use (lssa.felupe_compat)
-            xnorm, fnorm = float(np.linalg.norm(dx)), relative_residual(f, dof1, dof0)
-            success = bool(fnorm < ftol and xnorm < xtol)
-            self.count += 1
-            success = success or (self.count >= MAXITER and fnorm < RESIDUAL_FLOOR * ftol)
-            self.refused = bool(success and refuse is not None and refuse())
-            return xnorm, fnorm, success and not self.refused
-
-        def after_iteration(self, context, state):  # after the iteration is counted (plugin order)
-            if self.refused:
-                raise fem.NewtonConvergenceError("converged to a state that passes through itself")
-            if give_up and not state.success and not state.fnorm <= DIVERGED_RESIDUAL:  # NaN included
-                raise fem.NewtonConvergenceError(f"diverged (residual {state.fnorm:.3g} of the reactions)")
-
-    return Convergence()
+def _convergence(give_up: bool = False, refuse: Callable[[], bool] | None = None) -> Convergence:
+    """Newton's convergence test and plugin of a load step (`give_up`) or a relaxation's solve
+    (:class:`~lssa.fem.plugins.Convergence`)."""
+    return Convergence(give_up=give_up, refuse=refuse)
 
 
 _FACTORED: list = []  # [matrix (CSC), its SuperLU] of the last Newton solve, for the point's stability check
@@ -591,56 +539,17 @@ class SleeveModel:
         cut-back starts from the last converged point itself. Newton's test is felupe's, with
         the :data:`RESIDUAL_FLOOR` at an attempt's last iteration.
 
-        Returns ``(points, complete, message)`` with points a list of ``(extension, pressure,
-        force, iterations, unstable, stable, min_eigenvalue, negative, penetration, volume)``.
+        Returns ``(points, complete, message)`` with points a list of
+        :class:`~lssa.fem.plugins.FemPoint`.
         The stability check uses the tangent of the last Newton iteration of each converged
         point (on the free DOFs; within the tolerance of the converged state).
         """
         import felupe as fem
 
-        points = []
-        model = self
-
-        class Predictor(fem.Plugin):
-            """After the cut-back's checkpoint (the converged point): the secant predictor."""
-
-            def before_substep(self, context, state):
-                model._predict(
-                    float(state.values.get(model.pressure, 0.0)),
-                    float(state.values[model.boundaries["move"]]),
-                )
-
-        class Monitor(fem.Plugin):
-            iterations = 0
-            tangent = None
-            free = None
-
-            def after_iteration(self, context, state):  # every iteration, failed attempts included
-                Monitor.iterations += 1
-                if state.success:
-                    Monitor.tangent, Monitor.free = state.jac, context.dof1
-
-        seeding = [False]  # the first substep of a restarted ramp repeats its last point: not recorded
-
-        def record(context, state):
-            if seeding[0]:  # its iteration counts toward the next point
-                seeding[0] = False
-                return
-            p, y = state.values.get(model.pressure, 0.0), state.values[model.boundaries["move"]]
-            K = Monitor.tangent.tocsr()[Monitor.free][:, Monitor.free]
-            check = _stability(K)
-            force = model.cap_force(context.substep.fun)
-            switched = None
-            if not check.stable:  # a bifurcation the symmetric start cannot leave: try its stable branch
-                switched = model._switch_branch(K, Monitor.free, tol)
-                if switched is not None:
-                    check, force, spent = switched
-                    Monitor.iterations += spent
-            points.append(model._point(y, p, force, Monitor.iterations, check))
-            Monitor.iterations = 0
-            model._keep(p, y, smooth=switched is None)
-            if progress is not None:
-                progress(1)
+        points: list[FemPoint] = []
+        monitor = Monitor()  # one for the run: its count goes on across the restarted jobs
+        predictor = SecantPredictor(self)
+        recorder = Recorder(self, monitor, tol, points, progress)
 
         targets = [(float(pp), float(yy)) for p, y in ramps for pp, yy in zip(p, y)]
         # per target: shorter extensions tried, and the last recorded point before the first of them
@@ -649,8 +558,8 @@ class SleeveModel:
             # a ramp restarted after a snap begins with its last converged point: felupe's cut-backs
             # interpolate from the previous substep's values, which a new job's first substep has
             # not, so that the step after a snap could not be cut back at all
-            seeding[0] = first > 0
-            p, y = np.array(([self._converged[2:]] if seeding[0] else []) + targets[first:]).T
+            recorder.seeding = first > 0
+            p, y = np.array(([self._converged[2:]] if recorder.seeding else []) + targets[first:]).T
             # at zero pressure all along, the pressure's item is left out (its assembly is 7 % of an iteration)
             loaded = bool(np.any(p != 0.0)) or self.pressure.results.pressure != 0.0
             items = self.items if loaded else [i for i in self.items if i is not self.pressure]
@@ -663,10 +572,10 @@ class SleeveModel:
                 [step],
                 plugins=[
                     fem.CutbackPlugin(max_cutbacks=max_cutbacks),
-                    *([Predictor()] if predict else []),
-                    Monitor(),
+                    *([predictor] if predict else []),
+                    monitor,
                     convergence,
-                    record,
+                    recorder,
                 ],
             )
             try:
@@ -690,8 +599,7 @@ class SleeveModel:
             # a snap (a fold closing, a limit point): relax to the next equilibrium at this
             # target, then on under pressure control
             k = len(points)
-            spent_on_failure = Monitor.iterations
-            Monitor.iterations = 0
+            spent_on_failure = monitor.take()
             _, y_from = self._back()
             p, y = targets[k]
             self.pressure.update(p)
@@ -731,7 +639,7 @@ class SleeveModel:
                 snapped.append(k + 1)
                 anchor.setdefault(k, self._converged)
                 self._keep(p, toward, smooth=False)
-                Monitor.iterations = spent_on_failure + spent
+                monitor.iterations = spent_on_failure + spent
                 first = k
                 continue
             points.append(self._point(y, p, self.cap_force(fun), spent_on_failure + spent, check))
@@ -749,21 +657,27 @@ class SleeveModel:
             )
         return points, True, "converged"
 
-    def _point(self, y, p, force, iterations, check, *, volume=None) -> tuple:
-        """A recorded point: ``(extension, pressure, force, iterations, unstable, stable,
-        min_eigenvalue, negative, penetration, volume)`` of the current state."""
-        return (
-            float(y),
-            float(p),
-            force,
-            iterations,
-            self.unstable_points(),
-            check.stable,
-            check.min_eigenvalue,
-            check.negative,
-            self.penetration(),
-            self.chamber_volume() if volume is None else volume,
+    def _point(self, y, p, force, iterations, check, *, volume=None) -> FemPoint:
+        """The current state as a recorded point at pressure p [MPa] and extension y [mm], with
+        its `check` (:class:`~lssa.fem.checks.Stability`)."""
+        return FemPoint(
+            extension=float(y),
+            pressure=float(p),
+            force=force,
+            iterations=iterations,
+            unstable_points=self.unstable_points(),
+            stable=check.stable,
+            min_eigenvalue=check.min_eigenvalue,
+            negative_eigenvalues=check.negative,
+            penetration=self.penetration(),
+            chamber_volume=self.chamber_volume() if volume is None else volume,
         )
+
+    @staticmethod
+    def _stability(K):
+        """:func:`~lssa.fem.checks.stability` of a tangent on the free DOFs, with the last Newton
+        solve's factorization where it was of K."""
+        return _stability(K)
 
     def _keep(self, p: float, y: float, *, smooth: bool = True) -> None:
         """Keep the current state as the last converged point (at pressure p, extension y).
@@ -942,12 +856,7 @@ class SleeveModel:
         ext0 = fem.dof.apply(self.field, self.boundaries, dof0)
         t = self.section.settings.wall_thickness
         pull = Relaxation(self.field, c)
-        tangent, spent = {}, 0
-
-        class Capture(fem.Plugin):
-            def after_iteration(self, context, state):
-                tangent["K"] = state.jac
-
+        last, spent = LastTangent(), 0
         convergence = _convergence()
 
         def solve(items):
@@ -962,7 +871,7 @@ class SleeveModel:
                     tol=tol,
                     maxiter=MAXITER,
                     verbose=0,
-                    plugins=[Capture(), convergence],
+                    plugins=[last, convergence],
                     solver=_linear_solve,
                     check=convergence.check,
                     **newton_options(),
@@ -1024,7 +933,7 @@ class SleeveModel:
                 else:
                     easy = 0
             res = plain if plain is not None else solve(self.items)
-        return res.fun, _stability(tangent["K"].tocsr()[dof1][:, dof1]), spent
+        return res.fun, _stability(last.tangent.tocsr()[dof1][:, dof1]), spent
 
     def _switch_branch(self, K, free, tol):
         """From an unstable converged point, descend to a stable one at the same load.
@@ -1206,20 +1115,22 @@ def _check_pressure(pressure: float, case: str) -> None:
         )
 
 
-def _curve(case, points, complete, message, model, section, start, ties) -> FemCurve:
-    a = np.array(points, dtype=float).reshape(-1, 10)
+def _curve(case, points: Sequence[FemPoint], complete, message, model, section, start, ties) -> FemCurve:
+    def column(name, kind=float):
+        return np.array([getattr(point, name) for point in points], dtype=kind)
+
     return FemCurve(
         case=case,
-        extension=a[:, 0],
-        pressure=a[:, 1],
-        force=a[:, 2],
-        iterations=a[:, 3].astype(int),
-        unstable_points=a[:, 4].astype(int),
-        stable=a[:, 5].astype(bool),
-        min_eigenvalue=a[:, 6],
-        negative_eigenvalues=a[:, 7].astype(int),
-        penetration=a[:, 8],
-        chamber_volume=a[:, 9],
+        extension=column("extension"),
+        pressure=column("pressure"),
+        force=column("force"),
+        iterations=column("iterations", int),
+        unstable_points=column("unstable_points", int),
+        stable=column("stable", bool),
+        min_eigenvalue=column("min_eigenvalue"),
+        negative_eigenvalues=column("negative_eigenvalues", int),
+        penetration=column("penetration"),
+        chamber_volume=column("chamber_volume"),
         integration_points=model.integration_points,
         complete=complete,
         message=message,
@@ -1395,6 +1306,6 @@ def solve_case(
 def _continue(model, points, pressure, message, progress):
     """After a failed pressure ramp: on under volume control from its last converged point."""
     if len(points) >= 2:
-        model._volume_step = 0.5 * (points[-1][9] - points[-2][9])
+        model._volume_step = 0.5 * (points[-1].chamber_volume - points[-2].chamber_volume)
     more, complete, follow_message = model.follow(pressure, progress=progress)
     return points + more, complete, f"pressure control: {message}; then {follow_message}"
