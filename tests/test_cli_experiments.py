@@ -207,3 +207,40 @@ def test_review_messages_name_the_right_place(tmp_path):
 def test_negative_load_on_the_command_line():
     result = run("limits", "paper", "--pressure", "1.25bar", "--load", "-3.5kg")
     assert result.exit_code == 2 and "a hung load opposes extension and is not negative" in result.output
+
+
+@pytest.mark.parametrize("name", ["fig5.csv", "static-3.5kg.csv"])
+def test_plot_draws_the_model_as_a_smooth_curve(name):
+    """lssa plot's model line is the model sampled finely (201 points over the data's range), not
+    straight lines between the 5 (or 3) measured points: each of its points is the model at that x."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import numpy as np
+
+    import lssa
+    from lssa.identify.compare import predict
+    from lssa.io.experiments import read_experiment
+    from lssa.report.figures import experiments_figure
+
+    examples = Path(__file__).resolve().parents[1] / "examples"
+    tests = [read_experiment(examples / "fig5.csv"), read_experiment(examples / "static-3.5kg.csv")]
+    paper = lssa.load_actuator("paper")
+    fig = experiments_figure(tests, paper)  # one panel per kind, in the order given
+    test = tests[0 if name == "fig5.csv" else 1]
+    ax = fig.axes[0 if name == "fig5.csv" else 1]
+    (line,) = [ln for ln in ax.lines if ln.get_label().startswith("model")]
+    x, f = np.asarray(line.get_xdata()), np.asarray(line.get_ydata())
+    assert len(x) == 201 and len(x) > 10 * len(test.data)
+    # spot-check three x against the model directly: Eq. 14 at 125 kPa (prescribed extension), the
+    # static-load equilibrium at 3.5 kg (static load), computed on one-point tests
+    d = test.data
+    for i in (0, 77, 200):
+        if test.kind == "prescribed_extension":
+            one = d.iloc[:1].assign(extension=x[i])
+        else:
+            one = d.iloc[:1].assign(pressure=x[i] / 1000.0)
+        import dataclasses
+
+        expected = predict(dataclasses.replace(test, data=one, lines=()), paper)[0]
+        assert f[i] == pytest.approx(expected, rel=1e-12, abs=1e-9)

@@ -30,7 +30,7 @@ if TYPE_CHECKING:  # pragma: no cover
     from ..io.experiments import Experiment
     from ..model.actuator import Actuator
 
-__all__ = ["metrics", "Comparison", "compare", "predict"]
+__all__ = ["metrics", "Comparison", "compare", "predict", "model_curve"]
 
 
 def metrics(measured: ArrayLike, predicted: ArrayLike) -> dict[str, float]:
@@ -111,6 +111,53 @@ def predict(experiment: "Experiment", actuator: "Actuator", *, contact_extension
         f"a {experiment.kind} test is compared with a material model, not with an actuator (see lssa.materials)",
         where=experiment.source,
     )
+
+
+def model_curve(
+    experiment: "Experiment", actuator: "Actuator", *, contact_extension: float = 0.0, points: int = 201
+) -> list[tuple[float, np.ndarray, np.ndarray]]:
+    """The model along a test's independent variable, finely sampled, to draw as a smooth curve.
+
+    Parameters
+    ----------
+    experiment : Experiment
+        Of kind ``stiffness``, ``prescribed_extension`` (curves over extension, one per pressure) or
+        ``static_load`` (curves over pressure, one per load).
+    actuator : Actuator
+    contact_extension : float
+        As :func:`predict`. [mm]
+    points : int
+        Samples of each curve, evenly spaced from the test's smallest to its largest value.
+
+    Returns
+    -------
+    list of (float, numpy.ndarray, numpy.ndarray)
+        One ``(held, x, force)`` per held value (pressure [MPa], load [N]; NaN for a stiffness
+        test): `x` in the unit of :attr:`Comparison.x` (mm, or kPa for a static-load test) and the
+        model's force there [N].
+    """
+    import dataclasses
+
+    import pandas as pd
+
+    d = experiment.data
+    held, free = {"prescribed_extension": ("pressure", "extension"), "static_load": ("load", "pressure")}.get(
+        experiment.kind, (None, "extension")
+    )
+    values = list(dict.fromkeys(d[held].to_numpy().tolist())) if held else [math.nan]
+    out = []
+    for value in values:
+        part = d[free].to_numpy() if held is None else d.loc[d[held] == value, free].to_numpy()
+        grid = np.linspace(float(part.min()), float(part.max()), points)
+        dense = pd.DataFrame({free: grid} if held is None else {held: np.full(points, value), free: grid})
+        force = predict(
+            dataclasses.replace(experiment, data=dense, lines=()),
+            actuator,
+            contact_extension=contact_extension,
+        )
+        x = convert(grid, "pressure", "kPa") if free == "pressure" else grid
+        out.append((float(value), x, np.asarray(force, dtype=float)))
+    return out
 
 
 @dataclass(frozen=True)

@@ -379,17 +379,13 @@ def experiments_figure(
                 x = convert(d["pressure"], "pressure", "kPa") if kind == "static_load" else d["extension"]
                 ax.plot(x, d["force"], "o", color=c, mec="0.2", mew=0.4, label=plain(test.label))
                 if actuator is not None:
-                    from ..identify.compare import compare
+                    from ..identify.compare import compare, model_curve
 
                     c_ = compare(test, actuator, contact_extension=contact_extension)
-                    order = np.argsort(np.asarray(x))
-                    ax.plot(
-                        np.asarray(x)[order],
-                        c_.predicted[order],
-                        "-",
-                        color=c,
-                        label=f"model (RMSE {number(c_.rmse)} N)",
-                    )
+                    curves = model_curve(test, actuator, contact_extension=contact_extension)
+                    for k, (_, xs, fs) in enumerate(curves):  # the model itself, not lines between points
+                        label = f"model (RMSE {number(c_.rmse)} N)" if k == 0 else None
+                        ax.plot(xs, fs, "-", color=c, label=label)
                 ax.set_xlabel("pressure $P$ [kPa]" if kind == "static_load" else "extension $y$ [mm]")
                 ax.set_ylabel("force [N]")
             ax.set_title(kind.replace("_", " "))
