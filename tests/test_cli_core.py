@@ -265,3 +265,43 @@ def test_fit_stiffness_json_and_csv_keep_the_summary_apart(tmp_path):
         lines[0].startswith("# r2 [-]: ")
         and lines[3] == "power,coefficient,standard error,unit,identifiability"
     )
+
+
+def test_fit_stiffness_plot_draws_each_fit(tmp_path):
+    """--plot, as the other commands have it: a figure file with one panel a DATA file, each the
+    points and the fitted FK(y); an existing figure is kept without --overwrite (exit 2)."""
+    from conftest import ROOT
+
+    out = tmp_path / "fk.png"
+    second = tmp_path / "half.csv"
+    second.write_text("extension [mm],force [N]\n0,0\n10,20\n20,42\n30,66\n40,92\n", encoding="utf-8")
+    result = invoke(
+        "fit-stiffness", str(ROOT / "examples" / "stiffness.csv"), str(second), "--plot", str(out)
+    )
+    assert result.exit_code == 0, result.output
+    assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    before = out.read_bytes()
+    again = CliRunner().invoke(cli, ["fit-stiffness", str(second), "--plot", str(out)])
+    assert again.exit_code == 2 and "--overwrite" in again.output and out.read_bytes() == before
+
+
+def test_fit_stiffness_figure_has_the_fit_on_each_panel(tmp_path):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import numpy as np
+
+    from lssa.cli.core import _stiffness_figure
+    from lssa.model.stiffness import fit_stiffness
+
+    # FK = 2 y + 0.01 y^2 exactly (degree 2): the drawn fit at y = 40 mm is 80 + 16 = 96 N
+    y = np.linspace(0.0, 40.0, 9)
+    fits = [
+        ("a.csv", fit_stiffness(y, 2 * y + 0.01 * y**2, degree=2)),
+        ("b.csv", fit_stiffness(y, 3 * y, degree=1)),
+    ]
+    fig = _stiffness_figure(fits)
+    panels = [ax for ax in fig.axes if ax.get_title()]
+    assert [ax.get_title() for ax in panels] == ["a.csv", "b.csv"]
+    fit_line = [ln for ln in panels[0].lines if ln.get_label().startswith("fit")][0]
+    assert fit_line.get_ydata()[-1] == pytest.approx(96.0, rel=1e-9)

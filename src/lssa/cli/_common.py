@@ -40,6 +40,7 @@ __all__ = [
     "emit_table",
     "format_table",
     "to_json",
+    "need_matplotlib",
     "note",
     "warn",
     "flush_notes",
@@ -158,6 +159,22 @@ def format_option(f):
         default=None,
         help="table, csv or json. Default: a table on the terminal; with -o, from its suffix (.csv, .json).",
     )(f)
+
+
+def need_matplotlib() -> None:
+    """One clean line, not a traceback, when a drawing command runs without matplotlib."""
+    import importlib.util
+
+    from ..errors import InputError
+
+    try:  # found, not imported: the report starts its FE workers before it imports matplotlib
+        found = importlib.util.find_spec("matplotlib") is not None
+    except ValueError:  # set to None in sys.modules: hidden
+        found = False
+    if not found:
+        raise InputError(
+            "this command draws figures and needs matplotlib: pip install 'lssa[report]' (or `make demo`)"
+        ) from None
 
 
 def plot_option(f):

@@ -16,6 +16,7 @@ from ._common import (
     flush_notes,
     format_option,
     load_option,
+    need_matplotlib,
     output_option,
     overwrite_option,
     parse_loads,
@@ -269,18 +270,29 @@ def limits(
 @format_option
 @output_option("Write a [stiffness] table (TOML) for a design file (one DATA file).")
 @overwrite_option
+@plot_option
 def fit_stiffness(
-    data: tuple[str, ...], degree: int, fmt: str | None, output: str | None, overwrite: bool
+    data: tuple[str, ...],
+    degree: int,
+    fmt: str | None,
+    output: str | None,
+    overwrite: bool,
+    plot: str | None = None,
 ) -> None:
     """Fit the stiffness polynomial FK(y) (Eq. 9) to axial stiffness tests (Fig. 4), one fit per file.
 
     DATA.csv has an extension and a force column with units in the headers
     ('extension [mm]', 'force [N]'; instrument names such as 'Extension (mm)', 'Load (N)' work),
     measured at zero pressure; or an instrument's export or an actuator log as it is
-    (docs/experiments.md). Several files: one start, one table (a 'data' column).
+    (docs/experiments.md). Several files: one start, one table (a 'data' column). --plot draws
+    each file's points, its fitted FK(y) and K_axial, one panel a file.
+
+    \b
+    Example:
+      lssa fit-stiffness examples/stiffness.csv --degree 3 -o out/stiffness.toml --plot out/stiffness.png
     """
     from ..errors import InputError
-    from ..io.files import check_writable, write_atomic
+    from ..io.files import check_figure_path, check_writable, save_figure, write_atomic
 
     if output and len(data) > 1:
         raise InputError(
@@ -288,11 +300,17 @@ def fit_stiffness(
         )
     if output:
         check_writable(output, overwrite=overwrite)
+    if plot:
+        need_matplotlib()
+        check_figure_path(plot, overwrite=overwrite)
     fits = [(path, _fit_stiffness_file(path, degree)) for path in data]
     if output:
         path, result = fits[0]
         write_atomic(output, stiffness_toml(result, path), overwrite=overwrite)
         click.echo(f"wrote {output}", err=True)
+    if plot:
+        save_figure(_stiffness_figure(fits), plot, overwrite=overwrite)
+        click.echo(f"wrote {plot}", err=True)
     fmt = fmt or "table"
     flush_notes()
     if len(fits) == 1 and fmt != "table":  # one file: the shape of earlier versions
@@ -329,6 +347,21 @@ def fit_stiffness(
             for key, values in frame.items():
                 columns.setdefault(key, []).append(values[i])
     emit_text(render(columns, fmt), None, False)
+
+
+def _stiffness_figure(fits):
+    """One panel a fit: the points, FK(y) and K_axial (:meth:`lssa.model.stiffness.StiffnessFit.plot`)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, len(fits), figsize=(6.4 * len(fits), 4.2), squeeze=False)
+    for ax, (path, result) in zip(axes[0], fits):
+        result.plot(ax)
+        ax.set_title(str(path), fontsize=9)
+    fig.tight_layout()
+    return fig
 
 
 def _fit_stiffness_file(data: str, degree: int):

@@ -21,6 +21,7 @@ from ._common import (
     format_option,
     format_table,
     load_option,
+    need_matplotlib,
     output_option,
     overwrite_option,
     pressure_option,
@@ -122,22 +123,6 @@ def _announce_fem(fem: bool | None, full_ramp: bool = False) -> None:
         click.echo(f"finite-element section: solving {cases} with felupe (--no-fem skips it) ...", err=True)
 
 
-def _need_matplotlib() -> None:
-    """One clean line, not a traceback, when a drawing command runs without matplotlib."""
-    import importlib.util
-
-    from ..errors import InputError
-
-    try:  # found, not imported: the report starts its FE workers before it imports matplotlib
-        found = importlib.util.find_spec("matplotlib") is not None
-    except ValueError:  # set to None in sys.modules: hidden
-        found = False
-    if not found:
-        raise InputError(
-            "this command draws figures and needs matplotlib: pip install 'lssa[report]' (or `make demo`)"
-        ) from None
-
-
 def _cache(no_cache: bool):
     if no_cache:
         return None
@@ -214,7 +199,7 @@ def reproduce(
       lssa reproduce -o out/report --overwrite   # replace an earlier report
     """
     start = time.perf_counter()
-    _need_matplotlib()
+    need_matplotlib()
     from ..report import paper_report
 
     _check_out(output, overwrite)
@@ -257,7 +242,7 @@ def report(
       lssa report examples/my-sleeve.toml examples/fig5.csv examples/static-3.5kg.csv --free stiffness_scale -o out/my-report
     """
     start = time.perf_counter()
-    _need_matplotlib()
+    need_matplotlib()
     from ..io.design import load_actuator
     from ..report import design_report
 
@@ -522,7 +507,7 @@ def plot(design, data, meta, load, pressure, case, output, overwrite) -> None:
       lssa plot paper examples/fig5.csv -p 125kPa -o out/fig5.png
       lssa plot paper --case maps -o out/maps.pdf
     """
-    _need_matplotlib()
+    need_matplotlib()
     from ..io.design import load_actuator
     from ..io.files import check_figure_path, save_figure
     from ..report.figures import (
