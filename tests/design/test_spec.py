@@ -113,7 +113,10 @@ def test_designs_take_links_fixed_values_and_the_base(write):
     np.testing.assert_array_equal(
         d.column("geometry.cap_inner_radius"), [20.0, 20.0]
     )  # linked to R3i (fixed)
-    assert d.get("fem.fold_fillet") == 0.4  # the paper's [fem] fold_fillet = "0.4 mm"
+    assert d.get("fem.fold_fillet") == 0.4  # [fixed] "fem.fold_fillet" = "0.4 mm"
+    assert d.get("fem.cap_thickness") == lssa.units.parse(
+        lssa.load_actuator("paper").fem["cap_thickness"], "length"
+    )
     g = d.geometry()
     assert g.shape == (2,) and g.stroke[0] == pytest.approx(12 * 4.0 * (1 - 0.5))  # n S (1 - sin 30°)
     one = d.actuator(1)
@@ -208,7 +211,7 @@ def test_the_gaps_are_least_at_rest():
 
 def test_feasibility_margins_by_hand(write):
     space = read_spec(EXAMPLE)
-    # R2i = 26, S = 4, θ0 = 30°, n = 12, t = 0.5 (ρ = 0.4, the paper's fold_fillet)
+    # R2i = 26, S = 4, θ0 = 30°, n = 12, t = 0.5 (ρ = 0.4 mm, fixed in the example)
     d = space.designs(np.array([[26.0, 4.0, math.radians(30), 12, 0.5]]))
     f = space.feasible(d)
     # envelope 26 + 4 cos 30° + 0.25 = 29.714 mm, limit 35 mm

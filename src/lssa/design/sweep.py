@@ -48,7 +48,17 @@ from ..model.force import cap_area
 from ..model.geometry import fold_cosine
 from .spec import Designs, DesignSpace
 
-__all__ = ["evaluate", "run_sweep", "read_sweep", "SweepResult", "OUTPUTS", "chunk_key", "STIFFNESS_NOTE"]
+__all__ = [
+    "evaluate",
+    "run_sweep",
+    "read_sweep",
+    "SweepResult",
+    "OUTPUTS",
+    "chunk_key",
+    "compute_part",
+    "write_part",
+    "STIFFNESS_NOTE",
+]
 
 #: Free air is counted at this absolute pressure [MPa] (the standard atmosphere, as lssa.dynamics).
 ATMOSPHERE = 0.101325
@@ -95,13 +105,23 @@ _BLOCK = 1 << 16
 XTOL = 1e-9
 
 
-def _illinois(f, lo, hi, args, *, maxiter: int = 60):
+def _illinois(f, lo, hi, args, flo=None, fhi=None, *, maxiter: int = 60):
     """Roots of ``f(y, *args)`` in brackets ``[lo, hi]`` with ``f(lo) > 0 >= f(hi)``, elementwise.
 
     Regula falsi with the Illinois modification (M. Dowell and P. Jarratt, BIT 11 (1971) 168-174):
-    superlinear, and the bracket always holds the sign change. Every element iterates until all are
-    within :data:`XTOL` (a few steps from a bracket of 1/49 of the stroke); those that are not after
-    `maxiter` steps are reported as not converged.
+    superlinear, and the bracket always holds the sign change. An element stops once its bracket is
+    within :data:`XTOL` (or it hits an exact zero); those still open after `maxiter` steps are
+    reported as not converged.
+
+    Parameters
+    ----------
+    f : callable
+    lo, hi : numpy.ndarray
+        The brackets. [mm]
+    args : tuple of numpy.ndarray
+        Further arguments of `f`, one value an element.
+    flo, fhi : numpy.ndarray, optional
+        ``f`` at the brackets' ends, where already known.
 
     Returns
     -------
@@ -109,25 +129,28 @@ def _illinois(f, lo, hi, args, *, maxiter: int = 60):
         The roots [mm] and where they converged.
     """
     a, b = lo.copy(), hi.copy()
-    fa, fb = f(a, *args), f(b, *args)
-    exact = fb == 0.0
+    fa = f(a, *args) if flo is None else flo.copy()
+    fb = f(b, *args) if fhi is None else fhi.copy()
+    ok = fb == 0.0
+    active = np.flatnonzero(~ok & (np.abs(b - a) > XTOL))
+    ok[np.abs(b - a) <= XTOL] = True
     for _ in range(maxiter):
-        width = np.abs(b - a)
-        done = (width <= XTOL) | exact
-        if done.all():
+        if active.size == 0:
             break
+        aa, bb, ga, gb = a[active], b[active], fa[active], fb[active]
         with np.errstate(invalid="ignore", divide="ignore"):
-            x = b - fb * (b - a) / (fb - fa)
-        x = np.where(done | ~np.isfinite(x), b, x)
-        fx = f(x, *args)
-        crossed = fx * fb < 0.0
+            x = bb - gb * (bb - aa) / (gb - ga)
+        x = np.where(np.isfinite(x), x, 0.5 * (aa + bb))
+        gx = f(x, *(v[active] for v in args))
+        crossed = gx * gb < 0.0
         # the end kept: where the sign changed, the old b becomes a; else a stays and its value halves
-        a = np.where(crossed, b, a)
-        fa = np.where(crossed, fb, 0.5 * fa)
-        b, fb = x, fx
-        exact |= fx == 0.0
-    ok = ((np.abs(b - a) <= XTOL) | exact) & np.isfinite(b)
-    return b, ok
+        aa = np.where(crossed, bb, aa)
+        ga = np.where(crossed, gb, 0.5 * ga)
+        a[active], fa[active], b[active], fb[active] = aa, ga, x, gx
+        finished = (np.abs(x - aa) <= XTOL) | (gx == 0.0)
+        ok[active[finished]] = True
+        active = active[~finished]
+    return b, ok & np.isfinite(b)
 
 
 def evaluate(designs: Designs, *, points: int | None = None) -> dict[str, np.ndarray]:
@@ -193,43 +216,47 @@ def evaluate(designs: Designs, *, points: int | None = None) -> dict[str, np.nda
         return p * (a1 + ring * fold_cosine(y, theta0, s, n)) - scale * np.polyval(c, y)
 
     # the force over each design's stroke, on k extensions y = stroke t (t = 0 .. 1), in blocks of
-    # rows that stay in cache: sin θ = sin θ0 + t (1 - sin θ0), and s FK(stroke t) by Horner in t
-    # with each design's coefficients s c_j stroke^(deg - j). Only where it is positive is kept.
+    # rows that stay in cache. sin θ = sin θ0 + t (1 - sin θ0); the polynomial part
+    # P A1 - s FK(stroke t) = Σ_j d_j t^j, with each design's d_j (d_0 = P A1 - s c_deg,
+    # d_j = -s c_(deg-j) stroke^j), is one matrix product with the powers of t, as is sin θ.
+    # Only where the force is positive is kept.
     t = np.linspace(0.0, 1.0, k)
     degree = c.size - 1
+    powers = t ** np.arange(degree + 1)[:, None]  # (deg + 1, k)
+    d = -scale[:, None] * c[::-1] * stroke[:, None] ** np.arange(degree + 1)  # (m, deg + 1)
+    d[:, 0] += p * a1
+    sines = np.column_stack([sin0, 1.0 - sin0])
     blocked = p * (a1 + ring * np.sqrt(np.maximum(1.0 - sin0 * sin0, 0.0))) - scale * c[-1]
     first = np.zeros(m, dtype=np.int64)
     moves = np.zeros(m, dtype=bool)
-    crosses = np.zeros(m, dtype=bool)
+    f_lo, f_hi = np.empty(m), np.empty(m)
     step = max(1, _BLOCK // k)
     for lo_ in range(0, m, step):
         r = slice(lo_, min(m, lo_ + step))
-        sine = np.multiply.outer(1.0 - sin0[r], t)
-        sine += sin0[r, None]
-        np.multiply(sine, sine, out=sine)
-        np.subtract(1.0, sine, out=sine)
-        np.maximum(sine, 0.0, out=sine)
-        f = np.sqrt(sine, out=sine)
+        f = sines[r] @ powers[:2]
+        np.multiply(f, f, out=f)
+        np.subtract(1.0, f, out=f)
+        np.maximum(f, 0.0, out=f)
+        np.sqrt(f, out=f)
         f *= (p * ring[r])[:, None]
-        f += (p * a1[r])[:, None]
-        sk = scale[r] * stroke[r] ** degree * c[0]
-        fk = np.multiply.outer(sk, t)
-        for j in range(1, degree + 1):
-            fk += (scale[r] * c[j] * stroke[r] ** (degree - j))[:, None]
-            if j < degree:
-                fk *= t
-        f -= fk
+        f += d[r] @ powers
+        # the first extension where the force is no longer positive (0 where it is positive throughout)
         positive = f > 0.0
         moves[r] = positive[:, 0]
-        crosses[r] = moves[r] & ~positive.all(axis=1)
-        first[r] = np.argmax(~positive, axis=1)  # the first extension where the force is no longer positive
+        j = np.argmin(positive, axis=1)
+        first[r] = j
+        idx = np.arange(f.shape[0])
+        f_hi[r] = f[idx, j]
+        f_lo[r] = f[idx, np.maximum(j - 1, 0)]
+    # where every sample is positive argmin is 0, as where none is: sample 0 tells them apart
+    crosses = moves & (first > 0)
     limit = np.where(moves, stroke, 0.0)
     why = np.where(crosses, 0, np.where(moves, 2, 1)).astype(np.int8)
     if crosses.any():
         i = np.flatnonzero(crosses)
         lo = stroke[i] * t[first[i] - 1]
         hi = stroke[i] * t[first[i]]
-        x, ok = _illinois(force, lo, hi, (a1[i], ring[i], theta0[i], s[i], n[i], scale[i]))
+        x, ok = _illinois(force, lo, hi, (a1[i], ring[i], theta0[i], s[i], n[i], scale[i]), f_lo[i], f_hi[i])
         limit[i] = np.where(ok, x, np.nan)
         why[i[~ok]] = 3
 
@@ -337,31 +364,26 @@ def _pyarrow():
     return pa
 
 
-def compute_chunk(
-    space: DesignSpace,
-    total: int,
-    start: int,
-    stop: int,
-    directory: str,
-    index: int,
-    points: int | None = None,
-) -> str:
-    """Compute rows ``start .. stop`` and write their part file into `directory` (atomically: a
-    temporary name, then a rename). Returns the part's file name. A part already there is kept."""
+def compute_part(space: DesignSpace, total: int, start: int, stop: int, points: int | None = None):
+    """Rows ``start .. stop`` of the `total`-design sample, evaluated, as a pyarrow Table (one part).
+
+    What a Dask task runs: it needs the spec only (no file), and returns the table to the client,
+    which writes it (so a cluster needs no file system shared with the client).
+    """
+    x = space.sample_rows(total, start, stop)
+    return _table(space, x, start, points)
+
+
+def write_part(table, directory: str | os.PathLike, name: str) -> None:
+    """Write one part atomically: a temporary name in the same directory, then a rename."""
     import pyarrow.parquet as pq
 
-    name = _part_name(index, chunk_key(space.key(), start, stop))
     path = Path(directory) / name
-    if path.exists():
-        return name
-    x = space.sample_rows(total, start, stop)
-    table = _table(space, x, start, points)
     tmp = path.with_name(f".{name}.{os.getpid()}.tmp")
     # no dictionary encoding of the float columns (random floats: it costs 8x the write and saves
     # nothing), no compression (they do not compress); limited_by is a dictionary column already
     pq.write_table(table, tmp, compression="none", use_dictionary=["limited_by"])
     os.replace(tmp, path)
-    return name
 
 
 @dataclass(frozen=True)
@@ -487,15 +509,28 @@ def run_sweep(
     if progress is not None and done:
         progress(sum(work[i][1] - work[i][0] for i in done))
     if executor is None:
-        for i in todo:
-            a, b = work[i]
-            compute_chunk(space, total, a, b, str(out), i)
-            if progress is not None:
-                progress(b - a)
+        # each part is written by a second thread while the next chunk is computed (pyarrow lets go
+        # of the GIL while it writes); one write at most is pending, so memory stays one chunk's
+        from concurrent.futures import ThreadPoolExecutor
+
+        with ThreadPoolExecutor(max_workers=1) as writer:
+            pending = None
+            for i in todo:
+                a, b = work[i]
+                table = compute_part(space, total, a, b)
+                if pending is not None:
+                    pending.result()
+                    progress is not None and progress(pending.rows)
+                pending = writer.submit(write_part, table, out, names[i])
+                pending.rows = b - a
+                del table
+            if pending is not None:
+                pending.result()
+                progress is not None and progress(pending.rows)
     else:
         from .distributed import run_chunks
 
-        run_chunks(executor, space, total, work, todo, str(out), progress)
+        run_chunks(executor, space, total, work, todo, names, out, progress)
     for stale in out.glob("part-*.parquet"):
         if stale.name not in names:
             stale.unlink()
