@@ -35,7 +35,8 @@ CYCLIC_PATH = {"cycles": 5, "amplitude": 10.0, "period": 20.0, "rate": 10.0}
 CYCLIC_NOISE = 0.2
 CYCLIC_SEED = 26
 
-#: log.tsv: the paper's design ('paper') at 125 kPa, each extension held 5 s with 1 s ramps,
+#: log.tsv: the design examples/my-sleeve.toml at 125 kPa (Eq. 14's net force, Actuator.force), each
+#: extension held 5 s with 1 s ramps,
 #: sampled at 50 Hz; noise of each signal [kPa, mm, N].
 LOG_PRESSURE = 125.0
 LOG_EXTENSIONS = (0.0, 10.0, 20.0, 30.0)
@@ -84,8 +85,8 @@ def cyclic_text() -> str:
 
 def log_text() -> str:
     """examples/log.tsv's text (an instrument's log: tab-separated, units in parentheses)."""
-    paper = lssa.load_actuator("paper")
-    forces = paper.force(LOG_PRESSURE / 1000.0, np.array(LOG_EXTENSIONS)).force
+    design = lssa.load_actuator(HERE / "my-sleeve.toml")
+    forces = design.force(LOG_PRESSURE / 1000.0, np.array(LOG_EXTENSIONS)).force
     hold, ramp, rate = LOG_TIMING["hold"], LOG_TIMING["ramp"], LOG_TIMING["rate"]
     knots_t, knots_p, knots_y, knots_f = [0.0], [0.0], [0.0], [0.0]
     t = ramp

@@ -85,7 +85,7 @@ def _invoke(*args):
 
 
 def test_the_log_gives_the_model_forces_back():
-    """extract finds the 4 plateaus; each mean force is the paper model's at 125 kPa (what made the log)
+    """extract finds the 4 plateaus; each mean force is my-sleeve.toml's Eq. 14 at 125 kPa (what made the log)
     within 5 standard errors of a mean of ~250 samples of sd 0.5 N (0.16 N)."""
     import lssa
 
@@ -94,7 +94,7 @@ def test_the_log_gives_the_model_forces_back():
         _invoke("extract", EXAMPLES / "log.tsv", "--case", "prescribed_extension", "--format", "json").stdout
     )
     assert len(data) == len(maker.LOG_EXTENSIONS)
-    model = lssa.load_actuator("paper").force(0.125, np.array(maker.LOG_EXTENSIONS)).force
+    model = lssa.load_actuator(EXAMPLES / "my-sleeve.toml").force(0.125, np.array(maker.LOG_EXTENSIONS)).force
     for row, y, f in zip(data, maker.LOG_EXTENSIONS, model):
         se = maker.LOG_NOISE["force"] / np.sqrt(row["samples"])
         assert row["extension [mm]"] == pytest.approx(y, abs=0.02)
@@ -135,12 +135,25 @@ def test_the_coupon_reads_as_table_1s_curve():
     _invoke("fit-material", EXAMPLES / "coupon.csv", "--case", "uniaxial", "--model", "neo_hookean")
 
 
-def test_my_sleeve_is_the_papers_actuator():
-    """examples/my-sleeve.toml says it is the paper's design: the same geometry, Eq. 10, Table 1,
-    [fem] and [ties] as the shipped src/lssa/data/paper.toml (the report then tells the same FE story)."""
+def test_my_sleeve_says_what_it_leaves_out():
+    """examples/my-sleeve.toml is not the shipped paper design: its header names every table of
+    paper.toml that it leaves out, and the values it claims. Hand check of the claim "R2i = 25.35 mm
+    from Fig. 5's 112 N at 125 kPa": A1 + A2 - A3 = (112 - 0.2246) / 0.125 = 894.2 mm² at rest
+    (0.01 mm² is R2i's rounding to 0.01 mm, times dA/dR2i of about 2 pi (2 R2i + 2 S cos 25 deg))."""
+    import tomllib
+
     import lssa
 
-    mine, paper = lssa.load_actuator(EXAMPLES / "my-sleeve.toml"), lssa.load_actuator("paper")
-    assert mine.geometry == paper.geometry and mine.stiffness == paper.stiffness
-    assert mine.material == paper.material
-    assert dict(mine.fem) == dict(paper.fem) and mine.ties == paper.ties and mine.ties is not None
+    text = (EXAMPLES / "my-sleeve.toml").read_text(encoding="utf-8")
+    header = "\n".join(line for line in text.splitlines() if line.startswith("#"))
+    mine = tomllib.loads(text)
+    paper = tomllib.loads((ROOT / "src" / "lssa" / "data" / "paper.toml").read_text(encoding="utf-8"))
+    left_out = [t for t in paper if t not in mine]
+    assert left_out and "leaves out" in header
+    for table in left_out:
+        if table in ("fem", "ties"):  # what changes a result (the FE); the metadata's extra keys do not
+            assert f"[{table}]" in header, table
+    design = lssa.load_actuator(EXAMPLES / "my-sleeve.toml")
+    assert float(design.pressure_area(0.0)) == pytest.approx((112 - 0.2246) / 0.125, abs=0.5)
+    assert design.geometry.fold_walls == 16 and design.geometry.fold_length == 4.33
+    assert design.ties is None and not design.fem
