@@ -30,6 +30,21 @@ def _progress_bar(total: int, label: str):
     help="Designs a chunk (one Parquet part, one task). Default 65536.",
 )
 @click.option(
+    "--scheduler",
+    "scheduler",
+    metavar="ADDRESS",
+    default=None,
+    help="Run the chunks as tasks on a running dask.distributed cluster (tcp://host:8786).",
+)
+@click.option(
+    "--workers",
+    "workers",
+    type=int,
+    default=None,
+    help="Run the chunks as tasks on a local Dask cluster of N worker processes (no set-up). "
+    "Default: in this process.",
+)
+@click.option(
     "--plot",
     "plot",
     nargs=2,
@@ -44,14 +59,15 @@ def _progress_bar(total: int, label: str):
     default=None,
     help="Where --plot draws (.png, .pdf, .svg; default: the output's name with -X-Y.png).",
 )
-def sweep(spec, output, overwrite, samples, chunk, plot, figure) -> None:
+def sweep(spec, output, overwrite, samples, chunk, scheduler, workers, plot, figure) -> None:
     """Sweep the design space of SPEC (TOML): each design's outputs at the operating point, to Parquet.
 
     Outputs per design: blocked force, extension limit and stroke at the operating pressure, the
     force at the required extension and the pressure for the required force there, the work
     from rest to the extension limit, chamber volumes and free air per stroke, and the
     constraints' values (docs/design.md). An interrupted sweep resumes where it stopped when run
-    again with the same spec and output.
+    again with the same spec and output: finished chunks are kept, never computed again. Chunks
+    run in this process, or as Dask tasks (--workers N locally, --scheduler ADDRESS on a cluster).
     """
     from ..design.spec import read_spec
     from ..design.sweep import CHUNK, read_sweep, run_sweep
@@ -63,11 +79,28 @@ def sweep(spec, output, overwrite, samples, chunk, plot, figure) -> None:
     total = space.grid_size if space.method == "grid" else (samples or space.samples)
     if samples is not None and space.method == "grid":
         raise InputError(f"--samples {samples}: a grid sweep has the grid's {space.grid_size} designs")
+    if scheduler and workers:
+        raise InputError("give --scheduler or --workers, not both")
+    client = None
+    if scheduler or workers:
+        from ..design.distributed import close, connect
+
+        client = connect(scheduler, workers)
     bar, update = _progress_bar(total, "designs")
-    with bar:
-        result = run_sweep(
-            space, out, samples=samples, chunk=chunk or CHUNK, overwrite=overwrite, progress=update
-        )
+    try:
+        with bar:
+            result = run_sweep(
+                space,
+                out,
+                samples=samples,
+                chunk=chunk or CHUNK,
+                overwrite=overwrite,
+                progress=update,
+                executor=client,
+            )
+    finally:
+        if client is not None:
+            close(client)
     warn(result.stiffness)
     frame = read_sweep(out, columns=["valid", "feasible"])
     click.echo(result.message)
