@@ -52,18 +52,14 @@ __all__ = [
     "extension_option",
     "load_option",
     "case_option",
-    "TESTED_PRESSURE",
 ]
 
 FORMATS = ("table", "csv", "json")
 #: Kinds whose values must not be negative on the command line, and why.
+#: (A pressure is judged by lssa.model.limits.check_pressure, as the Python API judges it.)
 NON_NEGATIVE = {
-    "pressure": "a gauge pressure must not be negative (the model is for inflation)",
     "length": "an extension must not be negative (the folds cannot close beyond rest)",
 }
-#: The highest pressure of the paper's tests [MPa]: its Fig. 6 ramps to 200 kPa (§3.2), Fig. 5 is
-#: at 125 kPa. Beyond it the model has not been compared with any measurement.
-TESTED_PRESSURE = 0.2
 #: Bare numbers are read in these units (README, "Command-line conventions").
 BARE_UNITS = {"pressure": "kPa", "length": "mm", "force": "N", "load": "N"}
 
@@ -117,13 +113,28 @@ def relayed(*notes: type[Warning]):
 
 
 def warn_untested_pressure(values_mpa, what: str) -> None:
-    """Warn when a pressure is beyond the paper's tests (:data:`TESTED_PRESSURE`)."""
-    finite = [v for v in values_mpa if math.isfinite(v)]
-    if finite and max(finite) > TESTED_PRESSURE * (1 + 1e-9):
+    """Warn when a pressure is beyond the paper's tests (:data:`lssa.model.limits.TESTED_PRESSURE`)."""
+    from ..model.limits import TESTED_PRESSURE, untested_pressure
+
+    top = untested_pressure([v for v in values_mpa if math.isfinite(v)])
+    if top is not None:
         warn(
-            f"{what} {convert(max(finite), 'pressure', 'kPa'):.4g} kPa is beyond the 0-{convert(TESTED_PRESSURE, 'pressure', 'kPa'):.0f} kPa of the paper's tests "
+            f"{what} {convert(top, 'pressure', 'kPa'):.4g} kPa is beyond the 0-{convert(TESTED_PRESSURE, 'pressure', 'kPa'):.0f} kPa of the paper's tests "
             "(Fig. 5, Fig. 6): the model has not been compared with measurements there"
         )
+
+
+def check_pressures(values: Sequence[float], text: str, option: str) -> None:
+    """Pressures given on the command line [MPa], judged as the Python API judges them
+    (:func:`lssa.model.limits.check_pressure`: not negative, not above 10 MPa)."""
+    from ..model.limits import NEGATIVE_PRESSURE, check_pressure
+
+    if values and min(values) < 0:
+        raise InputError(f"{text!r}: {NEGATIVE_PRESSURE}", where=option)
+    try:
+        check_pressure(values, where=option)
+    except InputError as exc:
+        raise InputError(f"{text!r}: {str(exc).removeprefix(f'{option}: ')}", where=option) from None
 
 
 # -- options ---------------------------------------------------------------------------------------
@@ -245,10 +256,11 @@ def parse_values(
             _bare_note(text, kind, default_unit, option)
     if not values:
         raise InputError("no value given", where=option)
+    shown = texts[0] if len(texts) == 1 else ", ".join(texts)
     if kind in NON_NEGATIVE and min(values) < 0:
-        raise InputError(
-            f"{texts[0] if len(texts) == 1 else ', '.join(texts)!r}: {NON_NEGATIVE[kind]}", where=option
-        )
+        raise InputError(f"{shown!r}: {NON_NEGATIVE[kind]}", where=option)
+    if kind == "pressure":
+        check_pressures(values, shown, option)
     return values
 
 
@@ -283,6 +295,8 @@ def parse_range(text: str, kind: str, default_unit: str, option: str) -> list[fl
     values = [start, stop]
     if kind in NON_NEGATIVE and min(values) < 0:
         raise InputError(f"{text!r}: {NON_NEGATIVE[kind]}", where=option)
+    if kind == "pressure":
+        check_pressures(values, text, option)
     return _expand(text, start, stop, step, option, 1_000_000, "points")
 
 

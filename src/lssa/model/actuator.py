@@ -16,6 +16,7 @@ from ..materials.material import Material, as_material
 from . import solvers
 from .force import ForceResult, pressure_area, virtual_work_area
 from .geometry import SleeveGeometry
+from .limits import check_pressure
 from .stiffness import StiffnessPolynomial
 
 __all__ = ["Material", "Actuator"]
@@ -62,8 +63,11 @@ class Actuator:
             object.__setattr__(self, "material", as_material(self.material))
 
     def force(self, pressure: ArrayLike, extension: ArrayLike) -> ForceResult:
-        """Net force and its components (Eqs 2-5, 14); P [MPa], y [mm] broadcast."""
-        return ForceResult(pressure, extension, self.geometry, self.stiffness)
+        """Net force and its components (Eqs 2-5, 14); P [MPa], y [mm] broadcast.
+
+        A negative pressure or one above 10 MPa is refused (:func:`lssa.model.limits.check_pressure`).
+        """
+        return ForceResult(check_pressure(pressure), extension, self.geometry, self.stiffness)
 
     def pressure_area(self, extension: ArrayLike) -> np.ndarray:
         """A1 + A2 - A3 at `extension` [mm]. [mm²]"""

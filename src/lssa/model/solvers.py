@@ -25,6 +25,7 @@ from numpy.typing import ArrayLike
 
 from .force import cap_area, net_force, pressure_area
 from .geometry import SleeveGeometry, fold_cosine
+from .limits import check_pressure
 
 if TYPE_CHECKING:  # pragma: no cover
     from .actuator import Actuator
@@ -178,7 +179,7 @@ def blocked_force(pressure: ArrayLike, actuator: "Actuator") -> BlockedForce:
     >>> round(float(result.force), 1), result.converged  # Fig. 5: ≈ 112 N at 125 kPa
     (112.0, True)
     """
-    p = np.asarray(pressure, dtype=float)
+    p = check_pressure(pressure)
     force = np.asarray(net_force(p, 0.0, actuator.geometry, actuator.stiffness))
     p = np.broadcast_to(p, force.shape)
     ok = np.isfinite(force)
@@ -297,6 +298,7 @@ def equilibrium_extension(
 
     g, k = actuator.geometry, actuator.stiffness
     p0, w0 = np.asarray(pressure, dtype=float), np.asarray(load, dtype=float)
+    check_pressure(p0)
     for name, values in (("pressure", p0), ("load", w0)):
         if not np.all(np.isfinite(values)):
             raise InputError(
