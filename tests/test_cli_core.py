@@ -305,3 +305,22 @@ def test_fit_stiffness_figure_has_the_fit_on_each_panel(tmp_path):
     assert [ax.get_title() for ax in panels] == ["a.csv", "b.csv"]
     fit_line = [ln for ln in panels[0].lines if ln.get_label().startswith("fit")][0]
     assert fit_line.get_ydata()[-1] == pytest.approx(96.0, rel=1e-9)
+
+
+def test_the_0_kPa_intercept_is_explained():
+    """At 0 kPa Eq. 10's constant -0.2246 N gives a 'blocked force' of 0.2246 N and an 'extension
+    limit' at FK's root; the output says they are the fit's intercept (hand: the root of
+    4.1481e-4 y^3 + 1.2865e-2 y^2 + 2.0789 y - 0.2246 is 0.1080 mm, one Newton step from 0.2246/2.0789)."""
+    result = CliRunner().invoke(cli, ["limits", "paper", "-p", "0,125kPa", "--format", "json"])
+    assert result.exit_code == 0, result.output
+    rows = json.loads(result.stdout)
+    assert rows[0]["blocked_force [N]"] == pytest.approx(0.2246, abs=1e-12)
+    assert rows[0]["extension_limit [mm]"] == pytest.approx(0.1080, abs=5e-5)
+    assert "at 0 kPa the 'blocked force' 0.2246 N is -FK(0)" in result.stderr
+    assert "'extension limit' 0.108 mm is where FK = 0" in result.stderr
+    # no zero pressure, no note; under a load the extension is not the root of FK, so not named
+    assert "FK(0)" not in CliRunner().invoke(cli, ["limits", "paper", "-p", "125kPa"]).stderr
+    loaded = CliRunner().invoke(cli, ["limits", "paper", "-p", "0kPa", "-L", "1kg"]).stderr
+    assert "-FK(0)" in loaded and "extension limit" not in loaded
+    forced = CliRunner().invoke(cli, ["force", "paper", "-p", "0kPa", "-y", "0:10:5mm"]).stderr
+    assert "-FK(0)" in forced

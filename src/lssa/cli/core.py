@@ -17,6 +17,7 @@ from ._common import (
     format_option,
     load_option,
     need_matplotlib,
+    note,
     output_option,
     overwrite_option,
     parse_loads,
@@ -106,6 +107,7 @@ def force(
     )
     check_stroke(y, actuator)
     result = actuator.force(p[:, None], y[None, :])
+    intercept_note(actuator, p)
     flush_notes()
     warn_untested_pressure(p, "--pressure")
     emit_table(force_columns(result), fmt, output, overwrite)
@@ -217,6 +219,7 @@ def limits(
     w = np.array(parse_loads(loads) or [0.0])
     blocked = actuator.blocked_force(p)
     blocked = np.asarray(getattr(blocked, "force", blocked), float)
+    intercept_note(actuator, p, limit=not np.any(w))
     columns: dict[str, list] = {
         k: []
         for k in (
@@ -254,6 +257,29 @@ def limits(
             f"at {convert(pi, 'pressure', 'kPa'):.4g} kPa the load {load:.4g} N exceeds the blocked force {b:.4g} N: no equilibrium in the "
             "stroke; extension 0 means the actuator stays at rest, held down by the load"
         )
+
+
+def intercept_note(actuator, pressures, *, limit: bool = False) -> None:
+    """A note when a pressure is 0 and FK(0) is not: what the numbers at 0 kPa are.
+
+    A fitted stiffness polynomial need not pass through 0 (Eq. 10's constant is -0.2246 N), so at
+    0 kPa Eq. 14 gives a "blocked force" of -FK(0) and an "extension limit" at the root of FK: the
+    fit's intercept, not a force or a motion of the unpressurised sleeve.
+    """
+    import numpy as np
+
+    offset = float(actuator.stiffness.force(0.0))
+    if offset == 0.0 or not np.any(np.asarray(pressures) == 0.0):
+        return
+    where = ""
+    if limit and offset < 0:
+        root = float(actuator.extension_limit(0.0).extension)
+        where = f", and the 'extension limit' {root:.3g} mm is where FK = 0"
+    note(
+        f"at 0 kPa the 'blocked force' {-offset:.4g} N is -FK(0), the stiffness polynomial's constant term "
+        f"(its intercept: FK(0) = {offset:.4g} N){where}: the fit's offset, within its accuracy, not a "
+        "force or a motion of the unpressurised sleeve (read them as 0)"
+    )
 
 
 @click.command("fit-stiffness")
