@@ -53,6 +53,10 @@ COMMANDS: dict[str, tuple[str, str]] = {
         "lssa.cli.dynamics:simulate",
         "The sleeve in time through a valve: pressure, extension, force, air use.",
     ),
+    "explore": (
+        "lssa.cli.explore:explore",
+        "A local browser page over a design: sliders, the force curve and section live, a save button.",
+    ),
     "fit-hysteresis": (
         "lssa.cli.dynamics:fit_hysteresis",
         "Fit a hysteresis model (Bouc-Wen, Prandtl-Ishlinskii, Prony) to cyclic data.",

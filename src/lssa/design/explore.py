@@ -19,7 +19,7 @@ The server binds 127.0.0.1 unless told otherwise. Every value from the page is u
 checked against its slider's range and kind (finite, whole where a count) and the design is built
 through :class:`~lssa.model.geometry.SleeveGeometry`'s own checks, as a design file's values are;
 nothing from the page is evaluated. The page cannot choose where to write: the design file goes to
-the path given with ``--out`` only, and a file that existed before the explorer started is replaced
+the path given with ``-o/--output`` only, and a file that existed before the explorer started is replaced
 only with ``--overwrite`` (the explorer's own earlier save in the same run is replaced).
 
 The pure part of this module (:func:`controls`, :func:`design_from`, :func:`evaluate`,
@@ -45,6 +45,7 @@ from ..errors import InputError
 from ..model.actuator import Actuator
 from ..model.geometry import SleeveGeometry
 from ..units import convert, parse, to_internal
+from .spec import fold_gap, wall_gap
 
 __all__ = [
     "Control",
@@ -162,8 +163,9 @@ def controls(actuator: Actuator, pressure: float = DEFAULT_PRESSURE) -> tuple[Co
 
     Examples
     --------
-    >>> from lssa import load_actuator
-    >>> [c.title for c in controls(load_actuator("paper"))][4:8]
+    >>> from lssa import Actuator, SleeveGeometry, StiffnessPolynomial
+    >>> sleeve = Actuator(SleeveGeometry(25.0, 20.0, 25.0, 20.0, 8.0, 0.0, 5), StiffnessPolynomial((2.0, 0.0)))
+    >>> [c.title for c in controls(sleeve)][4:8]
     ['S fold length [mm]', 'θ₀ fold angle at rest [deg]', 'n fold walls [-]', 'wall thickness [mm]']
     """
     g = actuator.geometry
@@ -286,9 +288,13 @@ class Evaluation:
         The geometric stroke ``n S (1 - sin θ0)``. [mm]
     pressure_area : float
         A1 + A2 - A3 at rest. [mm²]
-    fold_reach_margin : float
-        ``R2i - (R3i + S cos θ0)``: negative where the internal wall's folds reach past the
-        external wall's, i.e. the walls nest (the fold reach only shrinks as the walls unfold). [mm]
+    wall_thickness : float
+        t, the ``[fem]`` wall thickness (the FE's default where the design has none). [mm]
+    wall_gap : float
+        The two walls' surfaces apart at rest (:func:`lssa.design.spec.wall_gap`, sharp folds);
+        negative: they interpenetrate. The gap only grows as the folds open. [mm]
+    fold_gap : float
+        A wall's own parallel legs' surfaces apart at rest (:func:`lssa.design.spec.fold_gap`). [mm]
     """
 
     pressure: float
@@ -301,7 +307,9 @@ class Evaluation:
     limited_by: str
     stroke: float
     pressure_area: float
-    fold_reach_margin: float
+    wall_thickness: float
+    wall_gap: float
+    fold_gap: float
 
 
 def evaluate(actuator: Actuator, pressure: float, *, samples: int = 201) -> Evaluation:
@@ -309,10 +317,14 @@ def evaluate(actuator: Actuator, pressure: float, *, samples: int = 201) -> Eval
 
     Examples
     --------
-    >>> from lssa import load_actuator
-    >>> e = evaluate(load_actuator("paper"), 0.125)
-    >>> round(e.blocked_force, 1), round(e.extension_limit, 1), round(e.stroke, 1)  # Fig. 5: ≈ 112 N
-    (112.0, 34.2, 40.0)
+    Flat folds (θ0 = 0), FK = 2 N/mm y: at rest A1 + A2 - A3 = π (25² - 20²) + 2π 8 (25 - 20)
+    = 958.2 mm², so 0.1 MPa blocks 95.8 N; the stroke is n S = 40 mm.
+
+    >>> from lssa import Actuator, SleeveGeometry, StiffnessPolynomial
+    >>> sleeve = Actuator(SleeveGeometry(25.0, 20.0, 25.0, 20.0, 8.0, 0.0, 5), StiffnessPolynomial((2.0, 0.0)))
+    >>> e = evaluate(sleeve, 0.1)
+    >>> round(e.pressure_area, 1), round(e.blocked_force, 2), e.stroke, e.limited_by
+    (958.2, 95.82, 40.0, 'balance')
     """
     g = actuator.geometry
     y = np.linspace(0.0, g.stroke, samples)
@@ -320,6 +332,8 @@ def evaluate(actuator: Actuator, pressure: float, *, samples: int = 201) -> Eval
     result = actuator.force(pressure, y)
     area = np.asarray(actuator.pressure_area(y), dtype=float)
     limit = actuator.extension_limit(pressure)
+    t = _fem_length(dict(actuator.fem or {}), "wall_thickness", FE_DEFAULT_WALL, "[fem]")
+    wall = wall_gap(g.outer_wall_radius, g.inner_wall_radius, g.fold_length, g.fold_angle, t)
     return Evaluation(
         pressure=float(pressure),
         extension=y,
@@ -331,7 +345,9 @@ def evaluate(actuator: Actuator, pressure: float, *, samples: int = 201) -> Eval
         limited_by=str(limit.limited_by),
         stroke=float(g.stroke),
         pressure_area=float(area[0]),
-        fold_reach_margin=float(g.outer_wall_radius - g.inner_fold_reach),
+        wall_thickness=t,
+        wall_gap=float(wall),
+        fold_gap=float(fold_gap(g.fold_length, g.fold_angle, t)),
     )
 
 
@@ -387,7 +403,7 @@ def explored_design_toml(design: Actuator, started_from: str, changed: Mapping[s
 
 
 class SaveTarget:
-    """Where the page's button writes: the one path of ``--out``, checked when the explorer starts.
+    """Where the page's button writes: the one path of ``-o/--output``, checked when the explorer starts.
 
     A file that existed at start is replaced only with `overwrite`; once this explorer has written
     the file, later saves in the same run replace its own file.
@@ -406,7 +422,7 @@ class SaveTarget:
         from ..io.files import write_atomic
 
         if self.path is None:
-            raise InputError("no file to write to: start lssa explore with --out PATH")
+            raise InputError("no file to write to: start lssa explore with --output PATH")
         with self._lock:
             path = write_atomic(self.path, text, overwrite=self.overwrite or self._written)
             self._written = True
@@ -433,11 +449,7 @@ def _numbers_html(e: Evaluation) -> str:
         "stroke": "Fy > 0 over the whole stroke: the folds open fully",
         "failed": "the root finder did not converge",
     }.get(e.limited_by, e.limited_by)
-    nest = (
-        ""
-        if e.fold_reach_margin > 0
-        else ' <b class="lssa-flag">the walls nest: the internal wall\'s folds reach past R₂ᵢ</b>'
-    )
+    touching = '<b class="lssa-flag" style="color:#b00020">the walls interpenetrate</b>'
     rows = [
         ("pressure", "lssa-pressure", _fmt(kpa, "kPa"), ""),
         ("blocked force Fy(P, 0)", "lssa-blocked-force", _fmt(e.blocked_force, "N"), "Eq. 14 at y = 0"),
@@ -445,16 +457,23 @@ def _numbers_html(e: Evaluation) -> str:
         ("geometric stroke n S (1 − sin θ₀)", "lssa-stroke", _fmt(e.stroke, "mm"), ""),
         ("pressure area A₁ + A₂ − A₃ at rest", "lssa-pressure-area", _fmt(e.pressure_area, "mm²"), ""),
         (
-            "fold reach margin R₂ᵢ − (R₃ᵢ + S cos θ₀)",
-            "lssa-fold-margin",
-            _fmt(e.fold_reach_margin, "mm"),
-            nest,
+            "gap between the walls at rest",
+            "lssa-wall-gap",
+            _fmt(e.wall_gap, "mm"),
+            f"surfaces, sharp folds, t = {_fmt(e.wall_thickness, 'mm')}"
+            + (" " + touching if e.wall_gap < 0 else ""),
+        ),
+        (
+            "gap between a wall's own folds at rest",
+            "lssa-fold-gap",
+            _fmt(e.fold_gap, "mm"),
+            touching if e.fold_gap < 0 else "",
         ),
     ]
     body = "".join(
         f'<tr><th style="text-align:left;padding-right:1em">{html.escape(name)}</th>'
         f'<td id="{ident}" style="text-align:right;padding-right:1em">{html.escape(value)}</td>'
-        f"<td>{note if ident == 'lssa-fold-margin' else html.escape(note)}</td></tr>"
+        f"<td>{note}</td></tr>"  # the notes are this module's text and numbers, never the page's
         for name, ident, value, note in rows
     )
     warning = (
@@ -569,7 +588,7 @@ def build_page(actuator: Actuator, started_from: str, target: SaveTarget, pressu
     widgets: dict[str, Any] = {}
     for c in specs:
         cls = pn.widgets.IntSlider if c.kind == "count" else pn.widgets.FloatSlider
-        kwargs = {} if c.kind == "count" else {"format": "0[.][00]"}
+        kwargs = {} if c.kind == "count" else {"format": "0[.][0000]"}
         widgets[c.key] = cls(
             name=c.title, start=c.start, end=c.end, step=c.step, value=c.value, width=320, **kwargs
         )
@@ -577,7 +596,7 @@ def build_page(actuator: Actuator, started_from: str, target: SaveTarget, pressu
     status = pn.pane.HTML("", sizing_mode="stretch_width", css_classes=["lssa-status"])
     numbers = pn.pane.HTML("", css_classes=["lssa-numbers-pane"])
     save = pn.widgets.Button(
-        name=f"write {target.path}" if target.path else "write design file (start with --out PATH)",
+        name=f"write {target.path.name}" if target.path else "write design file (start with --output PATH)",
         button_type="primary",
         disabled=target.path is None,
     )
@@ -585,8 +604,8 @@ def build_page(actuator: Actuator, started_from: str, target: SaveTarget, pressu
     source = ColumnDataSource({"y": [], "force": [], "pressure_force": [], "stiffness_force": []})
     points = ColumnDataSource({"y": [], "force": []})
     plot = bokeh_figure(
-        height=360,
-        width=560,
+        frame_height=300,
+        frame_width=400,
         x_axis_label="extension y [mm]",
         y_axis_label="force [N]",
         title="Eq. 14 over the stroke",
@@ -723,7 +742,7 @@ def build_page(actuator: Actuator, started_from: str, target: SaveTarget, pressu
         width=360,
     )
     main = pn.Column(
-        pn.pane.Markdown(f"## lssa explore: {html.escape(started_from)}"),
+        pn.pane.Markdown(f"## lssa explore: {html.escape(Path(started_from).name)}"),
         numbers,
         status,
         pn.pane.Bokeh(plot),

@@ -1,0 +1,193 @@
+"""``lssa explore`` in a real headless browser: Debian's chromium driven by Playwright.
+
+The server is the real command (``lssa explore sleeve.toml``, test_explore.py's sleeve) on a free port; the test moves sliders by the
+keyboard, as a user can, and reads the changed numbers on the page, then presses the button and
+reads the design file it wrote.
+
+Without chromium or Playwright the test is skipped with the reason, unless LSSA_REQUIRE_BROWSER=1
+(CI's .ci/run exports it), which makes the same condition a failure: in CI the browser test must run.
+Playwright cannot download its own browser here (``playwright install``), so it is pointed at
+chromium's executable (LSSA_CHROMIUM, else ``chromium`` on the PATH).
+LSSA_EXPLORE_SCREENSHOT=PATH also writes the page's screenshot there (docs/_static/explore.png).
+"""
+
+import math
+import os
+import re
+import shutil
+import socket
+import subprocess
+import sys
+import time
+import urllib.request
+from pathlib import Path
+
+import pytest
+from test_explore import sleeve
+
+from lssa.io.design import load_actuator
+
+REQUIRED = os.environ.get("LSSA_REQUIRE_BROWSER", "") not in ("", "0")
+TIMEOUT = 90_000  # [ms] the first page load builds Bokeh's models on a shared 2-core machine
+
+# test_explore.py's sleeve: its pressure area at rest by hand (R1o = R2i = 25.35 mm, R1i = R3i
+# = 20 mm, S = 4.33 mm, θ0 = 25°; Eqs 6-8: A2 - A3 = 2π S cos θ0 (R2i - R3i)), and FK(0) = -0.2246 N
+AREA = math.pi * (25.35**2 - 20.0**2) + 2 * math.pi * 4.33 * math.cos(math.radians(25.0)) * 5.35
+FK0 = -0.2246
+
+
+def _unavailable(reason: str):
+    if REQUIRED:
+        pytest.fail(
+            f"{reason}: LSSA_REQUIRE_BROWSER is set, so lssa explore's browser test must run "
+            "(apt-get install chromium; pip install 'lssa[dev]')",
+            pytrace=False,
+        )
+    pytest.skip(f"{reason} (LSSA_REQUIRE_BROWSER=1 makes this a failure)")
+
+
+@pytest.fixture(scope="module")
+def browser():
+    chromium = os.environ.get("LSSA_CHROMIUM") or shutil.which("chromium")
+    if not chromium or not Path(chromium).exists():
+        _unavailable(f"no chromium executable ({chromium or 'none on the PATH'}; LSSA_CHROMIUM may name one)")
+    try:
+        from playwright.sync_api import sync_playwright
+    except ModuleNotFoundError:
+        _unavailable("Playwright is not installed")
+    try:
+        import panel  # noqa: F401
+    except ModuleNotFoundError:
+        _unavailable("panel (the explore extra) is not installed")
+    with sync_playwright() as p:
+        b = p.chromium.launch(executable_path=chromium, headless=True)
+        yield b
+        b.close()
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@pytest.fixture(scope="module")
+def server(tmp_path_factory):
+    tmp_path = tmp_path_factory.mktemp("explore")
+    port = _free_port()
+    out = tmp_path / "explored.toml"
+    log = (tmp_path / "server.log").open("w")
+    process = subprocess.Popen(
+        [sys.executable, "-m", "lssa", "explore", sleeve(tmp_path), "--port", str(port), "-o", str(out)],
+        stdout=log,
+        stderr=subprocess.STDOUT,
+    )
+    url = f"http://127.0.0.1:{port}/"
+    deadline = time.monotonic() + 180
+    while True:
+        if process.poll() is not None:
+            pytest.fail(
+                f"lssa explore exited ({process.returncode}): {(tmp_path / 'server.log').read_text()}"
+            )
+        try:
+            with urllib.request.urlopen(url, timeout=5) as response:
+                if response.status == 200:
+                    break
+        except OSError:
+            pass
+        if time.monotonic() > deadline:
+            process.terminate()
+            log.flush()
+            pytest.fail(f"lssa explore did not answer within 180 s: {(tmp_path / 'server.log').read_text()}")
+        time.sleep(0.3)
+    yield url, port, out
+    process.terminate()
+    try:
+        process.wait(timeout=20)
+    except subprocess.TimeoutExpired:
+        process.kill()
+    log.close()
+
+
+def _shows(locator, unit: str, expected: float, tolerance: float) -> None:
+    """Wait until `locator` shows a number in `unit` within `tolerance` of `expected` (the page
+    updates after each key press, and a pane being redrawn is empty for a moment); fail with what
+    it last showed."""
+    pattern = re.compile(rf"(−?[0-9.]+) {re.escape(unit)}")
+    deadline = time.monotonic() + TIMEOUT / 1000
+    while True:
+        text = locator.inner_text(timeout=TIMEOUT).strip()
+        match = pattern.fullmatch(text)
+        if match and abs(float(match.group(1).replace("−", "-")) - expected) <= tolerance:
+            return
+        assert time.monotonic() < deadline, (
+            f"the page shows {text!r}, not {expected:.6g} {unit} ± {tolerance:g}"
+        )
+        time.sleep(0.1)
+
+
+def _slider(page, title: str):
+    return page.locator(".bk-input-group", has_text=title).locator(".noUi-handle")
+
+
+def test_a_moved_slider_changes_the_numbers_on_the_page(browser, server):
+    from playwright.sync_api import expect
+
+    url, port, out = server
+    page = browser.new_page(viewport={"width": 1180, "height": 1150})
+    page.goto(url)
+    blocked = page.locator("#lssa-blocked-force")
+    # at 125 kPa: Fy(P, 0) = P A - FK(0) = 0.125 MPa x 894.1 mm² + 0.2246 N = 112.0 N; the page
+    # shows 4 significant figures, so it may differ from the hand value by half its last digit
+    _shows(blocked, "N", 0.125 * AREA - FK0, 0.05 + 1e-9)
+
+    # the pressure slider down 10 steps of 1 kPa by the keyboard: 115 kPa
+    handle = _slider(page, "pressure P [kPa]")
+    handle.focus()
+    for _ in range(10):
+        handle.press("ArrowLeft")
+    expect(page.locator("#lssa-pressure")).to_have_text("115 kPa", timeout=TIMEOUT)
+    # 0.115 MPa x 894.1 mm² + 0.2246 N = 103.05 N: shown to 0.1 N, so within 0.05 N (+ float rounding)
+    _shows(blocked, "N", 0.115 * AREA - FK0, 0.05 + 1e-9)
+
+    # two more fold walls: the stroke n S (1 - sin θ0) = 18 x 4.33 mm x (1 - sin 25°) = 45.00 mm
+    stroke = page.locator("#lssa-stroke")
+    _shows(stroke, "mm", 16 * 4.33 * (1 - math.sin(math.radians(25))), 0.005)  # 40.00 mm
+    walls = _slider(page, "n fold walls [-]")
+    walls.focus()
+    walls.press("ArrowRight")
+    walls.press("ArrowRight")
+    _shows(stroke, "mm", 18 * 4.33 * (1 - math.sin(math.radians(25))), 0.005)  # shown to 4 figures
+
+    shot = os.environ.get("LSSA_EXPLORE_SCREENSHOT")
+    page.screenshot(path=shot or str(out.with_suffix(".png")), full_page=True)
+
+    # the button writes the design on the page to the one --output path, and only there
+    page.get_by_role("button", name=re.compile("^write ")).click()
+    expect(page.locator(".lssa-saved")).to_contain_text("wrote", timeout=TIMEOUT)
+    written = load_actuator(out)
+    assert written.geometry.fold_walls == 18
+    assert written.geometry.fold_length == 4.33 and written.geometry.outer_wall_radius == 25.35
+    assert "geometry.fold_walls (was 16)" in written.metadata["changed"]
+    assert sorted(p.name for p in out.parent.iterdir() if p.suffix == ".toml") == [
+        "explored.toml",
+        "sleeve.toml",
+    ]
+    page.close()
+
+
+def test_the_server_listens_on_the_loopback_address_only(server):
+    # /proc/net/tcp lists each socket's local address as hex IP:port; 0100007F is 127.0.0.1
+    url, port, out = server
+    tables = [Path("/proc/net/tcp"), Path("/proc/net/tcp6")]
+    if not tables[0].exists():
+        pytest.skip("no /proc/net/tcp on this system")
+    listening = []
+    for table in tables:
+        if table.exists():
+            for line in table.read_text().splitlines()[1:]:
+                local, state = line.split()[1], line.split()[3]
+                address, hex_port = local.rsplit(":", 1)
+                if state == "0A" and int(hex_port, 16) == port:  # 0A: LISTEN
+                    listening.append(address)
+    assert listening == ["0100007F"]
