@@ -218,3 +218,19 @@ def test_workbook_error_names_the_sheets_and_the_option(tmp_path):
         f"lssa: error: {path}: --sheet 'Rohdaten': no such sheet (the workbook's sheets: 'Summary', 'Raw data', "
         "'Notes'; a number counts from 0)"
     )
+
+
+def test_whole_numbers_with_thousands_separators_need_the_decimal_mark_said(tmp_path):
+    # '1,013;2,500' alone reads as decimal commas (1.013, 2.5), as a German export would mean it; with
+    # --decimal . the commas group thousands (1013, 2500)
+    path = tmp_path / "whole.csv"
+    path.write_text("Extension (mm);Load (N)\n0;0\n1,013;2,500\n2,026;5,000\n")
+    assert lssa.read_test(path, "stiffness").data["force"].tolist() == [0.0, 2.5, 5.0]
+    test = lssa.read_test(path, "stiffness", decimal=".")
+    assert test.data["extension"].tolist() == [0.0, 1013.0, 2026.0]
+    assert test.data["force"].tolist() == [0.0, 2500.0, 5000.0]
+    result = run("fit-stiffness", path, "--decimal", ".", "--degree", "1", "--format", "json")
+    assert result.exit_code == 0, result.output
+    # F = 2500 / 1013 y exactly through three points: slope 2.4679..., intercept 0
+    values = {row["power"]: row["coefficient"] for row in json.loads(result.stdout)["coefficients"]}
+    assert values == pytest.approx({1: 2500.0 / 1013.0, 0: 0.0}, rel=1e-12, abs=1e-9)

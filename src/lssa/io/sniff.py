@@ -264,7 +264,12 @@ def sniff(
     for d in [delimiter] if delimiter else list(DELIMITERS):
         rows = _rows(head, d)
         marks = [decimal] if decimal else ([".", ","] if d != "," else ["."])
-        if "," in head and "." in head and (separator := _thousands(rows)) is not None:
+        separator = _thousands(rows) if "," in head and "." in head else None
+        if separator is None and decimal is not None:  # --decimal given: '1,013' beside it groups thousands
+            other = "," if decimal == "." else "."
+            if other in head and any(other in c and _LOOSE[other].match(c) for row in rows for c in row):
+                separator = other
+        if separator is not None:
             mark = "." if separator == "," else ","
             if mark in marks:  # '1,013.441': the decimal mark is the point, the comma groups thousands
                 grouping[d], marks, rows = separator, [mark], _ungroup(rows, separator)
