@@ -43,8 +43,9 @@ $(LOWEST)/.dev: pyproject.toml
 test-lowest: $(LOWEST)/.dev
 	$(LOWEST)/bin/python -m pytest -q
 
+# Every benchmark runs; make bench fails when any missed a target it prints (benchmarks/_timing.py).
 bench: $(VENV)/.dev
-	for b in benchmarks/bench_*.py; do $(BIN)/python $$b || exit 1; done
+	status=0; for b in benchmarks/bench_*.py; do $(BIN)/python $$b || status=1; done; exit $$status
 
 # The documentation site (docs/): user guide, examples (run), API and CLI reference, in
 # docs/_build/html/index.html. Warnings are errors.

@@ -22,7 +22,7 @@ import sys
 import time
 
 import numpy as np
-from _timing import best_of
+from _timing import best_of, finish, target
 
 import lssa
 
@@ -85,10 +85,14 @@ def main(count: int = 1_000_000, points: int = 50) -> None:
         t_sqrt = best_of(lambda: fused_sqrt(p, y, d, c), repeat=5)[0]
     print(f"designs x extensions: {count} x {points} = {count * points:.3g} points (best of 5)")
     print(f"  SleeveGeometry of {count} designs (built and validated once): {build:.3f} s")
-    print(f"  lssa Actuator.force(P, y).force, one call:                    {t_lssa:.3f} s  (target <= 2 s)")
+    ok = target("Actuator.force on the designs x extensions", t_lssa, 2.0, " s")
+    print(
+        f"  lssa Actuator.force(P, y).force, one call:                    {t_lssa:.3f} s  (target <= 2 s: {ok})"
+    )
     print(f"  fused numpy Eq. 14, arcsin then cos (baseline):              {t_arcsin:.3f} s")
     print(
-        f"  ratio lssa / fused Eq. 14:                                   {t_lssa / t_arcsin:.2f}  (target <= 1.3)"
+        f"  ratio lssa / fused Eq. 14:                                   {t_lssa / t_arcsin:.2f}  "
+        f"(target <= 1.3: {target('Actuator.force / fused Eq. 14', t_lssa / t_arcsin, 1.3)})"
     )
     print(f"  fused numpy Eq. 14 with cos = sqrt(1 - sin^2):               {t_sqrt:.3f} s")
     print(f"  ratio lssa / fused sqrt form (bookkeeping alone):            {t_lssa / t_sqrt:.2f}")
@@ -116,3 +120,4 @@ def main(count: int = 1_000_000, points: int = 50) -> None:
 
 if __name__ == "__main__":
     main(*(int(a) for a in sys.argv[1:3]))
+    finish()

@@ -27,7 +27,7 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 import numpy as np
-from _timing import best_of
+from _timing import best_of, finish, target
 
 import lssa
 from lssa.dynamics import PWM, Mechanics, Pneumatics, Step, System, Valve, simulate
@@ -193,7 +193,7 @@ def main() -> None:
         )
         agree = np.max(np.abs(run.extension - xb[2])) if len(tb) == len(run.time) else math.nan
         print(
-            f"   {name:<18} {t_ours:9.3f} {t_base:10.3f} {t_ours / t_base:6.2f} {'<= 0.5 s':>7}  {agree:11.2e} mm  {'OK' if t_ours <= 0.5 else 'ABOVE TARGET'}"
+            f"   {name:<18} {t_ours:9.3f} {t_base:10.3f} {t_ours / t_base:6.2f} {'<= 0.5 s':>7}  {agree:11.2e} mm  {target(f'simulate, {name}', t_ours, 0.5, ' s')}"
         )
 
     print("2. hysteresis fit, 100 cycles x 200 samples, 1 % noise")
@@ -223,7 +223,7 @@ def main() -> None:
     t_base, res = best_of(baseline, repeat=1)
     print(
         f"   bouc_wen   lssa {t_ours:.3f} s, per-sample loop {t_base:.3f} s, ratio {t_ours / t_base:.3f} (target <= 1 s: "
-        f"{'OK' if t_ours <= 1.0 else 'ABOVE TARGET'}); k = {fit.parameters['k']:.4f} ± {fit.standard_errors['k']:.1g} (true 2)"
+        f"{target('Bouc-Wen fit', t_ours, 1.0, ' s')}); k = {fit.parameters['k']:.4f} ± {fit.standard_errors['k']:.1g} (true 2)"
     )
     t_pi, fpi = best_of(lambda: fit_hysteresis(x, f, model="prandtl_ishlinskii"), repeat=3)
     print(f"   prandtl_ishlinskii  {t_pi:.3f} s, RMS {fpi.rms:.3g} N")
@@ -242,3 +242,4 @@ def main() -> None:
 
 if __name__ == "__main__":
     main()
+    finish()

@@ -18,7 +18,7 @@ import time
 from pathlib import Path
 
 import numpy as np
-from _timing import best_of
+from _timing import best_of, finish, target
 
 import lssa
 
@@ -58,7 +58,8 @@ def main() -> None:
     print(
         f"  fused numpy Eq. 14      {t_fused * 1e3:8.2f} ms  {points / t_fused / 1e6:8.1f} Mpoints/s  (baseline)"
     )
-    print(f"  ratio lssa / baseline   {t_lssa / t_fused:8.2f}     (target <= 1.3)")
+    ok = target("net_force / fused Eq. 14", t_lssa / t_fused, 1.3)
+    print(f"  ratio lssa / baseline   {t_lssa / t_fused:8.2f}     (target <= 1.3: {ok})")
     print(f"  with all components as a DataFrame: {t_components * 1e3:.1f} ms")
 
     script = Path(sys.executable).with_name("lssa")
@@ -68,8 +69,10 @@ def main() -> None:
     print("start-up, median of 7")
     print(f"  lssa --help              {t_help * 1e3:8.1f} ms")
     print(f"  python -c 'import numpy' {t_numpy * 1e3:8.1f} ms  (baseline)")
-    print(f"  ratio                    {t_help / t_numpy:8.2f}     (target <= 2)")
+    ok = target("lssa --help / import numpy", t_help / t_numpy, 2.0)
+    print(f"  ratio                    {t_help / t_numpy:8.2f}     (target <= 2: {ok})")
 
 
 if __name__ == "__main__":
     main()
+    finish()

@@ -25,6 +25,8 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "src"))
 
+from _timing import finish, target  # noqa: E402 (benchmarks/ is the script's folder, on sys.path)
+
 from lssa.io.tensile import read_tensile_data  # noqa: E402
 from lssa.materials import fit, get_model, to_felupe  # noqa: E402
 from lssa.materials.loadcases import principal_stretches  # noqa: E402
@@ -129,6 +131,9 @@ def main():
         b = None if bounds is None else {f"alpha{p}": (-bounds, bounds) for p in (1, 2, 3)}
         t, result = median_time(lambda: fit("ogden_3", ux, error="absolute", bounds=b), 10)
         rmsv = result.rms["uniaxial"]
+        if bounds == 30.0:  # the configuration the target is stated for (above): it must meet both
+            target("ogden_3 |alpha| <= 30, uniaxial RMS", rmsv, 0.045, " MPa")
+            target("ogden_3 |alpha| <= 30, multi-start fit", t * 1e3, 100.0, " ms")
         print(
             f"  {label:<20} {t * 1e3:8.1f} ms  RMS {rmsv:.6f} MPa  {'meets' if rmsv <= 0.045 else 'misses'} 0.045  "
             f"status {result.status}"
@@ -137,3 +142,4 @@ def main():
 
 if __name__ == "__main__":
     main()
+    finish()

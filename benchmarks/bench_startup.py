@@ -22,6 +22,9 @@ import tempfile
 import time
 from pathlib import Path
 
+from _timing import finish
+from _timing import target as check
+
 ROOT = Path(__file__).resolve().parents[1]
 TRELOAR = ROOT / "src" / "lssa" / "data" / "treloar1944.csv"
 
@@ -89,8 +92,11 @@ def main() -> None:
             t = statistics.median(times[(version, label)])
             cells += f" {t * 1e3:12.1f} {t / base:6.2f}"
         now = statistics.median(times[("now", label)]) / base
-        print(f"  {label:<24}{cells} {target:6.1f}x  {'ok' if now <= target else 'OVER'}")
+        print(
+            f"  {label:<24}{cells} {target:6.1f}x  {check(f'{label} start-up / import numpy', now, target)}"
+        )
 
 
 if __name__ == "__main__":
     main()
+    finish()
