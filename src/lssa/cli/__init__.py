@@ -1,8 +1,8 @@
 """The ``lssa`` command line.
 
 The group is thin and starts fast: each command lives in a module of this package that is
-imported only when that command runs (``lssa --help`` imports neither pint, scipy nor pandas). Any
-:class:`lssa.InputError` becomes one line on stderr and exit code 2, with no traceback.
+imported only when that command runs (``lssa --help`` imports neither the unit registry, scipy nor
+pandas). Any :class:`lssa.InputError` becomes one line on stderr and exit code 2, with no traceback.
 """
 
 from __future__ import annotations
@@ -61,7 +61,10 @@ COMMANDS: dict[str, tuple[str, str]] = {
         "lssa.cli.dynamics:fit_hysteresis",
         "Fit a hysteresis model (Bouc-Wen, Prandtl-Ishlinskii, Prony) to cyclic data.",
     ),
-    "sweep": ("lssa.cli.design:sweep", "Sweep a design space (TOML spec): each design's outputs, to Parquet."),
+    "sweep": (
+        "lssa.cli.design:sweep",
+        "Sweep a design space (TOML spec): each design's outputs, to Parquet.",
+    ),
 }
 
 
