@@ -4,8 +4,19 @@ It reads lssa's own CSV (``name [unit]`` headers, ``# key: value`` lines) and fi
 instruments write them: the delimiter and decimal mark detected (:mod:`lssa.io.sniff`), the
 metadata block kept, units in brackets, parentheses or a units row, columns recognised by name
 (:mod:`lssa.io.columns`), several specimens side by side or in blocks, ``.xlsx`` workbooks (the
-``xlsx`` extra: openpyxl), and actuator logs (:mod:`lssa.io.daq`). Like pvlib's ``iotools``
-readers it returns the data, with units, and the metadata.
+``xlsx`` extra: openpyxl; ``sheet=`` picks the sheet, and a sheet without numbers names the
+others), and actuator logs (:mod:`lssa.io.daq`). Like pvlib's ``iotools`` readers it returns the
+data, with units, and the metadata: one :class:`~lssa.io.record.TestData`.
+
+Layouts read as instruments write them (each has a test on a file made in it, ``tests/io``):
+Instron Bluehill (specimens side by side, a units row, channels in parentheses such as
+``Tensile strain (Extension)``, raw exports with ``Extension`` and ``Tensile extension``);
+ZwickRoell testXpert II, in English or German (blocks, semicolons, decimal commas, ``Dehnung`` [%]
+and ``Standardkraft`` with the specimen's ``S0``, ``b0``, ``a0``, ``L0`` in the header); Shimadzu
+Trapezium (batches under their names, the test-piece table's row of each giving its size);
+numbers with thousands separators (``"1,013.441"``, ``1.013,441``; whole numbers such as
+``1,013`` with ``decimal="."``). Two columns of one quantity are refused only where the quantity
+is used (``columns=`` says which).
 
 Tensile data become stretch and nominal stress:
 
