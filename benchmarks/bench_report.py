@@ -44,7 +44,7 @@ def main() -> None:
     from lssa import load_actuator
     from lssa.fem.runner import solve_cases
     from lssa.report.build import Context
-    from lssa.report.fem_section import _jobs
+    from lssa.report.sections.fem import _jobs
 
     actuator = load_actuator("paper")
     _, jobs = _jobs(Context(actuator, [], paper=True))

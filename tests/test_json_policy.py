@@ -106,7 +106,7 @@ def test_every_jsonable_in_use_is_the_policy():
     import lssa.report.html as html
 
     assert html.jsonable is jsonable
-    text = (SRC / "report" / "build.py").read_text(encoding="utf-8")
+    text = (SRC / "report" / "document.py").read_text(encoding="utf-8")  # Report.write
     assert "allow_nan=False" in text  # the report's dump refuses anything the policy missed
 
 

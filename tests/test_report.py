@@ -155,7 +155,7 @@ def test_sections_are_extensible():
 
 
 def test_material_section_from_table_1():
-    from lssa.report.sections import _material
+    from lssa.report.sections import material_section as _material
 
     report = build_report(load_actuator("paper"), [], paper=True, sections=[_material])
     section = report.sections[0]
@@ -310,7 +310,7 @@ def test_the_identified_wall_thickness_is_not_called_an_assumption():
     # paper.toml: the FE wall thickness is identified from Eq. 10 (lssa fem-calibrate), the other
     # [fem] values are assumed; the design table says which is which
     from lssa.report.build import Context
-    from lssa.report.sections import _fem_inputs
+    from lssa.report.sections.design import _fem_inputs
 
     rows = {
         r["name"]: r["origin"] for r in _fem_inputs(Context(load_actuator("paper"), [], paper=True, fem=None))
@@ -360,7 +360,7 @@ def test_a_blocked_ramp_that_ends_while_the_walls_balloon_says_so():
     from lssa.fem import SectionSettings
     from lssa.fem.model import FemCurve
     from lssa.fem.section import build_section
-    from lssa.report.fem_section import _ballooning
+    from lssa.report.sections.fem.findings import ballooning as _ballooning
 
     paper = load_actuator("paper")
     section = build_section(paper.geometry, SectionSettings())
@@ -411,7 +411,7 @@ def test_the_full_fe_ramp_is_one_more_job_in_the_reference_ramps_steps():
     # the paper: reference pressure 125 kPa (Fig. 5) in 10 steps; the full ramp goes on to Fig. 6's
     # 200 kPa in the same 12.5 kPa steps (16 of them); without the option, no such job
     from lssa.report.build import Context
-    from lssa.report.fem_section import _jobs
+    from lssa.report.sections.fem import _jobs
 
     short = _jobs(Context(load_actuator("paper"), [], paper=True, fem=True))[1]
     assert set(short) == {"stiffness", "pressure"}
@@ -435,3 +435,107 @@ def test_the_fe_cache_key_changes_with_felupe_numpy_and_scipy(monkeypatch):
             "lssa.provenance.package_versions", lambda names, name=name: {**real(names), name: "0.0.1"}
         )
         assert _key(paper, "stiffness", 0.0, [5.0, 10.0]) != key, name
+
+
+# -- sections return their results (issue 26, item 4) -------------------------------------------------
+
+
+def test_a_builders_summary_rows_results_findings_and_notes_reach_the_report():
+    # a builder's SectionResult is the only way its numbers reach the report: its summary rows after
+    # the headline rows, its results.json entry, its line in the closing note, its terminal note
+    from lssa.report import SectionResult, SummaryRow
+    from lssa.report.sections import closing_section
+
+    def extra(ctx):
+        return SectionResult(
+            Section("Extra", ["text"]),
+            summary=[SummaryRow("extra quantity", 2.5, "N")],
+            results={"extra": {"value [N]": 2.5}},
+            findings=["Extra: the finding."],
+            notes=["extra: a note for the terminal"],
+        )
+
+    report = build_report(load_actuator("paper"), [], sections=[extra, closing_section])
+    assert report.summary["quantity"].tolist()[:3] == [
+        "geometric stroke",
+        "blocked force at 200 kPa",  # no test data: the default range's top (Context.reference_pressure)
+        "extension limit at 200 kPa",
+    ]
+    assert report.summary.iloc[-1].tolist() == ["extra quantity", 2.5, "N"]
+    assert report.results["extra"] == {"value [N]": 2.5}
+    assert report.results["summary"][-1] == {"quantity": "extra quantity", "value": 2.5, "unit": "N"}
+    closing = report.sections[-1].blocks[-1].items
+    assert closing[1] == "Extra: the finding."  # after the closing note's own first line
+    assert report.notes == ["extra: a note for the terminal"]
+    assert [s.title for s in report.sections] == ["Extra", "Closing note"]
+
+
+def test_a_section_result_is_frozen():
+    import dataclasses
+
+    from lssa.report import SectionResult
+
+    result = SectionResult(None, results={"a": 1})
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        result.summary = ()
+    with pytest.raises(TypeError):  # its results.json entries are read-only too
+        result.results["a"] = 2
+
+
+def _with_fit(fit):
+    from lssa.report.context import Context
+
+    ctx = Context(load_actuator("paper"), [], paper=True)
+    ctx._calibration = fit
+    return ctx
+
+
+def test_the_dagger_follows_the_fits_structured_flags_not_its_warning_text():
+    # Context.unidentified reads Calibration.identifiability, .bounded and the standard errors; a
+    # warning that merely names a parameter no longer flags it, and a flag with no warning does
+    import dataclasses
+
+    from lssa.identifiability import IDENTIFIED, NOT_SIGNIFICANT
+    from lssa.identify.calibrate import CalibrationWarning, calibrate
+    from lssa.io.paper import paper_experiments
+    from lssa.report import PAPER_CALIBRATION
+
+    data = paper_experiments()
+    with pytest.warns(CalibrationWarning):
+        real = calibrate(load_actuator("paper"), [data["fig5"], data["fig6"]], PAPER_CALIBRATION)
+    # the paper's contact extension ends on its lower bound, 0 (the report's † stands for it)
+    assert real.bounded == ("contact_extension",)
+    assert _with_fit(real).unidentified() == ["contact_extension"]
+    assert _with_fit(real).calibrated_label() == "calibrated†"
+    # the same fit with every warning's text gone: the same verdict
+    quiet = dataclasses.replace(real, warnings=())
+    assert _with_fit(quiet).unidentified() == ["contact_extension"]
+    assert _with_fit(quiet).not_identified() == ["contact_extension"]
+
+    def verdicts(fit, **given):
+        findings = tuple(
+            dataclasses.replace(f, verdict=given.get(f.name, IDENTIFIED))
+            for f in fit.identifiability.findings
+        )
+        return dataclasses.replace(fit.identifiability, findings=findings)
+
+    # no bound, every parameter identified, finite errors, but a warning naming a parameter: not flagged
+    clean = dataclasses.replace(
+        real,
+        bounded=(),
+        warnings=("cap_outer_radius is named in this warning",),
+        standard_errors={n: 1e-3 for n in real.names},
+        identifiability=verdicts(real),
+        converged=True,
+        identifiable=True,
+    )
+    assert _with_fit(clean).unidentified() == [] and _with_fit(clean).calibrated_label() == "calibrated"
+    # not finite: flagged, whatever the verdicts say
+    nan = dataclasses.replace(clean, standard_errors={**clean.standard_errors, "cap_outer_radius": math.nan})
+    assert _with_fit(nan).unidentified() == ["cap_outer_radius"]
+    # a not-significant verdict is flagged (†) but is not "not identified"
+    small = dataclasses.replace(clean, identifiability=verdicts(clean, stiffness_scale=NOT_SIGNIFICANT))
+    assert _with_fit(small).unidentified() == ["stiffness_scale"]
+    assert _with_fit(small).not_identified() == [] and _with_fit(small).not_significant() == [
+        "stiffness_scale"
+    ]

@@ -123,7 +123,7 @@ def test_the_fe_section_says_which_material_and_where_it_came_from(written):
     extensions = fem["extensions [mm]"]
     stroke = load_actuator(folder / f"{name}.toml").geometry.stroke
     # the stroke in four steps, never beyond it, reaching it within the 2 µm by which a value is put
-    # on the 0.01 mm grid (fem_section._jobs)
+    # on the 0.01 mm grid (lssa.report.sections.fem._jobs)
     assert max(extensions) <= stroke and max(extensions) == pytest.approx(stroke, abs=2e-3)
     if name == "short":
         assert (

@@ -6,10 +6,12 @@ builders of :data:`SECTIONS` on a design and its tests and return a :class:`Repo
 base64 PNG, formulas as MathML, a print stylesheet), ``DIR/figures/*.png`` and
 ``DIR/results.json`` (every number at full precision, and the design's inputs with units).
 
-Modules: :mod:`.build` (sections, context, report), :mod:`.sections` (the builders),
-:mod:`.fem_section` (the FE section), :mod:`.figures`, :mod:`.schematic` (the half-section),
-:mod:`.style` (one figure style), :mod:`.html`, :mod:`.fmt` (numbers and units on the page),
-:mod:`.math` (MathML).
+Modules: :mod:`.blocks` (Section, Note, ReportFigure, ReportTable, ..., and SectionResult, what a
+builder returns), :mod:`.context` (what builders read), :mod:`.document` (Report, its writing),
+:mod:`.render` (figures to PNG), :mod:`.build` (the orchestrator), :mod:`.sections` (one module a
+section; :mod:`.sections.fem` the FE section, its findings, tables and figures), :mod:`.figures`,
+:mod:`.schematic` (the half-section), :mod:`.style` (one figure style), :mod:`.html`, :mod:`.fmt`
+(numbers, units and symbols on the page), :mod:`.math` (MathML).
 """
 
 from .build import (
@@ -22,6 +24,8 @@ from .build import (
     ReportFigure,
     ReportTable,
     Section,
+    SectionResult,
+    SummaryRow,
     build_report,
     design_report,
     fem_available,
@@ -37,6 +41,8 @@ __all__ = [
     "Formula",
     "Note",
     "Section",
+    "SectionResult",
+    "SummaryRow",
     "Report",
     "Context",
     "SECTIONS",

@@ -1,4 +1,5 @@
-"""How numbers and units read on the page: 4 significant figures, one typesetting of units.
+"""How numbers, units and parameter names read on the page: 4 significant figures, one typesetting
+of units, each parameter by its symbol (:func:`symbols`), a fit's message tidied (:func:`tidy`).
 
 Full precision stays in ``results.json`` and the CSV files; the page shows at most four
 significant figures (:func:`number`), never ``nan``/``None`` (a missing value says why,
@@ -22,7 +23,17 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["number", "unit", "MISSING", "SIGNIFICANT", "is_number"]
+__all__ = [
+    "number",
+    "unit",
+    "symbols",
+    "tidy",
+    "MISSING",
+    "SIGNIFICANT",
+    "GEOMETRY_SYMBOLS",
+    "PARAMETER_SYMBOLS",
+    "is_number",
+]
 
 #: Significant figures on the page.
 SIGNIFICANT = 4
@@ -86,3 +97,53 @@ def unit(text: str) -> str:
         r"([A-Za-zμ°])(?:\*\*|\^)?(-?\d)", lambda m: m.group(1) + m.group(2).translate(_SUPERSCRIPT), text
     )
     return out.replace("*", "·")
+
+
+#: The design's geometry parameters: (symbol, quantity) as the page writes them (the paper's Fig. 3).
+GEOMETRY_SYMBOLS = {
+    "cap_outer_radius": ("R_{1o}", "cap outer radius"),
+    "cap_inner_radius": ("R_{1i}", "cap inner radius"),
+    "outer_wall_radius": ("R_{2i}", "external wall radius (inner)"),
+    "inner_wall_radius": ("R_{3i}", "internal wall radius"),
+    "fold_length": ("S", "fold wall length"),
+    "fold_angle": ("θ_0", "fold angle at rest (from the horizontal)"),
+    "fold_walls": ("n", "fold wall segments in series"),
+}
+
+#: The page's symbol of each parameter a fit or table names (no snake_case on the page).
+PARAMETER_SYMBOLS = {name: symbol for name, (symbol, _) in GEOMETRY_SYMBOLS.items()} | {
+    "stiffness_scale": "s",
+    "contact_extension": "y_c",
+}
+
+
+def symbols(text: str) -> str:
+    """`text` with each parameter name written as its symbol (``fold_length`` -> ``$S$``)."""
+    pattern = r"(?<![\w$])(" + "|".join(map(re.escape, PARAMETER_SYMBOLS)) + r")(?![\w$])"
+    return re.sub(pattern, lambda m: f"${PARAMETER_SYMBOLS[m.group(1)]}$", str(text))
+
+
+def tidy(text: str) -> str:
+    """A message from a fit or solver as the page shows it: numbers to 4 figures, no 'nan', parameters
+    by their symbols."""
+    # "25.89 ± nan mm": the value keeps its unit, the missing standard error is said
+    text = re.sub(
+        r"±\s*nan\b\s*(mm|N|rad|-)?",
+        lambda m: (f"{m.group(1)} " if m.group(1) not in (None, "-") else "") + "(no standard error)",
+        str(text),
+    )
+    text = re.sub(r"\bnan\b", "–", text)
+
+    def repl(m):
+        s = m.group(0)
+        try:
+            v = float(s)
+        except ValueError:
+            return s
+        return number(v)
+
+    text = re.sub(r"(?<![\w.])-?\d+\.\d{4,}(?:e[+-]?\d+)?|(?<![\w.])-?\d+(?:\.\d+)?e[+-]?\d+", repl, text)
+    text = re.sub(r"(\d) -(?=;|\)|$|:|,)", r"\1", text)  # a dimensionless value's '-' unit
+    return symbols(
+        text.replace("<=", "≤").replace(">=", "≥").replace("N/mm^2", "N/mm²").replace("N/mm^3", "N/mm³")
+    )

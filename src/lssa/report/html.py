@@ -13,15 +13,18 @@ import html
 import math
 import re
 from collections.abc import Mapping
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from ..json_format import jsonable  # the one JSON policy (NaN/inf spelt out), re-exported for build
 from ..provenance import NO_DESIGN_FILE
-from .build import Bullets, Formula, Note, Report, ReportFigure, ReportTable, Section
-from .fmt import MISSING, is_number, number, unit
+from .blocks import Bullets, Formula, Note, ReportFigure, ReportTable, Section
+from .fmt import MISSING, is_number, number, symbols, unit
 from .math import mathml
+
+if TYPE_CHECKING:  # pragma: no cover
+    from .document import Report
 
 __all__ = ["render_html", "jsonable", "inline", "header"]
 
@@ -218,10 +221,8 @@ def render_html(report: Report, pngs: Mapping[str, bytes] | None = None) -> str:
             "summary-table",
         )
     )
-    dagger = report.results.get("calibration", {}).get("not identified")
+    dagger = report.dagger
     if dagger:
-        from .sections import symbols
-
         parts.append(
             f'<p class="missing">†: from a calibration whose parameter{"s" if len(dagger) > 1 else ""} '
             f"{inline(symbols(', '.join(dagger)))} the data do not identify (see Calibration).</p>"

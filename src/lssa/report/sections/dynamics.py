@@ -13,8 +13,9 @@ from __future__ import annotations
 import math
 from typing import Any
 
-from .build import Bullets, Context, Note, ReportFigure, ReportTable, Section
-from .fmt import number
+from ..blocks import Bullets, Note, ReportFigure, ReportTable, Section, SectionResult, SummaryRow
+from ..context import Context
+from ..fmt import number
 
 __all__ = ["dynamics_section"]
 
@@ -38,8 +39,8 @@ def _valve_text(valve) -> str:
 
 
 def _assumptions(table, config) -> list[str]:
-    from ..dynamics.inputs import Step
-    from ..dynamics.valve import ANR_TEMPERATURE, ATMOSPHERE
+    from ...dynamics.inputs import Step
+    from ...dynamics.valve import ANR_TEMPERATURE, ATMOSPHERE
 
     pn, me = config.pneumatics, config.mechanics
     given = set(table)
@@ -89,7 +90,7 @@ def _assumptions(table, config) -> list[str]:
 
 
 def _figure(summary, title: str):
-    from .style import new_figure, style
+    from ..style import new_figure, style
 
     sweep = summary.sweep
     fig, axes = new_figure(
@@ -114,15 +115,15 @@ def _figure(summary, title: str):
     return fig
 
 
-def dynamics_section(ctx: Context) -> Section | None:
+def dynamics_section(ctx: Context) -> SectionResult | None:
     """The dynamics section (None where the design has no ``[pneumatics]`` table)."""
     table = getattr(ctx.actuator, "pneumatics", None)
     if table is None:
         return None
     import pandas as pd
 
-    from ..dynamics import pneumatic_summary
-    from ..dynamics.config import read_pneumatics
+    from ...dynamics import pneumatic_summary
+    from ...dynamics.config import read_pneumatics
 
     where = f"{ctx.actuator.name or 'design'}: [pneumatics]"
     config = read_pneumatics(table, where=where)  # an InputError names the key: the report is not written
@@ -161,11 +162,9 @@ def dynamics_section(ctx: Context) -> Section | None:
                 "warning",
             )
         )
-        ctx.notes.append(
-            f"dynamics: the step response did not finish ({summary.message}); no dynamic result quoted"
-        )
+        notes = [f"dynamics: the step response did not finish ({summary.message}); no dynamic result quoted"]
         record["values"] = {}
-        ctx.results["dynamics"] = record | {"summary": []}
+        record = record | {"summary": []}
         section.add(
             ReportFigure(
                 "dynamics_step",
@@ -175,7 +174,8 @@ def dynamics_section(ctx: Context) -> Section | None:
                 "the integrator stopped; not a result.",
             )
         )
-        return section
+        return SectionResult(section, results={"dynamics": record}, notes=notes)
+    notes = []
     if summary.sweep is not None and not sweep_ok:
         section.add(
             Note(
@@ -183,7 +183,7 @@ def dynamics_section(ctx: Context) -> Section | None:
                 "warning",
             )
         )
-        ctx.notes.append(
+        notes.append(
             f"dynamics: the frequency sweep did not finish ({summary.message}); bandwidth not quoted"
         )
 
@@ -248,5 +248,9 @@ def dynamics_section(ctx: Context) -> Section | None:
         for what, label in quoted
         if math.isfinite(by_name[what][0]) and (not what.startswith("bandwidth") or sweep_ok)
     ]
-    ctx.results["dynamics"] = record
-    return section
+    return SectionResult(
+        section,
+        summary=[SummaryRow(*row) for row in record["summary"]],
+        results={"dynamics": record},
+        notes=notes,
+    )

@@ -15,8 +15,9 @@ import math
 from pathlib import Path
 from typing import Any
 
-from .build import Context, Note, ReportFigure, ReportTable, Section
-from .fmt import number
+from ..blocks import Note, ReportFigure, ReportTable, Section, SectionResult
+from ..context import Context
+from ..fmt import number
 
 __all__ = ["cyclic_section", "BOUC_WEN_UNITS"]
 
@@ -31,7 +32,7 @@ def _finite(value: float) -> float | None:
 
 
 def _figure(test, fit, converged: bool):
-    from .style import new_figure, style
+    from ..style import new_figure, style
 
     x, f = fit.x, fit.force
     fig, (ax,) = new_figure(1, height=3.4, width=5.5)
@@ -58,8 +59,8 @@ def _figure(test, fit, converged: bool):
     return fig
 
 
-def _one(ctx: Context, section: Section, test, index: int) -> dict[str, Any]:
-    from ..dynamics.hysteresis import fit_hysteresis
+def _one(ctx: Context, section: Section, test, index: int, notes: list[str]) -> dict[str, Any]:
+    from ...dynamics.hysteresis import fit_hysteresis
 
     data = test.data
     time = data["time"].to_numpy() if "time" in data else None
@@ -98,7 +99,7 @@ def _one(ctx: Context, section: Section, test, index: int) -> dict[str, Any]:
                 "warning",
             )
         )
-        ctx.notes.append(f"cyclic: the Bouc–Wen fit of {test.label} did not converge ({why}); nothing quoted")
+        notes.append(f"cyclic: the Bouc–Wen fit of {test.label} did not converge ({why}); nothing quoted")
         record.update({"parameters": {}, "standard errors": {}})
     else:
         rows = [
@@ -182,7 +183,7 @@ def _one(ctx: Context, section: Section, test, index: int) -> dict[str, Any]:
     return record
 
 
-def cyclic_section(ctx: Context) -> Section | None:
+def cyclic_section(ctx: Context) -> SectionResult | None:
     """The cyclic section (None where the data hold no cyclic test)."""
     tests = ctx.of_kind("cyclic")
     if not tests:
@@ -194,5 +195,6 @@ def cyclic_section(ctx: Context) -> Section | None:
         "variable $z$ following dz/dx = 1 − (β sgn(z dx) + γ)|z| along the "
         "extension path (rate-independent). Standard errors are from the fit's Jacobian."
     )
-    ctx.results["cyclic"] = [_one(ctx, section, test, i) for i, test in enumerate(tests)]
-    return section
+    notes: list[str] = []
+    record = [_one(ctx, section, test, i, notes) for i, test in enumerate(tests)]
+    return SectionResult(section, results={"cyclic": record}, notes=notes)
