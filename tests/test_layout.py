@@ -74,11 +74,10 @@ KNOWN_CYCLES: set[tuple[str, frozenset]] = {
     ("lssa.design", frozenset({"lssa.design.sweep", "lssa.design.distributed"})),
 }
 # Packages being restructured by other work while this test was written, whose cycles it does not
-# judge yet (expected to fail, not strictly: an XPASS says the exception can go). lssa.report: its
-# __init__, build, html, fem_section and sections import one another (html -> build at module level,
-# build -> sections inside functions); the move of its sections into report/sections/ (issue 26,
-# item 4) removes them.
-RESTRUCTURING = {"lssa.report": "report/ is being split into report/sections/ (issue 26, item 4)"}
+# judge yet (expected to fail, not strictly: an XPASS says the exception can go). None now:
+# lssa.report's cycle (html -> build -> sections -> *_section) went with its split into
+# report/sections/ (issue 26, item 4).
+RESTRUCTURING: dict[str, str] = {}
 
 
 def _runtime_imports(path: Path):
