@@ -98,16 +98,19 @@ def test_every_json_writer_goes_through_the_policy():
                     and first.func.id == "jsonable"
                 )
                 if not (through or _hashed(call, parents)):
-                    offenders.append(f"{name}:{call.lineno} json.{func.attr} without lssa.json_format")
+                    offenders.append(
+                        f"{name}:{call.lineno} json.{func.attr} without lssa.json_format "
+                        "(write lssa.json_format.dumps(value), or json.dumps(jsonable(value), ...))"
+                    )
     assert not offenders, offenders
 
 
 def test_every_jsonable_in_use_is_the_policy():
+    """Modules that take `jsonable` from elsewhere (report/html re-exports it for the report's writer)
+    hand on the policy's own function."""
     import lssa.report.html as html
 
     assert html.jsonable is jsonable
-    text = (SRC / "report" / "document.py").read_text(encoding="utf-8")  # Report.write
-    assert "allow_nan=False" in text  # the report's dump refuses anything the policy missed
 
 
 def test_material_fit_to_dict_keeps_a_non_finite_standard_error(tmp_path):

@@ -44,6 +44,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import InputError
+from ..json_format import jsonable
 from ..model.force import cap_area
 from ..model.geometry import fold_cosine
 from .spec import Designs, DesignSpace
@@ -548,7 +549,7 @@ def _read_manifest(path: Path) -> dict | None:
 
 def _write_manifest(path: Path, manifest: dict) -> None:
     tmp = path / f".{_MANIFEST}.tmp"
-    tmp.write_text(json.dumps(manifest, indent=1), encoding="utf-8")
+    tmp.write_text(json.dumps(jsonable(manifest), indent=1, allow_nan=False), encoding="utf-8")
     os.replace(tmp, path / _MANIFEST)
 
 
