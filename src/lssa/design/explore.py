@@ -44,6 +44,7 @@ import numpy as np
 from ..errors import InputError
 from ..model.actuator import Actuator
 from ..model.geometry import SleeveGeometry
+from ..model.limits import TESTED_PRESSURE as _TESTED_PRESSURE
 from ..units import convert, parse, to_internal
 from .spec import fold_gap, wall_gap
 
@@ -64,8 +65,9 @@ __all__ = [
 
 #: The pressure the page opens at: Fig. 5's 125 kPa. [MPa]
 DEFAULT_PRESSURE = 0.125
-#: The highest pressure of the paper's tests (Fig. 6: 0-200 kPa); above it the page says so. [MPa]
-TESTED_PRESSURE = 0.2
+#: The highest pressure of the paper's tests (Fig. 6: 0-200 kPa); above it the page says so, as the
+#: CLI warns (the one value, lssa.model.limits.TESTED_PRESSURE). [MPa]
+TESTED_PRESSURE = _TESTED_PRESSURE
 #: The FE's wall thickness where the design's [fem] table has none (lssa.fem.section's default). [mm]
 FE_DEFAULT_WALL = 0.5
 #: A tie strip's defaults where the design has no [ties] table (lssa.fem.ties' defaults).
