@@ -10,8 +10,9 @@ Prints its figures, each beside a baseline measured in the same run:
    every output, constraints, Parquet parts written), in this process after the imports.
    Target: <= 2 s. Also: the same ``lssa sweep`` as a fresh process (imports included).
 3. Peak memory of a sweep of 10⁷ designs: the same, in a subprocess, its peak resident set
-   (``resource.getrusage(RUSAGE_SELF).ru_maxrss``) against that of a subprocess that only imports
-   the same modules. Target: <= 1 GiB.
+   (``VmHWM`` of ``/proc/self/status``; ``resource.getrusage(RUSAGE_SELF).ru_maxrss`` elsewhere, which
+   on Linux keeps the parent's size at the fork) against that of a subprocess that only imports the
+   same modules. Target: <= 1 GiB. Run first, while this process is small.
 
 Run: ``python benchmarks/bench_sweep.py [designs] [big]`` (defaults 1000000 10000000; ``0`` for
 ``big`` skips step 3). The datasets go to a temporary directory, removed afterwards.
@@ -43,7 +44,11 @@ if n:
     print(result.designs, time.perf_counter() - start)
 else:
     print(0, 0.0)
-print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss)  # kB on Linux
+# the peak resident set of this process: VmHWM (kB), which starts afresh at exec; ru_maxrss
+# (resource.getrusage) would carry the parent's size at the fork over the exec, on Linux
+status = dict(line.split(":", 1) for line in open("/proc/self/status"))
+hwm = int(status["VmHWM"].split()[0])
+print(hwm if hwm else resource.getrusage(resource.RUSAGE_SELF).ru_maxrss)
 """
 
 
@@ -55,6 +60,23 @@ def main(count: int = 1_000_000, big: int = 10_000_000) -> None:
     space = read_spec(SPEC)
     points = space.operating.points
     with tempfile.TemporaryDirectory() as tmp:
+        # 3. (first, while this process is small) peak memory of a sweep of `big` designs, against the bare imports
+        if big:
+            rows = []
+            for n in (0, big):
+                run = subprocess.run(
+                    [sys.executable, "-c", _CHILD, str(n), str(SPEC), str(Path(tmp) / "big.parquet")],
+                    check=True,
+                    capture_output=True,
+                    text=True,
+                )
+                done, seconds, peak = run.stdout.split()
+                rows.append((int(done), float(seconds), int(peak) / 1024))
+            (_, _, base), (done, seconds, peak) = rows
+            print(f"peak resident memory, a sweep of {done} designs: {peak:.0f} MiB (target <= 1024 MiB)")
+            print(f"  the same imports alone (baseline):                          {base:.0f} MiB")
+            print(f"  its wall time: {seconds:.1f} s ({done / seconds:.3g} designs/s)")
+
         # 1. the bare force evaluation of the same designs on 50 extensions (the baseline)
         designs = space.designs(space.sample(count))
         geometry = designs.geometry().expand_dims(-1)
@@ -97,23 +119,6 @@ def main(count: int = 1_000_000, big: int = 10_000_000) -> None:
         )
         print(f"    {result.chunks} chunks, {size / 1e6:.0f} MB of Parquet")
         print(f"  lssa sweep as a fresh process (imports, progress, summary):   {t_cli:.3f} s")
-
-        # 3. peak memory of a sweep of `big` designs, against the bare imports
-        if big:
-            rows = []
-            for n in (0, big):
-                run = subprocess.run(
-                    [sys.executable, "-c", _CHILD, str(n), str(SPEC), str(Path(tmp) / "big.parquet")],
-                    check=True,
-                    capture_output=True,
-                    text=True,
-                )
-                done, seconds, peak = run.stdout.split()
-                rows.append((int(done), float(seconds), int(peak) / 1024))
-            (_, _, base), (done, seconds, peak) = rows
-            print(f"peak resident memory, a sweep of {done} designs: {peak:.0f} MiB (target <= 1024 MiB)")
-            print(f"  the same imports alone (baseline):                          {base:.0f} MiB")
-            print(f"  its wall time: {seconds:.1f} s ({done / seconds:.3g} designs/s)")
 
 
 if __name__ == "__main__":
