@@ -20,7 +20,9 @@ def test_force_table_through_the_real_console_script():
     assert result.returncode == 0, result.stderr
     lines = result.stdout.splitlines()
     assert "force [N]" in lines[0] and len(lines) == 6
-    assert lines[1].split()[:3] == ["125", "0", "112"]  # Fig. 5: ≈ 112 N blocked at 125 kPa
+    # Eq. 14 at rest: 0.125 MPa · 798.877 mm² + 0.2246 N = 100.08 N, A(0) = (160 - 0.2246) / 0.2 set
+    # from Fig. 6's 160 N at 200 kPa (issue 25; Fig. 5's ≈ 112 N is predicted, not fitted)
+    assert lines[1].split()[:3] == ["125", "0", "100.1"]
 
 
 def test_force_csv_units_in_headers(tmp_path):
@@ -57,7 +59,8 @@ def test_force_csv_units_in_headers(tmp_path):
 def test_force_json():
     result = invoke("force", "paper", "-p", "125", "-y", "0", "--format", "json")
     record = json.loads(result.stdout)[0]
-    assert record["pressure [kPa]"] == 125.0 and record["force [N]"] == pytest.approx(112.0, abs=0.5)
+    # 0.125 · 798.877 + 0.2246 = 100.08 N (A(0) from Fig. 6's 160 N at 200 kPa, issue 25)
+    assert record["pressure [kPa]"] == 125.0 and record["force [N]"] == pytest.approx(100.08, abs=0.05)
 
 
 def test_limits_with_load():
@@ -87,8 +90,8 @@ BAD = [
         "--pressure: expected a pressure (like kPa), got '125 mm' (a length)",
     ),
     (
-        ("force", "paper", "-p", "125", "-y", "0:50:10"),
-        "--extension: 50 mm is outside the geometric stroke 0 to 40 mm of design 'paper'",
+        ("force", "paper", "-p", "125", "-y", "0:70:10"),  # stroke 26 · 4.5 (1 - sin 25°) = 67.55 mm
+        "--extension: 70 mm is outside the geometric stroke 0 to 67.55 mm of design 'paper'",
     ),
     (("force", "paper", "-p", "125", "-y", "0:40:0"), "--extension: '0:40:0': STEP must be positive"),
     (
@@ -189,11 +192,11 @@ def test_existing_output_needs_force(tmp_path):
     header, row = out.read_text().splitlines()[:2]  # a .csv output is CSV
     assert header.split(",")[:4] == ["pressure [kPa]", "extension [mm]", "force [N]", "cap_force [N]"]
     values = [float(v) for v in row.split(",")]
-    # 125 kPa at rest; F1 = 0.125 MPa · π (25.35² - 20²) = 0.125 · 762.230 = 95.28 N (Eq. 3, by hand; paper.toml's R1o, R1i)
+    # 125 kPa at rest; F1 = 0.125 MPa · π (24.8017² - 20²) = 0.125 · 675.834 = 84.48 N (Eq. 3, by hand; paper.toml's R1o, R1i)
     assert (
         values[0] == 125
         and values[1] == 0
-        and values[3] == pytest.approx(0.125 * 242.6225 * 3.141592653589793, abs=0.005)
+        and values[3] == pytest.approx(0.125 * 215.12432 * 3.141592653589793, abs=0.005)
     )
 
 
@@ -241,7 +244,8 @@ def test_force_plot_is_a_png(tmp_path):
 
 def test_default_extension_is_the_whole_stroke():
     rows = json.loads(invoke("force", "paper", "-p", "125", "--format", "json").stdout)
-    assert rows[-1]["extension [mm]"] == pytest.approx(40.0, abs=0.01) and len(rows) == 9
+    # the stroke n S (1 - sin θ0) = 26 · 4.5 · 0.5773817 = 67.554 mm (issue 25: n from Eq. 10)
+    assert rows[-1]["extension [mm]"] == pytest.approx(67.554, abs=0.01) and len(rows) == 9
 
 
 def test_fit_stiffness_refuses_a_test_at_pressure(tmp_path):
@@ -324,3 +328,18 @@ def test_the_0_kPa_intercept_is_explained():
     assert "-FK(0)" in loaded and "extension limit" not in loaded
     forced = CliRunner().invoke(cli, ["force", "paper", "-p", "0kPa", "-y", "0:10:5mm"]).stderr
     assert "-FK(0)" in forced
+
+
+def test_the_report_explains_the_0_kPa_intercept_too():
+    """The report's stiffness section says what the numbers at 0 kPa are (Eq. 10's -0.2246 N)."""
+    import lssa
+    from lssa.report.context import Context
+    from lssa.report.sections.stiffness import stiffness_section
+
+    result = stiffness_section(Context(lssa.load_actuator("paper"), [], paper=True))
+    (text,) = [p for p in result.section.paragraphs if "intercept" in str(p)]
+    assert "blocked force of 0.2246 N" in text and "extension limit of 0.108 mm" in text
+    assert result.results["stiffness"]["FK(0), the intercept [N]"] == -0.2246
+    # a polynomial through 0 has nothing to explain
+    zero = lssa.load_actuator("paper").replace(stiffness=lssa.StiffnessPolynomial((1e-3, 2.0, 0.0)))
+    assert not [p for p in stiffness_section(Context(zero, [])).section.paragraphs if "intercept" in str(p)]

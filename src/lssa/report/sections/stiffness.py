@@ -60,6 +60,15 @@ def stiffness_section(ctx: Context) -> SectionResult:
     section.add(Formula("K_{axial}(y) = \\frac{dF_K}{dy}", "Eqs 11–12" if ctx.paper else ""))
     if ctx.paper:
         section.add("Eq. 12 of the paper is the derivative of Eq. 10 (1.24443 × 10⁻³ = 3 × 4.1481 × 10⁻⁴).")
+    intercept = float(a.stiffness.force(0.0))
+    if intercept != 0.0:  # what the maps and tables show at 0 kPa (the CLI's limits and force say it too)
+        limit = float(a.extension_limit(0.0).extension) if intercept < 0 else None
+        section.add(
+            f"$F_K(0)$ = {number(intercept)} N, not 0: the polynomial's constant term, the fit's intercept. So at "
+            f"0 kPa Eq. 14 gives a blocked force of {number(-intercept)} N"
+            + (f" and an extension limit of {number(limit)} mm, where $F_K = 0$" if limit is not None else "")
+            + ": the fit's offset, not a force or a motion of the unpressurised sleeve (read them as 0)."
+        )
     y = ctx.extensions
     frame = pd.DataFrame(
         {
@@ -77,6 +86,7 @@ def stiffness_section(ctx: Context) -> SectionResult:
     )
     record: dict[str, Any] = {
         "coefficients (highest power first)": list(a.stiffness.coefficients),
+        "FK(0), the intercept [N]": intercept,
         "table": {
             "extension [mm]": y,
             "FK [N]": a.stiffness.force(y),
