@@ -27,7 +27,7 @@ import time
 from pathlib import Path
 
 import numpy as np
-from _timing import best_of
+from _timing import best_of, finish, target
 
 ROOT = Path(__file__).resolve().parents[1]
 SPEC = ROOT / "examples" / "design-space.toml"
@@ -73,7 +73,10 @@ def main(count: int = 1_000_000, big: int = 10_000_000) -> None:
                 done, seconds, peak = run.stdout.split()
                 rows.append((int(done), float(seconds), int(peak) / 1024))
             (_, _, base), (done, seconds, peak) = rows
-            print(f"peak resident memory, a sweep of {done} designs: {peak:.0f} MiB (target <= 1024 MiB)")
+            ok = target(f"peak memory, a sweep of {done} designs", peak, 1024.0, " MiB")
+            print(
+                f"peak resident memory, a sweep of {done} designs: {peak:.0f} MiB (target <= 1024 MiB: {ok})"
+            )
             print(f"  the same imports alone (baseline):                          {base:.0f} MiB")
             print(f"  its wall time: {seconds:.1f} s ({done / seconds:.3g} designs/s)")
 
@@ -115,7 +118,7 @@ def main(count: int = 1_000_000, big: int = 10_000_000) -> None:
         print(f"  bare force evaluation, Actuator.force(P, y).force (baseline):  {t_force:.3f} s (best of 3)")
         print(
             f"  run_sweep to Parquet, end to end (in process):                {t_sweep:.3f} s (best of 3; "
-            f"target <= 2 s), {t_sweep / t_force:.1f}x the baseline"
+            f"target <= 2 s: {target('run_sweep to Parquet', t_sweep, 2.0, ' s')}), {t_sweep / t_force:.1f}x the baseline"
         )
         print(f"    {result.chunks} chunks, {size / 1e6:.0f} MB of Parquet")
         print(f"  lssa sweep as a fresh process (imports, progress, summary):   {t_cli:.3f} s")
@@ -123,3 +126,4 @@ def main(count: int = 1_000_000, big: int = 10_000_000) -> None:
 
 if __name__ == "__main__":
     main(*(int(a) for a in sys.argv[1:3]))
+    finish()
