@@ -234,3 +234,17 @@ def test_whole_numbers_with_thousands_separators_need_the_decimal_mark_said(tmp_
     # F = 2500 / 1013 y exactly through three points: slope 2.4679..., intercept 0
     values = {row["power"]: row["coefficient"] for row in json.loads(result.stdout)["coefficients"]}
     assert values == pytest.approx({1: 2500.0 / 1013.0, 0: 0.0}, rel=1e-12, abs=1e-9)
+
+
+def test_load_and_extension_beside_a_strain_are_read_as_before(tmp_path):
+    # a strain column beside load and extension but no stress: stretch and stress both from the coupon,
+    # λ = 1 + u / 33 mm and P = F / 18 mm², as lssa read such a file before issue 26 (the strain, 1 % off
+    # here, is not what is used; only a strain beside a force without an extension gives P = F / A0)
+    path = tmp_path / "sef.csv"
+    path.write_text(
+        "Gauge length (mm),33\nSpecimen width (mm),6\nSpecimen thickness (mm),3\n\n"
+        "Time (s),Extension (mm),Load (N),Tensile strain (%)\n0,0,0,0\n1,3.3,1.8,11\n2,6.6,3.0,21\n3,9.9,4,31\n"
+    )
+    test = lssa.read_test(path)
+    assert test.data["stretch"].tolist() == pytest.approx([1.0, 1.1, 1.2, 1.3], rel=1e-15)
+    assert test.data["nominal stress"].tolist() == pytest.approx([0.0, 0.1, 3.0 / 18, 4.0 / 18], rel=1e-15)

@@ -765,7 +765,9 @@ def _tensile(raws, metadata, given, where, cut_failure) -> TestData:
             note = "true stress converted as incompressible: P = σ_true / λ"
         if stretch is None or stress is None:
             # from load and extension: the specimen's size (the file's header, or --specimen)
-            if stretch is None and stress is None:
+            if {"extension", "force"} <= set(v):  # load and extension give both (as they always did)
+                use = ["extension", "force"]
+            elif stretch is None and stress is None:
                 raw.need("extension", "force")
                 use = [k for k in ("extension", "force") if k in v]
             elif stretch is None:  # a stress and an extension: the gauge length
