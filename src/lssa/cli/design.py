@@ -149,3 +149,67 @@ def _scatter(frame, x: str, y: str, path: Path, note: str) -> None:
     fig.savefig(tmp)
     plt.close(fig)
     tmp.replace(path)
+
+
+@click.command("tolerance")
+@click.argument("design")
+@click.argument("spec", type=click.Path(dir_okay=False))
+@output_option("Write the force-curve bands to PATH (.csv or .json).")
+@overwrite_option
+@click.option(
+    "--sensitivity",
+    "sensitivity",
+    metavar="PATH",
+    default=None,
+    help="Write the Sobol indices and their intervals to PATH (.csv or .json).",
+)
+@click.option("--plot", "plot", metavar="PATH", help="Also draw the bands (.png, .pdf or .svg).")
+def tolerance(design, spec, output, overwrite, sensitivity, plot) -> None:
+    """Printing scatter of DESIGN (a design file or a shipped design) from SPEC (TOML): Monte Carlo
+    percentile bands of the force curve, and Sobol first-order and total indices (with 95 %
+    bootstrap intervals) of the blocked force, the force at the required extension and the
+    extension limit to each scattered value (docs/design.md)."""
+    from ..design.tolerance import read_tolerance
+    from ..design.tolerance import tolerance as run
+    from ..io.design import load_actuator
+    from ..io.files import check_figure_path, check_writable
+    from ._common import render, resolve_format
+
+    actuator = load_actuator(design)
+    settings = read_tolerance(spec)
+    for path in (output, sensitivity):
+        if path:
+            check_writable(path, overwrite=overwrite)
+    if plot:
+        check_figure_path(plot, overwrite=overwrite)
+    if output and sensitivity and Path(output).resolve() == Path(sensitivity).resolve():
+        raise InputError("-o and --sensitivity name the same file", where=output)
+    result = run(actuator, settings)
+    warn(result.stiffness)
+    bands = result.band_frame()
+    indices = result.sensitivity.to_frame()
+    from ..io.files import write_atomic
+
+    for frame, path in ((bands, output), (indices, sensitivity)):
+        if path:
+            write_atomic(path, render(frame, resolve_format(None, path)), overwrite=overwrite)
+    click.echo(
+        f"{result.samples} printed sleeves (Monte Carlo), {result.sensitivity.n} x "
+        f"{len(result.sensitivity.inputs) + 2} evaluations for the Sobol indices; stiffness: {result.stiffness}"
+    )
+    if not output:
+        click.echo(render(bands, "table", floatfmt="{:.4g}"))
+    if not sensitivity:
+        click.echo(render(indices, "table", floatfmt="{:.3f}"))
+    if plot:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+
+        ax = result.plot()
+        ax.set_title(f"{actuator.name}: printing scatter, {settings.samples} sleeves", fontsize=9)
+        ax.figure.tight_layout()
+        ax.figure.savefig(plot)
+        plt.close(ax.figure)
+        click.echo(f"figure: {plot}")
