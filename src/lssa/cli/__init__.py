@@ -65,6 +65,10 @@ COMMANDS: dict[str, tuple[str, str]] = {
         "lssa.cli.design:sweep",
         "Sweep a design space (TOML spec): each design's outputs, to Parquet.",
     ),
+    "tolerance": (
+        "lssa.cli.design:tolerance",
+        "Printing scatter of a design: force-curve bands and Sobol sensitivity indices.",
+    ),
 }
 
 
