@@ -28,6 +28,10 @@ COMMANDS: dict[str, tuple[str, str]] = {
         "lssa.cli.experiments:calibrate",
         "Identify design parameters from test data, with standard errors.",
     ),
+    "optimize": (
+        "lssa.cli.optimize:optimize",
+        "Optimise a design space (TOML spec) for one or more objectives: the Pareto front, design files.",
+    ),
     "plot": ("lssa.cli.experiments:plot", "A quick figure of a design's model and test data."),
     "force": ("lssa.cli.core:force", "Net force and its components over pressure x extension (Eq. 14)."),
     "pressure": ("lssa.cli.core:pressure", "Pressure needed for a net force at an extension (Eq. 14 for P)."),
