@@ -539,3 +539,49 @@ def test_the_dagger_follows_the_fits_structured_flags_not_its_warning_text():
     assert _with_fit(small).not_identified() == [] and _with_fit(small).not_significant() == [
         "stiffness_scale"
     ]
+
+
+def test_calibration_flags_say_each_warning_structured():
+    # Calibration.flags: one (kind, parameters named) per warning, in order, so that the report's
+    # hypotheses note never parses a warning's text. A bound the optimum lies beyond: "on bound"
+    from lssa.identify.calibrate import CalibrationWarning, calibrate
+    from lssa.io.paper import paper_experiments
+
+    fig5 = paper_experiments()["fig5"]
+    paper = load_actuator("paper")
+    # s fits Fig. 5 at about 0.7 (the report's calibration): held to 0.1-0.2, it ends on 0.2
+    with pytest.warns(CalibrationWarning):
+        fit = calibrate(
+            paper,
+            fig5,
+            ["stiffness_scale"],
+            bounds={"stiffness_scale": (0.1, 0.2)},
+            initial={"stiffness_scale": 0.15},
+        )
+    assert fit.values["stiffness_scale"] == pytest.approx(0.2)
+    assert len(fit.flags) == len(fit.warnings)
+    assert ("on bound", ("stiffness_scale",)) in fit.flags and fit.bounded == ("stiffness_scale",)
+    on = [w for w, (kind, _) in zip(fit.warnings, fit.flags) if kind == "on bound"]
+    assert on and all("on its bound" in w for w in on)
+    # two free parameters on one point: no degrees of freedom, and a direction the data cannot see
+    import dataclasses
+
+    one = dataclasses.replace(fig5, data=fig5.data.iloc[[2]].reset_index(drop=True))
+    with pytest.warns(CalibrationWarning):
+        fit = calibrate(paper, one, ["fold_length", "cap_outer_radius"])
+    kinds = [kind for kind, _ in fit.flags]
+    assert len(fit.flags) == len(fit.warnings) and "no degrees of freedom" in kinds
+    assert all(set(named) <= set(fit.names) for _, named in fit.flags)
+
+
+def test_the_hypotheses_note_is_made_from_the_flags():
+    from lssa.report.sections.prescribed import condense
+
+    flags = [("on bound", ("fold_length",)), ("correlated", ("cap_outer_radius", "stiffness_scale"))]
+    names = ["cap_outer_radius", "fold_length", "stiffness_scale"]
+    # in the fit's order, by their symbols; the reasons in the page's order
+    assert condense(flags, names) == "$R_{1o}$, $S$, $s$ not identified (on a bound; correlated beyond ±0.99)"
+    assert condense([("not converged", ())], names) == "the parameters not identified (see the fit)"
+    assert condense([("not significant", ("fold_length",))], names) == (
+        "$S$ not identified (standard error larger than the value)"
+    )

@@ -165,6 +165,11 @@ class Calibration:
     bounded : tuple of str
         The parameters on their bound, or within one standard error of it (their symmetric
         interval is not meaningful; also in `warnings`).
+    flags : tuple of (str, tuple of str)
+        One per entry of `warnings`, in order: what it says, as a kind (``"not converged"``,
+        ``"rejected steps"``, ``"no degrees of freedom"``, ``"not identifiable"``,
+        ``"correlated"``, ``"not significant"``, ``"on bound"``, ``"near bound"``), and the
+        parameters it names (for a reader that must not parse the warning's text).
     status : int
         ``least_squares``'s status: -1 improper input, 0 the evaluation limit, 1-4 a tolerance met.
     message : str
@@ -197,6 +202,7 @@ class Calibration:
     message: str = ""
     identifiability: Identifiability | None = field(repr=False, default=None)
     bounded: tuple[str, ...] = ()
+    flags: tuple[tuple[str, tuple[str, ...]], ...] = ()
 
     @property
     def success(self) -> bool:
@@ -680,11 +686,14 @@ def calibrate(
     dof = n - p
     rmse = float(np.sqrt(np.mean(residual**2)))
     messages = []
+    flags: list[tuple[str, tuple[str, ...]]] = []  # one per message: its kind and the parameters it names
     if not converged:
+        flags.append(("not converged", ()))
         messages.append(
             f"NOT CONVERGED after {result.nfev} evaluations: {result.message}; the values are the last point reached, not a result"
         )
     if invalid[0]:
+        flags.append(("rejected steps", ()))
         messages.append(
             f"{invalid[0]} trial step(s) reached designs the geometry does not allow and were rejected; "
             "the optimum may lie on that edge (check the geometry's order of radii and the stroke)"
@@ -696,6 +705,7 @@ def calibrate(
     cov_u = np.full((p, p), np.nan)
     identifiable = dof > 0
     if dof <= 0:
+        flags.append(("no degrees of freedom", ()))
         messages.append(
             f"{n} data points for {p} free parameters: no degrees of freedom left, no standard errors"
         )
@@ -706,6 +716,7 @@ def calibrate(
             for i, c in sorted(enumerate(direction), key=lambda t: -abs(t[1]))
             if abs(c) > 0.1
         )
+        flags.append(("not identifiable", tuple(names[i] for i, c in enumerate(direction) if abs(c) > 0.1)))
         messages.append(
             f"not identifiable: the data do not change when moving {combo} (relative units); fix one of them"
         )
@@ -720,6 +731,7 @@ def calibrate(
     for i in range(p):
         for j in range(i + 1, p):
             if abs(correlation[i, j]) > _CORRELATION_LIMIT:
+                flags.append(("correlated", (names[i], names[j])))
                 messages.append(
                     f"{names[i]} and {names[j]} are correlated at {correlation[i, j]:+.4f}: the data identify only a combination"
                 )
@@ -728,16 +740,20 @@ def calibrate(
     for i, name in enumerate(names):
         finding = verdict[name]
         if finding.verdict == NOT_IDENTIFIABLE and finding.large:  # (b) and (c) are said above
+            flags.append(("not identifiable", (name,)))
             messages.append(f"not identifiable: {name} = {finding.reason.split('; correlated with ')[0]}")
         elif finding.verdict == NOT_SIGNIFICANT:
+            flags.append(("not significant", (name,)))
             messages.append(f"not significant: {name} = {finding.reason}")
         if np.isclose(u[i], lb[i], rtol=1e-6, atol=1e-9) or np.isclose(u[i], ub[i], rtol=1e-6, atol=1e-9):
             bounded.append(name)
+            flags.append(("on bound", (name,)))
             messages.append(
                 f"{name} = {values[name]:.4g} {_unit(name)} is on its bound; its standard error is not meaningful"
             )
         elif math.isfinite(se[i]) and min(values[name] - lower[name], upper[name] - values[name]) < se[i]:
             bounded.append(name)
+            flags.append(("near bound", (name,)))
             messages.append(
                 f"{name} = {values[name]:.4g} {_unit(name)} is within one standard error ({se[i]:.3g}) of its bound: "
                 "the symmetric interval is not meaningful there"
@@ -767,6 +783,7 @@ def calibrate(
         message=str(result.message) + ("" if identifiable else "; not identifiable from these data"),
         identifiability=verdict,
         bounded=tuple(bounded),
+        flags=tuple(flags),
     )
 
 

@@ -264,7 +264,10 @@ def hypotheses(
     Returns
     -------
     pandas.DataFrame
-        Columns ``hypothesis``, ``free parameters``, ``RMSE [N]``, ``max error [N]``, ``values``.
+        Columns ``hypothesis``, ``free parameters``, ``RMSE [N]``, ``max error [N]``, ``values``
+        (a fitted row's values end with the warnings its fit raised). ``frame.attrs["fits"]``: per
+        row, None, or for a fitted row its values without the warnings and its fit's
+        :attr:`~lssa.identify.calibrate.Calibration.flags` (what each warning says, structured).
     """
     import pandas as pd
 
@@ -274,6 +277,7 @@ def hypotheses(
     rows = []
     base = compare(experiment, actuator)
     rows.append(("the design as given (Eq. 14 with FK)", "-", base.rmse, base.max_error, ""))
+    fits: list = [None]
 
     def fitted(free, title):
         with warnings.catch_warnings(record=True) as caught:
@@ -282,12 +286,14 @@ def hypotheses(
         values = "; ".join(
             f"{n} = {fit.values[n]:.4g} ± {fit.standard_errors[n]:.2g} {_unit(n)}" for n in fit.names
         )
+        fits.append((values, fit.flags))
         if caught:
             values += " (warnings: " + " | ".join(str(w.message) for w in caught) + ")"
         c = fit.comparisons()[0]
         rows.append((title, ", ".join(free), c.rmse, c.max_error, values))
 
     fitted(list(geometry), "geometry calibrated, FK as measured at 0 kPa")
+    fits.append(None)
     rows.append(
         (
             "any area non-increasing with y, FK as measured (lower bound of the two above)",
@@ -298,6 +304,7 @@ def hypotheses(
         )
     )
     fitted([*geometry, "stiffness_scale"], "geometry calibrated, stiffness under pressure = s × FK")
+    fits.append(None)
     rows.append(
         (
             f"any non-increasing area, stiffness under pressure <= {diag.max_consistent_scale:.3f} × FK",
@@ -307,6 +314,8 @@ def hypotheses(
             f"s <= {diag.max_consistent_scale:.3f} (largest s fitting within {diag.tolerance:g} N RMS)",
         )
     )
-    return pd.DataFrame(
+    frame = pd.DataFrame(
         rows, columns=["hypothesis", "free parameters", "RMSE [N]", "max error [N]", "values"]
     )
+    frame.attrs["fits"] = fits
+    return frame

@@ -15,22 +15,31 @@ if TYPE_CHECKING:  # pragma: no cover
     pass
 
 
+#: How the page says each kind of a fit's flag (:attr:`lssa.identify.calibrate.Calibration.flags`), in
+#: the order it lists them.
 _PROBLEMS = (
     ("not identifiable", "the data do not change along a combination of them"),
-    ("standard error exceeds", "standard error larger than the value"),
-    ("on its bound", "on a bound"),
-    ("within one standard error", "within one standard error of a bound"),
-    ("correlated at", "correlated beyond ±0.99"),
+    ("not significant", "standard error larger than the value"),
+    ("on bound", "on a bound"),
+    ("near bound", "within one standard error of a bound"),
+    ("correlated", "correlated beyond ±0.99"),
     ("no degrees of freedom", "no degrees of freedom left"),
 )
 
 
-def condense(messages, names) -> str:
-    """A fit's warnings as one short line: which parameters are not identified, and why."""
-    import re as _re
+def condense(flags, names) -> str:
+    """A fit's flags as one short line: which parameters are not identified, and why.
 
-    flagged = [n for n in names if any(_re.search(rf"\b{_re.escape(n)}\b", m) for m in messages)]
-    why = [text for key, text in _PROBLEMS if any(key in m for m in messages)]
+    Parameters
+    ----------
+    flags : sequence of (str, tuple of str)
+        The fit's :attr:`~lssa.identify.calibrate.Calibration.flags`: each warning's kind and the
+        parameters it names.
+    names : sequence of str
+        The fit's free parameters, in the order the line names them.
+    """
+    flagged = [n for n in names if any(n in named for _, named in flags)]
+    why = [text for kind, text in _PROBLEMS if any(k == kind for k, _ in flags)]
     who = symbols(", ".join(flagged)) if flagged else "the parameters"
     return f"{who} not identified ({'; '.join(why) or 'see the fit'})"
 
@@ -187,15 +196,16 @@ def prescribed_section(ctx: Context) -> SectionResult | None:
                 )
             )
             table = hypotheses(test, a)
+            fits = table.attrs.pop("fits", None) or [None] * len(table)  # (values, flags) of a fitted row
             values, notes = [], []
             for k, v in enumerate(table["values"]):
-                head, _, tail = str(v or "").partition(" (warnings: ")
+                head, flags = fits[k] if fits[k] is not None else (str(v or ""), ())
                 values.append(
-                    f"† {tidy(head)}" if tail else tidy(head)
+                    f"† {tidy(head)}" if flags else tidy(head)
                 )  # a fit that flags a parameter: not a design
-                if tail:
+                if flags:
                     names = [n.strip() for n in str(table["free parameters"].iloc[k]).split(",")]
-                    notes.append(f"hypothesis {k + 1}: {condense(tail.rstrip(')').split(' | '), names)}")
+                    notes.append(f"hypothesis {k + 1}: {condense(flags, names)}")
             table = table.assign(
                 values=values,
                 hypothesis=[tidy(h) for h in table["hypothesis"]],
