@@ -323,7 +323,7 @@ def fit_hysteresis(
 
     \b
     Example:
-      lssa fit-hysteresis cyclic.csv --model bouc_wen -o fit.toml --plot loops.png
+      lssa fit-hysteresis examples/cyclic.csv --model bouc_wen -o fit.toml --plot loops.png
     """
     from ..dynamics.hysteresis import fit_hysteresis as fit
     from ..errors import InputError

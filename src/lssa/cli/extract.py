@@ -69,9 +69,9 @@ def extract(
 
     \b
     Example:
-      lssa extract log.tsv --case prescribed_extension -o points.csv --plot log.png
+      lssa extract examples/log.tsv --case prescribed_extension -o points.csv --plot log.png
       lssa compare paper points.csv
-      lssa compare paper log.tsv --case prescribed_extension     # the log directly
+      lssa compare paper examples/log.tsv --case prescribed_extension     # the log directly
     """
     from ..errors import InputError
     from ..io.files import check_figure_path, check_writable, save_figure, write_atomic

@@ -226,7 +226,7 @@ def fit_material(
     \b
     Example:
       lssa fit-material src/lssa/data/treloar1944.csv --model all --plot out/fits.png
-      lssa fit-material coupon.csv --case uniaxial --model mooney_rivlin_5 --export ansys
+      lssa fit-material examples/coupon.csv --case uniaxial --model mooney_rivlin_5 --export ansys
     """
     from ..io.files import check_writable, save_figure, write_atomic
     from ..io.tensile import read_tensile_data
