@@ -73,6 +73,13 @@ def _need_felupe():
     "3D sector over half a tie period, the [ties] as discrete strips, no contact (a point where the section "
     "passes through itself is not trusted), no relaxation past snaps (lssa.fem.sector); far slower.",
 )
+@click.option(
+    "--material-bracket",
+    is_flag=True,
+    help="Solve the case twice: with the design's material (the paper: Table 1's MR5) and with a Drucker-stable "
+    "Yeoh fitted to its uniaxial curve at 0-100 % strain (lssa.fem.bracket); the table gives both forces and the "
+    "band between them. Uniaxial data do not fix the walls' multiaxial response: the band is that uncertainty.",
+)
 @format_option
 @output_option(
     "Write the curve to PATH (format from --format or the suffix); without it, a table on the terminal.",
@@ -80,7 +87,20 @@ def _need_felupe():
 )
 @plot_option
 @overwrite_option
-def fem(design, case, pressure, pressure_step, extension, follow, fe_model, fmt, output, plot, overwrite):
+def fem(
+    design,
+    case,
+    pressure,
+    pressure_step,
+    extension,
+    follow,
+    fe_model,
+    material_bracket,
+    fmt,
+    output,
+    plot,
+    overwrite,
+):
     """Solve one FE load case of DESIGN (a design file or a shipped name) with felupe.
 
     Every point carries its checks: `trusted` (a result: stable and not passing through
@@ -107,6 +127,11 @@ def fem(design, case, pressure, pressure_step, extension, follow, fe_model, fmt,
     if follow and case != "blocked":
         raise InputError(
             "volume control follows the pressure ramp of the blocked case only", where="--follow"
+        )
+    if material_bracket and (follow or fe_model == "sector"):
+        raise InputError(
+            "the material bracket solves the axisymmetric model's cases without --follow",
+            where="--material-bracket",
         )
     actuator = load_actuator(design)
     solver_case = CASES[case]
@@ -181,6 +206,24 @@ def fem(design, case, pressure, pressure_step, extension, follow, fe_model, fmt,
     steps = {"stiffness": 0, "blocked": ramp + 1, "extension": ramp + 1}[solver_case] + (
         0 if y is None else len(y) + 1
     )
+    if material_bracket:
+        _bracket(
+            actuator,
+            design,
+            case,
+            solver_case,
+            p,
+            y,
+            settings,
+            pressure_step,
+            ramp,
+            steps,
+            fmt,
+            output,
+            plot,
+            overwrite,
+        )
+        return
     with click.progressbar(
         length=steps, label=f"FE {case} ({design})", file=sys.stderr, show_pos=True
     ) as bar:
@@ -258,6 +301,72 @@ def _read_stiffness(path):
         raise InputError(f"needs at least two rows, got {y.size}", where=str(path))
     order = np.argsort(y, kind="stable")
     return y[order], force[order]
+
+
+def _bracket(
+    actuator,
+    design,
+    case,
+    solver_case,
+    p,
+    y,
+    settings,
+    pressure_step,
+    ramp,
+    steps,
+    fmt,
+    output,
+    plot,
+    overwrite,
+):
+    """``lssa fem --material-bracket``: the case with both materials, the band between them."""
+    from ..fem.bracket import material_bracket
+    from ..io.files import save_figure, write_atomic
+
+    with click.progressbar(
+        length=2 * steps, label=f"FE {case} ({design}), material bracket", file=sys.stderr, show_pos=True
+    ) as bar:
+        bracket = material_bracket(
+            actuator,
+            solver_case,
+            pressure=p,
+            extension=y,
+            settings=settings,
+            progress=bar.update,
+            pressure_steps=ramp,
+        )
+    frame = bracket.to_frame()
+    stable = bracket.materials[1]
+    constants = ", ".join(f"{k} = {v:.5g} MPa" for k, v in stable.parameters.items())
+    header = f"lssa fem {case}, material bracket ({bracket.labels[1]}: {constants}): {bracket.message}"
+    if fmt is None:
+        fmt = "json" if output and output.lower().endswith(".json") else "csv" if output else "table"
+    if output:
+        text = f"# {header}\n" + frame.to_csv(index=False) if fmt == "csv" else render(frame, fmt)
+        write_atomic(output, text, overwrite=overwrite)
+    else:
+        sys.stdout.write(render(frame, fmt))
+        sys.stdout.flush()
+    if plot:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+
+        fig, ax = plt.subplots(figsize=(6, 4))
+        bracket.plot(ax)
+        save_figure(fig, plot, overwrite=overwrite, dpi=120)
+    click.echo(
+        f"lssa: note: {bracket.labels[1]} ({constants}) fits the same uniaxial curve; uniaxial data cannot fix the "
+        "walls' multiaxial response, so the band is part of the prediction's uncertainty",
+        err=True,
+    )
+    for label, curve in zip(bracket.labels, bracket.curves):
+        if not curve.complete:
+            click.echo(f"lssa: warning: {label}: {curve.message}", err=True)
+    width = frame["band width [N]"].abs().max()
+    summary = f"{case}, material bracket: {len(frame)} points, widest band {width:.4g} N"
+    click.echo(f"{summary}; wrote {output}" if output else summary, err=True)
 
 
 @click.command("fem-calibrate")

@@ -1,0 +1,214 @@
+"""A material bracket of the FE predictions: the design's wall material and a Drucker-stable one
+fitted to the same uniaxial curve.
+
+A uniaxial tensile test fixes one load case of a hyperelastic model; the sleeve's walls are
+loaded multiaxially (bent, stretched along the wall and around the hoop: between planar and
+equibiaxial tension). Two models that fit the same uniaxial curve can differ there by a factor of
+several: Table 1's five-parameter Mooney-Rivlin (MR5) gives a planar nominal stress of 12.0 MPa at
+λ = 1.5 and a uniaxial one of 4.16 MPa; a Yeoh model with non-negative constants (Drucker-stable in
+every load case) fitted to MR5's own uniaxial curve over 0-100 % strain gives 4.4 MPa planar at the
+same stretch. Neither is the right one: the data cannot tell them apart. The bracket solves every FE
+case with both and reports the two forces as a band (:class:`MaterialBracket`), so that a
+prediction says how much of it rests on the multiaxial response nobody measured.
+
+Examples
+--------
+>>> from lssa import load_actuator
+>>> from lssa.materials import TPU85A
+>>> stable = stable_counterpart(TPU85A)
+>>> stable.model, bool(stable.drucker_stable("planar", [1.5, 3.0]).all())
+('yeoh_3', True)
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from ..units import convert
+
+__all__ = [
+    "BRACKET_MODEL",
+    "BRACKET_STRAIN_RANGE",
+    "MaterialBracket",
+    "material_bracket",
+    "stable_counterpart",
+]
+
+#: The Drucker-stable model of the bracket: Yeoh (three terms) with non-negative constants; an
+#: increasing, convex function of I1 is Drucker-stable in every load case. [-]
+BRACKET_MODEL = "yeoh_3"
+
+#: Engineering strains of the uniaxial curve the stable model is fitted to: the range the sleeve's
+#: walls reach (the paper design's FE: principal stretches up to about 1.5 at 200 kPa), not the
+#: coupon's 660 %, over which no stable Yeoh follows MR5's stiff start. [-]
+BRACKET_STRAIN_RANGE = (0.0, 1.0)
+
+
+def stable_counterpart(
+    material, *, strain_range: tuple[float, float] = BRACKET_STRAIN_RANGE, points: int = 41
+):
+    """A Drucker-stable :data:`BRACKET_MODEL` fitted to `material`'s own uniaxial curve.
+
+    Parameters
+    ----------
+    material : lssa.materials.Material
+        The wall material (a ``(name, constants)`` pair is converted).
+    strain_range : (float, float)
+        Engineering strains of the curve fitted. [-]
+    points : int
+        Points of the curve, equally spaced in strain. [-]
+
+    Returns
+    -------
+    lssa.materials.Material
+        With its constants' source saying what it was fitted to.
+    """
+    from ..materials import Material, as_material, fit
+
+    material = as_material(material)
+    strain = np.linspace(strain_range[0], strain_range[1], points)
+    stretch = 1.0 + strain
+    stress = np.asarray(material.stress("uniaxial", stretch), dtype=float)
+    names = Material(BRACKET_MODEL, C10=1.0, C20=0.0, C30=0.0).parameter_names
+    result = fit(
+        BRACKET_MODEL,
+        {"uniaxial": (stretch, stress)},
+        bounds={name: (0.0, np.inf) for name in names},
+    )
+    return Material(
+        BRACKET_MODEL,
+        result.parameters,
+        source=(
+            f"fitted (C_i0 >= 0: Drucker-stable) to the uniaxial curve of {material.model} at "
+            f"{100 * strain_range[0]:g}-{100 * strain_range[1]:g} % strain"
+        ),
+    )
+
+
+@dataclass(frozen=True)
+class MaterialBracket:
+    """One FE case solved with two wall materials that fit the same uniaxial curve.
+
+    Attributes
+    ----------
+    case : str
+        The FE case (``"stiffness"``, ``"blocked"``, ``"extension"``).
+    labels : tuple of str
+        The two materials: the design's, then the Drucker-stable one.
+    curves : tuple of FemCurve
+        The case with each.
+    materials : tuple of lssa.materials.Material
+    """
+
+    case: str
+    labels: tuple[str, str]
+    curves: tuple
+    materials: tuple = field(repr=False)
+
+    @property
+    def complete(self) -> bool:
+        """Both curves reached their end."""
+        return all(c.complete for c in self.curves)
+
+    @property
+    def message(self) -> str:
+        return "; ".join(f"{label}: {c.message}" for label, c in zip(self.labels, self.curves))
+
+    def to_frame(self):
+        """One row per target point (pandas DataFrame): each material's force, and the band (``low``,
+        ``high``, ``width``) where both points are results (trusted), else NaN."""
+        import pandas as pd
+
+        a, b = self.curves
+        n = max(a.force.size, b.force.size)
+        longer = a if a.force.size >= b.force.size else b
+
+        def padded(curve, values, fill=np.nan):
+            out = np.full(n, fill, dtype=float)
+            out[: values.size] = values
+            return out
+
+        fa, fb = padded(a, a.force), padded(b, b.force)
+        ok = padded(a, a.trusted.astype(float), 0.0).astype(bool) & padded(
+            b, b.trusted.astype(float), 0.0
+        ).astype(bool)
+        low = np.where(ok, np.fmin(fa, fb), np.nan)
+        high = np.where(ok, np.fmax(fa, fb), np.nan)
+        return pd.DataFrame(
+            {
+                "extension [mm]": longer.extension,
+                "pressure [kPa]": convert(longer.pressure, "pressure", "kPa"),
+                f"force {self.labels[0]} [N]": fa + 0.0,
+                f"force {self.labels[1]} [N]": fb + 0.0,
+                "band low [N]": low + 0.0,
+                "band high [N]": high + 0.0,
+                "band width [N]": high - low,
+                "both trusted": ok,
+            }
+        )
+
+    def plot(self, ax=None):
+        """Both curves and the band between them. Returns the axes."""
+        import matplotlib.pyplot as plt
+
+        if ax is None:
+            _, ax = plt.subplots(figsize=(6, 4))
+        frame = self.to_frame()
+        x = frame["pressure [kPa]"] if self.case == "blocked" else frame["extension [mm]"]
+        ax.fill_between(
+            x, frame["band low [N]"], frame["band high [N]"], color="0.85", label="material bracket"
+        )
+        for label, curve in zip(self.labels, self.curves):
+            curve.plot(ax, label=f"FE, {label}")
+        ax.legend(fontsize=8)
+        return ax
+
+
+def material_bracket(
+    actuator,
+    case: str,
+    *,
+    pressure: float = 0.0,
+    extension: ArrayLike | None = None,
+    settings=None,
+    ties=None,
+    pressure_steps: int | None = None,
+    progress: Callable[[int], None] | None = None,
+) -> MaterialBracket:
+    """Solve an FE case with the design's material and with its Drucker-stable counterpart.
+
+    Parameters
+    ----------
+    actuator : Actuator
+    case : {"stiffness", "blocked", "extension"}
+    pressure, extension, settings, ties, pressure_steps, progress
+        As for :func:`lssa.fem.model.solve_case`.
+
+    Returns
+    -------
+    MaterialBracket
+    """
+    from .model import fem_material, solve_case
+
+    first = fem_material(actuator)
+    second = stable_counterpart(first)
+    label = "MR5 (Table 1)" if first.model == "mooney_rivlin_5" else first.model
+    curves = tuple(
+        solve_case(
+            actuator,
+            case,
+            pressure=pressure,
+            extension=extension,
+            settings=settings,
+            material=m,
+            ties=ties,
+            progress=progress,
+            **({} if pressure_steps is None else {"pressure_steps": pressure_steps}),
+        )
+        for m in (first, second)
+    )
+    return MaterialBracket(case, (label, "stable Yeoh"), curves, (first, second))

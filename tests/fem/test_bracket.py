@@ -1,0 +1,126 @@
+"""The material bracket (lssa.fem.bracket): a Drucker-stable Yeoh fitted to MR5's uniaxial curve,
+and every FE case solved with both."""
+
+import numpy as np
+import pytest
+
+from lssa import load_actuator
+from lssa.fem import SectionSettings
+from lssa.fem.bracket import BRACKET_STRAIN_RANGE, material_bracket, stable_counterpart
+from lssa.materials import TPU85A
+
+PAPER = load_actuator("paper")
+
+
+def _planar_mr5(lam, C10, C01, C20, C11, C02):
+    # by hand: planar tension λ1 = λ, λ2 = 1, λ3 = 1/λ, so I1 = I2 = λ² + 1 + λ⁻²; nominal stress
+    # P = 2 (λ - λ⁻³) (∂W/∂I1 + ∂W/∂I2) for the five-term Mooney-Rivlin (Eq. 1, corrected)
+    i = lam**2 + 1 + lam**-2 - 3
+    w1 = C10 + 2 * C20 * i + C11 * i
+    w2 = C01 + C11 * i + 2 * C02 * i
+    return 2 * (lam - lam**-3) * (w1 + w2)
+
+
+def _planar_yeoh(lam, C10, C20, C30):
+    i = lam**2 + 1 + lam**-2 - 3
+    return 2 * (lam - lam**-3) * (C10 + 2 * C20 * i + 3 * C30 * i**2)
+
+
+def test_mr5_planar_stress_is_the_issues_12_mpa():
+    # issue 25: MR5 (Table 1) gives 12.0 MPa planar at λ = 1.5; by the closed form above 12.019 MPa
+    got = float(TPU85A.stress("planar", 1.5))
+    assert got == pytest.approx(_planar_mr5(1.5, **TPU85A.parameters), rel=1e-12)
+    assert got == pytest.approx(12.0, abs=0.05)
+
+
+def test_the_stable_counterpart_fits_the_same_uniaxial_curve_and_is_stable_everywhere():
+    yeoh = stable_counterpart(TPU85A)
+    c = yeoh.parameters
+    assert yeoh.model == "yeoh_3" and min(c.values()) >= 0.0  # non-negative: Drucker-stable by construction
+    for lc in ("uniaxial", "equibiaxial", "planar"):
+        assert (
+            yeoh.stable_ranges(lc, (0.1, 10.0)) == [(0.1, 10.0)]
+            or yeoh.drucker_stable(lc, np.linspace(0.1, 10.0, 400)).all()
+        )
+    assert not TPU85A.drucker_stable("planar", np.array([2.0])).all()  # MR5 is not (0.58-1.73 only)
+    # the same uniaxial curve, within 25 % RMS (relative) over 0-100 % strain: a stable Yeoh cannot
+    # follow MR5's stiff start (1.74 MPa at 10 %), which is why the fit range is the walls' own
+    lam = 1.0 + np.linspace(0.05, BRACKET_STRAIN_RANGE[1], 20)
+    rel = yeoh.stress("uniaxial", lam) / TPU85A.stress("uniaxial", lam) - 1.0
+    assert np.sqrt(np.mean(rel**2)) < 0.25
+    # and far softer multiaxially: planar at λ = 1.5 below half of MR5's 12.0 MPa (issue 25: 4.7 MPa for
+    # the audit's fit), by the Yeoh closed form
+    planar = float(yeoh.stress("planar", 1.5))
+    assert planar == pytest.approx(_planar_yeoh(1.5, **c), rel=1e-12)
+    assert 3.0 < planar < 6.0
+
+
+def test_bracket_of_the_stiffness_case_scales_with_the_shear_modulus_at_small_extension():
+    # at small strain an incompressible solid's force is proportional to its shear modulus (same
+    # geometry; the model's ties, contact penalty and bulk modulus scale with it too): the two
+    # materials' FK(0.05 mm) are in the ratio of their initial shear moduli, to 1 % (the
+    # nonlinearity of a 0.05 mm pull on a 40 mm stroke)
+    coarse = SectionSettings(element_size=1.0, elements_through_wall=2)
+    bracket = material_bracket(PAPER, "stiffness", extension=[0.05], settings=coarse)
+    assert bracket.complete, bracket.message
+    mr5, yeoh = bracket.curves
+    ratio = yeoh.force[-1] / mr5.force[-1]
+    mu = bracket.materials[1].initial_shear_modulus() / bracket.materials[0].initial_shear_modulus()
+    assert ratio == pytest.approx(mu, rel=0.01)
+    frame = bracket.to_frame()
+    assert frame["both trusted"].all()
+    assert (frame["band low [N]"] <= frame["band high [N]"]).all()
+    assert frame["band width [N]"].iloc[-1] == pytest.approx(abs(mr5.force[-1] - yeoh.force[-1]), rel=1e-12)
+    assert list(frame.columns[:4]) == [
+        "extension [mm]",
+        "pressure [kPa]",
+        "force MR5 (Table 1) [N]",
+        "force stable Yeoh [N]",
+    ]
+
+
+@pytest.fixture()
+def coarse_design(tmp_path):
+    from pathlib import Path
+
+    from lssa.data import __file__ as data
+
+    text = (Path(data).parent / "paper.toml").read_text(encoding="utf-8")
+    coarse = text.replace('element_size = "0.25 mm"', 'element_size = "1 mm"').replace(
+        "elements_through_wall = 4", "elements_through_wall = 2"
+    )
+    assert coarse != text  # the mesh really is coarsened
+    path = tmp_path / "coarse.toml"
+    path.write_text(coarse, encoding="utf-8")
+    return path
+
+
+def test_cli_material_bracket_writes_both_forces_and_the_band(tmp_path, coarse_design):
+    import pandas as pd
+    from click.testing import CliRunner
+
+    from lssa.cli import cli
+
+    out, png = tmp_path / "band.csv", tmp_path / "band.png"
+    args = ["fem", str(coarse_design), "--case", "stiffness", "-y", "0.05 mm", "--material-bracket"]
+    result = CliRunner().invoke(cli, [*args, "-o", str(out), "--plot", str(png)])
+    assert result.exit_code == 0, result.output
+    assert "uniaxial data cannot fix the walls' multiaxial response" in result.output
+    frame = pd.read_csv(out, comment="#")
+    assert frame["both trusted"].all() and png.stat().st_size > 0
+    a, b = frame["force MR5 (Table 1) [N]"], frame["force stable Yeoh [N]"]
+    assert frame["band width [N]"].tolist() == pytest.approx((a - b).abs().tolist(), rel=1e-9)
+    header = out.read_text().splitlines()[0]
+    assert header.startswith("# lssa fem stiffness, material bracket (stable Yeoh: C10 = ")
+
+
+def test_cli_material_bracket_refuses_the_sector_and_follow_in_one_line(coarse_design):
+    from click.testing import CliRunner
+
+    from lssa.cli import cli
+
+    for extra in (["--model", "sector"], ["--case", "blocked", "--follow"]):
+        result = CliRunner().invoke(cli, ["fem", str(coarse_design), "--material-bracket", *extra])
+        assert result.exit_code == 2, result.output
+        assert "--material-bracket" in result.output or "--follow" in result.output
+        assert "Traceback" not in result.output
