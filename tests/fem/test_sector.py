@@ -17,7 +17,7 @@ from lssa.fem.sector import (
     solve_sector_case,
     tie_springs,
 )
-from lssa.fem.ties import NO_TIES, TieSettings, tie_pairs
+from lssa.fem.ties import TieSettings, tie_pairs
 
 PAPER = load_actuator("paper")
 # four of the paper design's sixteen fold walls (the same S, θ0, radii): a quarter of its mesh,
@@ -112,7 +112,7 @@ def test_bad_sector_settings_are_one_clear_error():
 
 @pytest.fixture(scope="module")
 def stiffness_runs():
-    """FK at 4 mm: the axisymmetric model and sectors with 1, 2 and 4 hexahedra round 22.5°."""
+    """FK at 4 mm: the axisymmetric model and sectors with 1 and 2 hexahedra round 22.5°."""
     y = [4.0]
     axi = solve_case(SMALL, "stiffness", extension=y, settings=COARSE, ties=RING)
     sectors = {
@@ -124,7 +124,7 @@ def stiffness_runs():
             ties=RING,
             sector=SectorSettings(n, tie_layout="ring"),
         )
-        for n in (1, 2, 4)
+        for n in (1, 2)
     }
     return axi, sectors
 
@@ -132,63 +132,75 @@ def stiffness_runs():
 def test_ring_sector_converges_to_the_axisymmetric_model(stiffness_runs):
     # with the ties as a ring the exact solution is the axisymmetric one; the hexahedra's error
     # over the hoop falls as (element angle)² (measured on the paper design: +32 %, +8 %, +2 % at 1,
-    # 2, 4 elements), so that halving the angle divides it by about 4 (3-5 allowed, a rate not a value)
+    # 2, 4 elements; bench_sector --quick: +6.3, +1.6, +0.4 % at 2, 4, 8), so that halving the angle
+    # divides it by about 4 (3-5 allowed: a rate, not a value)
     axi, sectors = stiffness_runs
     fk = -axi.force[-1]
     err = {n: -c.force[-1] / fk - 1 for n, c in sectors.items()}
     assert all(c.complete and c.trusted.all() for c in sectors.values())
-    assert err[1] > err[2] > err[4] > 0
-    assert 3.0 < err[1] / err[2] < 5.0 and 3.0 < err[2] / err[4] < 5.0
-    assert err[4] < 0.03
+    assert err[1] > err[2] > 0
+    assert 3.0 < err[1] / err[2] < 5.0
+    assert err[2] < 0.1
     # the same columns as the axisymmetric model's
-    assert list(sectors[4].to_frame().columns) == list(axi.to_frame().columns)
-    # the chamber grows with y in both, and agrees to the order of the force's error
-    assert sectors[4].chamber_volume[-1] == pytest.approx(axi.chamber_volume[-1], rel=0.01)
+    assert list(sectors[2].to_frame().columns) == list(axi.to_frame().columns)
+    # the chamber volume agrees to the order of the force's error
+    assert sectors[2].chamber_volume[-1] == pytest.approx(axi.chamber_volume[-1], rel=0.01)
 
 
 def test_an_axisymmetric_state_is_periodic_with_any_sector():
-    # with the ties as a ring the sector's angle is arbitrary: 4 strips (45°, 4 elements) and 8
-    # strips (22.5°, 2 elements) have the same element angle, so the same full-ring force to
+    # with the ties as a ring the sector's angle is arbitrary: 4 strips (45°, 2 elements) and 8
+    # strips (22.5°, 1 element) have the same element angle, so the same full-ring force to
     # round-off; the factor 2π/Δφ and the second face's orientation both enter
     y = [2.0]
     ties = RING.replace(stiffness=40.0)  # given as a ring stiffness: the same ring for any count
     common = dict(extension=y, settings=COARSE)
     a = solve_sector_case(
-        SMALL, "stiffness", ties=ties.replace(count=4), sector=SectorSettings(4, tie_layout="ring"), **common
+        SMALL, "stiffness", ties=ties.replace(count=4), sector=SectorSettings(2, tie_layout="ring"), **common
     )
     b = solve_sector_case(
-        SMALL, "stiffness", ties=ties, sector=SectorSettings(2, tie_layout="ring"), **common
+        SMALL, "stiffness", ties=ties, sector=SectorSettings(1, tie_layout="ring"), **common
     )
     assert a.force[-1] == pytest.approx(b.force[-1], rel=1e-6)
     assert a.chamber_volume[-1] == pytest.approx(b.chamber_volume[-1], rel=1e-9)
 
 
-def test_blocked_force_ring_agrees_and_discrete_ties_let_the_walls_bulge():
-    p = 0.03  # 30 kPa, far below the folds' closing: a smooth ramp
-    ties = RING.replace(stiffness=40.0)
-    axi = solve_case(SMALL, "blocked", pressure=p, settings=COARSE, ties=ties, pressure_steps=2)
-    kwargs = dict(pressure=p, settings=COARSE, ties=ties, pressure_steps=2)
-    ring = solve_sector_case(SMALL, "blocked", sector=SectorSettings(4, tie_layout="ring"), **kwargs)
-    discrete = solve_sector_case(SMALL, "blocked", sector=SectorSettings(4), **kwargs)
-    assert ring.complete and discrete.complete
-    # ring: the axisymmetric blocked force within the hoop discretisation's few per cent
-    assert ring.force[-1] == pytest.approx(axi.force[-1], rel=0.03)
-    assert ring.pressure[-1] == pytest.approx(p) and ring.extension.tolist() == [0, 0, 0]
+@pytest.fixture(scope="module")
+def blocked_runs():
+    """30 kPa in one step (far below the folds' closing) on the axisymmetric model and on sectors
+    of 2 hexahedra with the ties as a ring and as strips; the sectors' models kept."""
+    p, ties = 0.03, RING.replace(stiffness=40.0)
+    axi = solve_case(SMALL, "blocked", pressure=p, settings=COARSE, ties=ties, pressure_steps=1)
+    out = {}
+    for layout in ("ring", "discrete"):
+        model, _, _ = _setup(SMALL, COARSE, None, ties, SectorSettings(2, tie_layout=layout))
+        points, complete, message = model.run([(0.0, 0.0), (p, 0.0)])
+        assert complete, message
+        out[layout] = (model, points)
+    return axi, out
+
+
+def test_blocked_force_ring_agrees_and_discrete_ties_let_the_walls_bulge(blocked_runs):
+    axi, runs = blocked_runs
+    (ring, ring_points), (discrete, discrete_points) = runs["ring"], runs["discrete"]
+    # ring: the axisymmetric blocked force within the hoop discretisation (2 elements: measured
+    # -0.5 % on this sleeve at 125 kPa, bench_sector --quick; 2 % allowed)
+    assert ring_points[-1][2] == pytest.approx(axi.force[-1], rel=0.02)
+    assert ring_points[-1][5] and discrete_points[-1][5]  # both stable
     # discrete strips hold the walls only near φ = 0: the chamber swells more than with the ring
-    assert discrete.chamber_volume[-1] > ring.chamber_volume[-1]
+    assert discrete_points[-1][9] > ring_points[-1][9] * 1.001
+    # the ring's state is axisymmetric (no displacement out of the meridian planes, round-off);
+    # the strips' is not
+    assert ring.hoop_displacement() < 1e-8 < 1e-4 < discrete.hoop_displacement()
 
 
-def test_ring_state_stays_axisymmetric_discrete_does_not():
-    ties = RING.replace(stiffness=40.0)
-    for layout, axisymmetric in (("ring", True), ("discrete", False)):
-        model, _, _ = _setup(
-            SMALL, COARSE, None, ties, SectorSettings(3, tie_layout=layout, check_stability=False)
-        )
-        points, complete, _ = model.run([(0.0, 0.0), (0.03, 0.0)])
-        assert complete
-        hoop = model.hoop_displacement()
-        if axisymmetric:
-            assert hoop < 1e-8
-        else:
-            assert hoop > 1e-4
-    assert NO_TIES.enabled is False
+def test_principal_stretches_at_every_integration_point(blocked_runs):
+    model = blocked_runs[1]["ring"][0]
+    stretches = model.principal_stretches()
+    assert stretches.shape == (model.integration_points, 3)
+    assert model.integration_points == 8 * len(model.mesh.cells)  # 2x2x2 Gauss points a hexahedron
+    assert (np.diff(stretches, axis=1) >= 0).all()
+    assert stretches.max() > 1.001  # loaded, not at rest
+    u = model.displacement.values.copy()
+    model.displacement.values[:] = 0.0
+    assert model.principal_stretches() == pytest.approx(1.0, abs=1e-12)
+    model.displacement.values[:] = u

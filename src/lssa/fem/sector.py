@@ -451,6 +451,8 @@ class SectorModel:
         self.T = _reduction(mesh, self.dof1, base | cap)
         self.TT = self.T.T.tocsr()
         self.ring = 2 * math.pi / mesh.angle  # sector -> full ring
+        self._order = None  # the reduced system's ordering (:meth:`_solver`)
+        self._factored = None  # (matrix, SuperLU) of the last Newton solve
         self.integration_points = int(np.prod(self.displacement.extract()[0].shape[-2:]))
 
     @property
@@ -489,28 +491,41 @@ class SectorModel:
         return (self.TT @ K @ self.T).tocsc()
 
     def _solver(self, A, b):
-        """The Newton step on the free DOFs, reduced by the symmetry: ``T (Tᵀ A T)⁻¹ Tᵀ b``."""
+        """The Newton step on the free DOFs, reduced by the symmetry: ``T (Tᵀ A T)⁻¹ Tᵀ b``.
+
+        SuperLU with diagonal pivots on a reverse Cuthill-McKee ordering of the reduced system,
+        made once per model (the sector is a long, thin strip of nodes: measured on the paper
+        sleeve, 0.6 mm x 2 section, 8 hexahedra round, 41,900 unknowns: 3.3 s a factorization,
+        against 7.2 s with SuperLU's MMD_AT_PLUS_A, which the axisymmetric model uses, and 90 s with
+        its default COLAMD; ``benchmarks/bench_sector.py``). The factorization is kept for the
+        point's stability check (:meth:`run`).
+        """
         import felupe as fem
+        from scipy.sparse.csgraph import reverse_cuthill_mckee
         from scipy.sparse.linalg import splu
 
         if not (np.isfinite(A.data).all() and np.isfinite(b).all()):
             raise fem.NewtonConvergenceError(
                 "the linear system is not finite (a trial state past an overshoot)"
             )
-        Ar = (self.TT @ A @ self.T).tocsc()
+        Ar = (self.TT @ A @ self.T).tocsr()
         br = self.TT @ np.asarray(b, dtype=float).ravel()
+        if self._order is None or len(self._order) != Ar.shape[0]:
+            self._order = reverse_cuthill_mckee(Ar, symmetric_mode=True)
+        order = self._order
+        Ap = Ar[order][:, order].tocsc()
         try:
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore")
-                # as the axisymmetric model's solve: symmetric ordering, diagonal pivots
-                lu = splu(
-                    Ar, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0, options={"SymmetricMode": True}
-                )
-                x = lu.solve(br)
+                lu = splu(Ap, permc_spec="NATURAL", diag_pivot_thresh=0.0, options={"SymmetricMode": True})
+                xp = lu.solve(br[order])
         except RuntimeError as exc:
             raise fem.NewtonConvergenceError(f"the tangent could not be factorized ({exc})") from None
-        if not np.isfinite(x).all():
+        if not np.isfinite(xp).all():
             raise fem.NewtonConvergenceError("the tangent could not be factorized (singular)")
+        self._factored = (Ap, lu)
+        x = np.empty_like(xp)
+        x[order] = xp
         return self.T @ x
 
     def _check(self, dx, x, f, xtol, ftol, dof1=None, dof0=None, items=None, **later):
@@ -524,7 +539,7 @@ class SectorModel:
 
     def principal_stretches(self) -> np.ndarray:
         """(npoints, 3) principal stretches at the integration points, ascending. [-]"""
-        F = self.displacement.extract()[0]  # (3, 3, q, c)
+        F = self.displacement.extract()  # (3, 3, q, c)
         F = np.moveaxis(F.reshape(3, 3, -1), -1, 0)
         c = np.linalg.eigvalsh(np.einsum("nki,nkj->nij", F, F))
         return np.sqrt(np.clip(c, 0.0, None))
@@ -572,12 +587,6 @@ class SectorModel:
         self.boundaries["move"].value = y
         items = self.items if p != 0.0 else [i for i in self.items if i is not self.pressure]
         ext0 = fem.dof.apply(self.field, self.boundaries, self.dof0)
-        tangent = {}
-
-        class Capture(fem.Plugin):  # the last iteration's tangent, for the point's stability check
-            def after_iteration(self, context, state):
-                tangent["K"] = state.jac
-
         with warnings.catch_warnings(), np.errstate(all="ignore"):
             warnings.simplefilter("ignore")
             res = fem.newtonraphson(
@@ -591,11 +600,10 @@ class SectorModel:
                 verbose=0,
                 solver=self._solver,
                 check=self._check,
-                plugins=[Capture()],
                 **newton_options(),
             )
         self.field.link(res.x)
-        return res, tangent["K"]
+        return res
 
     def run(
         self,
@@ -622,7 +630,7 @@ class SectorModel:
                 saved = self._state()
                 trial = min(1.0, lam + h)
                 try:
-                    res, K = self._attempt(p0 + trial * (p1 - p0), y0 + trial * (y1 - y0), tol)
+                    res = self._attempt(p0 + trial * (p1 - p0), y0 + trial * (y1 - y0), tol)
                     spent += res.iterations
                 except (fem.NewtonConvergenceError, ArithmeticError, np.linalg.LinAlgError, ValueError):
                     spent += MAXITER
@@ -643,7 +651,9 @@ class SectorModel:
                 h = min(2 * h, 1.0 - lam)
             p0, y0 = p1, y1
             check = (
-                stability(self.reduced(K)) if self.sector.check_stability else Stability(True, 0, math.nan)
+                stability(self._factored[0], lu=self._factored[1])  # the last Newton solve's, reduced
+                if self.sector.check_stability
+                else Stability(True, 0, math.nan)
             )
             points.append(
                 (
