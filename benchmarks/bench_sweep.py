@@ -20,6 +20,7 @@ Run: ``python benchmarks/bench_sweep.py [designs] [big]`` (defaults 1000000 1000
 
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
 import tempfile
@@ -50,6 +51,13 @@ status = dict(line.split(":", 1) for line in open("/proc/self/status"))
 hwm = int(status["VmHWM"].split()[0])
 print(hwm if hwm else resource.getrusage(resource.RUSAGE_SELF).ru_maxrss)
 """
+
+
+def _cpu(f) -> float:
+    """CPU time of this process (all its threads) that one call of `f` takes. [s]"""
+    start = time.process_time()
+    f()
+    return time.process_time() - start
 
 
 def main(count: int = 1_000_000, big: int = 10_000_000) -> None:
@@ -86,15 +94,18 @@ def main(count: int = 1_000_000, big: int = 10_000_000) -> None:
         actuator = lssa.Actuator(geometry, space.base.stiffness)
         y = np.linspace(0.0, 30.0, points)
         t_force = best_of(lambda: actuator.force(space.operating.pressure, y).force, repeat=3)[0]
+        # CPU time too: on a machine shared with other work, wall time counts the waits for a core
+        cpu_force = min(_cpu(lambda: actuator.force(space.operating.pressure, y).force) for _ in range(3))
         designs = geometry = actuator = None  # free the 10⁶ designs before the sweep
 
         # 2. the sweep, end to end to Parquet
-        times = []
+        times, cpus = [], []
         for i in range(3):
-            start = time.perf_counter()
+            start, cpu = time.perf_counter(), time.process_time()
             result = run_sweep(space, Path(tmp) / f"s{i}.parquet", samples=count)
             times.append(time.perf_counter() - start)
-        t_sweep = min(times)
+            cpus.append(time.process_time() - cpu)
+        t_sweep, cpu_sweep = min(times), min(cpus)
         size = sum(p.stat().st_size for p in (Path(tmp) / "s0.parquet").glob("*.parquet"))
         start = time.perf_counter()
         subprocess.run(
@@ -121,6 +132,11 @@ def main(count: int = 1_000_000, big: int = 10_000_000) -> None:
             f"target <= 2 s: {target('run_sweep to Parquet', t_sweep, 2.0, ' s')}), {t_sweep / t_force:.1f}x the baseline"
         )
         print(f"    {result.chunks} chunks, {size / 1e6:.0f} MB of Parquet")
+        print(
+            f"  CPU time (all threads): sweep {cpu_sweep:.3f} s, bare force evaluation {cpu_force:.3f} s, "
+            f"ratio {cpu_sweep / cpu_force:.1f}"
+        )
+        print(f"  load average at the end: {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
         print(f"  lssa sweep as a fresh process (imports, progress, summary):   {t_cli:.3f} s")
 
 
