@@ -157,6 +157,11 @@ def test_the_dataset_streams_and_resumes(space, tmp_path):
     np.testing.assert_array_equal(frame["stiffness.scale [-]"], space.sample(300)[:, 0])
     manifest = json.loads((out / "_lssa_sweep.json").read_text())
     assert manifest["complete"] and "held fixed" in manifest["stiffness"]
+    import pyarrow.parquet as pq
+
+    # each part says it too, for whoever reads a part alone
+    metadata = pq.read_schema(next(out.glob("part-*.parquet"))).metadata
+    assert b"FK(y) held fixed" in metadata[b"lssa.stiffness"]
     # interrupted: one part lost, the manifest not complete -> only that chunk is computed again
     parts = sorted(out.glob("part-*.parquet"))
     times = {p.name: p.stat().st_mtime_ns for p in parts}

@@ -353,7 +353,10 @@ def _table(space: DesignSpace, x: np.ndarray, start: int, points: int | None):
             columns[name] = pa.DictionaryArray.from_arrays(pa.array(values), pa.array(LIMITS))
         else:
             columns[name] = pa.array(values)
-    return pa.table(columns)
+    table = pa.table(columns)
+    # every part says how FK(y) was had, and which spec it is of, in its own metadata
+    note = STIFFNESS_NOTE.format(source=space.base.stiffness.source or "the base design's [stiffness]")
+    return table.replace_schema_metadata({"lssa.stiffness": note, "lssa.spec": space.source})
 
 
 def _pyarrow():
