@@ -223,3 +223,16 @@ def test_without_pyarrow_one_line_names_the_extra(space, tmp_path, monkeypatch):
     with pytest.raises(lssa.InputError, match=r"needs pyarrow: pip install 'lssa\[design\]'"):
         run_sweep(space, tmp_path / "out.parquet")
     assert not (tmp_path / "out.parquet").exists()
+
+
+def test_the_design_package_imports_no_heavy_dependency():
+    # pyarrow and dask are imported when a sweep writes or a cluster is used, never on import
+    import subprocess
+    import sys
+
+    code = (
+        "import sys, lssa.design, lssa.design.sweep, lssa.design.distributed, lssa.design.tolerance, lssa.cli.design;"
+        "print(sorted(m for m in ('pyarrow', 'dask', 'distributed', 'matplotlib') if m in sys.modules))"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.strip() == "[]"
