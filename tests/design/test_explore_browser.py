@@ -191,3 +191,33 @@ def test_the_server_listens_on_the_loopback_address_only(server):
                 if state == "0A" and int(hex_port, 16) == port:  # 0A: LISTEN
                     listening.append(address)
     assert listening == ["0100007F"]
+
+
+def test_a_value_the_page_sends_outside_its_slider_is_refused(browser, server):
+    # a client is not bound by the slider's range: set the pressure model's value to 10⁹ kPa through
+    # Bokeh's document in the page, as a crafted client could over the websocket
+    from playwright.sync_api import expect
+
+    url, port, out = server
+    page = browser.new_page()
+    page.goto(url)
+    blocked = page.locator("#lssa-blocked-force")
+    _shows(blocked, "N", 0.125 * AREA - FK0, 0.05 + 1e-9)
+    sent = page.evaluate(
+        """() => {
+          const doc = Bokeh.documents[0];
+          const models = doc.all_models ? [...doc.all_models] : [...doc._all_models.values()];
+          const slider = models.find(m => typeof m.title === 'string' && m.title.startsWith('pressure P'));
+          slider.value = 1e9;
+          return slider.value;
+        }"""
+    )
+    assert sent == 1e9
+    # one line on the page naming the slider and the value; the numbers stay the last valid design's
+    # and the button is disabled until the design is valid again
+    expect(page.locator(".lssa-error")).to_have_text(
+        "page: pressure P [kPa]: 1e+09: must be in [0, 300] kPa", timeout=TIMEOUT
+    )
+    _shows(blocked, "N", 0.125 * AREA - FK0, 0.05 + 1e-9)
+    expect(page.get_by_role("button", name=re.compile("^write "))).to_be_disabled(timeout=TIMEOUT)
+    page.close()
