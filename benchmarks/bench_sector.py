@@ -1,6 +1,7 @@
 """The 3D sector model (lssa.fem.sector) against the axisymmetric model, on the paper's sleeve (issue 25, item 5).
 
-Run: ``PYTHONPATH=src python benchmarks/bench_sector.py [--quick] [--part NAME ...] [--results DIR]``.
+Run: ``PYTHONPATH=src python benchmarks/bench_sector.py [--quick] [--part NAME ...] [--results DIR]
+[--y 10,20] [--pressure 125] [--steps 20]`` (extensions in mm, pressure in kPa, its ramp's steps).
 
 One section for both models, the paper design's with a coarser mesh (0.6 mm along the centre line,
 2 quads through the wall; ``--quick``: 1.0 mm and the 4 fold walls of ``tests/fem/test_sector.py``),
@@ -26,6 +27,7 @@ of the shared machine.
 """
 
 import json
+import math
 import os
 import sys
 import time
@@ -36,7 +38,8 @@ from pathlib import Path
 
 import numpy as np
 
-from lssa import load_actuator
+from lssa import SleeveGeometry, load_actuator
+from lssa.fem import SectionSettings
 from lssa.fem.model import solve_case, solve_pressure_cases
 from lssa.fem.section import section_settings
 from lssa.fem.sector import SectorSettings, solve_sector_case, solve_sector_pressure_cases
@@ -45,10 +48,11 @@ warnings.simplefilter("ignore")
 QUICK = "--quick" in sys.argv
 PAPER = load_actuator("paper")
 if QUICK:
-    DESIGN = replace(PAPER, geometry=replace(PAPER.geometry, fold_walls=4))
-    SETTINGS = section_settings(PAPER.fem).replace(
-        wall_thickness=0.5, element_size=1.0, elements_through_wall=2
-    )
+    # a four-fold sleeve of its own (not read from paper.toml, which changes as the design is
+    # identified): R2i = R1o = 25.35 mm, R3i = R1i = 20 mm, S = 4.33 mm, θ0 = 25°, the paper's
+    # material and [ties]; stroke 10.0 mm (tests/fem/test_sector.py's)
+    DESIGN = replace(PAPER, geometry=SleeveGeometry(25.35, 20.0, 25.35, 20.0, 4.33, math.radians(25), 4))
+    SETTINGS = SectionSettings(wall_thickness=0.5, element_size=1.0, elements_through_wall=2)
     Y = [2.5, 5.0]
 else:
     DESIGN = PAPER
@@ -58,6 +62,16 @@ P = 0.125  # [MPa], Fig. 5's pressure
 #: Steps of the pressure ramp to P, both models (6.25 kPa: the sector has no relaxation past a snap;
 #: with 12.5 kPa steps the discrete sector of --quick stops at 112.5 kPa, with 6.25 kPa it reaches 125)
 STEPS = 20
+
+
+def _option(name: str, default: str) -> str:
+    return sys.argv[sys.argv.index(name) + 1] if name in sys.argv else default
+
+
+# --y 10,20 --pressure 50 --steps 4: fewer points (kPa), for a loaded machine
+Y = [float(v) for v in _option("--y", ",".join(f"{y:g}" for y in Y)).split(",")]
+P = float(_option("--pressure", f"{P * 1000:g}")) / 1000
+STEPS = int(_option("--steps", str(STEPS)))
 FIG5 = {0.0: 112.0, 10.0: 72.0, 20.0: 41.0, 30.0: 19.0, 40.0: 0.0}  # §3.1 of the paper [N]
 PARTS = ("axi", "ring2", "ring4", "ring8", "discrete8")
 
@@ -180,7 +194,9 @@ def summary(results: Path) -> None:
             "  Richardson limit (4, 8; rate 2): FK "
             + ", ".join(f"{f:.2f} ({100 * (f / -_at(ref, y) - 1):+.2f} %)" for f, y in zip(limit, Y))
         )
-    print("\nnet pressure area (F + FK) / P [mm^2] and Fig. 5 (125 kPa):")
+    print(
+        f"\nnet pressure area (F + FK) / P [mm^2] at {P * 1000:g} kPa, and Fig. 5 (125 kPa, the paper's sleeve only):"
+    )
     rows = [("axisymmetric", axi["stiffness, contact"], axi["extension, contact"])]
     for name in ("ring8", "discrete8"):
         if name in data and "extension" in data[name]:
@@ -191,7 +207,8 @@ def summary(results: Path) -> None:
         forces = [_at(ex, y) for y in ys]
         fk = [0.0 if y == 0 else -_at(st, y) for y in ys]
         area = [(f + k) / P for f, k in zip(forces, fk)]
-        got = [(f, FIG5[y]) for f, y in zip(forces, ys) if y in FIG5 and np.isfinite(f)]
+        at_fig5 = abs(P - 0.125) < 1e-12 and not QUICK  # Fig. 5 is the paper's sleeve at 125 kPa
+        got = [(f, FIG5[y]) for f, y in zip(forces, ys) if at_fig5 and y in FIG5 and np.isfinite(f)]
         rms = np.sqrt(np.mean([(a - b) ** 2 for a, b in got])) if got else np.nan
         print(
             f"  {label:>12} F "

@@ -7,7 +7,7 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from lssa import InputError, load_actuator
+from lssa import InputError, SleeveGeometry, load_actuator
 from lssa.fem import SectionSettings, solve_case
 from lssa.fem.sector import (
     SectorSettings,
@@ -20,9 +20,10 @@ from lssa.fem.sector import (
 from lssa.fem.ties import TieSettings, tie_pairs
 
 PAPER = load_actuator("paper")
-# four of the paper design's sixteen fold walls (the same S, θ0, radii): a quarter of its mesh,
+# a four-fold sleeve of its own (R2i = R1o = 25.35 mm, R3i = R1i = 20 mm, S = 4.33 mm, θ0 = 25°;
+# not read from paper.toml, whose section is identified and changes), with the paper's material:
 # stroke 4 S (1 - sin 25°) = 10.0 mm
-SMALL = replace(PAPER, geometry=replace(PAPER.geometry, fold_walls=4))
+SMALL = replace(PAPER, geometry=SleeveGeometry(25.35, 20.0, 25.35, 20.0, 4.33, math.radians(25), 4))
 COARSE = SectionSettings(wall_thickness=0.5, element_size=1.0, elements_through_wall=2, contact_penalty=0.0)
 RING = TieSettings(levels="all", count=8)
 

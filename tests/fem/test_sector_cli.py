@@ -1,5 +1,6 @@
 """`lssa fem DESIGN --model sector`: the axisymmetric model's columns from the 3D sector."""
 
+import re
 from pathlib import Path
 
 import pandas as pd
@@ -11,18 +12,18 @@ from lssa.cli import cli
 
 @pytest.fixture()
 def small_design(tmp_path):
-    """The paper design with 4 fold walls (stroke 10 mm) on a coarse section: seconds a point."""
+    """The paper design with 4 fold walls on a coarse section: seconds a point."""
     from lssa.data import __file__ as data
 
     text = (Path(data).parent / "paper.toml").read_text(encoding="utf-8")
-    changes = {
-        "fold_walls = 16": "fold_walls = 4",
-        'element_size = "0.25 mm"': 'element_size = "1 mm"',
-        "elements_through_wall = 4": "elements_through_wall = 2",
-    }
-    for old, new in changes.items():
-        assert text.count(old) == 1, old  # the design really is changed
-        text = text.replace(old, new)
+    # whatever the shipped section is now (it is identified and changes): 4 fold walls, coarse
+    for pattern, new in (
+        (r"(?m)^fold_walls = \d+", "fold_walls = 4"),
+        (r'(?m)^element_size = "[^"]*"', 'element_size = "1 mm"'),
+        (r"(?m)^elements_through_wall = \d+", "elements_through_wall = 2"),
+    ):
+        text, count = re.subn(pattern, new, text)
+        assert count == 1, pattern  # the design really is changed
     path = tmp_path / "small.toml"
     path.write_text(text, encoding="utf-8")
     return path
