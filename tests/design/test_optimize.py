@@ -273,3 +273,34 @@ def test_the_example_runs():
     result = optimize(space, objectives, population=8, generations=2)
     assert result.feasible and len(result) >= 1
     assert np.all(result.outputs["outer_radius [mm]"] <= 33.0)  # [constraints] max_outer_radius
+
+
+def test_a_chosen_design_lssa_fem_cannot_mesh_is_flagged(tmp_path):
+    # a 0.8 mm fold fillet on folds at θ0 = 5°: the pitch S sin θ0 = 4 x 0.0872 = 0.35 mm is less
+    # than the rise 2 ρ cos θ ≈ 1.6 mm of a rounded fold (lssa.fem.section), so lssa fem refuses
+    # the section, though the analytical constraints are met; 30° folds (pitch 2 mm) it builds
+    from lssa.design.optimize import write_result
+
+    path = spec(tmp_path, RADIUS)
+    text = (tmp_path / "base.toml").read_text(encoding="utf-8")
+    (tmp_path / "base.toml").write_text(
+        text.replace('fold_angle = "30 deg"', 'fold_angle = "5 deg"').replace(
+            'wall_thickness = "0.5 mm"', 'wall_thickness = "0.5 mm"\nfold_fillet = "0.8 mm"'
+        ),
+        encoding="utf-8",
+    )
+    result = optimize(read_spec(path), ["max blocked_force"], population=8, generations=3)
+    written = write_result(result, tmp_path / "flat", count=1)
+    problem = written["fem_problems"]["designs/design-01.toml"]
+    assert "fold_fillet = 0.8 mm does not fit the fold pitch S sin θ0 = 0.3486 mm" in problem
+    design = load_actuator(written["designs"][0])
+    assert design.metadata["fem_section"].startswith("lssa fem cannot build this section: fold_fillet")
+    marker = json.loads((tmp_path / "flat" / "_lssa_optimize.json").read_text(encoding="utf-8"))
+    assert marker["fem_section"] == {"designs/design-01.toml": problem}
+    # the base's own 30° folds: no flag
+    (tmp_path / "base.toml").write_text(
+        text.replace('wall_thickness = "0.5 mm"', 'wall_thickness = "0.5 mm"\nfold_fillet = "0.8 mm"'),
+        encoding="utf-8",
+    )
+    result = optimize(read_spec(path), ["max blocked_force"], population=8, generations=3)
+    assert write_result(result, tmp_path / "steep", count=1)["fem_problems"] == {}

@@ -83,4 +83,6 @@ def optimize(spec, objectives, output, overwrite, population, generations, seed,
     click.echo(f"{result.message}; wrote {written['directory']}/ (front.csv: all {len(result)} designs)")
     if not result.feasible:
         warn(result.message)
+    for name, problem in written["fem_problems"].items():
+        warn(f"{name}: lssa fem cannot build its section ({problem})")
     warn(result.notes[0])

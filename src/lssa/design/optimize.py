@@ -36,6 +36,7 @@ __all__ = [
     "optimize",
     "choose",
     "chosen_design_toml",
+    "fem_section_problem",
     "plot_front",
     "write_result",
     "MARKER",
@@ -361,7 +362,25 @@ def choose(result: OptimizationResult, count: int) -> np.ndarray:
 MARKER = "_lssa_optimize.json"
 
 
-def chosen_design_toml(result: OptimizationResult, index: int, rank: int) -> str:
+def fem_section_problem(actuator) -> str | None:
+    """Why ``lssa fem`` cannot build the FE section of `actuator`, or None where it can.
+
+    The spec's constraints are the analytical model's; the FE section has its own (a fold's fillet
+    must fit the fold pitch, the plates and collars their fillets): :func:`lssa.fem.section.build_section`
+    is tried (numpy only, no FE solve).
+    """
+    from ..fem.section import build_section, section_settings
+
+    try:
+        build_section(actuator.geometry, section_settings(actuator.fem))
+    except InputError as exc:
+        return str(exc)
+    return None
+
+
+def chosen_design_toml(
+    result: OptimizationResult, index: int, rank: int, fem_problem: str | None = None
+) -> str:
     """Design `index` of the front as a design file, saying how it was chosen and what it is not."""
     from types import MappingProxyType
 
@@ -384,6 +403,8 @@ def chosen_design_toml(result: OptimizationResult, index: int, rank: int) -> str
         ),
         "not_checked": NOT_CHECKED,
     }
+    if fem_problem is not None:
+        metadata["fem_section"] = f"lssa fem cannot build this section: {fem_problem}"
     out = Actuator(
         a.geometry, a.stiffness, a.material, a.name, MappingProxyType(metadata), a.fem, a.ties, a.pneumatics
     )
@@ -432,11 +453,14 @@ def write_result(result: OptimizationResult, directory, *, count: int = 5, overw
     existing directory is replaced only with `overwrite`, and only if it is an earlier result
     (it holds the marker); never the working directory or one above it.
 
+    Each chosen design is tried in :func:`fem_section_problem`: where ``lssa fem`` cannot build its
+    section, its file and the marker say why.
+
     Returns
     -------
     dict
         ``"directory"``, ``"front"`` (the CSV), ``"designs"`` (paths), ``"figure"`` (or None),
-        ``"chosen"`` (front indices).
+        ``"chosen"`` (front indices), ``"fem_problems"`` (design file -> why lssa fem refuses it).
     """
     import json
     import os
@@ -499,11 +523,14 @@ def write_result(result: OptimizationResult, directory, *, count: int = 5, overw
             figure = "front.png"
             files.append(figure)
         (build / "designs").mkdir()
-        names = []
+        names, fem_problems = [], {}
         for rank, i in enumerate(chosen, start=1):
             name = f"designs/design-{rank:02d}.toml"
-            write_atomic(build / name, chosen_design_toml(result, int(i), rank))
+            problem = fem_section_problem(result.actuator(int(i)))
+            write_atomic(build / name, chosen_design_toml(result, int(i), rank, problem))
             names.append(name)
+            if problem is not None:
+                fem_problems[name] = problem
         marker = {
             "lssa version": __version__,
             "spec": result.space.source,
@@ -515,6 +542,7 @@ def write_result(result: OptimizationResult, directory, *, count: int = 5, overw
             "message": result.message,
             "notes": list(result.notes),
             "designs": names,
+            "fem_section": fem_problems,
             "files": files + names,
         }
         write_atomic(build / MARKER, json.dumps(marker, indent=2, ensure_ascii=False) + "\n")
@@ -534,4 +562,5 @@ def write_result(result: OptimizationResult, directory, *, count: int = 5, overw
         "designs": [target / n for n in names],
         "figure": None if figure is None else target / figure,
         "chosen": chosen,
+        "fem_problems": fem_problems,
     }
