@@ -73,6 +73,10 @@ def _free_port() -> int:
 
 @pytest.fixture(scope="module")
 def server(tmp_path_factory):
+    try:
+        import panel  # noqa: F401
+    except ModuleNotFoundError:
+        _unavailable("panel (the explore extra) is not installed")
     tmp_path = tmp_path_factory.mktemp("explore")
     port = _free_port()
     out = tmp_path / "explored.toml"
@@ -221,3 +225,32 @@ def test_a_value_the_page_sends_outside_its_slider_is_refused(browser, server):
     _shows(blocked, "N", 0.125 * AREA - FK0, 0.05 + 1e-9)
     expect(page.get_by_role("button", name=re.compile("^write "))).to_be_disabled(timeout=TIMEOUT)
     page.close()
+
+
+def test_a_websocket_from_another_origin_is_refused(server):
+    # another web site open in the same browser could try to drive the page: Bokeh's server refuses a
+    # websocket whose Origin is not the page's own (403), and takes the page's own
+    import asyncio
+
+    from tornado.httpclient import HTTPClientError, HTTPRequest
+    from tornado.websocket import websocket_connect
+
+    url, port, out = server
+
+    async def connect(origin: str):
+        request = HTTPRequest(f"ws://127.0.0.1:{port}/ws", headers={"Origin": origin})
+        try:
+            connection = await websocket_connect(request)
+        except HTTPClientError as exc:
+            return exc.code
+        connection.close()
+        return "connected"
+
+    from concurrent.futures import ThreadPoolExecutor
+
+    def run(origin: str):  # in a thread of its own: Playwright's sync API holds this thread's loop
+        with ThreadPoolExecutor(1) as pool:
+            return pool.submit(asyncio.run, connect(origin)).result(timeout=60)
+
+    assert run("http://evil.example") == 403
+    assert run(f"http://127.0.0.1:{port}") == "connected"
