@@ -210,6 +210,9 @@ def tolerance(design, spec, output, overwrite, sensitivity, plot) -> None:
         ax = result.plot()
         ax.set_title(f"{actuator.name}: printing scatter, {settings.samples} sleeves", fontsize=9)
         ax.figure.tight_layout()
-        ax.figure.savefig(plot)
+        target = Path(plot)
+        tmp = target.with_name(f".{target.name}.tmp{target.suffix}")  # whole or absent
+        ax.figure.savefig(tmp)
         plt.close(ax.figure)
+        tmp.replace(target)
         click.echo(f"figure: {plot}")
