@@ -69,6 +69,11 @@ def explore(design, output, overwrite, pressure, address, port, show):
 
     The stiffness force FK(y) stays the design's polynomial (no stiffness surrogate yet): the page
     and the written file say so. Stop the server with Ctrl-C.
+
+    \b
+    Example:
+      lssa explore paper -o my-sleeve.toml       # then open http://127.0.0.1:5006/
+      lssa explore my-sleeve.toml -o my-sleeve.toml --overwrite -p 150kPa
     """
     from ..io.design import load_actuator
 

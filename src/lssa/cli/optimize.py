@@ -46,6 +46,10 @@ def optimize(spec, objectives, output, overwrite, population, generations, seed,
 
     FK(y) is the base design's for every design (the spec's stiffness = "fixed"): lssa has no
     stiffness surrogate yet, and no chosen design is checked by the FE model here.
+
+    \b
+    Example:
+      lssa optimize examples/optimize.toml --objective "max force_at_extension" --objective "min outer_radius" -o out/optimized
     """
     from pathlib import Path
 
