@@ -236,3 +236,21 @@ def test_the_design_package_imports_no_heavy_dependency():
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.strip() == "[]"
+
+
+def test_an_invalid_design_gets_nan_and_leaves_the_others_alone(tmp_path):
+    (tmp_path / "hand.toml").write_text(textwrap.dedent(HAND), encoding="utf-8")
+    spec = SPEC.replace(
+        '"stiffness.scale" = { min = 0.5, max = 3.0 }',
+        '"geometry.inner_wall_radius" = { min = "15 mm", max = "30 mm" }',
+    )
+    (tmp_path / "spec.toml").write_text(textwrap.dedent(spec), encoding="utf-8")
+    space = read_spec(tmp_path / "spec.toml")
+    both = evaluate(space.designs(np.array([[20.0], [26.0]])))  # R3i = 26 mm > R2i = 25 mm: no sleeve
+    alone = evaluate(space.designs(np.array([[20.0]])))
+    assert both["valid"].tolist() == [True, False] and both["feasible"].tolist()[1] is False
+    for name, values in alone.items():
+        if values.dtype.kind == "f":
+            # the same value (or NaN for both: fold_strain needs a wall thickness this sleeve has not)
+            assert np.array_equal(values[0], both[name][0], equal_nan=True) and np.isnan(both[name][1]), name
+    assert both["limited_by"][1] == 3  # 'failed': nothing was solved

@@ -189,8 +189,10 @@ def evaluate(designs: Designs, *, points: int | None = None) -> dict[str, np.nda
     m = int(rows.sum())
     col = designs.column
 
+    every = bool(rows.all())  # the common case: no copies through the mask
+
     def pick(key):
-        return col(key)[rows]
+        return col(key) if every else col(key)[rows]
 
     r1o, r1i, r2i, r3i, s, theta0, n = (
         pick(f"geometry.{name}")
@@ -283,6 +285,9 @@ def evaluate(designs: Designs, *, points: int | None = None) -> dict[str, np.nda
     out: dict[str, np.ndarray] = {}
 
     def put(name, values, fill=np.nan, dtype=float):
+        if every:
+            out[name] = np.asarray(values, dtype=dtype)
+            return
         full = np.full(n_all, fill, dtype=dtype)
         full[rows] = values
         out[name] = full
