@@ -43,6 +43,21 @@ def earlier() -> lssa.Actuator:
     return earlier_paper()
 
 
+#: The paper design as shipped before issue 25 (R2i from Fig. 5's 112 N, S from its 40 mm stroke,
+#: n = 16), frozen as a test fixture: tests that work out Eqs 6-14 by hand on a fixed design use it.
+PAPER_BEFORE_25 = ROOT / "tests" / "data" / "paper_before_25.toml"
+
+
+def paper_before_25() -> lssa.Actuator:
+    """The paper design as lssa shipped it before issue 25 (``tests/data/paper_before_25.toml``)."""
+    return lssa.load_actuator(PAPER_BEFORE_25)
+
+
+@pytest.fixture
+def before25() -> lssa.Actuator:
+    return paper_before_25()
+
+
 @pytest.fixture
 def simple() -> lssa.SleeveGeometry:
     # Round numbers so that every area can be checked by hand: θ0 = 0, stroke n S = 40 mm.

@@ -6,8 +6,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from conftest import earlier_paper
-from lssa import InputError, load_actuator
+from conftest import earlier_paper, paper_before_25
+from lssa import InputError
 from lssa.identify.calibrate import CalibrationWarning, calibrate, parameter_names
 from lssa.identify.compare import compare
 from lssa.identify.diagnostics import area_diagnostic, hypotheses, isotonic_decreasing
@@ -16,7 +16,9 @@ from lssa.io.experiments import Experiment
 from lssa.io.paper import paper_experiments
 from lssa.model.static_load import static_load_force
 
-PAPER = load_actuator("paper")
+# the paper design as shipped before issue 25 (a frozen fixture): these tests' hand-worked numbers and
+# bounds are on its geometry (R2i 25.35, S 4.33, n 16), the calibration's arithmetic, not the shipped design
+PAPER = paper_before_25()
 G = 9.80665
 
 
@@ -164,7 +166,7 @@ def test_analytic_jacobian_matches_finite_differences():
     from lssa.identify.compare import predict
     from lssa.io.experiments import Experiment
 
-    paper = load_actuator("paper")
+    paper = paper_before_25()  # frozen fixture (issue 25), see PAPER
     y, p = np.meshgrid([0.0, 7.0, 19.0, 33.0], [0.05, 0.125, 0.2])
     tests = [
         Experiment(
@@ -217,7 +219,7 @@ def test_analytic_jacobian_matches_finite_differences():
 def test_stiffness_scale_leaves_the_zero_pressure_stiffness_test_alone():
     # stiffness_scale is the stiffness *under pressure*; a stiffness test at 0 kPa generated from
     # Eq. 10 must not pull it towards 1 (review finding): with and without that test, the same s.
-    paper = load_actuator("paper")
+    paper = paper_before_25()  # frozen fixture (issue 25), see PAPER
     fig5 = paper_experiments()["fig5"]
     y = np.linspace(0.0, 40.0, 9)
     stiffness = Experiment("stiffness", pd.DataFrame({"extension": y, "force": paper.stiffness.force(y)}))

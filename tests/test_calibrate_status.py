@@ -7,11 +7,14 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from lssa import InputError, load_actuator
+from conftest import PAPER_BEFORE_25, paper_before_25
+from lssa import InputError
 from lssa.identify.calibrate import CalibrationWarning, calibrate
 from lssa.io.experiments import Experiment
 
-PAPER = load_actuator("paper")
+# the paper design as shipped before issue 25 (a frozen fixture): these tests' hand-worked numbers and
+# bounds are on its geometry (R2i 25.35, S 4.33, n 16), the calibration's arithmetic, not the shipped design
+PAPER = paper_before_25()
 
 
 def prescribed(truth):
@@ -118,7 +121,15 @@ def test_cli_refuses_an_unidentifiable_design_file_unless_accepted(tmp_path):
         "# test: prescribed_extension\n# pressure: 100 kPa\nextension [mm],force [N]\n0,90\n0,90.2\n"
     )
     out = tmp_path / "fitted.toml"
-    args = ["calibrate", "paper", str(data), "--free", "cap_outer_radius,outer_wall_radius", "-o", str(out)]
+    args = [
+        "calibrate",
+        str(PAPER_BEFORE_25),
+        str(data),
+        "--free",
+        "cap_outer_radius,outer_wall_radius",
+        "-o",
+        str(out),
+    ]
     refused = CliRunner().invoke(cli, args)
     assert (
         refused.exit_code == 2

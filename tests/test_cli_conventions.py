@@ -125,9 +125,10 @@ def test_load_beyond_the_blocked_force_is_a_warning_not_a_silent_zero():
     quiet = run_cli("limits", "paper", "-p", "125kPa", "-L", "3.5kg")
     heavy = run_cli("limits", "paper", "-p", "125kPa", "-L", "50kg")
     assert quiet.stderr == "" and heavy.returncode == 0
-    # 50 kg x 9.80665 m/s² = 490.3 N > the 112 N blocked force at 125 kPa (Fig. 5)
+    # 50 kg x 9.80665 m/s² = 490.3 N > the 100.1 N blocked force at 125 kPa (0.125 · 798.877 + 0.2246,
+    # A(0) from Fig. 6's 160 N at 200 kPa, issue 25)
     assert (
-        "lssa: warning: at 125 kPa the load 490.3 N exceeds the blocked force 112 N: no equilibrium"
+        "lssa: warning: at 125 kPa the load 490.3 N exceeds the blocked force 100.1 N: no equilibrium"
         in heavy.stderr
     )
     row = heavy.stdout.splitlines()[1].split()
@@ -164,7 +165,8 @@ def test_output_format_follows_the_suffix(tmp_path):
         CliRunner().invoke(cli, ["force", "paper", "-p", "125kPa", "-y", "0mm", "-o", str(out)]).exit_code
         == 0
     )
-    assert json.loads(out.read_text())[0]["force [N]"] == pytest.approx(112.0, abs=0.05)
+    # 0.125 · 798.877 + 0.2246 = 100.08 N (issue 25: A(0) from Fig. 6)
+    assert json.loads(out.read_text())[0]["force [N]"] == pytest.approx(100.08, abs=0.05)
 
 
 def test_json_spells_out_nan_and_inf():

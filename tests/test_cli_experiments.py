@@ -57,12 +57,13 @@ def test_compare(fig5, tmp_path):
     result = run("compare", "paper", fig5, "--residuals", tmp_path / "res.csv")
     assert result.exit_code == 0, result.output
     # RMSE of Fig. 5 against the shipped design, from Eq. 14 typed by hand (test_compare.py):
-    # Fy = 0.125 (π (25.35² - 20²) + 2π 4.33 cos θ · 5.35) - FK(y), sin θ = sin 25° + y / 69.28 (paper.toml)
+    # Fy = 0.125 (π (24.8017² - 20²) + 2π 4.5 cos θ · 4.8017) - FK(y), sin θ = sin 25° + y / 117
+    # (paper.toml after issue 25: n S = 26 · 4.5 = 117 mm)
     import math
 
     def fy(y):
-        cos = math.sqrt(1 - (math.sin(math.radians(25)) + y / 69.28) ** 2)
-        return 0.125 * (math.pi * (25.35**2 - 400) + 2 * math.pi * 4.33 * cos * 5.35) - (
+        cos = math.sqrt(1 - (math.sin(math.radians(25)) + y / 117.0) ** 2)
+        return 0.125 * (math.pi * (24.8017**2 - 400) + 2 * math.pi * 4.5 * cos * 4.8017) - (
             4.1481e-4 * y**3 + 1.2865e-2 * y**2 + 2.0789 * y - 0.2246
         )
 

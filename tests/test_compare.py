@@ -16,8 +16,9 @@ G = 9.80665
 
 
 def _paper_force_by_hand(pressure, y):
-    """Eqs 6-8, 10, 14 for paper.toml's geometry, typed independently of lssa."""
-    r1o, r1i, r2i, r3i, s, theta0, n = 25.350, 20.0, 25.350, 20.0, 4.330, math.radians(25), 16
+    """Eqs 6-8, 10, 14 for paper.toml's geometry, typed independently of lssa (issue 25: R2i from
+    Fig. 6, S assumed 4.5 mm, n = 26 from Eq. 10)."""
+    r1o, r1i, r2i, r3i, s, theta0, n = 24.8017, 20.0, 24.8017, 20.0, 4.5, math.radians(25), 26
     sin_theta = math.sin(theta0) + y / (n * s)
     cos_theta = math.sqrt(1.0 - sin_theta**2)
     area = math.pi * (r1o**2 - r1i**2) + 2 * math.pi * s * cos_theta * (r2i - r3i)
@@ -59,7 +60,7 @@ def test_metrics_bad_input():
 
 def test_fig5_against_shipped_design_by_hand():
     # Eq. 14 by hand at the Fig. 5 points (125 kPa; 0, 10, 20, 30, 40 mm) against 112, 72, 41,
-    # 19, 0 N. Only y = 0 was used to identify the design; the rest is an independent check.
+    # 19, 0 N. None of them was used to identify the design (issue 25: R2i from Fig. 6).
     c = compare(paper_experiments()["fig5"], PAPER)
     y = [0.0, 10.0, 20.0, 30.0, 40.0]
     by_hand = [_paper_force_by_hand(0.125, v) for v in y]
@@ -145,14 +146,14 @@ def test_static_load_predicts_the_cell_with_contact_extension():
 def test_extension_beyond_stroke_names_the_row():
     data = Experiment(
         "prescribed_extension",
-        pd.DataFrame({"extension": [0.0, 55.0], "pressure": 0.1, "force": 1.0}),
+        pd.DataFrame({"extension": [0.0, 70.0], "pressure": 0.1, "force": 1.0}),
         source="f.csv",
     )
     with pytest.raises(InputError) as info:
         compare(data, PAPER)
     assert (
         str(info.value)
-        == "f.csv, row 2, column 'extension': extension 55 mm is beyond the design's stroke (40 mm)"
+        == "f.csv, row 2, column 'extension': extension 70 mm is beyond the design's stroke (67.55 mm)"
     )
 
 

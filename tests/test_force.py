@@ -46,11 +46,15 @@ def test_components_add_up_eq2(simple):
     assert result.force.shape == (3, 9)
 
 
-def test_identification_reproduces_its_own_target_the_112_N_blocked_force(paper):
-    # Circular by construction: paper.toml sets R1o so that the blocked force at 125 kPa is the
-    # 112 N of Fig. 5. This only checks that the identification was carried out; ±0.5 N covers the
-    # rounding of R1o and S to 0.001 mm (0.125 MPa · 2π R1o · 0.0005 mm = 0.05 N, and FK(0)).
-    assert float(paper.blocked_force(0.125).force) == pytest.approx(112.0, abs=0.5)
+def test_identification_reproduces_its_own_target_the_160_N_blocked_force_of_fig6(paper):
+    # Circular by construction: paper.toml sets R1o = R2i so that the blocked force at 200 kPa is
+    # the ≈ 160 N of Fig. 6 with no load (issue 25: it was Fig. 5's 112 N at 125 kPa, so that
+    # Fig. 5's y = 0 point was fitted). This only checks that the identification was carried out;
+    # ±0.05 N covers the rounding of R2i to 0.1 µm (0.2 MPa · 2π 29 mm · 5e-5 mm = 0.002 N).
+    assert float(paper.blocked_force(0.2).force) == pytest.approx(160.0, abs=0.05)
+    # Fig. 5's y = 0 point is then predicted: P A(0) - FK(0) = 0.125 · 798.877 + 0.2246 = 100.08 N
+    # (A(0) = (160 - 0.2246) / 0.2 by hand), against the paper's ≈ 112 N
+    assert float(paper.blocked_force(0.125).force) == pytest.approx(100.0845, abs=0.01)
 
 
 def _paper_force_by_hand(pressure, y):
@@ -131,7 +135,7 @@ def test_force_grid_1000_by_1000(paper):
 
 
 def test_beyond_stroke_is_nan(paper):
-    result = paper.force(0.125, np.array([0.0, 41.0]))
+    result = paper.force(0.125, np.array([0.0, paper.geometry.stroke + 1.0]))
     assert np.isfinite(result.force[0]) and np.isnan(result.force[1])
     assert np.isnan(result.cap_force[1]) and np.isnan(result.outer_wall_force[1])
 

@@ -60,18 +60,29 @@ def test_outside_the_stroke_is_nan(simple):
     assert np.isfinite(theta[1:3]).all()
 
 
-def test_identification_reproduces_its_own_target_the_40_mm_stroke(paper):
-    # Circular by construction: paper.toml sets S so that the geometric stroke is the ≈ 40 mm end
-    # of travel of §3.1. This checks only that the identification was carried out (S is rounded to
-    # 0.001 mm: n (1 - sin θ0) Δ S = 16 · 0.577 · 0.0005 = 0.0046 mm at most).
-    assert paper.geometry.stroke == pytest.approx(40.0, abs=0.0047)
+def test_the_stroke_is_not_set_from_fig5(paper):
+    # Issue 25: the stroke is no longer set to Fig. 5's ≈ 40 mm end of travel (that made the
+    # FE lock up at Fig. 5's last point). It follows from the fold count identified from Eq. 10
+    # (n = 26) and the assumed S = 4.5 mm, θ0 = 25°: n S (1 - sin θ0) = 26 · 4.5 · 0.5773817 =
+    # 67.5537 mm (sin 25° = 0.4226183, typed by hand).
+    g = paper.geometry
+    assert (g.fold_walls, g.fold_length) == (26, 4.5)
+    assert g.stroke == pytest.approx(67.5537, abs=1e-4)
 
 
-def test_paper_design_fold_length_follows_from_the_stroke_by_hand(paper):
-    # Independent arithmetic: S = 40 / (n (1 - sin θ0)) with n = 16, θ0 = 25° (paper.toml):
-    # sin 25° = 0.4226183, 1 - sin = 0.5773817, × 16 = 9.2381072, 40 / 9.2381072 = 4.329890 mm.
-    assert paper.geometry.fold_length == pytest.approx(4.330, abs=5e-4)
-    assert abs(4.329890 - paper.geometry.fold_length) < 5e-4
+def test_the_paper_design_says_where_each_value_comes_from(paper):
+    # Issue 25: every parameter's origin is one of Table 1, Eq. 10, Fig. 6 or assumed, none Fig. 5
+    origin = dict(paper.metadata["origin"])
+    assert set(origin.values()) <= {
+        "Table 1",
+        "Eq. 10",
+        "Fig. 6",
+        "assumed",
+        "assumed (0.8 x wall_thickness)",
+    }
+    assert origin["outer_wall_radius"] == origin["cap_outer_radius"] == "Fig. 6"
+    assert origin["fold_walls"] == origin["wall_thickness"] == "Eq. 10"
+    assert not any("fig5" in str(v) for v in dict(paper.metadata["identified_from"]).values())
 
 
 @given(

@@ -26,7 +26,9 @@ def test_ci_runs_the_readme_test_command():
 def test_python_examples_run(capsys):
     for block in re.findall(r"```python\n(.*?)```", readme(), re.S):
         exec(compile(block, "README.md", "exec"), {})
-    assert "112" in capsys.readouterr().out
+    # the paper design's blocked force at 125 kPa, 0.125 · 798.877 + 0.2246 = 100.08 N (issue 25:
+    # A(0) from Fig. 6's 160 N at 200 kPa; it was Fig. 5's 112 N)
+    assert "100.08" in capsys.readouterr().out
 
 
 def test_design_file_example_loads(tmp_path):

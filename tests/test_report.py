@@ -7,6 +7,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from conftest import paper_before_25
 from lssa import InputError, load_actuator
 from lssa.io.experiments import Experiment
 from lssa.report import SECTIONS, Section, build_report, paper_report
@@ -54,9 +55,10 @@ def test_paper_report_has_every_figure_and_the_values_table(paper, tmp_path):
 
 def test_results_hold_the_design_inputs_with_units(paper):
     inputs = {row["name"]: row for row in paper.results["inputs"] if row["group"] != "calibrated"}
-    # paper.toml: R1o = 25.350 mm identified from the 112 N blocked force; θ0 = 25 deg assumed
+    # paper.toml: R1o = 24.8017 mm identified from Fig. 6's 160 N blocked force at 200 kPa (issue 25;
+    # it was 25.35 mm from Fig. 5's 112 N); θ0 = 25 deg assumed
     assert (
-        inputs["cap_outer_radius"]["value"] == pytest.approx(25.35)
+        inputs["cap_outer_radius"]["value"] == pytest.approx(24.8017)
         and inputs["cap_outer_radius"]["unit"] == "mm"
     )
     assert inputs["cap_outer_radius"]["origin"].startswith("identified")
@@ -67,8 +69,8 @@ def test_results_hold_the_design_inputs_with_units(paper):
         inputs["C10"]["value"] == pytest.approx(-3.1992)
         and inputs["C10"]["origin"] == "paper value (Table 1)"
     )
-    # n S (1 - sin θ0) = 16 × 4.330 × (1 - sin 25°) = 40.00 mm (paper.toml)
-    assert inputs["stroke"]["value"] == pytest.approx(40.0, abs=0.01)
+    # n S (1 - sin θ0) = 26 × 4.5 × (1 - sin 25°) = 67.55 mm (paper.toml, issue 25: n from Eq. 10)
+    assert inputs["stroke"]["value"] == pytest.approx(67.554, abs=0.01)
     calibrated = [r for r in paper.results["inputs"] if r["group"] == "calibrated"]
     assert {r["name"] for r in calibrated} == {"cap_outer_radius", "stiffness_scale", "contact_extension"}
 
@@ -204,30 +206,32 @@ def test_an_unsupported_felupe_is_named_with_the_supported_range(monkeypatch, ve
 
 
 def test_identified_values_are_not_shown_as_agreement():
-    # The paper design's R1o and S were set from the blocked force and the 40 mm end of travel
-    # (paper.toml): the table must say so, and show the model's own effective limit (34.2 mm).
+    # The paper design's R1o was set from Fig. 6's no-load blocked force at 200 kPa (paper.toml,
+    # issue 25; nothing from Fig. 5 any more): the table must say so, and show the model's own
+    # effective limit at 125 kPa (32.8 mm) beside Fig. 5's, which no longer identifies S.
     from lssa.report import paper_comparison_table
 
     table = paper_comparison_table(load_actuator("paper")).set_index("id")
-    assert "identify the design's $R_{1o}$" in table.loc["fig5.y0", "note"]
-    assert "identify the design's $S$" in table.loc["fig5.limit", "note"]
+    assert "identify the design's $R_{1o}$" in table.loc["fig6.0kg.200kPa", "note"]
+    assert (
+        "identify" not in table.loc["fig5.y0", "note"] and "identify" not in table.loc["fig5.limit", "note"]
+    )
     assert table.loc["fig5.limit", "paper"] == 40.0 and table.loc["fig5.limit", "unit"] == "mm"
     # the model's own limit, by bisection of Eq. 14 typed by hand (Fy(0.125, y) = 0 with paper.toml:
-    # R1o = R2i = 25.35, R1i = R3i = 20, S = 4.33 mm, θ0 = 25°, n = 16; sin θ = sin 25° + y / 69.28):
-    # not the 40 mm the design was built to
+    # R1o = R2i = 24.8017, R1i = R3i = 20, S = 4.5 mm, θ0 = 25°, n = 26; sin θ = sin 25° + y / 117)
     import math
 
     def fy(y):
-        cos = math.sqrt(max(0.0, 1 - (math.sin(math.radians(25)) + y / 69.28) ** 2))
-        return 0.125 * (math.pi * (25.35**2 - 400) + 2 * math.pi * 4.33 * cos * 5.35) - (
+        cos = math.sqrt(max(0.0, 1 - (math.sin(math.radians(25)) + y / 117.0) ** 2))
+        return 0.125 * (math.pi * (24.8017**2 - 400) + 2 * math.pi * 4.5 * cos * 4.8017) - (
             4.1481e-4 * y**3 + 1.2865e-2 * y**2 + 2.0789 * y - 0.2246
         )
 
-    lo, hi = 0.0, 40.0
+    lo, hi = 0.0, 60.0
     for _ in range(60):
         lo, hi = ((lo + hi) / 2, hi) if fy((lo + hi) / 2) > 0 else (lo, (lo + hi) / 2)
     assert table.loc["fig5.limit", "model"] == pytest.approx(lo, abs=0.005)  # the table rounds to 0.01 mm
-    assert 34.1 < lo < 34.3
+    assert 32.7 < lo < 32.9
 
 
 # -- how numbers, units and formulas read ---------------------------------------------------------
@@ -291,7 +295,7 @@ def test_a_section_the_fe_cannot_build_is_said_not_solved():
     # within 0.22 mm, less than the 0.4834 mm wall: the walls would cross, and the FE refuses the
     # section before meshing (issue 8). The report still comes out, and its FE section says why.
     pytest.importorskip("felupe")
-    crossing = load_actuator("paper").replace(
+    crossing = paper_before_25().replace(  # its [fem]: the 0.4834 mm wall, 0.4 mm fillet (issue 25)
         cap_outer_radius=30.0,
         cap_inner_radius=22.0,
         outer_wall_radius=30.0,
@@ -315,7 +319,11 @@ def test_the_identified_wall_thickness_is_not_called_an_assumption():
     rows = {
         r["name"]: r["origin"] for r in _fem_inputs(Context(load_actuator("paper"), [], paper=True, fem=None))
     }
-    assert rows["wall_thickness"] == "identified (from Eq. 10 by the FE stiffness case, lssa fem-calibrate)"
+    # issue 25: identified with the fold count, not separately identifiable (paper.toml's identified_from)
+    assert rows["wall_thickness"] == (
+        "identified (from Eq. 10 by the FE stiffness case, lssa fem-calibrate, with fold_walls "
+        "(not identifiable separately, r = 0.991))"
+    )
     assert rows["cap_thickness"] == "assumption (not in the paper)"
 
 
@@ -362,7 +370,7 @@ def test_a_blocked_ramp_that_ends_while_the_walls_balloon_says_so():
     from lssa.fem.section import build_section
     from lssa.report.sections.fem.findings import ballooning as _ballooning
 
-    paper = load_actuator("paper")
+    paper = paper_before_25()  # its Eqs 6-8 area, 894.1 mm² (the design before issue 25, frozen)
     section = build_section(paper.geometry, SectionSettings())
 
     def ramp(areas):

@@ -17,9 +17,10 @@ def test_the_paper_report_reads_right(written):
     page, results = check_report(written)
     titles = [t for tag, t in page.headings if tag == "h2"]
     assert titles[:3] == ["Summary", "The design", "Material: TPU 85A (Table 1)"]
-    # the summary quotes the blocked force at the paper's 125 kPa: 112 N (Fig. 5, identified)
+    # the summary quotes the blocked force at the paper's 125 kPa: 0.125 · 798.877 + 0.2246 = 100.08 N
+    # (issue 25: predicted, A(0) from Fig. 6's 160 N at 200 kPa; Fig. 5 measured ≈ 112 N)
     assert results["summary"][1]["quantity"] == "blocked force at 125 kPa"
-    assert results["summary"][1]["value"] == pytest.approx(112.0, abs=0.01)
+    assert results["summary"][1]["value"] == pytest.approx(100.08, abs=0.01)
     # the formulas are MathML
     assert "<math" in (written / "report.html").read_text()
 

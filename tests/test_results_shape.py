@@ -71,7 +71,7 @@ def test_solver_results_have_frames_with_success():
 
 
 def test_outside_the_stroke_is_not_a_success():
-    r = PAPER.pressure_for_force(50.0, [10.0, 45.0])  # the paper's stroke is 40 mm
+    r = PAPER.pressure_for_force(50.0, [10.0, 70.0])  # the paper's stroke is 67.55 mm (issue 25)
     assert (
         r.success.tolist() == [True, False] and np.isnan(r.pressure[1]) and "outside the stroke" in r.message
     )

@@ -58,9 +58,10 @@ def test_pressure_for_force_inverts_net_force(paper):
     np.testing.assert_allclose(paper.force(p, y).force, 50.0, rtol=1e-12)
 
 
-def test_identification_reproduces_its_own_target_125_kPa_for_112_N():
-    # Circular: R1o was set so that 125 kPa gives 112 N at rest; inverting gives 125 kPa back.
-    assert float(PAPER.pressure_for_force(112.0, 0.0).pressure) == pytest.approx(0.125, abs=5e-4)
+def test_identification_reproduces_its_own_target_200_kPa_for_160_N():
+    # Circular: R1o = R2i was set so that 200 kPa gives Fig. 6's 160 N at rest (issue 25; it was
+    # Fig. 5's 112 N at 125 kPa); inverting gives 200 kPa back.
+    assert float(PAPER.pressure_for_force(160.0, 0.0).pressure) == pytest.approx(0.2, abs=5e-5)
 
 
 def test_pressure_for_force_by_hand(simple):

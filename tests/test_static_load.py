@@ -117,11 +117,12 @@ def test_contact_extension_limits():
     assert float(onset_pressure(0.0, _simple((2.0, 1.0)), contact_extension=40.0)) == pytest.approx(
         81 / (225 * math.pi), rel=1e-9
     )
-    for bad in (-1.0, 41.0):
+    for bad in (-1.0, 68.0):
         with pytest.raises(lssa.InputError) as info:
             onset_pressure(0.0, PAPER, contact_extension=bad)
         assert str(info.value) == f"contact_extension = {bad:g} mm: must be in [0, stroke = {stroke:.4g} mm]"
-    assert str(info.value) == "contact_extension = 41 mm: must be in [0, stroke = 40 mm]"
+    # the stroke n S (1 - sin θ0) = 26 · 4.5 · 0.57738 = 67.55 mm of the shipped design (issue 25)
+    assert str(info.value) == "contact_extension = 68 mm: must be in [0, stroke = 67.55 mm]"
 
 
 def test_response_frame_and_mass():
@@ -173,7 +174,7 @@ def test_plot_draws_model_and_data():
     labels = [line.get_label() for line in ax.get_lines()]
     assert labels == [
         "model, 0 kg (onset 0 kPa)",
-        "model, 3.5 kg (onset 38 kPa)",
+        "model, 3.5 kg (onset 43 kPa)",  # W / A(0) = 34.32 N / 798.88 mm² (issue 25: A(0) from Fig. 6)
         "bench, 0 kg",
         "bench, 3.5 kg",
     ]

@@ -252,7 +252,10 @@ def test_stepping_loop_is_solve_ivps(paper):
     assert np.max(np.abs(run.extension - expected)) < 1e-6
 
 
-def test_valve_held_open_per_segment_is_the_same_run(paper):
+def test_valve_held_open_per_segment_is_the_same_run(before25):
+    # (the paper design as shipped before issue 25, stroke 40 mm: the tolerance below is for it)
+    paper = before25
+
     # A PWM seen through a command that does not declare itself piecewise constant: the valve is
     # then opened at every evaluation of u(t); the run is the same to the integrator's tolerance.
     class Opaque(Command):

@@ -120,50 +120,58 @@ def test_felupe_calls_lssas_newton_test_with_whatever_keywords_it_has():
     assert newton_options() == ({"atol": 0.0} if int(fem.__version__.split(".")[0]) >= 12 else {})
 
 
-# The paper sleeve's three cases on the default mesh (the report's: stiffness 0-40 mm, blocked to
-# 125 kPa, extension 0-40 mm at 125 kPa), measured with felupe 12.3 on numpy 2.4 / scipy 1.17.
-# felupe 11.3 on the same numpy and scipy gives these to the bit (the same assembly, lssa's own
-# Newton test); numpy 1.26 / scipy 1.15 (the lowest the bounds allow) moves them by up to
-# 2.6e-9 relative (round-off within Newton's tolerance of 1e-6 of the reactions). A change of
-# the model moves them by far more: the 0.5 mm default wall instead of the identified 0.483 mm,
-# 5-10 %.
+# The paper sleeve's three cases on the default mesh (stiffness 5-40 mm, the identification's range;
+# blocked to 125 kPa; extension 0-40 mm at 125 kPa), measured with felupe 12.3 on numpy 2.4 / scipy 1.17.
+# Re-measured for issue 25 (new geometry: the walls' chamber-facing surfaces on R2i and R3i, and the
+# paper design's section identified from Eq. 10, n = 26, t = 0.793 mm, R2i = 24.8017 mm from
+# Fig. 6); the stiffness case now stops at 40 mm, the identification's range, as the stroke is
+# 67.55 mm. Before, felupe 11.3 on the same numpy and scipy gave these to the bit (the same
+# assembly, lssa's own Newton test); numpy 1.26 / scipy 1.15 (the lowest the bounds allow) moved
+# them by up to 2.6e-9 relative (round-off within Newton's tolerance of 1e-6 of the reactions). A
+# change of the model moves them by far more (the wall placement of issue 25: 0.01-0.4 %).
 STIFFNESS = [
-    -5.06901004782,
-    -11.1208347437,
-    -18.672537348,
-    -28.6136406591,
-    -42.6099835098,
-    -64.0737427418,
-    -100.320053731,
-    -163.919700522,
+    -11.0367992652,
+    -23.0643969122,
+    -36.2217544819,
+    -50.7153903993,
+    -66.8267362383,
+    -84.9334422935,
+    -105.542690334,
+    -129.338027299,
 ]
 BLOCKED = [
-    10.6686989296,
-    21.6923475474,
-    33.0788517036,
-    44.838843766,
-    56.9840958324,
-    69.5240578197,
-    82.4456949086,
-    95.142218319,
-    107.829656507,
-    122.363637841,
+    11.3258083193,
+    22.985064249,
+    34.9770838249,
+    47.3018900849,
+    59.9593036979,
+    72.9479612245,
+    86.2640224984,
+    99.8990924152,
+    113.836497528,
+    128.043983461,
 ]
-EXTENSION = [122.363637841, 115.162491081, 95.2972173864, 43.0220664248, -99.2565897255]
+EXTENSION = [
+    128.043983461,
+    106.627906533,
+    78.36247698,
+    41.086423285,
+    -9.9154479886,
+]
 
 
 def test_paper_sleeve_forces_are_the_same_on_every_supported_felupe():
     from lssa.fem.model import solve_case, solve_pressure_cases
 
     paper = load_actuator("paper")
-    stiffness = solve_case(paper, "stiffness")
+    stiffness = solve_case(paper, "stiffness", extension=np.arange(5.0, 41.0, 5.0))
     blocked, extension = solve_pressure_cases(paper, 0.125, np.array([0.0, 10.0, 20.0, 30.0, 40.0]))
     for curve, expected in ((stiffness, STIFFNESS), (blocked, BLOCKED), (extension, EXTENSION)):
         assert curve.complete and curve.stable.all()
         got = curve.force[-len(expected) :]
         np.testing.assert_allclose(got, expected, rtol=1e-8, atol=0)
     assert (stiffness.newton_iterations, blocked.newton_iterations, extension.newton_iterations) == (
-        30,
-        120,
-        38,
+        26,
+        42,
+        23,
     )

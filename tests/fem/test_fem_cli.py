@@ -16,9 +16,9 @@ SRC = str(Path(__file__).resolve().parents[2] / "src")
 
 @pytest.fixture()
 def coarse_design(tmp_path):
-    from lssa.data import __file__ as data
-
-    text = (Path(data).parent / "paper.toml").read_text(encoding="utf-8")
+    # the paper design as shipped before issue 25 (frozen, tests/data): these CLI cases (its 40 mm
+    # stroke, its 0.4 mm fillet, its nesting radii) were worked out on it
+    text = (Path(__file__).resolve().parents[1] / "data" / "paper_before_25.toml").read_text(encoding="utf-8")
     coarse = text.replace('element_size = "0.25 mm"', 'element_size = "1 mm"').replace(
         "elements_through_wall = 4", "elements_through_wall = 2"
     )

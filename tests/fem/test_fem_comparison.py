@@ -5,6 +5,7 @@ import matplotlib
 matplotlib.use("Agg")
 
 import numpy as np
+import pytest
 
 from lssa import load_actuator
 from lssa.fem import SectionSettings, TieSettings
@@ -93,3 +94,35 @@ def test_static_load_force_is_the_blocked_force_less_the_weight_where_the_ramp_i
     ramp.trusted = np.array([True, True, False, True, True, True])
     got = static_load_force(ramp, [0.02, 0.06], 0.0)
     assert abs(got[0] - 16.0) < 1e-12 and np.isnan(got[1])  # 800 · 0.02
+
+
+def test_rmse_gives_the_signed_and_the_load_cell_numbers_side_by_side():
+    # Issue 25: the cap only pushes on the load cell (§2.3), which reads max(F, 0). FE forces set by
+    # hand to the paper's 112, 72, 41, 19, 0 N plus 3, -4, 0, 0, -12 N: signed RMS
+    # sqrt((9 + 16 + 144) / 5) = 5.8138 N; read by the cell the -12 N at 40 mm is 0 N, on the
+    # paper's 0: sqrt((9 + 16) / 5) = 2.2361 N (typed by hand; float round-off only)
+    from types import SimpleNamespace
+
+    from lssa.fem.comparison import FemComparison
+
+    y = np.array([0.0, 10.0, 20.0, 30.0, 40.0])
+    ok = np.ones(5, dtype=bool)
+
+    def curve(force):
+        return SimpleNamespace(
+            extension=y, force=np.asarray(force, float), stable=ok, trusted=ok, penetration=0 * y
+        )
+
+    paper = load_actuator("paper")
+    fe = np.array([112.0, 72.0, 41.0, 19.0, 0.0]) + np.array([3.0, -4.0, 0.0, 0.0, -12.0])
+    c = FemComparison(paper, 0.125, curve(-paper.stiffness.force(y)), curve(fe), paper=True)
+    rms = c.rmse()
+    assert rms["points"] == 5
+    assert rms["fe [N]"] == pytest.approx(5.813777, abs=1e-6)
+    assert rms["fe max(F,0) [N]"] == pytest.approx(2.236068, abs=1e-6)
+    # the analytical model's two numbers from its own forces, by the same rule
+    f = paper.force(0.125, y).force
+    d = f - np.array([112.0, 72.0, 41.0, 19.0, 0.0])
+    dc = np.maximum(f, 0) - np.array([112.0, 72.0, 41.0, 19.0, 0.0])
+    assert rms["analytical [N]"] == pytest.approx(np.sqrt(np.mean(d**2)), rel=1e-12)
+    assert rms["analytical max(F,0) [N]"] == pytest.approx(np.sqrt(np.mean(dc**2)), rel=1e-12)

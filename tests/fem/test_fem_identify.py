@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
+from conftest import paper_before_25
 from lssa import InputError, load_actuator
 from lssa.cli import cli
 from lssa.fem import SectionSettings
@@ -130,8 +131,10 @@ def load_actuator_text(text):
 
 
 def test_the_fillet_follows_the_wall_so_the_rule_never_caps_the_thickness(monkeypatch):
-    # the paper's [fem] fillet rho0 and wall t0 (ratio rho0/t0 > 1/2); data at t = 2.2 rho0, where a
-    # fixed fillet breaks the rule rho > t/2: scaled, the fit reaches it; fixed, it cannot
+    # the [fem] fillet rho0 and wall t0 of the paper design before issue 25 (0.4 and 0.4834 mm,
+    # ratio > 1/2; frozen fixture); data at t = 2.2 rho0 = 0.88 mm, where a fixed fillet breaks the
+    # rule rho > t/2: scaled, the fit reaches it; fixed, it cannot
+    PAPER = paper_before_25()
     base = section_settings_of(PAPER)
     ratio = base.fold_fillet / base.wall_thickness
     target_t = 2.2 * base.fold_fillet

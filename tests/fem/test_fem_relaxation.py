@@ -4,6 +4,8 @@ pseudo-time first, converged pulls where it gives up)."""
 import numpy as np
 import pytest
 
+from conftest import paper_before_25  # the paper design before issue 25: these cases were worked out on it
+
 fem = pytest.importorskip("felupe")
 
 
@@ -26,11 +28,10 @@ def test_relaxed_solve_ends_on_the_plain_equilibrium():
     # pseudo-time, then solved without the pull) must give the same state: the pull vanishes at
     # an equilibrium, so nothing of it is left in the result (the force to 1e-6 relative, the
     # solver's tolerance).
-    from lssa import load_actuator
     from lssa.fem.model import SleeveModel, _inputs
     from lssa.fem.section import build_section
 
-    a = load_actuator("paper")
+    a = paper_before_25()
     settings, material, ties = _inputs(a, None, None, None)
     plain = SleeveModel(build_section(a.geometry, settings), material, ties)
     points, complete, _ = plain.run([(np.array([0.0, 0.01]), np.zeros(2))])
@@ -44,11 +45,10 @@ def test_relaxed_solve_ends_on_the_plain_equilibrium():
 
 
 def _paper_model():
-    from lssa import load_actuator
     from lssa.fem.model import SleeveModel, _inputs
     from lssa.fem.section import build_section
 
-    a = load_actuator("paper")
+    a = paper_before_25()
     settings, material, ties = _inputs(a, None, None, None)
     return SleeveModel(build_section(a.geometry, settings), material, ties)
 
@@ -114,17 +114,16 @@ def test_an_extension_too_far_to_relax_is_reached_through_shorter_ones(monkeypat
     # stepped there by cut-backs (the same equilibrium: to the solver's tolerance). Without the
     # shorter extensions the step fails.
     import lssa.fem.model as fm
-    from lssa import load_actuator
     from lssa.fem import SectionSettings, solve_case
 
-    paper, mesh = load_actuator("paper"), SectionSettings(element_size=0.5, elements_through_wall=2)
+    paper, mesh = paper_before_25(), SectionSettings(element_size=0.5, elements_through_wall=2)
     stepped = solve_case(paper, "stiffness", extension=[10.0, 20.0, 30.0, 40.0], settings=mesh)
-    jumped = solve_case(paper, "stiffness", extension=[40.0], settings=mesh, max_cutbacks=0)
+    jumped = solve_case(paper, "stiffness", extension=[40.0], settings=mesh, max_cutbacks=0, adaptive=False)
     assert jumped.complete and "by relaxation" in jumped.message
     assert jumped.extension.tolist() == [0.0, 40.0]  # the 10 mm on the way is not a point of the curve
     assert jumped.force[-1] == pytest.approx(stepped.force[-1], rel=1e-5)
     monkeypatch.setattr(fm, "RELAXATION_RUNGS", 0)
-    direct = solve_case(paper, "stiffness", extension=[40.0], settings=mesh, max_cutbacks=0)
+    direct = solve_case(paper, "stiffness", extension=[40.0], settings=mesh, max_cutbacks=0, adaptive=False)
     assert not direct.complete and "nor by relaxation" in direct.message
 
 
@@ -132,12 +131,11 @@ def test_a_failed_target_leaves_the_last_recorded_point_not_a_step_on_the_way(mo
     # On the coarse mesh (1 mm x 2) one 40 mm jump from rest fails even through shorter
     # extensions; the model (its deformed shape, the curve's last point) is then at rest, the
     # recorded point, not at a shorter extension it relaxed to on the way.
-    from lssa import load_actuator
     from lssa.fem import SectionSettings
     from lssa.fem.model import SleeveModel, _inputs
     from lssa.fem.section import build_section
 
-    a = load_actuator("paper")
+    a = paper_before_25()
     _, material, ties = _inputs(a, None, None, None)
     m = SleeveModel(
         build_section(a.geometry, SectionSettings(element_size=1.0, elements_through_wall=2)), material, ties
@@ -222,7 +220,9 @@ def test_a_branch_switch_that_rests_on_saddles_holds_the_pull(tmp_path, monkeypa
     blocked, extension = fm.solve_pressure_cases(a, 0.125, fm.default_extension(a.geometry, 4)[:1])
     assert extension.complete and extension.stable.all() and blocked.stable.all()
     assert (True, True) in held and (False, None) in held
-    assert extension.force[-1] == pytest.approx(58.41, abs=0.05)
+    # 62.94 N since issue 25 (the walls' chamber-facing surfaces on R2i and R3i: a chamber one wall
+    # wider than before, when it was 58.41 N)
+    assert extension.force[-1] == pytest.approx(62.94, abs=0.05)
 
 
 def test_the_step_after_a_snap_is_cut_back_like_any_other(monkeypatch):
@@ -235,11 +235,10 @@ def test_the_step_after_a_snap_is_cut_back_like_any_other(monkeypatch):
     import felupe as fem
 
     import lssa.fem.model as fm
-    from lssa import load_actuator
     from lssa.fem import SectionSettings
     from lssa.fem.section import build_section
 
-    a = load_actuator("paper")
+    a = paper_before_25()
     _, material, ties = fm._inputs(a, None, None, None)
     section = build_section(a.geometry, SectionSettings(element_size=0.5, elements_through_wall=2))
     ramp = [(np.zeros(3), np.array([0.0, 5.0, 10.0]))]
@@ -280,10 +279,9 @@ def test_a_step_that_converges_through_a_wall_is_refused_and_cut_back(monkeypatc
     # checked: the first is the ramp's start at rest) is declared crossing: the step is then
     # reached through its cut-back, with more Newton iterations, on the same force.
     import lssa.fem.model as fm
-    from lssa import load_actuator
     from lssa.fem import SectionSettings
 
-    a = load_actuator("paper")
+    a = paper_before_25()
     s = SectionSettings(element_size=1.0, elements_through_wall=2)
     plain = fm.solve_case(a, "blocked", pressure=0.02, settings=s, pressure_steps=2)
     calls = []

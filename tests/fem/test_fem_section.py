@@ -13,6 +13,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from conftest import paper_before_25
 from lssa import InputError, SleeveGeometry, load_actuator
 from lssa.fem import SectionSettings, build_section, section_settings
 from lssa.fem import section as sec
@@ -27,6 +28,9 @@ from lssa.fem.section import (
 )
 
 PAPER = load_actuator("paper")
+# the paper design as shipped before issue 25 (n = 16, S = 4.33 mm), frozen: the fold-reach and
+# collar tests below were worked out by hand on its geometry (conftest.paper_before_25)
+BEFORE25 = paper_before_25()
 
 
 def _geometry(n=2, R2=25.0, R3=20.0, S=4.0, theta=math.radians(25)):
@@ -38,24 +42,28 @@ def _geometry(n=2, R2=25.0, R3=20.0, S=4.0, theta=math.radians(25)):
 
 def test_corners_of_a_two_fold_section_typed_by_hand():
     # n = 2, S = 4, θ0 = 30°: pitch h = 2, top = 4; collar c = 1.5, reach w = 3 (odd levels only).
-    # The loop: base (-c, R3) -> (-c, R2), collar up to (0, R2), the external wall's corners
-    # (0, R2), (h, R2 + w), (2h, R2), collar up to the cap's plane, across to R3, collar down,
-    # the internal wall's corners (2h, R3), (h, R3 + w), (0, R3), collar down to the base.
+    # §2.4 of the paper: R2i is the INNER radius of the external wall, R3i the corresponding
+    # (chamber-facing) radius of the internal wall, so with t = 0.5 mm (the default) the centre
+    # lines lie at R2i + t/2 = 25.25 mm and R3i - t/2 = 19.75 mm (issue 25: they were on R2i and
+    # R3i, the chamber one wall thickness narrower than the design's; this test failed then).
+    # The loop: base (-c, R3') -> (-c, R2'), collar up to (0, R2'), the external wall's corners
+    # (0, R2'), (h, R2' + w), (2h, R2'), collar up to the cap's plane, across to R3', collar down,
+    # the internal wall's corners (2h, R3'), (h, R3' + w), (0, R3'), collar down to the base.
     g = _geometry(n=2, S=4.0, theta=math.radians(30))
     s = SectionSettings(collar_height=1.5, fold_fillet=0.45, junction_fillet=0.9)
     corners, radii, parts = sec._corners(g, s, 3.0)
     h = 4.0 * math.sin(math.radians(30))
     expected = [
-        (-1.5, 20.0),
-        (-1.5, 25.0),
-        (0.0, 25.0),
-        (h, 28.0),
-        (2 * h, 25.0),
-        (2 * h + 1.5, 25.0),
-        (2 * h + 1.5, 20.0),
-        (2 * h, 20.0),
-        (h, 23.0),
-        (0.0, 20.0),
+        (-1.5, 19.75),
+        (-1.5, 25.25),
+        (0.0, 25.25),
+        (h, 28.25),
+        (2 * h, 25.25),
+        (2 * h + 1.5, 25.25),
+        (2 * h + 1.5, 19.75),
+        (2 * h, 19.75),
+        (h, 22.75),
+        (0.0, 19.75),
     ]
     assert corners == pytest.approx(np.array(expected), abs=1e-12)
     # junction fillets where a collar meets a plate, fold fillets at the folds and the wall ends
@@ -76,24 +84,25 @@ def test_corners_of_a_two_fold_section_typed_by_hand():
 
 
 def test_corners_of_an_odd_fold_count_end_at_the_reach():
-    # n = 3: the top (k = 3, odd) lies out at the reach on both walls, so does the cap
+    # n = 3: the top (k = 3, odd) lies out at the reach on both walls, so does the cap; the
+    # centre lines half the 0.5 mm wall off the chamber-facing radii R2i = 25, R3i = 20
     g = _geometry(n=3, S=4.0, theta=math.radians(30))
     s = SectionSettings(collar_height=1.5)
     corners, radii, parts = sec._corners(g, s, 2.5)
     h = 2.0
     expected = [
-        (-1.5, 20.0),
-        (-1.5, 25.0),
-        (0.0, 25.0),
-        (h, 27.5),
-        (2 * h, 25.0),
-        (3 * h, 27.5),
-        (3 * h + 1.5, 27.5),
-        (3 * h + 1.5, 22.5),
-        (3 * h, 22.5),
-        (2 * h, 20.0),
-        (h, 22.5),
-        (0.0, 20.0),
+        (-1.5, 19.75),
+        (-1.5, 25.25),
+        (0.0, 25.25),
+        (h, 27.75),
+        (2 * h, 25.25),
+        (3 * h, 27.75),
+        (3 * h + 1.5, 27.75),
+        (3 * h + 1.5, 22.25),
+        (3 * h, 22.25),
+        (2 * h, 19.75),
+        (h, 22.25),
+        (0.0, 19.75),
     ]
     assert corners == pytest.approx(np.array(expected), abs=1e-12)
     assert parts.tolist() == [
@@ -318,8 +327,8 @@ def _reach_by_hand(g, rho):
 @pytest.mark.parametrize(
     "g, rho",
     [
-        (PAPER.geometry, 0.4),
-        (PAPER.geometry, 0.6),
+        (BEFORE25.geometry, 0.4),
+        (BEFORE25.geometry, 0.6),
         (_geometry(n=5, S=6.0, theta=math.radians(15), R2=40.0, R3=20.0), 0.5),
     ],
 )
@@ -343,7 +352,7 @@ def test_fold_reach_just_below_a_collar_limit():
     # wall's turn from the collar) only while tan(α/2) < 0.75, α < 73.7°, w < h tan 73.7° = 6.3 mm:
     # the reach of the paper's walls (α = 70.8° at w = 5.27 mm) lies just below it, and is found
     # by steps small enough not to jump past the limit
-    g = PAPER.geometry
+    g = BEFORE25.geometry
     s = SectionSettings(collar_height=1.1)
     assert sec._fold_reach(g, s) == pytest.approx(_reach_by_hand(g, 0.4), abs=3e-4)
     with pytest.raises(InputError, match="the collar segment"):
@@ -533,27 +542,15 @@ def test_plate_and_fillet_errors(changes, message):
 
 
 def test_layout_errors_name_the_sizes():
-    # a chamber 0.8 mm wide (R2i - R3i) under a 0.9 mm wall, with folds widely spaced, and thin
-    # plates whose fillets (2 · 0.3 tan 45°) fit across it
+    # Issue 25: R2i and R3i are the chamber-facing radii, so a chamber 0.8 mm wide (R2i - R3i)
+    # stays 0.8 mm wide under a 0.9 mm wall (it was refused: the centre lines were on R2i, R3i and
+    # the chamber 0.8 - 0.9 mm wide). At the collars' straight start the chamber is 0.8 mm wide up
+    # to the collars' thinning towards the 0.4 mm plates, at most (0.9 - 0.4) / 2 a side.
     g = SleeveGeometry(20.8, 20.0, 20.8, 20.0, 6.0, math.radians(60), 2)
     plates = dict(cap_thickness=0.4, base_thickness=0.4, junction_fillet=0.3)
-    with pytest.raises(InputError) as err:
-        build_section(g, SectionSettings(wall_thickness=0.9, fold_fillet=0.5, **plates))
-    assert str(err.value) == "wall_thickness = 0.9 mm: not less than the chamber width R2i - R3i = 0.8 mm"
-    # equal is refused too: a 0.5 mm wall in a 0.5 mm chamber (both exact in binary)
-    g = SleeveGeometry(20.5, 20.0, 20.5, 20.0, 6.0, math.radians(60), 2)
-    with pytest.raises(InputError) as err:
-        build_section(
-            g,
-            SectionSettings(
-                wall_thickness=0.5,
-                fold_fillet=0.3,
-                cap_thickness=0.4,
-                base_thickness=0.4,
-                junction_fillet=0.21,
-            ),
-        )
-    assert str(err.value) == "wall_thickness = 0.5 mm: not less than the chamber width R2i - R3i = 0.5 mm"
+    s = build_section(g, SectionSettings(wall_thickness=0.9, fold_fillet=0.5, **plates))
+    r_in, r_out = s.cap_radii
+    assert 20.0 - 0.25 <= r_in <= 20.0 and 20.8 <= r_out <= 20.8 + 0.25
     # an inner radius of 0.2 mm: the internal wall's surface (t/2 = 0.25 inside) passes the axis
     g = SleeveGeometry(10.0, 0.2, 10.0, 0.2, 4.33, math.radians(25), 4)
     with pytest.raises(InputError) as err:
@@ -591,11 +588,12 @@ def test_fold_spacing_error_names_the_legs_angle():
 
 def test_walls_too_close_name_the_clearance_and_the_nesting():
     # the earlier paper geometry (R2i 25, R3i 20, S 8.068, θ0 10°, n 6) nests; its legs lie
-    # Δ h / √(h² + w²) apart (see below), less than a 0.6 mm wall
+    # Δ h / √(h² + w²) apart (see below), Δ = R2i - R3i + t = 5.6 mm between the centre lines
+    # (the chamber-facing surfaces at R2i, R3i), less than a 0.6 mm wall
     g = SleeveGeometry(24.6, 20.0, 25.0, 20.0, 8.068, math.radians(10), 6)
     s = SectionSettings(fold_fillet=0.4, wall_thickness=0.6)
     h = 8.068 * math.sin(math.radians(10))
-    gap = 5.0 * h / math.hypot(h, sec._fold_reach(g, s))
+    gap = 5.6 * h / math.hypot(h, sec._fold_reach(g, s))
     with pytest.raises(InputError) as err:
         build_section(g, s)
     assert str(err.value) == (
@@ -607,7 +605,7 @@ def test_walls_too_close_name_the_clearance_and_the_nesting():
 @pytest.mark.parametrize("R2, S, theta, n, t", [(25.0, 8.0, 10.0, 6, 0.3), (24.0, 15.0, 60.0, 2, 0.5)])
 def test_nested_walls_clearance_is_the_legs_distance(R2, S, theta, n, t):
     # nested walls (R3i + w > R2i): the walls' legs are parallel, the internal wall's shifted by
-    # Δ = R2i - R3i along r, so they lie Δ sin θ' = Δ h / √(h² + w²) apart. The second design
+    # Δ = R2i - R3i + t along r (the centre lines, t/2 off the chamber-facing R2i, R3i), so they lie Δ sin θ' = Δ h / √(h² + w²) apart. The second design
     # has two tall folds (h = 13 mm): the nearest point of the external leg to a point of the
     # internal one lies Δ w h / L² = 1.7 mm lower, so the band in which the clearance is measured
     # must reach up the whole stack.
@@ -617,7 +615,7 @@ def test_nested_walls_clearance_is_the_legs_distance(R2, S, theta, n, t):
     assert s.nested and s.fold_reach > R2 - 20.0
     # the legs' distance, sampled at element_size 0.5 along the legs: to 1e-9 (straight parts
     # are exact, the nearest point lies on a straight leg)
-    assert s.clearance == pytest.approx((R2 - 20.0) * h / math.hypot(h, s.fold_reach), rel=1e-9)
+    assert s.clearance == pytest.approx((R2 - 20.0 + t) * h / math.hypot(h, s.fold_reach), rel=1e-9)
 
 
 def test_a_junction_fillet_past_half_the_collar_is_not_a_crossing():
@@ -626,7 +624,7 @@ def test_a_junction_fillet_past_half_the_collar_is_not_a_crossing():
     # loop's first sample lies on it and was counted in both walls: a clearance of 0 and "the
     # walls would cross" (fixed). The walls are as far apart as with the default collars: their
     # least distance lies between the folds, which the collars do not change.
-    g = PAPER.geometry
+    g = BEFORE25.geometry
     s = build_section(
         g, SectionSettings(base_thickness=1.9, collar_height=1.5, junction_fillet=1.0, fold_fillet=0.26)
     )
@@ -642,7 +640,8 @@ def test_a_collar_too_short_for_its_fillets_says_so():
     # pitch before)
     with pytest.raises(
         InputError,
-        match=r"^the collar segment at z = -1 mm, r = 25\.35 mm is 1 mm long, too short for its fillets",
+        match=rf"^the collar segment at z = -1 mm, r = {PAPER.geometry.outer_wall_radius + 0.25:.4g} mm is 1 mm long, "
+        "too short for its fillets",  # the external collar's centre line: R2i + t/2
     ):
         build_section(PAPER.geometry, SectionSettings(collar_height=1.0, junction_fillet=0.8))
 
@@ -658,8 +657,11 @@ def test_meshed_section_of_an_odd_fold_count():
     w = s.fold_reach
     top = 5 * 4.33 * math.sin(math.radians(25))
     assert s.top == pytest.approx(top, rel=1e-12)
-    assert s.cap_radii == pytest.approx((20.0 + w, 30.0 + w), rel=1e-12)
-    assert s.cap_area == pytest.approx(math.pi * ((30 + w) ** 2 - (20 + w) ** 2), rel=1e-12)
+    # measured on the mesh where the collars turn straight: at most the collars' thickening
+    # towards the cap, (1.2 - 0.5) / 2 = 0.35 mm, inside the chamber-facing R3i + w, R2i + w
+    r_in, r_out = s.cap_radii
+    assert 20.0 + w <= r_in <= 20.0 + w + 0.35 and 30.0 + w - 0.35 <= r_out <= 30.0 + w
+    assert s.cap_area == pytest.approx(math.pi * (r_out**2 - r_in**2), rel=1e-12)
     assert not s.nested
     assert s.height == pytest.approx(top + 2 * 2.0 + (1.2 + 0.8) / 2, rel=1e-12)
     assert s.points[s.cap_top, 0] == pytest.approx(np.full(len(s.cap_top), top + 2.0 + 0.6), abs=1e-12)
@@ -667,7 +669,11 @@ def test_meshed_section_of_an_odd_fold_count():
     # the cap's outer face: its straight part, from R2i + w - ρj towards R3i + w + ρj, in steps
     # of at most the element size
     r = s.points[s.cap_top, 1]
-    assert r.max() == pytest.approx(30 + w - 0.8, abs=1e-12) and 20 + w + 0.8 < r.min() < 20 + w + 0.8 + 0.5
+    # (the collars' centre lines at R2i + t/2 and R3i - t/2, t = 0.5 mm)
+    assert (
+        r.max() == pytest.approx(30.25 + w - 0.8, abs=1e-12)
+        and 19.75 + w + 0.8 < r.min() < 19.75 + w + 0.8 + 0.5
+    )
     # through the thickness: m + 1 = 4 points evenly spaced, the centre line their middle, the
     # plates' and walls' thickness end to end
     m = s.through.shape[1] - 1
@@ -785,3 +791,28 @@ def test_any_design_keeps_each_wall_n_s_long(n, S, theta, rho):
     assert w == pytest.approx(_reach_by_hand(g, rho), abs=3e-4)
     outer, inner = sec._wall_lengths(g, s, w)
     assert outer == pytest.approx(n * S, abs=1e-5) and inner == pytest.approx(n * S, abs=1e-5)
+
+
+def test_the_cap_area_is_the_chamber_the_mesh_has_with_walls_where_the_paper_puts_them():
+    # Issue 25. §2.4: R2i is the inner radius of the external wall, R3i the corresponding radius
+    # of the internal wall: the chamber's surfaces are at R2i = 25 and R3i = 20 mm. With plates
+    # as thick as the wall (no thickening along the collars) the chamber's top edge, measured on
+    # the mesh, is exactly there, and the area the pressure pushes the cap with is
+    # π (25² - 20²) = 706.858 mm² (typed by hand). Before the fix the centre lines lay on R2i
+    # and R3i: the mesh's chamber was π (24.75² - 20.25²) = 636.17 mm² while cap_area reported
+    # the design's 706.86 (the issue's 693 vs 762 mm² on the paper design).
+    g = SleeveGeometry(25.0, 20.0, 25.0, 20.0, 4.33, math.radians(25), 6)
+    s = build_section(
+        g, SectionSettings(wall_thickness=0.5, cap_thickness=0.5, base_thickness=0.5, junction_fillet=0.4)
+    )
+    assert s.cap_radii == pytest.approx((20.0, 25.0), abs=1e-9)
+    assert s.cap_area == pytest.approx(706.858347, abs=1e-5)
+    # the chamber-facing surface of the straight collars, node by node: r = 25 and 20 mm
+    r = s.points[s.chamber, 1]
+    z = s.points[s.chamber, 0]
+    straight = (z > s.top + 0.5) & (z < s.top + 1.5)  # middle of the 2 mm collars
+    assert np.sort(np.unique(np.round(r[straight], 9))).tolist() == [20.0, 25.0]
+    # thicker plates thicken the collars towards the cap: the chamber there is narrower, and the
+    # reported area follows the mesh (less than the design's annulus, by at most the thickening)
+    s = build_section(g, SectionSettings(wall_thickness=0.5))
+    assert math.pi * (24.75**2 - 20.25**2) < s.cap_area < 706.858347

@@ -9,11 +9,16 @@ import sys
 import numpy as np
 import pytest
 
+from conftest import paper_before_25
 from lssa import InputError, SleeveGeometry, load_actuator
 from lssa.fem import SectionSettings, build_section, section_settings, solve_case
 from lssa.fem.model import solve_pressure_cases
 
-PAPER = load_actuator("paper")
+# the FE mechanics tests run on the paper design as shipped before issue 25 (frozen,
+# conftest.paper_before_25): their thresholds and hand values were worked out on it; the shipped
+# design's own checks load "paper" by name
+PAPER = paper_before_25()
+SHIPPED = load_actuator("paper")
 COARSE = SectionSettings(element_size=1.0, elements_through_wall=2)
 
 
@@ -62,17 +67,18 @@ def test_fe_walls_keep_the_fold_length_despite_the_fillets(fillet):
     assert s.fold_reach > g.fold_length * math.cos(g.fold_angle)
 
 
-def test_paper_design_walls_do_not_nest():
-    # Issue 8: the shipped section's internal wall stays inside R2i (no nested slit), with more
-    # than a wall thickness between the two walls' centre lines; the cap spans the chamber, so
-    # the FE cap area is the analytical A1 = π (R1o² - R1i²) (R1o = R2i, R1i = R3i in paper.toml)
-    g = PAPER.geometry
-    s = build_section(g, SectionSettings())
-    assert not s.nested
-    assert g.inner_wall_radius + s.fold_reach < g.outer_wall_radius
-    assert s.clearance > 2 * s.settings.wall_thickness
-    assert s.cap_radii == (g.inner_wall_radius, g.outer_wall_radius)
-    assert s.cap_area == pytest.approx(math.pi * (g.cap_outer_radius**2 - g.cap_inner_radius**2), rel=1e-12)
+def test_paper_design_walls_keep_clear_and_the_cap_spans_the_chamber():
+    # Issue 8: the shipped section's walls keep more than a wall thickness between their centre
+    # lines; the cap spans the chamber, so the FE cap area is the analytical
+    # A1 = π (R1o² - R1i²) (R1o = R2i, R1i = R3i in paper.toml) up to the collars' thickening
+    # towards the 1 mm cap where they turn straight (issue 25: measured on the mesh; within 4 %)
+    g = SHIPPED.geometry
+    settings = section_settings(SHIPPED.fem)
+    s = build_section(g, settings)
+    # more than the wall thickness the section needs: 1.48 mm at rest for the 0.793 mm wall (issue 25)
+    assert s.clearance > 1.5 * s.settings.wall_thickness
+    a1 = math.pi * (g.cap_outer_radius**2 - g.cap_inner_radius**2)
+    assert 0.96 * a1 < s.cap_area < a1
 
 
 def test_walls_straighten_at_the_geometric_stroke():
@@ -134,10 +140,12 @@ def test_fem_table_parsing_errors_name_key_and_value():
 
 
 def test_shipped_paper_design_has_a_valid_fem_table():
-    # the wall thickness identified from Eq. 10 on the default mesh (paper.toml, issue 8): 0.4834 mm,
-    # marked as such (the identification itself: test_fem_identify.py)
+    # the wall thickness identified with the fold count from Eq. 10 on the default mesh (paper.toml,
+    # issue 25): 0.793006 mm with n = 26, marked as not identifiable separately (the identification
+    # itself: test_fem_identify.py; its run: docs/fem.md)
+    PAPER = SHIPPED
     s = section_settings(PAPER.fem)
-    assert s.wall_thickness == pytest.approx(0.4834)
+    assert s.wall_thickness == pytest.approx(0.793006) and PAPER.geometry.fold_walls == 26
     assert (s.element_size, s.elements_through_wall) == (
         SectionSettings().element_size,
         SectionSettings().elements_through_wall,
@@ -149,7 +157,8 @@ def test_shipped_paper_design_has_a_valid_fem_table():
 
     text = (Path(data).parent / "paper.toml").read_text(encoding="utf-8")
     fem_table = text.split("\n[fem]\n")[1].split("\n[ties]\n")[0]
-    assert "IDENTIFIED" in fem_table and "RMS residual 18.4 N" in fem_table
+    assert "Eq. 10 with fold_walls" in fem_table and "RMS residual 0.65 N" in fem_table
+    assert "NOT IDENTIFIABLE separately" in fem_table
 
 
 @pytest.fixture(scope="module")
@@ -232,8 +241,9 @@ def test_out_of_range_inputs():
 
 
 def test_a_step_that_does_not_converge_ends_the_curve_and_says_so():
-    # no cut-backs and one huge step: Newton cannot reach 40 mm at once from rest
-    curve = solve_case(PAPER, "stiffness", extension=[40], settings=COARSE, max_cutbacks=0)
+    # no cut-backs and one huge step, solved as given (not the adaptive default, which would refine
+    # it): Newton cannot reach 40 mm at once from rest
+    curve = solve_case(PAPER, "stiffness", extension=[40], settings=COARSE, max_cutbacks=0, adaptive=False)
     assert not curve.complete
     assert (
         "did not converge" in curve.message and "y = 40 mm" in curve.message and "P = 0 kPa" in curve.message

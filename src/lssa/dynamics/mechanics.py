@@ -17,8 +17,8 @@ stiffness [N/mm], pressure [MPa] (gauge here).
 
 >>> import lssa
 >>> f = SleeveForce.from_actuator(lssa.load_actuator("paper"))
->>> round(f.force(0.125, 0.0), 1)  # the 112 N blocked force at 125 kPa (Fig. 5)
-112.0
+>>> round(f.force(0.125, 0.0), 1)  # the blocked force at 125 kPa (Fig. 5 measured ≈ 112 N)
+100.1
 """
 
 from __future__ import annotations

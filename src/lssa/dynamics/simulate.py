@@ -20,8 +20,8 @@ what was computed up to then is kept, and is never presented as a finished run.
 >>> system = System.from_actuator(lssa.load_actuator("paper"),
 ...     Pneumatics(0.2, Valve(1.5e7, 0.3)), Mechanics(1e-3))
 >>> run = simulate(system, Step(0.01), 0.3)
->>> run.success, round(convert(float(run.pressure[-1]), "pressure", "kPa"), 1)   # settles at the 200 kPa supply
-(True, 200.0)
+>>> run.success, round(convert(float(run.pressure[-1]), "pressure", "kPa"), 1)   # near the 200 kPa supply
+(True, 198.6)
 """
 
 from __future__ import annotations

@@ -153,25 +153,33 @@ class FemComparison:
         """RMS differences from the paper's forces (§3.1), on the extensions where the FE is trusted.
 
         The FE is not fitted to these forces (its section is identified from Fig. 4 at most):
-        this is its blind prediction, beside the analytical model's on the same points.
+        this is its blind prediction, beside the analytical model's on the same points. Two
+        numbers each, side by side: the signed force as the model gives it, and ``max(F, 0)``,
+        what a load cell that the cap only pushes on reads (§2.3: the cap bears on the cell, which
+        registers no tension; past the extension limit the model's negative force would be a
+        pull the test cannot show, the paper's ≈ 0 N at 40 mm).
 
         Returns
         -------
         dict
-            ``{"points": n, "fe [N]": ..., "analytical [N]": ...}``; NaN where no point is common.
+            ``{"points": n, "fe [N]": ..., "fe max(F,0) [N]": ..., "analytical [N]": ...,
+            "analytical max(F,0) [N]": ...}``; NaN where no point is common.
         """
         frame = self.to_frame()
         ok = frame["trusted"].to_numpy() & frame["paper_force [N]"].notna().to_numpy()
         paper = frame["paper_force [N]"].to_numpy()[ok]
 
-        def rms(column):
-            d = frame[column].to_numpy()[ok] - paper
+        def rms(column, clip=False):
+            f = frame[column].to_numpy()[ok]
+            d = (np.maximum(f, 0.0) if clip else f) - paper
             return float(np.sqrt(np.mean(d**2))) if d.size else float("nan")
 
         return {
             "points": int(ok.sum()),
             "fe [N]": rms("fe_force [N]"),
+            "fe max(F,0) [N]": rms("fe_force [N]", clip=True),
             "analytical [N]": rms("analytical_force [N]"),
+            "analytical max(F,0) [N]": rms("analytical_force [N]", clip=True),
         }
 
     def plot(self, ax=None):
@@ -477,7 +485,9 @@ def report_section(
     frame["trusted"] = blocked.trusted
     section = blocked.section
     frame.attrs["cap areas [mm^2]"] = {
-        "FE": section.cap_area,
+        # what the FE's pressure pushes the cap with, measured on its mesh (section.cap_area),
+        # beside the design's Eq. 6: never the analytical annulus under the FE's name
+        "FE (meshed chamber top)": section.cap_area,
         "analytical A1": float(
             np.pi * (actuator.geometry.cap_outer_radius**2 - actuator.geometry.cap_inner_radius**2)
         ),

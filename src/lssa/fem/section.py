@@ -20,14 +20,23 @@ the centre line by ``± t/2`` along its normal, with ``elements_through_wall`` q
 thickness ``t``: ``wall_thickness`` along the folded walls, ``cap_thickness`` on the cap,
 ``base_thickness`` on the base, blended linearly along the collars.
 
-The cap spans the chamber between the walls' upper ends, ``R3i .. R2i`` for an even ``n``
-(:attr:`MeshedSection.cap_radii`): the FE cap's area is the analytical ``A1 = π (R1o² - R1i²)`` only
-where the design has ``R1o = R2i`` and ``R1i = R3i`` (the paper design does). Elsewhere the FE
-cannot follow R1o, R1i: its cap is where its walls end.
+The walls lie where §2.4 of [1] puts them: R2i is the *inner* radius of the external wall and R3i
+the corresponding (chamber-facing) radius of the internal wall, so the chamber-facing surfaces are
+at R2i and R3i and the centre lines at ``R2i + t/2`` and ``R3i - t/2`` (:func:`wall_centres`). The
+cap spans the chamber between the walls' upper ends, ``R3i .. R2i`` for an even ``n``;
+:attr:`MeshedSection.cap_area` is measured on the mesh (where its chamber surface crosses the
+walls' top plane), so it is what the FE's pressure loads, and it is the analytical
+``A1 = π (R1o² - R1i²)`` only where the design has ``R1o = R2i`` and ``R1i = R3i`` (the paper
+design does). Elsewhere the FE cannot follow R1o, R1i: its cap is where its walls end.
 
 None of the section's sizes beyond :class:`~lssa.model.geometry.SleeveGeometry` is in the paper: the
 defaults of :class:`SectionSettings` (and the paper design's ``[fem]`` table) are assumptions,
 stated there.
+
+References
+----------
+.. [1] M. Abboodi, "Analytical and Experimental Force Analysis of a Soft Linear Pneumatic
+   Actuator", §2.4, Eqs 6-8.
 
 Examples
 --------
@@ -52,7 +61,7 @@ from ..errors import InputError
 from ..model.geometry import SleeveGeometry
 from ..units import parse
 
-__all__ = ["SectionSettings", "MeshedSection", "build_section", "section_settings"]
+__all__ = ["SectionSettings", "MeshedSection", "build_section", "section_settings", "wall_centres"]
 
 # part labels of the centre-line samples
 BASE, COLLAR, OUTER_WALL, CAP, INNER_WALL, FILLET = range(6)
@@ -247,7 +256,10 @@ class MeshedSection:
 
     @property
     def nested(self) -> bool:
-        """The internal wall's folds reach past the external wall's radius R2i (walls nest)."""
+        """The internal wall's folds reach past the external wall's inner radius R2i (walls nest).
+
+        On the chamber-facing surfaces: R3i + w > R2i (w the folds' reach).
+        """
         return self.geometry.inner_wall_radius + self.fold_reach > self.geometry.outer_wall_radius
 
     def wall_lengths(self, points: np.ndarray | None = None) -> tuple[float, float]:
@@ -267,18 +279,39 @@ class MeshedSection:
 
     @property
     def cap_radii(self) -> tuple[float, float]:
-        """Radii (inner, outer) where the walls meet the cap: the chamber's top edge. [mm]
+        """Radii (inner, outer) of the chamber's top edge, as meshed. [mm]
 
-        ``R3i, R2i`` for an even number of fold walls, ``R3i + w, R2i + w`` for an odd one
-        (w the folds' reach). [mm]
+        Measured on the mesh, not taken from the design: where the chamber surface (linearly
+        between its nodes) crosses the plane ``z0`` at which the two collars above the walls turn
+        straight (past the fold fillets of the walls' top corners). ``R3i, R2i`` for an even
+        number of fold walls, ``R3i + w, R2i + w`` for an odd one (w the folds' reach), less the
+        collars' thickening towards the cap at ``z0`` (a few hundredths of a mm by default).
         """
-        g = self.geometry
-        w = self.fold_reach if g.fold_walls % 2 else 0.0
-        return g.inner_wall_radius + w, g.outer_wall_radius + w
+        return self._cap_cut()[:2]
+
+    def _cap_cut(self) -> tuple[float, float, float]:
+        z = self.centre_line[:, 0]
+        collar = np.flatnonzero((self.part == COLLAR) & (z > self.top))
+        r = self.centre_line[collar, 1]
+        mid = 0.5 * (r.min() + r.max())
+        z0 = max(z[collar[r > mid]].min(), z[collar[r <= mid]].min())
+        xy = self.points[self.chamber]
+        a, b = xy, np.roll(xy, -1, axis=0)
+        za, zb = a[:, 0] - z0, b[:, 0] - z0
+        hit = np.flatnonzero((za * zb <= 0) & (za != zb))
+        f = za[hit] / (za[hit] - zb[hit])
+        rr = a[hit, 1] + f * (b[hit, 1] - a[hit, 1])
+        return float(rr.min()), float(rr.max()), float(z0)
 
     @property
     def cap_area(self) -> float:
-        """The FE cap's projected pressure area π (r_out² - r_in²) at the chamber's top. [mm²]"""
+        """What the FE's pressure pushes the cap with, per unit pressure: the chamber's top edge as meshed. [mm²]
+
+        ``π (r_out² - r_in²)`` with the :attr:`cap_radii` measured on the mesh: the pressure on the
+        chamber surface above the plane where the collars turn straight (collars, fillets and cap)
+        sums axially to ``P`` times this (the projection of a surface between two circles of that
+        plane), whatever the plates' thickness and fillets.
+        """
         ri, ro = self.cap_radii
         return math.pi * (ro**2 - ri**2)
 
@@ -315,14 +348,38 @@ class MeshedSection:
         return ax
 
 
+def wall_centres(g: SleeveGeometry, s: SectionSettings) -> tuple[float, float]:
+    """Radii (internal, external) of the folded walls' centre lines at their straight, unfolded ends. [mm]
+
+    §2.4 of [1] defines R2i as the *inner* radius of the external wall (Eq. 7: its projected
+    area grows outwards from R2i with the folds) and R3i as the corresponding radius of the
+    internal wall (Eq. 8), the chamber lying between them (the cap, Eq. 6, spans R1i .. R1o). So
+    the chamber-facing surfaces are at R2i and R3i, and the centre lines half a wall thickness
+    away from the chamber: ``R3i - t/2`` and ``R2i + t/2``. (Before lssa 0.x the centre lines were
+    at R3i and R2i, and the FE chamber one wall thickness narrower than the design's.)
+
+    Examples
+    --------
+    >>> from lssa import load_actuator
+    >>> g = load_actuator("paper").geometry
+    >>> r_in, r_out = wall_centres(g, SectionSettings(wall_thickness=0.6))
+    >>> round(g.inner_wall_radius - r_in, 12), round(r_out - g.outer_wall_radius, 12)
+    (0.3, 0.3)
+    """
+    half = 0.5 * s.wall_thickness
+    return g.inner_wall_radius - half, g.outer_wall_radius + half
+
+
 def _corners(g: SleeveGeometry, s: SectionSettings, w: float):
     """Corners (z, r) of the centre line, their fillet radii and the part of the segment after each.
 
     ``w`` is the radial reach of the corner polyline's folds (more than ``S cos θ0`` so that the
-    filleted fold walls keep their length, see :func:`_fold_reach`).
+    filleted fold walls keep their length, see :func:`_fold_reach`). The walls' centre lines lie
+    half a wall thickness off their chamber-facing surfaces (:func:`wall_centres`).
     """
     h = g.fold_length * math.sin(g.fold_angle)
     n = g.fold_walls
+    r_in, r_out = wall_centres(g, s)
     top = n * h
     offset = [w if k % 2 else 0.0 for k in range(n + 1)]
     c = s.collar_height
@@ -333,18 +390,18 @@ def _corners(g: SleeveGeometry, s: SectionSettings, w: float):
         radii.append(radius)
         parts.append(part)
 
-    add(-c, g.inner_wall_radius, s.junction_fillet, BASE)
-    add(-c, g.outer_wall_radius, s.junction_fillet, COLLAR)
-    add(0.0, g.outer_wall_radius, s.fold_fillet, OUTER_WALL)
+    add(-c, r_in, s.junction_fillet, BASE)
+    add(-c, r_out, s.junction_fillet, COLLAR)
+    add(0.0, r_out, s.fold_fillet, OUTER_WALL)
     for k in range(1, n):
-        add(k * h, g.outer_wall_radius + offset[k], s.fold_fillet, OUTER_WALL)
-    add(top, g.outer_wall_radius + offset[n], s.fold_fillet, COLLAR)
-    add(top + c, g.outer_wall_radius + offset[n], s.junction_fillet, CAP)
-    add(top + c, g.inner_wall_radius + offset[n], s.junction_fillet, COLLAR)
-    add(top, g.inner_wall_radius + offset[n], s.fold_fillet, INNER_WALL)
+        add(k * h, r_out + offset[k], s.fold_fillet, OUTER_WALL)
+    add(top, r_out + offset[n], s.fold_fillet, COLLAR)
+    add(top + c, r_out + offset[n], s.junction_fillet, CAP)
+    add(top + c, r_in + offset[n], s.junction_fillet, COLLAR)
+    add(top, r_in + offset[n], s.fold_fillet, INNER_WALL)
     for k in range(n - 1, 0, -1):
-        add(k * h, g.inner_wall_radius + offset[k], s.fold_fillet, INNER_WALL)
-    add(0.0, g.inner_wall_radius, s.fold_fillet, COLLAR)
+        add(k * h, r_in + offset[k], s.fold_fillet, INNER_WALL)
+    add(0.0, r_in, s.fold_fillet, COLLAR)
     return np.array(pts), np.array(radii), np.array(parts)
 
 
@@ -565,11 +622,6 @@ def _check_layout(
             f"wall_thickness = {t:.4g} mm is not less than the fold spacing 2 S sin θ0 cos θ' = {spacing:.4g} mm "
             f"(θ' = {math.degrees(leg):.3g}°, the legs' angle between the rounded folds): the folds of a wall would overlap"
         )
-    chamber_width = g.outer_wall_radius - g.inner_wall_radius
-    if t >= chamber_width:
-        raise InputError(
-            f"wall_thickness = {t:.4g} mm: not less than the chamber width R2i - R3i = {chamber_width:.4g} mm"
-        )
     # the two walls' centre lines must stay more than a wall thickness apart. The loop is split at
     # the middles of the base and of the cap (not at its first sample, which lies on the fillet
     # between the internal collar and the base, up to junction_fillet above the base's plane):
@@ -626,7 +678,7 @@ def build_section(geometry: SleeveGeometry, settings: SectionSettings | None = N
     >>> build_section(g, SectionSettings(wall_thickness=0.6))
     Traceback (most recent call last):
     ...
-    lssa.errors.InputError: wall_thickness = 0.6 mm is not less than the 0.5116 mm between the two walls' centre lines (nested walls: the internal wall's folds reach past R2i): the internal and external walls would cross
+    lssa.errors.InputError: wall_thickness = 0.6 mm is not less than the 0.573 mm between the two walls' centre lines (nested walls: the internal wall's folds reach past R2i): the internal and external walls would cross
     """
     s = settings or SectionSettings()
     g = geometry

@@ -11,7 +11,7 @@ model and returns a :class:`Comparison`:
 >>> from lssa.io.paper import paper_experiments
 >>> c = compare(paper_experiments()["fig5"], load_actuator("paper"))
 >>> round(c.rmse, 1), round(c.max_error, 1)  # [N]: Fig. 5 against the shipped design
-(18.7, 34.7)
+(17.1, 34.6)
 """
 
 from __future__ import annotations

@@ -10,7 +10,7 @@ print settings, which values are assumed), ``[fem]`` (read by :mod:`lssa.fem`), 
 
 >>> paper = load_actuator("paper")
 >>> round(paper.geometry.stroke, 2), paper.stiffness.coefficients[0]
-(40.0, 0.00041481)
+(67.55, 0.00041481)
 """
 
 from __future__ import annotations

@@ -176,8 +176,8 @@ def blocked_force(pressure: ArrayLike, actuator: "Actuator") -> BlockedForce:
     --------
     >>> from lssa import load_actuator
     >>> result = blocked_force(0.125, load_actuator("paper"))
-    >>> round(float(result.force), 1), result.converged  # Fig. 5: ≈ 112 N at 125 kPa
-    (112.0, True)
+    >>> round(float(result.force), 1), result.converged  # Fig. 5 measured ≈ 112 N at 125 kPa
+    (100.1, True)
     """
     p = check_pressure(pressure)
     force = np.asarray(net_force(p, 0.0, actuator.geometry, actuator.stiffness))
@@ -383,7 +383,7 @@ def extension_limit(pressure: ArrayLike, actuator: "Actuator", *, samples: int =
     >>> from lssa import load_actuator
     >>> limit = extension_limit(0.125, load_actuator("paper"))
     >>> round(float(limit.extension), 1), str(limit.limited_by), limit.converged
-    (34.2, 'balance', True)
+    (32.8, 'balance', True)
     """
     return equilibrium_extension(pressure, 0.0, actuator, samples=samples)
 
@@ -461,9 +461,9 @@ def pressure_for_force(force: ArrayLike, extension: ArrayLike, actuator: "Actuat
     --------
     >>> from lssa import load_actuator
     >>> from lssa.units import convert
-    >>> result = pressure_for_force(112.0, 0.0, load_actuator("paper"))
-    >>> round(float(convert(result.pressure, "pressure", "kPa")), 1), result.converged
-    (125.0, True)
+    >>> result = pressure_for_force(160.0, 0.0, load_actuator("paper"))
+    >>> round(float(convert(result.pressure, "pressure", "kPa")), 1), result.converged  # Fig. 6: 160 N at 200 kPa
+    (200.0, True)
     """
     y = np.asarray(extension, dtype=float)
     f = np.asarray(force, dtype=float)

@@ -28,16 +28,16 @@ Consequences that can be checked against §3.2: above the onset, the curves for 
 are parallel and lower by exactly W (1 kg: 9.8 N, 3.5 kg: 34.3 N); the onset pressure grows
 linearly with W. The paper's quoted reductions at 200 kPa are about 5 and 30 N against
 W = 9.8 and 34.3 N: half of W for 1 kg, most of it for 3.5 kg; its 3.5 kg onset (≈ 60-70 kPa) is later than the
-blocked model's (≈ 38 kPa) and its 2 kg curve "became closer to the lower-load cases at higher
+blocked model's (≈ 43 kPa) and its 2 kg curve "became closer to the lower-load cases at higher
 pressures", which parallel curves do not do; see ``docs/experiments.md``.
 
 >>> from lssa import load_actuator
 >>> paper = load_actuator("paper")
 >>> from lssa.units import convert
 >>> round(float(convert(onset_pressure(3.5 * 9.80665, paper), "pressure", "kPa")), 1)  # blocked at y_c = 0
-38.1
+42.7
 >>> static_load_force([0.03, 0.2], 3.5 * 9.80665, paper).round(1).tolist()  # [N]
-[0.0, 144.7]
+[0.0, 125.7]
 """
 
 from __future__ import annotations
@@ -233,7 +233,7 @@ def static_load_response(
     >>> from lssa import load_actuator
     >>> r = static_load_response([0.0, 0.1, 0.2], [0, 1, 2, 3.5], load_actuator("paper"))
     >>> r.force[:, -1].round(1).tolist()  # at 200 kPa [N]; §3.2 quotes ≈ 160, 155, -, 130
-    [179.1, 169.2, 159.4, 144.7]
+    [160.0, 150.2, 140.4, 125.7]
     """
     from ..units import STANDARD_GRAVITY
 
