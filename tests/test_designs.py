@@ -199,3 +199,153 @@ def test_large_grids_computed_in_blocks_equal_the_direct_expression(seed, pressu
         np.testing.assert_allclose(
             f[i], lssa.net_force(pi, yi, g[i, 0], PAPER_EQ10), rtol=1e-12, atol=1e-9, equal_nan=True
         )
+
+
+# -- invalid array designs: the array path of SleeveGeometry's checks --------------------------------
+# The base design is valid (R1o = 25, R1i = 20, R2i = 25, R3i = 20, S = 8 mm, θ0 = 0, n = 5); each case
+# makes one field a 2-element array whose FIRST element is valid and whose second breaks one limit of
+# §2.4 (radii positive, R1i >= 0, R1i < R1o, R3i < R2i, 0 <= θ0 < 90°, n a whole number >= 1). The
+# error must name the field and the offending element's value, not the first element's, and an array
+# whose every element is valid must be accepted.
+_BASE = dict(
+    cap_outer_radius=25.0,
+    cap_inner_radius=20.0,
+    outer_wall_radius=25.0,
+    inner_wall_radius=20.0,
+    fold_length=8.0,
+    fold_angle=0.0,
+    fold_walls=5,
+)
+_WALLS = "(the internal wall lies inside the external one)"
+
+
+@pytest.mark.parametrize(
+    "change, message",
+    [
+        # a fold angle of 100° is past vertical: the walls would fold inwards
+        ({"fold_angle": np.radians([10.0, 100.0])}, "fold_angle = 100 deg: must be in [0, 90) deg"),
+        # exactly 90°: the walls already vertical at rest, no stroke (n S (1 - sin 90°) = 0)
+        ({"fold_angle": np.array([0.0, math.pi / 2])}, "fold_angle = 90 deg: must be in [0, 90) deg"),
+        ({"fold_angle": np.radians([10.0, -1.0])}, "fold_angle = -1 deg: must be in [0, 90) deg"),
+        # a zero fold length: no wall, and y / (n S) divides by zero
+        ({"fold_length": np.array([8.0, 0.0])}, "fold_length = 0 mm: must be positive"),
+        ({"cap_outer_radius": np.array([25.0, -1.0])}, "cap_outer_radius = -1 mm: must be positive"),
+        ({"outer_wall_radius": np.array([25.0, 0.0])}, "outer_wall_radius = 0 mm: must be positive"),
+        ({"inner_wall_radius": np.array([20.0, -2.0])}, "inner_wall_radius = -2 mm: must be positive"),
+        ({"cap_inner_radius": np.array([0.0, -0.5])}, "cap_inner_radius = -0.5 mm: must not be negative"),
+        # equal radii: a cap of zero width, and walls with no chamber between them
+        (
+            {"cap_inner_radius": np.array([20.0, 25.0])},
+            "cap_inner_radius = 25 mm: must be smaller than cap_outer_radius = 25 mm",
+        ),
+        (
+            {"inner_wall_radius": np.array([20.0, 25.0])},
+            f"inner_wall_radius = 25 mm: must be smaller than outer_wall_radius = 25 mm {_WALLS}",
+        ),
+        (
+            {"outer_wall_radius": np.array([25.0, 20.0])},
+            f"inner_wall_radius = 20 mm: must be smaller than outer_wall_radius = 20 mm {_WALLS}",
+        ),
+        ({"fold_walls": np.array([5, 0])}, "fold_walls = 0: must be a whole number >= 1"),
+        ({"fold_walls": np.array([5, -3])}, "fold_walls = -3: must be a whole number >= 1"),
+        ({"fold_walls": np.array([5.0, 2.5])}, "fold_walls = 2.5: must be a whole number >= 1"),
+        # booleans are not counts (True would read as n = 1)
+        (
+            {"fold_walls": np.array([True, True])},
+            "fold_walls = array([ True,  True]): must be a number, not a boolean",
+        ),
+        ({"fold_walls": np.True_}, f"fold_walls = {np.True_!r}: must be a number"),  # numpy 1/2 reprs
+        ({"fold_walls": [True, True]}, "fold_walls = [True, True]: must be a number, not a boolean"),
+        ({"fold_length": np.array([8.0, np.inf])}, "fold_length = inf: must be finite"),
+        ({"fold_angle": np.array([np.nan, 0.0])}, "fold_angle = nan: must be finite"),
+        # text is not a length, even when it reads as a number; None is not NaN
+        (
+            {"fold_length": np.array(["8", "9"])},
+            "fold_length = array(['8', '9'], dtype='<U1'): must be a number",
+        ),
+        (
+            {"fold_length": np.array([8.0, None])},
+            "fold_length = array([8.0, None], dtype=object): must be a number",
+        ),
+    ],
+)
+def test_invalid_array_designs_name_the_offending_value(change, message):
+    with pytest.raises(lssa.InputError) as info:
+        SleeveGeometry(**(_BASE | change))
+    assert str(info.value) == message
+
+
+def test_invalid_array_designs_name_the_first_bad_design_of_a_broadcast_grid():
+    # R3i (2, 1) = [[20], [25]] against R2i (3,) = [30, 25, 26]: the pairs (R3i, R2i) that fail R3i < R2i
+    # are (25, 25) at [1, 1] only; the message names that pair, read through the broadcast.
+    walls = {
+        "inner_wall_radius": np.array([[20.0], [25.0]]),
+        "outer_wall_radius": np.array([30.0, 25.0, 26.0]),
+    }
+    with pytest.raises(lssa.InputError) as info:
+        SleeveGeometry(**(_BASE | walls))
+    assert (
+        str(info.value)
+        == f"inner_wall_radius = 25 mm: must be smaller than outer_wall_radius = 25 mm {_WALLS}"
+    )
+    # the first of several bad lengths, in C order: 0 before -1
+    with pytest.raises(lssa.InputError, match=r"^fold_length = 0 mm: must be positive$"):
+        SleeveGeometry(**(_BASE | {"fold_length": np.array([8.0, 0.0, -1.0])}))
+
+
+def test_array_designs_at_the_valid_side_of_every_limit_are_accepted():
+    # θ0 = 0 and 89.9°, R1i = 0 (a solid cap), n = 1, radii below 1 mm: every limit's valid side, as
+    # arrays; the stroke n S (1 - sin θ0) by hand: 1 × 0.8 × (1 - 0) = 0.8 mm and
+    # 2 × 0.8 × (1 - sin 89.9°) = 1.6 × 1.523e-6 = 2.437e-6 mm.
+    g = SleeveGeometry(
+        np.array([0.9, 0.9]),
+        np.array([0.0, 0.5]),
+        np.array([0.9, 0.9]),
+        np.array([0.5, 0.5]),
+        np.array([0.8, 0.8]),
+        np.radians([0.0, 89.9]),
+        np.array([1, 2]),
+    )
+    assert g.fold_walls.dtype == np.int64 and g.fold_walls.tolist() == [1, 2]
+    # real numbers of any Python type are numbers: a Fraction array reads as the floats it holds
+    from fractions import Fraction
+
+    exact = SleeveGeometry(**(_BASE | {"fold_length": np.array([Fraction(15, 2), 8], dtype=object)}))
+    assert exact.fold_length.dtype == float and exact.fold_length.tolist() == [7.5, 8.0]
+    np.testing.assert_allclose(g.stroke, [0.8, 1.6 * (1 - math.cos(math.radians(0.1)))], rtol=1e-9)
+
+
+def test_fold_cosine_over_an_extension_array_at_and_around_the_stroke():
+    # θ0 = 0, S = 10 mm, n = 4: stroke 40 mm, sin θ = y / 40. By hand: y = 0 -> cos θ = 1; y = 20 ->
+    # sqrt(1 - 0.25) = sqrt(0.75); y = 40 (the stroke) -> 0; y = 40 - 4e-11 -> sin θ = 1 - 1e-12,
+    # cos θ = sqrt(2e-12 - 1e-24) = 1.41421e-6 (rtol 1e-3: y / 40 is rounded to 1e-16, 1e-4 of the
+    # 1e-12 gap); y = 40.001 (sin θ = 1.000025) and y = -1 are outside the stroke -> NaN.
+    from lssa.model.geometry import fold_cosine
+
+    y = np.array([0.0, 20.0, 40.0, 40.0 - 4e-11, 40.001, -1.0])
+    c = fold_cosine(y, 0.0, 10.0, 4)
+    assert c[0] == 1.0 and c[2] == 0.0
+    np.testing.assert_allclose(c[1], math.sqrt(0.75), rtol=1e-15)
+    np.testing.assert_allclose(c[3], math.sqrt(2e-12), rtol=1e-3)
+    assert np.isnan(c[4]) and np.isnan(c[5])
+
+
+@pytest.mark.parametrize("as_arrays", ["extension", "designs"])
+def test_fold_cosine_at_the_stroke_with_arrays_despite_rounding(as_arrays):
+    # At y = n S (1 - sin θ0) the walls stand vertical: cos θ = 0. sin θ0 + y / (n S) rounds to
+    # 1 + 2.2e-16 for (2°, n = 3, S = 7.3 mm) and (2.5°, 3, 3.3 mm): 1 - sin² θ is then -4.4e-16, which
+    # must give 0 (not NaN, not the root of a negative number); to 1 - 1.1e-16 for (10°, 6, 8.068 mm):
+    # cos θ = sqrt(2.2e-16) = 1.5e-8 (hence abs 2e-8). Just past the stroke (1e-6 mm) it is NaN.
+    from lssa.model.geometry import fold_cosine, stroke
+
+    theta0 = np.radians([2.0, 2.5, 10.0, 0.0])
+    s = np.array([7.3, 3.3, 8.068, 8.068])
+    n = np.array([3, 3, 6, 6])
+    y = stroke(theta0, s, n)
+    if as_arrays == "extension":  # one design at a time, the extension an array
+        c = np.array([fold_cosine(np.array([y[i], y[i] + 1e-6]), theta0[i], s[i], n[i]) for i in range(4)])
+    else:  # the designs an array, one extension each
+        c = np.stack([fold_cosine(y, theta0, s, n), fold_cosine(y + 1e-6, theta0, s, n)], axis=1)
+    np.testing.assert_allclose(c[:, 0], 0.0, atol=2e-8)
+    assert c[0, 0] == 0.0 and c[1, 0] == 0.0  # the rounded-above-1 cases: exactly vertical
+    assert np.isnan(c[:, 1]).all()

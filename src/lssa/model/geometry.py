@@ -25,6 +25,7 @@ References
 from __future__ import annotations
 
 import math
+import numbers
 from dataclasses import dataclass, fields
 
 import numpy as np
@@ -373,11 +374,14 @@ def _numeric(name: str, value, *, whole: bool):
         array = np.array(value, dtype=float)
     except (TypeError, ValueError):
         raise InputError(f"{name} = {value!r}: must be a number") from None
-    if array.dtype == object or (
-        np.ndim(value) == 0 and not isinstance(value, (int, float, np.integer, np.floating))
+    raw = np.asarray(value)
+    if (
+        raw.dtype.kind in "USVmM"  # text read as numbers ('8' -> 8.0), bytes, records, dates
+        or (raw.dtype.kind == "O" and not all(_real(x) for x in raw.flat))  # None would read as NaN
+        or (np.ndim(value) == 0 and not isinstance(value, (int, float, np.integer, np.floating)))
     ):
         raise InputError(f"{name} = {value!r}: must be a number")
-    if np.asarray(value).dtype == bool:
+    if raw.dtype == bool:
         raise InputError(f"{name} = {value!r}: must be a number, not a boolean")
     bad = ~np.isfinite(array)
     if bad.any():
@@ -394,6 +398,11 @@ def _numeric(name: str, value, *, whole: bool):
         return int(array) if whole else float(array)
     array.setflags(write=False)
     return array
+
+
+def _real(x) -> bool:
+    """True for a real number that is not a boolean (an element of an object array)."""
+    return isinstance(x, numbers.Real) and not isinstance(x, (bool, np.bool_))
 
 
 def _first(mask: np.ndarray, *arrays):
