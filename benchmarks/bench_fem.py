@@ -1,6 +1,6 @@
 """Mesh convergence, cost and checks of the FE model of the paper's sleeve (issue 8, item 6).
 
-Run: ``PYTHONPATH=src python benchmarks/bench_fem.py [--quick]``. Prints, for each mesh: DOFs,
+Run: ``PYTHONPATH=src python benchmarks/bench_fem.py [--quick] [--variants]``. Prints, for each mesh: DOFs,
 Newton iterations (failed attempts included), wall time, FK at 15 mm and 40 mm (stiffness case,
 0-40 mm, zero pressure) and the blocked force at 75 kPa (below the limit point of the pressure
 ramp), each against the finest mesh and against the limit extrapolated through the wall; then the three cases of the default mesh with the checks of
@@ -8,7 +8,10 @@ every point (stable, lowest eigenvalue, penetration), the time of the stiffness 
 3 s target, of all three cases against 10 s (one after the other, and in two worker processes as
 the report solves them), of the FE identification of the wall thickness against
 60 s, and the load of the machine (1-minute load average
-over the cores) at the start and the end, since the machine is shared.
+over the cores) at the start and the end, since the machine is shared. Last, the default (adaptive)
+load ramp against fixed steps (its baseline) on the paper design, to 200 kPa blocked and over the
+stroke at 125 kPa, and with ``--variants`` on the audit's variants of issue 25 (n = 20-28 fold
+walls, wall 0.45-0.8 mm, ties x1-x30).
 
 The baseline of the ratio is the stiffness case of the old default mesh (Q1 0.5 mm x 2), measured in the
 same run.
@@ -107,7 +110,7 @@ for label, s in sections:
     start = time.perf_counter()
     st = solve_case(actuator, "stiffness", extension=np.linspace(5.0, 40.0, 8), settings=s)
     t_st = time.perf_counter() - start
-    bl, ex = solve_pressure_cases(actuator, 0.125, [10.0, 20.0, 30.0, 40.0], settings=s, pressure_steps=10)
+    bl, ex = solve_pressure_cases(actuator, 0.125, [10.0, 20.0, 30.0, 40.0], settings=s)  # the default ramp
     total = time.perf_counter() - start
     times[label] = (t_st, total, st, ex)
     for curve in (st, bl, ex):
@@ -137,7 +140,7 @@ def _stiffness():
 
 
 def _pressure():
-    return solve_pressure_cases(actuator, 0.125, [10.0, 20.0, 30.0, 40.0], settings=s, pressure_steps=10)
+    return solve_pressure_cases(actuator, 0.125, [10.0, 20.0, 30.0, 40.0], settings=s)
 
 
 # as the report solves them: the pressure ramp in one worker process, the stiffness case in the other
@@ -163,4 +166,45 @@ print(
     f"{t_id / max(fit.evaluations, 1) / t_st:.2f} x this run's default-mesh stiffness case each): "
     f"{fit.parameters['wall_thickness']:.4f} ± {fit.standard_errors['wall_thickness']:.4f} mm, RMS {fit.rmse:.1f} N"
 )
+
+
+# issue 25 item 6: the default (adaptive) ramp against fixed steps (the baseline: 20 kPa to 200 kPa
+# blocked, 12.5 kPa then 10 mm steps to the stroke at 125 kPa), on the paper design and (--variants)
+# on audit variants of it; every reported point must be a result (trusted) to count as reaching the end
+def _reach(label, a, s, ties=None):
+    stroke = a.geometry.stroke
+    y = np.arange(10.0, stroke + 1e-9, 10.0)
+    for case, p, kw in (("blocked", 0.2, {}), ("extension", 0.125, {"extension": y})):
+        row = []
+        for mode in ("fixed", "default"):
+            start = time.process_time()
+            c = solve_case(
+                a,
+                case,
+                pressure=p,
+                settings=s,
+                ties=ties,
+                pressure_steps=10 if mode == "fixed" else None,
+                **kw,
+            )
+            cpu = time.process_time() - start
+            end = f"{c.pressure[-1] * 1000:.4g} kPa" if case == "blocked" else f"{c.extension[-1]:.4g} mm"
+            ok = c.complete and bool(c.trusted.all())
+            row.append(
+                f"{mode}: {'END' if ok else 'stops'} at {end} ({len(c.force)} points, {cpu:.1f} s cpu)"
+            )
+        print(f"  {label} {case:9}: " + "; ".join(row))
+
+
+print("\nthe default ramp against fixed steps (blocked to 200 kPa, extension at 125 kPa in 10 mm steps):")
+_reach("paper", actuator, s)
+if "--variants" in sys.argv:
+    from dataclasses import replace
+
+    from lssa.fem.ties import tie_settings
+
+    ties0 = tie_settings(actuator.ties)
+    for n, t, k in ((20, 0.45, 1), (24, 0.719, 10), (28, 0.785, 10), (28, 0.8, 30)):
+        a = replace(actuator, geometry=replace(actuator.geometry, fold_walls=n))
+        _reach(f"n={n} t={t} ties x{k}", a, replace(s, wall_thickness=t), ties0.replace(count=8 * k))
 print(f"end: {load()}")

@@ -5,7 +5,7 @@ its documentation lists them). Two of its differences between 11.3 and 12.x reac
 
 * felupe 12 gave :func:`felupe.newtonraphson` an absolute tolerance ``atol`` and passes it, with a
   reference norm, to the convergence check; felupe 11 has neither. lssa's check
-  (``_convergence`` in :mod:`lssa.fem.model`) is its own and takes both as ignored keywords; on felupe 12
+  (:class:`lssa.fem.plugins.Convergence`) is its own and takes both as ignored keywords; on felupe 12
   ``atol = 0`` spares the estimate of round-off that felupe would otherwise make every iteration
   for a check that does not use it (:func:`newton_options`).
 * felupe 12 no longer has ``felupe.Hyperelastic``, and its tensortrax models do not import
@@ -13,7 +13,10 @@ its documentation lists them). Two of its differences between 11.3 and 12.x reac
   have them, and falls back to lssa's own material where they do not work.
 
 Everything else lssa calls (regions, fields, :class:`felupe.SolidBodyPressure`, ``Step``, ``Job``,
-:class:`felupe.CutbackPlugin`, ``felupe.tools.fun``/``jac``, ``felupe.solve``, the items'
+:class:`felupe.CutbackPlugin` (with the same ``factor``, ``max_cutbacks`` and ``growth``,
+default 2: an increment grows back by 2 after each converged one, within its substep), the
+dispatch of a plugin's hooks by their names (so lssa's plugins need not subclass
+:class:`felupe.Plugin`), ``felupe.tools.fun``/``jac``, ``felupe.solve``, the items'
 ``assemble``/``results``) is the same in both.
 """
 

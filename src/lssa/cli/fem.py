@@ -54,8 +54,9 @@ def _need_felupe():
 @click.option(
     "--pressure-step",
     metavar="PRESSURE",
-    help="Step of the pressure ramp (blocked, prescribed_extension), e.g. '12.5 kPa'; bare numbers in kPa. Default: the "
-    "end pressure in 10 steps. The paper's sleeve reaches 200 kPa in 12.5 kPa steps.",
+    help="A fixed step of the pressure ramp (blocked, prescribed_extension), e.g. '12.5 kPa'; bare numbers in kPa. "
+    "Default: the adaptive ramp, the end pressure in 10 steps, solved again from rest in 2 and then 4 substeps a "
+    "step (pressure and extension) where a point does not converge to a result.",
 )
 @click.option(
     "--follow",
@@ -248,7 +249,7 @@ def fem(
                 settings=settings,
                 progress=bar.update,
                 follow=follow,
-                pressure_steps=ramp,
+                pressure_steps=None if pressure_step is None else ramp,
             )
     frame = curve.to_frame()
     bad = int(np.count_nonzero(~curve.trusted))
@@ -277,8 +278,13 @@ def fem(
         on_ramp = not curve.pressure.size or curve.pressure[-1] < p * (
             1 - 1e-9
         )  # the pressure ramp stopped: its steps may be too long
-        if solver_case != "stiffness" and on_ramp:
+        if solver_case != "stiffness" and on_ramp and (pressure_step is not None or fe_model == "sector"):
             hint = f" (smaller pressure steps may go further: --pressure-step, now {p / ramp * 1000:.4g} kPa)"
+        elif solver_case != "stiffness" and on_ramp:
+            from ..fem.model import REFINEMENTS
+
+            finest = p / ramp / 2**REFINEMENTS * 1000
+            hint = f" (the default ramp was tried down to {finest:.4g} kPa substeps; --pressure-step sets a fixed step)"
         click.echo(f"lssa: warning: {curve.message}{hint}", err=True)
     if bad:
         click.echo(
@@ -333,7 +339,7 @@ def _bracket(
             extension=y,
             settings=settings,
             progress=bar.update,
-            pressure_steps=ramp,
+            pressure_steps=None if pressure_step is None else ramp,
         )
     frame = bracket.to_frame()
     stable = bracket.materials[1]

@@ -18,7 +18,13 @@ down to ``2**-max_cutbacks`` of it (default 2 halvings). A substep that still fa
 closing, a limit point): the state is relaxed in pseudo-time to the next equilibrium at that target
 (:meth:`SleeveModel._relaxed`). If that fails too, the curve ends there: the result is
 ``complete = False`` with a message naming the value that failed, and holds only the converged
-points (never an extrapolated one).
+points (never an extrapolated one). A converged point that is not a result (unstable after the
+branch switch, or passing through itself) also ends the curve: it is kept, flagged, and nothing
+past it is reported.
+
+The default ramp is adaptive (:func:`solve_case` without ``pressure_steps``): where its points do
+not all converge to results, the case is solved again from rest with every step split in 2, then
+in 4 substeps (:data:`REFINEMENTS`), and the run that got furthest is reported at the same points.
 
 References
 ----------
@@ -1142,6 +1148,130 @@ def _curve(case, points: Sequence[FemPoint], complete, message, model, section, 
     )
 
 
+#: Refinements of the default ramp at most: where its points do not all converge to results
+#: (a step that fails after its cut-backs and the relaxation, or a point that is unstable or
+#: passes through itself), the case is solved again from rest with every step halved, pressure and
+#: extension alike (20 -> 10 -> 5 kPa on a 200 kPa ramp). From rest, because the fold pattern a
+#: sleeve lands on past a snap depends on the steps that led there (the paper design's blocked ramp
+#: in 20 kPa steps ends at 180 kPa; in 12.5 kPa steps it reaches 200 kPa). [-]
+REFINEMENTS = 2
+
+
+def _refined(p: np.ndarray, y: np.ndarray, times: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The path through the targets ``(p[i], y[i])`` with ``2**times - 1`` equally spaced targets
+    inserted between each pair of neighbours that differ, and which targets are the given ones
+    (bool mask)."""
+    if times == 0 or p.size < 2:
+        return p, y, np.ones(p.size, dtype=bool)
+    k = 2**times
+    ps, ys, keep = [p[:1]], [y[:1]], [np.ones(1, dtype=bool)]
+    for i in range(1, p.size):
+        m = k if (p[i], y[i]) != (p[i - 1], y[i - 1]) else 1
+        t = np.arange(1, m + 1) / m
+        ps.append(p[i - 1] + t * (p[i] - p[i - 1]))
+        ys.append(y[i - 1] + t * (y[i] - y[i - 1]))
+        keep.append(np.arange(1, m + 1) == m)
+    return np.concatenate(ps), np.concatenate(ys), np.concatenate(keep)
+
+
+def _reported(points: Sequence[FemPoint], keep: np.ndarray) -> list[FemPoint]:
+    """The points of the given targets (`keep`; one point a target, in order); the Newton
+    iterations of the substeps between them count toward the next one."""
+    out, spent = [], 0
+    for point, kept in zip(points, keep):
+        spent += point.iterations
+        if kept:
+            out.append(replace(point, iterations=spent))
+            spent = 0
+    return out
+
+
+def _first_untrusted(points: Sequence[FemPoint], section: MeshedSection) -> int | None:
+    """Index of the first point that is not a result (unstable or passing through itself, as
+    :attr:`FemCurve.trusted`), or None."""
+    s = section.settings
+    tolerance = CONTACT_OVERLAP * s.wall_thickness if s.contact_penalty > 0 else PENETRATION_TOLERANCE
+    for i, point in enumerate(points):
+        if not (point.stable and point.penetration <= tolerance):
+            return i
+    return None
+
+
+@dataclass(frozen=True)
+class _Attempt:
+    """One solve of a ramp: its model, the reported points and how far they are results."""
+
+    model: SleeveModel
+    points: list
+    complete: bool
+    message: str
+    trusted: int  # leading reported points that are results
+    substeps: int  # substeps a step of the given ramp [-]
+    cut: bool = False  # ended at a point that is not a result (the model's state may be past it)
+
+
+def _solve_ramps(
+    section, material, ties, ramps, *, refine: int, max_cutbacks, progress, on_model=None
+) -> _Attempt:
+    """Solve `ramps` (pressure [MPa], extension [mm] arrays) on a new model of `section`, each
+    step split into ``2**refine`` substeps; only the given targets are reported. A run that
+    ends early or whose points stop being results is cut after the first point that is not one
+    (kept, so that the curve shows where): nothing past an instability is reported."""
+    p = np.concatenate([np.asarray(r[0], dtype=float) for r in ramps])
+    y = np.concatenate([np.asarray(r[1], dtype=float) for r in ramps])
+    p, y, keep = _refined(p, y, refine)
+    model = SleeveModel(section, material, ties)
+    if on_model is not None:
+        on_model(model)
+    points, complete, message = model.run([(p, y)], max_cutbacks=max_cutbacks, progress=progress)
+    bad = _first_untrusted(points, section)  # of every substep, the given targets' or not
+    if bad is not None:
+        q = points[bad]
+        why = "unstable" if not q.stable else f"passes through itself ({q.penetration:.3g} mm)"
+        where = f"y = {q.extension:.4g} mm at P = {convert(q.pressure, 'pressure', 'kPa'):.4g} kPa"
+        message = f"the point at {where} is {why}: the path past it is not a result, the curve ends there"
+        points, keep, complete = points[: bad + 1], keep.copy(), False
+        keep[bad] = True  # reported, flagged, so that the curve shows where it ends
+    points = _reported(points, keep)
+    return _Attempt(
+        model, points, complete, message, len(points) - (bad is not None), 2**refine, bad is not None
+    )
+
+
+def _adaptive(solve, pressure_steps: int | None, adaptive: bool | None = None) -> tuple[_Attempt, str]:
+    """The default ramp (`adaptive`, by default where `pressure_steps` is None): ``solve(steps,
+    refine)`` with :data:`PRESSURE_STEPS` steps (or the given ones), refined up to
+    :data:`REFINEMENTS` times until every reported point is a result; the attempt that got furthest
+    (the finest of equals), and a note of the refinements. Not adaptive: solved once as given."""
+    if adaptive is None:
+        adaptive = pressure_steps is None
+    if pressure_steps is None:
+        pressure_steps = PRESSURE_STEPS
+    if not adaptive:
+        return solve(pressure_steps, 0), ""
+    tries = []
+    for refine in range(REFINEMENTS + 1):
+        attempt = solve(pressure_steps, refine)
+        tries.append(attempt)
+        if attempt.complete:
+            break
+    best = max(tries, key=lambda t: t.trusted)
+    best = max((t for t in tries if t.trusted == best.trusted), key=lambda t: t.substeps)
+    if len(tries) == 1:
+        return best, ""
+    ends = "; ".join(f"{t.substeps} substep{'s' if t.substeps > 1 else ''}: {t.message}" for t in tries[:-1])
+    note = (
+        f"the default ramp refined to {best.substeps} substeps a step (in {ends})"
+        if best.complete
+        else f"no refinement of the default ramp reached the end (in {ends})"
+    )
+    return best, note
+
+
+def _noted(message: str, note: str) -> str:
+    return f"{message}; {note}" if note else message
+
+
 def solve_pressure_cases(
     actuator,
     pressure: float,
@@ -1150,9 +1280,10 @@ def solve_pressure_cases(
     settings: SectionSettings | None = None,
     material=None,
     ties: TieSettings | None = None,
-    pressure_steps: int = PRESSURE_STEPS,
+    pressure_steps: int | None = None,
     max_cutbacks: int = MAX_CUTBACKS,
     progress: Callable[[int], None] | None = None,
+    adaptive: bool | None = None,
 ) -> tuple[FemCurve, FemCurve]:
     """The blocked and the extension case from one run: one pressure ramp, then the extension.
 
@@ -1164,7 +1295,7 @@ def solve_pressure_cases(
     extension : array_like, optional
         Extensions of the extension case, increasing, within the stroke (default: the stroke
         in 8 equal steps). [mm]
-    settings, material, ties, pressure_steps, max_cutbacks, progress
+    settings, material, ties, pressure_steps, max_cutbacks, progress, adaptive
         As for :func:`solve_case`.
 
     Returns
@@ -1180,28 +1311,44 @@ def solve_pressure_cases(
     y = _ramp(default_extension(g) if extension is None else extension, "extension", "mm", 0.0, g.stroke)
     section = build_section(g, settings)
     start = time.perf_counter()
-    model = SleeveModel(section, material, ties)
-    pressures = np.linspace(0.0, pressure, pressure_steps + 1)
     y = y[1:]  # the ramp's last point is y = 0 at P
-    ramps = [(pressures, np.zeros_like(pressures))] + ([(np.full_like(y, pressure), y)] if y.size else [])
-    n = len(pressures)
-    done, ramp_shape = 0, []
+    ramp_shape = []
 
-    def step(k: int) -> None:  # the deformed section at the end of the ramp, for the blocked curve
-        nonlocal done
-        done += k
-        if done >= n and not ramp_shape:
-            ramp_shape.append(model.deformed.copy())
-        if progress is not None:
-            progress(k)
+    def solve(steps: int, refine: int) -> _Attempt:
+        pressures = np.linspace(0.0, pressure, steps + 1)
+        ramps = [(pressures, np.zeros_like(pressures))] + ([(np.full_like(y, pressure), y)] if y.size else [])
+        ramp_shape.clear()
+        fine_ramp = (len(pressures) - 1) * 2**refine + 1
+        done, model = 0, []
 
-    points, complete, message = model.run(ramps, max_cutbacks=max_cutbacks, progress=step)
-    ramp_complete = complete or len(points) >= n
+        def step(k: int) -> None:  # the deformed section at the end of the ramp, for the blocked curve
+            nonlocal done
+            done += k
+            if done >= fine_ramp and not ramp_shape:
+                ramp_shape.append(model[0].deformed.copy())
+            if progress is not None:
+                progress(k)
+
+        return _solve_ramps(
+            section,
+            material,
+            ties,
+            ramps,
+            refine=refine,
+            max_cutbacks=max_cutbacks,
+            progress=step,
+            on_model=model.append,
+        )
+
+    attempt, note = _adaptive(solve, pressure_steps, adaptive)
+    n = (pressure_steps or PRESSURE_STEPS) + 1
+    points, complete, message, model = attempt.points, attempt.complete, attempt.message, attempt.model
+    ramp_complete = len(points) >= n and (complete or _first_untrusted(points[:n], section) is None)
     blocked = _curve(
         "blocked",
         points[:n],
         ramp_complete,
-        "converged" if ramp_complete else message,
+        _noted("converged", note) if ramp_complete else _noted(message, note),
         model,
         section,
         start,
@@ -1213,7 +1360,7 @@ def solve_pressure_cases(
         "extension",
         points[n - 1 :] if len(points) >= n else [],
         complete,
-        message,
+        _noted(message, note),
         model,
         section,
         start,
@@ -1231,10 +1378,11 @@ def solve_case(
     settings: SectionSettings | None = None,
     material=None,
     ties: TieSettings | None = None,
-    pressure_steps: int = PRESSURE_STEPS,
+    pressure_steps: int | None = None,
     max_cutbacks: int = MAX_CUTBACKS,
     progress: Callable[[int], None] | None = None,
     follow: bool = False,
+    adaptive: bool | None = None,
 ) -> FemCurve:
     """Solve one load case of the FE model of an actuator.
 
@@ -1255,19 +1403,30 @@ def solve_case(
         Overrides the design's material (a ``(name, constants)`` pair is converted).
     ties : TieSettings, optional
         Overrides the design's ``[ties]`` table (``TieSettings(levels="none")``: no ties).
-    pressure_steps : int
-        Substeps of the pressure ramp. [-]
+    pressure_steps : int, optional
+        Steps of the pressure ramp, solved as given. Default: the adaptive ramp,
+        :data:`PRESSURE_STEPS` steps, each split into 2 and then 4 substeps (pressure and
+        extension alike, :data:`REFINEMENTS`) where the points of the coarser ramp do not all
+        converge to results; the points reported are those of the :data:`PRESSURE_STEPS` steps
+        and the given extensions either way. [-]
     max_cutbacks : int
-        Cut-backs of a failing substep before the curve ends there. [-]
+        Halvings of a failing substep (felupe's :class:`~felupe.CutbackPlugin`, which lets the
+        increment grow back by 2 after each converged one) before it is relaxed past a snap. [-]
     progress : callable, optional
         Called with the number of finished substeps (for a progress bar).
     follow : bool
         Blocked case: where the pressure ramp fails (a limit point), go on from its last
         converged point under volume control (:meth:`SleeveModel.follow`) until P is reached.
+    adaptive : bool, optional
+        Refine the ramp where its points do not all converge to results (see `pressure_steps`).
+        Default: where `pressure_steps` is not given. False: the steps (the given extensions,
+        and the pressure steps) are solved once, as given.
 
     Returns
     -------
     FemCurve
+        Its points are converged; a point that is not a result (unstable, or passing through
+        itself) ends the curve (``complete = False``): nothing past it is reported.
 
     Raises
     ------
@@ -1287,20 +1446,27 @@ def solve_case(
         y = _ramp(extension, "extension", "mm", 0.0, g.stroke)
     section = build_section(g, settings)
     start = time.perf_counter()
-    model = SleeveModel(section, material, ties)
-    pressures = np.linspace(0.0, pressure, pressure_steps + 1)
-    if case == "stiffness":
-        ramps = [(np.zeros_like(y), y)]
-    elif case == "blocked":
-        ramps = [(pressures, np.zeros_like(pressures))]
-    else:
-        ramps = [(pressures, np.zeros_like(pressures)), (np.full_like(y, pressure), y)]
-    points, complete, message = model.run(ramps, max_cutbacks=max_cutbacks, progress=progress)
-    if case == "blocked" and not complete and follow:
+
+    def solve(steps: int, refine: int) -> _Attempt:
+        pressures = np.linspace(0.0, pressure, steps + 1)
+        if case == "stiffness":
+            ramps = [(np.zeros_like(y), y)]
+        elif case == "blocked":
+            ramps = [(pressures, np.zeros_like(pressures))]
+        else:
+            ramps = [(pressures, np.zeros_like(pressures)), (np.full(y.size, pressure), y)]
+        attempt = _solve_ramps(
+            section, material, ties, ramps, refine=refine, max_cutbacks=max_cutbacks, progress=progress
+        )
+        if case == "extension":  # the pressure ramp is only the way there
+            attempt = replace(attempt, points=attempt.points[len(pressures) :])
+        return attempt
+
+    attempt, note = _adaptive(solve, pressure_steps, adaptive)
+    points, complete, message, model = attempt.points, attempt.complete, attempt.message, attempt.model
+    if case == "blocked" and not complete and follow and not attempt.cut:
         points, complete, message = _continue(model, points, pressure, message, progress)
-    if case == "extension":  # the pressure ramp is only the way there
-        points = points[len(pressures) :]
-    return _curve(case, points, complete, message, model, section, start, ties)
+    return _curve(case, points, complete, _noted(message, note), model, section, start, ties)
 
 
 def _continue(model, points, pressure, message, progress):
