@@ -25,6 +25,7 @@ import warnings
 from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
+from _timing import finish, target
 
 from lssa import load_actuator
 from lssa.fem import SectionSettings
@@ -126,6 +127,9 @@ for label, s in sections:
 base = rows[0][1].wall_time
 print()
 for label, (t_st, total, _, _) in times.items():
+    if label == sections[0][0]:  # the targets are for the default mesh (above)
+        target(f"{label}: FE stiffness case 0-40 mm", t_st, 3.0, " s")
+        target(f"{label}: the three FE cases one after the other", total, 10.0, " s")
     print(
         f"{label}: stiffness 0-40 mm {t_st:.2f} s (target 3 s; {t_st / base:.2f} x the old default mesh's {base:.2f} s in this run), "
         f"all three cases {total:.2f} s one after the other"
@@ -151,6 +155,7 @@ if os.cpu_count() and os.cpu_count() > 1 and "fork" in multiprocessing.get_all_s
         same = [j.result() for j in jobs]
     both = time.perf_counter() - start
     agree = same[0][1].force.tolist() == ex.force.tolist() and same[1].force.tolist() == st.force.tolist()
+    target(f"{label}: the three FE cases in two worker processes", both, 10.0, " s")
     print(
         f"{label}, all three cases in two worker processes as the report solves them: {both:.2f} s "
         f"(target 10 s; the same forces: {agree})"
@@ -161,6 +166,7 @@ y_id = np.arange(0.0, 40.01, 5.0)
 start = time.perf_counter()
 fit = fem_calibrate(actuator, y_id, actuator.stiffness.force(y_id), free=("wall_thickness",))
 t_id = time.perf_counter() - start
+target("FE identification of the wall from Eq. 10", t_id, 60.0, " s")
 print(
     f"FE identification of the wall from Eq. 10 (9 points): {t_id:.2f} s (target 60 s; {fit.evaluations} FE stiffness runs, "
     f"{t_id / max(fit.evaluations, 1) / t_st:.2f} x this run's default-mesh stiffness case each): "
@@ -208,3 +214,4 @@ if "--variants" in sys.argv:
         a = replace(actuator, geometry=replace(actuator.geometry, fold_walls=n))
         _reach(f"n={n} t={t} ties x{k}", a, replace(s, wall_thickness=t), ties0.replace(count=8 * k))
 print(f"end: {load()}")
+finish()

@@ -38,9 +38,8 @@ def test_a_missed_target_exits_1(tmp_path, value, code, verdict):
 
 
 def test_every_benchmark_with_a_target_checks_it():
-    """A benchmark that prints a target calls _timing.target and finish (bench_fem, edited by other
-    work at the time of writing, is listed apart)."""
-    pending = {"bench_fem.py"}
+    """A benchmark that prints a target calls _timing.target and finish."""
+    pending: set[str] = set()
     unchecked = []
     for path in sorted(BENCHMARKS.glob("bench_*.py")):
         text = path.read_text(encoding="utf-8")
