@@ -16,7 +16,7 @@ from lssa.fem.ties import NO_TIES, TieSettings, TieSprings, tie_pairs, tie_setti
     "changes, message",
     [
         ({"levels": "some"}, "levels = 'some': must be one of all, outer, inner, none"),
-        ({"representation": "web"}, "representation = 'web': only 'springs' is implemented"),
+        ({"representation": "webs"}, "representation = 'webs': must be 'springs' or 'web'"),
         ({"thickness": 0.0}, "thickness = 0.0: must be a positive length"),
         ({"thickness": -0.5}, "thickness = -0.5: must be a positive length"),
         ({"width": math.inf}, "width = inf: must be a positive length"),

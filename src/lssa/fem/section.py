@@ -232,6 +232,8 @@ class MeshedSection:
         Radial reach of the folds' corner polyline, solved so that each wall keeps its length n S. [mm]
     clearance : float
         Least distance between the two walls' centre lines at rest. [mm]
+    webs : tuple of lssa.fem.web.WebLevel
+        The meshed tie-restraining webs (their points and cells follow the walls'); empty without.
     """
 
     geometry: SleeveGeometry = field(repr=False)
@@ -247,6 +249,7 @@ class MeshedSection:
     through: np.ndarray = field(repr=False)
     fold_reach: float = 0.0
     clearance: float = 0.0
+    webs: tuple = ()
 
     @property
     def top(self) -> float:
@@ -651,7 +654,9 @@ def _check_layout(
     return clearance
 
 
-def build_section(geometry: SleeveGeometry, settings: SectionSettings | None = None) -> MeshedSection:
+def build_section(
+    geometry: SleeveGeometry, settings: SectionSettings | None = None, ties=None
+) -> MeshedSection:
     """Build and mesh the axisymmetric section of a sleeve.
 
     Parameters
@@ -660,6 +665,9 @@ def build_section(geometry: SleeveGeometry, settings: SectionSettings | None = N
         The analytical geometry (R2i, R3i, S, θ0, n; the cap spans the chamber between the walls).
     settings : SectionSettings, optional
         Thicknesses, fillets and mesh sizes (defaults: :class:`SectionSettings`).
+    ties : lssa.fem.ties.TieSettings, optional
+        With ``representation = "web"``: the tie-restraining layers meshed as webs between the
+        walls (:func:`lssa.fem.web.add_webs`); springs or none: the walls alone.
 
     Returns
     -------
@@ -736,7 +744,7 @@ def build_section(geometry: SleeveGeometry, settings: SectionSettings | None = N
         )
     cap_top = ids[ps == CAP, 0]
     base_bottom = ids[ps == BASE, 0]
-    return MeshedSection(
+    section = MeshedSection(
         g,
         s,
         points,
@@ -751,3 +759,8 @@ def build_section(geometry: SleeveGeometry, settings: SectionSettings | None = N
         reach,
         clearance,
     )
+    if ties is not None and ties.enabled and ties.representation == "web":
+        from .web import add_webs
+
+        section = add_webs(section, ties)
+    return section

@@ -27,7 +27,10 @@ key                default     meaning
 ``width``          2 mm        a strip's width (along the circumference)
 ``count``          8           strips around the circumference at each level
 ``stiffness``      (none)      the ring's stiffness, N/mm (replaces the three above)
-``representation`` ``"springs"``  the only one implemented
+``representation`` ``"springs"``  ``"springs"`` (this module) or ``"web"``: a meshed TPU ring of
+                               ``thickness`` (axially) between the walls at each level
+                               (:mod:`lssa.fem.web`; ``width``, ``count`` and ``stiffness``
+                               do not apply)
 =================  ==========  ===========================================================
 
 Examples
@@ -56,7 +59,7 @@ import numpy as np
 from ..errors import InputError
 from ..units import parse
 
-__all__ = ["TieSettings", "tie_settings", "tie_pairs", "TieSprings"]
+__all__ = ["TieSettings", "tie_settings", "tie_levels", "tie_pairs", "TieSprings"]
 
 _LEVELS = ("all", "outer", "inner", "none")
 
@@ -76,7 +79,7 @@ class TieSettings:
     stiffness : float or None
         The ring's axial stiffness at a level, replacing ``E thickness width count / ℓ0``. [N/mm]
     representation : str
-        ``"springs"``.
+        ``"springs"`` or ``"web"`` (meshed rings, :mod:`lssa.fem.web`).
     """
 
     levels: str = "all"
@@ -89,8 +92,12 @@ class TieSettings:
     def __post_init__(self) -> None:
         if self.levels not in _LEVELS:
             raise InputError(f"levels = {self.levels!r}: must be one of {', '.join(_LEVELS)}")
-        if self.representation != "springs":
-            raise InputError(f"representation = {self.representation!r}: only 'springs' is implemented")
+        if self.representation not in ("springs", "web"):
+            raise InputError(f"representation = {self.representation!r}: must be 'springs' or 'web'")
+        if self.representation == "web" and self.stiffness is not None:
+            raise InputError(
+                "stiffness: a web's stiffness is its geometry's (thickness and the walls' gap), not a given number"
+            )
         for name in ("thickness", "width"):
             value = getattr(self, name)
             if (
@@ -175,6 +182,24 @@ def _stiffness(raw: Any, *, where: str) -> float:
     return parse(raw, "stiffness", where=where)
 
 
+def tie_levels(fold_walls: int, ties: TieSettings) -> np.ndarray:
+    """The fold levels k (z = k S sin θ0, 1 <= k <= n - 1) that carry ties. [-]
+
+    Examples
+    --------
+    >>> tie_levels(6, TieSettings(levels="outer")).tolist(), tie_levels(6, TieSettings(levels="inner")).tolist()
+    ([1, 3, 5], [2, 4])
+    """
+    if not ties.enabled or fold_walls < 2:
+        return np.zeros(0, dtype=int)
+    k = np.arange(1, fold_walls)
+    if ties.levels == "outer":
+        k = k[k % 2 == 1]
+    elif ties.levels == "inner":
+        k = k[k % 2 == 0]
+    return k
+
+
 def tie_pairs(section, ties: TieSettings) -> tuple[np.ndarray, np.ndarray]:
     """Point pairs (internal wall, external wall) linked at the chosen fold levels, and the levels k.
 
@@ -191,14 +216,9 @@ def tie_pairs(section, ties: TieSettings) -> tuple[np.ndarray, np.ndarray]:
         The fold levels k (z = k S sin θ0). [-]
     """
     g = section.geometry
-    n = g.fold_walls
-    if not ties.enabled or n < 2:
+    k = tie_levels(g.fold_walls, ties)
+    if ties.representation == "web" or not len(k):  # webs are in the mesh, not springs
         return np.zeros((0, 2), dtype=int), np.zeros(0, dtype=int)
-    k = np.arange(1, n)
-    if ties.levels == "outer":
-        k = k[k % 2 == 1]
-    elif ties.levels == "inner":
-        k = k[k % 2 == 0]
     h = g.fold_length * math.sin(g.fold_angle)
     offset = np.where(k % 2 == 1, section.fold_reach, 0.0)
     chamber = section.chamber
