@@ -1309,7 +1309,7 @@ def solve_pressure_cases(
     settings, material, ties = _inputs(actuator, settings, material, ties)
     g = actuator.geometry
     y = _ramp(default_extension(g) if extension is None else extension, "extension", "mm", 0.0, g.stroke)
-    section = build_section(g, settings)
+    section = build_section(g, settings, ties)
     start = time.perf_counter()
     y = y[1:]  # the ramp's last point is y = 0 at P
     ramp_shape = []
@@ -1444,7 +1444,7 @@ def solve_case(
     settings, material, ties = _inputs(actuator, settings, material, ties)
     if case != "blocked":
         y = _ramp(extension, "extension", "mm", 0.0, g.stroke)
-    section = build_section(g, settings)
+    section = build_section(g, settings, ties)
     start = time.perf_counter()
 
     def solve(steps: int, refine: int) -> _Attempt:
