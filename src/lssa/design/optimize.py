@@ -26,6 +26,7 @@ from typing import Any
 import numpy as np
 
 from ..errors import InputError
+from ..json_format import dumps
 from .spec import DesignSpace
 
 __all__ = [
@@ -462,7 +463,6 @@ def write_result(result: OptimizationResult, directory, *, count: int = 5, overw
         ``"directory"``, ``"front"`` (the CSV), ``"designs"`` (paths), ``"figure"`` (or None),
         ``"chosen"`` (front indices), ``"fem_problems"`` (design file -> why lssa fem refuses it).
     """
-    import json
     import os
     import shutil
     import tempfile
@@ -545,7 +545,7 @@ def write_result(result: OptimizationResult, directory, *, count: int = 5, overw
             "fem_section": fem_problems,
             "files": files + names,
         }
-        write_atomic(build / MARKER, json.dumps(marker, indent=2, ensure_ascii=False) + "\n")
+        write_atomic(build / MARKER, dumps(marker) + "\n")  # lssa's one JSON policy
         if target.exists():
             old = Path(tempfile.mkdtemp(dir=target.parent, prefix=f".{target.name}.old."))
             os.replace(target, old / target.name)
