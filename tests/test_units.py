@@ -235,7 +235,7 @@ def test_is_unit_and_same_unit_by_hand():
 # Files that still reach pint themselves, each waiting for the io reader's unification (issue 26,
 # item 2) to call lssa.units.is_unit / same_unit (columns.is_unit, reader._units_agree) or to say
 # "a unit lssa.units reads" in its docstring. The list may only shrink (the test below says when).
-KNOWN_PINT = {"io/tables.py", "io/columns.py", "io/experiments.py", "io/reader.py"}
+KNOWN_PINT: set[str] = set()
 
 
 def _pint_users():

@@ -172,7 +172,7 @@ def normal(name: str) -> str:
 
 @lru_cache(maxsize=512)
 def is_unit(text: str) -> bool:
-    """Whether `text` is a unit (through :func:`lssa.units.registry`; ``%``, ``-``, ``mm/mm`` too)."""
+    """Whether `text` is a unit (through :func:`lssa.units.is_unit`; ``%``, ``-``, ``mm/mm`` too)."""
     text = text.strip()
     if not text:
         return False
@@ -180,15 +180,9 @@ def is_unit(text: str) -> bool:
         return True
     if not _UNITISH.match(text):
         return False
-    from ..units import registry
+    from ..units import is_unit as _is_unit
 
-    try:
-        registry().parse_units(
-            text.replace("µ", "u").replace("μ", "u").replace("²", "**2").replace("³", "**3")
-        )
-    except Exception:  # noqa: BLE001 (pint raises several kinds)
-        return False
-    return True
+    return _is_unit(text)
 
 
 @dataclass(frozen=True)

@@ -3,7 +3,7 @@
 The four tests of the paper (§2.1, §2.3, §2.4, §3) and what their files hold:
 
 ======================== ==================================================== ===========================
-kind                     columns (any unit pint knows, in the header)         metadata (``# key: value``)
+kind                     columns (any unit lssa.units reads, in the header)   metadata (``# key: value``)
 ======================== ==================================================== ===========================
 ``tensile``              ``stretch`` or ``strain``, ``nominal stress``;        ``gauge_length``,
                          or ``extension``, ``force`` (coupon, §2.1)            ``cross_section`` (area)

@@ -328,13 +328,9 @@ class _Raw:
 def _units_agree(a: str, b: str) -> bool:
     if normal(a) == normal(b):
         return True
-    try:
-        from ..units import registry
+    from ..units import same_unit
 
-        ureg = registry()
-        return abs(float(ureg.Quantity(1.0, a).to(b).magnitude) - 1.0) < 1e-9
-    except Exception:
-        return False
+    return same_unit(a, b)
 
 
 def _raw_columns(layout: Layout, where: str, overrides: Mapping[str, str]) -> list[_Raw]:

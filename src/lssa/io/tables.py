@@ -1,7 +1,7 @@
 """Reading test data: CSV files whose headers carry their units.
 
 A column header is ``name [unit]`` (``extension [mm]``, ``force [kN]``, ``pressure [psi]``) with
-any unit pint knows; values are converted to the unit system (mm, N, MPa). Instrument exports
+any unit lssa.units reads; values are converted to the unit system (mm, N, MPa). Instrument exports
 are understood too: ``Extension (mm)``, ``Load (N)``, ``Pressure_kPa``. The names they may use are
 mapped by :data:`VARIABLE_MAP`. Lines ``# key: value`` before the header are metadata; other
 ``#`` lines are comments.
