@@ -235,14 +235,28 @@ def _free(text: str | None) -> list[str]:
 def report(
     design, data, case, pressure, load, meta, free, output, overwrite, fmt, fem, fe_full_ramp, no_cache
 ) -> None:
-    """The report for DESIGN (a TOML file or a shipped name) and your test DATA files.
+    """The report for DESIGN (a TOML file or a shipped name) and your test DATA files, or of a design
+    result directory (lssa sweep, lssa optimize, or lssa tolerance's bands and indices) given as DESIGN.
 
     \b
     Example:
       lssa report examples/my-sleeve.toml examples/fig5.csv examples/static-3.5kg.csv --free stiffness_scale -o out/my-report
+      lssa report out/optimized -o out/optimized-report      # a sweep, optimisation or tolerance result
     """
     start = time.perf_counter()
     need_matplotlib()
+    if Path(design).is_dir():
+        from ..errors import InputError
+        from ..report.design_report import design_result_report
+
+        given = [name for name, v in (("DATA", data), ("--free", free), ("--fem", fem)) if v]
+        if given:
+            raise InputError(f"{', '.join(given)}: not taken with a design result directory", where=design)
+        _check_out(output, overwrite)
+        result = design_result_report(design)
+        result.write(output, overwrite=overwrite)
+        _finish(result, output, fmt, start)
+        return
     from ..io.design import load_actuator
     from ..report import design_report
 

@@ -1,0 +1,212 @@
+"""The report of an optimisation (``lssa optimize``'s directory): what it is built on, the Pareto
+front, the chosen designs' table and each chosen design's half-section.
+
+Read from the directory alone: the marker ``_lssa_optimize.json`` (the spec and its hash, the
+objectives, the generations and evaluations, whether any design was feasible, what the result is
+not), ``front.csv`` (every design of the front: parameters, outputs, margins, units in the names)
+and ``designs/design-NN.toml`` (the chosen designs, drawn by :func:`lssa.report.schematic.schematic_figure`).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+
+from ...errors import InputError
+from ..blocks import Bullets, Note, ReportFigure, ReportTable, Section, SectionResult, SummaryRow
+from ..fmt import number
+from .design_sweep import label
+
+__all__ = ["optimize_sections"]
+
+
+def _objective(text: str, columns) -> tuple[str, str]:
+    """``"max force_at_extension"`` -> (``"max"``, its column of the front)."""
+    sense, _, name = str(text).partition(" ")
+    matches = [c for c in columns if c.split(" [", 1)[0] == name]
+    if sense not in ("max", "min") or len(matches) != 1:
+        raise InputError(f"objective {text!r} is not a column of front.csv")
+    return sense, matches[0]
+
+
+def _axis(sense: str, column: str) -> str:
+    return f"{label(column)}, {'maximised' if sense == 'max' else 'minimised'}"
+
+
+def _front_figure(front, objectives, chosen_rows, feasible: bool):
+    from ..style import PALETTE, new_figure, style
+
+    (s1, c1), (s2, c2) = objectives[:2]
+    fig, (ax,) = new_figure(1, width=6.2, height=4.4)
+    with style():
+        x, y = front[c1].to_numpy(float), front[c2].to_numpy(float)
+        if len(objectives) > 2:
+            s3, c3 = objectives[2]
+            points = ax.scatter(x, y, c=front[c3].to_numpy(float), cmap="viridis", s=22)
+            fig.colorbar(points, ax=ax, label=_axis(s3, c3))
+        else:
+            ax.scatter(x, y, s=22, color=PALETTE[0])
+        for rank, i in enumerate(chosen_rows, start=1):
+            ax.scatter([x[i]], [y[i]], s=80, facecolors="none", edgecolors=PALETTE[1], lw=1.2)
+            ax.annotate(str(rank), (x[i], y[i]), xytext=(5, 4), textcoords="offset points", fontsize=8)
+        ax.set_xlabel(_axis(s1, c1))
+        ax.set_ylabel(_axis(s2, c2))
+        if not feasible:
+            ax.set_title("NO FEASIBLE DESIGN: the least infeasible designs")
+    return fig
+
+
+def optimize_sections(found):
+    """The sections of an optimisation's report (:class:`~lssa.report.design_report.DesignSections`)."""
+    import pandas as pd
+
+    from ...io.design import load_actuator
+    from ..schematic import schematic_figure
+    from .design_result import DesignSections
+
+    path = found.path
+    marker_file = found.files[0]
+    try:
+        marker = json.loads(marker_file.read_text(encoding="utf-8"))
+        front_file = path / "front.csv"
+        front = pd.read_csv(front_file, keep_default_na=False, na_values=["", "NaN", "nan"])
+    except (OSError, ValueError) as exc:
+        raise InputError(f"an optimisation result that cannot be read ({exc})", where=str(path)) from None
+    front["chosen"] = front["chosen"].fillna("").astype(str)
+    objectives = [_objective(o, front.columns) for o in marker.get("objectives", [])]
+    if not objectives:
+        raise InputError("the marker names no objective", where=str(marker_file))
+    feasible = bool(marker.get("feasible"))
+    notes = [str(n).replace("`", "") for n in marker.get("notes", [])]
+    fem_problems = dict(marker.get("fem_section", {}))
+    chosen_names = [str(n) for n in marker.get("designs", [])]
+    chosen_rows = []
+    for name in chosen_names:
+        rows = np.flatnonzero(front["chosen"].to_numpy() == name.split("/")[-1])
+        if len(rows) != 1:
+            raise InputError(f"front.csv does not mark {name} once", where=str(path))
+        chosen_rows.append(int(rows[0]))
+    parameters = [c for c in front.columns if c.startswith(("geometry.", "fem.", "ties.", "stiffness."))]
+    built_on = {
+        "kind": "optimization",
+        "spec": marker.get("spec"),
+        "spec_key": marker.get("spec key"),
+        "objectives": list(marker.get("objectives", [])),
+        "generations": marker.get("generations"),
+        "evaluations": marker.get("evaluations"),
+        "front designs": int(len(front)),
+        "feasible": feasible,
+        "notes": notes,
+    }
+    basis = Section("What the optimisation is built on", anchor="built-on")
+    basis.add(
+        Bullets(
+            [
+                f"Spec {marker.get('spec')!s}, its hash (SHA-256 of the resolved space) {marker.get('spec key')}.",
+                "Objectives: " + ", ".join(_axis(s, c) for s, c in objectives) + ".",
+                f"{number(marker.get('evaluations'))} designs evaluated over {number(marker.get('generations'))} "
+                f"generations; {number(len(front))} on the {'front' if len(objectives) > 1 else 'result'}, "
+                f"{len(chosen_names)} chosen and written as design files.",
+                f"Varied: {', '.join(label(p) for p in parameters)}.",
+            ]
+        )
+    )
+    for n in notes:
+        basis.add(Note(n, "warning"))
+    if not feasible:
+        basis.add(
+            Note("No design met every constraint: the designs below are the least infeasible.", "warning")
+        )
+    sections = [SectionResult(basis)]
+    columns = [c for _, c in objectives]
+    results: dict = {"optimization": {"chosen": [], "front": int(len(front))}}
+    if len(objectives) >= 2:
+        fsec = Section("The Pareto front", anchor="front")
+        fsec.add(
+            f"The {number(len(front))} non-dominated designs of the last generation; the chosen designs are circled "
+            "and numbered as in the table below."
+            + (" The colour is the third objective." if len(objectives) > 2 else ""),
+            ReportFigure(
+                "pareto_front",
+                _front_figure(front, objectives, chosen_rows, feasible),
+                title="The Pareto front",
+                caption=f"{label(columns[1])} against {label(columns[0])} over the front"
+                + (f", coloured by {label(columns[2])}" if len(objectives) > 2 else "")
+                + "; circled and numbered: the chosen designs. The analytical model at the spec's operating point"
+                + (", FK(y) held fixed (the base design's)." if any("FK(y)" in n for n in notes) else "."),
+            ),
+        )
+        sections.append(SectionResult(fsec))
+    csec = Section("The chosen designs", anchor="chosen")
+    shown = ["chosen", *parameters, *[c for c in columns if c not in parameters]]
+    for extra in ("blocked_force [N]", "extension_limit [mm]", "outer_radius [mm]", "feasible"):
+        if extra in front.columns and extra not in shown:
+            shown.append(extra)
+    table = pd.DataFrame({"quantity": [label(c) for c in shown]})
+    for rank, row in enumerate(chosen_rows, start=1):
+        table[f"design {rank}"] = [front[c].iloc[row] for c in shown]
+    table.loc[0, "quantity"] = "design file"
+    csec.add(
+        ReportTable(
+            "The chosen designs, spread along the front (its ends included), one a column: the design file "
+            "(in designs/), the varied values and the outputs (objectives first), each with its unit.",
+            table,
+            name="chosen_designs",
+        )
+    )
+    for rank, (name, row) in enumerate(zip(chosen_names, chosen_rows, strict=True), start=1):
+        record = {"design": rank, "file": name}
+        record.update({c: front[c].iloc[row] for c in shown if c != "chosen"})
+        results["optimization"]["chosen"].append(record)
+        file = path / name
+        try:
+            actuator = load_actuator(file)
+        except InputError as exc:
+            csec.add(Note(f"Design {rank} ({name}) cannot be read: {exc}", "warning"))
+            continue
+        values = ", ".join(f"{label(c)} = {number(float(front[c].iloc[row]))}" for c in columns)
+        csec.add(f"### Design {rank}: {name}")
+        if name in fem_problems:
+            csec.add(Note(f"lssa fem cannot build this design's section: {fem_problems[name]}", "warning"))
+        csec.add(
+            ReportFigure(
+                f"chosen_{rank:02d}",
+                schematic_figure(actuator),
+                title=f"Design {rank}: half-section",
+                caption=f"Design {rank} ({name}): its half-section at rest and at full stroke, to scale; {values}.",
+            )
+        )
+    sections.append(SectionResult(csec))
+    summary = [
+        SummaryRow("designs evaluated", float(marker.get("evaluations") or math.nan), "-"),
+        SummaryRow("designs on the front", float(len(front)), "-"),
+    ]
+    for sense, c in objectives:
+        v = front[c].to_numpy(float)
+        best = float(np.nanmax(v) if sense == "max" else np.nanmin(v))
+        name, _, unit = c.partition(" [")
+        summary.append(
+            SummaryRow(f"best {label(name)} on the front ({sense})", best, unit.rstrip("]") or "-")
+        )
+    findings = [
+        f"{len(chosen_names)} designs chosen from a front of {number(len(front))} "
+        f"({number(marker.get('evaluations'))} evaluations); "
+        + ("every one feasible." if feasible else "NONE feasible.")
+    ] + [f"Not checked: {n}" for n in notes]
+    sections[-1] = SectionResult(csec, summary=summary, results=results, findings=findings)
+    intro = [
+        f"The optimisation in {path}: {', '.join(_axis(s, c) for s, c in objectives)}, "
+        f"on the spec {marker.get('spec')!s}, by the analytical model."
+    ]
+    files = (marker_file, front_file, *[path / n for n in chosen_names if (path / n).is_file()])
+    return DesignSections(
+        f"Design optimisation: {', '.join(label(c).split(' [')[0] for c in columns)}",
+        tuple(intro),
+        tuple(sections),
+        files,
+        str(marker_file),
+        marker.get("lssa version"),
+        built_on,
+    )
