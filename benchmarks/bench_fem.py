@@ -100,7 +100,10 @@ for label, ref in references:
 # identified from Fig. 4, as `lssa fem paper` and the report solve it; the target is for this one),
 # and the default section's 0.5 mm wall (its snap at 125 kPa relaxes in another number of iterations)
 sections = [
-    ("the shipped paper design (wall 0.4834 mm, identified)", section_settings(actuator.fem)),
+    (
+        f"the shipped paper design (wall {section_settings(actuator.fem).wall_thickness:.4g} mm, identified)",
+        section_settings(actuator.fem),
+    ),
     ("the default section (wall 0.5 mm)", SectionSettings()),
 ]
 times = {}
