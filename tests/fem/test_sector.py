@@ -78,6 +78,9 @@ def test_strips_wider_than_the_period_are_refused():
     mesh = sector_mesh(SMALL, COARSE, SectorSettings(2))
     with pytest.raises(InputError, match="do not fit round"):
         tie_springs(mesh, RING.replace(width=20.0), "discrete", 1.0)
+    # a meshed web is the axisymmetric model's; the sector would silently have no ties
+    with pytest.raises(InputError, match="representation = 'web'"):
+        tie_springs(mesh, RING.replace(representation="web"), "discrete", 1.0)
 
 
 def test_cut_faces_move_in_their_own_planes():

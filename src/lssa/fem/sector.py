@@ -329,6 +329,12 @@ def tie_springs(mesh: SectorMesh, ties: TieSettings, layout: str, mu0: float):
     count) of the ring's.
     """
     section = mesh.section
+    if ties.enabled and getattr(ties, "representation", "springs") != "springs":
+        # a web is meshed into the axisymmetric section (a ring); the sector's ties are strips
+        raise InputError(
+            f"[ties] representation = {ties.representation!r}: the sector model has the ties as springs only "
+            "(representation = 'springs'; tie_layout 'discrete' or 'ring')"
+        )
     pairs2d, _ = tie_pairs(section, ties)
     if not len(pairs2d):
         return np.zeros((0, 2), dtype=int), np.zeros(0)
