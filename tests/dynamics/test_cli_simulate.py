@@ -313,3 +313,29 @@ def test_a_command_file_named_in_a_scenario_file_is_read_from_its_folder(tmp_pat
     r = run_cli("simulate", "paper", str(folder / "run.toml"), "--format", "json")
     assert r.returncode == 0, r.stderr
     assert json.loads(r.stdout)["simulated time [s]"] == pytest.approx(0.1)
+
+
+def test_step_measures_only_for_a_step_and_a_pwm_run_its_last_cycle(tmp_path):
+    # issue 26: a PWM run's summary printed step measures ("pressure rise time 6.9e-05 s",
+    # "overshoot 965 %"), which mean nothing for a periodic command. Now: a step's rise, settling and
+    # overshoot only for a step; a periodic command's last full cycle, read here from the written run
+    # itself (5 Hz from t = 0 over 1 s: the last whole cycle is 0.8-1.0 s); a ramp neither.
+    out = tmp_path / "pwm.csv"
+    pwm = ["--set", "command=pwm:5Hz,0.5", "--set", "duration=1s", "--format", "json", "-o", str(out)]
+    r = run_cli("simulate", "paper", STEP, *pwm)
+    assert r.returncode == 0, r.stderr
+    summary = json.loads(r.stdout)
+    assert not any("rise time" in k or "overshoot" in k or "settling" in k for k in summary)
+    run = pd.read_csv(out, comment="#")
+    last = run[run["time [s]"] >= 0.8 - 1e-9]
+    swing = last["extension [mm]"].max() - last["extension [mm]"].min()
+    # rel 1e-7: the CSV keeps 10 significant digits of the extension; the summary the full float
+    assert summary["last cycle's extension swing [mm]"] == pytest.approx(swing, rel=1e-7)
+    assert swing > 1.0  # the valve opens and exhausts every 200 ms: the cap moves
+    assert summary["air per cycle (ANR) [l]"] > 0
+    ramp = run_cli("simulate", "paper", STEP, "--set", "command=ramp:0.05s,0.3s", "--format", "json")
+    assert ramp.returncode == 0, ramp.stderr
+    keys = json.loads(ramp.stdout)
+    assert not any("rise time" in k or "last cycle" in k for k in keys)
+    step = json.loads(run_cli("simulate", "paper", STEP, "--format", "json").stdout)
+    assert step["extension rise time 10-90% [s]"] > 0 and "last cycle's extension swing [mm]" not in step

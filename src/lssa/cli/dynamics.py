@@ -167,8 +167,7 @@ def simulate(design, scenario, settings, linear, fmt, output, plot, overwrite, *
         )
         sys.exit(1)
 
-    step_time = getattr(command, "time", 0.0) if type(command).__name__ == "Step" else 0.0
-    summary = _summary(result, system, command, step_time)
+    summary = _summary(result, system, command)
     if linear:
         from ..dynamics import linearize
         from ..errors import InputError
@@ -233,21 +232,44 @@ def _print_summary(summary: dict, fmt: str) -> None:
             click.echo(f"{key:<{width}}  {text}")
 
 
-def _summary(result, system, command, step_time: float) -> dict:
-    from ..dynamics.inputs import PWM
+def _summary(result, system, command) -> dict:
+    """The run's summary: the final state, the response measures its command has (a step's rise,
+    settling and overshoot; a periodic command's last full cycle and air per cycle; none for a ramp,
+    chirp or table, where they mean nothing), and the air and energy used."""
+    from ..dynamics.inputs import PWM, Sine, Step
 
-    ext = result.step_metrics("extension", step_time)
-    prs = result.step_metrics("pressure", step_time)
     out = {
         "status": result.message,
         "simulated time [s]": float(result.time[-1]),
         "final pressure [kPa]": float(convert(result.pressure[-1], "pressure", "kPa")),
         "final extension [mm]": float(result.extension[-1]),
         "final force [N]": float(result.force[-1]),
-        "pressure rise time 10-90% [s]": prs.rise_time,
-        "extension rise time 10-90% [s]": ext.rise_time,
-        "extension settling time 2% [s]": ext.settling_time,
-        "extension overshoot [%]": ext.overshoot,
+    }
+    if isinstance(command, Step):
+        ext = result.step_metrics("extension", command.time)
+        prs = result.step_metrics("pressure", command.time)
+        out |= {
+            "pressure rise time 10-90% [s]": prs.rise_time,
+            "extension rise time 10-90% [s]": ext.rise_time,
+            "extension settling time 2% [s]": ext.settling_time,
+            "extension overshoot [%]": ext.overshoot,
+        }
+    elif isinstance(command, (PWM, Sine)):
+        period = command.period
+        first = max(getattr(command, "start", 0.0), 0.0)
+        if result.time[-1] - first >= period:
+            # the last full period of the command's own phase, so that it is one whole cycle
+            cycles = np.floor((result.time[-1] - first) / period)
+            tail = result.time >= first + (cycles - 1) * period
+            pressure = convert(result.pressure[tail], "pressure", "kPa")
+            out |= {
+                "last cycle's extension swing [mm]": float(np.ptp(result.extension[tail])),
+                "last cycle's mean extension [mm]": float(np.mean(result.extension[tail])),
+                "last cycle's pressure swing [kPa]": float(np.ptp(pressure)),
+            }
+        else:
+            out["last cycle"] = "not reached: the run is shorter than one period"
+    out |= {
         "air used (ANR) [l]": result.air_used,
         "supply energy (air power) [J]": result.supply_energy,
         "stop and contact events": len(result.events),
