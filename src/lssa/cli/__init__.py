@@ -69,6 +69,10 @@ COMMANDS: dict[str, tuple[str, str]] = {
         "lssa.cli.design:sweep",
         "Sweep a design space (TOML spec): each design's outputs, to Parquet.",
     ),
+    "surrogate": (
+        "lssa.cli.surrogate:surrogate",
+        "Train a stiffness surrogate (a GP of FE samples of FK) over a design space.",
+    ),
     "tolerance": (
         "lssa.cli.design:tolerance",
         "Printing scatter of a design: force-curve bands and Sobol sensitivity indices.",
