@@ -71,6 +71,6 @@ __all__ += [
     "prony",
 ]
 
-from .material import BoucWenForce, PronyForce  # noqa: E402
+from .hysteresis_forces import BoucWenForce, PronyForce  # noqa: E402
 
 __all__ += ["BoucWenForce", "PronyForce"]

@@ -273,7 +273,7 @@ class Mechanics:
         The stops are stiff one-sided springs of this stiffness, critically damped for `mass`
         (an inelastic stop); switched on and off by contact events. [N/mm]
     material : tuple
-        Hysteresis force terms of the material (:mod:`lssa.dynamics.material`: a Bouc–Wen or
+        Hysteresis force terms of the material (:mod:`lssa.dynamics.hysteresis_forces`: a Bouc–Wen or
         Prony fit), each adding states to the ODE and a force against extension.
     """
 
@@ -291,7 +291,7 @@ class Mechanics:
         for term in terms:
             if not all(hasattr(term, a) for a in ("size", "initial", "force", "rates")):
                 raise InputError(
-                    f"material term {term!r} is not a force term (see lssa.dynamics.material)",
+                    f"material term {term!r} is not a force term (see lssa.dynamics.hysteresis_forces)",
                     where="material",
                 )
         object.__setattr__(self, "material", terms)

@@ -272,7 +272,7 @@ def _fit(value, where, base):
     """A hysteresis fit file (``lssa fit-hysteresis -o FIT.toml``) as a force term."""
     import tomllib
 
-    from .material import from_toml
+    from .hysteresis_forces import from_toml
 
     path = str(value)
     if base is not None and not os.path.isabs(path):
@@ -289,8 +289,8 @@ def _fit(value, where, base):
 
 def _readers() -> dict[str, Reader]:
     from .chamber import VALVE_KINDS
+    from .hysteresis_forces import BoucWenForce, PronyForce
     from .inputs import Command
-    from .material import BoucWenForce, PronyForce
     from .mechanics import AREAS, LoadCell
     from .simulate import METHODS
 

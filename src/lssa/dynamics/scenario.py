@@ -422,7 +422,7 @@ def _docstring() -> str:
         kind = getattr(reader.type, "__name__", None) if not isinstance(reader.type, UnionType) else None
         kind = kind or str(reader.type).replace("lssa.dynamics.valve.", "").replace(
             "lssa.dynamics.mechanics.", ""
-        ).replace("lssa.dynamics.material.", "")
+        ).replace("lssa.dynamics.hysteresis_forces.", "")
         lines += [f"{key.name} : {kind}", f"    {key.help[0].upper()}{key.help[1:]}.{unit} ({default}{bare})"]
     lines += ["sources : mapping", "    Key -> where it was set.", ""]
     return "\n".join(lines)

@@ -7,7 +7,7 @@ import pytest
 
 from lssa.dynamics import PWM, BoucWenForce, Mechanics, Pneumatics, PronyForce, Step, System, Valve, simulate
 from lssa.dynamics.hysteresis import bouc_wen, fit_hysteresis, loop_energy, prony
-from lssa.dynamics.material import from_fit
+from lssa.dynamics.hysteresis_forces import from_fit
 from lssa.errors import InputError
 
 
