@@ -158,6 +158,7 @@ def test_sweep_report_numbers_are_the_datasets(runs, tmp_path):
     manifest = json.loads((runs / "sweep.parquet" / "_lssa_sweep.json").read_text())
     assert manifest["spec_key"] in html and results["result"]["spec_key"] == manifest["spec_key"]
     assert "held fixed" in html  # what the forces rest on, said
+    assert "125 kPa; force at extension is the force at 20 mm" in html  # examples/optimize.toml's [operating]
     for name in ("sweep_histograms", "sweep_scatter"):
         assert (tmp_path / "r" / "figures" / f"{name}.png").stat().st_size > 5000
     files = {f["file"] for f in results["provenance"]["files"]}
@@ -201,6 +202,7 @@ def test_sweep_report_hand_worked(tmp_path):
         )
     )
     report = design_result_report(d)
+    assert "hand.toml is not found beside the result" in str(report.sections[0].blocks[0].items)
     assert _summary(report.results, "feasible fraction") == pytest.approx(75.0, abs=1e-12)
     rows = {r["output"]: r for r in report.results["sweep"]["distributions"]}
     assert rows["blocked force"]["P50"] == pytest.approx(2.0, abs=1e-12)
@@ -224,6 +226,7 @@ def test_optimize_report_numbers_are_the_fronts(runs, tmp_path):
         front["force_at_extension [N]"].max(), rel=1e-12
     )
     assert marker["spec key"] in html and "FK(y) is the base design" in html
+    assert "125 kPa; force at extension is the force at 20 mm" in html
     # the front's figure: units on both axes; each chosen design's half-section drawn
     (fig,) = [f for s in report.sections for f in s.figures if f.name == "pareto_front"]
     ax = fig.figure.axes[0]
@@ -282,3 +285,18 @@ def test_cli_report_of_an_optimization(runs, tmp_path):
     assert again.exit_code == 2 and "--overwrite" in again.output
     data = CliRunner().invoke(cli, ["report", str(runs / "opt"), "x.csv", "-o", str(tmp_path / "s")])
     assert data.exit_code == 2 and "not taken with a design result directory" in data.output
+
+
+def test_sweep_past_max_rows_is_thinned_and_says_so(runs, monkeypatch):
+    """256 designs, at most 100 held: one row in ceil(256/100) = 3; the counts stay exact."""
+    from lssa.report.sections import design_sweep
+
+    monkeypatch.setattr(design_sweep, "MAX_ROWS", 100)
+    report = design_result_report(runs / "sweep.parquet")
+    frame = pd.read_parquet(runs / "sweep.parquet", columns=["feasible", "blocked_force [N]"])
+    assert report.results["sweep"]["stride"] == 3
+    thinned = frame.iloc[::3]
+    rows = {r["output"]: r for r in report.results["sweep"]["distributions"]}
+    assert rows["blocked force"]["designs [-]"] == int(thinned["feasible"].sum())
+    assert report.results["sweep"]["counts"]["feasible"] == int(frame["feasible"].sum())
+    assert "one row in 3 of each part" in " ".join(report.sections[2].paragraphs)

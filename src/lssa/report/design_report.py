@@ -116,9 +116,14 @@ def closing(
     from .. import __version__
 
     items = list(findings)
+    wrote = (
+        f"The result was written by lssa {written_by}"
+        if written_by
+        else "The result's files do not record the lssa version that wrote them"
+    )
     items.append(
-        f"The result was written by lssa {written_by or 'of a version it does not record'}; this report by "
-        f"lssa {__version__} (the versions of its dependencies are in the page's last lines)."
+        f"{wrote}; this report by lssa {__version__} (the versions of its dependencies are in the page's "
+        "last lines)."
     )
     items.append(
         "Files read (SHA-256): "

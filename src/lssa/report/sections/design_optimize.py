@@ -17,7 +17,7 @@ import numpy as np
 from ...errors import InputError
 from ..blocks import Bullets, Note, ReportFigure, ReportTable, Section, SectionResult, SummaryRow
 from ..fmt import number
-from .design_sweep import label
+from .design_sweep import label, operating_point
 
 __all__ = ["optimize_sections"]
 
@@ -110,6 +110,7 @@ def optimize_sections(found):
                 f"generations; {number(len(front))} on the {'front' if len(objectives) > 1 else 'result'}, "
                 f"{len(chosen_names)} chosen and written as design files.",
                 f"Varied: {', '.join(label(p) for p in parameters)}.",
+                operating_point(marker.get("spec"), marker.get("spec key"), path),
             ]
         )
     )

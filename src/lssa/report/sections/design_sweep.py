@@ -44,6 +44,39 @@ def label(column: str) -> str:
     return name.replace("_", " ").replace(".", ": ") + (f" [{rest}" if rest else "")
 
 
+def operating_point(spec: str | None, key: str | None, result: Path) -> str:
+    """The spec's operating point in words, where the spec is found (as named, or beside the result)
+    and its hash is the result's; else why it is not stated."""
+    from ...design.spec import read_spec
+    from ...units import convert
+
+    if not spec:
+        return "The result does not name its spec: the operating point is not stated."
+    named = Path(str(spec))
+    for candidate in dict.fromkeys(
+        (named, result.parent / named, result / named.name, result.parent / named.name)
+    ):
+        if not candidate.is_file():
+            continue
+        try:
+            space = read_spec(candidate)
+        except InputError:
+            continue
+        if key and space.key() != key:
+            return (
+                f"The spec {candidate} no longer has the result's hash (it was edited or its base design "
+                "changed): the operating point is not stated."
+            )
+        op = space.operating
+        text = f"Operating point (from {candidate}): {number(convert(op.pressure, 'pressure', 'kPa'))} kPa"
+        if op.extension is not None:
+            text += f"; force at extension is the force at {number(op.extension)} mm"
+        if op.force is not None:
+            text += f"; pressure for force is the pressure for {number(op.force)} N there"
+        return text + f"; {op.points} extensions a design."
+    return f"The spec {spec} is not found beside the result: the operating point is not stated."
+
+
 def _read(path: Path, manifest: dict, columns: list[str]):
     import pyarrow.parquet as pq
 
@@ -161,6 +194,7 @@ def sweep_sections(found):
                 f"{number(designs)} designs, {manifest.get('method')} sample (seed {manifest.get('seed')}), "
                 f"in {len(parts)} Parquet part{'s' if len(parts) != 1 else ''}.",
                 "Varied: " + ", ".join(label(p) for p in manifest.get("parameters", [])) + ".",
+                operating_point(manifest.get("spec"), manifest.get("spec_key"), path),
                 f"Stiffness: {stiffness}.",
             ]
         )
@@ -191,7 +225,7 @@ def sweep_sections(found):
     dist = Section("Distributions of the outputs", anchor="distributions")
     sampled = int(len(values[shown[0]])) if shown else 0
     dist.add(
-        f"Over the feasible designs{'' if stride == 1 else f', every {stride}th row ({number(sampled)} designs)'}"
+        f"Over the feasible designs{'' if stride == 1 else f', one row in {stride} of each part ({number(sampled)} designs)'}"
         f"; at the spec's operating point."
     )
     rows = []

@@ -113,7 +113,7 @@ def _sobol_figure(indices, outputs, inputs):
                 ax.bar(x + shift, v, 0.38, color=colour, label="first order S1" if k == 0 else "total ST")
                 ax.errorbar(x + shift, v, yerr=err, fmt="none", ecolor="0.2", elinewidth=0.8, capsize=2)
             ax.set_xticks(x, [_short(i) for i in inputs], rotation=40, ha="right", fontsize=7)
-            ax.set_title(label(out))
+            ax.set_title(f"indices of the {label(out).split(' [')[0]}")
             ax.set_ylim(min(-0.05, ax.get_ylim()[0]), max(1.0, ax.get_ylim()[1]))
             ax.axhline(0.0, color="0.5", lw=0.6)
         axes[0].set_ylabel("Sobol index [-]")
@@ -249,6 +249,17 @@ def tolerance_sections(found):
             "the bootstrap intervals.",
         ),
     )
+    both = indices[["S1", "ST"]].to_numpy(float)
+    both = both[np.isfinite(both)]
+    if len(both) and (both.min() < 0.0 or both.max() > 1.0):
+        ssec.add(
+            Note(
+                f"Some estimates lie outside [0, 1] (from {number(float(both.min()))} to {number(float(both.max()))}): "
+                "that is the estimator's sampling error at this sample size, not a property of the design; "
+                "their intervals show how far to trust them, and more sobol_samples narrow them.",
+                "warning",
+            )
+        )
     table = indices.copy()
     table.insert(2, "value", [_short(i) for i in table["input"]])
     table = table.rename(
