@@ -300,3 +300,22 @@ def test_sweep_past_max_rows_is_thinned_and_says_so(runs, monkeypatch):
     assert rows["blocked force"]["designs [-]"] == int(thinned["feasible"].sum())
     assert report.results["sweep"]["counts"]["feasible"] == int(frame["feasible"].sum())
     assert "one row in 3 of each part" in " ".join(report.sections[2].paragraphs)
+
+
+def test_single_objective_optimization_has_no_front(tmp_path):
+    """One objective: no front to draw; the optimum's table, half-section and value as in front.csv."""
+    from lssa.design.optimize import optimize, parse_objective, write_result
+    from lssa.design.spec import read_spec
+
+    space = read_spec(_spec(tmp_path))
+    write_result(
+        optimize(space, [parse_objective("max force_at_extension")], population=8, generations=2),
+        tmp_path / "opt1",
+    )
+    report = design_result_report(tmp_path / "opt1")
+    names = [f.name for s in report.sections for f in s.figures]
+    assert "pareto_front" not in names and names == ["chosen_01"]
+    front = pd.read_csv(tmp_path / "opt1" / "front.csv", keep_default_na=False, na_values=[""])
+    assert _summary(report.results, "best force at extension on the result (max)") == pytest.approx(
+        front["force_at_extension [N]"].max(), rel=1e-12
+    )

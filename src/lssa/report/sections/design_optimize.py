@@ -180,19 +180,20 @@ def optimize_sections(found):
             )
         )
     sections.append(SectionResult(csec))
+    where = "front" if len(objectives) > 1 else "result"
     summary = [
         SummaryRow("designs evaluated", float(marker.get("evaluations") or math.nan), "-"),
-        SummaryRow("designs on the front", float(len(front)), "-"),
+        SummaryRow(f"designs on the {where}", float(len(front)), "-"),
     ]
     for sense, c in objectives:
         v = front[c].to_numpy(float)
         best = float(np.nanmax(v) if sense == "max" else np.nanmin(v))
         name, _, unit = c.partition(" [")
         summary.append(
-            SummaryRow(f"best {label(name)} on the front ({sense})", best, unit.rstrip("]") or "-")
+            SummaryRow(f"best {label(name)} on the {where} ({sense})", best, unit.rstrip("]") or "-")
         )
     findings = [
-        f"{len(chosen_names)} designs chosen from a front of {number(len(front))} "
+        f"{len(chosen_names)} design{'s' if len(chosen_names) != 1 else ''} chosen from a {where} of {number(len(front))} "
         f"({number(marker.get('evaluations'))} evaluations); "
         + ("every one feasible." if feasible else "NONE feasible.")
     ] + [f"Not checked: {n}" for n in notes]

@@ -219,7 +219,7 @@ def sweep_sections(found):
     )
     feas.add(
         f"Of the {number(designs)} designs, {number(designs - valid)} have no valid geometry (their outputs are "
-        f"missing) and {number(feasible)} meet every constraint of the spec: {number(fraction)} %.",
+        f"missing) and {number(feasible)} meet every constraint of the spec: {number(fraction)}\u00a0%.",
         ReportTable("Designs of the sweep by status.", frame, name="sweep_status"),
     )
     dist = Section("Distributions of the outputs", anchor="distributions")
