@@ -204,3 +204,85 @@ def test_extension_of_any_real_type_is_read_as_float():
     theta = fold_angle_at([Fraction(20)], 0.0, 10.0, 4)
     assert theta.dtype == float
     assert math.degrees(float(theta[0])) == pytest.approx(30.0, abs=1e-12)
+
+
+def test_fields_given_as_other_numpy_number_types_are_one_design():
+    # np.int16(5) and np.float16(8.5) (exact in half precision) are one number each: n = 5 stays a whole
+    # number (an int), S = 8.5 mm stays 8.5 (not 8), and the stroke is n S (1 - sin 0) = 5 × 8.5 =
+    # 42.5 mm exactly. A 0-d array is not a number of the design file's kind: refused.
+    g = SleeveGeometry(25.0, 20.0, 25.0, 20.0, np.float16(8.5), np.float16(0.0), np.int16(5))
+    assert type(g.fold_walls) is int and g.fold_walls == 5
+    assert type(g.fold_length) is float and g.fold_length == 8.5
+    assert g.shape == () and g.stroke == 42.5
+    with pytest.raises(lssa.InputError, match=r"^fold_walls = 2\.5: must be a whole number >= 1$"):
+        SleeveGeometry(25.0, 20.0, 25.0, 20.0, 8.0, 0.0, np.float16(2.5))
+    with pytest.raises(lssa.InputError, match=r"^fold_length = nan: must be finite$"):
+        SleeveGeometry(25.0, 20.0, 25.0, 20.0, np.float16("nan"), 0.0, 5)
+    with pytest.raises(lssa.InputError, match=r"^fold_length = array\(8\.5\): must be a number$"):
+        SleeveGeometry(25.0, 20.0, 25.0, 20.0, np.array(8.5), 0.0, 5)
+
+
+@pytest.mark.parametrize(
+    "value, shown",
+    [
+        (1j, "1j"),  # a complex length has no place on a drawing
+        ([[8.0, 9.0], [8.0]], "[[8.0, 9.0], [8.0]]"),  # ragged: no array of designs
+        (np.array([8, 9], dtype="m8[s]"), "array([8, 9], dtype='timedelta64[s]')"),  # a duration
+        (np.array(["2026-12-24"], dtype="M8[D]"), "array(['2026-12-24'], dtype='datetime64[D]')"),  # a date
+    ],
+)
+def test_values_that_are_not_lengths_are_refused(value, shown):
+    with pytest.raises(lssa.InputError) as info:
+        SleeveGeometry(25.0, 20.0, 25.0, 20.0, value, 0.0, 5)
+    assert str(info.value) == f"fold_length = {shown}: must be a number"
+
+
+def test_arrays_that_do_not_broadcast_are_named_with_their_shapes():
+    with pytest.raises(lssa.InputError) as info:
+        SleeveGeometry(np.full(3, 25.0), 20.0, 25.0, 20.0, np.full(2, 8.0), 0.0, 5)
+    assert str(info.value) == (
+        "the geometry's arrays do not broadcast together: cap_outer_radius (3,), fold_length (2,)"
+    )
+
+
+def test_a_single_design_cannot_be_indexed():
+    with pytest.raises(TypeError) as info:
+        SleeveGeometry(25.0, 20.0, 25.0, 20.0, 8.0, 0.0, 5)[0]
+    assert str(info.value) == "a single SleeveGeometry cannot be indexed"
+
+
+def test_hash_follows_equality_by_value():
+    # θ0 = -0.0 is θ0 = 0 (they compare equal), so the designs are equal and must hash alike (as one
+    # design and as arrays); designs that differ in a value, or in shape only, hash differently
+    # (distinct keys of a cache).
+    g = SleeveGeometry(25.0, 20.0, 25.0, 20.0, 8.0, 0.0, 5)
+    assert SleeveGeometry(25.0, 20.0, 25.0, 20.0, 8.0, -0.0, 5) == g
+    assert hash(SleeveGeometry(25.0, 20.0, 25.0, 20.0, 8.0, -0.0, 5)) == hash(g)
+    a = SleeveGeometry(25.0, 20.0, 25.0, 20.0, 8.0, np.array([0.0, 0.1]), 5)
+    b = SleeveGeometry(25.0, 20.0, 25.0, 20.0, 8.0, np.array([-0.0, 0.1]), 5)
+    assert a == b and hash(a) == hash(b)
+    assert hash(SleeveGeometry(25.0, 20.0, 25.0, 20.0, 8.5, 0.0, 5)) != hash(g)
+    assert hash(SleeveGeometry(25.0, 20.0, 25.0, 20.0, 8.0, 0.0, 6)) != hash(g)
+    assert hash(SleeveGeometry(25.0, 20.0, 25.0, 20.0, 8.0, np.array([0.0, 0.2]), 5)) != hash(a)
+    assert hash(a.expand_dims()) != hash(a) and hash(a.expand_dims(0)) != hash(a.expand_dims())
+
+
+def test_fold_cosine_of_an_extension_of_any_real_type():
+    # y = 20 mm as a Fraction, and as an int: sin θ = 20 / 40 = 0.5 -> cos θ = sqrt(0.75), a float
+    # (the extension is read as float, as in fold_angle_at)
+    from fractions import Fraction
+
+    from lssa.model.geometry import fold_cosine
+
+    for y in ([Fraction(20)], np.array([20]), Fraction(20), 20):
+        c = fold_cosine(y, 0.0, 10.0, 4)
+        assert np.asarray(c).dtype == float
+        np.testing.assert_allclose(c, math.sqrt(0.75), rtol=1e-15)
+
+
+@pytest.mark.parametrize("flag", [True, np.True_])
+def test_a_boolean_inside_an_object_array_is_not_a_count(flag):
+    from fractions import Fraction
+
+    with pytest.raises(lssa.InputError, match="^fold_walls = array.*: must be a number$"):
+        SleeveGeometry(25.0, 20.0, 25.0, 20.0, 8.0, 0.0, np.array([Fraction(5), flag], dtype=object))

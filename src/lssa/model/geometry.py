@@ -385,14 +385,11 @@ def _numeric(name: str, value, *, whole: bool):
         raise InputError(f"{name} = {value!r}: must be a number, not a boolean")
     bad = ~np.isfinite(array)
     if bad.any():
-        raise InputError(
-            f"{name} = {_item(array[bad].flat[0]) if array.ndim else float(array)}: must be finite"
-        )
+        raise InputError(f"{name} = {_item(array[bad].flat[0])}: must be finite")  # the first bad one
     if whole:
         fractional = array != np.round(array)
         if fractional.any():
-            shown = _item(array[fractional].flat[0]) if array.ndim else value
-            raise InputError(f"{name} = {shown!r}: must be a whole number >= 1")
+            raise InputError(f"{name} = {_item(array[fractional].flat[0])!r}: must be a whole number >= 1")
         array = array.astype(np.int64)
     if array.ndim == 0:
         return int(array) if whole else float(array)
@@ -406,9 +403,12 @@ def _real(x) -> bool:
 
 
 def _first(mask: np.ndarray, *arrays):
-    """The values of `arrays` at the first place where `mask` is False (broadcast)."""
-    shape = np.broadcast_shapes(np.shape(mask), *(np.shape(a) for a in arrays))
-    index = np.unravel_index(int(np.argmin(np.broadcast_to(mask, shape))), shape) if shape else ()
+    """The values of `arrays` at the first place where `mask` is False.
+
+    `mask` is computed from `arrays`, so it has their broadcast shape.
+    """
+    shape = np.shape(mask)
+    index = np.unravel_index(int(np.argmin(mask)), shape)
     return [_item(np.broadcast_to(a, shape)[index]) for a in arrays]
 
 
@@ -427,12 +427,13 @@ def _item(x):
     """A 0-d array or numpy scalar as a Python number; arrays as they are."""
     if np.ndim(x) == 0:
         x = np.asarray(x)
-        return int(x) if x.dtype.kind in "iu" else float(x)
+        return int(x) if np.issubdtype(x.dtype, np.integer) else float(x)
     return x
 
 
 def _hashable(x):
-    return x if np.ndim(x) == 0 else (np.shape(x), np.asarray(x).tobytes())
+    """Shape and bytes of a field; + 0 makes -0.0 into 0.0, which compares equal to it."""
+    return (np.shape(x), (np.asarray(x) + 0).tobytes())
 
 
 def _mm(value: float) -> str:
