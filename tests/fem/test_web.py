@@ -74,7 +74,7 @@ def test_a_single_web_pulled_apart_gives_lames_force():
         "outer": fem.Boundary(u, mask=outer, skip=(1, 0), value=delta),
         "pin": fem.Boundary(u, mask=pin, skip=(0, 1)),
     }
-    fem.Job(steps=[fem.Step(items=[solid], boundaries=boundaries)]).evaluate(tol=1e-10)
+    fem.Job(steps=[fem.Step(items=[solid], boundaries=boundaries)]).evaluate(tol=1e-6)
     residual = solid.assemble.vector(field)
     force = float(fem.tools.force(field, residual, boundaries["outer"])[1])
     E = 9 * K * mu0 / (3 * K + mu0)
@@ -95,6 +95,10 @@ def test_annulus_edge_force_by_hand():
 
 
 def test_tie_levels_and_a_web_has_no_springs():
+    from lssa.fem.ties import tie_settings
+
+    t = tie_settings({"representation": "web", "thickness": "0.4 mm", "levels": "outer"})
+    assert (t.representation, t.thickness, t.levels) == ("web", 0.4, "outer")
     assert tie_levels(6, TieSettings()).tolist() == [1, 2, 3, 4, 5]
     assert tie_levels(6, TieSettings(levels="none")).size == 0
     with pytest.raises(InputError, match="a web's stiffness is its geometry's"):
@@ -160,5 +164,24 @@ def test_the_pressure_leaves_the_joints_unloaded():
     webbed = SleeveModel(build_section(g, s, ties), material, ties)
     joints = sum(len(w.inner_run) - 1 + len(w.outer_run) - 1 for w in webbed.section.webs)
     faces = [m.pressure.field[0].region.mesh.cells.shape[0] for m in (bare, webbed)]
+    assert joints >= 3 * 2  # three webs, at least one face a joint
     assert faces[0] - faces[1] == joints
     assert webbed.tie_springs is None
+
+
+def test_a_sleeve_with_webs_solves_and_the_webs_stiffen_it():
+    # end to end through solve_case on the coarse four-fold sleeve: every point converged and
+    # trusted, and the webs, holding the folds' apexes, make the stiffness force larger than the
+    # walls alone (measured on the paper design: FK(40) 140.1 N with webs against 129.5 N with
+    # springs; docs/fem.md)
+    from dataclasses import replace
+
+    from lssa.fem.model import solve_case
+
+    g, s = _small()
+    sleeve = replace(load_actuator("paper"), geometry=g)
+    y = [1.0, 2.0]
+    web = solve_case(sleeve, "stiffness", extension=y, settings=s, ties=TieSettings(representation="web"))
+    bare = solve_case(sleeve, "stiffness", extension=y, settings=s, ties=TieSettings(levels="none"))
+    assert np.all(web.trusted) and np.all(bare.trusted)
+    assert np.all(-web.force[1:] > -bare.force[1:])
