@@ -45,7 +45,7 @@ def test_a_single_web_pulled_apart_gives_lames_force():
     a = 20, b = 24.8 mm (the paper design's chamber), t = 0.5 mm, δ = 1e-4 mm outward on the outer
     edge, the inner edge held radially, both free axially. Small strain: E = 9Kμ0/(3K + μ0), ν =
     (3K - 2μ0) / (2(3K + μ0)) with K = 5000 μ0 (the [fem] bulk_ratio), μ0 = 2 (C10 + C01) = 7.5556 MPa.
-    Tolerance 0.5 %: bilinear quads represent u = A r + B/r with a relative error ~ (ℓ/(a d))² and
+    Tolerance 0.1 % (measured 1.4e-5): bilinear quads represent u = A r + B/r with a relative error ~ (ℓ/(a d))² and
     the strain δ/ℓ = 2e-5 makes the geometric non-linearity ~ 1e-5; the closed form's narrow limit
     (strip formula x 4/3) is 10 % off at ℓ/a = 0.24, so the test tells the two apart.
     """

@@ -12,9 +12,11 @@ is that of the whole ring of discrete ties at that level:
     k = E · thickness · width · count / ℓ0,      E = 3 μ0
 
 (``count`` strips of ``thickness × width`` around the circumference, ``μ0`` the wall material's
-initial shear modulus, ℓ0 the link's rest length), or a given ``stiffness``. Discrete strips, not a
-full annular web: a web would split the chamber into sealed rings, and the strips' hoop stiffness
-is left out. The springs are lines in the section; the strips' own pressure area is left out.
+initial shear modulus, ℓ0 the link's rest length), or a given ``stiffness``: discrete strips,
+their hoop stiffness left out; the springs are lines in the section, the strips' own pressure area
+left out. With ``representation = "web"`` the layers are instead meshed as continuous rings
+(:mod:`lssa.fem.web`) and there are no springs. The springs are not a stand-in for the web: as
+stiff as its ring they leave FK as it was, where the web stiffens it (docs/fem.md).
 
 The ``[ties]`` table of a design file:
 
@@ -211,7 +213,7 @@ def tie_pairs(section, ties: TieSettings) -> tuple[np.ndarray, np.ndarray]:
     Returns
     -------
     pairs : numpy.ndarray
-        (nlevels, 2) point ids on the chamber surface. [-]
+        (nlevels, 2) point ids on the chamber surface; none for webs (they are in the mesh). [-]
     levels : numpy.ndarray
         The fold levels k (z = k S sin θ0). [-]
     """
