@@ -297,7 +297,7 @@ def test_sweep_past_max_rows_is_thinned_and_says_so(runs, monkeypatch):
     assert report.results["sweep"]["stride"] == 3
     thinned = frame.iloc[::3]
     rows = {r["output"]: r for r in report.results["sweep"]["distributions"]}
-    assert rows["blocked force"]["designs [-]"] == int(thinned["feasible"].sum())
+    assert rows["blocked force"]["designs"] == str(int(thinned["feasible"].sum()))
     assert report.results["sweep"]["counts"]["feasible"] == int(frame["feasible"].sum())
     assert "one row in 3 of each part" in " ".join(report.sections[2].paragraphs)
 
@@ -319,3 +319,11 @@ def test_single_objective_optimization_has_no_front(tmp_path):
     assert _summary(report.results, "best force at extension on the result (max)") == pytest.approx(
         front["force_at_extension [N]"].max(), rel=1e-12
     )
+
+
+def test_counts_are_whole():
+    """A count is shown whole: 619,851 feasible designs is not '619 900' (four figures are for measures)."""
+    from lssa.report.sections.design_sweep import count, label
+
+    assert count(619851) == "619\u2009851" and count(12) == "12"
+    assert label("air_per_stroke [mm^3]") == "air per stroke [mm³]"

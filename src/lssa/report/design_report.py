@@ -125,6 +125,10 @@ def closing(
         f"{wrote}; this report by lssa {__version__} (the versions of its dependencies are in the page's "
         "last lines)."
     )
+    parts = [f for f in files if f["file"].startswith("part-") and f["file"].endswith(".parquet")]
+    if len(parts) > 3:  # a sweep's parts: counted here, each hash in results.json
+        files = [f for f in files if f not in parts]
+        items.append(f"{len(parts)} Parquet parts read (each one's SHA-256 in results.json, “provenance”).")
     items.append(
         "Files read (SHA-256): "
         + "; ".join(f"{f['file']} {f['sha256'][:16]}…" for f in files)

@@ -41,7 +41,12 @@ PERCENTILES = (5.0, 50.0, 95.0)
 def label(column: str) -> str:
     """``force_at_extension [N]`` -> ``force at extension [N]`` (an axis label, unit kept)."""
     name, _, rest = column.partition(" [")
-    return name.replace("_", " ").replace(".", ": ") + (f" [{rest}" if rest else "")
+    return name.replace("_", " ").replace(".", ": ") + (f" [{fmt_unit(rest.rstrip(']'))}]" if rest else "")
+
+
+def count(n: int) -> str:
+    """A count shown whole (never rounded to four figures), thousands grouped by thin spaces."""
+    return f"{int(n):,d}".replace(",", "\u2009")
 
 
 def operating_point(spec: str | None, key: str | None, result: Path) -> str:
@@ -191,7 +196,7 @@ def sweep_sections(found):
             [
                 f"Spec {manifest.get('spec')!s}, its hash (SHA-256 of the resolved space) "
                 f"{manifest.get('spec_key')}.",
-                f"{number(designs)} designs, {manifest.get('method')} sample (seed {manifest.get('seed')}), "
+                f"{count(designs)} designs, {manifest.get('method')} sample (seed {manifest.get('seed')}), "
                 f"in {len(parts)} Parquet part{'s' if len(parts) != 1 else ''}.",
                 "Varied: " + ", ".join(label(p) for p in manifest.get("parameters", [])) + ".",
                 operating_point(manifest.get("spec"), manifest.get("spec_key"), path),
@@ -213,19 +218,19 @@ def sweep_sections(found):
     frame = pd.DataFrame(
         {
             "designs": ["all", "valid geometry", "feasible (every constraint met)"],
-            "count [-]": [designs, valid, feasible],
+            "count": [count(designs), count(valid), count(feasible)],
             "fraction [%]": [100.0, 100.0 * valid / designs, fraction],
         }
     )
     feas.add(
-        f"Of the {number(designs)} designs, {number(designs - valid)} have no valid geometry (their outputs are "
-        f"missing) and {number(feasible)} meet every constraint of the spec: {number(fraction)}\u00a0%.",
+        f"Of the {count(designs)} designs, {count(designs - valid)} have no valid geometry (their outputs are "
+        f"missing) and {count(feasible)} meet every constraint of the spec: {number(fraction)}\u00a0%.",
         ReportTable("Designs of the sweep by status.", frame, name="sweep_status"),
     )
     dist = Section("Distributions of the outputs", anchor="distributions")
     sampled = int(len(values[shown[0]])) if shown else 0
     dist.add(
-        f"Over the feasible designs{'' if stride == 1 else f', one row in {stride} of each part ({number(sampled)} designs)'}"
+        f"Over the feasible designs{'' if stride == 1 else f', one row in {stride} of each part ({count(sampled)} designs)'}"
         f"; at the spec's operating point."
     )
     rows = []
@@ -237,7 +242,7 @@ def sweep_sections(found):
             {
                 "output": name.replace("_", " "),
                 "unit": fmt_unit(unit.rstrip("]")),
-                "designs [-]": int(len(v)),
+                "designs": count(len(v)),
                 "min": float(v.min()) if len(v) else math.nan,
                 **{f"P{p:g}": float(x) for p, x in zip(PERCENTILES, q, strict=True)},
                 "max": float(v.max()) if len(v) else math.nan,
@@ -284,10 +289,10 @@ def sweep_sections(found):
         SummaryRow("feasible fraction", fraction, "%"),
     ]
     for r in rows:
-        if r["output"] in ("blocked force", "extension limit", "force at extension") and r["designs [-]"]:
+        if r["output"] in ("blocked force", "extension limit", "force at extension") and r["designs"] != "0":
             summary.append(SummaryRow(f"median {r['output']} of the feasible designs", r["P50"], r["unit"]))
     findings = [
-        f"{number(feasible)} of {number(designs)} designs ({number(fraction)} %) are feasible."
+        f"{count(feasible)} of {count(designs)} designs ({number(fraction)} %) are feasible."
         + (" Every force rests on FK(y) held fixed (the base design's)." if fixed else "")
     ]
     parts_out = (
@@ -296,7 +301,7 @@ def sweep_sections(found):
         SectionResult(dist),
     )
     intro = [
-        f"The sweep in {path}: {number(designs)} designs of the spec {manifest.get('spec')!s}, evaluated by the "
+        f"The sweep in {path}: {count(designs)} designs of the spec {manifest.get('spec')!s}, evaluated by the "
         "analytical model at its operating point" + (", with FK(y) held fixed." if fixed else ".")
     ]
     return DesignSections(
