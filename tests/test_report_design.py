@@ -231,6 +231,9 @@ def test_optimize_report_numbers_are_the_fronts(runs, tmp_path):
     (fig,) = [f for s in report.sections for f in s.figures if f.name == "pareto_front"]
     ax = fig.figure.axes[0]
     assert "[N]" in ax.get_xlabel() and "[mm]" in ax.get_ylabel()
+    # the required extension named from the spec's [operating] extension = "20 mm"
+    assert ax.get_xlabel() == "force at 20 mm [N], maximised"
+    assert ax.get_ylabel() == "extension limit [mm], maximised"
     for name in ("pareto_front", *(f"chosen_{k:02d}" for k in range(1, len(chosen) + 1))):
         assert (tmp_path / "r" / "figures" / f"{name}.png").stat().st_size > 5000
     files = {f["file"] for f in results["provenance"]["files"]}

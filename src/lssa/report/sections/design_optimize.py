@@ -31,11 +31,11 @@ def _objective(text: str, columns) -> tuple[str, str]:
     return sense, matches[0]
 
 
-def _axis(sense: str, column: str) -> str:
-    return f"{label(column)}, {'maximised' if sense == 'max' else 'minimised'}"
+def _axis(sense: str, column: str, names: dict[str, str] | None = None) -> str:
+    return f"{(names or {}).get(column, label(column))}, {'maximised' if sense == 'max' else 'minimised'}"
 
 
-def _front_figure(front, objectives, chosen_rows, feasible: bool):
+def _front_figure(front, objectives, chosen_rows, feasible: bool, names: dict[str, str]):
     from ..style import PALETTE, new_figure, style
 
     (s1, c1), (s2, c2) = objectives[:2]
@@ -45,14 +45,14 @@ def _front_figure(front, objectives, chosen_rows, feasible: bool):
         if len(objectives) > 2:
             s3, c3 = objectives[2]
             points = ax.scatter(x, y, c=front[c3].to_numpy(float), cmap="viridis", s=22)
-            fig.colorbar(points, ax=ax, label=_axis(s3, c3))
+            fig.colorbar(points, ax=ax, label=_axis(s3, c3, names))
         else:
             ax.scatter(x, y, s=22, color=PALETTE[0])
         for rank, i in enumerate(chosen_rows, start=1):
             ax.scatter([x[i]], [y[i]], s=80, facecolors="none", edgecolors=PALETTE[1], lw=1.2)
             ax.annotate(str(rank), (x[i], y[i]), xytext=(5, 4), textcoords="offset points", fontsize=8)
-        ax.set_xlabel(_axis(s1, c1))
-        ax.set_ylabel(_axis(s2, c2))
+        ax.set_xlabel(_axis(s1, c1, names))
+        ax.set_ylabel(_axis(s2, c2, names))
         if not feasible:
             ax.set_title("NO FEASIBLE DESIGN: the least infeasible designs")
     return fig
@@ -100,6 +100,7 @@ def optimize_sections(found):
         "feasible": feasible,
         "notes": notes,
     }
+    operating, names = operating_point(marker.get("spec"), marker.get("spec key"), path)
     basis = Section("What the optimisation is built on", anchor="built-on")
     basis.add(
         Bullets(
@@ -110,7 +111,7 @@ def optimize_sections(found):
                 f"generations; {number(len(front))} on the {'front' if len(objectives) > 1 else 'result'}, "
                 f"{len(chosen_names)} chosen and written as design files.",
                 f"Varied: {', '.join(label(p) for p in parameters)}.",
-                operating_point(marker.get("spec"), marker.get("spec key"), path),
+                operating,
             ]
         )
     )
@@ -131,10 +132,11 @@ def optimize_sections(found):
             + (" The colour is the third objective." if len(objectives) > 2 else ""),
             ReportFigure(
                 "pareto_front",
-                _front_figure(front, objectives, chosen_rows, feasible),
+                _front_figure(front, objectives, chosen_rows, feasible, names),
                 title="The Pareto front",
-                caption=f"{label(columns[1])} against {label(columns[0])} over the front"
-                + (f", coloured by {label(columns[2])}" if len(objectives) > 2 else "")
+                caption=f"{names.get(columns[1], label(columns[1]))} against {names.get(columns[0], label(columns[0]))} "
+                "over the front"
+                + (f", coloured by {names.get(columns[2], label(columns[2]))}" if len(objectives) > 2 else "")
                 + "; circled and numbered: the chosen designs. The analytical model at the spec's operating point"
                 + (", FK(y) held fixed (the base design's)." if any("FK(y)" in n for n in notes) else "."),
             ),
@@ -145,7 +147,7 @@ def optimize_sections(found):
     for extra in ("blocked_force [N]", "extension_limit [mm]", "outer_radius [mm]", "feasible"):
         if extra in front.columns and extra not in shown:
             shown.append(extra)
-    table = pd.DataFrame({"quantity": [label(c) for c in shown]})
+    table = pd.DataFrame({"quantity": [names.get(c, label(c)) for c in shown]})
     for rank, row in enumerate(chosen_rows, start=1):
         table[f"design {rank}"] = [front[c].iloc[row] for c in shown]
     table.loc[0, "quantity"] = "design file"
@@ -167,7 +169,7 @@ def optimize_sections(found):
         except InputError as exc:
             csec.add(Note(f"Design {rank} ({name}) cannot be read: {exc}", "warning"))
             continue
-        values = ", ".join(f"{label(c)} = {number(float(front[c].iloc[row]))}" for c in columns)
+        values = ", ".join(f"{names.get(c, label(c))} = {number(float(front[c].iloc[row]))}" for c in columns)
         csec.add(f"### Design {rank}: {name}")
         if name in fem_problems:
             csec.add(Note(f"lssa fem cannot build this design's section: {fem_problems[name]}", "warning"))

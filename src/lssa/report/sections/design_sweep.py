@@ -49,14 +49,15 @@ def count(n: int) -> str:
     return f"{int(n):,d}".replace(",", "\u2009")
 
 
-def operating_point(spec: str | None, key: str | None, result: Path) -> str:
+def operating_point(spec: str | None, key: str | None, result: Path) -> tuple[str, dict[str, str]]:
     """The spec's operating point in words, where the spec is found (as named, or beside the result)
-    and its hash is the result's; else why it is not stated."""
+    and its hash is the result's, else why it is not stated; and the axis labels it allows
+    (``force_at_extension [N]`` -> ``force at 20 mm [N]``)."""
     from ...design.spec import read_spec
     from ...units import convert
 
     if not spec:
-        return "The result does not name its spec: the operating point is not stated."
+        return "The result does not name its spec: the operating point is not stated.", {}
     named = Path(str(spec))
     for candidate in dict.fromkeys(
         (named, result.parent / named, result / named.name, result.parent / named.name)
@@ -71,15 +72,20 @@ def operating_point(spec: str | None, key: str | None, result: Path) -> str:
             return (
                 f"The spec {candidate} no longer has the result's hash (it was edited or its base design "
                 "changed): the operating point is not stated."
-            )
+            ), {}
         op = space.operating
+        names: dict[str, str] = {}
         text = f"Operating point (from {candidate}): {number(convert(op.pressure, 'pressure', 'kPa'))} kPa"
         if op.extension is not None:
             text += f"; force at extension is the force at {number(op.extension)} mm"
+            names["force_at_extension [N]"] = f"force at {number(op.extension)} mm [N]"
         if op.force is not None:
             text += f"; pressure for force is the pressure for {number(op.force)} N there"
-        return text + f"; {op.points} extensions a design."
-    return f"The spec {spec} is not found beside the result: the operating point is not stated."
+            names["pressure_for_force [kPa]"] = (
+                f"pressure for {number(op.force)} N at {number(op.extension)} mm [kPa]"
+            )
+        return text + f"; {op.points} extensions a design.", names
+    return f"The spec {spec} is not found beside the result: the operating point is not stated.", {}
 
 
 def _read(path: Path, manifest: dict, columns: list[str]):
@@ -123,7 +129,7 @@ def _scatter_pair(shown: list[str]) -> tuple[str, str]:
     return shown[0], shown[1]
 
 
-def _histograms(values: dict[str, np.ndarray], columns: list[str]):
+def _histograms(values: dict[str, np.ndarray], columns: list[str], names: dict[str, str]):
     from ..style import PALETTE, new_figure, style
 
     ncols = 3
@@ -133,14 +139,14 @@ def _histograms(values: dict[str, np.ndarray], columns: list[str]):
         for ax, c in zip(axes, columns, strict=False):
             v = values[c][np.isfinite(values[c])]
             ax.hist(v, bins=min(40, max(5, int(math.sqrt(len(v))))), color=PALETTE[0], alpha=0.85)
-            ax.set_xlabel(label(c))
+            ax.set_xlabel(names.get(c, label(c)))
             ax.set_ylabel("feasible designs")
         for ax in axes[len(columns) :]:
             ax.set_visible(False)
     return fig
 
 
-def _scatter(values: dict[str, np.ndarray], x: str, y: str):
+def _scatter(values: dict[str, np.ndarray], x: str, y: str, names: dict[str, str]):
     from ..style import PALETTE, new_figure, style
 
     fig, (ax,) = new_figure(1, width=5.6, height=4.0)
@@ -152,8 +158,8 @@ def _scatter(values: dict[str, np.ndarray], x: str, y: str):
             fig.colorbar(hb, ax=ax, label="feasible designs (a bin)")
         else:
             ax.plot(xv[ok], yv[ok], ".", ms=3, color=PALETTE[0])
-        ax.set_xlabel(label(x))
-        ax.set_ylabel(label(y))
+        ax.set_xlabel(names.get(x, label(x)))
+        ax.set_ylabel(names.get(y, label(y)))
     return fig
 
 
@@ -190,6 +196,7 @@ def sweep_sections(found):
         "stiffness": stiffness,
         "chunks": len(parts),
     }
+    operating, names = operating_point(manifest.get("spec"), manifest.get("spec_key"), path)
     basis = Section("What the sweep is built on", anchor="built-on")
     basis.add(
         Bullets(
@@ -199,7 +206,7 @@ def sweep_sections(found):
                 f"{count(designs)} designs, {manifest.get('method')} sample (seed {manifest.get('seed')}), "
                 f"in {len(parts)} Parquet part{'s' if len(parts) != 1 else ''}.",
                 "Varied: " + ", ".join(label(p) for p in manifest.get("parameters", [])) + ".",
-                operating_point(manifest.get("spec"), manifest.get("spec_key"), path),
+                operating,
                 f"Stiffness: {stiffness}.",
             ]
         )
@@ -262,7 +269,7 @@ def sweep_sections(found):
         dist.add(
             ReportFigure(
                 "sweep_histograms",
-                _histograms(values, shown),
+                _histograms(values, shown, names),
                 title="The outputs' distributions",
                 caption="Histograms of the outputs over the feasible designs"
                 + (" (FK(y) held fixed: the base design's)." if fixed else "."),
@@ -273,9 +280,9 @@ def sweep_sections(found):
             dist.add(
                 ReportFigure(
                     "sweep_scatter",
-                    _scatter(values, x, y),
-                    title=f"{label(y)} against {label(x)}",
-                    caption=f"{label(y)} against {label(x)}, one point a feasible design"
+                    _scatter(values, x, y, names),
+                    title=f"{names.get(y, label(y))} against {names.get(x, label(x))}",
+                    caption=f"{names.get(y, label(y))} against {names.get(x, label(x))}, one point a feasible design"
                     + (" (a hexbin past 20,000)." if np.isfinite(values[x]).sum() > 20_000 else ".")
                     + (" FK(y) held fixed." if fixed else ""),
                 )
