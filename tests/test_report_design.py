@@ -330,3 +330,50 @@ def test_counts_are_whole():
 
     assert count(619851) == "619\u2009851" and count(12) == "12"
     assert label("air_per_stroke [mm^3]") == "air per stroke [mm³]"
+
+
+def test_sweep_with_a_surrogate_says_how_far_to_trust_it(tmp_path):
+    """A hand-made sweep with the surrogate's columns: 4 designs, all feasible, 1 outside the sampled
+    space. Its FK standard deviation at the required extension 0.5, 1, 2, 4 N: median (1 + 2)/2 = 1.5 N;
+    1 of 4 feasible designs outside, said in a warning and in the summary."""
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    d = tmp_path / "surrogate.parquet"
+    d.mkdir()
+    pq.write_table(
+        pa.table(
+            {
+                "valid": [True] * 4,
+                "feasible": [True] * 4,
+                "blocked_force [N]": [1.0, 2.0, 3.0, 4.0],
+                "stiffness_sd_at_extension [N]": [0.5, 1.0, 2.0, 4.0],
+                "in_sampled_space": [True, True, True, False],
+            }
+        ),
+        d / "part-000000-0.parquet",
+    )
+    note = "FK(y) of each design from the stiffness surrogate m.json (a GP of FE samples)"
+    (d / "_lssa_sweep.json").write_text(
+        json.dumps(
+            {
+                "lssa": "0",
+                "spec": "s.toml",
+                "spec_key": "0" * 64,
+                "designs": 4,
+                "complete": True,
+                "method": "grid",
+                "seed": 0,
+                "parameters": [],
+                "stiffness": note,
+            }
+        )
+    )
+    report = design_result_report(d)
+    rows = {r["output"]: r for r in report.results["sweep"]["distributions"]}
+    assert rows["stiffness sd at extension"]["P50"] == pytest.approx(1.5, abs=1e-12)
+    assert report.results["sweep"]["counts"]["feasible outside"] == 1
+    assert _summary(report.results, "feasible designs outside the surrogate's sampled space") == 1.0
+    html = report.to_html()
+    assert "1 feasible design lies outside the stiffness surrogate" in html
+    assert note in html and "held fixed" not in html

@@ -20,7 +20,7 @@ from ..blocks import Bullets, Note, ReportFigure, ReportTable, Section, SectionR
 from ..fmt import number
 from ..fmt import unit as fmt_unit
 
-__all__ = ["sweep_sections", "MAX_ROWS", "SHOWN", "PERCENTILES"]
+__all__ = ["sweep_sections", "MAX_ROWS", "SHOWN", "SURROGATE", "INSIDE", "PERCENTILES"]
 
 #: Most designs whose outputs are held for the distributions (more: every k-th row).
 MAX_ROWS = 1_000_000
@@ -34,6 +34,11 @@ SHOWN = (
     "air_per_stroke [mm^3]",
     "outer_radius [mm]",
 )
+#: The surrogate's columns (a sweep with stiffness = "surrogate"): its FK and predictive standard
+#: deviation at the required extension, its largest standard deviation; tabulated, not drawn.
+SURROGATE = ("stiffness_at_extension [N]", "stiffness_sd_at_extension [N]", "stiffness_sd_max [N]")
+#: The flag of a design inside the surrogate's sampled space (a sweep with the surrogate).
+INSIDE = "in_sampled_space"
 #: The percentiles of each output's table.
 PERCENTILES = (5.0, 50.0, 95.0)
 
@@ -99,14 +104,21 @@ def _read(path: Path, manifest: dict, columns: list[str]):
     total = int(manifest.get("designs") or 0)
     stride = max(1, math.ceil(total / MAX_ROWS))
     counts = {"designs": 0, "valid": 0, "feasible": 0}
+    inside = INSIDE in names
+    if inside:
+        counts.update({"inside": 0, "feasible outside": 0})
     kept: dict[str, list[np.ndarray]] = {c: [] for c in shown}
     for part in parts:
-        table = pq.read_table(part, columns=["valid", "feasible", *shown])
+        table = pq.read_table(part, columns=["valid", "feasible", *([INSIDE] if inside else []), *shown])
         valid = table.column("valid").to_numpy(zero_copy_only=False).astype(bool)
         feasible = table.column("feasible").to_numpy(zero_copy_only=False).astype(bool)
         counts["designs"] += len(valid)
         counts["valid"] += int(valid.sum())
         counts["feasible"] += int(feasible.sum())
+        if inside:
+            flag = table.column(INSIDE).to_numpy(zero_copy_only=False).astype(bool)
+            counts["inside"] += int(flag.sum())
+            counts["feasible outside"] += int((feasible & ~flag).sum())
         rows = np.flatnonzero(feasible[::stride]) * stride
         for c in shown:
             kept[c].append(table.column(c).to_numpy(zero_copy_only=False).astype(float)[rows])
@@ -179,7 +191,8 @@ def sweep_sections(found):
         raise InputError(
             "an interrupted sweep: run `lssa sweep` on its spec again to finish it", where=str(path)
         )
-    counts, values, stride, parts = _read(path, manifest, list(SHOWN))
+    counts, values, stride, parts = _read(path, manifest, [*SHOWN, *SURROGATE])
+    tabulated = [c for c in (*SHOWN, *SURROGATE) if c in values]
     shown = [c for c in SHOWN if c in values]
     designs, valid, feasible = counts["designs"], counts["valid"], counts["feasible"]
     fraction = 100.0 * feasible / designs
@@ -229,11 +242,28 @@ def sweep_sections(found):
             "fraction [%]": [100.0, 100.0 * valid / designs, fraction],
         }
     )
+    if "inside" in counts:
+        frame.loc[len(frame)] = [
+            "inside the stiffness surrogate's sampled space",
+            count(counts["inside"]),
+            100.0 * counts["inside"] / designs,
+        ]
     feas.add(
         f"Of the {count(designs)} designs, {count(designs - valid)} have no valid geometry (their outputs are "
         f"missing) and {count(feasible)} meet every constraint of the spec: {number(fraction)}\u00a0%.",
         ReportTable("Designs of the sweep by status.", frame, name="sweep_status"),
     )
+    if counts.get("feasible outside"):
+        feas.add(
+            Note(
+                f"{count(counts['feasible outside'])} feasible "
+                + ("design lies" if counts["feasible outside"] == 1 else "designs lie")
+                + " outside the stiffness surrogate's sampled "
+                "space (or their extensions outside its sampled extensions): their FK(y) is extrapolated, and "
+                "their outputs with it.",
+                "warning",
+            )
+        )
     dist = Section("Distributions of the outputs", anchor="distributions")
     sampled = int(len(values[shown[0]])) if shown else 0
     dist.add(
@@ -241,7 +271,7 @@ def sweep_sections(found):
         f"; at the spec's operating point."
     )
     rows = []
-    for c in shown:
+    for c in tabulated:
         v = values[c][np.isfinite(values[c])]
         q = np.percentile(v, PERCENTILES) if len(v) else [math.nan] * len(PERCENTILES)
         name, _, unit = c.partition(" [")
@@ -249,13 +279,14 @@ def sweep_sections(found):
             {
                 "output": name.replace("_", " "),
                 "unit": fmt_unit(unit.rstrip("]")),
+                "raw unit": unit.rstrip("]"),
                 "designs": count(len(v)),
                 "min": float(v.min()) if len(v) else math.nan,
                 **{f"P{p:g}": float(x) for p, x in zip(PERCENTILES, q, strict=True)},
                 "max": float(v.max()) if len(v) else math.nan,
             }
         )
-    table = pd.DataFrame(rows)
+    table = pd.DataFrame(rows).drop(columns="raw unit")
     dist.add(
         ReportTable(
             "Each output over the feasible designs: least, percentiles, largest (in the unit of its row).",
@@ -295,9 +326,19 @@ def sweep_sections(found):
         SummaryRow("feasible designs", float(feasible), "-"),
         SummaryRow("feasible fraction", fraction, "%"),
     ]
+    if "feasible outside" in counts:
+        summary.append(
+            SummaryRow(
+                "feasible designs outside the surrogate's sampled space",
+                float(counts["feasible outside"]),
+                "-",
+            )
+        )
     for r in rows:
         if r["output"] in ("blocked force", "extension limit", "force at extension") and r["designs"] != "0":
-            summary.append(SummaryRow(f"median {r['output']} of the feasible designs", r["P50"], r["unit"]))
+            summary.append(
+                SummaryRow(f"median {r['output']} of the feasible designs", r["P50"], r["raw unit"])
+            )
     findings = [
         f"{count(feasible)} of {count(designs)} designs ({number(fraction)} %) are feasible."
         + (" Every force rests on FK(y) held fixed (the base design's)." if fixed else "")
