@@ -377,3 +377,20 @@ def test_sweep_with_a_surrogate_says_how_far_to_trust_it(tmp_path):
     html = report.to_html()
     assert "1 feasible design lies outside the stiffness surrogate" in html
     assert note in html and "held fixed" not in html
+
+
+def test_optimization_with_a_surrogate_flags_chosen_designs_outside(runs, tmp_path):
+    """front.csv with the surrogate's columns (as `stiffness = "surrogate"` writes them): the chosen
+    design 1 outside the sampled space is flagged; its FK sd is in the chosen designs' table."""
+    copy = tmp_path / "opt"
+    shutil.copytree(runs / "opt", copy)
+    front = pd.read_csv(copy / "front.csv", keep_default_na=False, na_values=[""])
+    first = int(np.flatnonzero(front["chosen"] == "design-01.toml")[0])
+    front["stiffness_sd_at_extension [N]"] = 0.25 * np.arange(1, len(front) + 1)
+    front["in_sampled_space"] = [i != first for i in range(len(front))]
+    front.to_csv(copy / "front.csv", index=False)
+    report = design_result_report(copy)
+    html = report.to_html()
+    assert "Design 1 lies outside the stiffness surrogate" in html
+    record = report.results["optimization"]["chosen"][0]
+    assert record["stiffness_sd_at_extension [N]"] == pytest.approx(0.25 * (first + 1), abs=1e-12)

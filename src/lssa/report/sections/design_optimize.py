@@ -144,9 +144,29 @@ def optimize_sections(found):
         sections.append(SectionResult(fsec))
     csec = Section("The chosen designs", anchor="chosen")
     shown = ["chosen", *parameters, *[c for c in columns if c not in parameters]]
-    for extra in ("blocked_force [N]", "extension_limit [mm]", "outer_radius [mm]", "feasible"):
+    extras = ("blocked_force [N]", "extension_limit [mm]", "outer_radius [mm]", "feasible")
+    surrogate = ("stiffness_at_extension [N]", "stiffness_sd_at_extension [N]", "in_sampled_space")
+    for extra in (
+        *extras,
+        *surrogate,
+    ):  # the surrogate's columns: an optimisation with stiffness = "surrogate"
         if extra in front.columns and extra not in shown:
             shown.append(extra)
+    if "in_sampled_space" in front.columns:
+        outside = [
+            rank
+            for rank, row in enumerate(chosen_rows, start=1)
+            if str(front["in_sampled_space"].iloc[row]).lower() not in ("true", "1")
+        ]
+        if outside:
+            csec.add(
+                Note(
+                    f"Design{'s' if len(outside) > 1 else ''} {', '.join(map(str, outside))} "
+                    f"{'lie' if len(outside) > 1 else 'lies'} outside the "
+                    "stiffness surrogate's sampled space: their FK(y), and so their outputs, are extrapolated.",
+                    "warning",
+                )
+            )
     table = pd.DataFrame({"quantity": [names.get(c, label(c)) for c in shown]})
     for rank, row in enumerate(chosen_rows, start=1):
         table[f"design {rank}"] = [front[c].iloc[row] for c in shown]
