@@ -394,3 +394,18 @@ def test_optimization_with_a_surrogate_flags_chosen_designs_outside(runs, tmp_pa
     assert "Design 1 lies outside the stiffness surrogate" in html
     record = report.results["optimization"]["chosen"][0]
     assert record["stiffness_sd_at_extension [N]"] == pytest.approx(0.25 * (first + 1), abs=1e-12)
+
+
+def test_tolerance_tables_as_json_give_the_same_report(runs, tmp_path):
+    """`lssa tolerance -o bands.json --sensitivity indices.json` (records, NaN spelt "NaN"): same numbers."""
+    from lssa.json_format import dumps
+
+    d = tmp_path / "tol"
+    d.mkdir()
+    for name, out in (("bands.csv", "bands.json"), ("sensitivity.csv", "indices.json")):
+        frame = pd.read_csv(runs / "tol" / name)
+        (d / out).write_text(dumps(frame.to_dict("records")), encoding="utf-8")
+    as_json = design_result_report(d).results
+    as_csv = design_result_report(runs / "tol").results
+    assert as_json["tolerance"] == as_csv["tolerance"]
+    assert "No tolerance spec beside the tables" in str(design_result_report(d).sections[0].blocks[0].items)
