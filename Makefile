@@ -56,7 +56,8 @@ $(VENV)/.docs: pyproject.toml | $(BIN)/python
 docs: $(VENV)/.docs
 	$(BIN)/python -m sphinx -b html -W --keep-going docs docs/_build/html
 
-# Mutation testing (docs/testing.md): each module against its own tests, in .mutmut/<module>/.
+# Mutation testing (docs/testing.md): each module against its own tests, in .mutmut/<module>/;
+# each run rewrites its modules' rows of the table in docs/testing.md (with the commit measured).
 #   make mutate                          every module in pyproject's [tool.mutmut.modules]
 #   make mutate MODULES="geometry force" JOBS=2
 MODULES ?=
@@ -66,7 +67,7 @@ $(VENV)/.mutmut: | $(VENV)/.dev
 	touch $@
 
 mutate: $(VENV)/.dev $(VENV)/.mutmut
-	$(BIN)/python tests/mutate.py --max-children $(JOBS) $(MODULES)
+	nice $(BIN)/python tests/mutate.py --max-children $(JOBS) $(MODULES)
 
 clean:
 	rm -rf $(VENV) $(LOWEST) out .pytest_cache .hypothesis .mutmut

@@ -22,14 +22,23 @@ A mutant that the fresh process kills is recorded as killed in mutmut's own resu
 in ``.mutmut/<module>/`` agree with the table printed here.
 
 The table (mutants, killed, survived, not reached by the module's tests, score
-killed/(killed+survived)) is printed and written to ``.mutmut/summary.md``. Mutants listed as
-equivalent in ``docs/testing.md`` are counted apart (they cannot be killed by any test).
+killed/(killed+survived)) is printed and written to ``.mutmut/summary.md``, and each module's row
+is written into the table of ``docs/testing.md`` between its markers, with the commit measured
+(``git rev-parse --short HEAD``, "+ uncommitted changes" when the module's files or tests differ
+from it) and a SHA-256 of the mutated files as measured; ``tests/test_mutation_table.py`` fails
+when those files have changed since. Rows of modules not run keep their numbers if their files
+are unchanged, are marked stale (numbers kept, with the commit they were measured on) if not, and
+a module never measured reads "not re-measured on <commit>". ``--table`` only rewrites the table
+(marks stale rows), running nothing. Mutants listed as equivalent in ``docs/testing.md`` are
+counted apart (they cannot be killed by any test).
 """
 
 from __future__ import annotations
 
 import argparse
+import datetime
 import fnmatch
+import hashlib
 import json
 import os
 import re
@@ -179,7 +188,12 @@ def run_module(
     if not summary_only:
         previous = _results(work) if survivors_only and work.exists() else {}
         rerun = sorted(k for k, v in previous.items() if v in SURVIVED)
+        stored = _stored(work)
+        label, sha = commit_label(spec), files_sha256(list(spec["mutate"]))  # the code as copied
+        if survivors_only and stored and stored["files sha256"] != sha:
+            label += f" (survivors rerun; the first run on {stored['commit']}, other files)"
         work = _prepare(name, spec, base, fresh=not survivors_only)
+        (work / "measured.json").write_text(json.dumps({"commit": label, "files sha256": sha}), "utf-8")
         command = [str(Path(sys.executable).parent / "mutmut"), "run", "--max-children", str(max_children)]
         if survivors_only:
             if not rerun:
@@ -226,7 +240,145 @@ def run_module(
     }
     caught = row["killed"] + row["timeout"]
     row["score"] = f"{100 * caught / max(caught + row['survived'], 1):.1f} %"
+    # not reached counted as survived: every mutant but the listed equivalents
+    row["all-mutant score"] = f"{100 * caught / max(row['mutants'] - row['equivalent'], 1):.1f} %"
+    stored = _stored(work) or {"commit": None, "files sha256": None}
+    if not summary_only and stored["commit"]:  # the run's time, for a later --summary
+        stored["seconds"] = row["seconds"]
+        (work / "measured.json").write_text(json.dumps(stored), "utf-8")
+    row["seconds"] = stored.get("seconds", row["seconds"])
+    row["commit"], row["files sha256"] = stored["commit"], stored["files sha256"]
     return row
+
+
+def _stored(work: Path) -> dict | None:
+    """The commit and files' hash a module's last run measured (``.mutmut/<module>/measured.json``)."""
+    path = work / "measured.json"
+    return json.loads(path.read_text("utf-8")) if path.exists() else None
+
+
+DOCS = ROOT / "docs" / "testing.md"
+BEGIN = "<!-- mutation-table: begin (written by tests/mutate.py, `make mutate`; do not edit by hand) -->"
+END = "<!-- mutation-table: end -->"
+DOC_COLUMNS = (
+    "module",
+    "commit",
+    "files sha256",
+    "mutants",
+    "killed",
+    "timeout",
+    "survived",
+    "equivalent",
+    "not reached",
+    "score",
+    "all-mutant score",
+    "seconds",
+)
+NOT_MEASURED = "not re-measured on"
+STALE = "stale:"
+
+
+def _git(*args: str) -> str:
+    return subprocess.run(["git", *args], cwd=ROOT, capture_output=True, text=True, check=True).stdout.strip()
+
+
+def files_sha256(paths: list[str], root: Path = ROOT) -> str:
+    """The first 12 hex digits of SHA-256 over the files' contents in order (a module's sources)."""
+    digest = hashlib.sha256()
+    for path in paths:
+        digest.update(path.encode() + b"\0" + (root / path).read_bytes() + b"\0")
+    return digest.hexdigest()[:12]
+
+
+def _measured_files(spec: dict) -> list[str]:
+    """The module's files and its test files (``-k`` expressions and options left out)."""
+    tests, skip = [], False
+    for arg in spec["tests"]:
+        if skip:
+            skip = False
+        elif arg in ("-k", "-m"):
+            skip = True
+        elif not arg.startswith("-"):
+            tests.append(arg)
+    return list(spec["mutate"]) + tests
+
+
+def commit_label(spec: dict) -> str:
+    """``abc1234`` or ``abc1234 + uncommitted changes`` (the module's files or tests differ from HEAD)."""
+    head = _git("rev-parse", "--short", "HEAD")
+    dirty = _git("status", "--porcelain", "--", *_measured_files(spec))
+    return f"`{head}` + uncommitted changes" if dirty else f"`{head}`"
+
+
+def _cells(line: str) -> list[str]:
+    return [c.strip() for c in line.strip().strip("|").split("|")]
+
+
+def read_table(text: str) -> dict[str, dict[str, str]]:
+    """The rows of the docs' table between the markers, by module name."""
+    if BEGIN not in text or END not in text:
+        return {}
+    body = text.split(BEGIN, 1)[1].split(END, 1)[0]
+    rows = {}
+    for line in body.splitlines():
+        if line.startswith("| ") and not line.startswith("| module |"):
+            cells = _cells(line)
+            rows[cells[0]] = dict(zip(DOC_COLUMNS, cells))
+    return rows
+
+
+def _doc_row(row: dict, label: str, sha: str) -> dict[str, str]:
+    cells = {c: str(row[c]) for c in DOC_COLUMNS if c in row}
+    cells.update({"commit": label, "files sha256": f"`{sha}`"})
+    return cells
+
+
+def _unmeasured(name: str, head: str) -> dict[str, str]:
+    return {c: "-" for c in DOC_COLUMNS} | {"module": name, "commit": f"{NOT_MEASURED} `{head}`"}
+
+
+def render_table(
+    text: str, new_rows: dict[str, dict[str, str]], modules: dict, head: str, root: Path = ROOT
+) -> str:
+    """`text` (docs/testing.md) with its table rewritten: `new_rows` replace their modules' rows; other
+    rows are kept if their files still hash as measured, marked stale if not; missing modules are
+    marked not re-measured on `head`."""
+    old = read_table(text)
+    lines = [
+        BEGIN,
+        "",
+        f"Table written {datetime.datetime.now(datetime.UTC):%Y-%m-%d %H:%M} UTC at HEAD `{head}` "
+        "(each row's commit is the one it was measured on).",
+        "",
+        "| " + " | ".join(DOC_COLUMNS) + " |",
+        "|" + "---|" * len(DOC_COLUMNS),
+    ]
+    for name, spec in modules.items():
+        if name in new_rows:
+            row = new_rows[name]
+        elif name in old and not old[name]["commit"].startswith(NOT_MEASURED):
+            row = dict(old[name])
+            measured = row["files sha256"].strip("`")
+            if not row["commit"].startswith(STALE) and measured != files_sha256(list(spec["mutate"]), root):
+                row["commit"] = f"{STALE} measured on {row['commit']}, files changed since"
+        else:
+            row = _unmeasured(name, head)
+        lines.append("| " + " | ".join(row.get(c, "-") for c in DOC_COLUMNS) + " |")
+    lines += ["", END]
+    table = "\n".join(lines)
+    if BEGIN in text and END in text:
+        before, rest = text.split(BEGIN, 1)
+        return before + table + rest.split(END, 1)[1]
+    return text.rstrip("\n") + "\n\n" + table + "\n"
+
+
+def write_docs_table(new_rows: dict[str, dict[str, str]], modules: dict) -> None:
+    """Rewrite docs/testing.md's table in place (atomically)."""
+    text = DOCS.read_text("utf-8")
+    out = render_table(text, new_rows, modules, _git("rev-parse", "--short", "HEAD"))
+    tmp = DOCS.with_suffix(".md.tmp")
+    tmp.write_text(out, "utf-8")
+    tmp.replace(DOCS)
 
 
 COLUMNS = (
@@ -266,8 +418,16 @@ def main(argv: list[str] | None = None) -> int:
         metavar="PATTERN",
         help="run (and count) only the mutants whose names match this fnmatch pattern (repeatable)",
     )
+    parser.add_argument(
+        "--table",
+        action="store_true",
+        help="only rewrite docs/testing.md's table (rows whose files changed marked stale), run nothing",
+    )
     args = parser.parse_args(argv)
     base, modules = _config()
+    if args.table:
+        write_docs_table({}, modules)
+        return 0
     if args.list:
         for name, spec in modules.items():
             print(f"{name}: {' '.join(spec['mutate'])}  <-  {' '.join(spec['tests'])}")
@@ -293,6 +453,9 @@ def main(argv: list[str] | None = None) -> int:
         print(_table([row]))
         for key in row["survivors"]:
             print(f"  survived: {key}")
+    if not args.only:  # --only counts a part of the mutants: not a module's score
+        measured = {r["module"]: _doc_row(r, r["commit"], r["files sha256"]) for r in rows if r["commit"]}
+        write_docs_table(measured, modules)
     WORK.mkdir(exist_ok=True)
     summary = _table(rows)
     (WORK / "summary.md").write_text(summary + "\n", "utf-8")
