@@ -222,3 +222,102 @@ def test_prediction_between_extensions_and_outside_them():
     assert (m[0], s[0]) == (35.0, 2.0)
     m, s = p.at(25.0)
     assert np.isnan(m[0]) and np.isnan(s[0])
+
+
+def eq10_stand_in(space, row, extension):
+    """FK(y) = (t / 0.793)³ × Eq. 10 (4.1481e-4 y³ + 1.2865e-2 y² + 2.0789 y - 0.2246 N, the paper's)."""
+    y = np.asarray(extension, dtype=float)
+    k = (row[2] / 0.793) ** 3
+    return {
+        "stiffness": list(k * np.polyval([4.1481e-4, 1.2865e-2, 2.0789, -0.2246], y)),
+        "complete": True,
+        "message": "stand-in",
+        "seconds": 0.0,
+    }
+
+
+def test_a_sweep_with_the_surrogate_takes_each_designs_stiffness(space, tmp_path):
+    from lssa.design.sweep import evaluate
+
+    run = S.train(space, tmp_path, samples=24, held_out=0, solve=eq10_stand_in, key=stand_in_key)
+    model = run.model.save(tmp_path / "model.json")
+    spec = tmp_path / "spec-s.toml"
+    text = textwrap.dedent(SPEC).replace(
+        "seed = 2", 'seed = 2\nstiffness = "surrogate"\nsurrogate = "model.json"'
+    )
+    spec.write_text(text.replace('pressure = "125 kPa"', 'pressure = "125 kPa"\nextension = "20 mm"'))
+    s_space = read_spec(spec)
+    other = tmp_path / "spec-f.toml"
+    other.write_text(
+        spec.read_text().replace('stiffness = "surrogate"\nsurrogate = "model.json"', 'stiffness = "fixed"')
+    )
+    fixed = read_spec(other)
+    assert model.is_file() and fixed.stiffness == "fixed"
+    x = space.sample(20, "lhs", seed=7)
+    got = evaluate(s_space.designs(x))
+    base = evaluate(fixed.designs(x))
+    k = (x[:, 2] / 0.793) ** 3
+    fk20 = k * np.polyval([4.1481e-4, 1.2865e-2, 2.0789, -0.2246], 20.0)
+    # the force at 20 mm is P A(20) - FK(20): the fixed sweep's with Eq. 10 (k = 1) plus (1 - k) Eq. 10(20),
+    # here k FK_Eq10 exactly in the stand-in; the GP error on 24 designs of this smooth k is < 0.5 %
+    # of FK (measured ~0.01 %), the cubic fitted to a cubic is exact
+    expect = base["force_at_extension [N]"] + (1 - k) * np.polyval(
+        [4.1481e-4, 1.2865e-2, 2.0789, -0.2246], 20.0
+    )
+    np.testing.assert_allclose(got["force_at_extension [N]"], expect, atol=0.005 * fk20.max())
+    np.testing.assert_allclose(got["stiffness_at_extension [N]"], fk20, rtol=0.005)
+    assert np.all(got["stiffness_sd_at_extension [N]"] > 0) and np.all(
+        got["stiffness_sd_max [N]"] >= got["stiffness_sd_at_extension [N]"]
+    )
+    # the blocked force: P A(0) - FK(0), FK(0) = k × (-0.2246 N)
+    np.testing.assert_allclose(
+        got["blocked_force [N]"], base["blocked_force [N]"] + (1 - k) * -0.2246, atol=0.02
+    )
+    # inside the sampled space only where the extension limit is within 40 mm as well
+    assert np.array_equal(got["in_sampled_space"], got["extension_limit [mm]"] <= 40.0)
+    assert "in_sampled_space" not in base
+
+
+@pytest.mark.parametrize(
+    "extra, message",
+    [
+        ('stiffness = "surrogate"', "go together"),
+        ('surrogate = "model.json"', "go together"),
+        ('stiffness = "surrogate"\nsurrogate = "none.json"', "no such model file"),
+        ('stiffness = "learned"', 'the only choice is "fixed"'),
+    ],
+)
+def test_a_spec_without_its_model_is_one_clear_error(tmp_path, extra, message):
+    (tmp_path / "model.json").write_text("{}")
+    path = tmp_path / "spec.toml"
+    path.write_text(textwrap.dedent(SPEC).replace("seed = 2", "seed = 2\n" + extra))
+    with pytest.raises(InputError, match=message):
+        read_spec(path)
+
+
+def test_optimize_with_the_surrogate_says_so_in_its_notes_and_design_files(space, tmp_path):
+    pytest.importorskip("pymoo")
+    from lssa.design.optimize import chosen_design_toml, optimize, parse_objective
+
+    run = S.train(space, tmp_path, samples=16, held_out=0, solve=eq10_stand_in, key=stand_in_key)
+    run.model.save(tmp_path / "model.json")
+    spec = tmp_path / "spec-s.toml"
+    text = textwrap.dedent(SPEC).replace(
+        "seed = 2", 'seed = 2\nstiffness = "surrogate"\nsurrogate = "model.json"'
+    )
+    spec.write_text(text.replace('pressure = "125 kPa"', 'pressure = "125 kPa"\nextension = "20 mm"'))
+    result = optimize(
+        read_spec(spec), [parse_objective("max force_at_extension")], population=8, generations=2
+    )
+    assert "stiffness surrogate" in result.notes[0] and "base design's" not in result.notes[0]
+    text = chosen_design_toml(result, 0, 1)
+    assert "stiffness_sd" in text and "in_sampled_space" in text and "from the stiffness surrogate" in text
+    # the design file's FK(y) is the design's own: k Eq. 10 with k = (t / 0.793)³ (the stand-in)
+    from lssa.io.design import load_actuator
+
+    (tmp_path / "chosen.toml").write_text(text, encoding="utf-8")
+    a = load_actuator(tmp_path / "chosen.toml")
+    k = (result.x[0, 2] / 0.793) ** 3
+    np.testing.assert_allclose(
+        a.stiffness.coefficients, k * np.array([4.1481e-4, 1.2865e-2, 2.0789, -0.2246]), rtol=0.01, atol=0.005
+    )

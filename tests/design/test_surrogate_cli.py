@@ -75,7 +75,7 @@ def test_real_fe_end_to_end_on_a_coarse_section(tmp_path):
     assert len(samples) == 3
     fe = json.loads(samples[0].read_text())
     # Eq. 10 (the paper's stiffness test, which the shipped section was identified from) gives
-    # FK(20 mm) = 4.1481e-4 * 8000 + 1.2865e-2 * 400 + 2.0789 * 20 - 0.2246 = 49.76 N; a coarse mesh
+    # FK(20 mm) = 4.1481e-4 * 8000 + 1.2865e-2 * 400 + 2.0789 * 20 - 0.2246 = 49.82 N; a coarse mesh
     # (1 mm elements, 2 through the wall) of a fold angle within 1 deg of the paper's is stiffer by
     # its discretisation, within a third of it (measured ~50-60 N)
     assert fe["complete"] and 40.0 < fe["stiffness"][4] < 70.0

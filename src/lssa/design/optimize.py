@@ -67,6 +67,14 @@ NOT_CHECKED = (
     "surrogate, which lssa does not have yet); run `lssa fem DESIGN --case stiffness` on a chosen design"
 )
 
+#: What a result with stiffness = "surrogate" says it is not (lssa.design.surrogate).
+SURROGATE_NOT_CHECKED = (
+    "FK(y) of each design from the spec's stiffness surrogate (a GP of FE samples: the outputs' stiffness_sd_* "
+    "columns are its predictive standard deviation, in_sampled_space whether the design lies inside the sampled "
+    "space), and no design was checked by the FE model here; run `lssa fem DESIGN --case stiffness` on a chosen "
+    "design beside the surrogate's prediction"
+)
+
 _INVALID = 1.0e6  # the constraint violation of a design without a geometry or an objective
 
 
@@ -339,8 +347,9 @@ def optimize(
         if feasible
         else f"NO design met every constraint in {counter['n']} evaluations: the {len(X)} least infeasible are shown, not optima"
     )
+    notes = (SURROGATE_NOT_CHECKED if space.stiffness == "surrogate" else NOT_CHECKED,)
     return OptimizationResult(
-        space, objectives, X, outputs, margins, counter["n"], int(generations), feasible, message
+        space, objectives, X, outputs, margins, counter["n"], int(generations), feasible, message, notes
     )
 
 
@@ -402,18 +411,38 @@ def chosen_design_toml(
             "chosen by the analytical model: not measured, not built"
             + ("" if result.feasible else "; INFEASIBLE: it does not meet every constraint of the spec")
         ),
-        "not_checked": NOT_CHECKED,
+        "not_checked": result.notes[0],
     }
+    stiffness = a.stiffness
+    comment = "the base design's FK(y), NOT re-derived for this geometry (no surrogate yet)"
+    if space.stiffness == "surrogate":
+        from ..model.stiffness import StiffnessPolynomial
+        from .surrogate import polynomials
+
+        designs = space.designs(result.x[index][None, :])
+        cs, prediction, _ = polynomials(space, designs, np.ones(1, dtype=bool))
+        scale = float(np.asarray(designs.get("stiffness.scale", 1.0)).ravel()[0])
+        stiffness = StiffnessPolynomial(
+            tuple(scale * float(v) for v in cs[0]),
+            source=f"the stiffness surrogate {space.surrogate} (a cubic fitted to its FK at 0-40 mm)",
+        )
+        metadata["stiffness_sd"] = (
+            f"{scale * prediction.std[0].max():.4g} N (the GP's largest std over 0-40 mm)"
+        )
+        metadata["in_sampled_space"] = (
+            "yes" if prediction.inside[0] else "NO: outside the surrogate's sampled space"
+        )
+        comment = (
+            "FK(y) of this design from the stiffness surrogate ([metadata] stiffness_sd: its uncertainty)"
+        )
     if fem_problem is not None:
         metadata["fem_section"] = f"lssa fem cannot build this section: {fem_problem}"
     out = Actuator(
-        a.geometry, a.stiffness, a.material, a.name, MappingProxyType(metadata), a.fem, a.ties, a.pneumatics
+        a.geometry, stiffness, a.material, a.name, MappingProxyType(metadata), a.fem, a.ties, a.pneumatics
     )
     return design_toml(
         out,
-        comments={
-            "stiffness.coefficients": "the base design's FK(y), NOT re-derived for this geometry (no surrogate yet)"
-        },
+        comments={"stiffness.coefficients": comment},
     )
 
 

@@ -115,7 +115,7 @@ _CONSTRAINTS = {
     "max_strain": "dimensionless",
 }
 _OPERATING = {"pressure": "pressure", "extension": "length", "force": "force", "points": "count"}
-_SPACE = ("base", "method", "samples", "seed", "stiffness")
+_SPACE = ("base", "method", "samples", "seed", "stiffness", "surrogate")
 
 
 def _shown(kind: str, value):
@@ -462,10 +462,14 @@ class DesignSpace:
     seed : int
         Seed of the LHS and the Sobol scrambling.
     stiffness : str or None
-        ``"fixed"``: FK(y) of the base design held for every design (as the spec asks); None: the
-        spec does not say, and nothing that needs FK(y) of another design runs.
+        ``"fixed"``: FK(y) of the base design held for every design (as the spec asks);
+        ``"surrogate"``: each design's FK(y) from the model file :attr:`surrogate`
+        (:mod:`lssa.design.surrogate`); None: the spec does not say, and nothing that needs FK(y)
+        of another design runs.
     source : str
         Where the spec was read from.
+    surrogate : str or None
+        The stiffness surrogate's model file (``[space] surrogate``, relative to the spec's folder).
     """
 
     base: Actuator
@@ -479,6 +483,7 @@ class DesignSpace:
     seed: int = 0
     stiffness: str | None = None
     source: str = ""
+    surrogate: str | None = None
 
     def __post_init__(self) -> None:
         if not self.parameters:
@@ -746,6 +751,8 @@ class DesignSpace:
             "seed": self.seed,
             "stiffness": self.stiffness,
         }
+        if self.surrogate is not None:  # the model's bytes decide the outputs, not its path
+            data["surrogate"] = hashlib.sha256(Path(self.surrogate).read_bytes()).hexdigest()
         return hashlib.sha256(json.dumps(data, sort_keys=True, default=repr).encode()).hexdigest()
 
 
@@ -807,12 +814,26 @@ def read_spec(path: str | os.PathLike) -> DesignSpace:
     samples = _whole(space.get("samples", 1024), f"{where}: [space] samples", minimum=1)
     seed = _whole(space.get("seed", 0), f"{where}: [space] seed", minimum=0)
     stiffness = space.get("stiffness")
-    if stiffness is not None and stiffness != "fixed":
+    if stiffness is not None and stiffness not in ("fixed", "surrogate"):
         raise InputError(
-            f'stiffness = {stiffness!r}: the only choice is "fixed" (FK(y) of the base design held for '
-            "every design); a stiffness surrogate is not in lssa yet",
+            f'stiffness = {stiffness!r}: the only choice is "fixed" (FK(y) of the base design held for every design) '
+            'or "surrogate" (a model of lssa surrogate, its file given as surrogate = "PATH")',
             where=f"{where}: [space]",
         )
+    surrogate = space.get("surrogate")
+    if (stiffness == "surrogate") != (surrogate is not None) or (
+        surrogate is not None and not isinstance(surrogate, str)
+    ):
+        raise InputError(
+            'stiffness = "surrogate" and surrogate = "PATH" (the model file of lssa surrogate) go together',
+            where=f"{where}: [space]",
+        )
+    if surrogate is not None:
+        surrogate = str(path.parent / surrogate)
+        if not Path(surrogate).is_file():
+            raise InputError(
+                f"surrogate = {space['surrogate']!r}: no such model file", where=f"{where}: [space]"
+            )
 
     vary = _flatten(
         data.get("vary", {}), f"{where}: [vary]", leaf=lambda v: isinstance(v, dict) and "min" in v
@@ -861,6 +882,7 @@ def read_spec(path: str | os.PathLike) -> DesignSpace:
         seed,
         stiffness,
         where,
+        surrogate,
     )
     # every value a constraint needs must be known
     needs = {

@@ -8,7 +8,7 @@ design's hash (:func:`lssa.fem.runner.cache_key`: the design's geometry, materia
 felupe, numpy and scipy), so a finished sample is never solved again, and an interrupted run resumes.
 
 :func:`fit` trains one Gaussian process a sampled extension (scikit-learn's
-``GaussianProcessRegressor``: a constant times an anisotropic RBF kernel plus a white-noise term,
+``GaussianProcessRegressor``: a constant times an anisotropic Matern 5/2 kernel plus a white-noise term,
 on the parameters scaled to the unit cube by the spec's bounds, targets normalised), so that
 :meth:`Surrogate.predict` gives FK at each extension with the GP's own predictive standard
 deviation, and says for each design whether it lies inside the sampled space: inside the spec's
@@ -60,6 +60,8 @@ __all__ = [
 
 #: The extensions FK is sampled at by default: Eq. 10's range, 0 to 40 mm in 5 mm steps. [mm]
 EXTENSIONS = tuple(float(v) for v in range(0, 45, 5))
+#: Times a failed FE task is run again (a lost worker) before the run fails.
+RETRIES = 2
 #: The model file's format name and version (a reader refuses any other).
 FORMAT = "lssa-stiffness-surrogate"
 VERSION = 1
@@ -222,15 +224,13 @@ def fe_samples(
     list of FeSample
         In the order of `x`.
     """
-    from .distributed import RETRIES
-
     x = np.atleast_2d(np.asarray(x, dtype=float))
     extension = tuple(float(v) for v in extension)
     if not extension or any(b <= a for a, b in zip(extension, extension[1:])) or extension[0] < 0:
         raise InputError(f"extensions {list(extension)}: must be increasing and >= 0 mm")
     solve = fe_stiffness if solve is None else solve
     key = sample_key if key is None else key
-    retries = RETRIES if retries is None else retries
+    retries = RETRIES if retries is None else retries  # as lssa.design.distributed's (not imported: no cycle)
     out = Path(directory)
     out.mkdir(parents=True, exist_ok=True)
     keys = [key(space, row, extension) for row in x]
@@ -259,9 +259,10 @@ def fe_samples(
         for i in todo:
             keep(i, solve(space, x[i], extension))
     else:
-        from .distributed import _distributed
-
-        distributed = _distributed()
+        try:
+            import distributed
+        except ModuleNotFoundError:
+            raise InputError("running on Dask needs dask.distributed: pip install 'lssa[design]'") from None
         remote = client.scatter(space, broadcast=True, hash=False)
         futures = {
             client.submit(
@@ -368,9 +369,12 @@ class HeldOut:
 
 
 def _kernel(d: int):
-    from sklearn.gaussian_process.kernels import RBF, ConstantKernel, WhiteKernel
+    from sklearn.gaussian_process.kernels import ConstantKernel, Matern, WhiteKernel
 
-    return ConstantKernel(1.0, (1e-3, 1e3)) * RBF(np.full(d, 0.5), (1e-2, 1e2)) + WhiteKernel(
+    # Matern 5/2, not the RBF: on the real FE samples (docs/surrogate.md) the RBF's held-out error at
+    # 20 mm was 6.0 % RMS (8.5 % max) with 67 % of errors within 2 sd, the Matern's 1.4 % (2.6 %) with
+    # 96 %: FK is not infinitely smooth in the geometry (the mesh follows it), which an RBF assumes
+    return ConstantKernel(1.0, (1e-3, 1e3)) * Matern(np.full(d, 0.5), (1e-2, 1e2), nu=2.5) + WhiteKernel(
         1e-6, (1e-10, 1e-1)
     )
 
@@ -464,7 +468,7 @@ class Surrogate:
             "extension [mm]": self.extension.tolist(),
             "x": self.x.tolist(),
             "stiffness [N]": self.y.tolist(),
-            "kernel": "ConstantKernel * RBF(anisotropic) + WhiteKernel, inputs on the unit cube, y normalised",
+            "kernel": "ConstantKernel * Matern(anisotropic, nu=2.5) + WhiteKernel, inputs on the unit cube, y normalised",
             "theta": [t.tolist() for t in self.theta],
             "reach": self.reach,
             "held_out": None if self.held_out is None else _held_out_dict(self.held_out),
@@ -804,3 +808,68 @@ def train(
             model._models,
         )
     return Training(model, first, second, time.perf_counter() - start)
+
+
+# -- in a sweep -----------------------------------------------------------------------------------
+
+_LOADED: dict[tuple[str, float], Surrogate] = {}
+
+
+def load_cached(path: str | os.PathLike) -> Surrogate:
+    """:func:`load`, kept for the process (a sweep evaluates many chunks with one model); read
+    again when the file changes."""
+    path = str(path)
+    stamp = os.stat(path).st_mtime_ns if os.path.exists(path) else -1
+    if (path, stamp) not in _LOADED:
+        _LOADED.clear()
+        _LOADED[(path, stamp)] = load(path)
+    return _LOADED[(path, stamp)]
+
+
+def polynomials(space, designs, rows, degree: int = 3):
+    """Each design's FK(y) as a polynomial (highest power first) fitted by least squares to the
+    surrogate's FK at its extensions, with the prediction it came from.
+
+    Parameters
+    ----------
+    space : DesignSpace
+        ``stiffness = "surrogate"``, its model file in ``space.surrogate``.
+    designs : Designs
+    rows : numpy.ndarray of bool
+        The designs to predict (the valid ones).
+    degree : int
+        Of the polynomial (3: Eq. 9's cubic).
+
+    Returns
+    -------
+    (numpy.ndarray, Prediction, Surrogate)
+        ``(m, degree + 1)`` coefficients, the prediction of the `m` designs, the model.
+
+    Raises
+    ------
+    InputError
+        If the model's parameters are not the spec's.
+    """
+    model = load_cached(space.surrogate)
+    keys = tuple(p.key for p in space.parameters)
+    if keys != model.parameters:
+        raise InputError(
+            f"the surrogate is of {', '.join(model.parameters)}; this spec varies {', '.join(keys)}: "
+            "train one on this space (lssa surrogate)",
+            where=space.surrogate,
+        )
+    x = np.column_stack([np.asarray(designs.column(k), dtype=float)[rows] for k in keys])
+    prediction = model.predict(x) if x.shape[0] else None
+    if prediction is None:
+        return np.empty((0, degree + 1)), None, model
+    v = np.vander(model.extension, degree + 1)  # (k, degree + 1), highest power first
+    coefficients = np.linalg.lstsq(v, prediction.mean.T, rcond=None)[0].T
+    return coefficients, prediction, model
+
+
+def horner(c: np.ndarray, y) -> np.ndarray:
+    """Row-wise polynomial values: ``c`` ``(m, p)`` (highest power first) at ``y`` (scalar or ``(m,)``)."""
+    out = np.zeros(c.shape[0]) + c[:, 0]
+    for j in range(1, c.shape[1]):
+        out = out * y + c[:, j]
+    return out

@@ -27,8 +27,14 @@ Outputs (columns, units in the names), at the operating pressure P of the spec:
 * ``outer_radius [mm]``, ``wall_gap [mm]``, ``fold_strain [-]`` (at the extension limit),
   ``valid``, ``feasible``: :meth:`lssa.design.spec.DesignSpace.feasible`.
 
-With ``stiffness = "fixed"`` (the only mode until a surrogate exists) FK(y) is the base design's for
-every design; the dataset's metadata and the command's output say so.
+With ``stiffness = "fixed"`` FK(y) is the base design's for every design; the dataset's metadata and
+the command's output say so. With ``stiffness = "surrogate"`` (and ``surrogate = "MODEL.json"``, a
+model of ``lssa surrogate``) each design's FK(y) is a cubic fitted to the surrogate's FK at its
+sampled extensions (:func:`lssa.design.surrogate.polynomials`), and four columns more say how far
+to trust it: ``stiffness_at_extension [N]`` and ``stiffness_sd_at_extension [N]`` (the GP's FK and
+predictive standard deviation at the required extension), ``stiffness_sd_max [N]`` (its largest
+std over the sampled extensions) and ``in_sampled_space`` (inside the sampled space, and the
+extension limit and the required extension within the sampled extensions).
 """
 
 from __future__ import annotations
@@ -81,6 +87,11 @@ OUTPUTS = (
     "outer_radius [mm]",
     "wall_gap [mm]",
     "fold_strain [-]",
+    # with stiffness = "surrogate" only (lssa.design.surrogate)
+    "stiffness_at_extension [N]",
+    "stiffness_sd_at_extension [N]",
+    "stiffness_sd_max [N]",
+    "in_sampled_space",
 )
 LIMITS = ("balance", "rest", "stroke", "failed")
 
@@ -89,9 +100,44 @@ STIFFNESS_NOTE = (
     'stiffness.scale, as the spec asks (stiffness = "fixed"); it does not follow the varied geometry'
 )
 
+SURROGATE_NOTE = (
+    "FK(y) of each design from the stiffness surrogate {path} (sha256 {digest}; a GP of FE samples, "
+    "lssa.design.surrogate): a cubic fitted to its FK at {extensions} mm, times stiffness.scale. "
+    "stiffness_sd_* is the GP's predictive standard deviation; in_sampled_space is False where a design lies "
+    "outside the sampled space or an extension used lies beyond {top:g} mm"
+)
+
+
+def _note(space) -> str:
+    """How FK(y) was had, for the dataset's metadata and the command's output."""
+    if space.stiffness == "surrogate":
+        from .surrogate import digest, load_cached
+
+        model = load_cached(space.surrogate)
+        e = model.extension
+        return SURROGATE_NOTE.format(
+            path=space.surrogate,
+            digest=digest(space.surrogate)[:16],
+            extensions=f"{e[0]:g}, {e[1]:g}, ..., {e[-1]:g}"
+            if e.size > 2
+            else ", ".join(f"{v:g}" for v in e),
+            top=float(e[-1]),
+        )
+    return STIFFNESS_NOTE.format(source=space.base.stiffness.source or "the base design's [stiffness]")
+
+
 _MANIFEST = "_lssa_sweep.json"
 #: Rows of a chunk by default: a multiple of the LHS block, and ~26 MB a (rows x 50) float array.
 CHUNK = 1 << 16
+
+
+def _integral(cs, y):
+    """``∫_0^y FK`` row-wise for coefficients `cs` ``(m, p)`` (highest power first)."""
+    p = cs.shape[1]
+    out = np.zeros(cs.shape[0])
+    for j in range(p):
+        out = out * y + cs[:, j] / (p - j)
+    return out * y
 
 
 def _fold_area_integral(u):
@@ -173,10 +219,11 @@ def evaluate(designs: Designs, *, points: int | None = None) -> dict[str, np.nda
     Raises
     ------
     InputError
-        Where the spec does not say how FK(y) of a design is had (``stiffness = "fixed"``).
+        Where the spec does not say how FK(y) of a design is had (``stiffness = "fixed"`` or
+        ``"surrogate"``), or its surrogate is of other parameters.
     """
     space = designs.space
-    if space.stiffness != "fixed":
+    if space.stiffness not in ("fixed", "surrogate"):
         raise InputError(
             "a sweep needs FK(y) of each design, and lssa has no stiffness surrogate yet: set "
             '[space] stiffness = "fixed" to hold the base design\'s FK(y) for every design (the results then say so)',
@@ -208,6 +255,12 @@ def evaluate(designs: Designs, *, points: int | None = None) -> dict[str, np.nda
     )
     scale = pick("stiffness.scale")
     c = np.asarray(space.base.stiffness.coefficients, dtype=float)
+    cs = None  # each design's FK(y) coefficients (m, 4), with the surrogate
+    if space.stiffness == "surrogate":
+        from .surrogate import horner, polynomials
+
+        cs, prediction, model = polynomials(space, designs, rows)
+        c = cs[0] if m else np.zeros(4)
     p = op.pressure
     a1 = cap_area(r1o, r1i)
     ring = 2.0 * np.pi * s * (r2i - r3i)
@@ -215,8 +268,9 @@ def evaluate(designs: Designs, *, points: int | None = None) -> dict[str, np.nda
     sin0 = np.sin(theta0)
     stroke = ns * (1.0 - sin0)
 
-    def force(y, a1, ring, theta0, s, n, scale):
-        return p * (a1 + ring * fold_cosine(y, theta0, s, n)) - scale * np.polyval(c, y)
+    def force(y, a1, ring, theta0, s, n, scale, cc=None):
+        fk = np.polyval(c, y) if cc is None else horner(cc, y)
+        return p * (a1 + ring * fold_cosine(y, theta0, s, n)) - scale * fk
 
     # the force over each design's stroke, on k extensions y = stroke t (t = 0 .. 1), in blocks of
     # rows that stay in cache. sin θ = sin θ0 + t (1 - sin θ0); the polynomial part
@@ -226,10 +280,12 @@ def evaluate(designs: Designs, *, points: int | None = None) -> dict[str, np.nda
     t = np.linspace(0.0, 1.0, k)
     degree = c.size - 1
     powers = t ** np.arange(degree + 1)[:, None]  # (deg + 1, k)
-    d = -scale[:, None] * c[::-1] * stroke[:, None] ** np.arange(degree + 1)  # (m, deg + 1)
+    d = -scale[:, None] * (c[::-1] if cs is None else cs[:, ::-1]) * stroke[:, None] ** np.arange(degree + 1)
     d[:, 0] += p * a1
     sines = np.column_stack([sin0, 1.0 - sin0])
-    blocked = p * (a1 + ring * np.sqrt(np.maximum(1.0 - sin0 * sin0, 0.0))) - scale * c[-1]
+    blocked = p * (a1 + ring * np.sqrt(np.maximum(1.0 - sin0 * sin0, 0.0))) - scale * (
+        c[-1] if cs is None else cs[:, -1]
+    )
     first = np.zeros(m, dtype=np.int64)
     moves = np.zeros(m, dtype=bool)
     f_lo, f_hi = np.empty(m), np.empty(m)
@@ -259,7 +315,8 @@ def evaluate(designs: Designs, *, points: int | None = None) -> dict[str, np.nda
         i = np.flatnonzero(crosses)
         lo = stroke[i] * t[first[i] - 1]
         hi = stroke[i] * t[first[i]]
-        x, ok = _illinois(force, lo, hi, (a1[i], ring[i], theta0[i], s[i], n[i], scale[i]), f_lo[i], f_hi[i])
+        args = (a1[i], ring[i], theta0[i], s[i], n[i], scale[i]) + (() if cs is None else (cs[i],))
+        x, ok = _illinois(force, lo, hi, args, f_lo[i], f_hi[i])
         limit[i] = np.where(ok, x, np.nan)
         why[i[~ok]] = 3
 
@@ -270,7 +327,7 @@ def evaluate(designs: Designs, *, points: int | None = None) -> dict[str, np.nda
     work = (
         p * a1 * limit
         + p * ring * ns * (_fold_area_integral(u1) - _fold_area_integral(u0))
-        - scale * np.polyval(integral_c, limit)
+        - scale * (np.polyval(integral_c, limit) if cs is None else _integral(cs, limit))
     )
 
     # chamber volume V = n S sin θ [π (R2i² - R3i²) + π S cos θ (R2i - R3i)] (lssa.chamber_volume)
@@ -301,12 +358,22 @@ def evaluate(designs: Designs, *, points: int | None = None) -> dict[str, np.nda
         ye = op.extension
         with np.errstate(invalid="ignore"):
             area_e = a1 + ring * fold_cosine(np.full(m, ye), theta0, s, n)
-            fk_e = scale * np.polyval(c, ye)
+            fk_e = scale * (np.polyval(c, ye) if cs is None else horner(cs, ye))
             put("force_at_extension [N]", p * area_e - fk_e)
             if op.force is not None:
                 needed = (op.force + fk_e) / area_e
                 put("pressure_for_force [kPa]", needed * 1000.0)  # MPa -> kPa
     put("work [mJ]", work)  # N mm = mJ
+    if cs is not None:
+        top = float(model.extension[-1])
+        reach = prediction.inside & (limit <= top + 1e-9) if m else np.zeros(0, dtype=bool)
+        if op.extension is not None:
+            fk_y, sd_y = prediction.at(op.extension) if m else (np.zeros(0), np.zeros(0))
+            put("stiffness_at_extension [N]", scale * fk_y)
+            put("stiffness_sd_at_extension [N]", scale * sd_y)
+            reach = reach & (op.extension <= top + 1e-9)
+        put("stiffness_sd_max [N]", scale * prediction.std.max(axis=1) if m else np.zeros(0))
+        put("in_sampled_space", reach, fill=False, dtype=bool)
     put("chamber_volume_rest [mm^3]", v_rest)
     put("chamber_volume_end [mm^3]", v_end)
     put("air_per_stroke [mm^3]", air)
@@ -360,7 +427,7 @@ def _table(space: DesignSpace, x: np.ndarray, start: int, points: int | None):
             columns[name] = pa.array(values)
     table = pa.table(columns)
     # every part says how FK(y) was had, and which spec it is of, in its own metadata
-    note = STIFFNESS_NOTE.format(source=space.base.stiffness.source or "the base design's [stiffness]")
+    note = _note(space)
     return table.replace_schema_metadata({"lssa.stiffness": note, "lssa.spec": space.source})
 
 
@@ -494,7 +561,7 @@ def run_sweep(
     if space.method == "lhs" and chunk % LHS_BLOCK and chunk < total:
         raise InputError(f"chunk = {chunk}: an LHS sweep's chunks are multiples of {LHS_BLOCK} rows")
     evaluate(space.designs(space.sample_rows(total, 0, 1)), points=2)  # the spec's errors first
-    note = STIFFNESS_NOTE.format(source=space.base.stiffness.source or "the base design's [stiffness]")
+    note = _note(space)
     out = Path(output)
     manifest = _manifest(space, total, chunk, False, note)
     if out.exists():
