@@ -211,3 +211,30 @@ def test_the_cycle_check_finds_a_function_level_cycle(tmp_path, monkeypatch):
         },
     )
     assert set(_cycles("lssa.demo")) == {frozenset({"lssa.demo.a", "lssa.demo.b"})}
+
+
+def test_no_module_shares_its_name_with_a_name_its_package_exports():
+    # A submodule named like a function its package exports replaces that function on the package
+    # when it is first imported after the package bound the name (Python sets the package's
+    # attribute to the module): lssa.materials.export and lssa.report.design_report were each "the
+    # module or the function, by import order". So: every exported name of every package, read, then
+    # every submodule imported, and the name read again: the same object.
+    import importlib
+    import pkgutil
+
+    import lssa
+
+    packages = [lssa] + [
+        importlib.import_module(info.name)
+        for info in pkgutil.walk_packages(lssa.__path__, "lssa.")
+        if info.ispkg
+    ]
+    clashes = []
+    for package in packages:
+        subs = {sub.name for sub in pkgutil.iter_modules(package.__path__)}
+        names = [name for name in getattr(package, "__all__", ()) if name in subs]
+        before = {name: getattr(package, name) for name in names}
+        for name in names:
+            importlib.import_module(f"{package.__name__}.{name}")
+        clashes += [f"{package.__name__}.{n}" for n in names if getattr(package, n) is not before[n]]
+    assert not clashes, f"a module named like a name its package exports: {clashes}"

@@ -1,4 +1,4 @@
-"""``lssa report DIR`` of a sweep, an optimisation and a tolerance result (lssa.report.design_report).
+"""``lssa report DIR`` of a sweep, an optimisation and a tolerance result (lssa.report.results_report).
 
 Each report is built from a small real run made here (a few hundred designs, a few generations, a
 few hundred sleeves); the numbers on the page and in results.json are checked against the result's
@@ -23,7 +23,7 @@ pytest.importorskip("pyarrow")
 
 from lssa.cli import cli  # noqa: E402
 from lssa.errors import InputError  # noqa: E402
-from lssa.report.design_report import design_result_report, detect  # noqa: E402
+from lssa.report.results_report import design_result_report, detect  # noqa: E402
 from lssa.report.fmt import number  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]

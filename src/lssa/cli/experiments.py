@@ -247,7 +247,7 @@ def report(
     need_matplotlib()
     if Path(design).is_dir():
         from ..errors import InputError
-        from ..report.design_report import design_result_report
+        from ..report.results_report import design_result_report
 
         given = [name for name, v in (("DATA", data), ("--free", free), ("--fem", fem)) if v]
         if given:

@@ -59,7 +59,7 @@ def _front_figure(front, objectives, chosen_rows, feasible: bool, names: dict[st
 
 
 def optimize_sections(found):
-    """The sections of an optimisation's report (:class:`~lssa.report.design_report.DesignSections`)."""
+    """The sections of an optimisation's report (:class:`~lssa.report.results_report.DesignSections`)."""
     import pandas as pd
 
     from ...io.design import load_actuator

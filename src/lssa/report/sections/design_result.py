@@ -1,6 +1,6 @@
 """What the report of a design result is made from: the directory found (:class:`ResultDir`) and
 what a design result's section module returns (:class:`DesignSections`), which
-:func:`lssa.report.design_report.design_result_report` assembles into the report."""
+:func:`lssa.report.results_report.design_result_report` assembles into the report."""
 
 from __future__ import annotations
 

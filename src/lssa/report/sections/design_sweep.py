@@ -176,7 +176,7 @@ def _scatter(values: dict[str, np.ndarray], x: str, y: str, names: dict[str, str
 
 
 def sweep_sections(found):
-    """The sections of a sweep's report (:class:`~lssa.report.design_report.DesignSections`)."""
+    """The sections of a sweep's report (:class:`~lssa.report.results_report.DesignSections`)."""
     import pandas as pd
 
     from .design_result import DesignSections

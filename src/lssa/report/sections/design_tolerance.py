@@ -135,7 +135,7 @@ def _short(name: str) -> str:
 
 
 def tolerance_sections(found):
-    """The sections of a tolerance analysis' report (:class:`~lssa.report.design_report.DesignSections`)."""
+    """The sections of a tolerance analysis' report (:class:`~lssa.report.results_report.DesignSections`)."""
     import pandas as pd
 
     from .design_result import DesignSections
