@@ -228,8 +228,10 @@ def test_tie_table_reading_and_errors():
     assert tie_settings({"stiffness": 40}).ring_stiffness(np.array([5.0]), 7.556)[0] == 40.0
     with pytest.raises(InputError, match=r"\[ties\]: levels = 'some'"):
         tie_settings({"levels": "some"})
-    with pytest.raises(InputError, match="representation = 'web'"):
-        tie_settings({"representation": "web"})
+    # the ties are springs or meshed webs (fem.web); anything else is refused by name
+    assert tie_settings({"representation": "web"}).representation == "web"
+    with pytest.raises(InputError, match="representation = 'membrane': must be 'springs' or 'web'"):
+        tie_settings({"representation": "membrane"})
     with pytest.raises(InputError, match=r"\[ties\] thickness"):
         tie_settings({"thickness": "3 kPa"})
 
