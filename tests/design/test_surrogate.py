@@ -321,3 +321,25 @@ def test_optimize_with_the_surrogate_says_so_in_its_notes_and_design_files(space
     np.testing.assert_allclose(
         a.stiffness.coefficients, k * np.array([4.1481e-4, 1.2865e-2, 2.0789, -0.2246]), rtol=0.01, atol=0.005
     )
+
+
+def test_adaptive_samples_go_where_the_surrogate_is_least_sure_and_lower_its_error(space, tmp_path):
+    first = S.train(space, tmp_path, samples=6, held_out=0, solve=stand_in, key=stand_in_key).model
+    x = space.sample(40, "lhs", seed=11)
+    truth = _truth(space, x)
+    before = first.predict(x)
+    pool = space.sample(512, "sobol", seed=space.seed + 2)
+    sd = first.predict(pool)
+    score = (sd.std[:, 1:] / np.abs(sd.mean[:, 1:])).max(axis=1)
+    model, added = S.adapt(
+        space, first, tmp_path, add=6, batch=2, candidates=512, solve=stand_in, key=stand_in_key
+    )
+    assert len(added) == 6 and model.x.shape[0] == 12 and model.metadata["adaptive"] == 6
+    # the first design added is the candidate the first model was least sure of (its largest relative std)
+    np.testing.assert_array_equal(added[0].x, pool[np.argmax(score)])
+    after = model.predict(x)
+    # six designs more where the std was largest: the error of FK at 20 mm over 40 fresh designs (against
+    # the closed form) falls by a fifth at least (measured: by more), and so does the largest std
+    err = lambda p: np.sqrt(np.mean(((p.mean[:, 4] - truth[:, 4]) / truth[:, 4]) ** 2))  # noqa: E731
+    assert err(after) < 0.8 * err(before)
+    assert after.std[:, 4].max() < before.std[:, 4].max()

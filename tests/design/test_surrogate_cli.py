@@ -87,3 +87,35 @@ def test_real_fe_end_to_end_on_a_coarse_section(tmp_path):
     )
     assert again.exit_code == 0 and "(0 solved, 3 from the sample directory" in again.output
     assert np.isfinite(model["held_out"]["rms [%]"][0])
+
+
+def test_adaptive_designs_are_added_and_the_error_measured_again(tmp_path, monkeypatch):
+    """The command's --adaptive path, on the FE's closed-form stand-in (tests/design/test_surrogate.py)."""
+    from test_surrogate import (
+        stand_in,
+        stand_in_key,
+    )  # tests/design is on the path (rootdir-relative imports)
+
+    from lssa.design import surrogate as S
+
+    monkeypatch.setattr(S, "fe_stiffness", stand_in)
+    monkeypatch.setattr(S, "sample_key", stand_in_key)
+    spec = tmp_path / "spec.toml"
+    spec.write_text(
+        textwrap.dedent(SPEC.format(base="paper")).replace(
+            '"geometry.fold_angle" = { min = "24 deg", max = "26 deg" }',
+            '"geometry.fold_angle" = { min = "22 deg", max = "28 deg" }\n'
+            '"geometry.fold_length" = { min = "4.2 mm", max = "4.8 mm" }\n'
+            '"fem.wall_thickness" = { min = "0.72 mm", max = "0.86 mm" }',
+        )
+    )
+    out = tmp_path / "m"
+    args = ["surrogate", str(spec), "-o", str(out), "--samples", "6", "--held-out", "4", "--adaptive", "2"]
+    result = CliRunner().invoke(cli, args)
+    assert result.exit_code == 0, result.output
+    assert "before the 2 adaptive FE designs: held-out error" in result.output
+    assert len(list((out / "samples").glob("*.json"))) == 12  # 6 + 4 + 2
+    model = json.loads((out / "model.json").read_text())
+    assert len(model["x"]) == 8 and model["metadata"]["adaptive"] == 2
+    bad = CliRunner().invoke(cli, ["surrogate", str(spec), "-o", str(tmp_path / "n"), "--adaptive", "-1"])
+    assert bad.exit_code == 2 and "--adaptive: -1" in bad.output

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import sys
+from dataclasses import replace
 from pathlib import Path
 
 import click
@@ -43,7 +44,16 @@ from ._common import output_option, overwrite_option, warn
     default=None,
     help="Solve them on a local Dask cluster of N worker processes. Default: one after the other here.",
 )
-def surrogate(spec, output, overwrite, samples, held_out, scheduler, workers) -> None:
+@click.option(
+    "--adaptive",
+    "adaptive",
+    type=int,
+    default=0,
+    show_default=True,
+    help="After the fixed sample, add N FE designs where the surrogate is least sure (its largest "
+    "relative std), two at a time, refitting after each pair; the held-out error is measured again.",
+)
+def surrogate(spec, output, overwrite, samples, held_out, scheduler, workers, adaptive) -> None:
     """Train a stiffness surrogate over the design space of SPEC: the FE stiffness case of each
     sampled design (one design a task), a Gaussian process of FK at 0, 5, ..., 40 mm, its error
     on held-out FE designs, written to DIR/model.json (JSON: the GPs' hyperparameters and training
@@ -70,6 +80,8 @@ def surrogate(spec, output, overwrite, samples, held_out, scheduler, workers) ->
         raise InputError(f"{samples}: at least 2 training designs", where="--samples")
     if held_out < 0:
         raise InputError(f"{held_out}: must be >= 0", where="--held-out")
+    if adaptive < 0:
+        raise InputError(f"{adaptive}: must be >= 0", where="--adaptive")
     if scheduler and workers:
         raise InputError("give --scheduler or --workers, not both")
     client = None
@@ -77,7 +89,7 @@ def surrogate(spec, output, overwrite, samples, held_out, scheduler, workers) ->
         from ..design.distributed import close, connect
 
         client = connect(scheduler, workers)
-    bar = click.progressbar(length=samples + held_out, label="FE designs", file=sys.stderr)
+    bar = click.progressbar(length=samples + held_out + adaptive, label="FE designs", file=sys.stderr)
     try:
         with bar:
             run = sur.train(
@@ -88,11 +100,23 @@ def surrogate(spec, output, overwrite, samples, held_out, scheduler, workers) ->
                 client=client,
                 progress=lambda s: bar.update(1),
             )
+            before = run.model.held_out
+            if adaptive:
+                model, _ = sur.adapt(
+                    space, run.model, out, add=adaptive, client=client, progress=lambda s: bar.update(1)
+                )
+                if run.test:
+                    model = replace(model, held_out=sur.held_out_error(model, run.test))
+                run = replace(run, model=model)
     finally:
         if client is not None:
             close(client)
     run.model.save(model_path, overwrite=True)
-    click.echo(run.message)
+    if adaptive and before is not None:
+        click.echo(f"before the {adaptive} adaptive FE designs: {before.message}")
+    click.echo(
+        run.message + (f"; {adaptive} adaptive FE designs added before it was measured" if adaptive else "")
+    )
     click.echo(f"wrote {model_path}")
     if run.model.held_out is None:
         warn("no held-out FE designs: the surrogate's error is not measured (give --held-out N)")

@@ -44,6 +44,14 @@ from ..errors import InputError
 
 __all__ = [
     "EXTENSIONS",
+    "RETRIES",
+    "Training",
+    "adapt",
+    "digest",
+    "horner",
+    "load_cached",
+    "polynomials",
+    "train",
     "FORMAT",
     "VERSION",
     "FeSample",
@@ -873,3 +881,85 @@ def horner(c: np.ndarray, y) -> np.ndarray:
     for j in range(1, c.shape[1]):
         out = out * y + c[:, j]
     return out
+
+
+def adapt(
+    space,
+    model: Surrogate,
+    directory: str | os.PathLike,
+    *,
+    add: int,
+    batch: int = 2,
+    candidates: int = 4096,
+    extension=EXTENSIONS,
+    client=None,
+    solve: Callable | None = None,
+    key: Callable | None = None,
+    progress: Callable[[FeSample], None] | None = None,
+    seed: int | None = None,
+) -> tuple[Surrogate, list[FeSample]]:
+    """Adaptive sampling: add `add` FE designs where the surrogate is least sure, `batch` at a time.
+
+    Each round predicts a scrambled Sobol sample of `candidates` designs of the space, takes the
+    `batch` with the largest relative standard deviation (the largest ``std / |FK|`` over the
+    extensions above 0 mm), apart from each other (a design within the sample's smallest gap of one
+    already taken is skipped), solves their FE (:func:`fe_samples`: kept by hash) and refits
+    on all. Returns the new model (its held-out error is the caller's to measure again) and the
+    samples added.
+    """
+    if isinstance(add, bool) or int(add) != add or add < 0:
+        raise InputError(f"add = {add!r}: must be a whole number >= 0")
+    if isinstance(batch, bool) or int(batch) != batch or batch < 1:
+        raise InputError(f"batch = {batch!r}: must be a whole number >= 1")
+    seed = space.seed if seed is None else seed
+    pool = space.sample(candidates, "sobol", seed=seed + 2)
+    folder = Path(directory) / "samples"
+    samples = [
+        FeSample(k, x, model.extension, y, True, "", 0.0, True)
+        for k, x, y in zip(model.metadata.get("samples", [""] * len(model.x)), model.x, model.y)
+    ]
+    added: list[FeSample] = []
+    while len(added) < add:
+        p = model.predict(pool)
+        positive = model.extension > 0
+        score = (p.std[:, positive] / np.maximum(np.abs(p.mean[:, positive]), 1e-9)).max(axis=1)
+        unit = model._unit(pool)
+        taken: list[int] = []
+        for i in np.argsort(-score, kind="stable"):
+            if len(taken) >= min(batch, add - len(added)):
+                break
+            if taken and _nearest(unit[i : i + 1], unit[taken])[0] < 0.5 * model.reach:
+                continue
+            taken.append(int(i))
+        new = fe_samples(
+            space,
+            pool[taken],
+            folder,
+            extension=extension,
+            client=client,
+            solve=solve,
+            key=key,
+            progress=progress,
+        )
+        added.extend(new)
+        pool = np.delete(pool, taken, axis=0)
+        refit = fit(space, samples + added)
+        model = Surrogate(
+            refit.parameters,
+            refit.low,
+            refit.high,
+            refit.extension,
+            refit.x,
+            refit.y,
+            refit.theta,
+            refit.reach,
+            refit.spec_key,
+            None,
+            {
+                **model.metadata,
+                "samples": [s.key for s in samples + added if s.complete],
+                "adaptive": len(added),
+            },
+            refit._models,
+        )
+    return model, added
