@@ -225,8 +225,9 @@ def evaluate(designs: Designs, *, points: int | None = None) -> dict[str, np.nda
     space = designs.space
     if space.stiffness not in ("fixed", "surrogate"):
         raise InputError(
-            "a sweep needs FK(y) of each design, and lssa has no stiffness surrogate yet: set "
-            '[space] stiffness = "fixed" to hold the base design\'s FK(y) for every design (the results then say so)',
+            'a sweep needs FK(y) of each design: set [space] stiffness = "fixed" to hold the base design\'s '
+            'FK(y) for every design (the results then say so), or stiffness = "surrogate" with surrogate = '
+            '"MODEL.json" (a model of lssa surrogate)',
             where=space.source,
         )
     op = space.operating
