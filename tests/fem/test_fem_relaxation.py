@@ -108,22 +108,23 @@ def test_relaxation_turns_to_pulls_where_pseudo_time_gives_up(monkeypatch):
 
 
 def test_an_extension_too_far_to_relax_is_reached_through_shorter_ones(monkeypatch):
-    # One 40 mm step from rest with no cut-backs (wall mesh 0.5 mm x 2): Newton fails, and so does
-    # the relaxation of the whole jump; relaxing a quarter of it first (10 mm, kept but not
-    # recorded) and going on from there reaches 40 mm, at the force the curve has when it is
-    # stepped there by cut-backs (the same equilibrium: to the solver's tolerance). Without the
-    # shorter extensions the step fails.
+    # One 38 mm step from rest with no cut-backs (wall mesh 0.5 mm x 2): Newton fails, and so does
+    # the relaxation of the whole jump; relaxing a shorter extension first (kept but not recorded)
+    # and going on from there reaches 38 mm, at the force the curve has when it is stepped there
+    # by cut-backs (the same equilibrium: to the solver's tolerance). Without the shorter
+    # extensions the step fails. (38 mm since issue 25's wall placement: this section's 40 mm jump
+    # now fails through the shorter extensions too, and its 37.8 mm needs no relaxation at all.)
     import lssa.fem.model as fm
     from lssa.fem import SectionSettings, solve_case
 
     paper, mesh = paper_before_25(), SectionSettings(element_size=0.5, elements_through_wall=2)
-    stepped = solve_case(paper, "stiffness", extension=[10.0, 20.0, 30.0, 40.0], settings=mesh)
-    jumped = solve_case(paper, "stiffness", extension=[40.0], settings=mesh, max_cutbacks=0, adaptive=False)
+    stepped = solve_case(paper, "stiffness", extension=[10.0, 20.0, 30.0, 38.0], settings=mesh)
+    jumped = solve_case(paper, "stiffness", extension=[38.0], settings=mesh, max_cutbacks=0, adaptive=False)
     assert jumped.complete and "by relaxation" in jumped.message
-    assert jumped.extension.tolist() == [0.0, 40.0]  # the 10 mm on the way is not a point of the curve
+    assert jumped.extension.tolist() == [0.0, 38.0]  # the extension on the way is not a point of the curve
     assert jumped.force[-1] == pytest.approx(stepped.force[-1], rel=1e-5)
     monkeypatch.setattr(fm, "RELAXATION_RUNGS", 0)
-    direct = solve_case(paper, "stiffness", extension=[40.0], settings=mesh, max_cutbacks=0, adaptive=False)
+    direct = solve_case(paper, "stiffness", extension=[38.0], settings=mesh, max_cutbacks=0, adaptive=False)
     assert not direct.complete and "nor by relaxation" in direct.message
 
 
