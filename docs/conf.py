@@ -82,6 +82,13 @@ API_PACKAGES = {
     "lssa.dynamics": "The sleeve in time: valve, chamber, load, hysteresis",
     "lssa.fem": "The finite-element model (felupe)",
     "lssa.report": "The report: its sections, figures and HTML",
+    "lssa.design": "Designing a sleeve: design spaces and their constraints",
+    "lssa.design.sweep": "Sweeps of a design space to Parquet",
+    "lssa.design.tolerance": "Tolerance bands and Sobol sensitivity",
+    "lssa.design.optimize": "Constrained multi-objective optimisation (pymoo)",
+    "lssa.design.surrogate": "The FE-trained stiffness surrogate",
+    "lssa.design.distributed": "Sweeps and FE samples on Dask",
+    "lssa.design.explore": "The explorer in the browser (Panel)",
     # modules of the packages without a namespace of their own, that the guide and the gallery use
     "lssa.model.static_load": "The static-load test (Fig. 6) modelled",
     "lssa.identify.compare": "Model against measurement: RMSE, MAE, R²",
