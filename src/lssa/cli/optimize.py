@@ -44,8 +44,9 @@ def optimize(spec, objectives, output, overwrite, population, generations, seed,
     constraints; write the Pareto front and the chosen designs as design files (for lssa report
     and lssa fem).
 
-    FK(y) is the base design's for every design (the spec's stiffness = "fixed"): lssa has no
-    stiffness surrogate yet, and no chosen design is checked by the FE model here.
+    FK(y) is the base design's for every design with the spec's stiffness = "fixed", or each
+    design's own from a trained surrogate with stiffness = "surrogate" (lssa surrogate); no chosen
+    design is checked by the FE model here.
 
     \b
     Example:

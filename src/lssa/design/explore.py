@@ -9,8 +9,8 @@ What the page changes and what it does not
 ------------------------------------------
 Eq. 14 is ``Fy = P (A1 + A2 - A3) - FK(y)``: the sliders of the geometry and the pressure act on it
 through the projected areas. The stiffness force FK(y) is the design's polynomial and stays as it
-is: lssa has no surrogate of FK over the geometry yet, so the wall thickness and the ties (which act
-on FK through the material) change only the design file's ``[fem]`` and ``[ties]`` tables, read by
+is: the explorer does not use a stiffness surrogate (:mod:`lssa.design.surrogate`) yet, so the wall
+thickness and the ties (which act on FK through the material) change only the design file's ``[fem]`` and ``[ties]`` tables, read by
 ``lssa fem``; the page and the written file say so.
 
 Safety (DESIGN.md, "Design at scale")
@@ -386,7 +386,7 @@ def explored_design_toml(design: Actuator, started_from: str, changed: Mapping[s
     )
     stiffness_note = (
         "FK(y) is the starting design's, NOT re-derived for the changed geometry, wall or ties "
-        "(no stiffness surrogate yet): run `lssa fem DESIGN --case stiffness`"
+        "(the explorer uses no stiffness surrogate): run `lssa fem DESIGN --case stiffness`"
     )
     comments = {key: f"set in lssa explore ({was})" for key, was in changed.items()}
     if changed:
@@ -562,7 +562,7 @@ def _section_title(g: SleeveGeometry, e: Evaluation) -> str:
 
 _CAVEAT = (
     "Eq. 14: Fy = P (A₁ + A₂ − A₃) − FK(y). FK(y) is the starting design's stiffness polynomial and "
-    "does not follow the sliders: lssa has no stiffness surrogate over the geometry yet, so the wall "
+    "does not follow the sliders: the explorer uses no stiffness surrogate yet, so the wall "
     "thickness and the ties change only the design file's [fem] and [ties] tables (for `lssa fem`), "
     "and no uncertainty band is drawn."
 )

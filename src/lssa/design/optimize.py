@@ -11,11 +11,12 @@ algorithm for one, on a *vectorised* problem: each generation's population is on
 evaluated in one call. A design whose geometry does not exist, or whose objective is undefined
 (a required extension beyond its stroke), is infeasible.
 
-What this does not do (said in every result): FK(y) is the base design's for every design (the
-spec's ``stiffness = "fixed"``; lssa has no stiffness surrogate yet), so the optimum is that of the
-analytical model with that FK, and no design has been checked by the finite-element model: the FE
-check beside a surrogate's prediction waits for the surrogate. ``lssa fem DESIGN --case stiffness``
-gives a chosen design's FE stiffness.
+What this does not do (said in every result): with the spec's ``stiffness = "fixed"`` FK(y) is the
+base design's for every design, so the optimum is that of the analytical model with that FK; with
+``stiffness = "surrogate"`` each design's FK(y) is the trained surrogate's (:mod:`lssa.design.surrogate`,
+with its standard deviation and whether the design lies in its sampled space). Either way no chosen
+design is re-run in the finite-element model here: ``lssa fem DESIGN --case stiffness`` gives a
+chosen design's FE stiffness, to set beside the surrogate's prediction.
 """
 
 from __future__ import annotations
@@ -62,9 +63,9 @@ OBJECTIVES = {
 
 #: What every result says it is not.
 NOT_CHECKED = (
-    'FK(y) is the base design\'s for every design (stiffness = "fixed": no stiffness surrogate yet), '
-    "and no design was checked by the FE model (the FE check beside a surrogate's prediction needs the "
-    "surrogate, which lssa does not have yet); run `lssa fem DESIGN --case stiffness` on a chosen design"
+    'FK(y) is the base design\'s for every design (stiffness = "fixed"; stiffness = "surrogate" with a '
+    "model from lssa surrogate gives each design its own), and no design was checked by the FE model; "
+    "run `lssa fem DESIGN --case stiffness` on a chosen design"
 )
 
 #: What a result with stiffness = "surrogate" says it is not (lssa.design.surrogate).
@@ -414,7 +415,7 @@ def chosen_design_toml(
         "not_checked": result.notes[0],
     }
     stiffness = a.stiffness
-    comment = "the base design's FK(y), NOT re-derived for this geometry (no surrogate yet)"
+    comment = 'the base design\'s FK(y), NOT re-derived for this geometry (stiffness = "fixed")'
     if space.stiffness == "surrogate":
         from ..model.stiffness import StiffnessPolynomial
         from .surrogate import polynomials
