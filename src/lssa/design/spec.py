@@ -542,7 +542,7 @@ class DesignSpace:
     def sample_rows(
         self, n: int, start: int, stop: int, *, method: str | None = None, seed: int | None = None
     ) -> np.ndarray:
-        """Rows ``start .. stop`` of the `n`-design sample, shape ``(stop - start, d)``.
+        """Rows ``start:stop`` of the `n`-design sample, shape ``(stop - start, d)``.
 
         Sobol: the scrambled sequence fast-forwarded to `start`; grid: the rows of the full
         factorial grid, last parameter fastest; LHS: blocks of :data:`LHS_BLOCK` rows, each its own

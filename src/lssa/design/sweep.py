@@ -397,7 +397,7 @@ def evaluate(designs: Designs, *, points: int | None = None) -> dict[str, np.nda
 
 
 def chunk_key(space_key: str, start: int, stop: int) -> str:
-    """The key of rows ``start .. stop`` of a sweep of the spec whose key is `space_key`."""
+    """The key of rows ``start:stop`` of a sweep of the spec whose key is `space_key`."""
     import hashlib
 
     return hashlib.sha256(f"{space_key}:{start}:{stop}".encode()).hexdigest()[:16]
@@ -442,7 +442,7 @@ def _pyarrow():
 
 
 def compute_part(space: DesignSpace, total: int, start: int, stop: int, points: int | None = None):
-    """Rows ``start .. stop`` of the `total`-design sample, evaluated, as a pyarrow Table (one part).
+    """Rows ``start:stop`` of the `total`-design sample, evaluated, as a pyarrow Table (one part).
 
     What a Dask task runs: it needs the spec only (no file), and returns the table to the client,
     which writes it (so a cluster needs no file system shared with the client).
