@@ -65,14 +65,9 @@ PACKAGES = sorted(m for m, p in MODULES.items() if p.name == "__init__.py")
 # Cycles allowed for now: (package, its children in the cycle); the test after the next one fails
 # when a listed cycle is gone, so the list only shrinks. Add one only with a reason. The materials
 # cycle (material -> fitting -> results -> material, two of the imports inside functions) went with
-# Material.from_fit.
-KNOWN_CYCLES: set[tuple[str, frozenset]] = {
-    # design.sweep runs its chunks on Dask through design.distributed.run_chunks (inside a function),
-    # which imports sweep's compute_part and write_part (inside a function): new work of another
-    # change (lssa sweep on Dask), left to it; the way out is compute_part/write_part in a module of
-    # their own that both import.
-    ("lssa.design", frozenset({"lssa.design.sweep", "lssa.design.distributed"})),
-}
+# Material.from_fit; design.sweep <-> design.distributed went with run_chunks taking the sweep's
+# task and writer as arguments.
+KNOWN_CYCLES: set[tuple[str, frozenset]] = set()
 # Packages being restructured by other work while this test was written, whose cycles it does not
 # judge yet (expected to fail, not strictly: an XPASS says the exception can go). None now:
 # lssa.report's cycle (html -> build -> sections -> *_section) went with its split into

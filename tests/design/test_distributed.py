@@ -15,7 +15,7 @@ import pytest
 
 import lssa
 from lssa.design import read_spec
-from lssa.design.sweep import compute_part, read_sweep, run_sweep
+from lssa.design.sweep import compute_part, read_sweep, run_sweep, write_part
 
 pytest.importorskip("pyarrow")
 distributed = pytest.importorskip("distributed")
@@ -83,12 +83,12 @@ def test_a_failed_task_is_retried(client, space, tmp_path):
     names = [f"part-{i:06d}-{chunk_key(space.key(), a, b)}.parquet" for i, (a, b) in enumerate(work)]
     out = tmp_path / "parts"
     out.mkdir()
-    d.run_chunks(client, space, 1000, work, [0, 1, 2, 3], names, out, task=flaky, retries=1)
+    d.run_chunks(client, space, 1000, work, [0, 1, 2, 3], names, out, task=flaky, write=write_part, retries=1)
     assert _FAILED == {0, 250, 500, 750}  # every chunk failed once, and was run again
     assert sorted(p.name for p in out.glob("part-*")) == names
     _FAILED.clear()
     with pytest.raises(RuntimeError, match="failed on purpose"):  # no retries left: the error is raised
-        d.run_chunks(client, space, 1000, work, [0], names, tmp_path, task=flaky, retries=0)
+        d.run_chunks(client, space, 1000, work, [0], names, tmp_path, task=flaky, write=write_part, retries=0)
 
 
 def test_an_interrupted_dask_sweep_resumes_without_recomputing(client, space, tmp_path):

@@ -83,7 +83,8 @@ def run_chunks(
     directory: str | os.PathLike,
     progress=None,
     *,
-    task=None,
+    task,
+    write,
     retries: int = RETRIES,
 ) -> None:
     """Run chunks `todo` (indices into `work`, their part names in `names`) as tasks on `client`.
@@ -107,13 +108,15 @@ def run_chunks(
         The dataset.
     progress : callable, optional
         Called with the rows of each finished chunk.
-    task : callable, optional
-        What a task runs (default :func:`lssa.design.sweep.compute_part`).
+    task : callable
+        What a task runs, ``task(space, total, start, stop) -> table`` (the sweep's
+        :func:`lssa.design.sweep.compute_part`).
+    write : callable
+        How the client writes a finished task's table, ``write(table, directory, name)`` (the
+        sweep's :func:`lssa.design.sweep.write_part`). Both are given, not imported: this module
+        knows nothing of the sweep (no import cycle).
     """
     distributed = _distributed()
-    from .sweep import compute_part, write_part
-
-    task = compute_part if task is None else task
     remote = client.scatter(space, broadcast=True, hash=False)  # a key of its own: never shared, never lost
     futures = {}
     run = uuid.uuid4().hex[:8]  # this run's tasks apart from a cancelled run's of the same chunks
@@ -127,7 +130,7 @@ def run_chunks(
         for future in distributed.as_completed(futures):
             i = futures[future]
             table = future.result()  # the task's error, once its retries are spent
-            write_part(table, directory, names[i])
+            write(table, directory, names[i])
             future.release()
             if progress is not None:
                 progress(work[i][1] - work[i][0])

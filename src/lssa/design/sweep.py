@@ -607,7 +607,9 @@ def run_sweep(
     else:
         from .distributed import run_chunks
 
-        run_chunks(executor, space, total, work, todo, names, out, progress)
+        run_chunks(
+            executor, space, total, work, todo, names, out, progress, task=compute_part, write=write_part
+        )
     for stale in out.glob("part-*.parquet"):
         if stale.name not in names:
             stale.unlink()
