@@ -23,8 +23,8 @@ pytest.importorskip("pyarrow")
 
 from lssa.cli import cli  # noqa: E402
 from lssa.errors import InputError  # noqa: E402
-from lssa.report.results_report import design_result_report, detect  # noqa: E402
 from lssa.report.fmt import number  # noqa: E402
+from lssa.report.results_report import design_result_report, detect  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -18,7 +18,9 @@ pressure = np.linspace(0.0, 0.200, 41)  # MPa, 0-200 kPa: the range of the paper
 
 blocked = paper.blocked_force(pressure)  # Fy(P, 0)
 free = paper.extension_limit(pressure)  # where Fy(P, y) = 0
-print(f"blocked force at 125 kPa: {float(paper.blocked_force(0.125).force):.1f} N (Fig. 5 measured about 112 N)")
+print(
+    f"blocked force at 125 kPa: {float(paper.blocked_force(0.125).force):.1f} N (Fig. 5 measured about 112 N)"
+)
 print(f"extension limit at 125 kPa: {float(paper.extension_limit(0.125).extension):.2f} mm")
 print(free.message)
 
