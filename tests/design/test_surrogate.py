@@ -343,3 +343,19 @@ def test_adaptive_samples_go_where_the_surrogate_is_least_sure_and_lower_its_err
     err = lambda p: np.sqrt(np.mean(((p.mean[:, 4] - truth[:, 4]) / truth[:, 4]) ** 2))  # noqa: E731
     assert err(after) < 0.8 * err(before)
     assert after.std[:, 4].max() < before.std[:, 4].max()
+
+
+def test_a_sample_that_did_not_converge_is_kept_by_the_json_policy_and_read_back_as_nan(tmp_path):
+    # an FE sample whose curve stopped holds NaN forces: written as "NaN" (lssa.json_format, never a
+    # bare NaN or null), read back as NaN, and the sample says it is not complete
+    import json
+
+    from lssa.design import surrogate as s
+
+    path = tmp_path / "k.json"
+    s._write_json(
+        path, {"stiffness": [1.5, float("nan")], "complete": False, "message": "stopped", "seconds": 2.0}
+    )
+    assert json.loads(path.read_text(encoding="utf-8"))["stiffness"] == [1.5, "NaN"]
+    sample = s._record("k", [0.1], [0.0, 5.0], json.loads(path.read_text(encoding="utf-8")), True)
+    assert sample.stiffness[0] == 1.5 and np.isnan(sample.stiffness[1]) and not sample.complete

@@ -459,12 +459,13 @@ def test_the_kept_candidate_pairs_find_what_a_fresh_search_finds(moves):
     # formulas on the same pairs). Two stacked blocks of 5 x 5 cells pressed together by 0.05 mm.
     field, _, contact, _, _ = _stack(-0.05, n=(6, 6))
     base = field[0].values.copy()
+    assert len(contact.active()[0]) > 0  # pressed together: there is something to find
     for seed, size in moves:
         field[0].values[:] = base + size * np.random.default_rng(seed).uniform(-1.0, 1.0, base.shape)
         fresh = PenaltyContact(
             field, contact.loops, contact.pairs, penalty=contact.penalty, depth=contact.depth
         )
+        # a 0.3 mm move may part the blocks (they overlap by 0.05 mm): then neither finds a contact
         kept, new = contact.active(), fresh.active()
-        assert len(new[0]) > 0  # the blocks overlap: there is something to find
         for a, b in zip(kept, new):  # each search's contacts come in node order
             np.testing.assert_array_equal(a, b)

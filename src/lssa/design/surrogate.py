@@ -41,6 +41,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import InputError
+from ..json_format import dumps
 
 __all__ = [
     "EXTENSIONS",
@@ -175,7 +176,7 @@ def fe_stiffness(space, row, extension) -> dict:
 
 def _write_json(path: Path, data: dict) -> None:
     tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-    tmp.write_text(json.dumps(data, indent=1, allow_nan=True), encoding="utf-8")
+    tmp.write_text(dumps(data, indent=1), encoding="utf-8")  # NaN as "NaN" (lssa.json_format)
     os.replace(tmp, path)
 
 
@@ -484,7 +485,7 @@ class Surrogate:
         }
         path.parent.mkdir(parents=True, exist_ok=True)
         tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-        tmp.write_text(json.dumps(data, indent=1, allow_nan=False), encoding="utf-8")
+        tmp.write_text(dumps(data, indent=1), encoding="utf-8")
         os.replace(tmp, path)
         return path
 
