@@ -7,17 +7,21 @@ OUT    ?= out/report
 
 .PHONY: demo test test-lowest bench docs mutate clean
 
+# uv installs what pip would (the newest versions the index serves), in a fraction of the time
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install -q --upgrade pip
+$(BIN)/uv: | $(BIN)/python
+	$(BIN)/python -m pip install -q 'uv>=0.4'
+INSTALL = $(BIN)/uv pip install -q --python $(BIN)/python
 
 # the whole report: figures (report) and the finite-element section (fem)
-$(VENV)/.demo: pyproject.toml | $(BIN)/python
-	$(BIN)/python -m pip install -q -e '.[report,fem]'
+$(VENV)/.demo: pyproject.toml | $(BIN)/uv
+	$(INSTALL) -e '.[report,fem]'
 	touch $@
 
-$(VENV)/.dev: pyproject.toml | $(BIN)/python
-	$(BIN)/python -m pip install -q -e '.[dev]'
+$(VENV)/.dev: pyproject.toml | $(BIN)/uv
+	$(INSTALL) -e '.[dev]'
 	touch $@ $(VENV)/.demo
 
 # the FE blocked ramp on to Fig. 6's 200 kPa (--fe-full-ramp): the whole of Fig. 6 predicted
@@ -49,8 +53,8 @@ bench: $(VENV)/.dev
 
 # The documentation site (docs/): user guide, examples (run), API and CLI reference, in
 # docs/_build/html/index.html. Warnings are errors.
-$(VENV)/.docs: pyproject.toml | $(BIN)/python
-	$(BIN)/python -m pip install -q -e '.[docs]'
+$(VENV)/.docs: pyproject.toml | $(BIN)/uv
+	$(INSTALL) -e '.[docs]'
 	touch $@ $(VENV)/.demo
 
 docs: $(VENV)/.docs
@@ -63,7 +67,7 @@ docs: $(VENV)/.docs
 MODULES ?=
 JOBS    ?= 1
 $(VENV)/.mutmut: | $(VENV)/.dev
-	$(BIN)/python -m pip install -q 'mutmut>=3.8,<4'
+	$(INSTALL) 'mutmut>=3.8,<4'
 	touch $@
 
 mutate: $(VENV)/.dev $(VENV)/.mutmut
