@@ -68,6 +68,17 @@ def _jobs(ctx: Context):
     grid = np.round(exact, 2)
     on_grid = bool(np.all(grid <= g.stroke) and np.all(np.abs(grid - exact) <= 2e-3))  # all of them or none
     extension = grid if on_grid else np.floor(exact * 1e6) / 1e6
+    # and every extension where a prescribed-extension test quotes a force (the paper's Fig. 5: 10, 20,
+    # 30, 40 mm), so that the FE is compared there: with only quarters of the stroke (16.9, 33.8 mm
+    # since the paper design's stroke is 67.55 mm) Fig. 5's "FE RMSE" was its y = 0 point alone. The
+    # paper's FE starts before its data are read (paper_report): its Fig. 5 is read here for that.
+    tests = ctx.of_kind("prescribed_extension")
+    if not tests and ctx.paper:
+        from ....io.paper import paper_experiments
+
+        tests = [paper_experiments()["fig5"]]
+    measured = [float(v) for e in tests for v in e.data["extension"]]
+    extension = np.unique(np.concatenate([extension, [v for v in measured if 0.0 < v <= g.stroke]]))
     # the blocked and the extension case share their pressure ramp: one job, two curves
     jobs = {"stiffness": ("stiffness", 0.0, extension), "pressure": ("pressure", pressure, extension)}
     top, _ = ctx.max_pressure
