@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from lssa.io.daq import find_plateaus
@@ -21,6 +21,7 @@ numbers = st.floats(min_value=-1e6, max_value=1e6, allow_nan=False, allow_infini
     style=st.sampled_from([(",", "."), (";", "."), (";", ","), ("\t", "."), ("\t", ",")]),
     metadata=st.booleans(),
 )
+@example(table=[[1e-05, 1e-05]], style=(";", ","), metadata=False)  # no decimal mark written
 def test_a_table_written_any_way_reads_back(table, style, metadata):
     delimiter, decimal = style
     n = len(table[0])
@@ -28,9 +29,13 @@ def test_a_table_written_any_way_reads_back(table, style, metadata):
     header = delimiter.join(f"c{i} (mm)" for i in range(n))
     body = [delimiter.join(repr(v).replace(".", decimal) for v in row) for row in table]
     layout = sniff("\n".join([*head, header, *body]) + "\n")
-    ints = all(float(v).is_integer() and "e" not in repr(v) for row in table for v in row)
-    if not ints:  # a table of integers is the same with either mark: any answer is right
+    # a table whose written numbers hold no decimal mark (integers, or 1e-05 written as such) is the
+    # same with either mark: any answer is right there (hypothesis found [[1e-05, 1e-05]])
+    marked = any("." in repr(v) for row in table for v in row)
+    if marked:
         assert (layout.delimiter, layout.decimal) == (delimiter, decimal)
+    else:
+        assert layout.delimiter == delimiter
     (block,) = layout.blocks
     assert [[float(c) for c in row] for row in block.rows] == table
     if metadata:
