@@ -44,7 +44,7 @@ import os
 import shutil
 import time
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from pathlib import Path
 
 import numpy as np
@@ -52,7 +52,7 @@ import numpy as np
 from ..errors import InputError
 from ..json_format import jsonable
 from ..model.force import cap_area
-from ..model.geometry import fold_cosine
+from ..model.geometry import SleeveGeometry, fold_cosine
 from .spec import Designs, DesignSpace
 
 __all__ = [
@@ -242,18 +242,7 @@ def evaluate(designs: Designs, *, points: int | None = None) -> dict[str, np.nda
     def pick(key):
         return col(key) if every else col(key)[rows]
 
-    r1o, r1i, r2i, r3i, s, theta0, n = (
-        pick(f"geometry.{name}")
-        for name in (
-            "cap_outer_radius",
-            "cap_inner_radius",
-            "outer_wall_radius",
-            "inner_wall_radius",
-            "fold_length",
-            "fold_angle",
-            "fold_walls",
-        )
-    )
+    r1o, r1i, r2i, r3i, s, theta0, n = (pick(f"geometry.{f.name}") for f in fields(SleeveGeometry))
     scale = pick("stiffness.scale")
     c = np.asarray(space.base.stiffness.coefficients, dtype=float)
     cs = None  # each design's FK(y) coefficients (m, 4), with the surrogate

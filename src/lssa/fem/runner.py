@@ -16,6 +16,7 @@ import hashlib
 import json
 import os
 import pickle
+from dataclasses import fields
 from pathlib import Path
 from typing import Any
 
@@ -68,18 +69,7 @@ def cache_key(actuator, case: str, pressure: float, extension) -> str:
         # another felupe, numpy or scipy solves the same model to other round-off (or, untested, otherwise)
         "numerics": package_versions(("felupe", "numpy", "scipy")),
         "extension": [round(float(v), 9) for v in (extension if extension is not None else [])],
-        "geometry": [
-            round(float(getattr(g, f)), 12)
-            for f in (
-                "cap_outer_radius",
-                "cap_inner_radius",
-                "outer_wall_radius",
-                "inner_wall_radius",
-                "fold_length",
-                "fold_angle",
-                "fold_walls",
-            )
-        ],
+        "geometry": [round(float(getattr(g, f.name)), 12) for f in fields(g)],  # R1o, R1i, R2i, R3i, S, θ0, n
         "material": [
             material.model,
             sorted((k, round(v, 12)) for k, v in dict(material.parameters).items()),

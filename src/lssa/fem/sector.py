@@ -70,9 +70,9 @@ from ..errors import InputError
 from ..felupe_compat import newton_options
 from ..units import convert
 from .checks import Stability, penetration, revolved_volume, stability
-from .model import CASES, PRESSURE_STEPS, FemCurve, default_extension, fem_material
+from .model import CASES, PRESSURE_STEPS, FemCurve, _check_pressure, _ramp, default_extension, fem_material
 from .section import MeshedSection, SectionSettings, build_section, section_settings
-from .ties import NO_TIES, TieSettings, tie_pairs, tie_settings
+from .ties import NO_TIES, TieSettings, TieSprings, tie_pairs, tie_settings
 
 __all__ = [
     "SECTOR_CUTBACKS",
@@ -258,67 +258,6 @@ def _sweep(section: MeshedSection, ties: TieSettings, sector: SectorSettings) ->
     )
 
 
-class _Springs:
-    """A felupe item: axial springs between point pairs of a 3-D displacement field.
-
-    Energy ``Σ ½ k (ℓ - ℓ0)²`` over the pairs, ℓ their current distance (tension and compression,
-    as :class:`lssa.fem.ties.TieSprings` in the section).
-    """
-
-    def __init__(self, field, pairs: np.ndarray, stiffness: np.ndarray):
-        from felupe.mechanics import Assemble, Results
-
-        self.field = field
-        self.pairs = np.asarray(pairs, dtype=int).reshape(-1, 2)
-        self.stiffness = np.asarray(stiffness, dtype=float)
-        X = field[0].region.mesh.points
-        self.rest = np.linalg.norm(X[self.pairs[:, 1]] - X[self.pairs[:, 0]], axis=1)
-        self.assemble = Assemble(vector=self._vector, matrix=self._matrix)
-        self.results = Results()
-        self._ndof = field[0].values.size
-
-    def _state(self):
-        X = self.field[0].region.mesh.points
-        x = X + self.field[0].values
-        d = x[self.pairs[:, 1]] - x[self.pairs[:, 0]]
-        length = np.linalg.norm(d, axis=1)
-        return d / length[:, None], length
-
-    def _dofs(self):
-        a, b = self.pairs[:, 0], self.pairs[:, 1]
-        return np.concatenate([3 * a[:, None] + np.arange(3), 3 * b[:, None] + np.arange(3)], axis=1)
-
-    def _vector(self, field=None, parallel=False, **kwargs):
-        from scipy.sparse import csr_matrix
-
-        if field is not None:
-            self.field = field
-        n, length = self._state()
-        f = (self.stiffness * (length - self.rest))[:, None] * n  # on b; -f on a
-        rows = self._dofs().ravel()
-        values = np.concatenate([-f, f], axis=1).ravel()
-        self.results.force = csr_matrix((values, (rows, np.zeros_like(rows))), shape=(self._ndof, 1))
-        return self.results.force
-
-    def _matrix(self, field=None, parallel=False, **kwargs):
-        from scipy.sparse import csr_matrix
-
-        if field is not None:
-            self.field = field
-        n, length = self._state()
-        k = self.stiffness
-        nn = np.einsum("ki,kj->kij", n, n)
-        block = k[:, None, None] * nn + (k * (length - self.rest) / length)[:, None, None] * (np.eye(3) - nn)
-        full = np.concatenate(
-            [np.concatenate([block, -block], axis=2), np.concatenate([-block, block], axis=2)], axis=1
-        )
-        dofs = self._dofs()
-        rows = np.repeat(dofs, 6, axis=1).ravel()
-        cols = np.tile(dofs, (1, 6)).ravel()
-        self.results.stiffness = csr_matrix((full.ravel(), (rows, cols)), shape=(self._ndof, self._ndof))
-        return self.results.stiffness
-
-
 def tie_springs(mesh: SectorMesh, ties: TieSettings, layout: str, mu0: float):
     """The sector's tie springs: 3-D point pairs and their stiffnesses. [-, N/mm]
 
@@ -440,7 +379,7 @@ class SectorModel:
         pairs, k = tie_springs(mesh, ties, self.sector.tie_layout, self.mu0)
         self.tie_springs = None
         if len(pairs):
-            self.tie_springs = _Springs(self.field, pairs, k)
+            self.tie_springs = TieSprings(self.field, pairs, k)
             self.items.append(self.tie_springs)
         self.items.append(self.solid)
         base = np.zeros(npoints, dtype=bool)
@@ -680,30 +619,6 @@ class SectorModel:
         return points, True, "converged"
 
 
-def _ramp(values, g) -> np.ndarray:
-    a = np.atleast_1d(np.asarray(values, dtype=float))
-    if a.ndim != 1 or a.size == 0 or not np.all(np.isfinite(a)):
-        raise InputError(f"extension = {values!r}: must be a non-empty 1-d sequence of finite numbers")
-    if np.any(a < 0) or np.any(a > g.stroke * (1 + 1e-12)):
-        raise InputError(
-            f"extension: values {a.min():g}..{a.max():g} mm out of range (between 0 and the stroke {g.stroke:g} mm)"
-        )
-    if np.any(np.diff(a) <= 0):
-        raise InputError("extension: values must increase")
-    return np.concatenate([[0.0], a]) if a[0] > 0 else a
-
-
-def _check_pressure(pressure: float, case: str) -> None:
-    if not np.isfinite(pressure) or pressure < 0 or pressure > 1.0:
-        raise InputError(
-            f"pressure = {convert(pressure, 'pressure', 'kPa'):g} kPa: must be between 0 and 1000 kPa"
-        )
-    if case != "stiffness" and pressure <= 0:
-        raise InputError(
-            f"pressure = {convert(pressure, 'pressure', 'kPa'):g} kPa: the {case} case needs a positive pressure"
-        )
-
-
 def _setup(actuator, settings, material, ties, sector):
     name = actuator.name or "design"
     if settings is None:
@@ -793,7 +708,7 @@ def solve_sector_case(
     g = actuator.geometry
     y = None
     if case != "blocked":
-        y = _ramp(default_extension(g) if extension is None else extension, g)
+        y = _ramp(default_extension(g) if extension is None else extension, "extension", "mm", 0.0, g.stroke)
     model, section, ties = _setup(actuator, settings, material, ties, sector)
     start = time.perf_counter()
     pressures = np.linspace(0.0, pressure, pressure_steps + 1)
@@ -827,7 +742,7 @@ def solve_sector_pressure_cases(
     extensions at P (its first point is the ramp's last)."""
     _check_pressure(pressure, "blocked")
     g = actuator.geometry
-    y = _ramp(default_extension(g) if extension is None else extension, g)[1:]
+    y = _ramp(default_extension(g) if extension is None else extension, "extension", "mm", 0.0, g.stroke)[1:]
     model, section, ties = _setup(actuator, settings, material, ties, sector)
     start = time.perf_counter()
     pressures = np.linspace(0.0, pressure, pressure_steps + 1)

@@ -241,7 +241,8 @@ def tie_pairs(section, ties: TieSettings) -> tuple[np.ndarray, np.ndarray]:
 
 
 class TieSprings:
-    """A felupe item: axial springs between point pairs of a 2-d displacement field.
+    """A felupe item: axial springs between point pairs of a 2-d (the section) or 3-d (the sector)
+    displacement field.
 
     Energy ``Σ ½ k (ℓ - ℓ0)²`` with ℓ the current distance of a pair; its gradient and
     Hessian are the item's vector and matrix (full-ring forces, as felupe's axisymmetric ones).
@@ -267,6 +268,7 @@ class TieSprings:
         self.assemble = Assemble(vector=self._vector, matrix=self._matrix)
         self.results = Results()
         self._ndof = field[0].values.size
+        self._dim = field[0].values.shape[1]  # 2 in the section, 3 in the sector (lssa.fem.sector)
 
     def _state(self):
         X = self.field[0].region.mesh.points
@@ -276,8 +278,10 @@ class TieSprings:
         return d / length[:, None], length
 
     def _dofs(self):
-        a, b = self.pairs[:, 0], self.pairs[:, 1]
-        return np.stack([2 * a, 2 * a + 1, 2 * b, 2 * b + 1], axis=1)  # (k, 4)
+        a, b, d = self.pairs[:, 0], self.pairs[:, 1], self._dim
+        return np.concatenate(
+            [d * a[:, None] + np.arange(d), d * b[:, None] + np.arange(d)], axis=1
+        )  # (k, 2d)
 
     def forces(self) -> np.ndarray:
         """Spring forces, tension positive. [N]"""
@@ -304,12 +308,14 @@ class TieSprings:
         n, length = self._state()
         k = self.stiffness
         nn = np.einsum("ki,kj->kij", n, n)
-        block = k[:, None, None] * nn + (k * (length - self.rest) / length)[:, None, None] * (np.eye(2) - nn)
+        block = k[:, None, None] * nn + (k * (length - self.rest) / length)[:, None, None] * (
+            np.eye(self._dim) - nn
+        )
         full = np.concatenate(
             [np.concatenate([block, -block], axis=2), np.concatenate([-block, block], axis=2)], axis=1
         )
         dofs = self._dofs()
-        rows = np.repeat(dofs, 4, axis=1).ravel()
-        cols = np.tile(dofs, (1, 4)).ravel()
+        rows = np.repeat(dofs, 2 * self._dim, axis=1).ravel()
+        cols = np.tile(dofs, (1, 2 * self._dim)).ravel()
         self.results.stiffness = csr_matrix((full.ravel(), (rows, cols)), shape=(self._ndof, self._ndof))
         return self.results.stiffness

@@ -232,14 +232,7 @@ def read_experiment(
     meta = {**table.metadata, **{k.replace("-", "_"): str(v) for k, v in metadata.items() if v is not None}}
     meta = {k.replace(" ", "_"): v for k, v in meta.items()}
     data = table.data.copy()
-    reader = {
-        "tensile": _tensile,
-        "stiffness": _stiffness,
-        "prescribed_extension": _prescribed,
-        "static_load": _static,
-        "cyclic": _cyclic,
-    }[kind]
-    data = reader(data, meta, table)
+    data = _READERS[kind](data, meta, table)
     name = label or meta.get("specimen") or meta.get("label") or path.stem
     data = data.reset_index(drop=True)
     return Experiment(
@@ -401,14 +394,7 @@ def _read_instrument(path: Path, kind, label, metadata, options) -> Experiment:
         data, lines = mean[["stretch", "nominal stress"]].copy(), ()
     units = {k: test.units.get(k, "") for k in data}
     table = Table(data, meta, where, units, tuple(lines))
-    reader = {
-        "tensile": _tensile,
-        "stiffness": _stiffness,
-        "prescribed_extension": _prescribed,
-        "static_load": _static,
-        "cyclic": _cyclic,
-    }[test.kind]
-    out = reader(data.copy(), meta, table)
+    out = _READERS[test.kind](data.copy(), meta, table)
     if test.series is not None:  # the points' uncertainty and where they came from
         for c in ("extension std", "pressure std", "force std", "start", "end", "samples"):
             if c in data:
@@ -562,3 +548,13 @@ def _tensile(data, meta, table):
                 where=table.where(row, "stretch"),
             )
     return data[["loadcase", "stretch", "nominal stress"]]
+
+
+#: Each kind's own checks and columns, after its file is read (read_experiment and instrument files).
+_READERS = {
+    "tensile": _tensile,
+    "stiffness": _stiffness,
+    "prescribed_extension": _prescribed,
+    "static_load": _static,
+    "cyclic": _cyclic,
+}

@@ -75,31 +75,20 @@ def design_inputs(ctx: Context) -> list[dict[str, Any]]:
     rows = []
     origins = _origins(ctx)
     for name, (symbol, what) in GEOMETRY_SYMBOLS.items():
-        value = getattr(g, name)
+        value, unit = getattr(g, name), "–" if name == "fold_walls" else "mm"
         if name == "fold_angle":
-            rows.append(
-                dict(
-                    group="geometry",
-                    name=name,
-                    symbol=symbol,
-                    quantity=what,
-                    value=math.degrees(value),
-                    unit="deg",
-                    origin=origins[name],
-                )
+            value, unit = math.degrees(value), "deg"
+        rows.append(
+            dict(
+                group="geometry",
+                name=name,
+                symbol=symbol,
+                quantity=what,
+                value=value,
+                unit=unit,
+                origin=origins[name],
             )
-        else:
-            rows.append(
-                dict(
-                    group="geometry",
-                    name=name,
-                    symbol=symbol,
-                    quantity=what,
-                    value=value,
-                    unit="–" if name == "fold_walls" else "mm",
-                    origin=origins[name],
-                )
-            )
+        )
     rows.append(
         dict(
             group="geometry",
