@@ -27,7 +27,12 @@ from dataclasses import dataclass
 from functools import lru_cache
 
 __all__ = [
+    "Quantity",
+    "QUANTITIES",
     "NAMES",
+    "UNIT_KINDS",
+    "unit_kinds",
+    "unit_factor",
     "KEYS",
     "LSSA_NAMES",
     "OPTION_KEYS",
@@ -40,116 +45,182 @@ __all__ = [
     "STRAIN_UNITS",
 ]
 
-#: Spellings (normalised: lower case, one space, no dots) of what each column measures.
-NAMES: dict[str, tuple[str, ...]] = {
-    "time": ("time", "t", "test time", "elapsed time", "zeit", "running time", "timestamp", "prüfzeit"),
-    "extension": (
-        "extension",
-        "displacement",
-        "elongation",
-        "position",
-        "deflection",
-        "crosshead",
-        "crosshead displacement",
-        "crosshead extension",
-        "crosshead travel",
-        "standard travel",
-        "travel",
-        "y",
-        "tensile extension",
-        "deformation",
-        "weg",
-        "stroke",
-        "grip separation change",
-        "standardweg",
-        "traversenweg",
-        "verlängerung",
-    ),
-    "force": (
-        "force",
-        "load",
-        "fy",
-        "standard force",
-        "tensile load",
-        "tensile force",
-        "force y",
-        "kraft",
-        "standardkraft",
-        "load cell",
-        "actuator force",
-        "blocked force",
-        "prüfkraft",
-    ),
-    "pressure": (
-        "pressure",
-        "p",
-        "supply pressure",
-        "chamber pressure",
-        "gauge pressure",
-        "druck",
-        "input pressure",
-    ),
-    "strain": (
-        "strain",
-        "engineering strain",
-        "nominal strain",
-        "tensile strain",
-        "eng strain",
-        "strain engineering",
-        "dehnung",
-        "nominal tensile strain",
-        "nominelle dehnung",
-    ),
-    "strain:true": (
-        "true strain",
-        "logarithmic strain",
-        "log strain",
-        "hencky strain",
-        "true tensile strain",
-        "wahre dehnung",
-    ),
-    "stress": (
-        "stress",
-        "engineering stress",
-        "nominal stress",
-        "tensile stress",
-        "eng stress",
-        "stress engineering",
-        "spannung",
-        "nominal tensile stress",
-        "first piola kirchhoff stress",
-    ),
-    "stress:true": ("true stress", "cauchy stress", "true tensile stress", "wahre spannung"),
-    "stretch": ("stretch", "lambda", "stretch ratio", "λ", "stretch [-]"),
-    "mass": ("mass", "hung mass"),
-    "external load": ("external load", "hung load", "weight"),
-    "loadcase": ("loadcase", "load case"),
+
+@dataclass(frozen=True)
+class Quantity:
+    """One quantity of the vocabulary: what a test-file column measures.
+
+    Attributes
+    ----------
+    key : str
+        The reader's key (``'stress'``, ``'strain:true'``): a key of :data:`NAMES`.
+    name : str
+        lssa's name of the column (``'nominal stress'``), in :func:`lssa.io.tables.read_table`'s tables,
+        :data:`lssa.io.tables.VARIABLE_MAP` and ``Experiment.data``.
+    kind : str
+        The kind of its unit: a key of :data:`lssa.units.UNITS`, or ``'text'`` for words (a load case).
+    options : tuple of str
+        The keys of ``--column KEY=HEADER`` that name it.
+    spellings : tuple of str
+        What instruments and people call it (normalised: lower case, one space, no dots).
+    """
+
+    key: str
+    name: str
+    kind: str
+    options: tuple[str, ...]
+    spellings: tuple[str, ...]
+
+
+def _q(key: str, kind: str, spellings: tuple[str, ...], *, name: str | None = None, options=None) -> Quantity:
+    return Quantity(key, name or key, kind, tuple(options or (key.replace(" ", "_"),)), spellings)
+
+
+#: The one vocabulary of test-file columns: quantity key -> :class:`Quantity` (its name in lssa's
+#: tables, the kind of its unit, its ``--column`` keys, its spellings). Every other table of names
+#: (:data:`NAMES`, :data:`LSSA_NAMES`, :data:`UNIT_KINDS`, :data:`OPTION_KEYS`,
+#: :data:`lssa.io.tables.VARIABLE_MAP`) is a view of this one.
+QUANTITIES: dict[str, Quantity] = {
+    q.key: q
+    for q in (
+        _q(
+            "time",
+            "time",
+            ("time", "t", "test time", "elapsed time", "zeit", "running time", "timestamp", "prüfzeit"),
+        ),
+        _q(
+            "extension",
+            "length",
+            (
+                "extension",
+                "displacement",
+                "elongation",
+                "position",
+                "deflection",
+                "crosshead",
+                "crosshead displacement",
+                "crosshead extension",
+                "crosshead travel",
+                "standard travel",
+                "travel",
+                "y",
+                "tensile extension",
+                "deformation",
+                "weg",
+                "stroke",
+                "grip separation change",
+                "standardweg",
+                "traversenweg",
+                "verlängerung",
+            ),
+            options=("extension", "displacement"),
+        ),
+        _q(
+            "force",
+            "force",
+            (
+                "force",
+                "load",
+                "fy",
+                "standard force",
+                "tensile load",
+                "tensile force",
+                "force y",
+                "kraft",
+                "standardkraft",
+                "load cell",
+                "actuator force",
+                "blocked force",
+                "prüfkraft",
+            ),
+            options=("force", "load"),
+        ),
+        _q(
+            "pressure",
+            "pressure",
+            (
+                "pressure",
+                "p",
+                "supply pressure",
+                "chamber pressure",
+                "gauge pressure",
+                "druck",
+                "input pressure",
+            ),
+        ),
+        _q(
+            "strain",
+            "dimensionless",
+            (
+                "strain",
+                "engineering strain",
+                "nominal strain",
+                "tensile strain",
+                "eng strain",
+                "strain engineering",
+                "dehnung",
+                "nominal tensile strain",
+                "nominelle dehnung",
+            ),
+        ),
+        _q(
+            "strain:true",
+            "dimensionless",
+            (
+                "true strain",
+                "logarithmic strain",
+                "log strain",
+                "hencky strain",
+                "true tensile strain",
+                "wahre dehnung",
+            ),
+            name="true strain",
+            options=("true_strain",),
+        ),
+        _q(
+            "stress",
+            "stress",
+            (
+                "stress",
+                "engineering stress",
+                "nominal stress",
+                "tensile stress",
+                "eng stress",
+                "stress engineering",
+                "spannung",
+                "nominal tensile stress",
+                "first piola kirchhoff stress",
+            ),
+            name="nominal stress",
+        ),
+        _q(
+            "stress:true",
+            "stress",
+            ("true stress", "cauchy stress", "true tensile stress", "wahre spannung"),
+            name="true stress",
+            options=("true_stress",),
+        ),
+        _q("stretch", "dimensionless", ("stretch", "lambda", "stretch ratio", "λ", "stretch [-]")),
+        _q("mass", "mass", ("mass", "hung mass")),
+        _q("external load", "force", ("external load", "hung load", "weight")),
+        _q("loadcase", "text", ("loadcase", "load case")),
+    )
 }
 
+#: Spellings (normalised: lower case, one space, no dots) of what each column measures.
+NAMES: dict[str, tuple[str, ...]] = {key: q.spellings for key, q in QUANTITIES.items()}
+
 #: The name of each quantity in lssa's tables and data frames (``lssa.io.tables``, ``Experiment.data``).
-LSSA_NAMES: dict[str, str] = {key: key for key in NAMES} | {
-    "stress": "nominal stress",
-    "strain:true": "true strain",
-    "stress:true": "true stress",
+LSSA_NAMES: dict[str, str] = {key: q.name for key, q in QUANTITIES.items()}
+
+#: The kind of each quantity's unit (a key of :data:`lssa.units.UNITS`, or ``'text'``), by key and
+#: by lssa's name (``'nominal stress'``, ``'true strain'``) alike.
+UNIT_KINDS: dict[str, str] = {q.name: q.kind for q in QUANTITIES.values()} | {
+    key: q.kind for key, q in QUANTITIES.items()
 }
 
 #: The keys of ``--column KEY=HEADER`` and the quantity each names.
-OPTION_KEYS: dict[str, str] = {
-    "time": "time",
-    "extension": "extension",
-    "displacement": "extension",
-    "force": "force",
-    "load": "force",
-    "pressure": "pressure",
-    "strain": "strain",
-    "true_strain": "strain:true",
-    "stress": "stress",
-    "true_stress": "stress:true",
-    "stretch": "stretch",
-    "mass": "mass",
-    "external_load": "external load",
-    "loadcase": "loadcase",
-}
+OPTION_KEYS: dict[str, str] = {option: key for key, q in QUANTITIES.items() for option in q.options}
 
 KEYS = tuple(NAMES)
 
@@ -208,6 +279,11 @@ class Header:
     unit: str | None
     channel: str | None
     key: str | None
+
+    @property
+    def column(self) -> str:
+        """lssa's name of the column (``'nominal stress'``), or the normalised name of one lssa does not use."""
+        return LSSA_NAMES[self.key] if self.key else normal(self.name)
 
 
 def _is_channel(inner: str) -> bool:
@@ -278,3 +354,29 @@ def recognise(header: str, unit: str | None = None) -> str | None:
         The column's unit: a strain in a length unit is an extension.
     """
     return parse_header(header, unit).key
+
+
+def unit_kinds(*names: str) -> dict[str, str]:
+    """The kind of unit of each column named (lssa's names or keys), from :data:`QUANTITIES`.
+
+    >>> unit_kinds("extension", "force", "nominal stress", "loadcase")
+    {'extension': 'length', 'force': 'force', 'nominal stress': 'stress', 'loadcase': 'text'}
+    """
+    return {name: UNIT_KINDS[name] for name in names}
+
+
+def unit_factor(unit: str, kind: str) -> float:
+    """The factor from `unit` to the unit system for a column of `kind` (a strain's ``%``, ``mm/mm`` too).
+
+    Raises :class:`~lssa.InputError` (without a place: the reader names it) for a unit not of `kind`.
+
+    >>> unit_factor("%", "dimensionless"), unit_factor("kN", "force"), unit_factor("psi", "stress") > 0
+    (0.01, 1000.0, True)
+    """
+    from ..units import factor
+
+    if kind == "dimensionless":
+        scale = STRAIN_UNITS.get(unit.strip())
+        if scale is not None:
+            return scale
+    return factor(unit, kind)

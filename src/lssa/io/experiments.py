@@ -55,7 +55,8 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from ..errors import InputError
-from ..units import STANDARD_GRAVITY, convert, parse, parse_load
+from ..units import STANDARD_GRAVITY, UNITS, convert, parse, parse_load
+from .columns import unit_kinds
 from .record import KINDS, Experiment, TestData
 from .tables import Table, read_table
 
@@ -80,27 +81,14 @@ REGENERATED = "regenerated from published constants (Table 1), not a measurement
 _WEIGHT_PER_TONNE = STANDARD_GRAVITY * convert(1.0, "mass", "kg")
 
 
+#: Each kind's columns in lssa's own CSV: required, optional, forbidden (their units' kinds from the
+#: one vocabulary, :data:`lssa.io.columns.QUANTITIES`).
 _COLUMNS = {
-    "tensile": (
-        {},
-        {
-            "stretch": "dimensionless",
-            "strain": "dimensionless",
-            "nominal stress": "stress",
-            "extension": "length",
-            "force": "force",
-            "loadcase": "text",
-        },
-        (),
-    ),
-    "stiffness": ({"extension": "length", "force": "force"}, {}, ("pressure",)),
-    "prescribed_extension": ({"extension": "length", "force": "force"}, {"pressure": "pressure"}, ()),
-    "static_load": (
-        {"pressure": "pressure", "force": "force"},
-        {"mass": "mass", "external load": "force"},
-        (),
-    ),
-    "cyclic": ({"extension": "length", "force": "force"}, {"time": "time", "pressure": "pressure"}, ()),
+    "tensile": ({}, unit_kinds("stretch", "strain", "nominal stress", "extension", "force", "loadcase"), ()),
+    "stiffness": (unit_kinds("extension", "force"), {}, ("pressure",)),
+    "prescribed_extension": (unit_kinds("extension", "force"), unit_kinds("pressure"), ()),
+    "static_load": (unit_kinds("pressure", "force"), unit_kinds("mass", "external load"), ()),
+    "cyclic": (unit_kinds("extension", "force"), unit_kinds("time", "pressure"), ()),
 }
 
 
@@ -247,15 +235,15 @@ def read_experiment(
     )
 
 
-#: The unit of each column of an experiment's data (the unit system).
+#: The unit of each column of an experiment's data (the unit system): the vocabulary's columns by the
+#: kind of their unit, and the columns the readers add (a hung load, a log's plateaus).
 _UNITS = {
-    "extension": "mm",
-    "force": "N",
-    "pressure": "MPa",
+    name: ("-" if kind == "dimensionless" else UNITS[kind])
+    for name, kind in unit_kinds(
+        "extension", "force", "pressure", "time", "stretch", "nominal stress"
+    ).items()
+} | {
     "load": "N",
-    "time": "s",
-    "stretch": "-",
-    "nominal stress": "MPa",
     "extension std": "mm",
     "pressure std": "MPa",
     "force std": "N",
@@ -332,7 +320,7 @@ def read_cyclic(
         ``time`` [s], ``extension`` [mm], ``force`` [N], ``pressure`` [MPa] as the file has them,
         the samples in the file's order.
     """
-    kinds = {"time": "time", "extension": "length", "force": "force", "pressure": "pressure"}
+    kinds = unit_kinds("time", "extension", "force", "pressure")
     options = {k: v for k, v in options.items() if v not in (None, (), [], {})}
     from .reader import is_plain
 

@@ -52,7 +52,7 @@ import numpy as np
 
 from ..errors import InputError
 from ..units import convert
-from .columns import OPTION_KEYS, STRAIN_UNITS, normal, parse_header, recognise
+from .columns import LSSA_NAMES, OPTION_KEYS, QUANTITIES, normal, parse_header, unit_factor
 from .record import TestData
 from .sniff import Layout, sniff
 
@@ -72,26 +72,8 @@ __all__ = [
 #: A pull-to-failure curve has failed where its stress falls below this fraction of its maximum. [-]
 FAILURE_DROP = 0.9
 
-_KIND_OF = {
-    "time": "time",
-    "extension": "length",
-    "force": "force",
-    "pressure": "pressure",
-    "strain": "dimensionless",
-    "strain:true": "dimensionless",
-    "stress": "stress",
-    "stress:true": "stress",
-    "stretch": "dimensionless",
-    "mass": "mass",
-    "external load": "force",
-    "loadcase": "text",
-}
-_LABEL = {
-    "strain:true": "true strain",
-    "stress:true": "true stress",
-    "stress": "nominal stress",
-    "strain": "strain",
-}
+#: The kind of each quantity's unit: a view of the one vocabulary (:data:`lssa.io.columns.QUANTITIES`).
+_KIND_OF = {key: q.kind for key, q in QUANTITIES.items()}
 _KINDS = ("tensile", "stiffness", "prescribed_extension", "static_load", "cyclic")
 
 
@@ -334,7 +316,7 @@ def _units_agree(a: str, b: str) -> bool:
 
 
 def _raw_columns(layout: Layout, where: str, overrides: Mapping[str, str]) -> list[_Raw]:
-    from ..units import UNITS, factor
+    from ..units import UNITS
 
     out = []
     for block in layout.blocks:
@@ -379,7 +361,7 @@ def _raw_columns(layout: Layout, where: str, overrides: Mapping[str, str]) -> li
             if len(idx) > 1 and key != "time":
                 names = " and ".join(repr(block.names[i]) for i in idx[:2])
                 ambiguous[key] = (
-                    f"line {block.header_line}: two {_LABEL.get(key, key)} columns, {names}; say which with "
+                    f"line {block.header_line}: two {LSSA_NAMES[key]} columns, {names}; say which with "
                     f'--column {_option_key(key)}="{block.names[idx[0]]}"',
                     where,
                     [block.names[i] for i in idx],
@@ -407,26 +389,16 @@ def _raw_columns(layout: Layout, where: str, overrides: Mapping[str, str]) -> li
                         f"{' or add a units row' if block.units is None else ''}",
                         where=where,
                     )
-            if kind == "dimensionless":
-                scale = STRAIN_UNITS.get(unit.strip())
-                if scale is None:
-                    try:
-                        scale = factor(unit, "dimensionless")
-                    except InputError:
-                        raise InputError(
-                            f"line {block.header_line}, column {header!r}: {unit!r} is not a unit of "
-                            "strain (%, mm/mm or -)",
-                            where=where,
-                        ) from None
-            else:
-                try:
-                    scale = factor(unit, kind)
-                except InputError:
-                    raise InputError(
-                        f"line {block.header_line}, column {header!r}: {unit!r} is not a unit of {kind} "
-                        f"(e.g. {UNITS[kind] if kind != 'stress' else 'MPa'})",
-                        where=where,
-                    ) from None
+            try:
+                scale = unit_factor(unit, kind)
+            except InputError:
+                example = (
+                    "strain (%, mm/mm or -)" if kind == "dimensionless" else f"{kind} (e.g. {UNITS[kind]})"
+                )
+                raise InputError(
+                    f"line {block.header_line}, column {header!r}: {unit!r} is not a unit of {example}",
+                    where=where,
+                ) from None
             try:  # the common case at numpy's speed; a cell that fails is found below, with its line
                 numbers = np.array(cells, dtype=float) if "" not in cells else None
             except ValueError:
@@ -720,7 +692,7 @@ def _label(metadata: Mapping[str, str], where: str) -> str:
 
 
 def _taken(raw: _Raw) -> str:
-    return ", ".join(f"{_LABEL.get(k, k)} from {h!r}" for k, h in raw.headers.items())
+    return ", ".join(f"{LSSA_NAMES[k]} from {h!r}" for k, h in raw.headers.items())
 
 
 def _tensile(raws, metadata, given, where, cut_failure) -> TestData:
@@ -1013,17 +985,14 @@ def is_plain(path: str | os.PathLike) -> bool:
     """Whether `path` is in lssa's own CSV format, read by :func:`lssa.io.tables.read_table` as before.
 
     That is: commas and decimal points, ``# key: value`` lines only above one header, no units
-    row, and no column that the table reader would miss or take for another quantity (a true
-    strain, a ``Standard force``) while :func:`read_test` knows it. A file that cannot be sniffed is plain
-    too (the table reader's own message names its fault), unless no cell of its first line is a
-    column lssa knows: then it is not a table at all, and :func:`read_test` says so.
+    row, and no true strain or true stress column (which only :func:`read_test` converts; every
+    other column both readers recognise alike, through :mod:`lssa.io.columns`). A file that cannot
+    be sniffed is plain too (the table reader's own message names its fault), unless no cell of its
+    first line is a column lssa knows: then it is not a table at all, and :func:`read_test` says so.
     """
-    from .tables import VARIABLE_MAP, parse_header
-
     path = Path(path)
     if path.suffix.lower() in {".xlsx", ".xlsm", ".xls"}:
         return False
-    known = set(VARIABLE_MAP.values()) | {"external load"}
     try:
         layout = read_layout(path)
     except InputError:
@@ -1033,16 +1002,17 @@ def is_plain(path: str | os.PathLike) -> bool:
             names = read_preamble(path)[1]
         except InputError:
             return True
-        return any(n in known for n in names)
+        return any(n in _COLUMN_NAMES for n in names)
     if not layout.plain:
         return False
-    # a column the table reader would miss or read as another quantity goes to read_test
-    expected = {"stress": "nominal stress", "strain:true": None, "stress:true": None}
-    for cell in layout.blocks[0].names:
-        key = recognise(cell)
-        if key is not None and parse_header(cell)[0] != expected.get(key, key):
-            return False
-    return True
+    # both readers recognise a column alike (one vocabulary, one header parser); the table reader's
+    # callers ask for no true strain or true stress, so a file with one goes to read_test
+    return not any(parse_header(cell).key in _TRUE_ONLY for cell in layout.blocks[0].names)
+
+
+#: Quantities that only :func:`read_test` converts (a true strain or stress to nominal ones).
+_TRUE_ONLY = ("strain:true", "stress:true")
+_COLUMN_NAMES = frozenset(LSSA_NAMES.values())
 
 
 def is_log(path: str | os.PathLike) -> bool:

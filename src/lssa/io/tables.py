@@ -33,8 +33,8 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from ..errors import InputError
-from ..units import UNITS, factor
-from .columns import LSSA_NAMES, NAMES
+from ..units import UNITS
+from .columns import QUANTITIES, normal, unit_factor
 from .columns import parse_header as _parse_header
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -42,17 +42,13 @@ if TYPE_CHECKING:  # pragma: no cover
 
 __all__ = ["VARIABLE_MAP", "Table", "read_table", "read_preamble", "parse_header"]
 
-#: Names that instrument exports use, mapped to lssa's column names: derived from the one
-#: vocabulary, :data:`lssa.io.columns.NAMES` (kept for the callers of this name).
+#: Names that instrument exports use, mapped to lssa's column names: a view of the one vocabulary,
+#: :data:`lssa.io.columns.QUANTITIES` (kept for the callers of this name; not a second list).
 VARIABLE_MAP: dict[str, str] = {
-    spelling: LSSA_NAMES[key] for key, spellings in NAMES.items() for spelling in spellings
+    spelling: quantity.name for quantity in QUANTITIES.values() for spelling in quantity.spellings
 }
 
 _METADATA = re.compile(r"^#\s*(?P<key>[A-Za-z][A-Za-z0-9_ -]{0,40}?)\s*:\s*(?P<value>.*)$")
-
-
-def _normal(name: str) -> str:
-    return " ".join(name.replace("_", " ").lower().split())
 
 
 def parse_header(header: str) -> tuple[str, str | None]:
@@ -64,7 +60,7 @@ def parse_header(header: str) -> tuple[str, str | None]:
     (('loadcase', None), ('nominal stress', 'MPa'))
     """
     parsed = _parse_header(header)
-    return (LSSA_NAMES[parsed.key] if parsed.key else _normal(parsed.name)), parsed.unit
+    return parsed.column, parsed.unit
 
 
 @dataclass(frozen=True)
@@ -143,7 +139,7 @@ def _preamble(lines: list[str], where: str) -> tuple[dict[str, str], int]:
             return metadata, start
         match = _METADATA.match(stripped)
         if match:
-            key = _normal(match["key"])
+            key = normal(match["key"])
             if key in metadata:
                 raise InputError(f"line {start + 1}: '# {match['key']}:' is given twice", where=where)
             metadata[key] = match["value"].strip()
@@ -275,7 +271,8 @@ def read_table(
                 )
         unit = unit or "dimensionless"
         try:
-            scale = 1.0 if unit in {"-", "1"} else factor(unit, kind)
+            # '-' and '1' read as 1 whatever the kind, as this reader always did
+            scale = 1.0 if unit in {"-", "1"} else unit_factor(unit, kind)
         except InputError:
             raise InputError(
                 f"line {header_line}, column {raw!r}: {unit!r} is not a unit of {kind} (e.g. {UNITS[kind]})",

@@ -51,6 +51,7 @@ def read_tensile_data(
         stress of the wrong sign (naming file and line).
     """
     from ..units import parse
+    from .columns import unit_kinds
     from .tables import read_table
 
     options = {k: v for k, v in options.items() if v not in (None, (), [], {})}
@@ -65,14 +66,7 @@ def read_tensile_data(
     table = read_table(
         path,
         {},
-        optional={
-            "stretch": "dimensionless",
-            "strain": "dimensionless",
-            "nominal stress": "stress",
-            "force": "force",
-            "extension": "length",
-            "loadcase": "text",
-        },
+        optional=unit_kinds("stretch", "strain", "nominal stress", "force", "extension", "loadcase"),
     )
     df = {k: np.asarray(v) for k, v in table.columns.items()}  # no pandas: a frame is not needed here
     lines = np.array(table.lines)
