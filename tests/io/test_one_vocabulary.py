@@ -11,6 +11,7 @@ from __future__ import annotations
 import itertools
 import json
 import warnings
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -177,3 +178,42 @@ def test_a_file_fit_stiffness_reads_fem_calibrate_and_compare_read_alike(
     monkeypatch.setattr("lssa.cli.fem._need_felupe", lambda: None)
     answer("fem-calibrate", "paper", "FILE")
     assert given == [(y.tolist(), fk.tolist())] * 2
+
+
+EXAMPLES = sorted((Path(__file__).parents[2] / "examples").glob("*.csv"))
+
+
+@pytest.mark.parametrize("path", EXAMPLES, ids=lambda p: p.name)
+def test_the_shipped_csv_files_read_alike_through_either_reader(path):
+    # lssa's own CSV goes to the table reader; any reader option sends it to read_test instead (as an
+    # instrument export is read): the two readings are the same to the bit
+    assert reader.is_plain(path)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        kind = lssa.read_test(path).kind  # (coupon.csv's '# test: uniaxial' is a load case, not a kind)
+        plain = experiments.read_experiment(path, kind)
+        instrument = experiments.read_experiment(path, kind, delimiter=",")
+    assert plain.kind == instrument.kind == kind
+    assert list(plain.data.columns) == list(instrument.data.columns)
+    for column in plain.data.columns:
+        assert plain.data[column].tolist() == instrument.data[column].tolist(), column
+    assert plain.lines == instrument.lines
+    # and one reading of the '# key: value' lines
+    assert tables.read_preamble(path)[0] == dict(lssa.read_test(path).metadata)
+
+
+def test_one_metadata_line(tmp_path):
+    path = tmp_path / "fk.csv"
+    path.write_text(
+        "# Test: stiffness\n# specimen_ID: LSSA-1\n# Gauge   length: 25 mm\n# not metadata\n"
+        "Crosshead (mm),Load (N)\n0,0\n1,2\n"
+    )
+    expected = {"test": "stiffness", "specimen id": "LSSA-1", "gauge length": "25 mm"}
+    assert tables.read_preamble(path) == (expected, ["extension", "force"])
+    assert dict(lssa.read_test(path).metadata) == expected
+    assert columns.METADATA_LINE.match("# a: b") and not columns.METADATA_LINE.match("# 1a: b")
+    twice = tmp_path / "twice.csv"
+    twice.write_text("# pressure: 1 kPa\n# Pressure: 2 kPa\nextension [mm],force [N]\n0,0\n1,2\n")
+    for read in (tables.read_preamble, lssa.read_test):
+        with pytest.raises(lssa.InputError, match="line 2: '# Pressure:' is given twice"):
+            read(twice)

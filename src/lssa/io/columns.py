@@ -43,6 +43,7 @@ __all__ = [
     "normal",
     "is_unit",
     "STRAIN_UNITS",
+    "METADATA_LINE",
 ]
 
 
@@ -229,6 +230,9 @@ STRAIN_UNITS: dict[str, float] = {"%": 0.01, "-": 1.0, "1": 1.0, "mm/mm": 1.0, "
 
 _LOOKUP = {name: key for key, names in NAMES.items() for name in names}
 _LOOKUP.update({LSSA_NAMES[key]: key for key in NAMES})  # lssa's own names ('nominal stress', 'true strain')
+#: A metadata line of lssa's own CSV, ``# key: value``, as both readers read it (the key normalised
+#: with :func:`normal`).
+METADATA_LINE = re.compile(r"^#\s*(?P<key>[A-Za-z][A-Za-z0-9_ -]{0,40}?)\s*:\s*(?P<value>.*)$")
 _TRAILING = re.compile(r"^(?P<name>.*?)\s*(?P<open>[\[(])(?P<inner>[^\[\]()]*)[\])]\s*$")
 _SUFFIX = re.compile(r"^(?P<name>.*?)_(?P<unit>[A-Za-z%]+[0-9]*)$")  # Pressure_kPa
 _UNITISH = re.compile(r"^[A-Za-zµμ°%/*^0-9. ²³-]+$")

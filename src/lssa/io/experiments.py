@@ -57,7 +57,7 @@ import numpy as np
 from ..errors import InputError
 from ..units import STANDARD_GRAVITY, UNITS, convert, parse, parse_load
 from .columns import unit_kinds
-from .record import KINDS, Experiment, TestData
+from .record import KINDS, Experiment, TestData, kind_name
 from .tables import Table, read_table
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -203,7 +203,7 @@ def read_experiment(
         known = {**_file_metadata(path), **{k: v for k, v in metadata.items() if v is not None}}
         kind = known.get("test") or known.get("kind")
         if kind:
-            kind = kind.strip().lower().replace(" ", "_").replace("-", "_")
+            kind = kind_name(kind)
         else:
             kind = _guess_kind(path, known)
             warnings.warn(
@@ -284,7 +284,7 @@ def read_stiffness(path: str | os.PathLike, **options) -> Experiment:
     where = str(path)
     if not options and is_plain(path):
         said, _ = read_preamble(Path(path))
-        declared = said.get("test", "stiffness").strip().lower().replace(" ", "_").replace("-", "_")
+        declared = kind_name(said.get("test", "stiffness"))
         if declared != "stiffness":
             raise InputError(
                 f"'# test: {said['test']}': a stiffness polynomial is fitted to a stiffness test (zero pressure)",
@@ -358,7 +358,7 @@ def _read_instrument(path: Path, kind, label, metadata, options) -> Experiment:
     where = str(path)
     given = {k.replace("-", "_"): str(v) for k, v in metadata.items() if v is not None}
     if kind is None and (given.get("test") or given.get("kind")):
-        kind = (given.get("test") or given.get("kind")).strip().lower().replace(" ", "_").replace("-", "_")
+        kind = kind_name(given.get("test") or given.get("kind"))
     test = read_test(path, kind, **options)
     if kind is None and not any(k in test.metadata for k in ("test", "kind")):
         warnings.warn(

@@ -53,7 +53,7 @@ import numpy as np
 from ..errors import InputError
 from ..units import convert
 from .columns import LSSA_NAMES, OPTION_KEYS, QUANTITIES, normal, parse_header, unit_factor
-from .record import TestData
+from .record import KINDS, TestData, kind_name
 from .sniff import Layout, sniff
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -74,7 +74,7 @@ FAILURE_DROP = 0.9
 
 #: The kind of each quantity's unit: a view of the one vocabulary (:data:`lssa.io.columns.QUANTITIES`).
 _KIND_OF = {key: q.kind for key, q in QUANTITIES.items()}
-_KINDS = ("tensile", "stiffness", "prescribed_extension", "static_load", "cyclic")
+_KINDS = tuple(KINDS)
 
 
 class ReadingNote(UserWarning):
@@ -466,7 +466,7 @@ def _guess_kind(raws: list[_Raw], metadata: Mapping[str, str]) -> str:
     text = (
         (metadata.get("test") or metadata.get("kind") or metadata.get("type of test") or "").strip().lower()
     )
-    kind = text.replace(" ", "_").replace("-", "_")
+    kind = kind_name(text)
     if kind in _KINDS:
         return kind
     if (
@@ -626,7 +626,7 @@ def read_test(
             kind = _guess_kind(raws, metadata)
         except InputError as exc:
             raise InputError(str(exc), where=where) from None
-    kind = kind.strip().lower().replace(" ", "_").replace("-", "_")
+    kind = kind_name(kind)
     if kind not in _KINDS:
         raise InputError(f"unknown kind of test {kind!r} (expected one of {', '.join(_KINDS)})", where=where)
     given = parse_specimen(specimen)

@@ -26,7 +26,7 @@ from ..errors import InputError
 if TYPE_CHECKING:  # pragma: no cover
     import pandas as pd
 
-__all__ = ["KINDS", "TestData", "Experiment", "plot_log"]
+__all__ = ["KINDS", "TestData", "Experiment", "plot_log", "kind_name"]
 
 #: The kinds of test, and what each measures.
 KINDS: dict[str, str] = {
@@ -36,6 +36,15 @@ KINDS: dict[str, str] = {
     "static_load": "force against pressure under a hung load (§3.2, Fig. 6)",
     "cyclic": "force against extension over several loading-unloading cycles (hysteresis, §4-5 future work)",
 }
+
+
+def kind_name(text: str) -> str:
+    """A kind of test as written (``'Prescribed extension'``, ``static-load``) in the form of :data:`KINDS`.
+
+    >>> kind_name(" Prescribed extension"), kind_name("static-load")
+    ('prescribed_extension', 'static_load')
+    """
+    return text.strip().lower().replace(" ", "_").replace("-", "_")
 
 
 @dataclass(frozen=True)

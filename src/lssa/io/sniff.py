@@ -24,7 +24,7 @@ import re
 from dataclasses import dataclass, field
 
 from ..errors import InputError
-from .columns import is_unit, normal, recognise, split_header
+from .columns import METADATA_LINE, is_unit, normal, recognise, split_header
 
 __all__ = ["DELIMITERS", "Block", "Layout", "sniff", "is_number", "split_header", "normal"]
 
@@ -34,7 +34,7 @@ DELIMITERS: dict[str, str] = {",": "comma", ";": "semicolon", "\t": "tab"}
 _DOT = re.compile(r"^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$")
 _COMMA = re.compile(r"^[+-]?(\d+,?\d*|,\d+)([eE][+-]?\d+)?$")
 _NONFINITE = {"nan", "-nan", "inf", "-inf", "+inf", "infinity", "-infinity"}
-_HASH_META = re.compile(r"^#\s*(?P<key>[A-Za-z][A-Za-z0-9_ -]{0,40}?)\s*:\s*(?P<value>.*)$")
+_HASH_META = METADATA_LINE  # the table reader's too (lssa.io.columns)
 _LABEL_KEYS = (
     "specimen",
     "specimen id",

@@ -25,7 +25,6 @@ import csv
 import io
 import math
 import os
-import re
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from functools import cached_property
@@ -34,7 +33,7 @@ from typing import TYPE_CHECKING
 
 from ..errors import InputError
 from ..units import UNITS
-from .columns import QUANTITIES, normal, unit_factor
+from .columns import METADATA_LINE, QUANTITIES, normal, unit_factor
 from .columns import parse_header as _parse_header
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -48,7 +47,7 @@ VARIABLE_MAP: dict[str, str] = {
     spelling: quantity.name for quantity in QUANTITIES.values() for spelling in quantity.spellings
 }
 
-_METADATA = re.compile(r"^#\s*(?P<key>[A-Za-z][A-Za-z0-9_ -]{0,40}?)\s*:\s*(?P<value>.*)$")
+_METADATA = METADATA_LINE  # the instrument reader's too (lssa.io.sniff)
 
 
 def parse_header(header: str) -> tuple[str, str | None]:
