@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import importlib.util
+import sys
 
 import click
 
@@ -39,14 +40,28 @@ _MISSING = "lssa: error: lssa optimize needs pymoo: pip install 'lssa[optimize]'
     show_default=True,
     help="Design files to write, spread along the front (its ends included; one objective: the optimum).",
 )
-def optimize(spec, objectives, output, overwrite, population, generations, seed, count) -> None:
+@click.option(
+    "--fe-check/--no-fe-check",
+    "fe",
+    default=None,
+    help="Re-run the chosen designs in the FE stiffness case and set its FK(y) beside the one they were "
+    'chosen with (fe_check.csv, .png). Default: on with stiffness = "surrogate", off with "fixed".',
+)
+@click.option(
+    "--workers",
+    type=int,
+    default=None,
+    help="The FE check on a local Dask cluster of N workers (default: one design after the other here).",
+)
+def optimize(spec, objectives, output, overwrite, population, generations, seed, count, fe, workers) -> None:
     """Optimise the design space of SPEC (TOML, docs/design.md) for one or more objectives under its
     constraints; write the Pareto front and the chosen designs as design files (for lssa report
     and lssa fem).
 
     FK(y) is the base design's for every design with the spec's stiffness = "fixed", or each
-    design's own from a trained surrogate with stiffness = "surrogate" (lssa surrogate); no chosen
-    design is checked by the FE model here.
+    design's own from a trained surrogate with stiffness = "surrogate" (lssa surrogate). With a
+    surrogate the chosen designs are re-run in the FE stiffness case (--no-fe-check skips it), and
+    each one's FE FK(y) is set beside the surrogate's, within 2 sd or not.
 
     \b
     Example:
@@ -67,16 +82,19 @@ def optimize(spec, objectives, output, overwrite, population, generations, seed,
     from ..design.optimize import write_result
 
     # the output checked before the run (the same checks write_result makes again at the end)
-    if out.exists() and not overwrite:
-        from ..errors import InputError
+    from ..errors import InputError
 
+    if out.exists() and not overwrite:
         raise InputError("exists; pass --overwrite to replace it", where=str(out))
     if count < 1:
-        from ..errors import InputError
-
         raise InputError(f"{count}: must be a whole number >= 1", where="--designs")
+    if workers is not None and workers < 1:
+        raise InputError(f"{workers}: must be a whole number >= 1", where="--workers")
     result = run(space, parsed, population=population, generations=generations, seed=seed)
-    written = write_result(result, out, count=count, overwrite=overwrite)
+    checks = None
+    if fe if fe is not None else space.stiffness == "surrogate":
+        checks = _fe_check(space, result, count, workers)
+    written = write_result(result, out, count=count, overwrite=overwrite, checks=checks)
     table = result.table()
     rows = list(written["chosen"])
     shown = {"file": [f"designs/design-{k:02d}.toml" for k in range(1, len(rows) + 1)]}
@@ -90,4 +108,35 @@ def optimize(spec, objectives, output, overwrite, population, generations, seed,
         warn(result.message)
     for name, problem in written["fem_problems"].items():
         warn(f"{name}: lssa fem cannot build its section ({problem})")
-    warn(result.notes[0])
+    if checks is not None:
+        click.echo("FE check of the chosen designs (FK: FE against the FK(y) each was chosen with):")
+        for c in checks:
+            click.echo(f"  {c.name}: {c.verdict()}")
+        if not all(c.within for c in checks):
+            warn(written["notes"][0])
+        else:
+            click.echo(written["notes"][0])
+    else:
+        warn(written["notes"][0])
+
+
+def _fe_check(space, result, count, workers):
+    """The FE check of the designs write_result will choose (lssa.design.fe_check), with a progress bar."""
+    from ..design.fe_check import fe_check
+    from ..design.optimize import choose
+
+    chosen = choose(result, count)
+    names = [f"designs/design-{k:02d}.toml" for k in range(1, len(chosen) + 1)]
+    client = None
+    if workers:
+        from ..design.distributed import connect
+
+        client = connect(workers=workers)
+    try:
+        with click.progressbar(length=len(chosen), label="FE check", file=sys.stderr) as bar:
+            return fe_check(space, result.x[chosen], names, client=client, progress=lambda s: bar.update(1))
+    finally:
+        if client is not None:
+            from ..design.distributed import close
+
+            close(client)

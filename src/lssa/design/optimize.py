@@ -14,9 +14,9 @@ evaluated in one call. A design whose geometry does not exist, or whose objectiv
 What this does not do (said in every result): with the spec's ``stiffness = "fixed"`` FK(y) is the
 base design's for every design, so the optimum is that of the analytical model with that FK; with
 ``stiffness = "surrogate"`` each design's FK(y) is the trained surrogate's (:mod:`lssa.design.surrogate`,
-with its standard deviation and whether the design lies in its sampled space). Either way no chosen
-design is re-run in the finite-element model here: ``lssa fem DESIGN --case stiffness`` gives a
-chosen design's FE stiffness, to set beside the surrogate's prediction.
+with its standard deviation and whether the design lies in its sampled space). No design is re-run
+in the finite-element model here: :mod:`lssa.design.fe_check` does that for the chosen designs
+(``lssa optimize --fe-check``), and :func:`write_result` writes its findings beside the front.
 """
 
 from __future__ import annotations
@@ -390,9 +390,10 @@ def fem_section_problem(actuator) -> str | None:
 
 
 def chosen_design_toml(
-    result: OptimizationResult, index: int, rank: int, fem_problem: str | None = None
+    result: OptimizationResult, index: int, rank: int, fem_problem: str | None = None, check=None
 ) -> str:
-    """Design `index` of the front as a design file, saying how it was chosen and what it is not."""
+    """Design `index` of the front as a design file, saying how it was chosen and what it is not
+    (and, with `check`, a :class:`lssa.design.fe_check.FeCheck` of it, what the FE found)."""
     from types import MappingProxyType
 
     from ..io.design import design_toml
@@ -414,6 +415,9 @@ def chosen_design_toml(
         ),
         "not_checked": result.notes[0],
     }
+    if check is not None:
+        del metadata["not_checked"]
+        metadata["fe_check"] = f"FE stiffness case beside the FK(y) it was chosen with: {check.verdict()}"
     stiffness = a.stiffness
     comment = 'the base design\'s FK(y), NOT re-derived for this geometry (stiffness = "fixed")'
     if space.stiffness == "surrogate":
@@ -475,10 +479,16 @@ def plot_front(result: OptimizationResult, chosen: np.ndarray | None = None):
     return fig
 
 
-def write_result(result: OptimizationResult, directory, *, count: int = 5, overwrite: bool = False) -> dict:
+def write_result(
+    result: OptimizationResult, directory, *, count: int = 5, overwrite: bool = False, checks=None
+) -> dict:
     """Write `result` to `directory`: ``front.csv`` (and ``front.parquet`` with pyarrow), ``front.png``
     (two or more objectives, with matplotlib), ``designs/design-NN.toml`` for the `count` chosen
     designs (:func:`choose`), and the marker ``_lssa_optimize.json`` (what was run and found).
+
+    With `checks` (:func:`lssa.design.fe_check.fe_check` of the chosen designs, in their order) also
+    ``fe_check.csv`` and ``fe_check.png``: each design's FE FK(y) beside the FK(y) it was chosen with,
+    and the verdict in its design file and the marker.
 
     The directory is built beside the target and renamed into place: a failure leaves nothing. An
     existing directory is replaced only with `overwrite`, and only if it is an earlier result
@@ -554,13 +564,32 @@ def write_result(result: OptimizationResult, directory, *, count: int = 5, overw
             files.append(figure)
         (build / "designs").mkdir()
         names, fem_problems = [], {}
+        if checks is not None and len(checks) != len(chosen):
+            raise ValueError(f"{len(checks)} FE checks for {len(chosen)} chosen designs")
         for rank, i in enumerate(chosen, start=1):
             name = f"designs/design-{rank:02d}.toml"
             problem = fem_section_problem(result.actuator(int(i)))
-            write_atomic(build / name, chosen_design_toml(result, int(i), rank, problem))
+            check = None if checks is None else checks[rank - 1]
+            write_atomic(build / name, chosen_design_toml(result, int(i), rank, problem, check))
             names.append(name)
             if problem is not None:
                 fem_problems[name] = problem
+        notes = list(result.notes)
+        verdicts = {}
+        if checks is not None:
+            from .fe_check import check_table, plot_checks, summary
+
+            pd.DataFrame(check_table(checks)).to_csv(build / "fe_check.csv", index=False)
+            files.append("fe_check.csv")
+            try:
+                fig = plot_checks(checks)
+            except ModuleNotFoundError:
+                fig = None
+            if fig is not None:
+                fig.savefig(build / "fe_check.png", dpi=150)
+                files.append("fe_check.png")
+            verdicts = {c.name: c.verdict() for c in checks}
+            notes = [summary(checks)]
         marker = {
             "lssa version": __version__,
             "spec": result.space.source,
@@ -570,8 +599,9 @@ def write_result(result: OptimizationResult, directory, *, count: int = 5, overw
             "evaluations": result.evaluations,
             "feasible": result.feasible,
             "message": result.message,
-            "notes": list(result.notes),
+            "notes": notes,
             "designs": names,
+            "fe_check": verdicts,
             "fem_section": fem_problems,
             "files": files + names,
         }
@@ -588,6 +618,7 @@ def write_result(result: OptimizationResult, directory, *, count: int = 5, overw
         raise
     return {
         "directory": target,
+        "notes": notes,
         "front": target / "front.csv",
         "designs": [target / n for n in names],
         "figure": None if figure is None else target / figure,

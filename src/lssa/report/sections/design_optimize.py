@@ -58,6 +58,53 @@ def _front_figure(front, objectives, chosen_rows, feasible: bool, names: dict[st
     return fig
 
 
+def _fe_check_section(path, marker, front, chosen_names, chosen_rows):
+    """The chosen designs' FE check (``fe_check.csv``, ``lssa optimize --fe-check``), or None without one."""
+    verdicts = dict(marker.get("fe_check") or {})
+    if not verdicts or not (path / "fe_check.csv").is_file():
+        return None
+    from ...design.fe_check import WITHIN, plot_checks, read_checks
+
+    inside = {}
+    if "in_sampled_space" in front.columns:
+        for name, row in zip(chosen_names, chosen_rows):
+            inside[name] = str(front["in_sampled_space"].iloc[row]).lower() in ("true", "1")
+    checks = read_checks(path / "fe_check.csv", inside)
+    section = Section("The chosen designs in the FE", anchor="fe-check")
+    section.add(
+        "Each chosen design's FE stiffness case (lssa fem DESIGN --case stiffness), its FK(y) beside the FK(y) "
+        f"it was chosen with and, from the stiffness surrogate, that prediction's ± {WITHIN:g} standard "
+        "deviations. As F = P A(y) - FK(y) (Eq. 14), an error of FK is, with its sign turned, the error of "
+        "the design's force at that extension."
+    )
+    table = {"design": [], "verdict": []}
+    for c in checks:
+        table["design"].append(c.name)
+        table["verdict"].append(verdicts.get(c.name, c.verdict()))
+        if c.within is False:
+            section.add(Note(f"{c.name}: {verdicts.get(c.name, c.verdict())}", "warning"))
+    import pandas as pd
+
+    section.add(
+        ReportTable(
+            "Each chosen design's FE check: whether every error of the predicted FK(y) (0 mm left out, "
+            "where FK = 0 by construction) lies within the stated uncertainty.",
+            pd.DataFrame(table),
+            name="fe_check",
+        ),
+        ReportFigure(
+            "fe_check",
+            plot_checks(checks),
+            title="The chosen designs in the FE",
+            caption=f"FK(y) of each chosen design: the FE's points over the prediction it was chosen with "
+            f"(line) and its ± {WITHIN:g} sd band.",
+        ),
+    )
+    return section, {
+        c.name: {"verdict": table["verdict"][i], "within": c.within} for i, c in enumerate(checks)
+    }
+
+
 def optimize_sections(found):
     """The sections of an optimisation's report (:class:`~lssa.report.results_report.DesignSections`)."""
     import pandas as pd
@@ -201,7 +248,9 @@ def optimize_sections(found):
                 caption=f"Design {rank} ({name}): its half-section at rest and at full stroke, to scale; {values}.",
             )
         )
-    sections.append(SectionResult(csec))
+    check = _fe_check_section(path, marker, front, chosen_names, chosen_rows)
+    if check is not None:
+        results["optimization"]["fe_check"] = check[1]
     where = "front" if len(objectives) > 1 else "result"
     summary = [
         SummaryRow("designs evaluated", float(marker.get("evaluations") or math.nan), "-"),
@@ -218,13 +267,17 @@ def optimize_sections(found):
         f"{len(chosen_names)} design{'s' if len(chosen_names) != 1 else ''} chosen from a {where} of {number(len(front))} "
         f"({number(marker.get('evaluations'))} evaluations); "
         + ("every one feasible." if feasible else "NONE feasible.")
-    ] + [f"Not checked: {n}" for n in notes]
-    sections[-1] = SectionResult(csec, summary=summary, results=results, findings=findings)
+    ] + [n if n.startswith("the ") and "re-run in the FE" in n else f"Not checked: {n}" for n in notes]
+    sections.append(SectionResult(csec, summary=summary, results=results, findings=findings))
+    if check is not None:
+        sections.append(SectionResult(check[0]))
     intro = [
         f"The optimisation in {path}: {', '.join(_axis(s, c) for s, c in objectives)}, "
         f"on the spec {marker.get('spec')!s}, by the analytical model."
     ]
     files = (marker_file, front_file, *[path / n for n in chosen_names if (path / n).is_file()])
+    if check is not None:
+        files = (*files, path / "fe_check.csv")
     return DesignSections(
         f"Design optimisation: {', '.join(label(c).split(' [')[0] for c in columns)}",
         tuple(intro),
