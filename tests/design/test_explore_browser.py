@@ -8,7 +8,9 @@ Without chromium or Playwright the test is skipped with the reason, unless LSSA_
 (CI's .ci/run exports it), which makes the same condition a failure: in CI the browser test must run.
 Playwright cannot download its own browser here (``playwright install``), so it is pointed at
 chromium's executable (LSSA_CHROMIUM, else ``chromium`` on the PATH).
-LSSA_EXPLORE_SCREENSHOT=PATH also writes the page's screenshot there (docs/_static/explore.png).
+A second server runs ``lssa explore sleeve-20.toml --surrogate model.json`` (the sleeve with 20 fold
+walls, and a small surrogate of a closed-form stand-in around it: test_explore_surrogate.py's): a moved wall changes Fy(P, 20 mm) and its ± on the page.
+LSSA_EXPLORE_SCREENSHOT=PATH writes that page's screenshot there (docs/_static/explore.png).
 """
 
 import math
@@ -71,18 +73,17 @@ def _free_port() -> int:
         return s.getsockname()[1]
 
 
-@pytest.fixture(scope="module")
-def server(tmp_path_factory):
+def _serve(tmp_path: Path, design: str, *extra: str):
+    """`lssa explore DESIGN` on a free port, writing explored.toml in `tmp_path`: yields (url, port, out)."""
     try:
         import panel  # noqa: F401
     except ModuleNotFoundError:
         _unavailable("panel (the explore extra) is not installed")
-    tmp_path = tmp_path_factory.mktemp("explore")
     port = _free_port()
     out = tmp_path / "explored.toml"
     log = (tmp_path / "server.log").open("w")
     process = subprocess.Popen(
-        [sys.executable, "-m", "lssa", "explore", sleeve(tmp_path), "--port", str(port), "-o", str(out)],
+        [sys.executable, "-m", "lssa", "explore", design, "--port", str(port), "-o", str(out), *extra],
         stdout=log,
         stderr=subprocess.STDOUT,
     )
@@ -111,6 +112,30 @@ def server(tmp_path_factory):
     except subprocess.TimeoutExpired:
         process.kill()
     log.close()
+
+
+@pytest.fixture(scope="module")
+def server(tmp_path_factory):
+    tmp_path = tmp_path_factory.mktemp("explore")
+    yield from _serve(tmp_path, sleeve(tmp_path))
+
+
+@pytest.fixture(scope="module")
+def trained(tmp_path_factory):
+    """The sleeve with 20 fold walls, and a small stiffness surrogate of a closed-form stand-in
+    around it (test_explore_surrogate.py's: no FE runs)."""
+    pytest.importorskip("sklearn")
+    from test_explore_surrogate import train_model
+
+    tmp_path = tmp_path_factory.mktemp("explore-surrogate")
+    design, spec, model = train_model(tmp_path)
+    return tmp_path, design, model
+
+
+@pytest.fixture(scope="module")
+def surrogate_server(trained):
+    tmp_path, design, model = trained
+    yield from _serve(tmp_path, design, "--surrogate", str(model))
 
 
 def _shows(locator, unit: str, expected: float, tolerance: float) -> None:
@@ -163,8 +188,7 @@ def test_a_moved_slider_changes_the_numbers_on_the_page(browser, server):
     walls.press("ArrowRight")
     _shows(stroke, "mm", 18 * 4.33 * (1 - math.sin(math.radians(25))), 0.005)  # shown to 4 figures
 
-    shot = os.environ.get("LSSA_EXPLORE_SCREENSHOT")
-    page.screenshot(path=shot or str(out.with_suffix(".png")), full_page=True)
+    page.screenshot(path=str(out.with_suffix(".png")), full_page=True)
 
     # the button writes the design on the page to the one --output path, and only there
     page.get_by_role("button", name=re.compile("^write ")).click()
@@ -254,3 +278,87 @@ def test_a_websocket_from_another_origin_is_refused(server):
 
     assert run("http://evil.example") == 403
     assert run(f"http://127.0.0.1:{port}") == "connected"
+
+
+def _slider_value(page, title: str) -> float:
+    """The value of the slider titled `title` as the page's Bokeh document holds it."""
+    return page.evaluate(
+        """(title) => {
+          const doc = Bokeh.documents[0];
+          const models = doc.all_models ? [...doc.all_models] : [...doc._all_models.values()];
+          return models.find(m => typeof m.title === 'string' && m.title.startsWith(title)).value;
+        }""",
+        title,
+    )
+
+
+def _shows_pm(locator, unit: str, value: float, pm: float) -> tuple[float, float]:
+    """Wait until `locator` shows "value ± pm unit" as the page rounds them (4 and 2 significant
+    figures); the two numbers it shows."""
+    pattern = re.compile(rf"(−?[0-9.]+) ± ([0-9.]+) {re.escape(unit)}")
+    deadline = time.monotonic() + TIMEOUT / 1000
+    while True:
+        text = locator.inner_text(timeout=TIMEOUT).strip()
+        match = pattern.fullmatch(text)
+        if match:
+            shown = float(match.group(1).replace("−", "-")), float(match.group(2))
+            if (
+                abs(shown[0] - value) <= 0.5 * 10 ** (math.floor(math.log10(abs(value))) - 3) + 1e-9
+                and abs(shown[1] - pm) <= 0.5 * 10 ** (math.floor(math.log10(pm)) - 1) + 1e-12
+            ):
+                return shown
+        assert time.monotonic() < deadline, f"the page shows {text!r}, not {value:.4g} ± {pm:.2g} {unit}"
+        time.sleep(0.1)
+
+
+def test_with_a_surrogate_a_moved_wall_changes_the_force_and_its_band(browser, surrogate_server, trained):
+    # the wall thickness is one of the surrogate's parameters: moving it moves FK(y), so Fy(P, 20 mm)
+    # and its ± (2 sd of the surrogate's FK) change; the page's numbers are lssa.design.explore's
+    from playwright.sync_api import expect
+
+    from lssa.design import explore
+
+    url, port, out = surrogate_server
+    tmp_path, design, model = trained
+    base = load_actuator(design)
+    surrogate = explore.open_surrogate(model, base)
+    specs = explore.controls(base)
+
+    def expected(values):
+        d, p = explore.design_from(base, specs, values, ties=True)
+        return explore.evaluate(d, p, at=20.0, surrogate=surrogate)
+
+    page = browser.new_page(viewport={"width": 1180, "height": 1250})
+    page.goto(url)
+    force_at = page.locator("#lssa-force-at")
+    start = expected({})
+    before = _shows_pm(force_at, "N", start.force_at, 2 * start.band.force_at_sd)
+    expect(page.locator(".lssa-surrogate")).to_contain_text("inside the sampled space", timeout=TIMEOUT)
+
+    # the wall 4 steps of 0.01 mm thicker by the keyboard (inside the model's 0.42-0.55 mm)
+    wall = _slider(page, "wall thickness [mm]")
+    wall.focus()
+    for _ in range(4):
+        wall.press("ArrowRight")
+    deadline = time.monotonic() + TIMEOUT / 1000
+    while (t := _slider_value(page, "wall thickness")) < 0.5134 - 1e-9:
+        assert time.monotonic() < deadline, f"the wall slider is at {t} mm"
+        time.sleep(0.1)
+    thick = expected({"fem.wall_thickness": t})
+    assert thick.band.inside and thick.force_at < start.force_at - 1.0  # a stiffer wall: less force
+    after = _shows_pm(force_at, "N", thick.force_at, 2 * thick.band.force_at_sd)
+    assert after != before
+    limit = thick.band.extension_limit_pm
+    _shows_pm(page.locator("#lssa-extension-limit"), "mm", thick.extension_limit, limit)
+
+    shot = os.environ.get("LSSA_EXPLORE_SCREENSHOT")
+    page.screenshot(path=shot or str(out.with_suffix(".png")), full_page=True)
+
+    # past the model's 0.55 mm: the page says that the surrogate extrapolates
+    for _ in range(6):
+        wall.press("ArrowRight")
+    expect(page.locator(".lssa-outside")).to_contain_text(
+        "outside the sampled space: the surrogate extrapolates", timeout=TIMEOUT
+    )
+    expect(page.locator(".lssa-outside")).to_contain_text("fem.wall_thickness", timeout=TIMEOUT)
+    page.close()

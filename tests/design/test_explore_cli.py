@@ -32,6 +32,7 @@ def run(*args):
             [DESIGN, "-o", "design.txt"],
             "lssa: error: --output design.txt: a design file is written as .toml",
         ),
+        ([DESIGN, "--surrogate", "nosuch.json"], "lssa: error: nosuch.json: no such surrogate model file"),
         (
             [DESIGN, "-o", "no/such/dir/x.toml"],
             "lssa: error: no/such/dir/x.toml: directory 'no/such/dir' does not exist",

@@ -62,18 +62,29 @@ def _check_port(address: str, port: int) -> None:
 )
 @click.option("--port", type=click.IntRange(1, 65535), default=5006, show_default=True, help="The TCP port.")
 @click.option("--show", is_flag=True, help="Open the page in the default web browser.")
-def explore(design, output, overwrite, pressure, address, port, show):
+@click.option(
+    "--surrogate",
+    "surrogate",
+    metavar="MODEL.json",
+    default=None,
+    help="A stiffness surrogate of lssa surrogate (DIR/model.json) over a space around DESIGN: FK(y) "
+    "follows the sliders of its parameters, with a band of ± 2 sd of its FK.",
+)
+def explore(design, output, overwrite, pressure, address, port, show, surrogate):
     """A local web page over DESIGN: sliders for its geometry, wall, ties and pressure; the force
     curve (Eq. 14), blocked force, extension limit and half-section follow them; a button writes
     the design file to --output.
 
-    The stiffness force FK(y) stays the design's polynomial (no stiffness surrogate yet): the page
-    and the written file say so. Stop the server with Ctrl-C.
+    Without --surrogate the stiffness force FK(y) stays the design's polynomial: the page and the
+    written file say so. With --surrogate MODEL.json FK(y) is the surrogate's for the design on the
+    page, the curve has its band (± 2 sd of FK) and each number its ±, and the page says when the
+    design is outside the sampled space. Stop the server with Ctrl-C.
 
     \b
     Example:
       lssa explore paper -o my-sleeve.toml       # then open http://127.0.0.1:5006/
       lssa explore my-sleeve.toml -o my-sleeve.toml --overwrite -p 150kPa
+      lssa explore paper --surrogate out/surrogate/model.json
     """
     from ..io.design import load_actuator
 
@@ -90,17 +101,21 @@ def explore(design, output, overwrite, pressure, address, port, show):
     from ..design import explore as explorer
 
     explorer.controls(actuator, p)  # an out-of-range pressure or an array design refused here
+    model = None if surrogate is None else explorer.open_surrogate(surrogate, actuator)
     target = explorer.SaveTarget(output, overwrite=overwrite)
     flush_notes()
     if not loopback:
         warn(f"--address {address}: the explorer is reachable from other machines on this network")
     _check_port(address, port)
+    fk = "" if model is None else f", FK from the surrogate {surrogate}"
     click.echo(
-        f"lssa explore: http://{address}:{port}/ ({design}; writes {target.path or 'nothing: no --output'}); "
+        f"lssa explore: http://{address}:{port}/ ({design}{fk}; writes {target.path or 'nothing: no --output'}); "
         "Ctrl-C stops",
         err=True,
     )
     try:
-        explorer.serve(actuator, str(design), target, pressure=p, address=address, port=port, show=show)
+        explorer.serve(
+            actuator, str(design), target, pressure=p, address=address, port=port, show=show, surrogate=model
+        )
     except OSError as exc:  # the port taken, or an address this machine does not have
         raise InputError(f"cannot listen there ({exc.strerror or exc})", where=f"{address}:{port}") from None

@@ -1,17 +1,28 @@
 """The design explorer (``lssa explore DESIGN``): a local browser app over one design.
 
 Sliders for the geometry (the radii, fold length, fold angle and fold count), the wall thickness,
-the tie-restraining layers and the pressure; the force curve (Eq. 14 over the stroke at the chosen
-pressure), the blocked force, the extension limit and the half-section drawing follow each change;
-a button writes the design file to the one path the user gave on the command line.
+the tie-restraining layers, the pressure and the extension where Fy(P, y) is given; the force curve
+(Eq. 14 over the stroke at the chosen pressure), the blocked force, Fy(P, y), the extension limit and
+the half-section drawing follow each change; a button writes the design file to the one path the
+user gave on the command line.
 
 What the page changes and what it does not
 ------------------------------------------
 Eq. 14 is ``Fy = P (A1 + A2 - A3) - FK(y)``: the sliders of the geometry and the pressure act on it
-through the projected areas. The stiffness force FK(y) is the design's polynomial and stays as it
-is: the explorer does not use a stiffness surrogate (:mod:`lssa.design.surrogate`) yet, so the wall
-thickness and the ties (which act on FK through the material) change only the design file's ``[fem]`` and ``[ties]`` tables, read by
-``lssa fem``; the page and the written file say so.
+through the projected areas. Without a stiffness surrogate the stiffness force FK(y) is the
+design's polynomial and stays as it is, so the wall thickness and the ties (which act on FK through
+the material) change only the design file's ``[fem]`` and ``[ties]`` tables, read by ``lssa fem``;
+the page and the written file say so.
+
+With a stiffness surrogate (``--surrogate MODEL.json``, :mod:`lssa.design.surrogate`; see
+:func:`open_surrogate`) FK(y) is the surrogate's for the design on the page: a cubic fitted by
+least squares to its FK at the sampled extensions (as ``lssa sweep`` takes it), so the sliders of
+the model's parameters (e.g. the fold angle, fold length and FE wall thickness) move FK too. The
+band is ± 2 standard deviations of the surrogate's FK (``F = P A - FK`` with A exact: the band on F
+is the band on FK), over the sampled extensions only; every number says its ± and the page says
+when the design is outside the sampled space (outside the model's bounds, far from its samples,
+or a value the model does not vary moved away from the starting design's, which its FE samples
+held).
 
 Safety (DESIGN.md, "Design at scale")
 --------------------------------------
@@ -23,7 +34,8 @@ the path given with ``-o/--output`` only, and a file that existed before the exp
 only with ``--overwrite`` (the explorer's own earlier save in the same run is replaced).
 
 The pure part of this module (:func:`controls`, :func:`design_from`, :func:`evaluate`,
-:func:`explored_design_toml`) needs neither Panel nor a browser; :func:`build_page` and
+:func:`explored_design_toml`, :func:`open_surrogate`) needs neither Panel nor a browser (the
+surrogate needs scikit-learn, the ``design`` extra); :func:`build_page` and
 :func:`serve` import Panel (the ``explore`` extra) when called.
 """
 
@@ -46,7 +58,7 @@ from ..model.actuator import Actuator
 from ..model.geometry import SleeveGeometry
 from ..model.limits import TESTED_PRESSURE as _TESTED_PRESSURE
 from ..units import convert, parse, to_internal
-from .spec import fold_gap, wall_gap
+from .spec import _base_value, fold_gap, wall_gap
 
 __all__ = [
     "Control",
@@ -54,6 +66,11 @@ __all__ = [
     "design_from",
     "Evaluation",
     "evaluate",
+    "Band",
+    "PageSurrogate",
+    "open_surrogate",
+    "BAND_SD",
+    "AT_EXTENSION",
     "explored_design_toml",
     "SaveTarget",
     "wall_centre_line",
@@ -70,6 +87,10 @@ DEFAULT_PRESSURE = 0.125
 TESTED_PRESSURE = _TESTED_PRESSURE
 #: The FE's wall thickness where the design's [fem] table has none (lssa.fem.section's default). [mm]
 FE_DEFAULT_WALL = 0.5
+#: Where the page gives Fy(P, y) when it opens (or the stroke, if shorter). [mm]
+AT_EXTENSION = 20.0
+#: The band's half-width in the surrogate's predictive standard deviations (the page's ±).
+BAND_SD = 2.0
 #: A tie strip's defaults where the design has no [ties] table (lssa.fem.ties' defaults).
 TIE_DEFAULTS = MappingProxyType({"levels": "all", "thickness": 0.5, "width": 2.0, "count": 8})
 
@@ -206,6 +227,21 @@ def controls(actuator: Actuator, pressure: float = DEFAULT_PRESSURE) -> tuple[Co
     if not 0.0 <= kpa <= 300.0:
         raise InputError(f"{kpa:g} kPa: must be in [0, 300] kPa", where="--pressure")
     out.append(Control("pressure", "pressure P", "kPa", "pressure", 0.0, 300.0, 1.0, kpa))
+    # where the page gives Fy(P, y): 20 mm (Fig. 5's middle; the surrogate's spec's operating
+    # extension) or the stroke if shorter, on a range to twice the design's stroke
+    at = round(min(AT_EXTENSION, g.stroke), 2)
+    out.append(
+        Control(
+            "extension",
+            "extension y of Fy(P, y)",
+            "mm",
+            "length",
+            0.0,
+            max(round(2 * g.stroke, 2), 1.0),
+            0.01,
+            at,
+        )
+    )
     return tuple(out)
 
 
@@ -225,6 +261,9 @@ def design_from(
         control's initial value; unknown keys are refused.
     ties : bool
         Whether the design has tie-restraining layers (the page's check box).
+
+    The ``extension`` slider (where the page gives Fy) is checked like the others; it is not part
+    of the design.
 
     Raises
     ------
@@ -265,6 +304,185 @@ def design_from(
 
 
 @dataclass(frozen=True)
+class PageSurrogate:
+    """A stiffness surrogate on the page (:func:`open_surrogate`).
+
+    Attributes
+    ----------
+    model : lssa.design.surrogate.Surrogate
+    path : str
+        Its model file, as given.
+    start : Actuator
+        The design the explorer started from: the values the model does not vary are taken to be
+        the ones its FE samples held, so a design whose other values moved away from them is
+        outside the sampled space.
+    """
+
+    model: Any
+    path: str
+    start: Actuator
+
+    def x(self, design: Actuator) -> np.ndarray:
+        """`design`'s values of the model's parameters (internal units, the model's order); where
+        the design has none (a tie value with the ties removed: outside the sampled space), the
+        starting design's."""
+        values = []
+        for key in self.model.parameters:
+            value = _base_value(design, key, "the design on the page")
+            values.append(float(_base_value(self.start, key, self.path) if value is None else value))
+        return np.array([values])
+
+
+def open_surrogate(path: str | os.PathLike, start: Actuator) -> PageSurrogate:
+    """Read a model file of ``lssa surrogate`` (:func:`lssa.design.surrogate.load`) for the page
+    over `start`.
+
+    Raises
+    ------
+    InputError
+        One line, naming the file: missing or not a model file (the surrogate's own messages), a
+        model of a value the design does not give, or a model of another base design: the
+        starting design outside the model's bounds in one of its parameters (the model file does
+        not record its base design; its bounds are what it says of it).
+    """
+    from .spec import KEYS
+    from .surrogate import load
+
+    where = str(path)
+    model = load(path)
+    for key in model.parameters:
+        if key not in KEYS or key.startswith("stiffness."):
+            raise InputError(
+                f"the surrogate varies {key!r}, which is no design-file value the page holds", where=where
+            )
+        if _base_value(start, key, where) is None:
+            raise InputError(
+                f"the surrogate varies {key}, which the starting design does not give", where=where
+            )
+    page = PageSurrogate(model, where, start)
+    prediction = model.predict(page.x(start))
+    if not prediction.in_bounds[0]:
+        x = page.x(start)[0]
+        for key, value, low, high in zip(model.parameters, x, model.low, model.high):
+            if not low - 1e-9 * max(abs(low), 1.0) <= value <= high + 1e-9 * max(abs(high), 1.0):
+                raise InputError(
+                    f"a model of another base design: its {key} spans {_show(key, low)}-{_show(key, high)}, "
+                    f"the starting design's is {_show(key, value)} (train one around this design: lssa surrogate)",
+                    where=where,
+                )
+    return page
+
+
+def _show(key: str, value: float) -> str:
+    from .spec import KEYS
+
+    kind = KEYS[key]
+    if kind == "angle":
+        return f"{math.degrees(value):.4g} deg"
+    if kind == "length":
+        return f"{value:.4g} mm"
+    return f"{value:.4g}"
+
+
+@dataclass(frozen=True)
+class Band:
+    """The stiffness surrogate's band on one design's force curve (:func:`evaluate`).
+
+    Attributes
+    ----------
+    sd : numpy.ndarray
+        The surrogate's predictive standard deviation of FK at each of the evaluation's
+        extensions (:meth:`lssa.design.surrogate.Prediction.at`: linear between the sampled
+        extensions); NaN beyond the largest, where the band is not known. [N]
+    lower, upper : numpy.ndarray
+        Fy ∓ :data:`BAND_SD` sd (NaN where `sd` is). [N]
+    sampled_to : float
+        The largest sampled extension. [mm]
+    blocked_force_sd, force_at_sd : float
+        sd of FK at 0 and at the evaluation's `at` (NaN beyond `sampled_to`). [N]
+    extension_limit_range : tuple of float
+        Where Fy - 2 sd and Fy + 2 sd fall to 0 (the stroke where one stays positive over it; NaN
+        where that is beyond `sampled_to`, not known). [mm]
+    extension_limit_pm : float
+        The page's ± of y*: the larger side of `extension_limit_range` about y* (NaN where not
+        known). [mm]
+    inside : bool
+        Inside the sampled space (:attr:`Prediction.inside`, and every value the model does not
+        vary as the starting design's).
+    why : str
+        Why not, "" when inside.
+    """
+
+    sd: np.ndarray
+    lower: np.ndarray
+    upper: np.ndarray
+    sampled_to: float
+    blocked_force_sd: float
+    force_at_sd: float
+    extension_limit_range: tuple[float, float]
+    extension_limit_pm: float
+    inside: bool
+    why: str
+
+
+def _first_zero(y: np.ndarray, f: np.ndarray) -> float:
+    """The first y where `f` (sampled at `y`) falls to 0 or below, linear between samples; the
+    last y where `f` stays positive throughout; NaN where `f` turns unknown (NaN) first."""
+    below = np.flatnonzero(~(f > 0.0))  # NaN counts: unknown there
+    if below.size == 0:
+        return float(y[-1])
+    i = int(below[0])
+    if not np.isfinite(f[i]):
+        return math.nan
+    if i == 0:
+        return float(y[0])
+    return float(y[i - 1] + (y[i] - y[i - 1]) * f[i - 1] / (f[i - 1] - f[i]))
+
+
+def _held_moved(design: Actuator, start: Actuator, varied: tuple[str, ...]) -> list[str]:
+    """The page's values other than the model's parameters that differ from the starting design's."""
+    now = {c.key: c for c in controls(design)}
+    was = {c.key: c for c in controls(start)}
+    moved = []
+    ties = design.ties is not None and start.ties is not None  # else: "added" or "removed" below
+    for key, c in was.items():
+        if key in varied or key in ("pressure", "extension") or (key.startswith("ties.") and not ties):
+            continue
+        if abs(float(now[key].value) - float(c.value)) > 1e-9 * max(abs(float(c.value)), 1.0):
+            unit = "" if c.unit == "-" else f" {c.unit}"
+            moved.append(f"{c.label} {now[key].value:g}{unit} (its FE samples: {c.value:g}{unit})")
+    if (design.ties is None) != (start.ties is None):
+        moved.append("tie-restraining layers " + ("added" if design.ties is not None else "removed"))
+    return moved
+
+
+def _with_surrogate(actuator: Actuator, surrogate: PageSurrogate):
+    """`actuator` with FK(y) the surrogate's cubic, and the surrogate's prediction for it."""
+    from ..model.stiffness import StiffnessPolynomial, fit_stiffness
+
+    prediction = surrogate.model.predict(surrogate.x(actuator))
+    # the cubic by least squares through the GP's FK at the sampled extensions: the same cubic as
+    # lssa.design.surrogate.polynomials gives lssa sweep and lssa optimize (a test checks it)
+    cubic = fit_stiffness(prediction.extension, prediction.mean[0], degree=3).coefficients
+    stiffness = StiffnessPolynomial(
+        tuple(float(v) for v in cubic),
+        source=f"the stiffness surrogate {surrogate.path} (a cubic fitted to its FK at "
+        f"{prediction.extension[0]:g}-{prediction.extension[-1]:g} mm)",
+    )
+    design = Actuator(
+        actuator.geometry,
+        stiffness,
+        actuator.material,
+        actuator.name,
+        actuator.metadata,
+        actuator.fem,
+        actuator.ties,
+        actuator.pneumatics,
+    )
+    return design, prediction
+
+
+@dataclass(frozen=True)
 class Evaluation:
     """What the page shows of one design at one pressure (Eq. 14).
 
@@ -297,6 +515,12 @@ class Evaluation:
         negative: they interpenetrate. The gap only grows as the folds open. [mm]
     fold_gap : float
         A wall's own parallel legs' surfaces apart at rest (:func:`lssa.design.spec.fold_gap`). [mm]
+    at : float
+        Where :attr:`force_at` is. [mm]
+    force_at : float
+        Fy(P, `at`); NaN beyond the stroke. [N]
+    band : Band or None
+        The stiffness surrogate's band (None without a surrogate; FK is then the design's own).
     """
 
     pressure: float
@@ -312,10 +536,29 @@ class Evaluation:
     wall_thickness: float
     wall_gap: float
     fold_gap: float
+    at: float = math.nan
+    force_at: float = math.nan
+    band: Band | None = None
 
 
-def evaluate(actuator: Actuator, pressure: float, *, samples: int = 201) -> Evaluation:
+def evaluate(
+    actuator: Actuator,
+    pressure: float,
+    *,
+    samples: int = 201,
+    at: float | None = None,
+    surrogate: PageSurrogate | None = None,
+) -> Evaluation:
     """Eq. 14 of `actuator` over its stroke at `pressure` [MPa], with its limits.
+
+    Parameters
+    ----------
+    at : float, optional
+        Where to give Fy(P, y) (:attr:`Evaluation.force_at`). [mm]
+    surrogate : PageSurrogate, optional
+        FK(y) from the stiffness surrogate (a cubic fitted to its FK at the sampled extensions, as
+        ``lssa sweep`` takes it) in place of the design's polynomial, with its band
+        (:attr:`Evaluation.band`).
 
     Examples
     --------
@@ -328,6 +571,9 @@ def evaluate(actuator: Actuator, pressure: float, *, samples: int = 201) -> Eval
     >>> round(e.pressure_area, 1), round(e.blocked_force, 2), e.stroke, e.limited_by
     (958.2, 95.82, 40.0, 'balance')
     """
+    prediction = None
+    if surrogate is not None:
+        actuator, prediction = _with_surrogate(actuator, surrogate)
     g = actuator.geometry
     y = np.linspace(0.0, g.stroke, samples)
     y[-1] = g.stroke
@@ -336,29 +582,88 @@ def evaluate(actuator: Actuator, pressure: float, *, samples: int = 201) -> Eval
     limit = actuator.extension_limit(pressure)
     t = _fem_length(dict(actuator.fem or {}), "wall_thickness", FE_DEFAULT_WALL, "[fem]")
     wall = wall_gap(g.outer_wall_radius, g.inner_wall_radius, g.fold_length, g.fold_angle, t)
+    force = np.asarray(result.force, dtype=float)
+    at = math.nan if at is None else float(at)
+    force_at = float(actuator.force(pressure, at).force) if 0.0 <= at <= g.stroke else math.nan
+    extension_limit = float(limit.extension)
+    band = None
+    if prediction is not None:
+        band = _band(y, force, at, extension_limit, prediction, actuator, surrogate)
     return Evaluation(
         pressure=float(pressure),
         extension=y,
-        force=np.asarray(result.force, dtype=float),
+        force=force,
         pressure_force=pressure * area,
         stiffness_force=np.asarray(actuator.stiffness.force(y), dtype=float),
         blocked_force=float(actuator.blocked_force(pressure).force),
-        extension_limit=float(limit.extension),
+        extension_limit=extension_limit,
         limited_by=str(limit.limited_by),
         stroke=float(g.stroke),
         pressure_area=float(area[0]),
         wall_thickness=t,
         wall_gap=float(wall),
         fold_gap=float(fold_gap(g.fold_length, g.fold_angle, t)),
+        at=at,
+        force_at=force_at,
+        band=band,
     )
 
 
-def explored_design_toml(design: Actuator, started_from: str, changed: Mapping[str, str]) -> str:
+def _band(y, force, at, extension_limit, prediction, design, surrogate) -> Band:
+    """The surrogate's band on Fy over `y`, and the ± of the numbers."""
+
+    def sd_at(v: float) -> float:
+        return float(prediction.at(v)[1][0]) if math.isfinite(v) else math.nan
+
+    sd = np.array([sd_at(v) for v in y])
+    lower, upper = force - BAND_SD * sd, force + BAND_SD * sd
+    low, high = _first_zero(y, lower), _first_zero(y, upper)
+    pm = max(extension_limit - low, high - extension_limit)
+    why = _outside(design, prediction, surrogate)
+    return Band(
+        sd=sd,
+        lower=lower,
+        upper=upper,
+        sampled_to=float(prediction.extension[-1]),
+        blocked_force_sd=sd_at(0.0),
+        force_at_sd=sd_at(at),
+        extension_limit_range=(low, high),
+        extension_limit_pm=float(pm) if math.isfinite(pm) else math.nan,
+        inside=not why,
+        why=why,
+    )
+
+
+def _outside(design: Actuator, prediction, surrogate: PageSurrogate) -> str:
+    """Why `design` is outside the surrogate's sampled space ("" when it is inside)."""
+    why = []
+    if not prediction.in_bounds[0]:
+        x = surrogate.x(design)[0]
+        why += [
+            f"{k} {_show(k, v)} beyond its sampled {_show(k, lo)}-{_show(k, hi)}"
+            for k, v, lo, hi in zip(surrogate.model.parameters, x, surrogate.model.low, surrogate.model.high)
+            if not lo - 1e-12 <= v <= hi + 1e-12
+        ]
+    elif not prediction.inside[0]:
+        why.append("farther from its FE samples than their largest gap")
+    why += _held_moved(design, surrogate.start, surrogate.model.parameters)
+    return "; ".join(why)
+
+
+def explored_design_toml(
+    design: Actuator,
+    started_from: str,
+    changed: Mapping[str, str],
+    *,
+    surrogate: PageSurrogate | None = None,
+) -> str:
     """The design file text of `design` as the explorer writes it (:func:`lssa.io.design.design_toml`).
 
     The metadata say where it started and that it was edited (the starting design's statements of
     what was identified or measured no longer hold for changed values, so they are left out); the
-    stiffness says that FK was not re-derived for the changed geometry.
+    stiffness says that FK was not re-derived for the changed geometry. With `surrogate`, FK(y) is
+    the surrogate's for this design (the cubic the page used), and ``[metadata] stiffness_sd`` and
+    ``in_sampled_space`` say how far to trust it, as ``lssa optimize``'s design files do.
 
     Parameters
     ----------
@@ -386,10 +691,25 @@ def explored_design_toml(design: Actuator, started_from: str, changed: Mapping[s
     )
     stiffness_note = (
         "FK(y) is the starting design's, NOT re-derived for the changed geometry, wall or ties "
-        "(the explorer uses no stiffness surrogate): run `lssa fem DESIGN --case stiffness`"
+        "(the explorer ran without a stiffness surrogate): run `lssa fem DESIGN --case stiffness`"
     )
     comments = {key: f"set in lssa explore ({was})" for key, was in changed.items()}
-    if changed:
+    if surrogate is not None:
+        design, prediction = _with_surrogate(design, surrogate)
+        e = prediction.extension
+        why = _outside(design, prediction, surrogate)
+        metadata["stiffness_sd"] = (
+            f"{prediction.std[0].max():.4g} N (the GP's largest std over {e[0]:g}-{e[-1]:g} mm)"
+        )
+        metadata["in_sampled_space"] = (
+            "yes" if not why else f"NO: outside the surrogate's sampled space ({why})"
+        )
+        stiffness_note = (
+            "FK(y) of this design from the stiffness surrogate, not checked by the FE ([metadata] "
+            "stiffness_sd, in_sampled_space): run `lssa fem DESIGN --case stiffness`"
+        )
+        comments["stiffness.coefficients"] = stiffness_note
+    elif changed:
         comments["stiffness.coefficients"] = stiffness_note
     out = Actuator(
         design.geometry,
@@ -452,10 +772,29 @@ def _numbers_html(e: Evaluation) -> str:
         "failed": "the root finder did not converge",
     }.get(e.limited_by, e.limited_by)
     touching = '<b class="lssa-flag" style="color:#b00020">the walls interpenetrate</b>'
+    b = e.band
+    unknown = "" if b is None else f"± not known: beyond the surrogate's sampled 0–{b.sampled_to:g} mm"
+
+    def pm(value: float, sd: float, unit: str, note: str) -> tuple[str, str]:
+        """The value with its ± 2 sd where there is a surrogate, and its note."""
+        if b is None or not math.isfinite(value):
+            return _fmt(value, unit), note
+        if not math.isfinite(sd):
+            return _fmt(value, unit), f"{note}; {unknown}" if note else unknown
+        return f"{_fmt(value, '')[:-1]} ± {_fmt(sd, unit, 2)}", note
+
+    at_note = "Eq. 14" if math.isfinite(e.force_at) else "beyond the stroke"
+    force_at = pm(e.force_at, BAND_SD * b.force_at_sd if b else math.nan, "N", at_note)
+    blocked = pm(e.blocked_force, BAND_SD * b.blocked_force_sd if b else math.nan, "N", "Eq. 14 at y = 0")
+    limit = pm(e.extension_limit, b.extension_limit_pm if b else math.nan, "mm", why)
+    if b is not None and math.isfinite(b.extension_limit_pm):
+        low, high = b.extension_limit_range
+        limit = (limit[0], f"{why}; Fy ∓ 2 sd fall to 0 at {_fmt(low, 'mm')} and {_fmt(high, 'mm')}")
     rows = [
         ("pressure", "lssa-pressure", _fmt(kpa, "kPa"), ""),
-        ("blocked force Fy(P, 0)", "lssa-blocked-force", _fmt(e.blocked_force, "N"), "Eq. 14 at y = 0"),
-        ("extension limit y*", "lssa-extension-limit", _fmt(e.extension_limit, "mm"), why),
+        ("blocked force Fy(P, 0)", "lssa-blocked-force", *blocked),
+        (f"net force Fy(P, y) at y = {_fmt(e.at, 'mm')}", "lssa-force-at", *force_at),
+        ("extension limit y*", "lssa-extension-limit", *limit),
         ("geometric stroke n S (1 − sin θ₀)", "lssa-stroke", _fmt(e.stroke, "mm"), ""),
         ("pressure area A₁ + A₂ − A₃ at rest", "lssa-pressure-area", _fmt(e.pressure_area, "mm²"), ""),
         (
@@ -484,7 +823,25 @@ def _numbers_html(e: Evaluation) -> str:
         if e.pressure > TESTED_PRESSURE * (1 + 1e-9)
         else ""
     )
-    return f'<table class="lssa-numbers">{body}</table>{warning}'
+    return f'{_surrogate_html(e)}<table class="lssa-numbers">{body}</table>{warning}'
+
+
+def _surrogate_html(e: Evaluation) -> str:
+    """The line above the numbers: where FK comes from, what ± means, and whether the surrogate
+    extrapolates for this design."""
+    b = e.band
+    if b is None:
+        return ""
+    text = (
+        '<p class="lssa-surrogate">FK(y) from the stiffness surrogate; ± is '
+        f"{BAND_SD:g} sd of its FK (the band on the curve likewise, over its sampled 0–{b.sampled_to:g} mm)"
+    )
+    if b.inside:
+        return text + ": inside the sampled space.</p>"
+    return (
+        text + '.</p><p class="lssa-flag lssa-outside" style="color:#b00020"><b>outside the sampled space: '
+        f"the surrogate extrapolates</b> ({html.escape(b.why)})</p>"
+    )
 
 
 def wall_centre_line(
@@ -562,13 +919,36 @@ def _section_title(g: SleeveGeometry, e: Evaluation) -> str:
 
 _CAVEAT = (
     "Eq. 14: Fy = P (A₁ + A₂ − A₃) − FK(y). FK(y) is the starting design's stiffness polynomial and "
-    "does not follow the sliders: the explorer uses no stiffness surrogate yet, so the wall "
-    "thickness and the ties change only the design file's [fem] and [ties] tables (for `lssa fem`), "
-    "and no uncertainty band is drawn."
+    "does not follow the sliders: started without a stiffness surrogate (`--surrogate MODEL.json`), "
+    "the wall thickness and the ties change only the design file's [fem] and [ties] tables (for "
+    "`lssa fem`), and no uncertainty band is drawn."
 )
 
 
-def build_page(actuator: Actuator, started_from: str, target: SaveTarget, pressure: float = DEFAULT_PRESSURE):
+def _surrogate_caveat(surrogate: PageSurrogate) -> str:
+    labels = {c.key: c.label for c in controls(surrogate.start)}
+    varied = ", ".join(labels.get(k, k) for k in surrogate.model.parameters)
+    top = float(surrogate.model.extension[-1])
+    return (
+        "Eq. 14: Fy = P (A₁ + A₂ − A₃) − FK(y). FK(y) is the stiffness surrogate's "
+        f"({html.escape(Path(surrogate.path).name)}, a GP of {surrogate.model.x.shape[0]} FE designs "
+        f"over {varied}) for the design on the page: a cubic fitted to its FK at "
+        f"{surrogate.model.extension[0]:g}–{top:g} mm, as `lssa sweep` takes it. The shaded band is "
+        f"Fy ± {BAND_SD:g} sd of the surrogate's FK (the pressure force is exact), drawn over the "
+        f"sampled 0–{top:g} mm only: beyond, FK is the cubic's extrapolation and its uncertainty is "
+        "not known. Its FE samples held every other value at the starting design's: moving those "
+        "takes the design outside the sampled space, and the page says so. Not checked by the FE: "
+        "`lssa fem DESIGN --case stiffness`."
+    )
+
+
+def build_page(
+    actuator: Actuator,
+    started_from: str,
+    target: SaveTarget,
+    pressure: float = DEFAULT_PRESSURE,
+    surrogate: PageSurrogate | None = None,
+):
     """The explorer's page for one browser session (a Panel layout).
 
     Parameters
@@ -581,9 +961,11 @@ def build_page(actuator: Actuator, started_from: str, target: SaveTarget, pressu
         Where the button writes.
     pressure : float
         The pressure the page opens at. [MPa]
+    surrogate : PageSurrogate, optional
+        FK(y) and its band from the stiffness surrogate (:func:`open_surrogate`).
     """
     import panel as pn
-    from bokeh.models import ColumnDataSource, Range1d, Span
+    from bokeh.models import ColumnDataSource, Label, Range1d, Span
     from bokeh.plotting import figure as bokeh_figure
 
     specs = controls(actuator, pressure)
@@ -605,6 +987,7 @@ def build_page(actuator: Actuator, started_from: str, target: SaveTarget, pressu
 
     source = ColumnDataSource({"y": [], "force": [], "pressure_force": [], "stiffness_force": []})
     points = ColumnDataSource({"y": [], "force": []})
+    band = ColumnDataSource({"y": [], "lower": [], "upper": [], "pm": []})
     plot = bokeh_figure(
         frame_height=300,
         frame_width=400,
@@ -613,6 +996,29 @@ def build_page(actuator: Actuator, started_from: str, target: SaveTarget, pressu
         title="Eq. 14 over the stroke",
         tools="pan,wheel_zoom,box_zoom,reset,save",
     )
+    if surrogate is not None:
+        plot.varea(
+            "y",
+            "lower",
+            "upper",
+            source=band,
+            color="#1f5fa8",
+            alpha=0.25,
+            legend_label=f"Fy ± {BAND_SD:g} sd of FK (surrogate)",
+        )
+        top = float(surrogate.model.extension[-1])
+        plot.add_layout(Span(location=top, dimension="height", line_color="#1f5fa8", line_dash="dotted"))
+        plot.add_layout(
+            Label(
+                x=top,
+                y=4,
+                y_units="screen",
+                x_offset=3,
+                text=f"sampled to {top:g} mm",
+                text_font_size="8pt",
+                text_color="#1f5fa8",
+            )
+        )
     plot.line("y", "force", source=source, line_width=2.5, color="#1f5fa8", legend_label="net force Fy [N]")
     plot.line(
         "y",
@@ -626,6 +1032,19 @@ def build_page(actuator: Actuator, started_from: str, target: SaveTarget, pressu
         "y", "stiffness_force", source=source, line_dash="dotted", color="#555555", legend_label="FK(y) [N]"
     )
     plot.scatter("y", "force", source=points, size=9, color="#1f5fa8")
+    spread = None  # the band's half-width on its own scale (a good surrogate's is a line's width above)
+    if surrogate is not None:
+        spread = bokeh_figure(
+            frame_height=110,
+            frame_width=400,
+            x_range=plot.x_range,
+            x_axis_label="extension y [mm]",
+            y_axis_label=f"{BAND_SD:g} sd [N]",
+            title=f"the band's half-width: {BAND_SD:g} sd of the surrogate's FK",
+            tools="pan,wheel_zoom,box_zoom,reset,save",
+        )
+        spread.line("y", "pm", source=band, line_width=2, color="#1f5fa8")
+        spread.add_layout(Span(location=top, dimension="height", line_color="#1f5fa8", line_dash="dotted"))
     plot.add_layout(Span(location=0.0, dimension="width", line_color="#999999", line_width=1))
     plot.add_layout(plot.legend[0], "right")
     section = {
@@ -674,7 +1093,7 @@ def build_page(actuator: Actuator, started_from: str, target: SaveTarget, pressu
     def changed_keys(design: Actuator) -> dict[str, str]:
         out = {}
         for c in specs:
-            if c.key == "pressure" or (c.key.startswith("ties.") and not ties_box.value):
+            if c.key in ("pressure", "extension") or (c.key.startswith("ties.") and not ties_box.value):
                 continue
             now = widgets[c.key].value
             if abs(float(now) - float(c.value)) > 1e-12:
@@ -686,7 +1105,7 @@ def build_page(actuator: Actuator, started_from: str, target: SaveTarget, pressu
     def update(*_events) -> None:
         try:
             design, p = design_from(actuator, specs, values(), ties=ties_box.value)
-            e = evaluate(design, p)
+            e = evaluate(design, p, at=float(widgets["extension"].value), surrogate=surrogate)
         except InputError as exc:
             status.object = f'<p class="lssa-error" style="color:#b00020">{html.escape(str(exc))}</p>'
             save.disabled = True
@@ -698,6 +1117,14 @@ def build_page(actuator: Actuator, started_from: str, target: SaveTarget, pressu
             "pressure_force": e.pressure_force,
             "stiffness_force": e.stiffness_force,
         }
+        if e.band is not None:
+            known = np.isfinite(e.band.sd)  # the band only where the surrogate sampled FK
+            band.data = {
+                "y": e.extension[known],
+                "lower": e.band.lower[known],
+                "upper": e.band.upper[known],
+                "pm": BAND_SD * e.band.sd[known],
+            }
         ys = [0.0] + ([e.extension_limit] if math.isfinite(e.extension_limit) else [])
         points.data = {"y": ys, "force": [e.blocked_force] + ([0.0] if len(ys) > 1 else [])}
         numbers.object = _numbers_html(e)
@@ -712,7 +1139,7 @@ def build_page(actuator: Actuator, started_from: str, target: SaveTarget, pressu
     def on_save(_event) -> None:
         design = state["design"]
         try:
-            text = explored_design_toml(design, started_from, changed_keys(design))
+            text = explored_design_toml(design, started_from, changed_keys(design), surrogate=surrogate)
             path = target.write(text)
         except (InputError, OSError) as exc:
             status.object = f'<p class="lssa-error" style="color:#b00020">{html.escape(str(exc))}</p>'
@@ -734,12 +1161,13 @@ def build_page(actuator: Actuator, started_from: str, target: SaveTarget, pressu
     side = pn.Column(
         pn.pane.Markdown("### geometry"),
         *geometry,
-        pn.pane.Markdown("### wall and ties (FE only)"),
+        pn.pane.Markdown("### wall and ties" + (" (FE only)" if surrogate is None else "")),
         widgets["fem.wall_thickness"],
         ties_box,
         *ties_widgets,
         pn.pane.Markdown("### load"),
         widgets["pressure"],
+        widgets["extension"],
         save,
         width=360,
     )
@@ -748,8 +1176,9 @@ def build_page(actuator: Actuator, started_from: str, target: SaveTarget, pressu
         numbers,
         status,
         pn.pane.Bokeh(plot),
+        *([] if spread is None else [pn.pane.Bokeh(spread)]),
         pn.pane.Bokeh(drawing),
-        pn.pane.Markdown(_CAVEAT, width=620),
+        pn.pane.Markdown(_CAVEAT if surrogate is None else _surrogate_caveat(surrogate), width=620),
     )
     return pn.Row(side, main)
 
@@ -763,6 +1192,7 @@ def serve(
     address: str = "127.0.0.1",
     port: int = 5006,
     show: bool = False,
+    surrogate: PageSurrogate | None = None,
 ) -> None:
     """Serve the explorer at ``http://address:port/`` until interrupted (Ctrl-C).
 
@@ -776,13 +1206,15 @@ def serve(
         The TCP port.
     show : bool
         Open the page in the default browser.
+    surrogate : PageSurrogate, optional
+        As :func:`build_page`.
     """
     import panel as pn
 
     controls(actuator, pressure)  # bad input refused before the server starts
     origins = [f"{address}:{port}"] + ([f"localhost:{port}"] if address == "127.0.0.1" else [])
     pn.serve(
-        {"/": lambda: build_page(actuator, started_from, target, pressure)},
+        {"/": lambda: build_page(actuator, started_from, target, pressure, surrogate)},
         address=address,
         port=port,
         websocket_origin=origins,
