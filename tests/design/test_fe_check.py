@@ -167,3 +167,24 @@ def test_optimize_writes_the_check_beside_the_front(surrogate_space, tmp_path, m
     )
     assert none.exit_code == 0 and not (tmp_path / "out2" / "fe_check.csv").exists()
     assert "no design was checked by the FE model" in none.output
+
+
+def test_the_shipped_problem_is_the_surrogates_space(tmp_path):
+    # examples/optimize-surrogate.toml takes the model `lssa surrogate examples/surrogate.toml -o
+    # out/surrogate` writes (docs/optimize.md): the same varied keys and bounds, so that model fits it
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[2]
+    trained_on = read_spec(root / "examples" / "surrogate.toml")
+    run = S.train(trained_on, tmp_path / "t", samples=8, held_out=0, solve=eq10_stand_in, key=stand_in_key)
+    (tmp_path / "out" / "surrogate").mkdir(parents=True)
+    run.model.save(tmp_path / "out" / "surrogate" / "model.json")
+    (tmp_path / "examples").mkdir()
+    spec = tmp_path / "examples" / "optimize-surrogate.toml"
+    spec.write_text(
+        (root / "examples" / "optimize-surrogate.toml").read_text(encoding="utf-8"), encoding="utf-8"
+    )
+    space = read_spec(spec)
+    assert space.stiffness == "surrogate"
+    assert [p.key for p in space.parameters] == [p.key for p in trained_on.parameters]
+    np.testing.assert_array_equal(space.bounds, trained_on.bounds)
