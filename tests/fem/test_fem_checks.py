@@ -517,3 +517,104 @@ def test_the_lanczos_vectors_of_the_stability_check():
 
     assert [_lanczos_vectors(k, 1000) for k in (1, 3, 4, 5, 10)] == [8, 8, 9, 11, 21]
     assert _lanczos_vectors(3, 5) == 5 and _lanczos_vectors(1, 4) == 4
+
+
+# --- the eigen searches' limits, on spectra known by construction (issue 26, item 8) ------------
+
+
+def test_lowest_mode_with_four_negative_eigenvalues():
+    # diag(-1, -2, -3, -4, 0.5, 0.6, 5, 6): the lowest eigenvalue of a diagonal matrix is its
+    # least entry, -4, with the fourth unit vector. The pivots count 4 negative; the search at 0
+    # asks for 4 + 2 = 6 = n - 2 eigenvalues, which hold all four (|-4| < 5): it must stop there.
+    # The search near -1e-6 scale (4 eigenvalues) would give 0.5, 0.6, -1, -2 and so -2, and five
+    # eigenvalues at 0 (one fewer) miss -4 too. Tolerance: ARPACK's 1e-8 on an exact spectrum.
+    from lssa.fem.checks import lowest_mode
+
+    value, vector = lowest_mode(sp.diags([-1.0, -2.0, -3.0, -4.0, 0.5, 0.6, 5.0, 6.0]))
+    assert value == pytest.approx(-4.0, rel=1e-8)
+    assert np.abs(vector) == pytest.approx([0, 0, 0, 1, 0, 0, 0, 0], abs=1e-8)
+
+
+def test_lowest_mode_of_singular_tangents_searches_four_near_the_shift():
+    # An exact zero pivot: no factorization (splu: "exactly singular"), so the search is near
+    # -1e-6 scale, for min(4, n - 2) eigenvalues. diag(0, 1, 2, -3, 5, 6): the four nearest the
+    # shift are 0, 1, 2, -3, so the lowest, -3 (the least entry), is among them (three would not
+    # hold it). diag(0, 1, 2, 3) (n = 4): two of them (ARPACK needs fewer than n), lowest 0.
+    from lssa.fem.checks import lowest_mode
+
+    value, vector = lowest_mode(sp.diags([0.0, 1.0, 2.0, -3.0, 5.0, 6.0]))
+    assert value == pytest.approx(-3.0, rel=1e-8)
+    assert np.abs(vector) == pytest.approx([0, 0, 0, 1, 0, 0], abs=1e-8)
+    value, vector = lowest_mode(sp.diags([0.0, 1.0, 2.0, 3.0]))
+    assert value == pytest.approx(0.0, abs=1e-8)
+    assert np.abs(vector) == pytest.approx([1, 0, 0, 0], abs=1e-8)
+
+
+def test_eigen_searches_converge_on_a_clustered_spectrum():
+    # diag(1 + 1e-4 j), j = 0 .. 1999: the lowest eigenvalue is 1 (the least entry), the next
+    # 1e-4 above it, so the inverse's spectrum is clustered and Lanczos needs its restarts to
+    # tell them apart. The check asks ARPACK for 1e-8 relative: that is the tolerance here (a
+    # loose one stops with a Ritz value 3e-3 too high).
+    from lssa.fem.checks import lowest_mode
+
+    K = sp.diags(1.0 + 1e-4 * np.arange(2000))
+    assert stability(K).min_eigenvalue == pytest.approx(1.0, rel=1e-8)
+    assert lowest_mode(K)[0] == pytest.approx(1.0, rel=1e-8)
+
+
+def test_the_lanczos_start_is_not_orthogonal_to_a_mode_by_symmetry():
+    # [[2, 1.5], [1.5, 2]] ⊕ diag(1, 2, .., 8): eigenvalues 2 ± 1.5 of the block and 1 .. 8, so
+    # the lowest is 0.5, with mode (1, -1, 0, ..)/√2, orthogonal to a start vector of ones (which
+    # would find 1 instead): the start is pseudo-random, not ones (checks._start).
+    K = sp.block_diag([sp.csr_matrix([[2.0, 1.5], [1.5, 2.0]]), sp.diags(np.arange(1.0, 9.0))]).tocsr()
+    assert stability(K).min_eigenvalue == pytest.approx(0.5, rel=1e-8)
+
+
+def test_the_shifted_search_gives_the_same_answer_on_every_run():
+    # [[0, 1], [1, 0]] ⊕ the chain of 200 springs: a zero diagonal entry needs an off-diagonal
+    # pivot, so both searches go near -1e-6 scale; the nearest there is the chain's lowest,
+    # 2 - 2 cos(π/401) (textbook, as above; 1e-9 relative: ARPACK's 1e-8 reached with a margin,
+    # measured 1e-12). With a fixed start the same bits on every run (scipy's default start
+    # draws fresh entropy: the last digits, and the mode, moved from run to run).
+    from lssa.fem.checks import lowest_mode
+
+    chain, exact = _chain(200)
+    K = sp.block_diag([sp.csr_matrix([[0.0, 1.0], [1.0, 0.0]]), chain]).tocsr()
+    values = [stability(K).min_eigenvalue for _ in range(4)]
+    assert values[0] == pytest.approx(exact, rel=1e-9) and len(set(values)) == 1
+    modes = [lowest_mode(K) for _ in range(4)]
+    assert modes[0][0] == pytest.approx(exact, rel=1e-9)
+    assert all(m[0] == modes[0][0] and np.array_equal(m[1], modes[0][1]) for m in modes)
+
+
+def test_penetration_of_a_cell_around_the_origin():
+    # A unit square centred on (0, 0) and a strip z 0.3..2, r -0.1..0.1 poking into it: the
+    # strip's nodes (0.3, ±0.1) lie inside the square, 0.2 from its face z = 0.5 (0.4 from the
+    # faces r = ±0.5): depth 0.2 mm, two nodes. The square's broad-phase circle is centred on the
+    # origin, with radius half its diagonal (√2/2), not half of |hi + lo| = 0.
+    pts = np.array(
+        [[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5], [0.3, -0.1], [2.0, -0.1], [2.0, 0.1], [0.3, 0.1]]
+    )
+    cells = np.array([[0, 1, 2, 3], [4, 5, 6, 7]])
+    depth, count = penetration(pts, cells, [np.arange(4), np.arange(4, 8)])
+    assert depth == pytest.approx(0.2, abs=1e-12) and count == 2
+
+
+def test_penetration_of_a_node_on_an_interior_vertex():
+    # A 3 x 3 block of 2 mm quads (z 0..6, r 0..6) and a foreign sliver, smaller than a quad
+    # (half its box's diagonal 1.27 mm, the quads' √8/2 = 1.41 mm), whose first
+    # node lies exactly on the block's interior vertex (2, 2), its other three beyond the face
+    # z = 0 (its edges cross that face between r = 2.82 and 3.0, clear of the block's nodes
+    # there). That node is a corner of four quads, on the circles that bound them in the broad
+    # phase (the largest quads': its radius must not lose it to rounding); of those quads the
+    # corner one z 0..2, r 0..2 has the faces z = 0 and r = 0 as its boundary edges, 2 mm away:
+    # depth 2 mm, one node.
+    grid = np.array([[z, r] for r in range(0, 8, 2) for z in range(0, 8, 2)], float)
+    sliver = np.array([[2.0, 2.0], [-0.2, 2.9], [-0.3, 3.0], [-0.2, 3.1]])
+    cells = np.array(
+        [[4 * r + z, 4 * r + z + 1, 4 * (r + 1) + z + 1, 4 * (r + 1) + z] for r in range(3) for z in range(3)]
+        + [[16, 17, 18, 19]]
+    )
+    loops = [np.array([0, 1, 2, 3, 7, 11, 15, 14, 13, 12, 8, 4]), np.array([16, 17, 18, 19])]
+    depth, count = penetration(np.vstack([grid, sliver]), cells, loops)
+    assert depth == pytest.approx(2.0, abs=1e-12) and count == 1

@@ -267,3 +267,33 @@ def test_tie_springs_follow_the_field_they_are_given():
     assert K[4, 4] == pytest.approx(4.0, rel=1e-12) and K[5, 5] == pytest.approx(
         4.0 * (0.5 - 1) / 0.5, rel=1e-12
     )
+
+
+# --- webs and levels (issue 26, item 8) ---------------------------------------------------------
+
+
+def test_a_web_has_no_given_stiffness_and_no_springs():
+    # a web is meshed (lssa.fem.web): its stiffness is its geometry's, so a given one is refused
+    # by name, and tie_pairs links no point pairs for it even where the levels are there (k = 1,
+    # 2, 3 on the four-wall stand-in, as for springs above)
+    with pytest.raises(InputError) as err:
+        TieSettings(representation="web", stiffness=5.0)
+    assert str(err.value) == (
+        "stiffness: a web's stiffness is its geometry's (thickness and the walls' gap), not a given number"
+    )
+    web = TieSettings(representation="web")
+    assert web.stiffness is None and web.enabled
+    pairs, levels = tie_pairs(_section(), web)
+    assert pairs.shape == (0, 2) and pairs.dtype.kind == "i"
+    assert levels.shape == (0,) and levels.dtype.kind == "i"
+
+
+def test_tie_levels_are_whole_numbers_even_when_there_are_none():
+    # the levels k are fold indices (z = k S sin θ0): integers, also the empty array of no ties
+    # or of a single fold wall (no k with 1 <= k <= n - 1)
+    from lssa.fem.ties import tie_levels
+
+    assert tie_levels(4, TieSettings()).tolist() == [1, 2, 3]
+    for n, ties in ((4, NO_TIES), (1, TieSettings()), (4, TieSettings(stiffness=0.0))):
+        k = tie_levels(n, ties)
+        assert k.shape == (0,) and k.dtype.kind == "i"
