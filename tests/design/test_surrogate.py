@@ -359,3 +359,33 @@ def test_a_sample_that_did_not_converge_is_kept_by_the_json_policy_and_read_back
     assert json.loads(path.read_text(encoding="utf-8"))["stiffness"] == [1.5, "NaN"]
     sample = s._record("k", [0.1], [0.0, 5.0], json.loads(path.read_text(encoding="utf-8")), True)
     assert sample.stiffness[0] == 1.5 and np.isnan(sample.stiffness[1]) and not sample.complete
+
+
+def test_a_model_is_refused_for_a_space_whose_fixed_values_differ(space, tmp_path):
+    from lssa.design.sweep import evaluate
+
+    run = S.train(space, tmp_path, samples=8, held_out=0, solve=eq10_stand_in, key=stand_in_key)
+    run.model.save(tmp_path / "model.json")
+    # the model records what its FE samples held: the paper design's R3i = 20 mm, its material, ...
+    held = S.load(tmp_path / "model.json").metadata["held"]
+    assert held["geometry.inner_wall_radius"] == 20.0 and held["material"].startswith(
+        "Material('mooney_rivlin_5'"
+    )
+    assert "geometry.fold_angle" not in held and "fem.wall_thickness" not in held  # varied
+    text = textwrap.dedent(SPEC).replace(
+        "seed = 2", 'seed = 2\nstiffness = "surrogate"\nsurrogate = "model.json"'
+    )
+    text = text.replace('pressure = "125 kPa"', 'pressure = "150 kPa"\nextension = "10 mm"')
+    same = tmp_path / "same.toml"
+    same.write_text(text)  # another operating point: the same designs, the model fits
+    x = space.sample(3, "lhs", seed=3)
+    assert np.all(np.isfinite(evaluate(read_spec(same).designs(x))["force_at_extension [N]"]))
+    other = tmp_path / "other.toml"
+    other.write_text(text + '\n[fixed]\n"geometry.inner_wall_radius" = "19.5 mm"\n')
+    with pytest.raises(InputError, match=r"held geometry.inner_wall_radius = 20.0, this space holds 19.5"):
+        evaluate(read_spec(other).designs(x))
+    # a model file written before the record existed is not checked (nothing to check against)
+    data = json.loads((tmp_path / "model.json").read_text())
+    del data["metadata"]["held"]
+    (tmp_path / "model.json").write_text(json.dumps(data))
+    assert np.all(np.isfinite(evaluate(read_spec(other).designs(x))["force_at_extension [N]"]))

@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import math
 import os
 import time
 from collections.abc import Callable
@@ -62,6 +63,8 @@ __all__ = [
     "fe_samples",
     "fe_stiffness",
     "fit",
+    "held_values",
+    "check_held",
     "held_out_error",
     "load",
     "sample_key",
@@ -553,6 +556,59 @@ def _build(
     )
 
 
+def held_values(space) -> dict[str, float | str]:
+    """What every design of `space` shares that decides its FE stiffness: each design-file value the
+    spec neither varies nor links to a varied one (internal units), the base design's other
+    ``[fem]`` and ``[ties]`` entries, and its material. A model records them (``metadata["held"]``)
+    so that it is never used for a space whose fixed values differ (:func:`check_held`)."""
+    from .spec import KEYS
+
+    varied = set(space.names) | {t for t, origin in space.links.items() if origin in space.names}
+    out: dict[str, float | str] = {}
+    for key in KEYS:
+        if key in varied or key == "stiffness.scale":  # the scale multiplies FK outside the FE
+            continue
+        origin = space.links.get(key, key)
+        value = space.base_value(origin)
+        if value is not None:
+            out[key] = float(value)
+    for table, entries in (("fem", space.base.fem), ("ties", space.base.ties or {})):
+        for name, value in entries.items():
+            if f"{table}.{name}" not in KEYS:
+                out[f"{table}.{name}"] = str(value)
+    out["material"] = repr(space.base.material)
+    return out
+
+
+def check_held(model: Surrogate, space, where: str | None = None) -> None:
+    """Refuse `model` for `space` where a value its FE samples held differs from the space's.
+
+    A model file without the record (written before lssa recorded it) is not checked.
+
+    Raises
+    ------
+    InputError
+        Naming the first value that differs, with both.
+    """
+    trained = model.metadata.get("held")
+    if not trained:
+        return
+    here = held_values(space)
+    for key in sorted(set(trained) | set(here)):
+        a, b = trained.get(key), here.get(key)
+        same = (
+            a == b
+            if not (isinstance(a, float) and isinstance(b, float))
+            else math.isclose(a, b, rel_tol=1e-9, abs_tol=1e-12)
+        )
+        if not same:
+            raise InputError(
+                f"the surrogate's FE samples held {key} = {a!r}, this space holds {b!r}: its FK is of "
+                "other designs; train one on this space (lssa surrogate)",
+                where=where or space.source,
+            )
+
+
 def fit(space, samples: list[FeSample], *, restarts: int = 3, seed: int = 0) -> Surrogate:
     """Train the surrogate on the complete FE samples of `space`.
 
@@ -603,6 +659,7 @@ def fit(space, samples: list[FeSample], *, restarts: int = 3, seed: int = 0) -> 
 
     metadata = {
         "lssa": __version__,
+        "held": held_values(space),
         "samples": [s.key for s in good],
         "left_out": {s.key: s.message for s in samples if not s.complete},
         "fe_seconds": float(sum(s.seconds for s in good if not s.cached)),
@@ -867,6 +924,7 @@ def polynomials(space, designs, rows, degree: int = 3):
             "train one on this space (lssa surrogate)",
             where=space.surrogate,
         )
+    check_held(model, space, space.surrogate)
     x = np.column_stack([np.asarray(designs.column(k), dtype=float)[rows] for k in keys])
     prediction = model.predict(x) if x.shape[0] else None
     if prediction is None:
