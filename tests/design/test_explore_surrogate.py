@@ -263,3 +263,16 @@ def test_the_command_refuses_a_model_of_another_base_design_in_one_line(trained,
         lines
     )
     assert list(tmp_path.iterdir()) == []
+
+
+def test_a_start_that_differs_in_a_value_the_samples_held_is_refused(trained):
+    # the model records its FE samples' R3i (20 mm in test_explore.py's sleeve); a start with another
+    # R3i but every varied value inside the bounds is a model of another base design all the same
+    from dataclasses import replace
+
+    base, spec, model = trained
+    other = replace(
+        base, geometry=replace(base.geometry, inner_wall_radius=base.geometry.inner_wall_radius - 0.5)
+    )
+    with pytest.raises(InputError, match=r"held geometry.inner_wall_radius = 20.0, these designs hold 19.5"):
+        explore.open_surrogate(model, other)

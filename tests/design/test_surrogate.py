@@ -382,7 +382,7 @@ def test_a_model_is_refused_for_a_space_whose_fixed_values_differ(space, tmp_pat
     assert np.all(np.isfinite(evaluate(read_spec(same).designs(x))["force_at_extension [N]"]))
     other = tmp_path / "other.toml"
     other.write_text(text + '\n[fixed]\n"geometry.inner_wall_radius" = "19.5 mm"\n')
-    with pytest.raises(InputError, match=r"held geometry.inner_wall_radius = 20.0, this space holds 19.5"):
+    with pytest.raises(InputError, match=r"held geometry.inner_wall_radius = 20.0, these designs hold 19.5"):
         evaluate(read_spec(other).designs(x))
     # a model file written before the record existed is not checked (nothing to check against)
     data = json.loads((tmp_path / "model.json").read_text())

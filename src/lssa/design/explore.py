@@ -341,12 +341,12 @@ def open_surrogate(path: str | os.PathLike, start: Actuator) -> PageSurrogate:
     ------
     InputError
         One line, naming the file: missing or not a model file (the surrogate's own messages), a
-        model of a value the design does not give, or a model of another base design: the
-        starting design outside the model's bounds in one of its parameters (the model file does
-        not record its base design; its bounds are what it says of it).
+        model of a value the design does not give, or a model of another base design: a value its
+        FE samples held (the model's record, :func:`lssa.design.surrogate.held_values`) that the
+        starting design does not, or the starting design outside the model's bounds.
     """
     from .spec import KEYS
-    from .surrogate import load
+    from .surrogate import check_held, design_held_values, load
 
     where = str(path)
     model = load(path)
@@ -370,6 +370,7 @@ def open_surrogate(path: str | os.PathLike, start: Actuator) -> PageSurrogate:
                     f"the starting design's is {_show(key, value)} (train one around this design: lssa surrogate)",
                     where=where,
                 )
+    check_held(model, design_held_values(start, model.parameters), where)
     return page
 
 

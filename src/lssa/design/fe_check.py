@@ -148,7 +148,6 @@ def fe_check(
     designs = space.designs(x)
     if space.stiffness == "surrogate":
         from .surrogate import polynomials
-
         from .sweep import evaluate
 
         _, prediction, model = polynomials(space, designs, np.ones(len(x), dtype=bool))

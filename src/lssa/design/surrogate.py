@@ -64,6 +64,7 @@ __all__ = [
     "fe_stiffness",
     "fit",
     "held_values",
+    "design_held_values",
     "check_held",
     "held_out_error",
     "load",
@@ -560,30 +561,40 @@ def held_values(space) -> dict[str, float | str]:
     """What every design of `space` shares that decides its FE stiffness: each design-file value the
     spec neither varies nor links to a varied one (internal units), the base design's other
     ``[fem]`` and ``[ties]`` entries, and its material. A model records them (``metadata["held"]``)
-    so that it is never used for a space whose fixed values differ (:func:`check_held`)."""
+    so that it is never used for designs whose fixed values differ (:func:`check_held`)."""
+    varied = set(space.names) | {t for t, origin in space.links.items() if origin in space.names}
+    return _held(space.base, varied, lambda key: space.base_value(space.links.get(key, key)))
+
+
+def design_held_values(actuator, varied) -> dict[str, float | str]:
+    """:func:`held_values` of one design, `varied` the keys a model varies (``lssa explore``)."""
+    from .spec import _base_value
+
+    return _held(actuator, set(varied), lambda key: _base_value(actuator, key, ""))
+
+
+def _held(base, varied: set, value_of) -> dict[str, float | str]:
     from .spec import KEYS
 
-    varied = set(space.names) | {t for t, origin in space.links.items() if origin in space.names}
     out: dict[str, float | str] = {}
     for key in KEYS:
         if key in varied or key == "stiffness.scale":  # the scale multiplies FK outside the FE
             continue
-        origin = space.links.get(key, key)
-        value = space.base_value(origin)
+        value = value_of(key)
         if value is not None:
             out[key] = float(value)
-    for table, entries in (("fem", space.base.fem), ("ties", space.base.ties or {})):
+    for table, entries in (("fem", base.fem), ("ties", base.ties or {})):
         for name, value in entries.items():
             if f"{table}.{name}" not in KEYS:
                 out[f"{table}.{name}"] = str(value)
-    out["material"] = repr(space.base.material)
+    out["material"] = repr(base.material)
     return out
 
 
-def check_held(model: Surrogate, space, where: str | None = None) -> None:
-    """Refuse `model` for `space` where a value its FE samples held differs from the space's.
-
-    A model file without the record (written before lssa recorded it) is not checked.
+def check_held(model: Surrogate, held: dict, where: str) -> None:
+    """Refuse `model` for designs that hold `held` (:func:`held_values`) where a value its FE
+    samples held differs. A model file without the record (written before lssa recorded it) is
+    not checked.
 
     Raises
     ------
@@ -593,9 +604,8 @@ def check_held(model: Surrogate, space, where: str | None = None) -> None:
     trained = model.metadata.get("held")
     if not trained:
         return
-    here = held_values(space)
-    for key in sorted(set(trained) | set(here)):
-        a, b = trained.get(key), here.get(key)
+    for key in sorted(set(trained) | set(held)):
+        a, b = trained.get(key), held.get(key)
         same = (
             a == b
             if not (isinstance(a, float) and isinstance(b, float))
@@ -603,9 +613,9 @@ def check_held(model: Surrogate, space, where: str | None = None) -> None:
         )
         if not same:
             raise InputError(
-                f"the surrogate's FE samples held {key} = {a!r}, this space holds {b!r}: its FK is of "
+                f"the surrogate's FE samples held {key} = {a!r}, these designs hold {b!r}: its FK is of "
                 "other designs; train one on this space (lssa surrogate)",
-                where=where or space.source,
+                where=where,
             )
 
 
@@ -924,7 +934,7 @@ def polynomials(space, designs, rows, degree: int = 3):
             "train one on this space (lssa surrogate)",
             where=space.surrogate,
         )
-    check_held(model, space, space.surrogate)
+    check_held(model, held_values(space), space.surrogate)
     x = np.column_stack([np.asarray(designs.column(k), dtype=float)[rows] for k in keys])
     prediction = model.predict(x) if x.shape[0] else None
     if prediction is None:
