@@ -588,16 +588,27 @@ def test_the_shifted_search_gives_the_same_answer_on_every_run():
 
 
 def test_penetration_of_a_cell_around_the_origin():
-    # A unit square centred on (0, 0) and a strip z 0.3..2, r -0.1..0.1 poking into it: the
-    # strip's nodes (0.3, ±0.1) lie inside the square, 0.2 from its face z = 0.5 (0.4 from the
-    # faces r = ±0.5): depth 0.2 mm, two nodes. The square's broad-phase circle is centred on the
-    # origin, with radius half its diagonal (√2/2), not half of |hi + lo| = 0.
+    # A unit square centred on (0, 0) and a small quad z -0.2..0.3, r -0.1..0.1 pushed wholly
+    # into it: its nodes' depths are their distances to the square's nearest face, 0.5 - 0.3 =
+    # 0.2 for (0.3, ±0.1) and 0.5 - 0.2 = 0.3 for (-0.2, ±0.1) (the faces r = ±0.5 are 0.4
+    # away): depth 0.3 mm, four nodes. The cells' broad-phase circles are centred on their boxes,
+    # radius half the box's diagonal (√2/2 for the square), not half of |hi + lo| (0 for the
+    # square, 0.05 for the quad: both near the origin).
     pts = np.array(
-        [[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5], [0.3, -0.1], [2.0, -0.1], [2.0, 0.1], [0.3, 0.1]]
+        [
+            [-0.5, -0.5],
+            [0.5, -0.5],
+            [0.5, 0.5],
+            [-0.5, 0.5],
+            [-0.2, -0.1],
+            [0.3, -0.1],
+            [0.3, 0.1],
+            [-0.2, 0.1],
+        ]
     )
     cells = np.array([[0, 1, 2, 3], [4, 5, 6, 7]])
     depth, count = penetration(pts, cells, [np.arange(4), np.arange(4, 8)])
-    assert depth == pytest.approx(0.2, abs=1e-12) and count == 2
+    assert depth == pytest.approx(0.3, abs=1e-12) and count == 4
 
 
 def test_penetration_of_a_node_on_an_interior_vertex():
