@@ -6,7 +6,8 @@ The four tests of the paper (§2.1, §2.3, §2.4, §3) and what their files hold
 kind                     columns (any unit lssa.units reads, in the header)   metadata (``# key: value``)
 ======================== ==================================================== ===========================
 ``tensile``              ``stretch`` or ``strain``, ``nominal stress``;        ``gauge_length``,
-                         or ``extension``, ``force`` (coupon, §2.1)            ``cross_section`` (area)
+                         or ``extension``, ``force`` (coupon, §2.1)            ``cross_section`` (area;
+                                                                               none: ASTM D638 type IV)
 ``stiffness``            ``extension``, ``force``; no ``pressure`` (Fig. 4)
 ``prescribed_extension`` ``extension``, ``force``, ``pressure`` (Fig. 5)      ``pressure`` if no column
 ``static_load``          ``pressure``, ``force``; ``mass`` or                  ``load`` (a mass or force)
@@ -24,7 +25,7 @@ load, temperature, specimen ...) come from ``# key: value`` lines before the hea
 keyword arguments (the CLI's flags), which win.
 
 The kind of test is the ``kind`` argument, else the ``# test:`` metadata line, else guessed from
-the columns.
+the columns, by the one guesser every reader asks (:func:`lssa.io.kinds.guess_kind`).
 
 >>> import pathlib, tempfile
 >>> path = pathlib.Path(tempfile.mkdtemp()) / "fig5.csv"
@@ -57,7 +58,8 @@ import numpy as np
 from ..errors import InputError
 from ..units import STANDARD_GRAVITY, UNITS, convert, parse, parse_load
 from .columns import unit_kinds
-from .record import KINDS, Experiment, TestData, kind_name
+from .kinds import TEST_KEYS, check_kind, declared_kind, guess_kind, resolve_kind
+from .record import KINDS, Experiment, TestData
 from .tables import Table, read_table
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -94,25 +96,6 @@ _COLUMNS = {
 
 class GuessedKindWarning(UserWarning):
     """A test's kind was guessed from its columns (no ``# test:`` line, no ``kind`` given)."""
-
-
-def _guess_kind(path: Path, metadata: Mapping[str, str]) -> str:
-    from .tables import read_preamble
-
-    names = set(read_preamble(path)[1])
-    if {"stretch", "strain", "nominal stress"} & names:
-        return "tensile"
-    if "extension" in names and ("pressure" in names or "pressure" in metadata):
-        return "prescribed_extension"
-    if "pressure" in names:
-        return "static_load"
-    if "extension" in names:
-        return "stiffness"
-    raise InputError(
-        "cannot tell which test this is from its columns; add a line '# test: KIND' "
-        f"(KIND one of {', '.join(KINDS)})",
-        where=str(path),
-    )
 
 
 def _file_metadata(path: Path) -> dict[str, str]:
@@ -182,37 +165,28 @@ def read_experiment(
         ).items()
         if v not in (None, (), [], {})
     }
-    if kind is None and not options and is_plain(path):
-        said = _file_metadata(path)
-        said = (
-            (metadata.get("test") or metadata.get("kind") or said.get("test") or said.get("kind") or "")
-            .strip()
-            .lower()
-        )
-        if (
-            said == "cyclic"
-        ):  # a cyclic test is read only when its file (or the caller) says so, never guessed
+    given = {k.replace("-", "_"): str(v) for k, v in metadata.items() if v is not None}
+    if kind is not None:
+        kind = resolve_kind(kind, where)  # 'uniaxial' is tensile, as in a file (lssa.io.kinds)
+    plain = is_plain(path)
+    known = {}
+    if kind is None and not options and plain:
+        known = {**_file_metadata(path), **given}
+        if declared_kind(known, where) == "cyclic":  # a cyclic test is read only when said, never guessed
             kind = "cyclic"
-    if (
-        options
-        or not is_plain(path)
-        or (kind in (None, "prescribed_extension", "static_load") and is_log(path))
-    ):
+    if options or not plain or (kind in (None, "prescribed_extension", "static_load") and is_log(path)):
         return _read_instrument(path, kind, label, metadata, options)
-    if kind is None:
-        known = {**_file_metadata(path), **{k: v for k, v in metadata.items() if v is not None}}
-        kind = known.get("test") or known.get("kind")
-        if kind:
-            kind = kind_name(kind)
-        else:
-            kind = _guess_kind(path, known)
+    if kind is None:  # the one kind guesser, as read_test's (lssa.io.kinds.guess_kind)
+        kind = declared_kind(known, where)
+        if kind is None:
+            from .tables import read_preamble
+
+            kind = guess_kind(read_preamble(path)[1], known, where)
             warnings.warn(
                 f"{path}: no '# test:' line; read as a {kind} test from its columns (add '# test: {kind}' to say so)",
                 GuessedKindWarning,
                 stacklevel=2,
             )
-    if kind not in KINDS:
-        raise InputError(f"unknown kind of test {kind!r} (expected one of {', '.join(KINDS)})", where=where)
     required, optional, forbidden = _COLUMNS[kind]
     table = read_table(
         path, required, optional=optional, forbidden=forbidden, default_units={"stretch": "-", "strain": "-"}
@@ -282,22 +256,36 @@ def read_stiffness(path: str | os.PathLike, **options) -> Experiment:
 
     options = {k: v for k, v in options.items() if v not in (None, (), [], {})}
     where = str(path)
-    if not options and is_plain(path):
-        said, _ = read_preamble(Path(path))
-        declared = kind_name(said.get("test", "stiffness"))
-        if declared != "stiffness":
-            raise InputError(
-                f"'# test: {said['test']}': a stiffness polynomial is fitted to a stiffness test (zero pressure)",
-                where=where,
-            )
-        if (
-            "pressure" in said
-            and parse(said["pressure"], "pressure", where=f"{where}: metadata 'pressure'") != 0
-        ):
-            raise InputError(
-                f"'# pressure: {said['pressure']}': a stiffness test is at zero pressure", where=where
-            )
+    plain = not options and is_plain(path)
+    if plain:  # said before the columns are read: a tensile file's columns are not a stiffness test's
+        _check_stiffness(*read_preamble(Path(path)), where)
+    else:  # an instrument's export: its metadata block and columns, as read_test finds them
+        from .reader import check_file_kind, read_layout
+
+        layout = {k: v for k, v in options.items() if k in ("delimiter", "decimal", "sheet")}
+        _check_stiffness(read_layout(path, **layout).metadata, (), where)
+        check_file_kind(path, "stiffness", "a stiffness fit", **options)
     return read_experiment(path, "stiffness", **options)
+
+
+def _check_stiffness(said: Mapping[str, str], columns, where: str) -> None:
+    """A file that says it is another test (or its columns and metadata do: a sized coupon), or at a pressure
+    other than zero, is no stiffness test (lssa.io.kinds.check_kind, as every reader classifies it)."""
+    declared = declared_kind(said, where)
+    if declared not in (None, "stiffness"):
+        key = next((k for k in TEST_KEYS if str(said.get(k) or "").strip()), "test")
+        name = {"test": "# test", "kind": "# kind"}.get(key, key)
+        fit = {"tensile": "; a tensile test is fitted with lssa fit-material"}.get(declared, "")
+        raise InputError(
+            f"'{name}: {said[key]}' (a {declared} test): a stiffness polynomial is fitted to a stiffness test "
+            f"(zero pressure){fit}",
+            where=where,
+        )
+    if "pressure" in said and parse(said["pressure"], "pressure", where=f"{where}: metadata 'pressure'") != 0:
+        raise InputError(
+            f"'# pressure: {said['pressure']}': a stiffness test is at zero pressure", where=where
+        )
+    check_kind("stiffness", columns, said, where, reader="a stiffness fit")
 
 
 def read_cyclic(
@@ -357,10 +345,8 @@ def _read_instrument(path: Path, kind, label, metadata, options) -> Experiment:
 
     where = str(path)
     given = {k.replace("-", "_"): str(v) for k, v in metadata.items() if v is not None}
-    if kind is None and (given.get("test") or given.get("kind")):
-        kind = kind_name(given.get("test") or given.get("kind"))
-    test = read_test(path, kind, **options)
-    if kind is None and not any(k in test.metadata for k in ("test", "kind")):
+    test = read_test(path, kind, metadata=given, **options)  # the caller's metadata tell the kind too
+    if kind is None and declared_kind(test.metadata) is None:
         warnings.warn(
             f"{path}: read as a {test.kind} test from its columns (--kind to say otherwise)",
             GuessedKindWarning,
@@ -499,14 +485,17 @@ def _tensile(data, meta, table):
         if "nominal stress" not in data:
             raise InputError("missing column 'nominal stress' (e.g. 'stress [MPa]')", where=table.path)
     elif {"extension", "force"} <= set(data):
-        missing = [k for k in ("gauge_length", "cross_section") if k not in meta]
-        if missing:
-            raise InputError(
-                f"force/extension coupon data need the metadata {missing[0]!r} (a line '# {missing[0]}: ...' or a flag)",
-                where=table.path,
+        # the specimen's size in the one vocabulary (lssa.io.kinds.specimen_key) and, where lssa's own CSV
+        # gives none, its documented ASTM D638 type IV sizes, said: as read_test and read_tensile_data read it
+        from .reader import SpecimenDefaultsWarning, _specimen_from, default_specimen, specimen_defaults_note
+
+        spec, defaulted = default_specimen(_specimen_from(meta, {}, table.path))
+        if defaulted:
+            warnings.warn(
+                f"{table.path}: {specimen_defaults_note(defaulted)}", SpecimenDefaultsWarning, stacklevel=4
             )
-        length = _meta_quantity(meta, "gauge_length", "length", table)
-        area = _meta_quantity(meta, "cross_section", "area", table)
+        length = spec["gauge_length"]
+        area = spec["area"] if "area" in spec else spec["width"] * spec["thickness"]
         if length <= 0 or area <= 0:
             raise InputError("gauge_length and cross_section must be positive", where=table.path)
         data["stretch"] = 1.0 + data.pop("extension") / length

@@ -53,7 +53,8 @@ import numpy as np
 from ..errors import InputError
 from ..units import convert
 from .columns import LSSA_NAMES, OPTION_KEYS, QUANTITIES, normal, parse_header, unit_factor
-from .record import KINDS, TestData, kind_name
+from .kinds import guess_kind, resolve_kind, specimen_key
+from .record import KINDS, TestData
 from .sniff import Layout, sniff
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -61,6 +62,7 @@ if TYPE_CHECKING:  # pragma: no cover
 
 __all__ = [
     "ReadingNote",
+    "SpecimenDefaultsWarning",
     "TestData",
     "read_test",
     "read_layout",
@@ -79,6 +81,44 @@ _KINDS = tuple(KINDS)
 
 class ReadingNote(UserWarning):
     """What the reader of an instrument export assumed or did (columns taken, conversions, cuts)."""
+
+
+class SpecimenDefaultsWarning(ReadingNote):
+    """A coupon file in lssa's own CSV did not give its specimen's size; the ASTM D638 type IV values were used."""
+
+
+def default_specimen(
+    spec: Mapping[str, float], *, extension: bool = True, force: bool = True
+) -> tuple[dict[str, float], tuple[str, ...]]:
+    """`spec` with ASTM D638 type IV's sizes where a coupon file in lssa's own CSV gives none; and which.
+
+    lssa's own CSV documents it (:mod:`lssa.io.tensile`): load and extension columns without
+    ``# gauge length:``, ``# width:``, ``# thickness:`` (or ``# area:``) lines are a type IV coupon,
+    gauge length 25 mm, 6 mm x 3.2 mm, and every reader of such a file says so
+    (:func:`specimen_defaults_note`). An instrument's export has no such default: its header gives
+    the size, or ``--specimen``. `extension`, `force`: whether the stretch, the stress are computed.
+
+    >>> default_specimen({"gauge_length": 30.0})
+    ({'gauge_length': 30.0, 'width': 6.0, 'thickness': 3.2}, ('width', 'thickness'))
+    """
+    from ..materials.loadcases import ASTM_D638_TYPE_IV
+
+    needed = (["gauge_length"] if extension else []) + (
+        ["width", "thickness"] if force and "area" not in spec else []
+    )
+    defaulted = tuple(k for k in needed if k not in spec)
+    return {**spec, **{k: ASTM_D638_TYPE_IV[k] for k in defaulted}}, defaulted
+
+
+def specimen_defaults_note(defaulted: tuple[str, ...]) -> str:
+    """What :func:`default_specimen` took, as every reader says it."""
+    from ..materials.loadcases import ASTM_D638_TYPE_IV
+
+    return (
+        f"no {', '.join(k.replace('_', ' ') for k in defaulted)} in the file ('# gauge length: 25 mm' ...); "
+        "ASTM D638 type IV values used: "
+        + ", ".join(f"{k.replace('_', ' ')} {ASTM_D638_TYPE_IV[k]:g} mm" for k in defaulted)
+    )
 
 
 # -- options ---------------------------------------------------------------------------------------
@@ -381,9 +421,7 @@ def _raw_columns(layout: Layout, where: str, overrides: Mapping[str, str]) -> li
             if unit is None:
                 if kind == "dimensionless":
                     unit = "-"
-                elif kind == "time":
-                    unit = "s"
-                else:
+                else:  # a time too: no unit is assumed, as lssa's own CSV reader assumes none
                     raise InputError(
                         f"line {block.header_line}, column {header!r}: no unit; write it as '{header} [{UNITS[kind] if kind != 'stress' else 'MPa'}]'"
                         f"{' or add a units row' if block.units is None else ''}",
@@ -461,81 +499,11 @@ def _option_key(key: str) -> str:
     return next(k for k, v in OPTION_KEYS.items() if v == key)
 
 
-def _guess_kind(raws: list[_Raw], metadata: Mapping[str, str]) -> str:
+def _guess_kind(raws: list[_Raw], metadata: Mapping[str, str], where: str) -> str:
+    """The kind of test, by the one guesser (:func:`lssa.io.kinds.guess_kind`), from every block's columns."""
     have = set().union(*(set(r.values) | set(r.ambiguous) for r in raws)) if raws else set()
-    text = (
-        (metadata.get("test") or metadata.get("kind") or metadata.get("type of test") or "").strip().lower()
-    )
-    kind = kind_name(text)
-    if kind in _KINDS:
-        return kind
-    if (
-        have & {"strain", "strain:true", "stress", "stress:true", "stretch"}
-        or "pull" in text
-        or "tensile" in text
-    ):
-        return "tensile"
-    if "pressure" in have or "pressure" in metadata:
-        return (
-            "static_load"
-            if "extension" not in have
-            or "mass" in have
-            or "external load" in have
-            or any(k in metadata for k in ("load", "mass", "weight"))
-            else "prescribed_extension"
-        )
-    if {"extension", "force"} <= have and any(_specimen_from({**metadata, **r.metadata}, {}) for r in raws):
-        return "tensile"
-    if "extension" in have:
-        return "stiffness"
-    raise InputError(
-        "cannot tell which test this is from its columns; give --kind (one of " + ", ".join(_KINDS) + ")",
-        where=None,
-    )
-
-
-#: Symbols of a specimen's size as testXpert and ISO 6892 / ISO 527 write them (a0 thickness, b0 width,
-#: S0 cross-section, L0 gauge length), each a word of a header key ('Probenbreite b0').
-_SPECIMEN_SYMBOLS = {
-    "a0": "thickness",
-    "b0": "width",
-    "s0": "area",
-    "l0": "gauge_length",
-    "lo": "gauge_length",
-}
-#: German words of a specimen's size (testXpert II 'Probenbreite', 'Probendicke', 'Anfangsquerschnitt',
-#: 'Anfangsmesslänge'), as parts of a key.
-_SPECIMEN_GERMAN = (
-    ("dicke", "thickness"),
-    ("breite", "width"),
-    ("querschnitt", "area"),
-    ("messlänge", "gauge_length"),
-)
-
-
-def _specimen_key(k: str) -> str | None:
-    """What a metadata key gives of the specimen's size (width, thickness, area, gauge_length), or None."""
-    if "thickness" in k:
-        return "thickness"
-    if "width" in k:
-        return "width"
-    if "cross section" in k or "cross-section" in k or k in {"area", "specimen area", "cross sectional area"}:
-        return "area"
-    if any(
-        w in k for w in ("gauge length", "gage length", "gauge", "initial length", "specimen length")
-    ) or k in {
-        "length",
-        "l0",
-        "lo",
-    }:
-        return "gauge_length"
-    for word, name in _SPECIMEN_GERMAN:
-        if word in k:
-            return name
-    for word in k.split():
-        if word in _SPECIMEN_SYMBOLS:
-            return _SPECIMEN_SYMBOLS[word]
-    return None
+    blocks = {k: v for r in raws for k, v in r.metadata.items()}  # a specimen's size in its block's header
+    return guess_kind(have, {**blocks, **metadata}, where)
 
 
 def _specimen_from(
@@ -545,8 +513,7 @@ def _specimen_from(
 
     out = {}
     for key, value in metadata.items():
-        k = key.replace("_", " ")
-        name = _specimen_key(k)
+        name = specimen_key(key)
         if name is None or name in out:
             continue
         try:
@@ -573,6 +540,7 @@ def read_test(
     tolerance: Mapping[str, float] | None = None,
     min_duration: float | None = None,
     cut_failure: bool = True,
+    metadata: Mapping[str, str] | None = None,
 ) -> TestData:
     """Read a test file as it was written (see the module's note).
 
@@ -582,8 +550,9 @@ def read_test(
         CSV, TSV or TXT file, or an ``.xlsx`` workbook (needs openpyxl: ``lssa[xlsx]``).
     kind : str, optional
         ``tensile``, ``stiffness``, ``prescribed_extension``, ``static_load`` or ``cyclic`` (its
-        samples as they are, never guessed); default: the metadata's ``test`` (or ``type of
-        test``), else guessed from the columns.
+        samples as they are, never guessed), or another name of one (``uniaxial``:
+        :data:`lssa.io.kinds.KIND_ALIASES`); default: the metadata's ``test`` (or ``type of
+        test``), else guessed from the columns, by :func:`lssa.io.kinds.guess_kind` (as every reader).
     columns : mapping or list of "KEY=HEADER", optional
         Which column is which, where the names cannot tell: ``{"stress": "Engineering Stress (MPa)"}``
         (keys: ``time, extension, force, pressure, strain, true_strain, stress, true_stress,
@@ -603,6 +572,11 @@ def read_test(
         A log's shortest plateau [s] (default 1 s).
     cut_failure : bool
         Cut a tensile curve after its failure.
+    metadata : mapping, optional
+        Metadata over the file's (``pressure="125 kPa"``, ``load="3.5 kg"``, ``test="stiffness"``,
+        ``gauge_length="25 mm"``, as the CLI's ``--pressure``, ``--load``, ``--meta`` give them):
+        they tell the kind and the specimen's size as the file's own lines would, and are in the
+        result's metadata.
 
     Returns
     -------
@@ -615,20 +589,15 @@ def read_test(
     """
     import pandas as pd
 
+    metadata_over = metadata
     path = Path(path)
     where = str(path)
     layout = read_layout(path, delimiter=delimiter, decimal=decimal, sheet=sheet)
     overrides = parse_columns(columns)
     raws = _raw_columns(layout, where, overrides)
     metadata = dict(layout.metadata)
-    if kind is None:
-        try:
-            kind = _guess_kind(raws, metadata)
-        except InputError as exc:
-            raise InputError(str(exc), where=where) from None
-    kind = kind_name(kind)
-    if kind not in _KINDS:
-        raise InputError(f"unknown kind of test {kind!r} (expected one of {', '.join(_KINDS)})", where=where)
+    metadata.update({str(k).replace("_", " ").lower(): str(v) for k, v in (metadata_over or {}).items()})
+    kind = _guess_kind(raws, metadata, where) if kind is None else resolve_kind(kind, where)
     given = parse_specimen(specimen)
     said = ()
     if layout.thousands is not None:
@@ -636,7 +605,7 @@ def read_test(
             f"numbers with thousands separators ({layout.thousands!r}) read, the decimal mark {layout.decimal!r}",
         )
     if kind == "tensile":
-        return _said(_tensile(raws, metadata, given, where, cut_failure), said)
+        return _said(_tensile(raws, metadata, given, where, cut_failure, plain=layout.plain), said)
     if len(raws) > 1:
         raise InputError(
             f"holds {len(raws)} tables ({', '.join(r.label for r in raws)}); a {kind} test is one table",
@@ -679,6 +648,28 @@ def read_test(
     )
 
 
+def check_file_kind(
+    path: str | os.PathLike,
+    kind: str,
+    reader: str,
+    *,
+    columns: Mapping[str, str] | list[str] | None = None,
+    delimiter: str | None = None,
+    decimal: str | None = None,
+    sheet: str | int | None = None,
+    **_,
+) -> None:
+    """Refuse a file that is another kind of test than `kind` (:func:`lssa.io.kinds.check_kind`), before
+    it is read as one: its columns and metadata as :func:`read_test` finds them (the same options)."""
+    from .kinds import check_kind
+
+    layout = read_layout(path, delimiter=delimiter, decimal=decimal, sheet=sheet)
+    raws = _raw_columns(layout, str(path), parse_columns(columns))
+    have = set().union(*(set(r.values) | set(r.ambiguous) for r in raws)) if raws else set()
+    blocks = {k: v for r in raws for k, v in r.metadata.items()}
+    check_kind(kind, have, {**blocks, **layout.metadata}, str(path), reader=reader)
+
+
 def _said(test: TestData, notes: tuple[str, ...]) -> TestData:
     """`test` with `notes` added to its own."""
     from dataclasses import replace
@@ -695,7 +686,7 @@ def _taken(raw: _Raw) -> str:
     return ", ".join(f"{LSSA_NAMES[k]} from {h!r}" for k, h in raw.headers.items())
 
 
-def _tensile(raws, metadata, given, where, cut_failure) -> TestData:
+def _tensile(raws, metadata, given, where, cut_failure, plain=False) -> TestData:
     import pandas as pd
 
     frames, lines, notes, used = [], [], [], {}
@@ -752,6 +743,10 @@ def _tensile(raws, metadata, given, where, cut_failure) -> TestData:
                     where=where,
                 )
             spec = _specimen_from(meta, given, where)
+            if plain:  # lssa's own CSV: the documented ASTM D638 type IV sizes where it gives none, said
+                spec, defaulted = default_specimen(spec, extension="extension" in use, force="force" in use)
+                if defaulted:
+                    taken.append(specimen_defaults_note(defaulted))
             missing = [k for k in ("gauge_length",) if k not in spec and "extension" in use]
             if "force" in use and "area" not in spec and not {"width", "thickness"} <= set(spec):
                 missing.append("area")

@@ -263,15 +263,18 @@ def read_table(
             continue
         if unit is None:
             unit = default_units.get(name)
-            if unit is None and kind != "dimensionless":
+            if (
+                unit is None and kind != "dimensionless"
+            ):  # as read_test: no unit is assumed (a time's neither)
                 raise InputError(
-                    f"line {header_line}: column {raw!r} has no unit; write it as '{name} [unit]'",
+                    f"line {header_line}, column {raw!r}: no unit; write it as '{name} [{UNITS[kind]}]'",
                     where=where,
                 )
-        unit = unit or "dimensionless"
+        unit = unit or "-"
         try:
-            # '-' and '1' read as 1 whatever the kind, as this reader always did
-            scale = 1.0 if unit in {"-", "1"} else unit_factor(unit, kind)
+            # one factor for both readers (lssa.io.columns.unit_factor): '-' and '1' only for a strain or
+            # stretch, never a force or a pressure without its unit
+            scale = unit_factor(unit, kind)
         except InputError:
             raise InputError(
                 f"line {header_line}, column {raw!r}: {unit!r} is not a unit of {kind} (e.g. {UNITS[kind]})",

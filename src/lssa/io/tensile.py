@@ -50,7 +50,6 @@ def read_tensile_data(
         Missing columns, a unit that is not a stress, an unknown load case, NaN, stretch <= 0,
         stress of the wrong sign (naming file and line).
     """
-    from ..units import parse
     from .columns import unit_kinds
     from .tables import read_table
 
@@ -68,6 +67,10 @@ def read_tensile_data(
         {},
         optional=unit_kinds("stretch", "strain", "nominal stress", "force", "extension", "loadcase"),
     )
+    from .kinds import check_kind
+    from .tables import read_preamble
+
+    check_kind("tensile", read_preamble(path)[1], table.metadata, where, reader="a material fit")
     df = {k: np.asarray(v) for k, v in table.columns.items()}  # no pandas: a frame is not needed here
     lines = np.array(table.lines)
     if "stretch" in df:
@@ -75,32 +78,19 @@ def read_tensile_data(
     elif "strain" in df:
         stretch = 1.0 + df["strain"].astype(float)
     elif "extension" in df and "force" in df:
-        specimen = {}
-        for key, kind in (
-            ("gauge length", "length"),
-            ("width", "length"),
-            ("thickness", "length"),
-            ("area", "area"),
-        ):
-            if key in table.metadata:
-                specimen[key.replace(" ", "_")] = parse(
-                    table.metadata[key], kind, where=f"{where}, '# {key}:'"
-                )
-        needed = ["gauge_length"] + ([] if "area" in specimen else ["width", "thickness"])
-        defaulted = [k for k in needed if k not in specimen]
+        from .reader import _specimen_from, default_specimen, specimen_defaults_note
+
+        # the one vocabulary of a specimen's size (lssa.io.kinds.specimen_key), as read_test reads it
+        specimen, defaulted = default_specimen(_specimen_from(table.metadata, {}, where))
         if defaulted:
             warnings.warn(
-                f"{where}: no {', '.join(k.replace('_', ' ') for k in defaulted)} in the file ('# gauge length: 25 mm' ...); "
-                "ASTM D638 type IV values used: "
-                + ", ".join(f"{k.replace('_', ' ')} {ASTM_D638_TYPE_IV[k]:g} mm" for k in defaulted),
-                SpecimenDefaultsWarning,
-                stacklevel=2,
+                f"{where}: {specimen_defaults_note(defaulted)}", SpecimenDefaultsWarning, stacklevel=2
             )
         try:
             stretch, stress = coupon_to_stretch_stress(
                 df["force"].astype(float),
                 df["extension"].astype(float),
-                gauge_length=specimen.get("gauge_length", ASTM_D638_TYPE_IV["gauge_length"]),
+                gauge_length=specimen["gauge_length"],
                 width=specimen.get("width", ASTM_D638_TYPE_IV["width"]),
                 thickness=specimen.get("thickness", ASTM_D638_TYPE_IV["thickness"]),
                 area=specimen.get("area"),
@@ -140,10 +130,6 @@ def read_tensile_data(
     return (data,)
 
 
-class SpecimenDefaultsWarning(UserWarning):
-    """A raw coupon file did not give its specimen's size; the ASTM D638 type IV values were used."""
-
-
 def _check_monotonic(stretch: np.ndarray, lines: np.ndarray, where: str) -> None:
     """A load case's stretches run one way (loading only): hysteresis loops are not fitted here."""
     signs = np.sign(np.diff(stretch))
@@ -160,7 +146,7 @@ def _check_monotonic(stretch: np.ndarray, lines: np.ndarray, where: str) -> None
         )
 
 
-from .reader import ReadingNote  # noqa: E402  (re-exported: the notes of read_tensile_specimens)
+from .reader import ReadingNote, SpecimenDefaultsWarning  # noqa: E402  (re-exported)
 
 
 def read_tensile_specimens(
@@ -170,6 +156,11 @@ def read_tensile_specimens(
     from .reader import read_test
 
     options = {k: v for k, v in options.items() if v not in (None, (), [], {})}
+    from .reader import check_file_kind
+
+    check_file_kind(
+        path, "tensile", "a material fit", **options
+    )  # a file that is another test, as all read it
     test = read_test(path, "tensile", **options)
     where = str(path)
     for note in test.notes:
