@@ -190,9 +190,8 @@ def test_the_shipped_csv_files_read_alike_through_either_reader(path):
     assert reader.is_plain(path)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        kind = lssa.read_test(
-            path
-        ).kind  # (coupon.csv's '# test: uniaxial' is tensile: lssa.io.kinds.KIND_ALIASES)
+        # (coupon.csv's '# test: uniaxial' is tensile: lssa.io.kinds.KIND_ALIASES)
+        kind = lssa.read_test(path).kind
         plain = experiments.read_experiment(path, kind)
         instrument = experiments.read_experiment(path, kind, delimiter=",")
     assert plain.kind == instrument.kind == kind
