@@ -300,3 +300,36 @@ def test_fit_stiffness_reads_what_compare_reads_as_stiffness(tmp_path):
     )
     assert quiet(read_stiffness, path).data["force"].tolist() == [0.0, 21.0, 44.0]
     assert quiet(read_experiment, path).kind == quiet(lssa.read_test, path).kind == "stiffness"
+
+
+@pytest.mark.parametrize(
+    "text, kind, says",
+    [
+        # a pressure column in a stiffness test: refused by lssa's CSV reader; read_test dropped it silently
+        (
+            "extension [mm],force [N],pressure [kPa]\n0,1,0\n1,2,0\n",
+            "stiffness",
+            "line 1: unexpected column 'pressure [kPa]' in this kind of test",
+        ),
+        # two columns of a quantity the test does not read: read_test read the file, the table reader refused it
+        ("extension [mm],force [N],time [s],time [min]\n0,1,0,0\n1,2,1,1\n", "stiffness", None),
+        ("extension [mm],force [N],mass [kg],mass [g]\n0,1,0,0\n1,2,1,1\n", "stiffness", None),
+    ],
+)
+def test_lssas_csv_and_read_test_accept_and_refuse_alike(tmp_path, text, kind, says):
+    path = tmp_path / "f.csv"
+    path.write_text(text)
+    assert lssa.io.reader.is_plain(path)
+    readings = []
+    for options in ({}, {"delimiter": ","}):  # the table reader; read_test (any reader option sends it there)
+        if says is None:
+            readings.append(quiet(read_experiment, path, kind, **options).data.to_dict("list"))
+        else:
+            with pytest.raises(lssa.InputError) as info:
+                quiet(read_experiment, path, kind, **options)
+            assert str(info.value) == f"{path}: {says}"
+    if says is None:
+        assert readings[0] == readings[1] == {"extension": [0.0, 1.0], "force": [1.0, 2.0]}
+    else:
+        with pytest.raises(lssa.InputError, match="unexpected column"):
+            lssa.read_test(path, kind)

@@ -612,7 +612,14 @@ def read_test(
             where=where,
         )
     raw = raws[0]
-    raw.need("time", "extension", "force", "pressure", "mass", "external load")  # what these kinds use
+    if kind == "stiffness" and ("pressure" in raw.values or "pressure" in raw.ambiguous):
+        header = raw.headers.get("pressure") or raw.ambiguous["pressure"][2][0]
+        raise InputError(  # as lssa's own CSV reader refuses it (lssa.io.experiments: a forbidden column)
+            f"line {layout.blocks[0].header_line}: unexpected column {header!r} in this kind of test",
+            where=where,
+        )
+    # what these kinds use (two columns of another quantity are not refused: it is not read, as in lssa's CSV)
+    raw.need(*(("extension", "force") if kind == "stiffness" else _USED))
     if "time" in raw.values and "pressure" in raw.values and kind in {"prescribed_extension", "static_load"}:
         return _said(_log(raw, kind, metadata, where, tolerance, min_duration), said)
     needed = {
@@ -668,6 +675,10 @@ def check_file_kind(
     have = set().union(*(set(r.values) | set(r.ambiguous) for r in raws)) if raws else set()
     blocks = {k: v for r in raws for k, v in r.metadata.items()}
     check_kind(kind, have, {**blocks, **layout.metadata}, str(path), reader=reader)
+
+
+#: The quantities a prescribed-extension, static-load or cyclic test (or a log of one) may use.
+_USED = ("time", "extension", "force", "pressure", "mass", "external load")
 
 
 def _said(test: TestData, notes: tuple[str, ...]) -> TestData:

@@ -217,16 +217,17 @@ def read_table(
                     where=where,
                 )
     found: dict[str, tuple[int, str | None, str]] = {}
+    asked = {*columns, *optional, *forbidden}  # a column not read may be there twice, as read_test reads it
     for index, raw in enumerate(header):
         name, unit = parse_header(raw)
         if not name:
             continue
-        if name in found:
+        if name in found and name in asked:
             raise InputError(
                 f"line {header_line}: duplicated column {name!r} ({header[found[name][0]].strip()!r} and {raw.strip()!r})",
                 where=where,
             )
-        found[name] = (index, unit, raw.strip())
+        found.setdefault(name, (index, unit, raw.strip()))
 
     for name in forbidden:
         if name in found:
