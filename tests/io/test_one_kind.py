@@ -311,6 +311,10 @@ def test_fit_stiffness_reads_what_compare_reads_as_stiffness(tmp_path):
             "stiffness",
             "line 1: unexpected column 'pressure [kPa]' in this kind of test",
         ),
+        # a last row without its force: read_test dropped it (as a shorter specimen side by side), the table
+        # reader refused it; in lssa's own CSV both refuse it, and say it alike (the table said "'' is not a number")
+        ("extension [mm],force [N]\n0,1\n1,2\n2,\n", "stiffness", "line 4, column 'force [N]': empty cell"),
+        ("extension [mm],force [N]\n0,1\n1,\n2,3\n", "stiffness", "line 3, column 'force [N]': empty cell"),
         # two columns of a quantity the test does not read: read_test read the file, the table reader refused it
         ("extension [mm],force [N],time [s],time [min]\n0,1,0,0\n1,2,1,1\n", "stiffness", None),
         ("extension [mm],force [N],mass [kg],mass [g]\n0,1,0,0\n1,2,1,1\n", "stiffness", None),
@@ -331,5 +335,6 @@ def test_lssas_csv_and_read_test_accept_and_refuse_alike(tmp_path, text, kind, s
     if says is None:
         assert readings[0] == readings[1] == {"extension": [0.0, 1.0], "force": [1.0, 2.0]}
     else:
-        with pytest.raises(lssa.InputError, match="unexpected column"):
+        with pytest.raises(lssa.InputError) as info:
             lssa.read_test(path, kind)
+        assert str(info.value) == f"{path}: {says}"

@@ -424,7 +424,7 @@ def _raw_columns(layout: Layout, where: str, overrides: Mapping[str, str]) -> li
                 else:  # a time too: no unit is assumed, as lssa's own CSV reader assumes none
                     raise InputError(
                         f"line {block.header_line}, column {header!r}: no unit; write it as '{header} [{UNITS[kind] if kind != 'stress' else 'MPa'}]'"
-                        f"{' or add a units row' if block.units is None else ''}",
+                        f"{' or add a units row' if block.units is None and not layout.plain else ''}",
                         where=where,
                     )
             try:
@@ -471,7 +471,9 @@ def _raw_columns(layout: Layout, where: str, overrides: Mapping[str, str]) -> li
             keep &= ~np.isnan(values[k])
         if not keep.all():
             first_gap = int(np.flatnonzero(~keep)[0])
-            if keep[first_gap:].any():  # a gap inside the data, not a shorter specimen
+            # a gap inside the data, not a shorter specimen; in lssa's own CSV (one table) any empty cell, as
+            # its table reader refuses it: a last row without its force is not a shorter specimen
+            if keep[first_gap:].any() or layout.plain:
                 k = next(k for k in numeric if np.isnan(values[k][first_gap]))
                 raise InputError(f"line {lines[first_gap]}, column {headers[k]!r}: empty cell", where=where)
             values = {

@@ -283,6 +283,8 @@ def read_table(
             ) from None
         values = []
         for cell, line_number in zip(cells, numbers):
+            if cell == "":  # said as read_test says it
+                raise InputError(f"line {line_number}, column {raw!r}: empty cell", where=where)
             try:
                 value = float(cell)
             except ValueError:
