@@ -469,3 +469,203 @@ def test_the_kept_candidate_pairs_find_what_a_fresh_search_finds(moves):
         kept, new = contact.active(), fresh.active()
         for a, b in zip(kept, new):  # each search's contacts come in node order
             np.testing.assert_array_equal(a, b)
+
+
+# --- the candidate search (issue 26, item 8) ----------------------------------------------------
+
+
+def test_each_master_surface_has_its_own_candidate_pairs():
+    # Loop A searched against itself and against B (pairs (0, 0) and (0, 1)): B's bottom face
+    # 0.1 into A gives the same contacts as with (0, 1) alone (nodes 1, 2 of A and 4, 7 of B,
+    # g = -0.1, as in the test above): a square does not touch itself, and the kept candidate
+    # pairs of A against itself are not A's against B (their segment indices are another loop's).
+    field, loops = _two_squares()
+    field[0].values[[4, 7]] = [-0.1, 0.0]
+    both = PenaltyContact(field, loops, [(0, 0), (0, 1)], penalty=100.0, depth=0.4)
+    for _ in range(2):  # the second search reuses the kept pairs (nothing moved)
+        node, master, phi, g, n, w = both.active()
+        assert sorted(node.tolist()) == [1, 2, 4, 7] and np.allclose(g, -0.1, atol=1e-12)
+        both._last = None  # search again
+
+
+def test_a_deep_overlap_over_the_vertices_of_a_fine_face():
+    # Two blocks of 4 x 4 cells (0.25 mm segments) overlapping by 0.35 mm, within the depth 0.4:
+    # every node of the two facing faces (5 + 5) lies straight over a vertex of the other face,
+    # 0.35 from it (g = -0.35), and sqrt(0.125² + 0.35²) = 0.37 mm from the midpoints of that
+    # vertex's two segments: the k-d tree's radius must reach past that (half a segment plus the
+    # depth, and the margin on top), not stop at half a segment plus half the depth (0.325).
+    field, _, contact, _, k = _stack(-0.35)
+    node, master, phi, g, n, w = contact.active()
+    z = (field[0].region.mesh.points + field[0].values)[node, 0]
+    faces = np.isclose(z, 1.0) | np.isclose(z, 0.65)
+    assert faces.sum() == 10 and np.allclose(g[faces], -0.35, atol=1e-12)
+
+
+def _long_face(r0):
+    """A's top face one 4 mm segment, r r0..r0 + 4 at z = 0 (A: z -1..0), and a unit square B,
+    z 0..1, r r0 + 2.8 .. r0 + 3.8 over its end r = r0 + 4, plain 2-d (not axisymmetric)."""
+    pts = np.array(
+        [
+            [0, r0],
+            [1, r0],
+            [1, r0 + 4],
+            [0, r0 + 4],
+            [1, r0 + 2.8],
+            [2, r0 + 2.8],
+            [2, r0 + 3.8],
+            [1, r0 + 3.8],
+        ],
+        dtype=float,
+    ) - [1.0, 0.0]
+    cells = np.array([[0, 1, 2, 3], [4, 5, 6, 7]])
+    mesh = fem.Mesh(pts, cells, "quad")
+    field = fem.FieldContainer([fem.Field(fem.RegionQuad(mesh), dim=2)])
+    loops = [
+        material_on_right(np.array([0, 1, 2, 3]), cells),
+        material_on_right(np.array([4, 5, 6, 7]), cells),
+    ]
+    return field, loops
+
+
+@pytest.mark.parametrize("r0", [1.0, -1.0])
+def test_a_node_near_the_end_of_a_long_segment_is_found(r0):
+    # B's bottom face moved 0.1 into A: its node 7 at r = r0 + 3.8 lies 1.8 mm along the face from
+    # the segment's midpoint (r0 + 2), within its reach of half the segment plus the depth (2.4
+    # mm) measured as a distance in the plane (not √2 times the r offset, 2.55): found, g = -0.1,
+    # its foot 0.05 of the way from the end r = r0 + 4 (weights 0.95 and 0.05). With r0 = -1 the
+    # face runs from (0, -1) to (0, 3) (the segment's length is |b - a| = 4, not |b + a| = 2; B's nodes
+    # stay at r > 0, where their areas 2π r ds are positive).
+    field, loops = _long_face(r0)
+    contact = PenaltyContact(field, loops, [(0, 1)], penalty=100.0, depth=0.4)
+    field[0].values[[4, 7]] = [-0.1, 0.0]
+    node, master, phi, g, n, w = contact.active()
+    assert 7 in set(node.tolist())
+    k = list(node).index(7)
+    assert g[k] == pytest.approx(-0.1, abs=1e-12)
+    assert sorted(phi[k][np.abs(phi[k]) > 1e-12].tolist()) == pytest.approx([0.05, 0.95], abs=1e-12)
+
+
+def test_a_large_move_searches_the_candidates_again():
+    # B starts 10 mm clear of A (z 11..12): no candidate pairs between them. Moved down 10.1 mm
+    # in one step, its bottom face lies 0.1 inside A: the kept pairs are stale (a node moved
+    # far more than a third of the margin, SEARCH_MARGIN · depth / (3 √2)), so the search runs
+    # again and finds the contacts of the test above, nodes 1, 2, 4 and 7 at g = -0.1. (The
+    # depth 1 mm here only widens the margin: 0.5 mm.)
+    field, loops = _two_squares(shift=(10.0, 0.0))
+    contact = PenaltyContact(field, loops, [(0, 1)], penalty=100.0, depth=1.0)
+    assert len(contact.active()[0]) == 0
+    field[0].values[4:] = [-10.1, 0.0]
+    node, master, phi, g, n, w = contact.active()
+    assert sorted(node.tolist()) == [1, 2, 4, 7] and np.allclose(g, -0.1, atol=1e-12)
+
+
+def test_signed_distance_of_several_segments_at_once():
+    # each row its own segment: (0,0)→(2,0) with x = (0.5, -0.3) (g = -0.3, ξ = 0.25, as above)
+    # and (1,1)→(1,4) with x = (0.2, 2.5): normal (-1, 0), g = 0.8, ξ = 1.5/3 = 0.5
+    g, xi = signed_distance(
+        np.array([[0.5, -0.3], [0.2, 2.5]]),
+        np.array([[0.0, 0.0], [1.0, 1.0]]),
+        np.array([[2.0, 0.0], [1.0, 4.0]]),
+    )
+    assert g == pytest.approx([-0.3, 0.8], abs=1e-15) and xi == pytest.approx([0.25, 0.5], abs=1e-15)
+
+
+def test_faces_that_only_touch_carry_nothing():
+    # the two squares at rest share the face z = 1: every gap there is exactly 0, no overlap, so
+    # no contact, no force and no stiffness (inside means g < 0)
+    field, loops = _two_squares()
+    contact = PenaltyContact(field, loops, [(0, 1)], penalty=100.0, depth=0.4)
+    assert len(contact.active()[0]) == 0
+    assert contact.assemble.vector().nnz == 0 and contact.assemble.matrix().nnz == 0
+
+
+def test_a_corner_with_one_facing_segment_is_contact():
+    # A the block z 0..1, r 0.5..2.5 (its top face one segment), B a trapezoid narrowing
+    # upwards, bottom face z = 1 from r = 1 to 2, its sides rising to
+    # (1.8, 1.3) and (1.8, 1.7): at each bottom corner one segment faces A's top face (the
+    # bottom, normal -z) and one does not (the side's outward normal (0.35, ∓0.94) is 69° from
+    # A's +z, less than 75°). Moved 0.1 into A, both corners are contact (g = -0.1), the one
+    # whose facing segment comes after it in the loop and the one whose comes before; their
+    # areas are the bottom face's halves only, 2π (ℓ/2)(3 r_i + r_j)/4 with ℓ = 1: 1.25 π at
+    # r = 1 and 1.75 π at r = 2 (A's corners, at r = 0.5 and 2.5, are clear of B).
+    pts = np.array(
+        [[0, 0.5], [1, 0.5], [1, 2.5], [0, 2.5], [1, 1], [1.8, 1.3], [1.8, 1.7], [1, 2]], dtype=float
+    )
+    cells = np.array([[0, 1, 2, 3], [4, 5, 6, 7]])
+    mesh = fem.Mesh(pts, cells, "quad")
+    field = fem.FieldContainer([fem.Field(fem.RegionQuad(mesh), dim=2)])
+    loops = [
+        material_on_right(np.array([0, 1, 2, 3]), cells),
+        material_on_right(np.array([4, 5, 6, 7]), cells),
+    ]
+    contact = PenaltyContact(field, loops, [(0, 1)], penalty=100.0, depth=0.4)
+    field[0].values[[4, 7]] = [-0.1, 0.0]
+    node, master, phi, g, n, w = contact.active()
+    assert sorted(node.tolist()) == [4, 7] and np.allclose(g, -0.1, atol=1e-12)
+    r = pts[node, 1]
+    assert np.allclose(w, np.where(r == 1.0, 1.25, 1.75) * math.pi, rtol=1e-12)
+
+
+@pytest.mark.parametrize("s_star", [0.1, 0.3, 0.5, 0.8, 0.97])
+@pytest.mark.parametrize("gap", [-0.3, -0.05, 0.0, 0.05, 0.3])
+def test_projection_on_a_curved_segment_finds_the_foot_of_a_normal(s_star, gap):
+    # A strongly curved loop (nodes on r = z²/2, the turn 27° at v1 and 37° at v2) and its cubic
+    # over segment 1, c(s) = Σ s^p A_p x. A point x placed at `gap` along the curve's unit normal
+    # at s* (c'(s*) turned +90°) has s* as its closest point while |gap| is below the radius of
+    # curvature there (here > 0.8 mm, against |gap| <= 0.3): the projection must return s* and
+    # g = gap, the normal n(s*), to the Newton iteration's convergence test (1e-10 relative; 1e-9
+    # asserted).
+    pts = np.array([[-1.0, 0.5], [0.0, 0.0], [1.0, 0.5], [2.0, 2.0], [3.0, 4.5], [1.0, 6.0]])
+    nodes, weights, window, _ = segment_curves(pts, np.arange(6))
+    A, X = weights[1], pts[nodes[1]]
+    c = np.array([1, s_star, s_star**2, s_star**3]) @ A @ X
+    dc = np.array([0, 1, 2 * s_star, 3 * s_star**2]) @ A @ X
+    t = dc / np.linalg.norm(dc)
+    normal = np.array([-t[1], t[0]])
+    ddc = np.array([0, 0, 2, 6 * s_star]) @ A @ X
+    curvature = abs(dc[0] * ddc[1] - dc[1] * ddc[0]) / np.linalg.norm(dc) ** 3
+    assert 1 / curvature > 0.8  # the radius of curvature, against |gap| <= 0.3
+    x = c + gap * normal
+    s, g, n = project(x[None], X[None], A[None])
+    assert s[0] == pytest.approx(s_star, abs=1e-9)
+    assert g[0] == pytest.approx(gap, abs=1e-9)
+    assert n[0] == pytest.approx(normal, abs=1e-9)
+
+
+def test_segment_curves_tangents_and_sharp_corners_by_hand():
+    # A loop of six nodes, (0, 1) (1, 0.5) (2, 1) (2, 3) (1, 3.2) (0, 3): its turns are 63°, 53°
+    # (the "V" from direction (1, -0.5) to (1, 0.5): atan2(1, 0.75)), 63°, 101°, 23° and 101°,
+    # so every vertex but v4 is a sharp corner (> 45°). A segment's window reaches 2 % past a
+    # sharp end and 1e-9 past a smooth one; its tangents are the chord at a sharp end and
+    # β (v_{j+1} - v_{j-1}) at a smooth one, β = ℓ_j / (ℓ_{j-1} + ℓ_j) at its start and
+    # ℓ_j / (ℓ_j + ℓ_{j+1}) at its end (the docstring's rule; the lengths all differ here).
+    pts = np.array([[0.0, 1.0], [1.0, 0.5], [2.0, 1.0], [2.0, 3.0], [1.0, 3.2], [0.0, 3.0]])
+    nodes, weights, window, _ = segment_curves(pts, np.arange(6))
+    sharp = np.array([True, True, True, True, False, True])
+    lower = np.where(sharp, -0.02, -1e-9)
+    upper = np.where(np.roll(sharp, -1), 1.02, 1 + 1e-9)
+    assert window[:, 0] == pytest.approx(lower, abs=1e-15) and window[:, 1] == pytest.approx(upper, abs=1e-15)
+    ell = np.linalg.norm(np.roll(pts, -1, axis=0) - pts, axis=1)
+    for j in range(6):
+        X = pts[nodes[j]]
+        start = np.array([0, 1, 0, 0]) @ weights[j] @ X  # c'(0)
+        end = np.array([0, 1, 2, 3]) @ weights[j] @ X  # c'(1)
+        chord = X[2] - X[1]
+        t0 = chord if sharp[j] else ell[j] / (ell[j - 1] + ell[j]) * (X[2] - X[0])
+        t1 = chord if sharp[(j + 1) % 6] else ell[j] / (ell[j] + ell[(j + 1) % 6]) * (X[3] - X[1])
+        assert start == pytest.approx(t0, abs=1e-12) and end == pytest.approx(t1, abs=1e-12)
+
+
+def test_the_curvature_part_of_the_tangent_is_finite_and_of_its_size():
+    # The tangent with its curvature part is finite everywhere (a stiffness), and differs from
+    # the Gauss–Newton part by ε w g ∇²g: of the size ε w |g| / ℓ of the master normal's turning
+    # (ℓ = 1 mm), 1.75 π mm² the largest area (as in the Jacobian test above).
+    field, loops = _two_squares()
+    eps = 50.0
+    field[0].values[[4, 7]] = [-0.1, 0.03]
+    exact = PenaltyContact(field, loops, [(0, 1)], penalty=eps, depth=0.4, curvature=True)
+    gauss_newton = PenaltyContact(field, loops, [(0, 1)], penalty=eps, depth=0.4)
+    K, K_gn = exact.assemble.matrix().toarray(), gauss_newton.assemble.matrix().toarray()
+    assert np.isfinite(K).all()
+    neglected = eps * 1.75 * math.pi * 0.1 / 1.0
+    assert 0.1 * neglected <= np.abs(K - K_gn).max() <= 1.001 * neglected
