@@ -59,6 +59,7 @@ CASES = {
 
 #: Instrument spellings of the quantities (the semicolon export).
 _EXPORT = {
+    "time": "Time",
     "extension": "Extension",
     "pressure": "Pressure",
     "mass": "Mass",
@@ -338,3 +339,17 @@ def test_lssas_csv_and_read_test_accept_and_refuse_alike(tmp_path, text, kind, s
         with pytest.raises(lssa.InputError) as info:
             lssa.read_test(path, kind)
         assert str(info.value) == f"{path}: {says}"
+
+
+@pytest.mark.parametrize("layout", ["lssa", "export"])
+def test_fit_hysteresis_refuses_a_file_that_says_it_is_another_test(tmp_path, layout):
+    t = np.linspace(0.0, 100.0, 21)
+    header = [("time", "s"), ("extension", "mm"), ("force", "N")]
+    rows = [(a, 10 * np.sin(a / 10) ** 2, 2 * np.sin(a / 10) ** 2) for a in t]
+    path = write(tmp_path / "said", layout, {"test": "stiffness"}, header, rows)
+    line = one_line_error(run("fit-hysteresis", path), path)
+    assert "make it a stiffness test, and a hysteresis fit reads a cyclic test" in line
+    # undeclared, or declared cyclic: read (a cyclic test is never guessed, so it is not refused as a guess)
+    for metadata in ({}, {"test": "cyclic"}):
+        path = write(tmp_path / str(len(metadata)), layout, metadata, header, rows)
+        assert run("fit-hysteresis", path, "--format", "json").exit_code == 0

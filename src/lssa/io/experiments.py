@@ -314,6 +314,9 @@ def read_cyclic(
 
     if options or not is_plain(path):
         test = read_experiment(path, "cyclic", **options)
+        check_kind(
+            "cyclic", (), test.metadata, str(path), reader="a hysteresis fit"
+        )  # says it is another test
         missing = [n for n in needs if n not in test.data]
         if missing:
             have = ", ".join(repr(c) for c in test.columns.values())
@@ -325,6 +328,7 @@ def read_cyclic(
     table = read_table(
         path, {n: kinds[n] for n in needs}, optional={n: k for n, k in kinds.items() if n not in needs}
     )
+    check_kind("cyclic", (), table.metadata, str(path), reader="a hysteresis fit")  # says it is another test
     data = table.data[[c for c in kinds if c in table.data]].reset_index(drop=True)
     meta = {k.replace(" ", "_"): v for k, v in table.metadata.items()}
     return Experiment(
