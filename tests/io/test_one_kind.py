@@ -348,7 +348,7 @@ def test_fit_hysteresis_refuses_a_file_that_says_it_is_another_test(tmp_path, la
     rows = [(a, 10 * np.sin(a / 10) ** 2, 2 * np.sin(a / 10) ** 2) for a in t]
     path = write(tmp_path / "said", layout, {"test": "stiffness"}, header, rows)
     line = one_line_error(run("fit-hysteresis", path), path)
-    assert "make it a stiffness test, and a hysteresis fit reads a cyclic test" in line
+    assert "'# test: stiffness' makes it a stiffness test, and a hysteresis fit reads a cyclic test" in line
     # undeclared, or declared cyclic: read (a cyclic test is never guessed, so it is not refused as a guess)
     for metadata in ({}, {"test": "cyclic"}):
         path = write(tmp_path / str(len(metadata)), layout, metadata, header, rows)

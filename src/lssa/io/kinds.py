@@ -11,12 +11,13 @@ a file by :func:`guess_kind`, so that all classify it alike:
    :data:`KIND_ALIASES` (``uniaxial`` → ``tensile``, ``pull-to-failure`` → ``tensile`` ...).
    A declaration that names no kind is refused (a load case other than uniaxial too: it
    belongs in a ``loadcase`` column), never passed over;
-3. else the columns: a strain, stretch or stress column → ``tensile``; a pressure (column or
-   metadata) with a hung load (a ``mass`` or ``external load`` column, or a ``load`` line) →
-   ``static_load``; a pressure with an extension column → ``prescribed_extension``; a pressure
-   without one → ``static_load``; an extension and a force with a coupon's size in the
-   metadata (a gauge length, a cross-section, or a width and a thickness) → ``tensile``; an
-   extension → ``stiffness``. A ``cyclic`` test is never guessed: it is declared.
+3. else the columns: a strain, stretch or stress column → ``tensile``; a pressure column with a
+   hung load (a ``mass`` or ``external load`` column, or a ``load`` line) → ``static_load``,
+   without one → ``prescribed_extension`` with an extension column, else ``static_load``; a
+   pressure only in the metadata with an extension column → ``prescribed_extension``; an
+   extension and a force with a coupon's size in the metadata (a gauge length, a cross-section,
+   or a width and a thickness) → ``tensile``; an extension → ``stiffness``. A ``cyclic`` test is
+   never guessed: it is declared.
 
 >>> guess_kind({"extension", "force"}, {"test": "Uniaxial"})
 'tensile'
@@ -192,15 +193,16 @@ def check_kind(
             return
     if other == kind:
         return
-    key = next((k for k in TEST_KEYS if str(metadata.get(k) or "").strip()), None)
-    why = f"'# {key}: {metadata[key]}'" if said and key else "its columns and metadata"
+    found = [(k, metadata.get(k) or metadata.get(k.replace(" ", "_"))) for k in TEST_KEYS]
+    key, value = next(((k, v) for k, v in found if str(v or "").strip()), (None, None))
+    why = f"'# {key}: {value}' makes" if said and key else "its columns and metadata make"
     use = {
         "tensile": "lssa fit-material",
         "stiffness": "lssa fit-stiffness",
         "cyclic": "lssa fit-hysteresis",
     }.get(other, "lssa compare or lssa calibrate")
     raise InputError(
-        f"{why} make it a {other} test, and {reader} reads a {kind} test; read it with {use}"
+        f"{why} it a {other} test, and {reader} reads a {kind} test; read it with {use}"
         + ("" if said else f", or say '# test: {kind}' if it is one"),
         where=where,
     )
