@@ -51,7 +51,8 @@ def test_stiffness_csv_reading_and_cli_errors(tmp_path):
     assert y.tolist() == [0, 10, 20] and f.tolist() == [0, 10.5, 22]
     bad = tmp_path / "bad.csv"
     bad.write_text("y,F\n1,2\n3,4\n")
-    with pytest.raises(InputError, match="needs columns 'extension \\[mm\\]' and 'force \\[N\\]'"):
+    # the one reader's message, as fit-stiffness and fem-calibrate give it (it was a second reader's)
+    with pytest.raises(InputError, match="missing column 'force'"):
         read_stiffness_csv(bad)
     result = CliRunner().invoke(cli, ["fem-calibrate", "paper", str(good), "--free", "radius"])
     assert result.exit_code == 2 and "--free" in result.output and "not a section parameter" in result.output

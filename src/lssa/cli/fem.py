@@ -296,17 +296,11 @@ def fem(
 
 
 def _read_stiffness(path):
-    """The stiffness test as lssa fit-stiffness reads it (lssa.io.experiments.read_stiffness), by extension."""
-    from ..errors import InputError
-    from ..io.experiments import read_stiffness
+    """The stiffness test as lssa fit-stiffness reads it (lssa.fem.identify.read_stiffness_csv), by extension."""
+    from ..fem.identify import read_stiffness_csv
     from ._reader import stored_reader_kwargs
 
-    test = read_stiffness(path, **stored_reader_kwargs())
-    y, force = test.data["extension"].to_numpy(float), test.data["force"].to_numpy(float)
-    if y.size < 2:
-        raise InputError(f"needs at least two rows, got {y.size}", where=str(path))
-    order = np.argsort(y, kind="stable")
-    return y[order], force[order]
+    return read_stiffness_csv(path, **stored_reader_kwargs())
 
 
 def _bracket(

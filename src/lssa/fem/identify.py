@@ -73,8 +73,16 @@ GEOMETRY_PARAMETERS = ("fold_walls", "fold_length", "fold_angle")
 XTOL = 1e-4
 
 
-def read_stiffness_csv(path) -> tuple[np.ndarray, np.ndarray]:
-    """Read a stiffness test: columns ``extension [mm]`` and ``force [N]`` (``#`` comments allowed).
+def read_stiffness_csv(path, **options) -> tuple[np.ndarray, np.ndarray]:
+    """Read a stiffness test as ``lssa fit-stiffness`` and ``lssa fem-calibrate`` read it (the one
+    reader, :func:`lssa.io.experiments.read_stiffness`: lssa's CSV or an instrument's export), sorted
+    by extension.
+
+    Parameters
+    ----------
+    path : path-like
+    **options
+        The reader's options (``columns``, ``delimiter``, ``decimal``, ``sheet``, ...).
 
     Returns
     -------
@@ -84,30 +92,15 @@ def read_stiffness_csv(path) -> tuple[np.ndarray, np.ndarray]:
     Raises
     ------
     InputError
-        Missing file or columns, non-numeric or negative extensions.
+        What the reader refuses; fewer than two rows, or a negative extension.
     """
-    import pandas as pd
+    from ..io.experiments import read_stiffness
 
-    try:
-        frame = pd.read_csv(path, comment="#")
-    except FileNotFoundError:
-        raise InputError("no such file", where=str(path)) from None
-    except Exception as exc:  # noqa: BLE001 (pandas raises many kinds)
-        raise InputError(f"not a CSV table ({exc})", where=str(path)) from None
-    columns = {c.strip().lower(): c for c in frame.columns}
-    try:
-        y = pd.to_numeric(frame[columns["extension [mm]"]]).to_numpy(float)
-        f = pd.to_numeric(frame[columns["force [N]".lower()]]).to_numpy(float)
-    except KeyError:
-        raise InputError(
-            f"needs columns 'extension [mm]' and 'force [N]' (has {', '.join(frame.columns)})",
-            where=str(path),
-        ) from None
-    except ValueError as exc:
-        raise InputError(f"non-numeric value ({exc})", where=str(path)) from None
+    test = read_stiffness(path, **options)
+    y, f = test.data["extension"].to_numpy(float), test.data["force"].to_numpy(float)
     if y.size < 2 or not (np.isfinite(y).all() and np.isfinite(f).all()) or (y < 0).any():
         raise InputError("needs at least two rows of finite values with extension >= 0", where=str(path))
-    order = np.argsort(y)
+    order = np.argsort(y, kind="stable")
     return y[order], f[order]
 
 
