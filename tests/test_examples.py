@@ -61,10 +61,16 @@ def test_the_help_texts_have_examples():
 def test_every_file_a_help_text_names_ships_in_examples():
     lines = _example_lines()
     written = {Path(out).name for _, words in lines for out in _files(words)[1]}
+    # directories another example writes (lssa surrogate ... -o out/surrogate writes out/surrogate/model.json)
+    folders = {
+        Path(words[i + 1]) for _, words in lines for i, w in enumerate(words[:-1]) if w in OUTPUT_OPTIONS
+    }
     missing = []
     for name, words in lines:
         for path in _files(words)[0]:
             if Path(path).name in written or (ROOT / path).is_file():  # another example's output; shipped
+                continue
+            if any(folder in Path(path).parents for folder in folders):  # inside another example's output
                 continue
             if not (EXAMPLES / path.removeprefix("examples/")).is_file():
                 missing.append(f"lssa {name}: {path}")
