@@ -816,3 +816,95 @@ def test_the_cap_area_is_the_chamber_the_mesh_has_with_walls_where_the_paper_put
     # reported area follows the mesh (less than the design's annulus, by at most the thickening)
     s = build_section(g, SectionSettings(wall_thickness=0.5))
     assert math.pi * (24.75**2 - 20.25**2) < s.cap_area < 706.858347
+
+
+@pytest.mark.parametrize("n", [5, 6])
+def test_the_cap_radii_are_the_thickened_collars_chamber_faces_at_the_plane(n):
+    # Plates thicker than the wall thicken the collars linearly, t(z) = t_w + (t_c - t_w)(z - top)/c
+    # over the collar height c above the walls' top (the module's rule): a straight collar's
+    # chamber face is then the straight line r = r_c ± t(z)/2 about its centre line r_c (R3i - t_w/2
+    # and R2i + t_w/2, plus the fold reach for odd n). The cap radii are where that face crosses
+    # the plane z0 at which the collars turn straight (their lowest straight centre-line samples
+    # above the top, the higher of the two sides): R3i - t_w/2 + t(z0)/2 and R2i + t_w/2 - t(z0)/2.
+    # A linear interpolation between nodes on that line is exact: 1e-9 mm.
+    from lssa.fem.section import COLLAR
+
+    g = SleeveGeometry(30.0, 20.0, 30.0, 20.0, 4.33, math.radians(25), n)
+    cfg = SectionSettings(cap_thickness=1.2, base_thickness=0.8, elements_through_wall=3)
+    s = build_section(g, cfg)
+    z = s.centre_line[:, 0]
+    collar = (s.part == COLLAR) & (z > s.top)
+    r = s.centre_line[:, 1]
+    mid = 0.5 * (r[collar].min() + r[collar].max())
+    z0 = max(z[collar & (r > mid)].min(), z[collar & (r <= mid)].min())
+    assert s.top < z0 < s.top + cfg.collar_height
+    t = cfg.wall_thickness + (1.2 - cfg.wall_thickness) * (z0 - s.top) / cfg.collar_height
+    w = s.fold_reach if n % 2 else 0.0
+    r_in, r_out = s.cap_radii
+    assert r_in == pytest.approx(20.0 + w - cfg.wall_thickness / 2 + t / 2, abs=1e-9)
+    assert r_out == pytest.approx(30.0 + w + cfg.wall_thickness / 2 - t / 2, abs=1e-9)
+    assert s.cap_area == pytest.approx(math.pi * (r_out**2 - r_in**2), rel=1e-12)
+
+
+def test_every_quad_of_a_section_is_counter_clockwise():
+    # the quads are oriented counter-clockwise in (x = z, y = r): each one's shoelace area
+    # ½ Σ (x_k y_{k+1} - x_{k+1} y_k) is positive, and they add up to the strip's area (the
+    # quads tile it); n = 5 and 6, thin and thick plates
+    for n, cfg in ((5, SectionSettings(cap_thickness=1.2, base_thickness=0.8)), (6, SectionSettings())):
+        g = SleeveGeometry(30.0, 20.0, 30.0, 20.0, 4.33, math.radians(25), n)
+        s = build_section(g, cfg)
+        p = s.points[s.cells]
+        x, y = p[:, :, 0], p[:, :, 1]
+        area = 0.5 * (x * np.roll(y, -1, axis=1) - np.roll(x, -1, axis=1) * y).sum(axis=1)
+        assert (area > 0).all()
+
+
+def test_the_last_checks_name_a_mesh_that_folds_or_a_surface_that_crosses(monkeypatch):
+    # The named layout errors come first (_check_layout); with them skipped, a section whose
+    # walls cross (the docstring's nested walls, 0.6 mm thick where 0.573 mm separate the centre
+    # lines) reaches the catch-all checks of the mesh itself, which name where: a point of the
+    # section, z within its height (-c - t/2 .. n h + c + t/2) and r within its radii.
+    g = SleeveGeometry(25.0, 20.0, 25.0, 20.0, 8.0, math.radians(10), 6)
+    monkeypatch.setattr(sec, "_check_layout", lambda *args: 1.0)
+    with pytest.raises(InputError) as err:
+        build_section(g, SectionSettings(wall_thickness=0.6))
+    message = str(err.value)
+    import re
+
+    found = re.match(
+        r"^the (mesh folds over itself|section's surface crosses itself) near z = (\S+) mm, r = (\S+) mm",
+        message,
+    )
+    assert found, message
+    z, r = float(found.group(2)), float(found.group(3))
+    top = 6 * 8.0 * math.sin(math.radians(10))
+    assert -2.0 - 0.3 <= z <= top + 2.0 + 0.3 and 19.0 <= r <= 27.0
+    if found.group(1).startswith("section"):
+        assert message.endswith(": thinner walls, smaller fillets or a wider chamber")
+
+
+def test_a_mesh_that_folds_over_itself_is_named_where(monkeypatch):
+    # A thickness turned negative at one centre-line sample k swaps the section's two surfaces
+    # there, so the quads on either side of that sample fold over (their shoelace areas change
+    # sign however the quads are listed): the error names a point of those quads, within about
+    # an element (0.5 mm here) of the sample.
+    g = SleeveGeometry(30.0, 20.0, 30.0, 20.0, 4.33, math.radians(25), 6)
+    thickness = sec._thickness
+    at = {}
+
+    def flipped(xs, ps, geometry, settings):
+        t = thickness(xs, ps, geometry, settings).copy()
+        k = len(xs) // 3
+        at["sample"] = xs[k]
+        t[k] = -t[k]
+        return t
+
+    monkeypatch.setattr(sec, "_thickness", flipped)
+    with pytest.raises(InputError) as err:
+        build_section(g, SectionSettings())
+    import re
+
+    found = re.match(r"^the mesh folds over itself near z = (\S+) mm, r = (\S+) mm$", str(err.value))
+    assert found, str(err.value)
+    z, r = float(found.group(1)), float(found.group(2))
+    assert abs(z - at["sample"][0]) <= 0.5 and abs(r - at["sample"][1]) <= 0.5
