@@ -1465,3 +1465,27 @@ def test_fits_from_two_starts_meet_along_a_correlated_valley():
     assert all(f.converged for f in fits)
     for name in free:
         assert fits[0].values[name] == pytest.approx(fits[1].values[name], rel=2e-7)
+
+
+def test_design_file_marks_a_value_not_significant_and_a_fit_without_verdicts():
+    # The fit of test_a_standard_error_above_the_value_is_flagged: k0's standard error exceeds its
+    # value but is far below ten times the force range, so k0 is "not significant" (not "not
+    # identifiable"): the stiffness line of the design file says so before its values. A result
+    # without the identifiability report (identifiability None) has no verdicts: an empty column
+    # in the table, and its converged, identifiable fit carries no mark.
+    import dataclasses
+
+    y = np.linspace(0, 40, 9)
+    force = 2.5 * y + 0.01 + np.array([1, -1, 1, -1, 0, 1, -1, 1, -1])
+    data = Experiment("stiffness", pd.DataFrame({"extension": y, "force": force}))
+    start = PAPER.replace(stiffness=type(PAPER.stiffness)((0.0, 0.0, 2.0, 0.0)))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", CalibrationWarning)
+        fit = calibrate(start, data, ["k1", "k0"])
+    assert fit.identifiability["k0"].verdict == "not significant" and fit.identifiable and fit.converged
+    (line,) = [li for li in fit.design_toml().splitlines() if li.startswith("coefficients = ")]
+    assert "  # not significant: calibrated: k1 ± " in line
+    bare = dataclasses.replace(fit, identifiability=None)
+    assert bare.to_frame()["identifiability"].tolist() == ["", ""]
+    (line,) = [li for li in bare.design_toml().splitlines() if li.startswith("coefficients = ")]
+    assert "  # calibrated: k1 ± " in line and "NOT" not in line and "significant" not in line
