@@ -87,6 +87,7 @@ API_PACKAGES = {
     "lssa.design.tolerance": "Tolerance bands and Sobol sensitivity",
     "lssa.design.optimize": "Constrained multi-objective optimisation (pymoo)",
     "lssa.design.surrogate": "The FE-trained stiffness surrogate",
+    "lssa.design.fe_check": "The FE check of chosen designs beside the stiffness they were chosen with",
     "lssa.design.distributed": "Sweeps and FE samples on Dask",
     "lssa.design.explore": "The explorer in the browser (Panel)",
     # modules of the packages without a namespace of their own, that the guide and the gallery use
