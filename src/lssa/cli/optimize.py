@@ -78,8 +78,8 @@ def optimize(spec, objectives, output, overwrite, population, generations, seed,
     if importlib.util.find_spec("pymoo") is None:
         click.echo(_MISSING, err=True)
         raise SystemExit(2)
+    from ..design.optimize import chosen_file, write_result
     from ..design.optimize import optimize as run
-    from ..design.optimize import write_result
 
     # the output checked before the run (the same checks write_result makes again at the end)
     from ..errors import InputError
@@ -97,7 +97,7 @@ def optimize(spec, objectives, output, overwrite, population, generations, seed,
     written = write_result(result, out, count=count, overwrite=overwrite, checks=checks)
     table = result.table()
     rows = list(written["chosen"])
-    shown = {"file": [f"designs/design-{k:02d}.toml" for k in range(1, len(rows) + 1)]}
+    shown = {"file": [chosen_file(k) for k in range(1, len(rows) + 1)]}
     for p in space.parameters:
         shown[p.column] = [table[p.column][i] for i in rows]
     for o in result.objectives:
@@ -123,10 +123,10 @@ def optimize(spec, objectives, output, overwrite, population, generations, seed,
 def _fe_check(space, result, count, workers):
     """The FE check of the designs write_result will choose (lssa.design.fe_check), with a progress bar."""
     from ..design.fe_check import fe_check
-    from ..design.optimize import choose
+    from ..design.optimize import choose, chosen_file
 
     chosen = choose(result, count)
-    names = [f"designs/design-{k:02d}.toml" for k in range(1, len(chosen) + 1)]
+    names = [chosen_file(k) for k in range(1, len(chosen) + 1)]
     client = None
     if workers:
         from ..design.distributed import connect

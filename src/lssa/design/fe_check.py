@@ -105,10 +105,6 @@ class FeCheck:
         return f"{word}: worst {at} = {abs(self.z[worst]):.2f} sd{outside}"
 
 
-def _scale(designs) -> float:
-    return float(np.asarray(designs.get("stiffness.scale", 1.0), dtype=float).ravel()[0])
-
-
 def fe_check(
     space,
     x,
@@ -164,9 +160,9 @@ def fe_check(
     samples = fe_samples(
         space, x, folder, extension=extension, client=client, solve=solve, key=key, progress=progress
     )
+    scales = np.broadcast_to(np.asarray(designs.get("stiffness.scale", 1.0), dtype=float), (len(x),))
     out = []
-    for i, (name, sample) in enumerate(zip(names, samples)):
-        s = _scale(space.designs(x[i : i + 1]))
+    for i, (name, sample, s) in enumerate(zip(names, samples, scales)):
         out.append(
             FeCheck(
                 str(name),

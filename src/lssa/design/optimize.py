@@ -38,6 +38,7 @@ __all__ = [
     "optimize",
     "choose",
     "chosen_design_toml",
+    "chosen_file",
     "fem_section_problem",
     "plot_front",
     "write_result",
@@ -369,6 +370,11 @@ def choose(result: OptimizationResult, count: int) -> np.ndarray:
     return np.unique(np.round(np.linspace(0, m - 1, k)).astype(int))
 
 
+def chosen_file(rank: int) -> str:
+    """The design file of the `rank`-th chosen design (from 1), relative to the result directory."""
+    return f"designs/design-{rank:02d}.toml"
+
+
 #: The file that marks a directory as an ``lssa optimize`` result (so that --overwrite may replace it).
 MARKER = "_lssa_optimize.json"
 
@@ -540,7 +546,7 @@ def write_result(
             1,
             "chosen",
             [
-                f"design-{list(chosen).index(i) + 1:02d}.toml" if i in chosen else ""
+                chosen_file(list(chosen).index(i) + 1).split("/")[-1] if i in chosen else ""
                 for i in range(len(result))
             ],
         )
@@ -567,7 +573,7 @@ def write_result(
         if checks is not None and len(checks) != len(chosen):
             raise ValueError(f"{len(checks)} FE checks for {len(chosen)} chosen designs")
         for rank, i in enumerate(chosen, start=1):
-            name = f"designs/design-{rank:02d}.toml"
+            name = chosen_file(rank)
             problem = fem_section_problem(result.actuator(int(i)))
             check = None if checks is None else checks[rank - 1]
             write_atomic(build / name, chosen_design_toml(result, int(i), rank, problem, check))
