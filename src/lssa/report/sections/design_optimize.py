@@ -163,7 +163,13 @@ def optimize_sections(found):
         )
     )
     for n in notes:
-        basis.add(Note(n, "warning"))
+        # what the result is not is a warning; an FE check whose every design agrees is not
+        agreed = (
+            n.startswith("the ")
+            and "re-run in the FE" in n
+            and all(str(v).startswith("within") for v in (marker.get("fe_check") or {}).values())
+        )
+        basis.add(Note(n, "info" if agreed else "warning"))
     if not feasible:
         basis.add(
             Note("No design met every constraint: the designs below are the least infeasible.", "warning")
@@ -185,7 +191,11 @@ def optimize_sections(found):
                 "over the front"
                 + (f", coloured by {names.get(columns[2], label(columns[2]))}" if len(objectives) > 2 else "")
                 + "; circled and numbered: the chosen designs. The analytical model at the spec's operating point"
-                + (", FK(y) held fixed (the base design's)." if any("FK(y)" in n for n in notes) else "."),
+                + (
+                    ", FK(y) from the stiffness surrogate."
+                    if "in_sampled_space" in front.columns  # a sweep with the surrogate writes it
+                    else ", FK(y) held fixed (the base design's)."
+                ),
             ),
         )
         sections.append(SectionResult(fsec))
