@@ -237,6 +237,8 @@ def run_module(
         "fresh-process kills": len(killed_fresh),
         "seconds": round(elapsed),
         "survivors": sorted(k for k in survived if k not in equivalent),
+        # a name on the list that this run killed: the list is stale (renumbered mutants)
+        "listed but killed": sorted(k for k, v in codes.items() if k in equivalent and v in KILLED),
     }
     caught = row["killed"] + row["timeout"]
     row["score"] = f"{100 * caught / max(caught + row['survived'], 1):.1f} %"
@@ -453,6 +455,8 @@ def main(argv: list[str] | None = None) -> int:
         print(_table([row]))
         for key in row["survivors"]:
             print(f"  survived: {key}")
+        for key in row["listed but killed"]:
+            print(f"  listed as equivalent in docs/testing.md but killed (a stale name?): {key}")
     if not args.only:  # --only counts a part of the mutants: not a module's score
         measured = {r["module"]: _doc_row(r, r["commit"], r["files sha256"]) for r in rows if r["commit"]}
         write_docs_table(measured, modules)

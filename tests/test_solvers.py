@@ -429,3 +429,15 @@ def test_results_as_arrays_and_by_index(simple):
     with pytest.raises(TypeError) as info:
         np.asarray(eq)
     assert str(info.value) == "Equilibrium has no single value; use its attributes"
+
+
+def test_equilibrium_refuses_the_pressures_the_api_refuses(simple):
+    # lssa.model.limits: a gauge pressure below 0 or above 10 MPa (125 meant as kPa, read as MPa)
+    # is refused with one line, as in every other solver; a NaN pressure is refused here as not finite
+    actuator = _linear(simple)
+    for bad in (-0.01, 125.0, [0.1, 125.0]):
+        with pytest.raises(lssa.InputError) as info:
+            lssa.model.solvers.equilibrium_extension(bad, 0.0, actuator)
+        assert "pressure" in str(info.value) and (
+            "negative" in str(info.value) or "10 MPa" in str(info.value)
+        )
