@@ -97,6 +97,30 @@ def test_stability_when_the_eigen_solver_fails(monkeypatch):
     assert (s.stable, s.negative, s.min_eigenvalue) == (False, 0, 0.0)
 
 
+def test_lowest_mode_when_the_negative_eigenvalues_are_not_the_nearest_zero():
+    # Diagonal matrices: the eigenvalues are the diagonal, the lowest mode a unit vector. The pivots
+    # count the negative eigenvalues; the shift-invert finds those nearest 0 first, which need not
+    # hold the lowest. Four and five DOFs with two and three negative ones (the lowest -2 and -3);
+    # one far negative eigenvalue behind a cluster of small positive ones (-5 behind 0.1, 0.2; and
+    # behind 150 eigenvalues of 0.01 on 160 DOFs): before this test the first gave -1.99.. by chance,
+    # the second -2, the third +0.1 (the wrong sign) where -5 is the answer.
+    from lssa.fem.checks import lowest_mode
+
+    cases = [
+        [-2.0, -1.0, 3.0, 4.0],
+        [-3.0, -2.0, -1.0, 1.0, 2.0],
+        [0.1, -5.0, 0.2, 9.0],
+        [0.01] * 80 + [-5.0] + [0.01] * 70 + list(np.linspace(8.0, 9.0, 9)),
+    ]
+    for diagonal in cases:
+        value, vector = lowest_mode(sp.diags(diagonal))
+        lowest = int(np.argmin(diagonal))
+        assert value == pytest.approx(min(diagonal), rel=1e-9), diagonal[:6]
+        expected = np.zeros(len(diagonal))
+        expected[lowest] = 1.0
+        assert vector == pytest.approx(expected, abs=1e-6)
+
+
 def test_lowest_mode_of_known_matrices():
     # diag(2, -0.5, 3, 4, 5): the lowest eigenvalue -0.5 with the second unit vector; a 2 x 2
     # [[2, 1], [1, 2]] (dense path): eigenvalues 1 and 3, the lowest with (1, -1)/√2
@@ -365,14 +389,20 @@ def test_lowest_mode_eigenvector_is_unit_whatever_the_solver_returns(monkeypatch
     # a vector of length 3 still gives a unit vector)
     import scipy.sparse.linalg as spla
 
-    from lssa.fem.checks import lowest_mode
+    from lssa.fem.checks import DENSE_MODES, lowest_mode
+
+    n = DENSE_MODES + 6  # above the dense path's size: the sparse solver's vectors
 
     def scaled(K, k, **kwargs):
-        return np.array([0.4, 0.2]), np.array([[0.0, 0.0], [3.0, 0.0], [0.0, 3.0], [0.0, 0.0], [0.0, 0.0]])
+        vectors = np.zeros((n, 2))
+        vectors[1, 0] = vectors[2, 1] = 3.0
+        return np.array([0.4, 0.2]), vectors
 
     monkeypatch.setattr(spla, "eigsh", scaled)
-    value, vector = lowest_mode(sp.diags([1.0, 0.2, 0.4, 3.0, 5.0]))
-    assert value == 0.2 and vector.tolist() == [0.0, 0.0, 1.0, 0.0, 0.0]
+    value, vector = lowest_mode(sp.diags([1.0, 0.2, 0.4] + [3.0] * (n - 3)))
+    expected = np.zeros(n)
+    expected[2] = 1.0
+    assert value == 0.2 and vector.tolist() == expected.tolist()
 
 
 def test_a_zero_pivot_is_never_stable():

@@ -79,6 +79,9 @@ def _lanczos_vectors(k: int, n: int) -> int:
 #: Restarts of the stability check's ARPACK at most (its default, 10 n, let a tangent of a material
 #: with a negative shear modulus run for many minutes; a tangent of the sleeve needs a few). [-]
 LANCZOS_RESTARTS = 1000
+#: Tangents up to this size are solved dense (``numpy.linalg.eigh``) by :func:`lowest_mode`: a
+#: shift-invert finds only k < n - 1 eigenpairs, which for a few DOFs need not hold the lowest. [-]
+DENSE_MODES = 64
 
 
 def _start(n: int) -> np.ndarray:
@@ -211,10 +214,12 @@ def lowest_mode(K) -> tuple[float, np.ndarray]:
     >>> round(value, 12), [round(abs(float(v)), 12) for v in vector]
     (-0.5, [0.0, 1.0, 0.0, 0.0, 0.0])
     """
+    from scipy.sparse.linalg import eigsh
+
     K = _symmetric_part(K)
     scale = float(np.abs(K.diagonal()).mean()) or 1.0
     n = K.shape[0]
-    if n <= 3:
+    if n <= DENSE_MODES:
         values, vectors = np.linalg.eigh(K.toarray())
     else:
         # shift-invert at 0 with the symmetric factorization: the pivots count the negative
@@ -226,6 +231,10 @@ def lowest_mode(K) -> tuple[float, np.ndarray]:
         values, vectors = _near_zero(
             K, lu, negative, min(negative + 2, n - 2), below=min(4, n - 2), scale=scale, vectors=True
         )
+        if np.count_nonzero(values < 0) < negative:
+            # a negative eigenvalue lies further from 0 than those found (behind a cluster of small
+            # ones): Lanczos on the smallest algebraic end itself, slower but sure to reach it
+            values, vectors = eigsh(K, k=1, which="SA", tol=1e-10, maxiter=LANCZOS_RESTARTS * n, v0=_start(n))
     i = int(np.argmin(values))
     vector = vectors[:, i] / np.linalg.norm(vectors[:, i])
     # an eigenvector's sign is arbitrary: its largest component positive, so that a push along it
