@@ -212,7 +212,8 @@ if "--variants" in sys.argv:
 
     from lssa.fem.ties import tie_settings
 
-    ties0 = tie_settings(actuator.ties)
+    # the audit's variants have the ties as springs (x k: k times the strips), whatever the design meshes
+    ties0 = tie_settings(actuator.ties).replace(representation="springs")
     for n, t, k in ((20, 0.45, 1), (24, 0.719, 10), (28, 0.785, 10), (28, 0.8, 30)):
         a = replace(actuator, geometry=replace(actuator.geometry, fold_walls=n))
         _reach(f"n={n} t={t} ties x{k}", a, replace(s, wall_thickness=t), ties0.replace(count=8 * k))

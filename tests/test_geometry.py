@@ -79,6 +79,7 @@ def test_the_paper_design_says_where_each_value_comes_from(paper):
         "Fig. 6",
         "assumed",
         "assumed (0.8 x wall_thickness)",
+        "assumed (a 0.5 mm TPU web at every fold level)",
     }
     assert origin["outer_wall_radius"] == origin["cap_outer_radius"] == "Fig. 6"
     assert origin["fold_walls"] == origin["wall_thickness"] == "Eq. 10"

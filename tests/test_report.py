@@ -319,10 +319,11 @@ def test_the_identified_wall_thickness_is_not_called_an_assumption():
     rows = {
         r["name"]: r["origin"] for r in _fem_inputs(Context(load_actuator("paper"), [], paper=True, fem=None))
     }
-    # issue 25: identified with the fold count, not separately identifiable (paper.toml's identified_from)
+    # issue 25: identified with the fold count, the tie webs in place, at the limit of identifiable
+    # (paper.toml's identified_from)
     assert rows["wall_thickness"] == (
-        "identified (from Eq. 10 by the FE stiffness case, lssa fem-calibrate, with fold_walls "
-        "(not identifiable separately, r = 0.991))"
+        "identified (from Eq. 10 by the FE stiffness case with the tie webs, lssa fem-calibrate, with "
+        "fold_walls (r = 0.984-0.993, at the 0.99 limit))"
     )
     assert rows["cap_thickness"] == "assumption (not in the paper)"
 

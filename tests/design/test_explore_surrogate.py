@@ -222,7 +222,7 @@ def test_the_written_file_takes_the_surrogates_fk_and_says_so(trained, page):
         # the paper design's fold angle is in the model's bounds, but not its wall: another base
         (
             "paper",
-            "a model of another base design: its fem.wall_thickness spans 0.42 mm-0.55 mm, the starting design's is 0.793 mm",
+            "a model of another base design: its fem.wall_thickness spans 0.42 mm-0.55 mm, the starting design's is 0.7721 mm",
         ),
         (
             {"parameters": ["geometry.fold_angle", "geometry.fold_length", "stiffness.scale"]},

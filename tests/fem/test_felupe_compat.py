@@ -122,41 +122,39 @@ def test_felupe_calls_lssas_newton_test_with_whatever_keywords_it_has():
 
 # The paper sleeve's three cases on the default mesh (stiffness 5-40 mm, the identification's range;
 # blocked to 125 kPa; extension 0-40 mm at 125 kPa), measured with felupe 12.3 on numpy 2.4 / scipy 1.17.
-# Re-measured for issue 25 (new geometry: the walls' chamber-facing surfaces on R2i and R3i, and the
-# paper design's section identified from Eq. 10, n = 26, t = 0.793 mm, R2i = 24.8017 mm from
-# Fig. 6); the stiffness case now stops at 40 mm, the identification's range, as the stroke is
-# 67.55 mm. Before, felupe 11.3 on the same numpy and scipy gave these to the bit (the same
-# assembly, lssa's own Newton test); numpy 1.26 / scipy 1.15 (the lowest the bounds allow) moved
-# them by up to 2.6e-9 relative (round-off within Newton's tolerance of 1e-6 of the reactions). A
-# change of the model moves them by far more (the wall placement of issue 25: 0.01-0.4 %).
+# Re-measured for issue 25 when the paper design took its ties as meshed webs (t = 0.772079 mm and
+# n = 26 identified from Eq. 10 with the webs in place, R2i = 24.8017 mm from Fig. 6). felupe 11.3 on
+# numpy 1.26 / scipy 1.15 (the lowest the bounds allow) gave the same to 12 digits but the last
+# extension point, 2e-9 relative apart (round-off within Newton's tolerance of 1e-6 of the reactions).
+# A change of the model moves them by far more (the webs' loaded faces: 1-2 %).
 STIFFNESS = [
-    -11.0367992652,
-    -23.0643969122,
-    -36.2217544819,
-    -50.7153903993,
-    -66.8267362383,
-    -84.9334422935,
-    -105.542690334,
-    -129.338027299,
+    -10.7784765657,
+    -22.5730807352,
+    -35.5578385347,
+    -49.9754992234,
+    -66.1521044111,
+    -84.5242322755,
+    -105.678725796,
+    -130.398392279,
 ]
 BLOCKED = [
-    11.3258083193,
-    22.985064249,
-    34.9770838249,
-    47.3018900849,
-    59.9593036979,
-    72.9479612245,
-    86.2640224984,
-    99.8990924152,
-    113.836497528,
-    128.043983461,
+    11.282312082,
+    22.6053722042,
+    33.9710543813,
+    45.3797495823,
+    56.8310074451,
+    68.3238502568,
+    79.8570108072,
+    91.4291322494,
+    103.038908256,
+    114.685140998,
 ]
 EXTENSION = [
-    128.043983461,
-    106.627906533,
-    78.36247698,
-    41.086423285,
-    -9.9154479886,
+    114.685140998,
+    91.5370013599,
+    63.0554037036,
+    26.6121594093,
+    -22.4629276602,
 ]
 
 
@@ -171,7 +169,7 @@ def test_paper_sleeve_forces_are_the_same_on_every_supported_felupe():
         got = curve.force[-len(expected) :]
         np.testing.assert_allclose(got, expected, rtol=1e-8, atol=0)
     assert (stiffness.newton_iterations, blocked.newton_iterations, extension.newton_iterations) == (
-        26,
-        42,
-        23,
+        31,
+        41,
+        21,
     )

@@ -151,7 +151,9 @@ def test_an_open_gap_carries_nothing():
 
 
 def test_the_paper_sleeve_reaches_200_kpa_blocked_with_its_folds_in_contact():
-    # Without contact the shipped section's blocked ramp crossed itself from 112.5 kPa (0.24 mm
+    # The paper's section with the ties as springs (as shipped before the webs: the walls balloon
+    # between the linked apexes and the folds close on each other; with the shipped webs they do not
+    # touch up to 200 kPa). Without contact this blocked ramp crossed itself from 112.5 kPa (0.24 mm
     # deep) and stopped short of 125 kPa; with node-to-segment contact (a polyline master, its
     # gap jumping where a node changes segment) it stopped at 187.5 kPa. With the smooth master
     # the folds that close touch and the ramp reaches Fig. 6's 200 kPa: every point stable, the
@@ -159,8 +161,11 @@ def test_the_paper_sleeve_reaches_200_kpa_blocked_with_its_folds_in_contact():
     # 2 % of it) but not zero, and the blocked force rising with the pressure.
     from lssa import load_actuator
     from lssa.fem import solve_case
+    from lssa.fem.ties import tie_settings
 
-    curve = solve_case(load_actuator("paper"), "blocked", pressure=0.2, pressure_steps=16)
+    paper = load_actuator("paper")
+    springs = tie_settings({**paper.ties, "representation": "springs"})
+    curve = solve_case(paper, "blocked", pressure=0.2, pressure_steps=16, ties=springs)
     assert curve.complete, curve.message
     assert curve.pressure[-1] == pytest.approx(0.2)
     assert curve.trusted.all()

@@ -75,7 +75,7 @@ def test_paper_design_walls_keep_clear_and_the_cap_spans_the_chamber():
     g = SHIPPED.geometry
     settings = section_settings(SHIPPED.fem)
     s = build_section(g, settings)
-    # more than the wall thickness the section needs: 1.48 mm at rest for the 0.793 mm wall (issue 25)
+    # more than the wall thickness the section needs: 1.52 mm at rest for the 0.7721 mm wall (issue 25)
     assert s.clearance > 1.5 * s.settings.wall_thickness
     a1 = math.pi * (g.cap_outer_radius**2 - g.cap_inner_radius**2)
     assert 0.96 * a1 < s.cap_area < a1
@@ -140,12 +140,13 @@ def test_fem_table_parsing_errors_name_key_and_value():
 
 
 def test_shipped_paper_design_has_a_valid_fem_table():
-    # the wall thickness identified with the fold count from Eq. 10 on the default mesh (paper.toml,
-    # issue 25): 0.793006 mm with n = 26, marked as not identifiable separately (the identification
-    # itself: test_fem_identify.py; its run: docs/fem.md)
+    # the wall thickness identified with the fold count from Eq. 10 on the default mesh with the tie
+    # webs in place (paper.toml, issue 25): 0.772079 mm with n = 26 (the profile over n picks 26; the
+    # identification itself: test_fem_identify.py; its run: docs/fem.md)
     PAPER = SHIPPED
     s = section_settings(PAPER.fem)
-    assert s.wall_thickness == pytest.approx(0.793006) and PAPER.geometry.fold_walls == 26
+    assert s.wall_thickness == pytest.approx(0.772079) and PAPER.geometry.fold_walls == 26
+    assert s.fold_fillet == pytest.approx(0.8 * 0.772079, rel=1e-5)
     assert (s.element_size, s.elements_through_wall) == (
         SectionSettings().element_size,
         SectionSettings().elements_through_wall,
@@ -157,8 +158,9 @@ def test_shipped_paper_design_has_a_valid_fem_table():
 
     text = (Path(data).parent / "paper.toml").read_text(encoding="utf-8")
     fem_table = text.split("\n[fem]\n")[1].split("\n[ties]\n")[0]
-    assert "Eq. 10 with fold_walls" in fem_table and "RMS residual 0.65 N" in fem_table
-    assert "NOT IDENTIFIABLE separately" in fem_table
+    assert "Eq. 10 with fold_walls" in fem_table and "RMS residual 0.29 N" in fem_table
+    ties_table = text.split("\n[ties]\n")[1]
+    assert 'representation = "web"' in ties_table and "ASSUMED" in ties_table
 
 
 @pytest.fixture(scope="module")

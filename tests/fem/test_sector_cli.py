@@ -21,6 +21,8 @@ def small_design(tmp_path):
         (r"(?m)^fold_walls = \d+", "fold_walls = 4"),
         (r'(?m)^element_size = "[^"]*"', 'element_size = "1 mm"'),
         (r"(?m)^elements_through_wall = \d+", "elements_through_wall = 2"),
+        # the sector has the ties as discrete strips (springs); the shipped design meshes them as webs
+        (r'(?m)^representation = "web"', 'representation = "springs"'),
     ):
         text, count = re.subn(pattern, new, text)
         assert count == 1, pattern  # the design really is changed
@@ -63,3 +65,16 @@ def test_sector_refuses_volume_control(small_design):
     assert result.exit_code == 2
     assert "--follow" in result.output and "axisymmetric model's only" in result.output
     assert "Traceback" not in result.output
+
+
+def test_the_sector_of_a_design_with_webs_is_one_clear_line(tmp_path):
+    # the shipped paper design meshes its ties as webs (rings), which the sector cannot have:
+    # refused before any solve, exit 2, naming the key, the value and what the sector takes
+    out = tmp_path / "sector.csv"
+    result = CliRunner().invoke(
+        cli, ["fem", "paper", "--model", "sector", "--case", "stiffness", "-o", str(out)]
+    )
+    assert result.exit_code == 2, result.output
+    line = result.output.strip().splitlines()[-1]
+    assert "representation = 'web'" in line and "representation = 'springs'" in line
+    assert "Traceback" not in result.output and not out.exists()

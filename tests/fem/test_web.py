@@ -151,9 +151,13 @@ def test_webs_join_the_walls_chamber_surfaces_at_each_fold_level():
     assert build_section(g, s, TieSettings()).webs == ()
 
 
-def test_the_pressure_leaves_the_joints_unloaded():
+def test_the_pressure_pushes_the_webs_faces_and_not_the_joints():
     # felupe's boundary region keeps only the faces on the mesh's surface: a joint of m nodes on
-    # each wall takes m - 1 chamber faces out of the pressure's region (the web covers them)
+    # each wall takes m - 1 chamber faces out of the pressure's region (the web covers them), and
+    # the web's lower and upper rows (divisions faces each) come in. The loaded surface is then the
+    # air's whole boundary, closed: at rest a uniform pressure on a closed surface of revolution has
+    # no axial resultant (Σ F_z = 0, to round-off against P times the cap area); left out, the web's
+    # faces leave the joints' axial share unbalanced
     from lssa.fem.model import SleeveModel, fem_material
     from lssa.fem.section import build_section
 
@@ -163,10 +167,17 @@ def test_the_pressure_leaves_the_joints_unloaded():
     bare = SleeveModel(build_section(g, s), material)
     webbed = SleeveModel(build_section(g, s, ties), material, ties)
     joints = sum(len(w.inner_run) - 1 + len(w.outer_run) - 1 for w in webbed.section.webs)
+    web_faces = sum(2 * (w.faces.shape[1] - 1) for w in webbed.section.webs)
     faces = [m.pressure.field[0].region.mesh.cells.shape[0] for m in (bare, webbed)]
-    assert joints >= 3 * 2  # three webs, at least one face a joint
-    assert faces[0] - faces[1] == joints
+    assert joints >= 3 * 2 and web_faces >= 3 * 2 * 2  # three webs, at least one face a joint
+    assert faces[1] == faces[0] - joints + web_faces
+    for w in webbed.section.webs:  # each face row runs from the internal wall's run to the external's
+        assert set(w.faces[:, 0]) <= set(w.inner_run) and set(w.faces[:, -1]) <= set(w.outer_run)
     assert webbed.tie_springs is None
+    for m in (bare, webbed):
+        m.pressure.update(1.0)
+        axial = m.pressure.assemble.vector().toarray().ravel()[0::2].sum()
+        assert abs(axial) < 1e-9 * m.section.cap_area
 
 
 def test_a_sleeve_with_webs_solves_and_the_webs_stiffen_it():

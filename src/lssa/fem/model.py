@@ -419,6 +419,8 @@ class SleeveModel:
         cap[section.cap_top] = True
         chamber = np.zeros(mesh.npoints, dtype=bool)
         chamber[section.chamber] = True
+        for web in section.webs:  # the pressure pushes a web's faces too (lssa.fem.web)
+            chamber[web.faces.ravel()] = True
         if section.settings.element_order == 2:
             mesh, (base, cap, chamber) = _quadratic(mesh, section, (base, cap, chamber))
             region = fem.RegionBiQuadraticQuad(mesh)

@@ -10,10 +10,13 @@ force along the link).
 
 Where a web joins a wall, the wall's surface under it is no longer on the chamber's boundary
 (felupe's boundary region keeps only faces on the mesh's surface), so the pressure does not push
-it; the web's own two faces are left unloaded: the pressure on them is equal and opposite
-(a flat annulus, the same projected area up and down) and sums to no force on the section. The
-rings would seal the chamber into separate annular cells; the real layers are printed strips with
-gaps, so every cell is taken at the same pressure.
+it; the pressure pushes the web's own two faces instead (:attr:`WebLevel.faces`). The loaded
+surface is then the whole boundary of the air, closed, so the pressure's work is P times the change
+of the air's volume and the blocked force per unit pressure equals dV/dy (reciprocity, tested).
+Left unloaded, the two faces were taken to cancel (at rest their axial forces do: the same area
+up and down), but the joints' share was missing: the paper design's blocked force per unit
+pressure was then 1.7 % below its dV/dy. The rings would seal the chamber into separate annular
+cells; the real layers are printed strips with gaps, so every cell is taken at the same pressure.
 
 **The web's end run.** A web is joined to each wall over the centre-line samples of the fold's
 apex arc within ``t_w/2`` of the level (both walls take the same number of samples, at least two):
@@ -49,7 +52,7 @@ Examples
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -74,6 +77,9 @@ class WebLevel:
         Mean radial length between its two ends at rest. [mm]
     inner_height, outer_height : float
         Axial extent of its joint with the internal and the external wall. [mm]
+    faces : numpy.ndarray
+        (2, divisions + 1) point ids of its lower and upper face, each from the internal wall to
+        the external: where the pressure pushes it. [-]
     """
 
     level: int
@@ -83,6 +89,7 @@ class WebLevel:
     span: float
     inner_height: float
     outer_height: float
+    faces: np.ndarray = field(default_factory=lambda: np.zeros((2, 0), dtype=int), repr=False)
 
 
 def annulus_edge_force(a: float, b: float, t: float, delta: float, *, E: float, nu: float) -> float:
@@ -215,6 +222,10 @@ def add_webs(section, ties):
         lookup = np.concatenate([a, b])
         neg = c < 0
         c[neg] = lookup[-c[neg] - 1]
+        # its lower and upper rows (web_patch's new points: column j, row i at npts + j m + i)
+        m = len(a)
+        inside = npts + np.arange(divisions - 1)[:, None] * m + np.array([0, m - 1])
+        faces = np.stack([np.r_[a[0], inside[:, 0], b[0]], np.r_[a[-1], inside[:, 1], b[-1]]])
         # counter-clockwise in (z, r)
         p = np.concatenate(points + [new])[c]
         signed = 0.5 * np.sum(
@@ -234,6 +245,7 @@ def add_webs(section, ties):
                 span,
                 float(np.ptp(pa[:, 0])),
                 float(np.ptp(pb[:, 0])),
+                faces,
             )
         )
         npts += len(new)

@@ -171,11 +171,15 @@ _TIE_QUANTITIES = {
         "",
         "which pairs of fold tips a tie joins: all, the outer or the inner ones, or none",
     ),
-    "thickness": ("strip thickness", "mm", ""),
-    "width": ("strip width", "mm", ""),
-    "count": ("strips around the circumference at a level", "", ""),
-    "stiffness": ("a level's axial stiffness", "N/mm", ""),
-    "representation": ("FE representation", "", "axial springs between the paired fold tips"),
+    "thickness": ("strip or web thickness", "mm", "a strip's; a web's axially"),
+    "width": ("strip width", "mm", "springs only"),
+    "count": ("strips around the circumference at a level", "", "springs only"),
+    "stiffness": ("a level's axial stiffness", "N/mm", "springs only"),
+    "representation": (
+        "FE representation",
+        "",
+        "springs: axial springs between the paired fold tips; web: meshed TPU rings joining the walls",
+    ),
 }
 
 
