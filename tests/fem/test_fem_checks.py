@@ -102,15 +102,20 @@ def test_lowest_mode_when_the_negative_eigenvalues_are_not_the_nearest_zero():
     # count the negative eigenvalues; the shift-invert finds those nearest 0 first, which need not
     # hold the lowest. Four and five DOFs with two and three negative ones (the lowest -2 and -3);
     # one far negative eigenvalue behind a cluster of small positive ones (-5 behind 0.1, 0.2; and
-    # behind 150 eigenvalues of 0.01 on 160 DOFs): before this test the first gave -1.99.. by chance,
-    # the second -2, the third +0.1 (the wrong sign) where -5 is the answer.
+    # behind 150 distinct eigenvalues of 0.01-0.03 on 160 DOFs, where the shift-invert's few nearest
+    # 0 are all positive: the sparse path's fallback): before this test the first gave -1.99.. by
+    # chance, the second -2, the third +0.1 and the fourth +0.01 (the wrong sign) where -5 is the
+    # answer.
     from lssa.fem.checks import lowest_mode
 
     cases = [
         [-2.0, -1.0, 3.0, 4.0],
         [-3.0, -2.0, -1.0, 1.0, 2.0],
         [0.1, -5.0, 0.2, 9.0],
-        [0.01] * 80 + [-5.0] + [0.01] * 70 + list(np.linspace(8.0, 9.0, 9)),
+        list(np.linspace(0.01, 0.02, 80))
+        + [-5.0]
+        + list(np.linspace(0.021, 0.03, 70))
+        + list(np.linspace(8.0, 9.0, 9)),
     ]
     for diagonal in cases:
         value, vector = lowest_mode(sp.diags(diagonal))
