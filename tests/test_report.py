@@ -594,3 +594,39 @@ def test_the_hypotheses_note_is_made_from_the_flags():
     assert condense([("not significant", ("fold_length",))], names) == (
         "$S$ not identified (standard error larger than the value)"
     )
+
+
+def test_the_two_tests_at_rest_imply_an_area_that_falls_with_the_pressure():
+    # The paper's two tests at y = 0: Fig. 5's 112 N at 125 kPa and Fig. 6's ≈ 160 N without load at
+    # 200 kPa. With Eq. 10's F_K(0) = -0.2246 N: (112 - 0.2246) / 0.125 = 894.2 mm² and
+    # (160 - 0.2246) / 0.2 = 798.9 mm², 10.7 % less. An FE ramp whose F/P rises from 900 to 930 mm²
+    # (interpolated: 915 at 125 kPa, 930 at 200) meets neither: the report says so; a ramp that
+    # stops before 200 kPa gets no such line.
+    from lssa.fem import SectionSettings
+    from lssa.fem.model import FemCurve
+    from lssa.fem.section import build_section
+    from lssa.io.paper import paper_experiments
+    from lssa.report.context import Context
+    from lssa.report.sections.fem.findings import two_tests_at_rest
+
+    paper = load_actuator("paper")
+    section = build_section(paper.geometry, SectionSettings())
+    tests = list(paper_experiments().values())
+
+    def ramp(top):
+        p = np.linspace(0.0, top, 5)
+        area = np.interp(p, [0.05, 0.2], [900.0, 930.0])
+        n = len(p)
+        arrays = (np.ones(n, int), np.zeros(n, int), np.ones(n, bool), np.full(n, 1e-3), np.zeros(n, int))
+        return FemCurve(
+            "blocked", np.zeros(n), p, p * area, *arrays, np.zeros(n), np.full(n, 2e4), 4, True, "converged",
+            1, 0.0, section, None,
+        )  # fmt: skip
+
+    text, record = two_tests_at_rest(Context(paper, tests, paper=True), ramp(0.2))
+    assert record["measured areas [mm^2]"] == pytest.approx([894.2032, 798.877], abs=1e-3)
+    assert record["fe areas [mm^2]"] == pytest.approx([915.0, 930.0], abs=1e-9)
+    assert "894 mm²" in text and "799 mm²" in text and "falls by 11 %" in text and "(+1.6 %)" in text
+    assert text.endswith("cannot meet both tests, so where the FE meets one it misses the other.")
+    assert two_tests_at_rest(Context(paper, tests, paper=True), ramp(0.15)) is None
+    assert two_tests_at_rest(Context(paper, tests[:1], paper=True), ramp(0.2)) is None

@@ -222,6 +222,56 @@ def static_load(ctx: Context, blocked):
     )
 
 
+def two_tests_at_rest(ctx: Context, blocked) -> tuple[str, dict] | None:
+    """At y = 0, the pressure areas the prescribed-extension test and the no-load static test imply,
+    beside the FE's at the same pressures (a finding and its record), or None where the data lack
+    either point or the FE ramp does not reach both pressures.
+
+    The area of a test point is (F + F_K(0)) / P with the design's F_K (Eq. 14 at y = 0)."""
+    data = static_data(ctx)
+    extension = ctx.of_kind("prescribed_extension")
+    if data is None or not extension:
+        return None
+    rest = [t.data for t in extension]
+    rest = [d[(d["extension"].abs() < 1e-9) & (d["pressure"] > 0)] for d in rest]
+    rest = [d for d in rest if len(d)]
+    unloaded = data[(data["load"].abs() < 1e-12) & (data["pressure"] > 0)]
+    if not rest or unloaded.empty:
+        return None
+    p1, f1 = float(rest[0]["pressure"].iloc[0]), float(rest[0]["force"].iloc[0])
+    top = unloaded.loc[unloaded["pressure"].idxmax()]
+    p2, f2 = float(top["pressure"]), float(top["force"])
+    good = trusted(blocked) & (blocked.pressure > 0)
+    pf = blocked.pressure[good]
+    if abs(p2 - p1) < 1e-9 or not pf.size or min(p1, p2) < pf.min() or max(p1, p2) > pf.max():
+        return None
+    fk0 = float(ctx.actuator.stiffness.force(0.0))
+    measured = [(f + fk0) / p for f, p in ((f1, p1), (f2, p2))]
+    fe = [float(np.interp(p, pf, blocked.force[good] / pf)) for p in (p1, p2)]
+    k1, k2 = (number(convert(p, "pressure", "kPa")) for p in (p1, p2))
+    change = measured[1] / measured[0] - 1
+    fe_change = fe[1] / fe[0] - 1
+    text = (
+        f"At y = 0 the tests imply pressure areas (F + F_K(0)) / P of {measured[0]:.0f} mm² (the "
+        f"prescribed-extension test at {k1} kPa) and {measured[1]:.0f} mm² (the static test without load at "
+        f"{k2} kPa): an area that {'falls' if change < 0 else 'rises'} by {abs(change) * 100:.0f} % with the "
+        f"pressure. The FE's is {fe[0]:.0f} and {fe[1]:.0f} mm² there ({fe_change * 100:+.1f} %)"
+    )
+    if change < 0 <= fe_change:
+        text += (
+            ": an area that does not fall with the pressure cannot meet both tests, so where the FE meets "
+            "one it misses the other."
+        )
+    else:
+        text += "."
+    record = {
+        "measured areas [mm^2]": measured,
+        "fe areas [mm^2]": fe,
+        "pressures [kPa]": [p1 * 1000, p2 * 1000],
+    }
+    return text, record
+
+
 def ballooning(blocked, actuator) -> str:
     """Why a blocked ramp ended early, where its last trusted point says: the walls balloon (the FE
     pressure area, F/P at y = 0, has grown well past the analytical one), or '' if it does not."""
@@ -458,6 +508,10 @@ def find(ctx: Context, run: FemRun) -> FemFindings:
     if static is not None:
         findings.append(static[0])
         record["static load"] = static[1]
+    both = two_tests_at_rest(ctx, longest)
+    if both is not None:
+        findings.append(both[0])
+        record["the two tests at rest"] = both[1]
         if (
             ctx.paper and static[1].get("points") and not static[1]["points beyond the FE ramp"]
         ):  # all of Fig. 6 predicted
