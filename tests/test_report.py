@@ -423,7 +423,7 @@ def test_the_full_fe_ramp_is_one_more_job_in_the_reference_ramps_steps():
     from lssa.report.sections.fem import _jobs
 
     short = _jobs(Context(load_actuator("paper"), [], paper=True, fem=True))[1]
-    assert set(short) == {"stiffness", "pressure"}
+    assert set(short) == {"stiffness", "pressure", "bracket"}
     full = _jobs(Context(load_actuator("paper"), [], paper=True, fem=True, fem_full_ramp=True))[1]
     case, pressure, step = full["ramp"]
     assert case == "ramp" and pressure == pytest.approx(0.2) and step.tolist() == pytest.approx([0.0125])
@@ -626,7 +626,30 @@ def test_the_two_tests_at_rest_imply_an_area_that_falls_with_the_pressure():
     text, record = two_tests_at_rest(Context(paper, tests, paper=True), ramp(0.2))
     assert record["measured areas [mm^2]"] == pytest.approx([894.2032, 798.877], abs=1e-3)
     assert record["fe areas [mm^2]"] == pytest.approx([915.0, 930.0], abs=1e-9)
-    assert "894 mm²" in text and "799 mm²" in text and "falls by 11 %" in text and "(+1.6 %)" in text
+    assert (
+        text.startswith("At $y$ = 0 the tests imply")
+        and "894 mm²" in text
+        and "799 mm²" in text
+        and "falls by 11 %" in text
+        and "(+1.6 %)" in text
+    )
     assert text.endswith("cannot meet both tests, so where the FE meets one it misses the other.")
     assert two_tests_at_rest(Context(paper, tests, paper=True), ramp(0.15)) is None
     assert two_tests_at_rest(Context(paper, tests[:1], paper=True), ramp(0.2)) is None
+
+
+def test_the_fe_section_says_what_the_ties_are():
+    # the paper design's 26 fold walls have 25 fold levels between them (k = 1 .. n - 1), all tied
+    # (levels = "all"): as webs (shipped), as springs of 8 strips 0.5 x 2 mm, or none
+    from dataclasses import replace
+
+    from lssa.report.sections.fem import _ties_line
+
+    paper = load_actuator("paper")
+    assert _ties_line(paper) == (
+        "Ties: meshed webs, TPU rings 0.5 mm thick joining the walls at 25 fold levels (all), of the walls' "
+        "material; the pressure pushes their faces (the design's [ties] table)."
+    )
+    springs = replace(paper, ties={**paper.ties, "representation": "springs"})
+    assert "axial springs" in _ties_line(springs) and "8 strips 0.5 × 2 mm" in _ties_line(springs)
+    assert _ties_line(replace(paper, ties=None)).startswith("Ties: none")

@@ -74,5 +74,28 @@ def test_the_full_fe_ramp_predicts_all_of_fig_6(tmp_path):
     assert summary["paper, Fig. 5 (§3.1): FE blind prediction RMSE"] == pytest.approx(
         fem["fig5 rmse [N]"]["fe"], rel=1e-12
     )
+    # and Fig. 5 read as the cell reads it, max(F, 0), beside the signed number (issue 25, item 7):
+    # recomputed from the extension points the report lists and §3.1's forces
+    ext = fem["points"]["extension"]
+    quoted = {0.0: 112.0, 10.0: 72.0, 20.0: 41.0, 30.0: 19.0, 40.0: 0.0}
+    pairs = [(f, quoted[y]) for y, f in zip(ext["extension [mm]"], ext["fe_force [N]"]) if y in quoted]
+    clipped = float(np.sqrt(np.mean([(max(f, 0.0) - m) ** 2 for f, m in pairs])))
+    assert fem["fig5 rmse [N]"]["fe max(F,0)"] == pytest.approx(clipped, rel=1e-9)
+    assert summary["paper, Fig. 5 (§3.1): FE blind prediction RMSE of max(F, 0)"] == pytest.approx(
+        clipped, rel=1e-12
+    )
+    assert "read as the load cell reads it, max(F, 0)" in (out / "report.html").read_text()
+    # the material bracket (issue 25, item 3): the same ramp with the Drucker-stable Yeoh fitted to
+    # MR5's uniaxial curve; its design-material end is the report's own extension curve, and the
+    # Yeoh (μ0 3.68 against 7.56 MPa) gives the softer stiffness force, so the larger net force at
+    # every y > 0 where both are results
+    band = fem["material bracket"]
+    by_y = dict(zip(ext["extension [mm]"], ext["fe_force [N]"]))
+    assert band["force, design material [N]"] == pytest.approx(
+        [by_y[y] for y in band["extension [mm]"]], rel=1e-12
+    )
+    mr5, yeoh = np.array(band["force, design material [N]"]), np.array(band["force, stable Yeoh [N]"])
+    assert np.all(yeoh[np.array(band["extension [mm]"]) > 0] > mr5[np.array(band["extension [mm]"]) > 0])
+    assert band["band width [N]"] == pytest.approx(np.abs(yeoh - mr5), rel=1e-12) and band["trusted"]
     assert (out / "figures" / "fem_static_load.png").is_file()
     assert "Blocked force over the pressure ramp to 200 kPa" in (out / "report.html").read_text()

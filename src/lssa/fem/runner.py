@@ -104,6 +104,16 @@ def _solve(args):
 
     if case == "pressure":
         return solve_pressure_cases(actuator, pressure, extension)
+    if case == "pressure, stable material":  # the material bracket's other end (lssa.fem.bracket)
+        from .bracket import stable_counterpart
+        from .model import fem_material
+
+        # one ramp, as given (no re-solve from rest in substeps): the bracket's other end must not
+        # cost the report more than its own ramp where the softer solid struggles (a wide 8-fold sleeve:
+        # 35 s once against 124 s with the refinements, and no further)
+        return solve_pressure_cases(
+            actuator, pressure, extension, material=stable_counterpart(fem_material(actuator)), adaptive=False
+        )
     if case == "ramp":
         return solve_case(
             actuator,
@@ -220,7 +230,9 @@ def start_cases(
     jobs : dict
         name -> (case, pressure [MPa], extensions [mm] or None); case ``"pressure"`` solves the
         blocked and the extension case from one pressure ramp (:func:`lssa.fem.model.solve_pressure_cases`),
-        case ``"ramp"`` the blocked case to the pressure in steps of ``extensions[0]`` [MPa].
+        ``"pressure, stable material"`` the same with the material's Drucker-stable counterpart
+        (:func:`lssa.fem.bracket.stable_counterpart`), case ``"ramp"`` the blocked case to the
+        pressure in steps of ``extensions[0]`` [MPa].
     cache : path, optional
         Cache directory (None: none).
     parallel : bool

@@ -80,7 +80,12 @@ def _jobs(ctx: Context):
     measured = [float(v) for e in tests for v in e.data["extension"]]
     extension = np.unique(np.concatenate([extension, [v for v in measured if 0.0 < v <= g.stroke]]))
     # the blocked and the extension case share their pressure ramp: one job, two curves
-    jobs = {"stiffness": ("stiffness", 0.0, extension), "pressure": ("pressure", pressure, extension)}
+    jobs = {
+        "stiffness": ("stiffness", 0.0, extension),
+        "pressure": ("pressure", pressure, extension),
+        # the material bracket (issue 25): the same ramp with the Drucker-stable counterpart
+        "bracket": ("pressure, stable material", pressure, extension),
+    }
     top, _ = ctx.max_pressure
     if ctx.fem_full_ramp and top > pressure * (
         1 + 1e-9
@@ -128,6 +133,26 @@ def _skipped(why: str, notes: list[str]) -> SectionResult:
     )
 
 
+def _ties_line(actuator) -> str:
+    """What the tie-restraining layers of the FE model are, in one line."""
+    from ....fem.ties import tie_levels, tie_settings
+
+    ties = tie_settings(getattr(actuator, "ties", None), where="[ties]")
+    levels = len(tie_levels(actuator.geometry.fold_walls, ties))
+    if not ties.enabled or not levels:
+        return "Ties: none (the design has no [ties] table, or levels = 'none'): the walls are joined only at the cap and the base."
+    where = f"at {levels} fold level{'s' if levels != 1 else ''} ({ties.levels})"
+    if ties.representation == "web":
+        return (
+            f"Ties: meshed webs, TPU rings {number(ties.thickness)} mm thick joining the walls {where}, of the walls' "
+            "material; the pressure pushes their faces (the design's [ties] table)."
+        )
+    return (
+        f"Ties: axial springs between the paired fold tips {where}, each level the ring of {ties.count} strips "
+        f"{number(ties.thickness)} × {number(ties.width)} mm (the design's [ties] table)."
+    )
+
+
 def _solve(ctx: Context, settings) -> FemRun:
     """The FE cases: those :func:`prepare` started, or started now; waits for them."""
     from ....fem.comparison import FemComparison
@@ -144,6 +169,9 @@ def _solve(ctx: Context, settings) -> FemRun:
     curves, cached = pending.results()
     curves["blocked"], curves["extension"] = curves.pop("pressure")
     cached["blocked"] = cached["extension"] = cached.pop("pressure")
+    bracket = curves.pop("bracket", None)
+    if bracket is not None:
+        cached["material bracket"] = cached.pop("bracket")
     ramp = curves.pop("ramp", None)  # the blocked ramp on to the top pressure (fem_full_ramp)
     ramp_top = f"{number(convert(ctx.max_pressure[0], 'pressure', 'kPa'))} kPa"
     if ramp is not None:
@@ -152,6 +180,7 @@ def _solve(ctx: Context, settings) -> FemRun:
         comparison=FemComparison(a, pressure, curves["stiffness"], curves["extension"], ctx.paper),
         blocked=curves["blocked"],
         ramp=ramp,
+        bracket=bracket,
         cached=cached,
         settings=settings,
         material=material,
@@ -199,6 +228,7 @@ def _assumptions(ctx: Context, run: FemRun) -> list:
                 "value and its origin).",
                 f"Mesh: {settings.elements_through_wall} elements through the wall, {number(settings.element_size)} mm along it, "
                 f"{comparison.extension.dofs} degrees of freedom.",
+                _ties_line(a),
                 "Loads: the base's outer face clamped; the cap's outer face held radially and moved axially; the pressure acts on "
                 "the chamber faces and follows them as they deform.",
                 (

@@ -51,6 +51,9 @@ class FemRun:
         The blocked case to the reference pressure.
     ramp : FemCurve or None
         The blocked case on to the report's top pressure (``fem_full_ramp``), else None.
+    bracket : (FemCurve, FemCurve) or None
+        The blocked and extension cases with the material's Drucker-stable counterpart (the
+        material bracket, :mod:`lssa.fem.bracket`), else None.
     cached : dict
         Case -> whether it was read from the FE cache.
     settings : SectionSettings
@@ -68,6 +71,7 @@ class FemRun:
     comparison: "FemComparison"
     blocked: "FemCurve"
     ramp: "FemCurve | None"
+    bracket: "tuple[FemCurve, FemCurve] | None"
     cached: dict[str, bool]
     settings: "SectionSettings"
     material: tuple[str, dict]
@@ -252,7 +256,7 @@ def two_tests_at_rest(ctx: Context, blocked) -> tuple[str, dict] | None:
     change = measured[1] / measured[0] - 1
     fe_change = fe[1] / fe[0] - 1
     text = (
-        f"At y = 0 the tests imply pressure areas (F + F_K(0)) / P of {measured[0]:.0f} mm² (the "
+        f"At $y$ = 0 the tests imply pressure areas (F + $F_K$(0)) / P of {measured[0]:.0f} mm² (the "
         f"prescribed-extension test at {k1} kPa) and {measured[1]:.0f} mm² (the static test without load at "
         f"{k2} kPa): an area that {'falls' if change < 0 else 'rises'} by {abs(change) * 100:.0f} % with the "
         f"pressure. The FE's is {fe[0]:.0f} and {fe[1]:.0f} mm² there ({fe_change * 100:+.1f} %)"
@@ -268,6 +272,55 @@ def two_tests_at_rest(ctx: Context, blocked) -> tuple[str, dict] | None:
         "measured areas [mm^2]": measured,
         "fe areas [mm^2]": fe,
         "pressures [kPa]": [p1 * 1000, p2 * 1000],
+    }
+    return text, record
+
+
+def material_bracket(run: FemRun, pressure_kpa: str) -> tuple[str, dict] | None:
+    """The FE forces with the design's material and with its Drucker-stable counterpart (a Yeoh
+    fitted to the same uniaxial curve, :func:`lssa.fem.bracket.stable_counterpart`), as a band:
+    a finding and its record, or None without the bracket's run."""
+    if run.bracket is None:
+        return None
+    blocked, extension = run.bracket
+    mine = run.comparison.extension
+
+    def at(curve, y):
+        good = trusted(curve)
+        hit = np.flatnonzero(good & (np.abs(curve.extension - y) < 1e-9))
+        return float(curve.force[hit[-1]]) if hit.size else float("nan")
+
+    ys = [
+        float(y)
+        for y in np.unique(mine.extension)
+        if np.isfinite(at(mine, y)) and np.isfinite(at(extension, y))
+    ]
+    if not ys:
+        return None
+    first = [at(mine, y) for y in ys]
+    second = [at(extension, y) for y in ys]
+    width = [abs(a - b) for a, b in zip(first, second)]
+    pairs = ", ".join(f"{number(y)} mm: {number(a)} / {number(b)} N" for y, a, b in zip(ys, first, second))
+    ended = next((c for c in (blocked, extension) if not c.complete), None)
+    text = (
+        f"Material bracket at {pressure_kpa} kPa (uniaxial data cannot fix the multiaxial response; "
+        f"the design's material against a Drucker-stable Yeoh fitted to its uniaxial curve, on the same "
+        f"section): {pairs}; the band is {number(min(width))}–{number(max(width))} N wide. The wall was "
+        "identified with the design's material: with the Yeoh the same stiffness test would give a "
+        "thicker one (not re-identified here), so where the stiffness force dominates the band overstates "
+        "the material's share."
+        + (
+            f" The Yeoh's run ended early ({ended.message}); the band is given where both are results."
+            if ended is not None
+            else ""
+        )
+    )
+    record = {
+        "extension [mm]": ys,
+        "force, design material [N]": first,
+        "force, stable Yeoh [N]": second,
+        "band width [N]": width,
+        "trusted": bool(trusted(blocked).all() and trusted(extension).all()),
     }
     return text, record
 
@@ -492,14 +545,26 @@ def find(ctx: Context, run: FemRun) -> FemFindings:
                 findings.append(
                     f"Blind prediction of Fig. 5 (§3.1, {kpa} kPa; the FE is not fitted to it): FE "
                     f"{number(rms['fe [N]'])} N RMS, Eq. 14 {number(rms['analytical [N]'])} N RMS, on the "
-                    f"{rms['points']} extensions where the paper quotes a force and the FE point is unflagged."
+                    f"{rms['points']} extensions where the paper quotes a force and the FE point is unflagged; "
+                    f"read as the load cell reads it, max(F, 0) (the cap only pushes on the cell, §2.3, so a "
+                    f"negative force past the extension limit shows as 0): FE {number(rms['fe max(F,0) [N]'])} "
+                    f"N RMS, Eq. 14 {number(rms['analytical max(F,0) [N]'])} N RMS."
                 )
                 record["fig5 rmse [N]"] = {
                     "fe": rms["fe [N]"],
                     "analytical": rms["analytical [N]"],
+                    "fe max(F,0)": rms["fe max(F,0) [N]"],
+                    "analytical max(F,0)": rms["analytical max(F,0) [N]"],
                     "points": rms["points"],
                 }
                 summary.append(("paper, Fig. 5 (§3.1): FE blind prediction RMSE", rms["fe [N]"], "N"))
+                summary.append(
+                    (
+                        "paper, Fig. 5 (§3.1): FE blind prediction RMSE of max(F, 0)",
+                        rms["fe max(F,0) [N]"],
+                        "N",
+                    )
+                )
     elif y.size:
         findings.append(
             "No extension point of the FE is unflagged: the FE force curve is shown but not compared."
@@ -508,6 +573,10 @@ def find(ctx: Context, run: FemRun) -> FemFindings:
     if static is not None:
         findings.append(static[0])
         record["static load"] = static[1]
+    band = material_bracket(run, kpa)
+    if band is not None:
+        findings.append(band[0])
+        record["material bracket"] = band[1]
     both = two_tests_at_rest(ctx, longest)
     if both is not None:
         findings.append(both[0])
