@@ -31,6 +31,7 @@ from lssa import load_actuator
 from lssa.fem import SectionSettings
 from lssa.fem.identify import fem_calibrate
 from lssa.fem.model import solve_case, solve_pressure_cases
+from lssa.fem.runner import one_blas_thread
 from lssa.fem.section import section_settings
 
 warnings.simplefilter("ignore")
@@ -143,11 +144,13 @@ t_st, _, st, ex = times[label]
 
 
 def _stiffness():
-    return solve_case(actuator, "stiffness", extension=np.linspace(5.0, 40.0, 8), settings=s)
+    with one_blas_thread():  # as the report's workers run (lssa.fem.runner)
+        return solve_case(actuator, "stiffness", extension=np.linspace(5.0, 40.0, 8), settings=s)
 
 
 def _pressure():
-    return solve_pressure_cases(actuator, 0.125, [10.0, 20.0, 30.0, 40.0], settings=s)
+    with one_blas_thread():
+        return solve_pressure_cases(actuator, 0.125, [10.0, 20.0, 30.0, 40.0], settings=s)
 
 
 # as the report solves them: the pressure ramp in one worker process, the stiffness case in the other

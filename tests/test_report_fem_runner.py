@@ -73,3 +73,20 @@ def test_no_cache_directory_solves_every_time(solved):
 def test_default_cache_dir_follows_xdg_cache_home(monkeypatch, tmp_path):
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
     assert runner.default_cache_dir() == tmp_path / "lssa" / "fem"
+
+
+def test_a_worker_runs_one_blas_thread():
+    # two FE workers on two cores, each with the BLAS's own thread count, oversubscribe the machine
+    # (the paper's three cases took 11.0 s in two workers against 6.0 s with one thread each): a
+    # worker's solve runs inside one_blas_thread, where every BLAS/OpenMP pool threadpoolctl finds
+    # has one thread; outside, the limits are as before
+    import numpy as np
+    from threadpoolctl import threadpool_info
+
+    from lssa.fem.runner import one_blas_thread
+
+    np.dot(np.ones((2, 2)), np.ones((2, 2)))  # the BLAS loaded
+    before = [pool["num_threads"] for pool in threadpool_info()]
+    with one_blas_thread():
+        assert all(pool["num_threads"] == 1 for pool in threadpool_info())
+    assert [pool["num_threads"] for pool in threadpool_info()] == before

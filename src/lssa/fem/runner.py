@@ -91,8 +91,19 @@ def can_fork() -> bool:
 _PENDING: dict[str, tuple] = {}  # the jobs a forked worker reads (an Actuator does not pickle)
 
 
+def one_blas_thread():
+    """A context in which BLAS and OpenMP run one thread (threadpoolctl): for each of several FE
+    worker processes, which with a thread per core each oversubscribe the machine. Measured on the
+    2-core machine, the paper design's three cases in two workers: 11.0 s with the libraries'
+    threads, 6.0 s with one each (the longer case alone: 5.9 s)."""
+    from threadpoolctl import threadpool_limits
+
+    return threadpool_limits(limits=1)
+
+
 def _solve_pending(name: str):
-    return _solve(_PENDING[name])
+    with one_blas_thread():
+        return _solve(_PENDING[name])
 
 
 def _solve(args):
