@@ -195,6 +195,12 @@ def summary(checks: list[FeCheck]) -> str:
     )
 
 
+def is_summary(note: str) -> bool:
+    """Whether a result's note is :func:`summary`'s line (what the FE check found, not a note of what
+    was left unchecked)."""
+    return note.startswith("the ") and "re-run in the FE" in note
+
+
 def check_table(checks: list[FeCheck]) -> dict[str, list]:
     """The checks as columns (a row per design and extension), units in the names."""
     rows: dict[str, list] = {

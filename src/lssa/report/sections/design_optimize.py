@@ -109,6 +109,7 @@ def optimize_sections(found):
     """The sections of an optimisation's report (:class:`~lssa.report.results_report.DesignSections`)."""
     import pandas as pd
 
+    from ...design.fe_check import is_summary
     from ...io.design import load_actuator
     from ..schematic import schematic_figure
     from .design_result import DesignSections
@@ -164,10 +165,8 @@ def optimize_sections(found):
     )
     for n in notes:
         # what the result is not is a warning; an FE check whose every design agrees is not
-        agreed = (
-            n.startswith("the ")
-            and "re-run in the FE" in n
-            and all(str(v).startswith("within") for v in (marker.get("fe_check") or {}).values())
+        agreed = is_summary(n) and all(
+            str(v).startswith("within") for v in (marker.get("fe_check") or {}).values()
         )
         basis.add(Note(n, "info" if agreed else "warning"))
     if not feasible:
@@ -277,7 +276,7 @@ def optimize_sections(found):
         f"{len(chosen_names)} design{'s' if len(chosen_names) != 1 else ''} chosen from a {where} of {number(len(front))} "
         f"({number(marker.get('evaluations'))} evaluations); "
         + ("every one feasible." if feasible else "NONE feasible.")
-    ] + [n if n.startswith("the ") and "re-run in the FE" in n else f"Not checked: {n}" for n in notes]
+    ] + [n if is_summary(n) else f"Not checked: {n}" for n in notes]
     sections.append(SectionResult(csec, summary=summary, results=results, findings=findings))
     if check is not None:
         sections.append(SectionResult(check[0]))

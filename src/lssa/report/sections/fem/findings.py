@@ -283,22 +283,16 @@ def material_bracket(run: FemRun, pressure_kpa: str) -> tuple[str, dict] | None:
     if run.bracket is None:
         return None
     blocked, extension = run.bracket
-    mine = run.comparison.extension
 
-    def at(curve, y):
-        good = trusted(curve)
-        hit = np.flatnonzero(good & (np.abs(curve.extension - y) < 1e-9))
-        return float(curve.force[hit[-1]]) if hit.size else float("nan")
+    def results(curve) -> dict[float, float]:  # y -> the force of the last trusted point there
+        return {float(y): float(f) for y, f, ok in zip(curve.extension, curve.force, trusted(curve)) if ok}
 
-    ys = [
-        float(y)
-        for y in np.unique(mine.extension)
-        if np.isfinite(at(mine, y)) and np.isfinite(at(extension, y))
-    ]
+    mine, other = results(run.comparison.extension), results(extension)
+    ys = sorted(set(mine) & set(other))  # the same target extensions: equal floats
     if not ys:
         return None
-    first = [at(mine, y) for y in ys]
-    second = [at(extension, y) for y in ys]
+    first = [mine[y] for y in ys]
+    second = [other[y] for y in ys]
     width = [abs(a - b) for a, b in zip(first, second)]
     pairs = ", ".join(f"{number(y)} mm: {number(a)} / {number(b)} N" for y, a, b in zip(ys, first, second))
     ended = next((c for c in (blocked, extension) if not c.complete), None)
@@ -573,18 +567,17 @@ def find(ctx: Context, run: FemRun) -> FemFindings:
     if static is not None:
         findings.append(static[0])
         record["static load"] = static[1]
-    band = material_bracket(run, kpa)
-    if band is not None:
-        findings.append(band[0])
-        record["material bracket"] = band[1]
-    both = two_tests_at_rest(ctx, longest)
-    if both is not None:
-        findings.append(both[0])
-        record["the two tests at rest"] = both[1]
         if (
             ctx.paper and static[1].get("points") and not static[1]["points beyond the FE ramp"]
         ):  # all of Fig. 6 predicted
             summary.append(("paper, Fig. 6 (§3.2): FE blind prediction RMSE", static[1]["fe [N]"], "N"))
+    for key, found in (
+        ("material bracket", material_bracket(run, kpa)),
+        ("the two tests at rest", two_tests_at_rest(ctx, longest)),
+    ):
+        if found is not None:
+            findings.append(found[0])
+            record[key] = found[1]
     checked = "stable" in comparison.extension.to_frame()
     note = "" if checked else ", stability not checked"
     if findings:
