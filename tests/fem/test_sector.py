@@ -17,15 +17,23 @@ from lssa.fem.sector import (
     solve_sector_case,
     tie_springs,
 )
-from lssa.fem.ties import TieSettings, tie_pairs
+from lssa.fem.ties import TieSettings, tie_pairs, tie_settings
 
 PAPER = load_actuator("paper")
 # a four-fold sleeve of its own (R2i = R1o = 25.35 mm, R3i = R1i = 20 mm, S = 4.33 mm, θ0 = 25°;
 # not read from paper.toml, whose section is identified and changes), with the paper's material:
 # stroke 4 S (1 - sin 25°) = 10.0 mm
-SMALL = replace(PAPER, geometry=SleeveGeometry(25.35, 20.0, 25.35, 20.0, 4.33, math.radians(25), 4))
+SMALL = replace(
+    PAPER,
+    geometry=SleeveGeometry(25.35, 20.0, 25.35, 20.0, 4.33, math.radians(25), 4),
+    ties={"levels": "all", "count": 8, "representation": "springs"},
+)
 COARSE = SectionSettings(wall_thickness=0.5, element_size=1.0, elements_through_wall=2, contact_penalty=0.0)
 RING = TieSettings(levels="all", count=8)
+# the paper's webs (0.5 mm thick, 8 strips 2 mm wide) as geometry (lssa.fem.web)
+WEB_TABLE = {"levels": "all", "count": 8, "representation": "web", "thickness": "0.5 mm", "width": "2 mm"}
+WEB = tie_settings(WEB_TABLE)
+WEBBED = replace(SMALL, ties=WEB_TABLE)
 
 
 def test_hat_integrals_by_hand():
@@ -78,9 +86,56 @@ def test_strips_wider_than_the_period_are_refused():
     mesh = sector_mesh(SMALL, COARSE, SectorSettings(2))
     with pytest.raises(InputError, match="do not fit round"):
         tie_springs(mesh, RING.replace(width=20.0), "discrete", 1.0)
-    # a meshed web is the axisymmetric model's; the sector would silently have no ties
-    with pytest.raises(InputError, match="representation = 'web'"):
-        tie_springs(mesh, RING.replace(representation="web"), "discrete", 1.0)
+    # webs: wider than the period, or no element between two strips
+    with pytest.raises(InputError, match="half width .* below the half period"):
+        sector_mesh(replace(SMALL, ties=WEB_TABLE | {"width": "25 mm"}), COARSE, SectorSettings(2))
+    with pytest.raises(InputError, match="elements_around >= 2"):
+        sector_mesh(WEBBED, COARSE, SectorSettings(1))
+
+
+def test_webs_are_swept_as_strips_or_as_a_ring():
+    ring = sector_mesh(WEBBED, COARSE, SectorSettings(4, tie_layout="ring"))
+    strips = sector_mesh(WEBBED, COARSE, SectorSettings(4, tie_layout="discrete"))
+    section = ring.section
+    web_cells = np.concatenate([w.cells for w in section.webs])
+    web_only = np.setdiff1d(np.unique(section.cells[web_cells]), np.delete(section.cells, web_cells, axis=0))
+    n2, nc = len(section.points), len(section.cells)
+    assert len(section.webs) == 3 and len(ring.cells) == 4 * nc and len(ring.orphans) == 0
+    # the strip's edge is a plane: half of 2 mm at the webs' mean radius (about 2.2°), one
+    # hexahedron of the four inside it
+    r_mean = np.mean(section.points[np.unique(section.cells[web_cells]), 1])
+    assert section.points[:, 1].min() < r_mean < section.points[:, 1].max()
+    assert strips.angles[1] == pytest.approx(1.0 / r_mean, rel=1e-12) and strips.web_layers == 1
+    assert strips.angles[-1] == pytest.approx(math.pi / 8)
+    # the webs' hexahedra only in the strip; their own points beyond it in none, held
+    assert len(strips.cells) == 4 * nc - 3 * len(web_cells)
+    assert np.array_equal(strips.orphans, np.concatenate([web_only + j * n2 for j in (2, 3, 4)]))
+    assert len(strips.plane_cells(1)) == nc and len(strips.plane_cells(2)) == nc - len(web_cells)
+
+
+def test_the_pressure_pushes_a_strips_faces_and_its_edge():
+    # a strip's own boundary in the chamber: its lower and upper face (each web's divisions quads
+    # across, in the strip's one layer) and its edge face on plane 1 (the web's cells there);
+    # none of the webs' faces beyond the strip, where there is air
+    model, _, _ = _setup(WEBBED, COARSE, None, WEB, SectorSettings(2, tie_layout="discrete"))
+    section, mesh = model.section, model.mesh
+    n2 = len(section.points)
+    faces = model.pressure.field[0].region.mesh_faces().cells  # the loaded quads
+    planes = faces // n2
+    web_points = np.unique(section.cells[np.concatenate([w.cells for w in section.webs])])
+    on_web = np.isin(faces % n2, web_points).all(axis=1)
+    edge = on_web & (planes == 1).all(axis=1)
+    assert edge.sum() == sum(len(w.cells) for w in section.webs)
+    across = sum(2 * (w.faces.shape[1] - 1) for w in section.webs)  # lower and upper, one layer
+    sides = on_web & ~edge & (planes.max(axis=1) <= 1) & (planes.min(axis=1) == 0)
+    assert sides.sum() == across
+    assert not np.isin(faces, mesh.orphans).any()  # nothing of a web beyond it
+    # where there is no strip the walls' surfaces under its joints are in the air again: pushed,
+    # m - 1 quads along each wall's joint of m points, in the one layer beyond the strip
+    joints = np.concatenate([np.r_[w.inner_run, w.outer_run] for w in section.webs])
+    under = np.isin(faces % n2, joints).all(axis=1) & (planes.min(axis=1) == 1)
+    assert under.sum() == sum(len(w.inner_run) + len(w.outer_run) - 2 for w in section.webs)
+    assert mesh.web_layers == 1
 
 
 def test_cut_faces_move_in_their_own_planes():
@@ -208,3 +263,49 @@ def test_principal_stretches_at_every_integration_point(blocked_runs):
     model.displacement.values[:] = 0.0
     assert model.principal_stretches() == pytest.approx(1.0, abs=1e-12)
     model.displacement.values[:] = u
+
+
+@pytest.fixture(scope="module")
+def web_runs():
+    """The webs as geometry: FK at 4 mm (axisymmetric; ring sectors of 1 and 2 hexahedra) and 30 kPa
+    blocked in one step (axisymmetric; ring and strips, 2 hexahedra)."""
+    y, p = [4.0], 0.03
+    axi_fk = solve_case(WEBBED, "stiffness", extension=y, settings=COARSE, ties=WEB)
+    fk = {
+        n: solve_sector_case(
+            WEBBED,
+            "stiffness",
+            extension=y,
+            settings=COARSE,
+            ties=WEB,
+            sector=SectorSettings(n, tie_layout="ring"),
+        )
+        for n in (1, 2)
+    }
+    axi_blocked = solve_case(WEBBED, "blocked", pressure=p, settings=COARSE, ties=WEB, pressure_steps=1)
+    blocked = {}
+    for layout in ("ring", "discrete"):
+        model, _, _ = _setup(WEBBED, COARSE, None, WEB, SectorSettings(2, tie_layout=layout))
+        points, complete, message = model.run([(0.0, 0.0), (p, 0.0)])
+        assert complete, message
+        blocked[layout] = (model, points[-1])
+    return axi_fk, fk, axi_blocked, blocked
+
+
+def test_web_ring_sector_converges_to_the_axisymmetric_webs(web_runs):
+    # the webs swept round the whole half period are the axisymmetric model's rings: FK's error
+    # falls as (element angle)², +21 % and +5.2 % at 1 and 2 hexahedra measured (rate 4; 3-5
+    # allowed, a rate, not a value); the blocked force with 2 of them -0.2 % measured (2 % allowed,
+    # the issue's criterion), which also says that the pressure on the webs' faces on the cut
+    # planes, normal to them, does nothing
+    axi_fk, fk, axi_blocked, blocked = web_runs
+    err = {n: fk[n].force[-1] / axi_fk.force[-1] - 1 for n in fk}
+    assert all(c.complete and c.trusted.all() for c in fk.values())
+    assert 3.0 < err[1] / err[2] < 5.0 and 0 < err[2] < 0.1
+    ring, strips = blocked["ring"][1], blocked["discrete"][1]
+    assert ring[2] == pytest.approx(axi_blocked.force[-1], rel=0.02)
+    assert blocked["ring"][0].hoop_displacement() < 1e-8  # axisymmetric to round-off
+    # strips hold the walls only near φ = 0: the chamber swells more between them (measured +8.9 %
+    # with 4 hexahedra), and the state is not axisymmetric
+    assert strips[9] > ring[9] * 1.02 and blocked["discrete"][0].hoop_displacement() > 1e-3
+    assert ring[5] and strips[5] and strips[8] == 0.0  # stable, nothing passes through itself

@@ -21,7 +21,7 @@ def small_design(tmp_path):
         (r"(?m)^fold_walls = \d+", "fold_walls = 4"),
         (r'(?m)^element_size = "[^"]*"', 'element_size = "1 mm"'),
         (r"(?m)^elements_through_wall = \d+", "elements_through_wall = 2"),
-        # the sector has the ties as discrete strips (springs); the shipped design meshes them as webs
+        # springs: the quicker sector (the shipped design meshes its ties as webs)
         (r'(?m)^representation = "web"', 'representation = "springs"'),
     ):
         text, count = re.subn(pattern, new, text)
@@ -67,14 +67,19 @@ def test_sector_refuses_volume_control(small_design):
     assert "Traceback" not in result.output
 
 
-def test_the_sector_of_a_design_with_webs_is_one_clear_line(tmp_path):
-    # the shipped paper design meshes its ties as webs (rings), which the sector cannot have:
-    # refused before any solve, exit 2, naming the key, the value and what the sector takes
+def test_the_sector_takes_the_shipped_webs_as_strips(tmp_path, small_design):
+    # the shipped design's ties are webs: the sector sweeps them as its 8 strips (lssa.fem.sector)
+    webbed = tmp_path / "webbed.toml"
+    webbed.write_text(
+        small_design.read_text(encoding="utf-8").replace(
+            'representation = "springs"', 'representation = "web"'
+        ),
+        encoding="utf-8",
+    )
     out = tmp_path / "sector.csv"
     result = CliRunner().invoke(
-        cli, ["fem", "paper", "--model", "sector", "--case", "stiffness", "-o", str(out)]
+        cli, ["fem", str(webbed), "--model", "sector", "--case", "stiffness", "-y", "2mm", "-o", str(out)]
     )
-    assert result.exit_code == 2, result.output
-    line = result.output.strip().splitlines()[-1]
-    assert "representation = 'web'" in line and "representation = 'springs'" in line
-    assert "Traceback" not in result.output and not out.exists()
+    assert result.exit_code == 0, result.output
+    curve = pd.read_csv(out, comment="#")
+    assert curve["trusted"].all() and curve["force [N]"].iloc[1] < 0  # the sleeve pulls back

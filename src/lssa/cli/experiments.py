@@ -106,6 +106,13 @@ _FULL_RAMP = click.option(
     help="Take the finite-element blocked ramp on past the reference pressure to the report's top pressure, so that every "
     "static-load test is predicted (the paper's Fig. 6: to 200 kPa, about 20 s more).",
 )
+_SECTOR = click.option(
+    "--fe-sector",
+    is_flag=True,
+    help="Add the 3D sector's discrete-tie study to the finite-element section: the sector with the [ties] as strips "
+    "and as a ring at the reference pressure, and what the strips do to the pressure area (EXPERIMENTAL; minutes: "
+    "the paper design about 10 min on two cores).",
+)
 _NO_CACHE = click.option(
     "--no-cache",
     is_flag=True,
@@ -113,13 +120,15 @@ _NO_CACHE = click.option(
 )
 
 
-def _announce_fem(fem: bool | None, full_ramp: bool = False) -> None:
+def _announce_fem(fem: bool | None, full_ramp: bool = False, sector: bool = False) -> None:
     from ..report.build import fem_available
 
     if fem or (fem is None and fem_available()):
         cases = "the stiffness, blocked and extension cases" + (
             " and the blocked ramp on to the top test pressure" if full_ramp else ""
         )
+        if sector:
+            cases += ", and the 3D sector's discrete-tie study (minutes)"
         click.echo(f"finite-element section: solving {cases} with felupe (--no-fem skips it) ...", err=True)
 
 
@@ -187,9 +196,16 @@ def _summary(result, fmt: str | None) -> None:
 @format_option
 @_FEM
 @_FULL_RAMP
+@_SECTOR
 @_NO_CACHE
 def reproduce(
-    output: str, overwrite: bool, fmt: str | None, fem: bool | None, fe_full_ramp: bool, no_cache: bool
+    output: str,
+    overwrite: bool,
+    fmt: str | None,
+    fem: bool | None,
+    fe_full_ramp: bool,
+    fe_sector: bool,
+    no_cache: bool,
 ) -> None:
     """Re-run the paper's analysis from its embedded data: report.html, figures/, results.json.
 
@@ -204,8 +220,10 @@ def reproduce(
 
     _check_out(output, overwrite)
     flush_notes()
-    _announce_fem(fem, fe_full_ramp)
-    result = paper_report(fem=fem, fem_cache=_cache(no_cache), fem_full_ramp=fe_full_ramp)
+    _announce_fem(fem, fe_full_ramp, fe_sector)
+    result = paper_report(
+        fem=fem, fem_cache=_cache(no_cache), fem_full_ramp=fe_full_ramp, fem_sector=fe_sector
+    )
     result.write(output, overwrite=overwrite)
     _finish(result, output, fmt, start)
 
@@ -231,9 +249,23 @@ def _free(text: str | None) -> list[str]:
 @format_option
 @_FEM
 @_FULL_RAMP
+@_SECTOR
 @_NO_CACHE
 def report(
-    design, data, case, pressure, load, meta, free, output, overwrite, fmt, fem, fe_full_ramp, no_cache
+    design,
+    data,
+    case,
+    pressure,
+    load,
+    meta,
+    free,
+    output,
+    overwrite,
+    fmt,
+    fem,
+    fe_full_ramp,
+    fe_sector,
+    no_cache,
 ) -> None:
     """The report for DESIGN (a TOML file or a shipped name) and your test DATA files, or of a design
     result directory (lssa sweep, lssa optimize, or lssa tolerance's bands and indices) given as DESIGN.
@@ -249,7 +281,11 @@ def report(
         from ..errors import InputError
         from ..report.results_report import design_result_report
 
-        given = [name for name, v in (("DATA", data), ("--free", free), ("--fem", fem)) if v]
+        given = [
+            name
+            for name, v in (("DATA", data), ("--free", free), ("--fem", fem), ("--fe-sector", fe_sector))
+            if v
+        ]
         if given:
             raise InputError(f"{', '.join(given)}: not taken with a design result directory", where=design)
         _check_out(output, overwrite)
@@ -264,7 +300,7 @@ def report(
     actuator = load_actuator(design)
     experiments = _read(data, case, pressure, load, meta)
     flush_notes()
-    _announce_fem(fem, fe_full_ramp)
+    _announce_fem(fem, fe_full_ramp, fe_sector)
     result = design_report(
         actuator,
         experiments,
@@ -272,6 +308,7 @@ def report(
         fem=fem,
         fem_cache=_cache(no_cache),
         fem_full_ramp=fe_full_ramp,
+        fem_sector=fe_sector,
         design=design,
     )
     result.write(output, overwrite=overwrite)

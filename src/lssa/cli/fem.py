@@ -71,7 +71,7 @@ def _need_felupe():
     default="axisymmetric",
     show_default=True,
     help="axisymmetric: the section with its ties as rings and self-contact (lssa.fem.model). sector: EXPERIMENTAL "
-    "3D sector over half a tie period, the [ties] as discrete strips, no contact (a point where the section "
+    "3D sector over half a tie period, the [ties] (webs or springs) as discrete strips, no contact (a point where the section "
     "passes through itself is not trusted), no relaxation past snaps (lssa.fem.sector); far slower.",
 )
 @click.option(

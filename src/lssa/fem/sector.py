@@ -76,6 +76,9 @@ from .ties import NO_TIES, TieSettings, TieSprings, tie_pairs, tie_settings
 
 __all__ = [
     "SECTOR_CUTBACKS",
+    "STUDY_ELEMENTS_AROUND",
+    "solve_tie_study",
+    "study_settings",
     "TIE_LAYOUTS",
     "SectorMesh",
     "SectorModel",
@@ -159,6 +162,11 @@ class SectorMesh:
         (ncells, 8) hexahedra.
     weights : numpy.ndarray
         ∫ of each plane's hat function over 0 .. Δφ (trapezoidal weights). [rad]
+    web_layers : int
+        Layers of hexahedra (from φ = 0) that carry the section's webs: all of them for a ring,
+        the strip's for discrete strips (its edge is then on plane ``web_layers``). [-]
+    orphans : numpy.ndarray
+        Point ids in no hexahedron (the webs' own points beyond a strip), held at rest. [-]
     """
 
     section: MeshedSection = field(repr=False)
@@ -167,6 +175,8 @@ class SectorMesh:
     points: np.ndarray = field(repr=False)
     cells: np.ndarray = field(repr=False)
     weights: np.ndarray = field(repr=False)
+    web_layers: int = 0
+    orphans: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=int), repr=False)
 
     @property
     def planes(self) -> int:
@@ -185,6 +195,14 @@ class SectorMesh:
         n = len(self.section.points)
         x = coordinates[plane * n : (plane + 1) * n]
         return np.stack([x[:, 0], np.hypot(x[:, 1], x[:, 2])], axis=1)
+
+    def plane_cells(self, plane: int) -> np.ndarray:
+        """The section's cells present on meridian plane `plane` (a strip's webs end at its edge). [-]"""
+        s = self.section
+        if not s.webs or plane <= self.web_layers:
+            return s.cells
+        web = np.concatenate([w.cells for w in s.webs])
+        return np.delete(s.cells, web, axis=0)
 
     def mesh(self):
         """The sector as a :class:`felupe.Mesh` of hexahedra."""
@@ -231,8 +249,8 @@ def sector_mesh(
         a = actuator_or_section
         if settings is None:
             settings = section_settings(a.fem, where=f"{a.name or 'design'}: [fem]")
-        section = build_section(a.geometry, settings)
         ties = tie_settings(getattr(a, "ties", None), where=f"{a.name or 'design'}: [ties]")
+        section = build_section(a.geometry, settings, ties)
     return _sweep(section, ties, sector)
 
 
@@ -246,16 +264,55 @@ def _sweep(section: MeshedSection, ties: TieSettings, sector: SectorSettings) ->
         )
     angle = math.pi / ties.count
     n = sector.elements_around
-    g = sector.grading
-    if g == 1.0:
-        steps = np.full(n, 1.0)
+    strip = section.webs and sector.tie_layout == "discrete"
+    if strip:
+        # the strips' webs: a plane on each strip's edge, its half width w / (2 r̄) at the webs'
+        # mean radius; the strip's layers equal, the gap's graded
+        webs = np.unique(section.cells[np.concatenate([w.cells for w in section.webs])])
+        r_mean = float(np.mean(section.points[webs, 1]))
+        half = 0.5 * ties.width / r_mean
+        if half >= angle or n < 2:
+            raise InputError(
+                f"ties: {ties.count} strips of width {ties.width:g} mm round r = {r_mean:.4g} mm need a half width "
+                f"{math.degrees(half):.3g}° below the half period {math.degrees(angle):.3g}° and elements_around >= 2 "
+                f"(one in the strip, one between; got {n})"
+            )
+        inside = min(n - 1, max(1, round(n * half / angle)))
+        angles = np.concatenate(
+            [
+                np.linspace(0.0, half, inside + 1),
+                half + _graded(n - inside, sector.grading)[1:] * (angle - half),
+            ]
+        )
     else:
-        steps = g ** (np.arange(n) / max(n - 1, 1))
-    angles = np.concatenate([[0.0], np.cumsum(steps)]) / steps.sum() * angle
+        inside = n
+        angles = _graded(n, sector.grading) * angle
     points, cells, _ = fem.mesh.revolve(section.points, section.cells, "quad", phi=np.degrees(angles), axis=0)
+    points, cells = np.asarray(points), np.asarray(cells)
+    orphans = np.zeros(0, dtype=int)
+    if strip:
+        # hexahedra are layer by layer (felupe's revolve): drop the webs' beyond the strip
+        nc = len(section.cells)
+        web_cells = np.concatenate([w.cells for w in section.webs])
+        layer, cell = np.divmod(np.arange(len(cells)), nc)
+        cells = cells[~(np.isin(cell, web_cells) & (layer >= inside))]
+        orphans = np.setdiff1d(np.arange(len(points)), cells)
     return SectorMesh(
-        section, angle, angles, np.asarray(points), np.asarray(cells), _hat_integrals(angles, angle)
+        section,
+        angle,
+        angles,
+        points,
+        cells,
+        _hat_integrals(angles, angle),
+        inside if section.webs else 0,
+        orphans,
     )
+
+
+def _graded(n: int, grading: float) -> np.ndarray:
+    """n + 1 angles 0 .. 1, the last step `grading` times the first, geometric in between. [-]"""
+    steps = np.full(n, 1.0) if grading == 1.0 else grading ** (np.arange(n) / max(n - 1, 1))
+    return np.concatenate([[0.0], np.cumsum(steps)]) / steps.sum()
 
 
 def tie_springs(mesh: SectorMesh, ties: TieSettings, layout: str, mu0: float):
@@ -268,13 +325,7 @@ def tie_springs(mesh: SectorMesh, ties: TieSettings, layout: str, mu0: float):
     count) of the ring's.
     """
     section = mesh.section
-    if ties.enabled and getattr(ties, "representation", "springs") != "springs":
-        # a web is meshed into the axisymmetric section (a ring); the sector's ties are strips
-        raise InputError(
-            f"[ties] representation = {ties.representation!r}: the sector model has the ties as springs only "
-            "(representation = 'springs'; tie_layout 'discrete' or 'ring')"
-        )
-    pairs2d, _ = tie_pairs(section, ties)
+    pairs2d, _ = tie_pairs(section, ties)  # none for webs: they are in the mesh
     if not len(pairs2d):
         return np.zeros((0, 2), dtype=int), np.zeros(0)
     X = section.points
@@ -372,6 +423,16 @@ class SectorModel:
         npoints = len(mesh.points)
         chamber = np.zeros(npoints, dtype=bool)
         chamber[mesh.ids(section.chamber)] = True
+        # the pressure pushes the webs' faces (lssa.fem.web), within the strips, and a strip's
+        # edge face; a web's faces on the cut planes are pushed too, normal to the plane, which the
+        # symmetry eliminates
+        strip_planes = range(min(mesh.web_layers, mesh.planes - 1) + 1)
+        for web in section.webs:
+            for j in strip_planes:
+                chamber[mesh.ids(web.faces.ravel(), plane=j)] = True
+        if section.webs and mesh.web_layers < mesh.planes - 1:
+            edge = np.unique(section.cells[np.concatenate([w.cells for w in section.webs])])
+            chamber[mesh.ids(edge, plane=mesh.web_layers)] = True
         boundary = fem.RegionHexahedronBoundary(m, mask=chamber)
         self.pressure = fem.SolidBodyPressure(fem.FieldContainer([fem.Field(boundary, dim=3)]), pressure=0.0)
         self.items = [self.pressure]
@@ -387,13 +448,15 @@ class SectorModel:
         cap = np.zeros(npoints, dtype=bool)
         cap[mesh.ids(section.cap_top)] = True
         self.cap = np.flatnonzero(cap)
+        held = np.zeros(npoints, dtype=bool)
+        held[mesh.orphans] = True
         self.boundaries = {
-            "base": fem.Boundary(self.displacement, mask=base),
+            "base": fem.Boundary(self.displacement, mask=base | held),
             "cap_transverse": fem.Boundary(self.displacement, mask=cap, skip=(1, 0, 0)),
             "move": fem.Boundary(self.displacement, mask=cap, skip=(0, 1, 1)),
         }
         self.dof0, self.dof1 = fem.dof.partition(self.field, self.boundaries)
-        self.T = _reduction(mesh, self.dof1, base | cap)
+        self.T = _reduction(mesh, self.dof1, base | cap | held)
         self.TT = self.T.T.tocsr()
         self.ring = 2 * math.pi / mesh.angle  # sector -> full ring
         self._order = None  # the reduced system's ordering (:meth:`_solver`)
@@ -503,7 +566,7 @@ class SectorModel:
         """Deepest self-penetration over the meridian planes of nodes (each a deformed section). [mm]"""
         s = self.section
         return max(
-            float(penetration(self.meridian(j), s.cells, [s.surface, s.chamber])[0])
+            float(penetration(self.meridian(j), self.mesh.plane_cells(j), [s.surface, s.chamber])[0])
             for j in range(self.mesh.planes)
         )
 
@@ -627,7 +690,7 @@ def _setup(actuator, settings, material, ties, sector):
         ties = tie_settings(getattr(actuator, "ties", None), where=f"{name}: [ties]")
     sector = sector or SectorSettings()
     material = fem_material(actuator, material)
-    section = build_section(actuator.geometry, settings)
+    section = build_section(actuator.geometry, settings, ties)
     # no contact in the sector: its curves' penetration tolerance is round-off (FemCurve reads it
     # from the section's contact_penalty)
     section = replace(section, settings=settings.replace(contact_penalty=0.0))
@@ -774,3 +837,37 @@ def solve_sector_pressure_cases(
         "extension", points[n - 1 :] if len(points) >= n else [], complete, message, model, start, ties
     )
     return blocked, extension_curve
+
+
+#: Hexahedra round the half period in the discrete-tie study of the report (``--fe-sector``): one
+#: in the strip, three between (the paper design's 2 mm strips: 2.2° and 3 x 6.8°). [-]
+STUDY_ELEMENTS_AROUND = 4
+
+
+def study_settings(settings: SectionSettings) -> SectionSettings:
+    """The section of the discrete-tie study: the design's, at most 2 linear quads through the wall
+    and at least 0.6 mm along it (on the paper design the axisymmetric forces of this section are
+    those of the shipped one to 0.3 N at y = 0 and 1-6 N over the stroke, docs/fem.md)."""
+    return settings.replace(
+        element_order=1,
+        elements_through_wall=min(settings.elements_through_wall, 2),
+        element_size=max(settings.element_size, 0.6),
+    )
+
+
+def solve_tie_study(actuator, pressure: float, extension: ArrayLike, layout: str):
+    """One end of the discrete-tie study: the sector's blocked, extension and stiffness cases
+    (``(blocked, extension, stiffness)``), at `pressure` [MPa] and over `extension` [mm], with the
+    ties laid out as `layout` (``"ring"`` or ``"discrete"``), on :func:`study_settings` and
+    :data:`STUDY_ELEMENTS_AROUND` hexahedra round. The two layouts share the section and the
+    hexahedra's count, so that their difference is the strips'; each has its own stiffness force,
+    so that its pressure area (F(P) − F(0)) / P is of one model."""
+    settings = study_settings(section_settings(actuator.fem, where=f"{actuator.name or 'design'}: [fem]"))
+    sector = SectorSettings(STUDY_ELEMENTS_AROUND, tie_layout=layout)
+    blocked, extension_curve = solve_sector_pressure_cases(
+        actuator, pressure, extension, settings=settings, sector=sector
+    )
+    stiffness = solve_sector_case(
+        actuator, "stiffness", extension=extension, settings=settings, sector=sector
+    )
+    return blocked, extension_curve, stiffness

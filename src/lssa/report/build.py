@@ -71,6 +71,7 @@ def build_report(
     sections: Sequence[Callable[[Context], Section | None]] | None = None,
     fem_cache: str | os.PathLike | None = None,
     fem_full_ramp: bool = False,
+    fem_sector: bool = False,
     design: str | os.PathLike | None = None,
     _started=None,
 ) -> Report:
@@ -95,6 +96,8 @@ def build_report(
         Directory of the on-disk FE cache (results keyed by design, mesh and lssa version).
     fem_full_ramp : bool
         Take the FE blocked ramp on to the report's top pressure (:attr:`Context.max_pressure`).
+    fem_sector : bool
+        Add the 3D sector's discrete-tie study (:func:`lssa.fem.sector.solve_tie_study`; minutes).
     design : str or path-like, optional
         The design file (or shipped design's name) `actuator` was read from, for the provenance:
         ``results["provenance"]`` and the page's last lines give its SHA-256 and the versions
@@ -118,6 +121,7 @@ def build_report(
         fem=fem,
         fem_cache=fem_cache,
         fem_full_ramp=fem_full_ramp,
+        fem_sector=fem_sector,
         started=_started,  # the FE cases the paper's report started before it read its data
     )
     builders = list(SECTIONS if sections is None else sections)
@@ -171,7 +175,11 @@ def build_report(
 
 
 def paper_report(
-    *, fem: bool | None = None, fem_cache: str | os.PathLike | None = None, fem_full_ramp: bool = False
+    *,
+    fem: bool | None = None,
+    fem_cache: str | os.PathLike | None = None,
+    fem_full_ramp: bool = False,
+    fem_sector: bool = False,
 ) -> Report:
     """The paper's analysis re-run from the embedded data (what ``lssa reproduce`` writes).
 
@@ -183,6 +191,8 @@ def paper_report(
         See :func:`build_report`.
     fem_full_ramp : bool
         The FE blocked ramp on to 200 kPa, so that all of Fig. 6 is predicted (about 20 s more).
+    fem_sector : bool
+        Add the 3D sector's discrete-tie study at 125 kPa (about 10 minutes on two cores).
     """
     from ..io.design import load_actuator
     from ..io.paper import paper_experiments
@@ -190,7 +200,15 @@ def paper_report(
 
     actuator = load_actuator("paper")
     # the FE first: the paper's pressure and stroke need none of its data (it solves while the data are read)
-    early = Context(actuator, [], paper=True, fem=fem, fem_cache=fem_cache, fem_full_ramp=fem_full_ramp)
+    early = Context(
+        actuator,
+        [],
+        paper=True,
+        fem=fem,
+        fem_cache=fem_cache,
+        fem_full_ramp=fem_full_ramp,
+        fem_sector=fem_sector,
+    )
     fe.prepare(early)
     try:
         data = paper_experiments()
@@ -206,6 +224,7 @@ def paper_report(
         fem=fem,
         fem_cache=fem_cache,
         fem_full_ramp=fem_full_ramp,
+        fem_sector=fem_sector,
         design="paper",
         _started=early.started,
     )
@@ -219,6 +238,7 @@ def design_report(
     fem: bool | None = None,
     fem_cache: str | os.PathLike | None = None,
     fem_full_ramp: bool = False,
+    fem_sector: bool = False,
     design: str | os.PathLike | None = None,
 ) -> Report:
     """The same report for your design and your data (what ``lssa report`` writes).
@@ -232,5 +252,6 @@ def design_report(
         fem=fem,
         fem_cache=fem_cache,
         fem_full_ramp=fem_full_ramp,
+        fem_sector=fem_sector,
         design=design,
     )

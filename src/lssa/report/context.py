@@ -52,6 +52,8 @@ class Context:
     fem_full_ramp : bool
         The FE blocked ramp goes on past the reference pressure to :attr:`max_pressure`, so that
         the static-load tests up to it are predicted (the paper's Fig. 6: to 200 kPa).
+    fem_sector : bool
+        Run the 3D sector's discrete-tie study at the reference pressure (minutes; ``--fe-sector``).
     started : PendingCases or None
         The FE cases started before the builders ran (:func:`lssa.report.build.build_report`), so
         that they solve while the other sections are built; the FE section takes them.
@@ -66,6 +68,7 @@ class Context:
     fem: bool | None = False
     fem_cache: str | os.PathLike | None = None
     fem_full_ramp: bool = False
+    fem_sector: bool = False
     started: "PendingCases | None" = field(default=None, repr=False)
     done: list["SectionResult"] = field(default_factory=list, repr=False)
     _calibration: Any = field(default=_UNSET, repr=False, compare=False)

@@ -23,7 +23,7 @@ from ...blocks import Bullets, Note, Section, SectionResult
 from ...context import Context
 from ...fmt import number
 from ..names import MODEL_NAMES as _MODEL_NAMES
-from . import figures, tables
+from . import figures, sector, tables
 from .findings import FemRun, find
 
 __all__ = ["fem_section", "prepare", "finish", "fem_available", "fem_unavailable", "HOW_TO_GET_FEM"]
@@ -85,6 +85,7 @@ def _jobs(ctx: Context):
         "pressure": ("pressure", pressure, extension),
         # the material bracket (issue 25): the same ramp with the Drucker-stable counterpart
         "bracket": ("pressure, stable material", pressure, extension),
+        **sector.jobs(ctx, pressure, extension),  # the discrete-tie study (--fe-sector)
     }
     top, _ = ctx.max_pressure
     if ctx.fem_full_ramp and top > pressure * (
@@ -172,6 +173,13 @@ def _solve(ctx: Context, settings) -> FemRun:
     bracket = curves.pop("bracket", None)
     if bracket is not None:
         cached["material bracket"] = cached.pop("bracket")
+    study = None
+    if all(
+        name in curves for name in sector.LAYOUTS
+    ):  # each job: the sector's (blocked, extension, stiffness)
+        study = tuple(curves.pop(name)[1:] for name in sector.LAYOUTS)
+        for name in sector.LAYOUTS:
+            cached[f"the 3D sector ({name.removeprefix('sector, ')})"] = cached.pop(name)
     ramp = curves.pop("ramp", None)  # the blocked ramp on to the top pressure (fem_full_ramp)
     ramp_top = f"{number(convert(ctx.max_pressure[0], 'pressure', 'kPa'))} kPa"
     if ramp is not None:
@@ -189,6 +197,7 @@ def _solve(ctx: Context, settings) -> FemRun:
         pressure=pressure,
         origin=origin,
         ramp_top=ramp_top,
+        sector=study,
     )
 
 
@@ -313,15 +322,19 @@ def fem_section(ctx: Context) -> SectionResult | None:
         if found.static is not None and found.static[1].get("points")
         else None
     )
-    section.add(Bullets(list(found.lines), "Where the FE agrees with the analytical model, and where not:"))
+    study_blocks, study_record, study_lines = sector.study(ctx, run, found)
+    section.add(
+        Bullets([*found.lines, *study_lines], "Where the FE agrees with the analytical model, and where not:")
+    )
     section.add(*tables.tables(ctx, run, found))
-    record = found.record | {"points": tables.points(run, found)}
+    record = found.record | {"points": tables.points(run, found), "discrete ties": study_record}
     if found.extended:
         section.add(figures.forces_figure(ctx, run, found))
     section.add(figures.blocked_figure(ctx, run))
     if static_figure is not None:
         section.add(static_figure)
     section.add(figures.shape_figure(run))
+    section.add(*study_blocks)
     return SectionResult(
         section,
         summary=found.summary,

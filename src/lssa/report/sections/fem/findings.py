@@ -66,6 +66,11 @@ class FemRun:
         The reference pressure. [MPa]
     origin : str
         Where the reference pressure comes from.
+    ramp_top : str
+        The top pressure of the static-load tests, as the page writes it.
+    sector : ((FemCurve, FemCurve), (FemCurve, FemCurve)) or None
+        The discrete-tie study (``--fe-sector``): the 3D sector's (extension, stiffness) cases with
+        the ties as a ring and as strips, else None.
     """
 
     comparison: "FemComparison"
@@ -80,6 +85,7 @@ class FemRun:
     pressure: float
     origin: str
     ramp_top: str
+    sector: "tuple[tuple[FemCurve, FemCurve], tuple[FemCurve, FemCurve]] | None" = None
 
     @property
     def longest(self) -> "FemCurve":
