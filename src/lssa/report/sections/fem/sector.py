@@ -188,7 +188,7 @@ def study(ctx: Context, run: FemRun, found: FemFindings) -> tuple[list[Any], dic
 def _figure(ctx, run, found, y, area_ring, ok_ring, area_strips, ok_strips) -> ReportFigure:
     from ...style import PALETTE, new_figure, style
 
-    fig, (ax,) = new_figure(height=3.2, width=5.6)
+    fig, (ax,) = new_figure(height=4.0, width=5.6)
     with style():
         ok_axi = found.ok
         ax.plot(
@@ -215,7 +215,7 @@ def _figure(ctx, run, found, y, area_ring, ok_ring, area_strips, ok_strips) -> R
             ax.plot(y, implied, "k^", ms=5, label="Fig. 5 with Eq. 10's $F_K$")
         ax.set_xlabel("extension $y$ [mm]")
         ax.set_ylabel("pressure area $(F + F_K)/P$ [mm²]")
-        ax.legend(fontsize=7)
+        ax.figure.legend(loc="outside lower center", ncols=2, frameon=False, fontsize=7)
     return ReportFigure(
         "fem_sector",
         fig,
