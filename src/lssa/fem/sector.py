@@ -19,13 +19,18 @@ face) replace the cyclic constraints of a whole period (DESIGN.md, "A 3D sector 
   written in the face's two in-plane directions (axial and radial), ``u = T q``; each Newton
   step solves ``Tᵀ K T Δq = −Tᵀ r``. Newton's test, the stability check and the reactions are
   those of the reduced system.
-* **Ties** (:class:`SectorSettings.tie_layout`): ``"discrete"``: the ring stiffness of each fold
-  level of :class:`~lssa.fem.ties.TieSettings` split into ``count`` strips, each the
-  ``width`` wide at the mean radius of its two ends, half of one in the sector (from φ = 0);
-  ``"ring"``: the same stiffness spread evenly over the circumference, which is the axisymmetric
-  model's ring (the validation). Each is a set of axial springs between the same chamber-surface
-  nodes as the axisymmetric model's (:func:`~lssa.fem.ties.tie_pairs`), one pair on each
-  meridian plane that the strip covers, weighted by the integral of the nodes' hat functions
+* **Ties** (:class:`SectorSettings.tie_layout`), as the design's ``[ties]`` are:
+  **webs** (``representation = "web"``, :mod:`lssa.fem.web`) are swept with the walls, all round
+  for ``"ring"`` (the axisymmetric model's rings: the validation), only within the strip for
+  ``"discrete"``: a meridian plane at the strip's half width ``width / (2 r̄)`` (r̄ the webs' mean
+  radius), the webs' hexahedra beyond it dropped and their own nodes held at rest; the pressure
+  pushes the strip's faces, its edge and, beyond it, the walls under its joints.
+  **Springs**: ``"discrete"``: the ring stiffness of each fold level of
+  :class:`~lssa.fem.ties.TieSettings` split into ``count`` strips, each the ``width`` wide at the
+  mean radius of its two ends, half of one in the sector (from φ = 0); ``"ring"``: the same
+  stiffness spread evenly over the circumference. Each is a set of axial springs between the same
+  chamber-surface nodes as the axisymmetric model's (:func:`~lssa.fem.ties.tie_pairs`), one pair on
+  each meridian plane that the strip covers, weighted by the integral of the nodes' hat functions
   over the strip.
 * **Forces** are the sector's reactions times ``2π / Δφ``: full-ring forces, as the
   axisymmetric model's.
