@@ -123,4 +123,4 @@ def test_not_run_says_how_and_a_design_without_ties_says_why():
     assert sector.jobs(ctx, 0.125, Y) == {}
     blocks, record, _ = sector.study(ctx, run, found)
     assert "no tie-restraining layers" in record["why"] and blocks[0].kind == "warning"
-    assert set(sector.jobs(Context(PAPER, [], fem=True, fem_sector=True), 0.125, Y)) == set(sector.LAYOUTS)
+    assert set(sector.jobs(Context(PAPER, [], fem=True, fem_sector=True), 0.125, Y)) == set(sector.JOBS)

@@ -169,23 +169,20 @@ def test_bad_sector_settings_are_one_clear_error():
         solve_sector_case(SMALL, "stiffness", extension=[50.0], settings=COARSE)
 
 
-@pytest.fixture(scope="module")
-def stiffness_runs():
-    """FK at 4 mm: the axisymmetric model and sectors with 1 and 2 hexahedra round 22.5°."""
-    y = [4.0]
-    axi = solve_case(SMALL, "stiffness", extension=y, settings=COARSE, ties=RING)
+def fk_convergence(design, ties):
+    """FK at 4 mm: the axisymmetric model and ring sectors with 1 and 2 hexahedra round 22.5°."""
+    common = dict(extension=[4.0], settings=COARSE, ties=ties)
+    axi = solve_case(design, "stiffness", **common)
     sectors = {
-        n: solve_sector_case(
-            SMALL,
-            "stiffness",
-            extension=y,
-            settings=COARSE,
-            ties=RING,
-            sector=SectorSettings(n, tie_layout="ring"),
-        )
+        n: solve_sector_case(design, "stiffness", sector=SectorSettings(n, tie_layout="ring"), **common)
         for n in (1, 2)
     }
     return axi, sectors
+
+
+@pytest.fixture(scope="module")
+def stiffness_runs():
+    return fk_convergence(SMALL, RING)
 
 
 def test_ring_sector_converges_to_the_axisymmetric_model(stiffness_runs):
@@ -269,19 +266,8 @@ def test_principal_stretches_at_every_integration_point(blocked_runs):
 def web_runs():
     """The webs as geometry: FK at 4 mm (axisymmetric; ring sectors of 1 and 2 hexahedra) and 30 kPa
     blocked in one step (axisymmetric; ring and strips, 2 hexahedra)."""
-    y, p = [4.0], 0.03
-    axi_fk = solve_case(WEBBED, "stiffness", extension=y, settings=COARSE, ties=WEB)
-    fk = {
-        n: solve_sector_case(
-            WEBBED,
-            "stiffness",
-            extension=y,
-            settings=COARSE,
-            ties=WEB,
-            sector=SectorSettings(n, tie_layout="ring"),
-        )
-        for n in (1, 2)
-    }
+    p = 0.03
+    axi_fk, fk = fk_convergence(WEBBED, WEB)
     axi_blocked = solve_case(WEBBED, "blocked", pressure=p, settings=COARSE, ties=WEB, pressure_steps=1)
     blocked = {}
     for layout in ("ring", "discrete"):

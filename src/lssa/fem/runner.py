@@ -125,9 +125,8 @@ def _solve(args):
         return solve_pressure_cases(
             actuator, pressure, extension, material=stable_counterpart(fem_material(actuator)), adaptive=False
         )
-    if case.startswith(
-        "sector, "
-    ):  # the discrete-tie study (lssa.fem.sector): "sector, ring" or "sector, discrete"
+    if case.startswith("sector, "):
+        # the discrete-tie study (lssa.fem.sector): "sector, ring" or "sector, discrete"
         from .sector import solve_tie_study
 
         return solve_tie_study(actuator, pressure, extension, case.removeprefix("sector, "))

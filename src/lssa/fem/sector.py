@@ -851,8 +851,9 @@ STUDY_ELEMENTS_AROUND = 4
 
 def study_settings(settings: SectionSettings) -> SectionSettings:
     """The section of the discrete-tie study: the design's, at most 2 linear quads through the wall
-    and at least 0.6 mm along it (on the paper design the axisymmetric forces of this section are
-    those of the shipped one to 0.3 N at y = 0 and 1-6 N over the stroke, docs/fem.md)."""
+    and at least 0.6 mm along it. On the paper design its axisymmetric forces at 125 kPa are the
+    shipped section's to 0.3 N at y = 0, 1.2-5.6 N at 10-30 mm and 9.5 N at 40 mm, its FK 7-8 %
+    softer (docs/fem.md): good for the difference the strips make, not for a prediction."""
     return settings.replace(
         element_order=1,
         elements_through_wall=min(settings.elements_through_wall, 2),

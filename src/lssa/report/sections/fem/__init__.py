@@ -174,11 +174,10 @@ def _solve(ctx: Context, settings) -> FemRun:
     if bracket is not None:
         cached["material bracket"] = cached.pop("bracket")
     study = None
-    if all(
-        name in curves for name in sector.LAYOUTS
-    ):  # each job: the sector's (blocked, extension, stiffness)
-        study = tuple(curves.pop(name)[1:] for name in sector.LAYOUTS)
-        for name in sector.LAYOUTS:
+    if all(name in curves for name in sector.JOBS):
+        # each job: the sector's (blocked, extension, stiffness); the study takes the last two
+        study = tuple(curves.pop(name)[1:] for name in sector.JOBS)
+        for name in sector.JOBS:
             cached[f"the 3D sector ({name.removeprefix('sector, ')})"] = cached.pop(name)
     ramp = curves.pop("ramp", None)  # the blocked ramp on to the top pressure (fem_full_ramp)
     ramp_top = f"{number(convert(ctx.max_pressure[0], 'pressure', 'kPa'))} kPa"

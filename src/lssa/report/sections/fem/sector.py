@@ -15,10 +15,10 @@ from ...context import Context
 from ...fmt import number
 from .findings import FemFindings, FemRun, trusted
 
-__all__ = ["LAYOUTS", "jobs", "refusal", "study"]
+__all__ = ["JOBS", "jobs", "refusal", "study"]
 
-#: The two ends of the study: runner job name -> the sector's tie layout.
-LAYOUTS = {"sector, ring": "ring", "sector, discrete": "discrete"}
+#: The study's two runner jobs (:mod:`lssa.fem.runner`), each the sector with one tie layout.
+JOBS = ("sector, ring", "sector, discrete")
 
 
 def refusal(ctx: Context) -> str | None:
@@ -44,7 +44,7 @@ def jobs(ctx: Context, pressure: float, extension) -> dict[str, tuple]:
     """The study's two runner jobs (none without ``ctx.fem_sector`` or where :func:`refusal` says why)."""
     if not ctx.fem_sector or refusal(ctx) is not None:
         return {}
-    return {name: (name, pressure, extension) for name in LAYOUTS}
+    return {name: (name, pressure, extension) for name in JOBS}
 
 
 def _at(curve, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -198,7 +198,7 @@ def _figure(ctx, run, found, y, area_ring, ok_ring, area_strips, ok_strips) -> R
             color=PALETTE[1],
             mec="0.2",
             mew=0.4,
-            label="axisymmetric FE (webs as rings)",
+            label="axisymmetric FE",
         )
         for area, ok, color, label in (
             (area_ring, ok_ring, PALETTE[2], "sector, ties as a ring"),
