@@ -31,7 +31,7 @@ def refusal(ctx: Context) -> str | None:
     a = ctx.actuator
     name = a.name or "design"
     try:
-        ties = tie_settings(getattr(a, "ties", None), where=f"{name}: [ties]")
+        ties = tie_settings(a.ties, where=f"{name}: [ties]")
         if not ties.enabled or not len(tie_levels(a.geometry.fold_walls, ties)):
             return "the design has no tie-restraining layers ([ties]), so there are no strips to compare with a ring"
         sector_mesh(a, study_settings(section_settings(a.fem, where=f"{name}: [fem]")))
@@ -53,7 +53,9 @@ def _at(curve, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     ok = np.zeros(len(y), dtype=bool)
     good = trusted(curve)
     for i, v in enumerate(y):
-        hit = np.flatnonzero(np.isclose(curve.extension, v, atol=1e-9))
+        hit = np.flatnonzero(
+            np.isclose(curve.extension, v, rtol=0.0, atol=1e-9)
+        )  # the same extension, to round-off
         if hit.size:
             force[i], ok[i] = curve.force[hit[0]], good[hit[0]]
     return force, ok
@@ -146,9 +148,9 @@ def study(ctx: Context, run: FemRun, found: FemFindings) -> tuple[list[Any], dic
         first, last = np.flatnonzero(both)[[0, -1]]
         change = _change(area_strips[first], area_ring[first])
         trend = (
-            f"over y = {number(y[first])}–{number(y[last])} mm the strips' area goes {number(area_strips[first], 4)} → "
-            f"{number(area_strips[last], 4)} mm² where the ring's goes {number(area_ring[first], 4)} → "
-            f"{number(area_ring[last], 4)} mm²"
+            f"over y = {number(y[first])}–{number(y[last])} mm the strips' area goes {number(area_strips[first])} → "
+            f"{number(area_strips[last])} mm² where the ring's goes {number(area_ring[first])} → "
+            f"{number(area_ring[last])} mm²"
             if last > first
             else "at one extension only"
         )
@@ -212,7 +214,7 @@ def _figure(ctx, run, found, y, area_ring, ok_ring, area_strips, ok_strips) -> R
                 )
         if ctx.paper and found.frame["paper_force [N]"].notna().any():
             implied = (found.frame["paper_force [N]"].to_numpy() + found.fk) / run.pressure
-            ax.plot(y, implied, "k^", ms=5, label="Fig. 5 with Eq. 10's $F_K$")
+            ax.plot(y, implied, "k^", label="Fig. 5 with Eq. 10's $F_K$")
         ax.set_xlabel("extension $y$ [mm]")
         ax.set_ylabel("pressure area $(F + F_K)/P$ [mm²]")
         ax.figure.legend(loc="outside lower center", ncols=2, frameon=False, fontsize=7)
