@@ -280,7 +280,7 @@ def test_strips_that_do_not_fit_are_said_not_solved():
     assert blocks[0].text == (
         "Discrete tie strips (3D sector): not run in this report. The option --fe-sector adds it: the sector of "
         "lssa.fem.sector with the [ties] as strips and as a ring at the reference pressure, and what the strips do "
-        "to the pressure area (minutes: the paper design about 10 min on two cores; docs/fem.md)."
+        "to the pressure area (minutes: the paper design about 7 min on two cores; docs/fem.md)."
     )
 
 

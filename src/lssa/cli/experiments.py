@@ -111,7 +111,7 @@ _SECTOR = click.option(
     is_flag=True,
     help="Add the 3D sector's discrete-tie study to the finite-element section: the sector with the [ties] as strips "
     "and as a ring at the reference pressure, and what the strips do to the pressure area (EXPERIMENTAL; minutes: "
-    "the paper design about 10 min on two cores).",
+    "the paper design about 7 min on two cores).",
 )
 _NO_CACHE = click.option(
     "--no-cache",

@@ -192,7 +192,7 @@ def paper_report(
     fem_full_ramp : bool
         The FE blocked ramp on to 200 kPa, so that all of Fig. 6 is predicted (about 20 s more).
     fem_sector : bool
-        Add the 3D sector's discrete-tie study at 125 kPa (about 10 minutes on two cores).
+        Add the 3D sector's discrete-tie study at 125 kPa (about 7 minutes on two cores).
     """
     from ..io.design import load_actuator
     from ..io.paper import paper_experiments

@@ -78,7 +78,7 @@ def study(ctx: Context, run: FemRun, found: FemFindings) -> tuple[list[Any], dic
             if why
             else "Discrete tie strips (3D sector): not run in this report. The option --fe-sector adds it: the sector "
             "of lssa.fem.sector with the [ties] as strips and as a ring at the reference pressure, and what the "
-            "strips do to the pressure area (minutes: the paper design about 10 min on two cores; docs/fem.md)."
+            "strips do to the pressure area (minutes: the paper design about 7 min on two cores; docs/fem.md)."
         )
         return (
             [Note(text, "warning" if why else "info")],
