@@ -67,7 +67,7 @@ def test_sector_refuses_volume_control(small_design):
     assert "Traceback" not in result.output
 
 
-def test_the_sector_takes_the_shipped_webs_as_strips(tmp_path, small_design):
+def test_the_sector_takes_the_shipped_webs_as_strips(tmp_path, small_design, monkeypatch):
     # the shipped design's ties are webs: the sector sweeps them as its 8 strips (lssa.fem.sector)
     webbed = tmp_path / "webbed.toml"
     webbed.write_text(
@@ -77,9 +77,27 @@ def test_the_sector_takes_the_shipped_webs_as_strips(tmp_path, small_design):
         encoding="utf-8",
     )
     out = tmp_path / "sector.csv"
+    # a sector larger than this says so before it starts (the shipped section's has 226,000 DOFs)
+    monkeypatch.setattr("lssa.cli.fem.SECTOR_LARGE", 1000)
     result = CliRunner().invoke(
         cli, ["fem", str(webbed), "--model", "sector", "--case", "stiffness", "-y", "2mm", "-o", str(out)]
     )
     assert result.exit_code == 0, result.output
     curve = pd.read_csv(out, comment="#")
     assert curve["trusted"].all() and curve["force [N]"].iloc[1] < 0  # the sleeve pulls back
+    note = next(line for line in result.output.splitlines() if "displacement DOFs" in line)
+    assert re.search(r"the sector has \d{1,3}(,\d{3})* displacement DOFs", note)
+    assert "coarser" not in note  # 1 mm x 2 is already the study's section: nothing to suggest
+
+
+def test_the_shipped_sections_sector_says_it_is_large_and_what_is_coarser(capsys):
+    # the shipped section (0.25 mm x 4) swept over 9 planes: 3 x 75,330 nodes
+    from lssa import load_actuator
+    from lssa.cli.fem import _sector_size_note
+    from lssa.fem.section import section_settings
+
+    paper = load_actuator("paper")
+    _sector_size_note(paper, section_settings(paper.fem))
+    note = capsys.readouterr().err
+    assert "the sector has 225,990 displacement DOFs" in note
+    assert 'element_size = "0.6 mm" and elements_through_wall = 2, as lssa report --fe-sector uses' in note

@@ -192,6 +192,8 @@ def fem(
             f"element_order = {settings.element_order}: the sector model meshes linear hexahedra only",
             where=f"{design}: [fem]",
         )
+    if fe_model == "sector":
+        _sector_size_note(actuator, settings)
     g = actuator.geometry
     reach = g.inner_fold_reach
     if (
@@ -458,3 +460,27 @@ def fem_calibrate(design, stiffness_csv, free, accept_unconverged, output, fmt, 
         raise refused
     if output:
         click.echo(f"wrote {output}", err=True)
+
+
+#: Displacement DOFs of a sector above which `lssa fem --model sector` says it will be slow. [-]
+SECTOR_LARGE = 60_000
+
+
+def _sector_size_note(actuator, settings) -> None:
+    """One line when the sector is large (the shipped paper section, 8 hexahedra round: 226,000 DOFs)."""
+    from ..fem.sector import sector_mesh, study_settings
+
+    dofs = 3 * len(sector_mesh(actuator, settings).points)
+    if dofs > SECTOR_LARGE:
+        coarse = study_settings(settings)
+        hint = (
+            f' (a coarser [fem], e.g. element_size = "{coarse.element_size:g} mm" and elements_through_wall = '
+            f"{coarse.elements_through_wall}, as lssa report --fe-sector uses)"
+            if coarse != settings
+            else ""
+        )
+        click.echo(
+            f"lssa: note: the sector has {dofs:,} displacement DOFs: each Newton step factorizes that many, which can "
+            f"take minutes{hint}",
+            err=True,
+        )
