@@ -180,6 +180,18 @@ def fk_convergence(design, ties):
     return axi, sectors
 
 
+def blocked_sectors(design, ties, p):
+    """Sectors of 2 hexahedra with the ties as a ring and as strips, at pressure p in one step:
+    layout -> (model, points)."""
+    out = {}
+    for layout in ("ring", "discrete"):
+        model, _, _ = _setup(design, COARSE, None, ties, SectorSettings(2, tie_layout=layout))
+        points, complete, message = model.run([(0.0, 0.0), (p, 0.0)])
+        assert complete, message
+        out[layout] = (model, points)
+    return out
+
+
 @pytest.fixture(scope="module")
 def stiffness_runs():
     return fk_convergence(SMALL, RING)
@@ -226,13 +238,7 @@ def blocked_runs():
     of 2 hexahedra with the ties as a ring and as strips; the sectors' models kept."""
     p, ties = 0.03, RING.replace(stiffness=40.0)
     axi = solve_case(SMALL, "blocked", pressure=p, settings=COARSE, ties=ties, pressure_steps=1)
-    out = {}
-    for layout in ("ring", "discrete"):
-        model, _, _ = _setup(SMALL, COARSE, None, ties, SectorSettings(2, tie_layout=layout))
-        points, complete, message = model.run([(0.0, 0.0), (p, 0.0)])
-        assert complete, message
-        out[layout] = (model, points)
-    return axi, out
+    return axi, blocked_sectors(SMALL, ties, p)
 
 
 def test_blocked_force_ring_agrees_and_discrete_ties_let_the_walls_bulge(blocked_runs):
@@ -269,12 +275,9 @@ def web_runs():
     p = 0.03
     axi_fk, fk = fk_convergence(WEBBED, WEB)
     axi_blocked = solve_case(WEBBED, "blocked", pressure=p, settings=COARSE, ties=WEB, pressure_steps=1)
-    blocked = {}
-    for layout in ("ring", "discrete"):
-        model, _, _ = _setup(WEBBED, COARSE, None, WEB, SectorSettings(2, tie_layout=layout))
-        points, complete, message = model.run([(0.0, 0.0), (p, 0.0)])
-        assert complete, message
-        blocked[layout] = (model, points[-1])
+    blocked = {
+        layout: (model, points[-1]) for layout, (model, points) in blocked_sectors(WEBBED, WEB, p).items()
+    }
     return axi_fk, fk, axi_blocked, blocked
 
 

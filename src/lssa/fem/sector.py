@@ -206,8 +206,7 @@ class SectorMesh:
         s = self.section
         if not s.webs or plane <= self.web_layers:
             return s.cells
-        web = np.concatenate([w.cells for w in s.webs])
-        return np.delete(s.cells, web, axis=0)
+        return np.delete(s.cells, _web_cells(s), axis=0)
 
     def mesh(self):
         """The sector as a :class:`felupe.Mesh` of hexahedra."""
@@ -273,8 +272,7 @@ def _sweep(section: MeshedSection, ties: TieSettings, sector: SectorSettings) ->
     if strip:
         # the strips' webs: a plane on each strip's edge, its half width w / (2 r̄) at the webs'
         # mean radius; the strip's layers equal, the gap's graded
-        webs = np.unique(section.cells[np.concatenate([w.cells for w in section.webs])])
-        r_mean = float(np.mean(section.points[webs, 1]))
+        r_mean = float(np.mean(section.points[np.unique(section.cells[_web_cells(section)]), 1]))
         half = 0.5 * ties.width / r_mean
         if half >= angle or n < 2:
             raise InputError(
@@ -297,10 +295,8 @@ def _sweep(section: MeshedSection, ties: TieSettings, sector: SectorSettings) ->
     orphans = np.zeros(0, dtype=int)
     if strip:
         # hexahedra are layer by layer (felupe's revolve): drop the webs' beyond the strip
-        nc = len(section.cells)
-        web_cells = np.concatenate([w.cells for w in section.webs])
-        layer, cell = np.divmod(np.arange(len(cells)), nc)
-        cells = cells[~(np.isin(cell, web_cells) & (layer >= inside))]
+        layer, cell = np.divmod(np.arange(len(cells)), len(section.cells))
+        cells = cells[~(np.isin(cell, _web_cells(section)) & (layer >= inside))]
         orphans = np.setdiff1d(np.arange(len(points)), cells)
     return SectorMesh(
         section,
@@ -312,6 +308,11 @@ def _sweep(section: MeshedSection, ties: TieSettings, sector: SectorSettings) ->
         inside if section.webs else 0,
         orphans,
     )
+
+
+def _web_cells(section: MeshedSection) -> np.ndarray:
+    """The ids of the section's cells that are its webs' (lssa.fem.web). [-]"""
+    return np.concatenate([w.cells for w in section.webs]) if section.webs else np.zeros(0, dtype=int)
 
 
 def _graded(n: int, grading: float) -> np.ndarray:
@@ -431,12 +432,11 @@ class SectorModel:
         # the pressure pushes the webs' faces (lssa.fem.web), within the strips, and a strip's
         # edge face; a web's faces on the cut planes are pushed too, normal to the plane, which the
         # symmetry eliminates
-        strip_planes = range(min(mesh.web_layers, mesh.planes - 1) + 1)
         for web in section.webs:
-            for j in strip_planes:
+            for j in range(mesh.web_layers + 1):
                 chamber[mesh.ids(web.faces.ravel(), plane=j)] = True
         if section.webs and mesh.web_layers < mesh.planes - 1:
-            edge = np.unique(section.cells[np.concatenate([w.cells for w in section.webs])])
+            edge = np.unique(section.cells[_web_cells(section)])
             chamber[mesh.ids(edge, plane=mesh.web_layers)] = True
         boundary = fem.RegionHexahedronBoundary(m, mask=chamber)
         self.pressure = fem.SolidBodyPressure(fem.FieldContainer([fem.Field(boundary, dim=3)]), pressure=0.0)
