@@ -61,8 +61,10 @@ def test_bracket_of_the_stiffness_case_scales_with_the_shear_modulus_at_small_ex
     # materials' FK(0.05 mm) are in the ratio of their initial shear moduli, to 1 % (the
     # nonlinearity of a 0.05 mm pull on a 40 mm stroke)
     coarse = SectionSettings(element_size=1.0, elements_through_wall=2)
-    bracket = material_bracket(PAPER, "stiffness", extension=[0.05], settings=coarse)
+    bracket = material_bracket(PAPER, "stiffness", extension=[0.05], settings=coarse, identify=False)
     assert bracket.complete, bracket.message
+    assert bracket.walls[0] == bracket.walls[1] == coarse.wall_thickness and bracket.identification is None
+    assert bracket.note.startswith("both materials at the same wall")
     mr5, yeoh = bracket.curves
     ratio = yeoh.force[-1] / mr5.force[-1]
     mu = bracket.materials[1].initial_shear_modulus() / bracket.materials[0].initial_shear_modulus()
@@ -124,3 +126,79 @@ def test_cli_material_bracket_refuses_the_sector_and_follow_in_one_line(coarse_d
         assert result.exit_code == 2, result.output
         assert "--material-bracket" in result.output or "--follow" in result.output
         assert "Traceback" not in result.output
+
+
+class _Fit:
+    """A stand-in for fem_calibrate's FemCalibration (only what the bracket reads)."""
+
+    def __init__(self, success, wall, ratio=0.8):
+        self.success, self.parameters, self.fillet_ratio = success, {"wall_thickness": wall}, ratio
+        self.rmse, self.message, self.extension = (
+            0.5,
+            "converged" if success else "on a limit of the FE",
+            np.r_[0.0, 40.0],
+        )
+
+
+def _recording(monkeypatch, fit):
+    seen, starts = [], []
+
+    def solve_case(actuator, case, *, settings, material, **kwargs):
+        seen.append((material.model, settings.wall_thickness, settings.fold_fillet))
+        return type("C", (), {"complete": True, "message": "converged"})()
+
+    def identify(actuator, material, **kwargs):
+        starts.append(material.model)
+        return fit
+
+    monkeypatch.setattr("lssa.fem.model.solve_case", solve_case)
+    monkeypatch.setattr("lssa.fem.bracket.identify_stable_wall", identify)
+    return seen, starts
+
+
+def test_the_stable_end_is_solved_at_its_own_identified_wall(monkeypatch):
+    # the paper design's wall was identified from Eq. 10 ([metadata] identified_from), so by default
+    # the Yeoh's is identified too, and its end solved there with the fillet following the wall
+    seen, starts = _recording(monkeypatch, _Fit(True, 0.95, ratio=0.8))
+    bracket = material_bracket(PAPER, "stiffness", extension=[5.0])
+    assert starts == ["yeoh_3"]
+    t0 = float(PAPER.fem["wall_thickness"].split()[0])
+    assert seen[0][:2] == ("mooney_rivlin_5", t0)
+    assert seen[1] == ("yeoh_3", 0.95, pytest.approx(0.8 * 0.95, rel=1e-12))
+    assert bracket.walls == (t0, 0.95)
+    assert "identified for each material" in bracket.note and "0.95 mm" in bracket.note
+
+
+def test_a_stable_wall_that_cannot_be_identified_leaves_the_design_wall_and_says_so(monkeypatch):
+    seen, _ = _recording(monkeypatch, _Fit(False, 0.9838))
+    bracket = material_bracket(PAPER, "stiffness", extension=[5.0])
+    t0 = float(PAPER.fem["wall_thickness"].split()[0])
+    assert [w for _, w, _ in seen] == [t0, t0] and bracket.walls == (t0, t0)
+    assert "could not be identified" in bracket.note and "on a limit of the FE" in bracket.note
+    assert "not a blind prediction" in bracket.note
+    # asked not to (or a design whose wall is a dimension): no identification at all
+    seen, starts = _recording(monkeypatch, _Fit(True, 0.95))
+    assert material_bracket(PAPER, "stiffness", extension=[5.0], identify=False).identification is None
+    assert starts == []
+
+
+def test_the_stable_walls_fit_starts_where_the_bending_stiffness_is_the_same(monkeypatch):
+    # μ t³ the same: t0 (μ_MR5 / μ_Yeoh)^(1/3), μ = 2 (C10 + C01) for MR5 (Table 1: 2 (-3.1992 + 6.977)
+    # = 7.5556 MPa) and 2 C10 for the Yeoh; the data Eq. 10 at 0, 5, ..., 40 mm
+    from lssa.fem import bracket as module
+
+    got = {}
+
+    def fem_calibrate(actuator, y, fk, **kwargs):
+        got.update(y=y, fk=fk, **kwargs)
+        return _Fit(True, 0.9)
+
+    monkeypatch.setattr("lssa.fem.identify.fem_calibrate", fem_calibrate)
+    yeoh = stable_counterpart(TPU85A)
+    module.identify_stable_wall(PAPER, yeoh)
+    t0 = float(PAPER.fem["wall_thickness"].split()[0])
+    expected = t0 * (2 * (-3.1992 + 6.977) / (2 * yeoh.parameters["C10"])) ** (1 / 3)
+    assert got["x0"]["wall_thickness"] == pytest.approx(expected, rel=1e-12)
+    assert got["free"] == ("wall_thickness",) and got["material"] is yeoh
+    assert got["y"].tolist() == [0.0, 5.0, 10.0, 15.0, 20.0, 25.0, 30.0, 35.0, 40.0]
+    assert got["fk"] == pytest.approx(PAPER.stiffness.force(got["y"]), rel=1e-12)

@@ -206,3 +206,57 @@ def test_a_fit_whose_parameters_trade_off_is_refused(monkeypatch, tmp_path):
     )
     assert result.exit_code == 0, result.output
     assert "NOT IDENTIFIABLE" in out.read_text(encoding="utf-8")
+
+
+def test_an_optimum_against_sections_the_fe_cannot_build_is_flagged_not_identified(monkeypatch):
+    # the closed form at n = 16 wants t = 0.9 mm, but the fake FE refuses walls past 0.85 mm (as the
+    # section refuses walls that would cross): the fit ends against that limit. The forward
+    # difference there would difference across a refused run (1e6 N, a standard error of ~1e-10 mm:
+    # "identified"); the fit must instead say where the FE stopped and not call the wall identified
+    def law(a, s, y):
+        if s.wall_thickness > 0.85:
+            raise InputError(f"wall_thickness = {s.wall_thickness:.4g} mm: the walls would cross")
+        return _law(a, s, y)
+
+    _fake_fe(monkeypatch, law)
+    truth = type("A", (), {"geometry": type("G", (), {"fold_walls": 16})()})()
+    fk = _law(truth, SectionSettings(wall_thickness=0.9), Y)
+    fit = fem_calibrate(PAPER, Y, fk, free=("wall_thickness",), x0={"wall_thickness": 0.8})
+    assert 0.84 < fit.parameters["wall_thickness"] <= 0.85
+    assert not fit.success
+    assert "wall_thickness on a limit of the FE" in fit.message and "the walls would cross" in fit.message
+    # the column from the side that solved: a standard error of the order of the misfit's, not 1e-10
+    assert fit.standard_errors["wall_thickness"] > 1e-6
+    with pytest.raises(InputError, match="not successful"):
+        fit.design_toml()
+
+
+def test_a_fold_count_whose_neighbour_cannot_be_built_is_flagged(monkeypatch):
+    # data at n = 22, t = 0.7; the fake FE refuses n = 20 (any wall): the profile walks down from
+    # the design's 26 to 22, whose one neighbour cannot be built, so its column is one-sided and
+    # the fit says n sits on a limit of the FE
+    def law(a, s, y):
+        if a.geometry.fold_walls == 20:
+            raise InputError("fold_walls = 20: the folds would overlap")
+        return _law(a, s, y)
+
+    _fake_fe(monkeypatch, law)
+    truth = type("A", (), {"geometry": type("G", (), {"fold_walls": 22})()})()
+    fk = _law(truth, SectionSettings(wall_thickness=0.7), Y) + 0.05 * (-1.0) ** np.arange(Y.size)
+    fit = fem_calibrate(PAPER, Y, fk, free=("fold_walls", "wall_thickness"))
+    assert fit.parameters["fold_walls"] == 22
+    assert not fit.success and "fold_walls on a limit of the FE" in fit.message
+    assert "fold_walls = 20" in fit.message
+
+
+def test_a_fit_on_its_upper_bound_never_runs_the_fe_past_it(monkeypatch):
+    # the data want t = 0.9 mm, the bounds stop at 0.85: the fit ends on the bound (flagged), and
+    # its Jacobian there is taken backward, so no FE run asks for a wall past the bound
+    seen = []
+    _fake_fe(monkeypatch, _law, seen)
+    truth = type("A", (), {"geometry": type("G", (), {"fold_walls": 26})()})()
+    fk = _law(truth, SectionSettings(wall_thickness=0.9), Y)
+    fit = fem_calibrate(PAPER, Y, fk, free=("wall_thickness",), bounds={"wall_thickness": (0.3, 0.85)})
+    assert fit.parameters["wall_thickness"] == pytest.approx(0.85, rel=1e-4)
+    assert not fit.success and "wall_thickness on its bound" in fit.message
+    assert max(t for _, t, _ in seen) <= 0.85 + 1e-12

@@ -322,9 +322,15 @@ def _bracket(
     overwrite,
 ):
     """``lssa fem --material-bracket``: the case with both materials, the band between them."""
-    from ..fem.bracket import material_bracket
+    from ..fem.bracket import material_bracket, wall_was_identified
     from ..io.files import save_figure, write_atomic
 
+    if wall_was_identified(actuator):
+        click.echo(
+            f"lssa: {design}'s wall was identified from its stiffness force: identifying the stable Yeoh's from the "
+            "same force first (FE stiffness runs, about a minute)",
+            err=True,
+        )
     with click.progressbar(
         length=2 * steps, label=f"FE {case} ({design}), material bracket", file=sys.stderr, show_pos=True
     ) as bar:
@@ -340,7 +346,7 @@ def _bracket(
     frame = bracket.to_frame()
     stable = bracket.materials[1]
     constants = ", ".join(f"{k} = {v:.5g} MPa" for k, v in stable.parameters.items())
-    header = f"lssa fem {case}, material bracket ({bracket.labels[1]}: {constants}): {bracket.message}"
+    header = f"lssa fem {case}, material bracket ({bracket.labels[1]}: {constants}; {bracket.note}): {bracket.message}"
     if fmt is None:
         fmt = "json" if output and output.lower().endswith(".json") else "csv" if output else "table"
     if output:
@@ -363,6 +369,7 @@ def _bracket(
         "walls' multiaxial response, so the band is part of the prediction's uncertainty",
         err=True,
     )
+    click.echo(f"lssa: note: {bracket.note}", err=True)
     for label, curve in zip(bracket.labels, bracket.curves):
         if not curve.complete:
             click.echo(f"lssa: warning: {label}: {curve.message}", err=True)

@@ -11,6 +11,14 @@ same stretch. Neither is the right one: the data cannot tell them apart. The bra
 case with both and reports the two forces as a band (:class:`MaterialBracket`), so that a
 prediction says how much of it rests on the multiaxial response nobody measured.
 
+**The same protocol for both materials.** Where the design's wall thickness was identified from
+its stiffness force (its ``[metadata] identified_from``, as the paper design's from Eq. 10), the
+stable end's wall is identified again, with that material, from the same force
+(:func:`identify_stable_wall`; the fold count and everything else held): each end is then a blind
+prediction of its own. Where that identification fails (it does on the paper design: the Yeoh
+needs a wall the assumed section cannot hold), the stable end is solved at the design's wall and
+the bracket says so (:attr:`MaterialBracket.note`): the band is then the material's share alone.
+
 Examples
 --------
 >>> from lssa import load_actuator
@@ -33,9 +41,12 @@ from ..units import convert
 __all__ = [
     "BRACKET_MODEL",
     "BRACKET_STRAIN_RANGE",
+    "IDENTIFICATION_EXTENSION",
     "MaterialBracket",
+    "identify_stable_wall",
     "material_bracket",
     "stable_counterpart",
+    "wall_was_identified",
 ]
 
 #: The Drucker-stable model of the bracket: Yeoh (three terms) with non-negative constants; an
@@ -46,6 +57,61 @@ BRACKET_MODEL = "yeoh_3"
 #: walls reach (the paper design's FE: principal stretches up to about 1.5 at 200 kPa), not the
 #: coupon's 660 %, over which no stable Yeoh follows MR5's stiff start. [-]
 BRACKET_STRAIN_RANGE = (0.0, 1.0)
+
+#: Extensions at which the stable end's wall is identified from the design's stiffness force
+#: (those within its stroke): Fig. 4's test range, 0-40 mm in 5 mm steps, where the paper design's
+#: own wall was identified. [mm]
+IDENTIFICATION_EXTENSION = tuple(float(v) for v in np.arange(0.0, 40.01, 5.0))
+
+
+def wall_was_identified(actuator) -> bool:
+    """Whether the design's wall thickness was identified from its stiffness force (its
+    ``[metadata] identified_from`` names it), so that another material needs its own."""
+    return "wall_thickness" in dict(actuator.metadata.get("identified_from", {}) or {})
+
+
+def identify_stable_wall(actuator, material, *, settings=None, ties=None, progress=None):
+    """The wall thickness with which the FE stiffness case of `material` follows the design's
+    stiffness force FK(y) (its ``[stiffness]``, Eq. 10) at :data:`IDENTIFICATION_EXTENSION`, by
+    :func:`lssa.fem.identify.fem_calibrate` (the fillet follows the wall; the fold count and all else
+    are the design's).
+
+    The fit starts from the design's wall scaled by (μ_design / μ_material)^(1/3), the ratio at
+    which a bending wall's stiffness μ t³ is the same. [mm]
+
+    Parameters
+    ----------
+    actuator : Actuator
+    material : lssa.materials.Material
+    settings, ties, progress
+        As for :func:`~lssa.fem.identify.fem_calibrate`.
+
+    Returns
+    -------
+    lssa.fem.identify.FemCalibration
+        Its ``success`` False (and message why) where the wall is not identified: a fit that did
+        not converge, or one that ends on a bound or on a section the FE cannot build.
+    """
+    from .identify import FREE_PARAMETERS, fem_calibrate
+    from .model import fem_material
+    from .section import section_settings
+
+    y = np.array([v for v in IDENTIFICATION_EXTENSION if v <= actuator.geometry.stroke])
+    base = settings or section_settings(actuator.fem)
+    ratio = fem_material(actuator).initial_shear_modulus() / material.initial_shear_modulus()
+    lo, hi = FREE_PARAMETERS["wall_thickness"][:2]
+    start = min(max(base.wall_thickness * ratio ** (1.0 / 3.0), lo), hi)
+    return fem_calibrate(
+        actuator,
+        y,
+        actuator.stiffness.force(y),
+        free=("wall_thickness",),
+        x0={"wall_thickness": start},
+        settings=settings,
+        ties=ties,
+        material=material,
+        progress=progress,
+    )
 
 
 def stable_counterpart(
@@ -102,12 +168,40 @@ class MaterialBracket:
     curves : tuple of FemCurve
         The case with each.
     materials : tuple of lssa.materials.Material
+    walls : (float, float)
+        The wall thickness each was solved with. [mm]
+    identification : lssa.fem.identify.FemCalibration or None
+        The stable end's own wall identified from the design's stiffness force
+        (:func:`identify_stable_wall`), or None where the design's wall was not identified.
     """
 
     case: str
     labels: tuple[str, str]
     curves: tuple
     materials: tuple = field(repr=False)
+    walls: tuple = (float("nan"), float("nan"))
+    identification: object = field(default=None, repr=False)
+
+    @property
+    def note(self) -> str:
+        """What each end's wall is, in a sentence: the design's for both, re-identified for the
+        stable end, or the design's because the stable end's own could not be identified."""
+        first, second = (f"{t:.4g} mm" for t in self.walls)
+        fit = self.identification
+        if fit is None:
+            return f"both materials at the same wall ({first}; not identified for the stable end)"
+        if fit.success:
+            return (
+                f"the wall identified for each material from the design's stiffness force: {self.labels[0]} {first}, "
+                f"{self.labels[1]} {second} (its FE stiffness force {fit.rmse:.3g} N RMS from the design's over "
+                f"{fit.extension.min():g}-{fit.extension.max():g} mm); each end is a prediction of its own"
+            )
+        return (
+            f"the {self.labels[1]}'s own wall could not be identified from the design's stiffness force (best "
+            f"{fit.parameters['wall_thickness']:.4g} mm, {fit.rmse:.3g} N RMS: {fit.message}); it is solved at the "
+            f"design's wall ({first}), where its stiffness force is not the design's: the band is the material's "
+            "share alone, not a blind prediction of the stable end"
+        )
 
     @property
     def complete(self) -> bool:
@@ -177,6 +271,7 @@ def material_bracket(
     settings=None,
     ties=None,
     pressure_steps: int | None = None,
+    identify: bool | None = None,
     progress: Callable[[int], None] | None = None,
 ) -> MaterialBracket:
     """Solve an FE case with the design's material and with its Drucker-stable counterpart.
@@ -187,28 +282,43 @@ def material_bracket(
     case : {"stiffness", "blocked", "extension"}
     pressure, extension, settings, ties, pressure_steps, progress
         As for :func:`lssa.fem.model.solve_case`.
+    identify : bool, optional
+        Identify the stable end's wall from the design's stiffness force first
+        (:func:`identify_stable_wall`; about ten FE stiffness runs). Default: where the design's
+        own wall was identified (:func:`wall_was_identified`).
 
     Returns
     -------
     MaterialBracket
     """
     from .model import fem_material, solve_case
+    from .section import section_settings
 
     first = fem_material(actuator)
     second = stable_counterpart(first)
     label = "MR5 (Table 1)" if first.model == "mooney_rivlin_5" else first.model
+    base = settings or section_settings(actuator.fem, where=f"{actuator.name or 'design'}: [fem]")
+    own, fit = base, None
+    if wall_was_identified(actuator) if identify is None else identify:
+        fit = identify_stable_wall(actuator, second, settings=base, ties=ties)
+        if fit.success:
+            t = fit.parameters["wall_thickness"]
+            own = base.replace(
+                wall_thickness=t, **({"fold_fillet": fit.fillet_ratio * t} if fit.fillet_ratio else {})
+            )
     curves = tuple(
         solve_case(
             actuator,
             case,
             pressure=pressure,
             extension=extension,
-            settings=settings,
+            settings=s,
             material=m,
             ties=ties,
             progress=progress,
             **({} if pressure_steps is None else {"pressure_steps": pressure_steps}),
         )
-        for m in (first, second)
+        for m, s in ((first, base), (second, own))
     )
-    return MaterialBracket(case, (label, "stable Yeoh"), curves, (first, second))
+    walls = (base.wall_thickness, own.wall_thickness)
+    return MaterialBracket(case, (label, "stable Yeoh"), curves, (first, second), walls, fit)

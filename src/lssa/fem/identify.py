@@ -68,6 +68,13 @@ FREE_PARAMETERS: dict[str, tuple[float, float, str]] = {
 #: The free parameters that are the design's ``[geometry]`` (the others are ``[fem]`` or ``[ties]``).
 GEOMETRY_PARAMETERS = ("fold_walls", "fold_length", "fold_angle")
 
+#: The stiffness force given to the least-squares fit where the FE could not be solved (a section
+#: that cannot exist, a step that failed): far off any measured one, so the fit turns away. [N]
+FAILED = 1e6
+
+#: Relative step of the least-squares' forward-difference Jacobian (each column one FE run). [-]
+DIFF_STEP = 1e-3
+
 #: Relative step tolerance of the least-squares fits (1e-4 of a 0.8 mm wall is 0.08 µm, far below
 #: the standard errors the stiffness test gives; a tighter one costs FE runs, not accuracy).
 XTOL = 1e-4
@@ -317,6 +324,7 @@ def fem_calibrate(
     x0: Mapping[str, float] | None = None,
     settings: SectionSettings | None = None,
     ties: TieSettings | None = None,
+    material=None,
     max_evaluations: int = 40,
     scale_fillet: bool = True,
     progress: Callable[[], None] | None = None,
@@ -337,6 +345,8 @@ def fem_calibrate(
         Start values (default: the design's, clipped into the bounds).
     settings, ties : optional
         Override the design's ``[fem]`` / ``[ties]`` tables.
+    material : lssa.materials.Material, optional
+        The wall material of the FE runs (default: the design's, :func:`lssa.fem.model.fem_material`).
     max_evaluations : int
         FE runs at most of each least-squares fit (the Jacobian's included; one fit per n
         tried). [-]
@@ -412,25 +422,36 @@ def fem_calibrate(
     profiled = "fold_walls" in names
     cont = tuple(n for n in names if n != "fold_walls")
 
+    failures: dict[tuple, str] = {}  # the FE runs that gave no stiffness curve, and why
+
+    def key(values: dict) -> tuple:
+        return tuple(round(values[n], 12) for n in names)
+
     def fe_fk(values: dict) -> np.ndarray:
-        key = tuple(round(values[n], 12) for n in names)
-        if key in cache:
-            return cache[key]
+        k = key(values)
+        if k in cache:
+            return cache[k]
         a, s, t = _apply(actuator, base, ties, names, [values[n] for n in names], ratio)
-        out = np.full(y.shape, 1e6)  # a section that cannot exist, or a step that failed: far off
+        out = np.full(y.shape, FAILED)  # a section that cannot exist, or a step that failed: far off
         try:
-            curve = fe_model.solve_case(a, "stiffness", extension=target, settings=s, ties=t)
-        except InputError:
-            pass
+            curve = fe_model.solve_case(
+                a, "stiffness", extension=target, settings=s, ties=t, material=material
+            )
+        except InputError as exc:
+            failures[k] = str(exc)
         else:
             for i, v in enumerate(y):
                 hit = np.flatnonzero(np.isclose(curve.extension, v))
                 if hit.size:
                     out[i] = -curve.force[hit[0]]
+            if (out == FAILED).any():
+                failures[k] = (
+                    getattr(curve, "message", "") or "the stiffness case did not reach every extension"
+                )
         count[0] += 1
         if progress is not None:
             progress()
-        cache[key] = out
+        cache[k] = out
         return out
 
     def fit_continuous(fixed: dict, x_start: dict):
@@ -449,7 +470,7 @@ def fem_calibrate(
             x_init,
             bounds=(lo, hi),
             method="trf",
-            diff_step=1e-3,
+            diff_step=DIFF_STEP,
             x_scale=np.maximum(np.abs(x_init), 1e-3),
             max_nfev=max_evaluations,
             xtol=XTOL,
@@ -503,22 +524,44 @@ def fem_calibrate(
         values, result = fit_continuous({}, start)
         on_profile_bound = False
     r = fe_fk(values) - fk
-    # the Jacobian at the optimum: the continuous columns from the last least-squares step, the
-    # fold count's by a central difference over n - 2 .. n + 2 at the optimum (per unit n)
+    # the Jacobian at the optimum, from FE runs next to it that solved: each continuous column by the
+    # least-squares' own forward difference (its step, so the same, cached, runs), the fold count's
+    # by a central one over n - 2 .. n + 2 (per unit n). A neighbour the FE cannot solve (a section
+    # that cannot exist, a step that failed) is not differenced across: the column comes from the
+    # other side, and the optimum is flagged as lying on a limit of the FE, not inside it
+    limits: dict[str, str] = {}
+
+    def solved(n: str, v: float) -> bool:
+        """Whether the FE solved at `values` with n = v (run now if it was not yet)."""
+        fe_fk({**values, n: v})
+        reason = failures.get(key({**values, n: v}))
+        if reason is not None:
+            limits.setdefault(n, f"not solved at {n} = {v:.6g} {FREE_PARAMETERS[n][2]} ({reason})")
+        return reason is None
+
+    def slope(n: str, a: float, b: float) -> np.ndarray:
+        return (fe_fk({**values, n: b}) - fe_fk({**values, n: a})) / (b - a)
+
     columns = []
     for n in names:
-        if n == "fold_walls":
-            up = min(values[n] + 2, bnd[n][1])
-            down = max(values[n] - 2, bnd[n][0])
-            if up - down < 1:
-                columns.append(np.zeros_like(r))
-            else:
-                columns.append(
-                    (fe_fk({**values, n: float(int(up))}) - fe_fk({**values, n: float(int(down))}))
-                    / (int(up) - int(down))
-                )
+        x, (lo, hi) = values[n], bnd[n]
+        if n == "fold_walls":  # both neighbours where they solve
+            ok = [
+                float(int(v)) for v in (max(x - 2, lo), min(x + 2, hi)) if v != x and solved(n, float(int(v)))
+            ]
+        else:  # the first side that solves
+            h = DIFF_STEP * abs(x) or DIFF_STEP
+            ok = []
+            for v in (x + h, x - h):  # forward, as least_squares, unless past the bound
+                if lo <= v <= hi and solved(n, v):
+                    ok = [v]
+                    break
+        if len(ok) == 2:
+            columns.append(slope(n, ok[0], ok[1]))
+        elif ok and key(values) not in failures:
+            columns.append(slope(n, x, ok[0]))
         else:
-            columns.append(np.asarray(result.jac)[:, cont.index(n)])
+            columns.append(np.zeros_like(r))
     jac = np.column_stack(columns) if columns else np.zeros((r.size, 0))
     m, k = r.size, len(names)
     # the column-scaled SVD of lssa.identifiability (inf where the Jacobian is rank-deficient)
@@ -540,7 +583,9 @@ def fem_calibrate(
     if on_profile_bound:
         on_bound.insert(0, "fold_walls")
     converged = result is None or bool(result.success)
-    success = converged and not on_bound and verdict.identifiable
+    success = (
+        converged and not on_bound and not limits and key(values) not in failures and verdict.identifiable
+    )
     message = (
         "converged"
         if result is None
@@ -550,6 +595,12 @@ def fem_calibrate(
     )
     if on_bound:
         message += f"; {', '.join(on_bound)} on its bound (its standard error is not meaningful)"
+    if key(values) in failures:
+        message += f"; the FE could not be solved at the optimum ({failures[key(values)]})"
+    for n, why in limits.items():
+        message += (
+            f"; {n} on a limit of the FE, {why} next to the optimum (its standard error is not meaningful)"
+        )
     if verdict.not_identifiable:
         message += f"; NOT IDENTIFIABLE from these data: {verdict.describe()}"
     if verdict.not_significant:

@@ -282,10 +282,11 @@ def two_tests_at_rest(ctx: Context, blocked) -> tuple[str, dict] | None:
     return text, record
 
 
-def material_bracket(run: FemRun, pressure_kpa: str) -> tuple[str, dict] | None:
+def material_bracket(run: FemRun, pressure_kpa: str, identified: bool) -> tuple[str, dict] | None:
     """The FE forces with the design's material and with its Drucker-stable counterpart (a Yeoh
-    fitted to the same uniaxial curve, :func:`lssa.fem.bracket.stable_counterpart`), as a band:
-    a finding and its record, or None without the bracket's run."""
+    fitted to the same uniaxial curve, :func:`lssa.fem.bracket.stable_counterpart`) on the same
+    section, as a band: a finding and its record, or None without the bracket's run. `identified`:
+    the design's wall was identified from its stiffness force (with its own material only)."""
     if run.bracket is None:
         return None
     blocked, extension = run.bracket
@@ -305,10 +306,15 @@ def material_bracket(run: FemRun, pressure_kpa: str) -> tuple[str, dict] | None:
     text = (
         f"Material bracket at {pressure_kpa} kPa (uniaxial data cannot fix the multiaxial response; "
         f"the design's material against a Drucker-stable Yeoh fitted to its uniaxial curve, on the same "
-        f"section): {pairs}; the band is {number(min(width))}–{number(max(width))} N wide. The wall was "
-        "identified with the design's material: with the Yeoh the same stiffness test would give a "
-        "thicker one (not re-identified here), so where the stiffness force dominates the band overstates "
-        "the material's share."
+        f"section): {pairs}; the band is {number(min(width))}–{number(max(width))} N wide."
+        + (
+            " The wall was identified with the design's material; at that wall the Yeoh's stiffness force is "
+            "not the design's, so where the stiffness force dominates this band is the material's share alone, "
+            "not a blind prediction with the Yeoh (`lssa fem DESIGN --material-bracket` identifies the Yeoh's "
+            "own wall from the same stiffness force first)."
+            if identified
+            else ""
+        )
         + (
             f" The Yeoh's run ended early ({ended.message}); the band is given where both are results."
             if ended is not None
@@ -321,6 +327,8 @@ def material_bracket(run: FemRun, pressure_kpa: str) -> tuple[str, dict] | None:
         "force, stable Yeoh [N]": second,
         "band width [N]": width,
         "trusted": bool(trusted(blocked).all() and trusted(extension).all()),
+        "wall [mm]": run.settings.wall_thickness,
+        "wall identified for the stable Yeoh": False,
     }
     return text, record
 
@@ -498,7 +506,9 @@ def find(ctx: Context, run: FemRun) -> FemFindings:
                 f"{number(fk_fe_st[good][j])} N against {number(fk_st[good][j])} N)."
             )
             reasons = []
-            fitted = "wall_thickness" in dict(a.metadata.get("identified_from", {}) or {})
+            from ....fem.bracket import wall_was_identified
+
+            fitted = wall_was_identified(a)
             if fitted and ratio.min() < 0.8 and ratio.max() > 1.2:
                 reasons.append(
                     f"the FE $F_K$ has another shape than the design's: {'softer' if ratio[0] < 1 else 'stiffer'} at small "
@@ -577,8 +587,10 @@ def find(ctx: Context, run: FemRun) -> FemFindings:
             ctx.paper and static[1].get("points") and not static[1]["points beyond the FE ramp"]
         ):  # all of Fig. 6 predicted
             summary.append(("paper, Fig. 6 (§3.2): FE blind prediction RMSE", static[1]["fe [N]"], "N"))
+    from ....fem.bracket import wall_was_identified
+
     for key, found in (
-        ("material bracket", material_bracket(run, kpa)),
+        ("material bracket", material_bracket(run, kpa, wall_was_identified(ctx.actuator))),
         ("the two tests at rest", two_tests_at_rest(ctx, longest)),
     ):
         if found is not None:
