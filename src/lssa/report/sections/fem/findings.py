@@ -310,7 +310,7 @@ def material_bracket(run: FemRun, pressure_kpa: str, identified: bool) -> tuple[
         + (
             " The wall was identified with the design's material; at that wall the Yeoh's stiffness force is "
             "not the design's, so where the stiffness force dominates this band is the material's share alone, "
-            "not a blind prediction with the Yeoh (`lssa fem DESIGN --material-bracket` identifies the Yeoh's "
+            "not a blind prediction with the Yeoh (the option --material-bracket of lssa fem identifies the Yeoh's "
             "own wall from the same stiffness force first)."
             if identified
             else ""
