@@ -140,15 +140,19 @@ class _Fit:
         )
 
 
-def _recording(monkeypatch, fit):
+def _recording(monkeypatch, fit, calls=None):
     seen, starts = [], []
 
     def solve_case(actuator, case, *, settings, material, **kwargs):
         seen.append((material.model, settings.wall_thickness, settings.fold_fillet))
+        if calls is not None:
+            calls.append({"actuator": actuator, "case": case, **kwargs})
         return type("C", (), {"complete": True, "message": "converged"})()
 
     def identify(actuator, material, **kwargs):
         starts.append(material.model)
+        if calls is not None:
+            calls.append({"identify": actuator, "material": material, **kwargs})
         return fit
 
     monkeypatch.setattr("lssa.fem.model.solve_case", solve_case)
@@ -202,3 +206,194 @@ def test_the_stable_walls_fit_starts_where_the_bending_stiffness_is_the_same(mon
     assert got["free"] == ("wall_thickness",) and got["material"] is yeoh
     assert got["y"].tolist() == [0.0, 5.0, 10.0, 15.0, 20.0, 25.0, 30.0, 35.0, 40.0]
     assert got["fk"] == pytest.approx(PAPER.stiffness.force(got["y"]), rel=1e-12)
+
+
+def test_the_stable_counterpart_is_the_non_negative_least_squares_fit():
+    # independently: the Yeoh's uniaxial nominal stress 2 (λ - λ⁻²) (C10 + 2 C20 i + 3 C30 i²),
+    # i = λ² + 2/λ - 3, is linear in its constants, so the fit of relative residuals with C >= 0 is
+    # a non-negative least-squares problem (scipy.optimize.nnls) on MR5's curve at the same 41
+    # stretches of 0-100 % strain (the zero-stress point at λ = 1 has no relative residual). The
+    # iterative fit must land on it to 1e-6 (its tolerances; 42 points instead of 41 move C10 by 2e-4)
+    from scipy.optimize import nnls
+
+    lam = 1.0 + np.linspace(0.0, 1.0, 41)
+    P = np.asarray(TPU85A.stress("uniaxial", lam), dtype=float)
+    i = lam**2 + 2.0 / lam - 3.0
+    g = 2.0 * (lam - lam**-2)
+    A = np.stack([g, 2.0 * g * i, 3.0 * g * i**2], axis=1)
+    k = P != 0.0
+    c, _ = nnls(A[k] / P[k, None], np.ones(k.sum()))
+    yeoh = stable_counterpart(TPU85A)
+    assert [yeoh.parameters[n] for n in ("C10", "C20", "C30")] == pytest.approx(c, rel=1e-6, abs=1e-9)
+    assert (
+        yeoh.source
+        == "fitted (C_i0 >= 0: Drucker-stable) to the uniaxial curve of mooney_rivlin_5 at 0-100 % strain"
+    )
+    assert stable_counterpart(TPU85A, strain_range=(0.1, 0.5)).source.endswith("at 10-50 % strain")
+
+
+class _Curve:
+    """A hand-made FE curve (what to_frame and plot read)."""
+
+    def __init__(self, y, f, ok, p=0.125):
+        self.extension, self.force = np.asarray(y, float), np.asarray(f, float)
+        self.trusted, self.pressure = np.asarray(ok, bool), np.full(len(y), p)
+
+    def plot(self, ax, label):
+        ax.plot(self.extension, self.force, label=label)
+
+
+def test_the_band_is_given_only_where_both_points_are_results():
+    # by hand: the longer curve sets the rows; the shorter one's missing point and an untrusted one
+    # give NaN bands; low/high/width are min/max/|difference| of the two forces
+    a = _Curve([0.0, 10.0, 20.0], [5.0, 2.0, -1.0], [True, True, False])
+    b = _Curve([0.0, 10.0], [4.0, 3.5], [True, True])
+    bracket = MaterialBracketOf((a, b))
+    frame = bracket.to_frame()
+    assert frame["extension [mm]"].tolist() == [0.0, 10.0, 20.0]
+    assert frame["pressure [kPa]"].tolist() == pytest.approx([125.0] * 3, rel=1e-12)
+    assert frame["force A [N]"].tolist() == [5.0, 2.0, -1.0]
+    f_b = frame["force B [N]"].tolist()
+    assert f_b[:2] == [4.0, 3.5] and np.isnan(f_b[2])
+    assert frame["both trusted"].tolist() == [True, True, False]
+    assert frame["band low [N]"].tolist()[:2] == [4.0, 2.0] and np.isnan(frame["band low [N]"].iloc[2])
+    assert frame["band high [N]"].tolist()[:2] == [5.0, 3.5] and np.isnan(frame["band high [N]"].iloc[2])
+    assert frame["band width [N]"].tolist()[:2] == [1.0, 1.5] and np.isnan(frame["band width [N]"].iloc[2])
+    # the other way round (the stable end the longer): the same rows
+    swapped = MaterialBracketOf((b, a)).to_frame()
+    assert swapped["extension [mm]"].tolist() == [0.0, 10.0, 20.0]
+    assert swapped["band width [N]"].tolist()[:2] == [1.0, 1.5]
+    # an untrusted point of the shorter curve too, with a trusted one of the longer at the same row
+    c = _Curve([0.0, 10.0], [4.0, 3.5], [True, False])
+    assert MaterialBracketOf((a, c)).to_frame()["both trusted"].tolist() == [True, False, False]
+    # a row only the longer curve reaches is no band even where that point is a result
+    full = _Curve([0.0, 10.0, 20.0], [5.0, 2.0, -1.0], [True, True, True])
+    for pair in ((full, b), (b, full)):
+        frame = MaterialBracketOf(pair).to_frame()
+        assert frame["both trusted"].tolist() == [True, True, False]
+        assert np.isnan(frame["band low [N]"].iloc[2]) and np.isnan(frame["band high [N]"].iloc[2])
+    # -0.0 is written as 0.0 (a stiffness force at rest): the columns add 0.0
+    zero = MaterialBracketOf((_Curve([0.0], [-0.0], [True]), _Curve([0.0], [-0.0], [True]))).to_frame()
+    for column in ("force A [N]", "force B [N]", "band low [N]", "band high [N]"):
+        assert str(zero[column].iloc[0]) == "0.0", column
+
+
+def MaterialBracketOf(curves):  # noqa: N802 - a factory of the dataclass with two named ends
+    from lssa.fem.bracket import MaterialBracket
+
+    return MaterialBracket("extension", ("A", "B"), curves, (None, None))
+
+
+def test_the_bracket_passes_its_case_on_to_both_ends(monkeypatch):
+    # what the caller gives reaches each end's solve unchanged, and the identification gets the
+    # design, its section and ties
+    from lssa.fem.ties import tie_settings
+
+    calls = []
+    _recording(monkeypatch, _Fit(True, 0.95), calls)
+    ties = tie_settings(PAPER.ties)
+    progress = print
+    bracket = material_bracket(
+        PAPER, "extension", pressure=0.1, extension=[5.0, 9.0], ties=ties, pressure_steps=7, progress=progress
+    )
+    identify, *solves = calls
+    assert identify["identify"] is PAPER and identify["ties"] is ties
+    assert identify["settings"].wall_thickness == bracket.walls[0]
+    assert len(solves) == 2 and bracket.case == "extension"
+    for call in solves:
+        assert call["actuator"] is PAPER and call["case"] == "extension"
+        assert call["pressure"] == 0.1 and call["extension"] == [5.0, 9.0]
+        assert call["ties"] is ties and call["progress"] is progress and call["pressure_steps"] == 7
+    calls.clear()
+    material_bracket(PAPER, "stiffness", extension=[5.0], identify=False)
+    assert all("pressure_steps" not in c for c in calls) and all(c["pressure"] == 0.0 for c in calls)
+    assert all(c["ties"] is None and c["progress"] is None for c in calls)
+
+
+def test_a_design_with_another_material_names_it(monkeypatch):
+    from dataclasses import replace
+
+    from lssa.materials import Material
+
+    _recording(monkeypatch, _Fit(True, 0.95))
+    other = replace(PAPER, material=Material("neo_hookean", mu=4.0))
+    bracket = material_bracket(other, "stiffness", extension=[5.0], identify=False)
+    assert bracket.labels == ("neo_hookean", "stable Yeoh")
+    # a fit that keeps the fillet fixed (no ratio) leaves the design's fillet at the new wall
+    seen, _ = _recording(monkeypatch, _Fit(True, 0.95, ratio=None))
+    material_bracket(PAPER, "stiffness", extension=[5.0])
+    assert seen[1][1] == 0.95 and seen[1][2] == seen[0][2]
+
+
+def test_the_stable_walls_fit_passes_on_its_options_and_the_stroke_bounds_its_data(monkeypatch):
+    # a stand-in design whose stroke is exactly 30 mm: the data end at 30 mm (inclusive)
+    import types
+
+    from lssa.fem import bracket as module
+
+    got = {}
+
+    def fem_calibrate(actuator, y, fk, **kwargs):
+        got.update(actuator=actuator, y=y, **kwargs)
+        return _Fit(True, 0.9)
+
+    monkeypatch.setattr("lssa.fem.identify.fem_calibrate", fem_calibrate)
+    short = types.SimpleNamespace(
+        material=None,
+        fem=PAPER.fem,
+        stiffness=PAPER.stiffness,
+        name="short",
+        geometry=types.SimpleNamespace(stroke=30.0),
+    )
+    settings, ties, progress = SectionSettings(wall_thickness=0.6, fold_fillet=0.5), object(), object()
+    module.identify_stable_wall(
+        short, stable_counterpart(TPU85A), settings=settings, ties=ties, progress=progress
+    )
+    assert got["actuator"] is short and got["y"].tolist() == [0.0, 5.0, 10.0, 15.0, 20.0, 25.0, 30.0]
+    assert got["settings"] is settings and got["ties"] is ties and got["progress"] is progress
+
+
+def test_a_bad_fem_table_is_named_in_the_error(monkeypatch):
+    from dataclasses import replace
+
+    from lssa import InputError
+
+    _recording(monkeypatch, _Fit(True, 0.95))
+    bad = replace(PAPER, fem=dict(PAPER.fem) | {"wall_thickness": "-1 mm"})
+    with pytest.raises(InputError, match=r"paper: \[fem\]"):
+        material_bracket(bad, "stiffness", extension=[5.0])
+    with pytest.raises(InputError, match=r"design: \[fem\]"):
+        material_bracket(replace(bad, name=""), "stiffness", extension=[5.0])
+
+
+def test_the_plot_shades_the_band_between_the_two_curves():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    a = _Curve([0.0, 10.0, 20.0], [5.0, 2.0, -1.0], [True, True, True])
+    b = _Curve([0.0, 10.0, 20.0], [4.0, 3.5, 0.5], [True, True, False])
+    ax = MaterialBracketOf((a, b)).plot()
+    band = ax.collections[0]
+    assert band.get_label() == "material bracket"
+    # a light grey band under the curves, on a 6 x 4 in figure of its own
+    assert band.get_facecolor()[0][:3] == pytest.approx((0.85, 0.85, 0.85))
+    assert tuple(ax.figure.get_size_inches()) == (6.0, 4.0)
+    # the shaded polygon spans low..high at 0 and 10 mm (the 20 mm point of b is not a result)
+    vertices = np.concatenate([path.vertices for path in band.get_paths()])
+    inside = vertices[np.isfinite(vertices).all(axis=1)]
+    assert inside[:, 0].max() == pytest.approx(10.0) and inside[:, 0].min() == pytest.approx(0.0)
+    assert inside[:, 1].min() == pytest.approx(2.0) and inside[:, 1].max() == pytest.approx(5.0)
+    assert [line.get_label() for line in ax.get_lines()] == ["FE, A", "FE, B"]
+    assert [t.get_text() for t in ax.get_legend().get_texts()] == ["material bracket", "FE, A", "FE, B"]
+    assert ax.get_legend().get_texts()[0].get_fontsize() == 8
+    plt.close(ax.figure)
+    # a blocked bracket is drawn over the pressure [kPa], on the axes given
+    fig, given = plt.subplots()
+    blocked = MaterialBracketOf((a, b))
+    object.__setattr__(blocked, "case", "blocked")
+    assert blocked.plot(given) is given
+    xs = np.concatenate([path.vertices for path in given.collections[0].get_paths()])[:, 0]
+    assert np.nanmax(xs) == pytest.approx(125.0)
+    plt.close(fig)

@@ -67,7 +67,7 @@ IDENTIFICATION_EXTENSION = tuple(float(v) for v in np.arange(0.0, 40.01, 5.0))
 def wall_was_identified(actuator) -> bool:
     """Whether the design's wall thickness was identified from its stiffness force (its
     ``[metadata] identified_from`` names it), so that another material needs its own."""
-    return "wall_thickness" in dict(actuator.metadata.get("identified_from", {}) or {})
+    return "wall_thickness" in (actuator.metadata.get("identified_from") or {})
 
 
 def identify_stable_wall(actuator, material, *, settings=None, ties=None, progress=None):
@@ -134,16 +134,14 @@ def stable_counterpart(
         With its constants' source saying what it was fitted to.
     """
     from ..materials import Material, as_material, fit
+    from ..materials.models import get_model
 
     material = as_material(material)
-    strain = np.linspace(strain_range[0], strain_range[1], points)
-    stretch = 1.0 + strain
-    stress = np.asarray(material.stress("uniaxial", stretch), dtype=float)
-    names = Material(BRACKET_MODEL, C10=1.0, C20=0.0, C30=0.0).parameter_names
+    stretch = 1.0 + np.linspace(strain_range[0], strain_range[1], points)
     result = fit(
         BRACKET_MODEL,
-        {"uniaxial": (stretch, stress)},
-        bounds={name: (0.0, np.inf) for name in names},
+        {"uniaxial": (stretch, material.stress("uniaxial", stretch))},
+        bounds={name: (0.0, np.inf) for name in get_model(BRACKET_MODEL).parameter_names},
     )
     return Material(
         BRACKET_MODEL,
@@ -221,15 +219,13 @@ class MaterialBracket:
         n = max(a.force.size, b.force.size)
         longer = a if a.force.size >= b.force.size else b
 
-        def padded(curve, values, fill=np.nan):
-            out = np.full(n, fill, dtype=float)
+        def padded(values, fill):
+            out = np.full(n, fill)
             out[: values.size] = values
             return out
 
-        fa, fb = padded(a, a.force), padded(b, b.force)
-        ok = padded(a, a.trusted.astype(float), 0.0).astype(bool) & padded(
-            b, b.trusted.astype(float), 0.0
-        ).astype(bool)
+        fa, fb = padded(a.force, np.nan), padded(b.force, np.nan)
+        ok = padded(a.trusted, False) & padded(b.trusted, False)
         low = np.where(ok, np.fmin(fa, fb), np.nan)
         high = np.where(ok, np.fmax(fa, fb), np.nan)
         return pd.DataFrame(
