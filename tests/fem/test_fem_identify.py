@@ -260,3 +260,78 @@ def test_a_fit_on_its_upper_bound_never_runs_the_fe_past_it(monkeypatch):
     assert fit.parameters["wall_thickness"] == pytest.approx(0.85, rel=1e-4)
     assert not fit.success and "wall_thickness on its bound" in fit.message
     assert max(t for _, t, _ in seen) <= 0.85 + 1e-12
+
+
+def test_the_standard_errors_are_those_of_the_fits_own_differences(monkeypatch):
+    # independently of lssa.identifiability: the closed form's Jacobian at the optimum by the fit's
+    # stated differences (t: forward, step 1e-3 t, DIFF_STEP; n: central over n - 2 .. n + 2), then
+    # se = sqrt(diag(s² (JᵀJ)⁻¹)), s² = RSS / (m - k). To 1e-6: both are the same arithmetic on the
+    # same closed form (a step of 1e-3/t instead, or n + 3, moves them by 1e-3 and more)
+    _fake_fe(monkeypatch, _law)
+    truth = type("A", (), {"geometry": type("G", (), {"fold_walls": 22})()})()
+    fk = _law(truth, SectionSettings(wall_thickness=0.7), Y) + 0.05 * (-1.0) ** np.arange(Y.size)
+    fit = fem_calibrate(PAPER, Y, fk, free=("fold_walls", "wall_thickness"))
+    n, t = int(fit.parameters["fold_walls"]), fit.parameters["wall_thickness"]
+
+    def law(n, t):
+        a = type("A", (), {"geometry": type("G", (), {"fold_walls": n})()})()
+        return _law(a, SectionSettings(wall_thickness=t), Y)
+
+    h = 1e-3 * t
+    J = np.column_stack([(law(n + 2, t) - law(n - 2, t)) / 4.0, (law(n, t + h) - law(n, t)) / h])
+    r = law(n, t) - fk
+    s2 = float(r @ r) / (Y.size - 2)
+    se = np.sqrt(np.diag(s2 * np.linalg.inv(J.T @ J)))
+    assert [fit.standard_errors["fold_walls"], fit.standard_errors["wall_thickness"]] == pytest.approx(
+        se, rel=1e-6
+    )
+
+
+def test_a_step_that_failed_is_a_limit_like_a_section_that_cannot_be_built(monkeypatch):
+    # the fake FE reaches every extension up to 0.85 mm; past it the stiffness case stops after
+    # 20 mm (a curve without the later points, as a failed step ends one): the fit against it is
+    # flagged with the curve's own message
+    def solve_case(actuator, case, *, extension, settings, ties, **kwargs):
+        y = np.r_[0.0, np.asarray(extension, float)]
+        if settings.wall_thickness > 0.85:
+            y = y[y <= 20.0]
+        curve = type("C", (), {})()
+        curve.extension, curve.force = y, -_law(actuator, settings, y)
+        curve.message = "step 5 of 8 did not converge"
+        return curve
+
+    monkeypatch.setattr("lssa.fem.model.solve_case", solve_case)
+    truth = type("A", (), {"geometry": type("G", (), {"fold_walls": 26})()})()
+    fit = fem_calibrate(
+        PAPER, Y, _law(truth, SectionSettings(wall_thickness=0.9), Y), free=("wall_thickness",)
+    )
+    assert not fit.success and "wall_thickness on a limit of the FE" in fit.message
+    assert "step 5 of 8 did not converge" in fit.message
+
+
+def test_a_fit_the_fe_can_solve_only_at_its_start_has_no_standard_error(monkeypatch):
+    # every other wall refused: the fit stays at its start, neither side of it solves, so the
+    # wall's column is zero and its standard error infinite: flagged, not identified
+    def law(a, s, y):
+        if abs(s.wall_thickness - 0.6) > 1e-12:
+            raise InputError(f"wall_thickness = {s.wall_thickness:.6g} mm: refused")
+        return _law(a, s, y)
+
+    _fake_fe(monkeypatch, law)
+    fk = _law(PAPER, SectionSettings(wall_thickness=0.7), Y)
+    fit = fem_calibrate(PAPER, Y, fk, free=("wall_thickness",), x0={"wall_thickness": 0.6})
+    assert fit.parameters["wall_thickness"] == 0.6
+    assert not fit.success and "on a limit of the FE" in fit.message
+    assert fit.standard_errors["wall_thickness"] == np.inf
+
+
+def test_a_fit_the_fe_cannot_solve_at_all_says_so(monkeypatch):
+    def law(a, s, y):
+        raise InputError("the walls would cross")
+
+    _fake_fe(monkeypatch, law)
+    fit = fem_calibrate(
+        PAPER, Y, _law(PAPER, SectionSettings(wall_thickness=0.7), Y), free=("wall_thickness",)
+    )
+    assert not fit.success
+    assert "the FE could not be solved at the optimum (the walls would cross)" in fit.message
