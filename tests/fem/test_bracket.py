@@ -186,18 +186,24 @@ def test_a_stable_wall_that_cannot_be_identified_leaves_the_design_wall_and_says
     assert starts == []
 
 
+def _calibrating(monkeypatch) -> dict:
+    """fem_calibrate replaced by a recorder of what it is given (a successful 0.9 mm fit)."""
+    got = {}
+
+    def fem_calibrate(actuator, y, fk, **kwargs):
+        got.update(actuator=actuator, y=y, fk=fk, **kwargs)
+        return _Fit(True, 0.9)
+
+    monkeypatch.setattr("lssa.fem.identify.fem_calibrate", fem_calibrate)
+    return got
+
+
 def test_the_stable_walls_fit_starts_where_the_bending_stiffness_is_the_same(monkeypatch):
     # μ t³ the same: t0 (μ_MR5 / μ_Yeoh)^(1/3), μ = 2 (C10 + C01) for MR5 (Table 1: 2 (-3.1992 + 6.977)
     # = 7.5556 MPa) and 2 C10 for the Yeoh; the data Eq. 10 at 0, 5, ..., 40 mm
     from lssa.fem import bracket as module
 
-    got = {}
-
-    def fem_calibrate(actuator, y, fk, **kwargs):
-        got.update(y=y, fk=fk, **kwargs)
-        return _Fit(True, 0.9)
-
-    monkeypatch.setattr("lssa.fem.identify.fem_calibrate", fem_calibrate)
+    got = _calibrating(monkeypatch)
     yeoh = stable_counterpart(TPU85A)
     module.identify_stable_wall(PAPER, yeoh)
     t0 = float(PAPER.fem["wall_thickness"].split()[0])
@@ -331,13 +337,7 @@ def test_the_stable_walls_fit_passes_on_its_options_and_the_stroke_bounds_its_da
 
     from lssa.fem import bracket as module
 
-    got = {}
-
-    def fem_calibrate(actuator, y, fk, **kwargs):
-        got.update(actuator=actuator, y=y, **kwargs)
-        return _Fit(True, 0.9)
-
-    monkeypatch.setattr("lssa.fem.identify.fem_calibrate", fem_calibrate)
+    got = _calibrating(monkeypatch)
     short = types.SimpleNamespace(
         material=None,
         fem=PAPER.fem,

@@ -355,7 +355,10 @@ def ballooning(blocked, actuator) -> str:
 
 def find(ctx: Context, run: FemRun) -> FemFindings:
     """The flags, the findings, the summary rows and the record of the FE section."""
+    from ....fem.bracket import wall_was_identified
+
     a, g = ctx.actuator, ctx.actuator.geometry
+    identified = wall_was_identified(a)  # the design's wall, from its stiffness force
     comparison, blocked, ramp, longest = run.comparison, run.blocked, run.ramp, run.longest
     settings, material, material_origin = run.settings, run.material, run.material_origin
     pressure, kpa, extension, cached, ramp_name = (
@@ -506,10 +509,7 @@ def find(ctx: Context, run: FemRun) -> FemFindings:
                 f"{number(fk_fe_st[good][j])} N against {number(fk_st[good][j])} N)."
             )
             reasons = []
-            from ....fem.bracket import wall_was_identified
-
-            fitted = wall_was_identified(a)
-            if fitted and ratio.min() < 0.8 and ratio.max() > 1.2:
+            if identified and ratio.min() < 0.8 and ratio.max() > 1.2:
                 reasons.append(
                     f"the FE $F_K$ has another shape than the design's: {'softer' if ratio[0] < 1 else 'stiffer'} at small "
                     f"extensions, {'stiffer' if ratio[-1] > 1 else 'softer'} near the stroke, so the wall thickness identified "
@@ -587,10 +587,8 @@ def find(ctx: Context, run: FemRun) -> FemFindings:
             ctx.paper and static[1].get("points") and not static[1]["points beyond the FE ramp"]
         ):  # all of Fig. 6 predicted
             summary.append(("paper, Fig. 6 (§3.2): FE blind prediction RMSE", static[1]["fe [N]"], "N"))
-    from ....fem.bracket import wall_was_identified
-
     for key, found in (
-        ("material bracket", material_bracket(run, kpa, wall_was_identified(ctx.actuator))),
+        ("material bracket", material_bracket(run, kpa, identified)),
         ("the two tests at rest", two_tests_at_rest(ctx, longest)),
     ):
         if found is not None:
